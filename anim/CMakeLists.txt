@@ -1,0 +1,14 @@
+# anim: the motion-curve library. Pure math: it knows nothing of Embree, OpenImageIO, JSON or files.
+add_library(pace_anim STATIC)
+
+# Curves, slopes, editing, B-splines, paths, channels.
+set(pace_anim_curve_sources
+)
+
+# Arc length, timing curves, distance timing, position motion.
+set(pace_anim_timing_sources
+)
+
+target_sources(pace_anim PRIVATE ${pace_anim_curve_sources} ${pace_anim_timing_sources})
+target_include_directories(pace_anim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(pace_anim PUBLIC glm::glm PRIVATE pace_warnings)

@@ -1,0 +1,1 @@
+# Test executables for tools/ (each block owned by one part of the work).

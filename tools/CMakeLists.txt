@@ -1,0 +1,11 @@
+# tools: the `pace` command line. One executable, one file per subcommand.
+add_executable(pace)
+set(pace_cli_sources
+  pace/main.cpp
+)
+set(pace_compare_sources
+)
+target_sources(pace PRIVATE ${pace_cli_sources} ${pace_compare_sources})
+target_compile_definitions(pace PRIVATE PACE_VERSION="${PROJECT_VERSION}")
+target_link_libraries(pace PRIVATE pace_scene pace_render pace_anim CLI11::CLI11 fmt::fmt
+  OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json TBB::tbb pace_warnings)

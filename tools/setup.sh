@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages pace builds, tests and benchmarks with.
+# Safe to run again: it asks apt only for what is missing, and does nothing when all is there.
+set -euo pipefail
+
+packages=(
+  build-essential cmake pkg-config git
+  libembree-dev libopenimageio-dev libglm-dev catch2 nlohmann-json3-dev
+  libcli11-dev libfmt-dev libtinyobjloader-dev libbenchmark-dev libtbb-dev
+  openimageio-tools openexr embree-tools fonts-dejavu-core
+  clang libclang-rt-14-dev
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "setup: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+echo "setup: installing ${missing[*]}"
+sudo_cmd=()
+[ "$(id -u)" -eq 0 ] || sudo_cmd=(sudo)
+export DEBIAN_FRONTEND=noninteractive
+"${sudo_cmd[@]}" apt-get update -q
+"${sudo_cmd[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"
