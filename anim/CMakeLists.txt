@@ -3,6 +3,8 @@ add_library(pace_anim STATIC)
 
 # Curves, slopes, editing, B-splines, paths, channels.
 set(pace_anim_curve_sources
+  src/curve.cpp
+  src/slopes.cpp
 )
 
 # Arc length, timing curves, distance timing, position motion.
