@@ -5,10 +5,13 @@ add_library(pace_anim STATIC)
 set(pace_anim_curve_sources
   src/curve.cpp
   src/slopes.cpp
+  src/bspline.cpp
+  src/path.cpp
 )
 
 # Arc length, timing curves, distance timing, position motion.
 set(pace_anim_timing_sources
+  src/arc_length.cpp
 )
 
 target_sources(pace_anim PRIVATE ${pace_anim_curve_sources} ${pace_anim_timing_sources})
