@@ -7,6 +7,8 @@ set(pace_anim_curve_sources
   src/slopes.cpp
   src/bspline.cpp
   src/path.cpp
+  src/channels.cpp
+  src/rotation.cpp
 )
 
 # Arc length, timing curves, distance timing, position motion.
