@@ -4,6 +4,12 @@ set(pace_cli_sources
   pace/main.cpp
 )
 set(pace_compare_sources
+  pace/compare.cpp
+  pace/compare_command.cpp
+  pace/compare_frame_list.cpp
+  pace/compare_frame_pattern.cpp
+  pace/compare_report.cpp
+  pace/compare_sequence.cpp
 )
 target_sources(pace PRIVATE ${pace_cli_sources} ${pace_compare_sources})
 target_compile_definitions(pace PRIVATE PACE_VERSION="${PROJECT_VERSION}")

@@ -1,0 +1,71 @@
+#pragma once
+// Shared by the compare tests: a scratch directory, test images written with OIIO, and
+// the reference tool /usr/bin/idiff run on the same files.
+
+#include <cstdlib>
+#include <filesystem>
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <sys/wait.h>
+
+#include <OpenImageIO/imagebuf.h>
+
+namespace pace::cli::test {
+
+// A fresh directory under the system temp dir, removed with everything in it on destruction.
+class ScratchDirectory {
+ public:
+  ScratchDirectory() {
+    std::string name = (std::filesystem::temp_directory_path() / "pace-compare-XXXXXX").string();
+    if (!mkdtemp(name.data())) throw std::runtime_error("mkdtemp failed for " + name);
+    path_ = name;
+  }
+  ~ScratchDirectory() {
+    std::error_code ignored;
+    std::filesystem::remove_all(path_, ignored);
+  }
+  ScratchDirectory(const ScratchDirectory&) = delete;
+  ScratchDirectory& operator=(const ScratchDirectory&) = delete;
+
+  std::string file(const std::string& name) const { return (path_ / name).string(); }
+
+ private:
+  std::filesystem::path path_;
+};
+
+// Channel value at (x, y, channel), in [0, 1] for PNG.
+using PixelFunction = std::function<float(int x, int y, int channel)>;
+
+// Writes an RGB image; the file's extension picks the format and `type` its pixel type
+// (PNG is 8-bit; EXR takes half or float).
+inline void write_test_image(const std::string& path, int width, int height, const PixelFunction& value,
+                             OIIO::TypeDesc type = OIIO::TypeUInt8) {
+  OIIO::ImageBuf image(OIIO::ImageSpec(width, height, 3, OIIO::TypeFloat));
+  std::vector<float> pixel(3);
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) {
+      for (int c = 0; c < 3; ++c) pixel[std::size_t(c)] = value(x, y, c);
+      image.setpixel(x, y, pixel.data(), 3);
+    }
+  if (!image.write(path, type)) throw std::runtime_error("cannot write " + path + ": " + image.geterror());
+}
+
+// A smooth, clearly non-constant image whose 8-bit values are exact: channel c of pixel
+// (x, y) is ((7x + 5y + 60c) mod 200 + 20) / 255.
+inline float gradient(int x, int y, int c) {
+  return float((7 * x + 5 * y + 60 * c) % 200 + 20) / 255.0f;
+}
+
+// Runs `idiff ARGS FILE_A FILE_B` quietly and returns its exit code.
+inline int idiff_exit_code(const std::string& arguments, const std::string& a, const std::string& b) {
+  const std::string command =
+      std::string(PACE_IDIFF) + " " + arguments + " '" + a + "' '" + b + "' > /dev/null 2>&1";
+  const int status = std::system(command.c_str());
+  if (status == -1 || !WIFEXITED(status)) throw std::runtime_error("could not run " + command);
+  return WEXITSTATUS(status);
+}
+
+}  // namespace pace::cli::test
