@@ -4,6 +4,18 @@
 # The ray tracer, images and image files: Embree, TBB and OpenImageIO live here only.
 add_library(pace_render STATIC)
 set(pace_render_sources
+  src/camera.cpp
+  src/embree_device.cpp
+  src/frame_list.cpp
+  src/frame_pattern.cpp
+  src/image.cpp
+  src/image_output.cpp
+  src/instance_layer.cpp
+  src/mesh_loader.cpp
+  src/prototype_scene.cpp
+  src/renderer.cpp
+  src/shapes.cpp
+  src/tile_tracer.cpp
 )
 target_sources(pace_render PRIVATE ${pace_render_sources})
 target_include_directories(pace_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

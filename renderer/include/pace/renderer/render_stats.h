@@ -1,0 +1,16 @@
+#pragma once
+// What one Renderer::render call cost.
+
+#include <cstdint>
+
+namespace pace::render {
+
+struct FrameStats {
+  std::uint64_t rays = 0;          // primary_rays + shadow_rays
+  std::uint64_t primary_rays = 0;  // camera rays, one per pixel sample
+  std::uint64_t shadow_rays = 0;   // occlusion rays towards directional and point lights
+  double trace_seconds = 0;        // wall time tracing and shading the tiles
+  double commit_seconds = 0;       // wall time updating instance transforms and the top-level BVH
+};
+
+}  // namespace pace::render

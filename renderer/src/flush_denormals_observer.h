@@ -1,0 +1,35 @@
+#pragma once
+// Flush-to-zero and denormals-are-zero on every thread while it works in one task arena, as
+// Embree recommends for speed; each thread's previous floating-point mode is restored on exit.
+
+#include <pmmintrin.h>
+#include <xmmintrin.h>
+
+#include <tbb/task_arena.h>
+#include <tbb/task_scheduler_observer.h>
+
+namespace pace::render {
+
+class FlushDenormalsObserver : public tbb::task_scheduler_observer {
+ public:
+  explicit FlushDenormalsObserver(tbb::task_arena& arena) : tbb::task_scheduler_observer(arena) { observe(true); }
+  ~FlushDenormalsObserver() override { observe(false); }
+  FlushDenormalsObserver(const FlushDenormalsObserver&) = delete;
+  FlushDenormalsObserver& operator=(const FlushDenormalsObserver&) = delete;
+
+  void on_scheduler_entry(bool /*is_worker*/) override {
+    saved_csr() = _mm_getcsr();
+    _MM_SET_FLUSH_ZERO_MODE(_MM_FLUSH_ZERO_ON);
+    _MM_SET_DENORMALS_ZERO_MODE(_MM_DENORMALS_ZERO_ON);
+  }
+  void on_scheduler_exit(bool /*is_worker*/) override { _mm_setcsr(saved_csr()); }
+
+ private:
+  // The thread's own control register value from before it entered the arena.
+  static unsigned& saved_csr() noexcept {
+    thread_local unsigned csr = _mm_getcsr();
+    return csr;
+  }
+};
+
+}  // namespace pace::render
