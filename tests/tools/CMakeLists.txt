@@ -10,13 +10,22 @@ add_executable(compare_tests
   test_compare_command.cpp
   ${PROJECT_SOURCE_DIR}/tools/pace/compare.cpp
   ${PROJECT_SOURCE_DIR}/tools/pace/compare_command.cpp
-  ${PROJECT_SOURCE_DIR}/tools/pace/compare_frame_list.cpp
   ${PROJECT_SOURCE_DIR}/tools/pace/compare_frame_pattern.cpp
   ${PROJECT_SOURCE_DIR}/tools/pace/compare_report.cpp
   ${PROJECT_SOURCE_DIR}/tools/pace/compare_sequence.cpp
 )
 target_include_directories(compare_tests PRIVATE ${PROJECT_SOURCE_DIR}/tools/pace)
 target_compile_definitions(compare_tests PRIVATE PACE_IDIFF="${PACE_IDIFF_EXECUTABLE}")
-target_link_libraries(compare_tests PRIVATE pace_catch_main OpenImageIO::OpenImageIO CLI11::CLI11 fmt::fmt
-  pace_warnings)
+# pace_render for its frame patterns and frame lists, which compare shares with `pace render`.
+target_link_libraries(compare_tests PRIVATE pace_catch_main pace_render OpenImageIO::OpenImageIO CLI11::CLI11
+  fmt::fmt pace_warnings)
 catch_discover_tests(compare_tests TEST_PREFIX "compare: ")
+
+# The bad-input catalogue (tests/bad_input/catalogue.tsv): every malformed or hostile input fails
+# with exit code 2, one line naming the file and the place, and no frame written.
+add_test(NAME "cli: bad input catalogue"
+  COMMAND bash ${PROJECT_SOURCE_DIR}/tests/bad_input/run_catalogue.sh $<TARGET_FILE:pace>)
+
+# `pace render` end to end: formats, determinism, --skip-existing, the default scene.
+add_test(NAME "cli: render"
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render_cli_test.sh $<TARGET_FILE:pace> ${PROJECT_SOURCE_DIR})

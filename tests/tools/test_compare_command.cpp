@@ -84,6 +84,7 @@ TEST_CASE("pace compare runs sequences with --frames and --diff", "[compare][com
         int(CompareResult::failure));
   CHECK(std::filesystem::exists(scratch.file("d.0003.exr")));
   CHECK_FALSE(std::filesystem::exists(scratch.file("d.0001.exr")));
+  CHECK(run_pace_compare({a, b, "--frames", "1-3x2"}) == int(CompareResult::failure));  // frames 1 and 3
   CHECK(run_pace_compare({a, b, "--frames", "2-4"}) == int(CompareResult::file_error));
   CHECK(run_pace_compare({a, b, "--diff", scratch.file("d.exr")}) == exit_bad_input);
 }

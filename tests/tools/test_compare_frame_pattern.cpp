@@ -1,4 +1,4 @@
-// Frame patterns and frame lists: tables of expected expansions, and the frames found on disk.
+// Frame patterns: the renderer's names, and the frames found on disk.
 #include <catch2/catch.hpp>
 
 #include <fstream>
@@ -6,12 +6,10 @@
 #include <string>
 #include <vector>
 
-#include "compare_frame_list.h"
 #include "compare_frame_pattern.h"
 #include "compare_test_support.h"
 
 using pace::cli::FramePattern;
-using pace::cli::parse_frame_list;
 using pace::cli::test::ScratchDirectory;
 
 TEST_CASE("frame patterns expand as the renderer names its frames", "[compare][pattern]") {
@@ -34,6 +32,8 @@ TEST_CASE("frame patterns expand as the renderer names its frames", "[compare][p
       {"ball_%03d", 5, "ball_005"},
       {"ball.####.png", -3, "ball.-003.png"},  // printf's sign rule
       {"/abs/dir/f.####.tif", 10, "/abs/dir/f.0010.tif"},
+      {"a.##.b.@@.png", 3, "a.03.b.03.png"},  // every placeholder gets the frame
+      {"100%%.%d.png", 2, "100%.2.png"},
   };
   for (const Row& row : table) {
     INFO(row.pattern << " frame " << row.frame);
@@ -43,8 +43,7 @@ TEST_CASE("frame patterns expand as the renderer names its frames", "[compare][p
 
 TEST_CASE("text without a frame token is a single file", "[compare][pattern]") {
   CHECK_FALSE(FramePattern::has_frame_token("out/ball.0001.png"));
-  CHECK_FALSE(FramePattern::has_frame_token("100%.png"));
-  CHECK_FALSE(FramePattern::has_frame_token("ball.%5d.png"));  // space padding is not a frame token
+  CHECK_FALSE(FramePattern::has_frame_token("100%%.png"));
   CHECK(FramePattern::has_frame_token("ball.#.png"));
   CHECK(FramePattern::has_frame_token("ball.@.png"));
   CHECK(FramePattern::has_frame_token("ball.%d.png"));
@@ -52,8 +51,9 @@ TEST_CASE("text without a frame token is a single file", "[compare][pattern]") {
 }
 
 TEST_CASE("malformed frame patterns are rejected with the reason", "[compare][pattern]") {
-  CHECK_THROWS_WITH(FramePattern("a.##.b.@@.png"), Catch::Contains("2 frame tokens"));
   CHECK_THROWS_WITH(FramePattern("shot_####/beauty.png"), Catch::Contains("file name"));
+  CHECK_THROWS_WITH(FramePattern::has_frame_token("ball.%5d.png"), Catch::Contains("%5d"));
+  CHECK_THROWS_AS(FramePattern("100%.png"), std::invalid_argument);
 }
 
 TEST_CASE("frames on disk are those whose names the pattern writes", "[compare][pattern]") {
@@ -71,37 +71,11 @@ TEST_CASE("frames on disk are those whose names the pattern writes", "[compare][
   CHECK(FramePattern(scratch.file("nowhere/ball.####.png")).frames_on_disk().empty());
 }
 
-TEST_CASE("frame lists expand to ascending unique frames", "[compare][frames]") {
-  struct Row {
-    const char* list;
-    std::vector<int> expected;
-  };
-  const Row table[] = {
-      {"60", {60}},
-      {"1-5", {1, 2, 3, 4, 5}},
-      {"1-9x2", {1, 3, 5, 7, 9}},
-      {"1-10x4", {1, 5, 9}},
-      {"1-48x2,60", {1, 3, 5, 7, 9, 11, 13, 15, 17, 19, 21, 23, 25, 27, 29, 31, 33, 35, 37, 39, 41, 43,
-                     45, 47, 60}},
-      {"5,1,3,1", {1, 3, 5}},
-      {"3-3", {3}},
-      {"-2-1", {-2, -1, 0, 1}},
-      {"-5--3", {-5, -4, -3}},
-      {" 1 , 2 ", {1, 2}},
-  };
-  for (const Row& row : table) {
-    INFO(row.list);
-    CHECK(parse_frame_list(row.list) == row.expected);
-  }
-}
-
-TEST_CASE("malformed frame lists name the bad item", "[compare][frames]") {
-  CHECK_THROWS_WITH(parse_frame_list("1-5,x"), Catch::Contains("\"x\""));
-  CHECK_THROWS_WITH(parse_frame_list("9-1"), Catch::Contains("\"9-1\"") && Catch::Contains("before it starts"));
-  CHECK_THROWS_WITH(parse_frame_list("1-9x0"), Catch::Contains("step must be positive"));
-  CHECK_THROWS_WITH(parse_frame_list("1-9y2"), Catch::Contains("'x'"));
-  CHECK_THROWS_WITH(parse_frame_list("1,,2"), Catch::Contains("empty item"));
-  CHECK_THROWS_WITH(parse_frame_list(""), Catch::Contains("empty item"));
-  CHECK_THROWS_WITH(parse_frame_list("1-99999999999"), Catch::Contains("out of range"));
-  CHECK_THROWS_WITH(parse_frame_list("0-2000000000"), Catch::Contains("too many frames"));
+TEST_CASE("frames on disk are found for negative frames and several placeholders", "[compare][pattern]") {
+  ScratchDirectory scratch;
+  for (const char* name : {"v2_shot-0005.png", "v2_shot--003.png", "v2_shot-0005_0005.exr",
+                           "v2_shot-0005_0006.exr"})  // placeholders disagree: no frame
+    std::ofstream(scratch.file(name)) << "x";
+  CHECK(FramePattern(scratch.file("v2_shot-####.png")).frames_on_disk() == std::vector<int>{-3, 5});
+  CHECK(FramePattern(scratch.file("v2_shot-####_####.exr")).frames_on_disk() == std::vector<int>{5});
 }

@@ -7,7 +7,7 @@
 
 #include <fmt/core.h>
 
-#include "compare_frame_list.h"
+#include "pace/renderer/frame_list.h"
 #include "compare_report.h"
 
 namespace pace::cli {
@@ -26,7 +26,7 @@ struct CompareArguments {
 // CLI11 check: empty when `text` is a valid frame list, else the reason.
 std::string frame_list_problem(std::string& text) {
   try {
-    parse_frame_list(text);
+    render::parse_frame_list(text);
     return {};
   } catch (const std::invalid_argument& e) {
     return e.what();
@@ -98,7 +98,7 @@ void add_compare_command(CLI::App& app, CommandAction& action) {
 
   compare->callback([arguments, &action] {
     SequenceRequest request = arguments->request;
-    if (arguments->frames_option->count() > 0) request.frames = parse_frame_list(arguments->frame_list);
+    if (arguments->frames_option->count() > 0) request.frames = render::parse_frame_list(arguments->frame_list);
     if (arguments->scale_option->count() > 0) request.options.difference_scale = arguments->difference_scale;
     const bool quiet = arguments->quiet;
     action = [request, quiet] { return run_compare(request, quiet); };

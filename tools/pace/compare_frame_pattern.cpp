@@ -3,131 +3,71 @@
 #include <algorithm>
 #include <charconv>
 #include <filesystem>
-#include <optional>
 #include <stdexcept>
+#include <string_view>
 #include <system_error>
 
 #include <fmt/core.h>
 
+#include "pace/renderer/frame_pattern.h"
+
 namespace pace::cli {
 namespace {
 
-struct FrameToken {
-  std::size_t position = 0;  // index of the token's first character
-  std::size_t length = 0;    // characters the token occupies
-  int pad_width = 0;         // digits the frame is zero-padded to
-};
-
-// The token starting at `at`, if one does.
-std::optional<FrameToken> token_at(std::string_view text, std::size_t at) noexcept {
-  const char c = text[at];
-  if (c == '#' || c == '@') {
-    std::size_t end = at;
-    while (end < text.size() && text[end] == c) ++end;
-    const int run = static_cast<int>(end - at);
-    const int width = (c == '#' && run == 1) ? 4 : run;
-    return FrameToken{at, end - at, width};
-  }
-  if (c == '%') {
-    // "%d" or "%0Nd"; "%5d" pads with spaces in printf, which no renderer writes, so it is text.
-    std::size_t end = at + 1;
-    int width = 0;
-    if (end < text.size() && text[end] == '0') {
-      ++end;
-      const std::size_t digits_begin = end;
-      while (end < text.size() && text[end] >= '0' && text[end] <= '9') ++end;
-      if (end == digits_begin) return std::nullopt;
-      std::from_chars(text.data() + digits_begin, text.data() + end, width);
-    }
-    if (end < text.size() && text[end] == 'd') return FrameToken{at, end + 1 - at, width};
-  }
-  return std::nullopt;
-}
-
-std::vector<FrameToken> find_tokens(std::string_view text) noexcept {
-  std::vector<FrameToken> tokens;
-  for (std::size_t i = 0; i < text.size();) {
-    if (const auto token = token_at(text, i)) {
-      tokens.push_back(*token);
-      i += token->length;
-    } else {
+// Every integer written in `name` (maximal digit runs, with a '-' just before taken as a sign
+// too): the frame numbers a pattern could have put there.
+std::vector<int> numbers_in(std::string_view name) {
+  std::vector<int> numbers;
+  for (std::size_t i = 0; i < name.size();) {
+    if (name[i] < '0' || name[i] > '9') {
       ++i;
+      continue;
     }
+    std::size_t end = i;
+    while (end < name.size() && name[end] >= '0' && name[end] <= '9') ++end;
+    int value = 0;
+    if (std::from_chars(name.data() + i, name.data() + end, value).ec == std::errc{}) {
+      numbers.push_back(value);
+      if (i > 0 && name[i - 1] == '-') numbers.push_back(-value);
+    }
+    i = end;
   }
-  return tokens;
-}
-
-std::string padded_frame(int frame, int pad_width) {
-  if (pad_width <= 1) return fmt::format("{}", frame);
-  return fmt::format("{:0{}d}", frame, pad_width);
-}
-
-// "-12" or "0042" as an int; nullopt for anything else (or too many digits for an int).
-std::optional<int> parse_frame_digits(std::string_view digits) noexcept {
-  const std::size_t sign = (!digits.empty() && digits.front() == '-') ? 1 : 0;
-  if (digits.size() == sign || digits.size() - sign > 9) return std::nullopt;
-  for (std::size_t i = sign; i < digits.size(); ++i)
-    if (digits[i] < '0' || digits[i] > '9') return std::nullopt;
-  int frame = 0;
-  std::from_chars(digits.data() + sign, digits.data() + digits.size(), frame);
-  return sign ? -frame : frame;
+  return numbers;
 }
 
 }  // namespace
 
 FramePattern::FramePattern(std::string pattern) : pattern_(std::move(pattern)) {
-  const auto tokens = find_tokens(pattern_);
-  if (tokens.empty())
+  if (!render::has_frame_placeholder(pattern_))
     throw std::invalid_argument(fmt::format(
-        "frame pattern \"{}\" has no frame token ('#', '@' or %0Nd)", pattern_));
-  if (tokens.size() > 1)
+        "frame pattern \"{}\" has no frame placeholder ('#', '@', %d or %0Nd)", pattern_));
+  namespace fs = std::filesystem;
+  if (fs::path(path_for(0)).parent_path() != fs::path(path_for(1)).parent_path())
     throw std::invalid_argument(fmt::format(
-        "frame pattern \"{}\" has {} frame tokens; it must have exactly one", pattern_,
-        tokens.size()));
-  const FrameToken& token = tokens.front();
-  prefix_ = pattern_.substr(0, token.position);
-  suffix_ = pattern_.substr(token.position + token.length);
-  pad_width_ = token.pad_width;
-  if (suffix_.find('/') != std::string::npos)
-    throw std::invalid_argument(fmt::format(
-        "frame pattern \"{}\": the frame token must be in the file name, not a directory",
-        pattern_));
+        "frame pattern \"{}\": the frame placeholder must be in the file name, not a directory", pattern_));
 }
 
-bool FramePattern::has_frame_token(std::string_view text) noexcept {
-  return !find_tokens(text).empty();
-}
+bool FramePattern::has_frame_token(const std::string& text) { return render::has_frame_placeholder(text); }
 
-std::string FramePattern::path_for(int frame) const {
-  return prefix_ + padded_frame(frame, pad_width_) + suffix_;
-}
+std::string FramePattern::path_for(int frame) const { return render::expand_frame_pattern(pattern_, frame); }
 
 std::vector<int> FramePattern::frames_on_disk() const {
   namespace fs = std::filesystem;
-  const std::size_t slash = prefix_.rfind('/');
-  const fs::path directory = slash == std::string::npos ? fs::path(".")
-                             : slash == 0               ? fs::path("/")
-                                                        : fs::path(prefix_.substr(0, slash));
-  const std::string name_prefix =
-      slash == std::string::npos ? prefix_ : prefix_.substr(slash + 1);
-
+  const fs::path directory = fs::path(path_for(0)).parent_path();
   std::vector<int> frames;
   std::error_code error;
-  fs::directory_iterator entries(directory, error);
+  fs::directory_iterator entries(directory.empty() ? fs::path(".") : directory, error);
   if (error) return frames;
   for (const fs::directory_entry& entry : entries) {
     const std::string name = entry.path().filename().string();
-    if (name.size() <= name_prefix.size() + suffix_.size()) continue;
-    if (name.compare(0, name_prefix.size(), name_prefix) != 0) continue;
-    if (name.compare(name.size() - suffix_.size(), suffix_.size(), suffix_) != 0) continue;
-    const std::string_view digits = std::string_view(name).substr(
-        name_prefix.size(), name.size() - name_prefix.size() - suffix_.size());
-    const auto frame = parse_frame_digits(digits);
-    if (!frame || padded_frame(*frame, pad_width_) != digits) continue;
-    if (!entry.is_regular_file(error)) continue;
-    frames.push_back(*frame);
+    for (const int frame : numbers_in(name)) {
+      if (fs::path(path_for(frame)).filename() != name) continue;
+      if (entry.is_regular_file(error)) frames.push_back(frame);
+      break;
+    }
   }
   std::sort(frames.begin(), frames.end());
+  frames.erase(std::unique(frames.begin(), frames.end()), frames.end());
   return frames;
 }
 
