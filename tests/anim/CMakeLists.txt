@@ -1,5 +1,12 @@
 # Test executables for anim/ (each block owned by one part of the work).
 
+# Arc length, timing curves, distance timing, position motion.
+add_executable(anim_timing_tests
+  test_arc_length.cpp
+)
+target_link_libraries(anim_timing_tests PRIVATE pace_anim pace_catch_main pace_warnings)
+catch_discover_tests(anim_timing_tests)
+
 # Curves, slopes, editing, B-splines, paths, channels.
 add_executable(anim_curve_tests
   test_hermite.cpp

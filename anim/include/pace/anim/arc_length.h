@@ -1,0 +1,123 @@
+#pragma once
+// Arc length s(u) of a piecewise parametric curve and its inverse u(s), as a table of nodes
+// (s_i, u_i) with cubic Hermite interpolation of u between them. Works on any curve given as
+// position / derivative functions plus its segment boundaries; path_arc_length.h binds it to Path.
+//
+// Two methods, chosen per path (the scene file names them "chords" / "adaptive"):
+//  - chords: the textbook method. Each segment is cut into equal-u chords whose lengths are summed;
+//    u(s) is a Catmull-Rom curve with the s_i as knots and the u_i as values. Chords undershoot the
+//    true length, and the inverse may wiggle slightly (it is clamped to each node interval).
+//  - adaptive (default): segment lengths by adaptive Gauss–Legendre quadrature, nodes placed where
+//    the Hermite inverse needs them, slopes du/ds = 1/|x'(u)| at the nodes limited to 3× the secant
+//    slope (Fritsch–Carlson), so u(s) is monotone and a zero speed (cusp, held segment) is harmless.
+//
+// Units: u is the curve parameter, s is distance in scene units along the curve from u_begin.
+
+#include <cstddef>
+#include <functional>
+#include <string_view>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+namespace pace::anim {
+
+enum class ArcLengthMethod { chords, adaptive };
+
+// "chords" / "adaptive"; anything else throws std::invalid_argument naming the text.
+ArcLengthMethod arc_length_method_from_name(std::string_view name);
+std::string_view arc_length_method_name(ArcLengthMethod method) noexcept;
+
+struct ArcLengthOptions {
+    ArcLengthMethod method = ArcLengthMethod::adaptive;
+    int chords_per_segment = 50;      // chords method: equal-u chords per segment, >= 1
+    // adaptive: error of each segment's length, as a fraction of it (so the path length is within
+    // this fraction too), by Gauss–Legendre quadrature.
+    double relative_tolerance = 1e-9;
+    // adaptive: error in s of u(s), i.e. |s(u(s)) − s|, as a fraction of the path length; decides
+    // where table nodes go (the Hermite inverse error shrinks as the 4th power of the spacing).
+    double inverse_relative_tolerance = 1e-9;
+    int max_subdivision_depth = 40;   // adaptive: bisection levels per segment, caps work at cusps
+
+    // Throws std::invalid_argument naming the bad field.
+    void validate() const;
+};
+
+// The curve to measure, used only during construction / remeasure (never stored).
+struct MeasuredCurve {
+    std::function<glm::dvec3(double)> position;    // x(u); needed by the chords method
+    std::function<glm::dvec3(double)> derivative;  // dx/du; needed by the adaptive method
+};
+
+class ArcLengthTable {
+public:
+    // An empty table: no segments, length 0, u(s) = 0.
+    ArcLengthTable() = default;
+
+    // segment_boundaries: u_0 < u_1 < ... < u_n for n >= 1 segments (strictly increasing, finite;
+    // otherwise std::invalid_argument naming the index). Throws if options are invalid or the
+    // function the method needs is missing.
+    ArcLengthTable(const MeasuredCurve& curve, std::vector<double> segment_boundaries,
+                   ArcLengthOptions options = {});
+
+    // Re-measures segments first..last (inclusive) of a curve whose shape changed only there;
+    // the other segments' nodes are kept (shifted in s). Throws std::invalid_argument on a bad range.
+    void remeasure(const MeasuredCurve& curve, std::size_t first_segment, std::size_t last_segment);
+
+    // u(s): s clamped to [0, length()]. Never NaN (a NaN s gives u_begin).
+    [[nodiscard]] double parameter_at_length(double s) const noexcept;
+    // s(u): u clamped to [u_begin, u_end]; the inverse of the table's u(s).
+    [[nodiscard]] double length_at_parameter(double u) const noexcept;
+
+    [[nodiscard]] double length() const noexcept { return node_length_.back(); }
+    [[nodiscard]] std::size_t segment_count() const noexcept { return segment_length_.size(); }
+    [[nodiscard]] double segment_length(std::size_t segment) const noexcept;
+    // Distance from u_begin to the start of segment.
+    [[nodiscard]] double length_at_segment_start(std::size_t segment) const noexcept;
+    [[nodiscard]] double u_begin() const noexcept { return node_parameter_.front(); }
+    [[nodiscard]] double u_end() const noexcept { return node_parameter_.back(); }
+    [[nodiscard]] const ArcLengthOptions& options() const noexcept { return options_; }
+
+    [[nodiscard]] std::size_t node_count() const noexcept { return node_length_.size(); }
+    // Heap bytes held by the node and segment arrays.
+    [[nodiscard]] std::size_t table_bytes() const noexcept;
+    [[nodiscard]] double bytes_per_segment() const noexcept;
+
+    // Instrumented counter: calls of position() or derivative() made measuring, since construction
+    // (a remeasure adds only what it re-measured).
+    [[nodiscard]] std::size_t curve_evaluations() const noexcept { return curve_evaluations_; }
+
+    // Node arrays, for tests and diagnostics: s_i, u_i, and per interval i (nodes i, i+1) the
+    // Hermite slopes du/ds used at its start and at its end.
+    [[nodiscard]] const std::vector<double>& node_lengths() const noexcept { return node_length_; }
+    [[nodiscard]] const std::vector<double>& node_parameters() const noexcept { return node_parameter_; }
+    [[nodiscard]] const std::vector<double>& interval_start_slopes() const noexcept { return start_slope_; }
+    [[nodiscard]] const std::vector<double>& interval_end_slopes() const noexcept { return end_slope_; }
+
+    // The measured pieces of one segment, in segment-local s (0 at the segment start).
+    struct SegmentNodes {
+        std::vector<double> length;     // node s, first is 0
+        std::vector<double> parameter;  // node u, first is the segment start, last its end
+        std::vector<double> start_slope, end_slope;  // per interval, du/ds
+        std::size_t evaluations = 0;
+    };
+
+private:
+    void check_curve(const MeasuredCurve& curve) const;
+    [[nodiscard]] std::vector<SegmentNodes> measure_segments(const MeasuredCurve& curve, std::size_t first_segment,
+                                                           std::size_t last_segment) const;
+    void splice(std::size_t first_segment, std::size_t last_segment, std::vector<SegmentNodes>& pieces);
+    void assign_chord_slopes() noexcept;
+
+    ArcLengthOptions options_{};
+    std::vector<double> segment_boundary_{0.0};
+    std::vector<double> segment_length_;
+    std::vector<std::size_t> segment_first_node_{0};  // segment i owns nodes [first_i, first_{i+1}]
+    std::vector<double> node_length_{0.0};            // s_i, non-decreasing
+    std::vector<double> node_parameter_{0.0};         // u_i, non-decreasing
+    std::vector<double> start_slope_;                 // per interval, du/ds at its start
+    std::vector<double> end_slope_;                   // per interval, du/ds at its end
+    std::size_t curve_evaluations_ = 0;
+};
+
+}  // namespace pace::anim
