@@ -120,21 +120,23 @@ std::size_t Curve::segment_at(double t) const noexcept {
   return std::clamp<std::size_t>(index, 1, knots_.size() - 1) - 1;
 }
 
-CurveSample Curve::evaluate_segment(std::size_t segment, double t) const noexcept {
-  const Knot& a = knots_[segment];
-  const Knot& b = knots_[segment + 1];
-  switch (a.interpolation) {
-    case Interpolation::linear: {
-      const double s = (t - a.time) / (b.time - a.time);
-      return {std::lerp(a.value, b.value, s), (b.value - a.value) / (b.time - a.time)};
-    }
-    case Interpolation::step:
-      return {t < b.time ? a.value : b.value, 0.0};
-    case Interpolation::hermite:
-      break;
+// Galloping search forward from segment `from` (times_[from] <= t <= end_time()): brackets t with
+// steps 1, 2, 4, ... then binary-searches the bracket, O(log distance) instead of O(log n).
+std::size_t Curve::segment_forward_of(std::size_t from, double t) const noexcept {
+  const std::size_t last_knot = knots_.size() - 1;
+  std::size_t lo = from;  // times_[lo] <= t
+  std::size_t step = 1;
+  std::size_t hi = lo + step;
+  while (hi < last_knot && times_[hi] <= t) {
+    lo = hi;
+    step *= 2;
+    hi = lo + step;
   }
-  const HermiteSample h = hermite(t, a.time, b.time, a.value, a.out_slope, b.value, b.in_slope);
-  return {h.value, h.first};
+  hi = std::min(hi, last_knot);
+  // First knot in (lo, hi) after t; none means t is in segment hi - 1 (or the last segment).
+  const auto first = times_.begin() + static_cast<std::ptrdiff_t>(lo + 1);
+  const auto end = times_.begin() + static_cast<std::ptrdiff_t>(hi);
+  return static_cast<std::size_t>(std::upper_bound(first, end, t) - times_.begin()) - 1;
 }
 
 double Curve::segment_second_derivative(std::size_t segment, double t) const noexcept {
@@ -164,7 +166,8 @@ CurveSample Curve::evaluate(double t) const noexcept {
   return evaluate_segment(segment_at(t), t);
 }
 
-CurveSample Curve::evaluate(double t, CurveCursor& cursor) const noexcept {
+// The cursor's own segment is handled inline in curve.h; this is everything else.
+CurveSample Curve::evaluate_moving_cursor(double t, CurveCursor& cursor) const noexcept {
   if (std::isnan(t)) t = start_time();
   if (t < start_time()) return extrapolate_before(t);
   if (t > end_time()) return extrapolate_after(t);
@@ -178,6 +181,8 @@ CurveSample Curve::evaluate(double t, CurveCursor& cursor) const noexcept {
   if (!(i + 1 < n && owns(i))) {
     if (i + 2 < n && owns(i + 1))
       ++i;
+    else if (i + 1 < n && times_[i] <= t)
+      i = segment_forward_of(i, t);
     else
       i = segment_at(t);
   }

@@ -1,9 +1,11 @@
 #pragma once
 // A scalar animation curve: sorted knots joined by Hermite, linear or step segments.
+#include <cmath>
 #include <cstddef>
 #include <span>
 #include <vector>
 
+#include "pace/anim/hermite.h"
 #include "pace/anim/knot.h"
 #include "pace/anim/segment_range.h"
 
@@ -91,8 +93,10 @@ class Curve {
   std::size_t move_knot(std::size_t knot, double new_time);
 
  private:
+  CurveSample evaluate_moving_cursor(double t, CurveCursor& cursor) const noexcept;
   CurveSample extrapolate_before(double t) const noexcept;
   CurveSample extrapolate_after(double t) const noexcept;
+  std::size_t segment_forward_of(std::size_t from, double t) const noexcept;
   void check_knot_index(std::size_t knot) const;
   void reapply_rules_around(std::size_t knot) noexcept;
   template <class Edit>
@@ -103,5 +107,28 @@ class Curve {
   Extrapolation before_;
   Extrapolation after_;
 };
+
+// Inline: the hot paths of sampling at increasing times.
+
+inline CurveSample Curve::evaluate_segment(std::size_t segment, double t) const noexcept {
+  const Knot& a = knots_[segment];
+  const Knot& b = knots_[segment + 1];
+  if (a.interpolation == Interpolation::linear) [[unlikely]] {
+    const double s = (t - a.time) / (b.time - a.time);
+    return {std::lerp(a.value, b.value, s), (b.value - a.value) / (b.time - a.time)};
+  }
+  if (a.interpolation == Interpolation::step) [[unlikely]]
+    return {t < b.time ? a.value : b.value, 0.0};
+  const HermiteSample h = hermite(t, a.time, b.time, a.value, a.out_slope, b.value, b.in_slope);
+  return {h.value, h.first};
+}
+
+inline CurveSample Curve::evaluate(double t, CurveCursor& cursor) const noexcept {
+  // t in the cursor's segment (never true for NaN, which takes the full path).
+  const std::size_t i = cursor.segment;
+  if (i + 1 < times_.size() && times_[i] <= t && t < times_[i + 1]) [[likely]]
+    return evaluate_segment(i, t);
+  return evaluate_moving_cursor(t, cursor);
+}
 
 }  // namespace pace::anim

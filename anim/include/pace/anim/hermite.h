@@ -26,9 +26,10 @@ constexpr HermiteSample hermite_unit(double s, double p0, double m0, double p1, 
 constexpr HermiteSample hermite(double t, double t0, double t1, double p0, double m0, double p1,
                                 double m1) noexcept {
   const double h = t1 - t0;
-  const double s = (t - t0) / h;
+  const double inverse_h = 1.0 / h;  // one division instead of three
+  const double s = (t - t0) * inverse_h;
   const HermiteSample unit = hermite_unit(s, p0, m0 * h, p1, m1 * h);
-  return {unit.value, unit.first / h, unit.second / (h * h)};
+  return {unit.value, unit.first * inverse_h, unit.second * (inverse_h * inverse_h)};
 }
 
 }  // namespace pace::anim
