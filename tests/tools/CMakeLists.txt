@@ -19,7 +19,9 @@ target_compile_definitions(compare_tests PRIVATE PACE_IDIFF="${PACE_IDIFF_EXECUT
 # pace_render for its frame patterns and frame lists, which compare shares with `pace render`.
 target_link_libraries(compare_tests PRIVATE pace_catch_main pace_render OpenImageIO::OpenImageIO CLI11::CLI11
   fmt::fmt pace_warnings)
-catch_discover_tests(compare_tests TEST_PREFIX "compare: ")
+catch_discover_tests(compare_tests TEST_PREFIX "compare:")
+# The `pace` binary end to end: idiff's exit codes on oiiotool-made pairs, and sequences.
+add_test(NAME "compare: cli" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compare_cli_test.sh $<TARGET_FILE:pace>)
 
 # The bad-input catalogue (tests/bad_input/catalogue.tsv): every malformed or hostile input fails
 # with exit code 2, one line naming the file and the place, and no frame written.
