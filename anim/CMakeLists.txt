@@ -14,6 +14,10 @@ set(pace_anim_curve_sources
 # Arc length, timing curves, distance timing, position motion.
 set(pace_anim_timing_sources
   src/arc_length.cpp
+  src/path_arc_length.cpp
+  src/timing.cpp
+  src/distance_timing.cpp
+  src/position_motion.cpp
 )
 
 target_sources(pace_anim PRIVATE ${pace_anim_curve_sources} ${pace_anim_timing_sources})

@@ -13,6 +13,8 @@
 
 #include "pace/anim/arc_length.h"
 #include "pace/anim/gauss_legendre.h"
+#include "pace/anim/path.h"
+#include "pace/anim/path_arc_length.h"
 
 using namespace pace::anim;
 
@@ -284,4 +286,161 @@ TEST_CASE("chords inverse at 50 chords per segment is within 1.5e-4 of the lengt
     CHECK(errors.worst_s <= 1.5e-4 * total);
     CHECK(errors.worst_position <= 1.5e-4 * total);
     CHECK(table.length() < total);
+}
+
+// ---- bound to Path ----
+
+TEST_CASE("editing one point re-measures only the segments it changed", "[arc_length][path]") {
+    Path path = Path::catmull_rom({{0, 0, 0}, {1, 2, 0}, {3, 2, 1}, {4, 0, 1}, {6, -1, 0}, {7, 1, 2}, {9, 1, 1}, {10, 3, 0}});
+    ArcLengthTable table = measure_arc_length(path);
+    const std::size_t full_build = table.curve_evaluations();
+    const std::vector<double> nodes_before = table.node_parameters();
+
+    const SegmentRange changed = path.set_point(4, {6, -3, 0.5});
+    REQUIRE(!changed.empty());
+    REQUIRE(changed.last - changed.first + 1 < path.segment_count());
+
+    // Count, and record where, the curve is evaluated during the re-measure.
+    std::size_t counted = 0;
+    double lowest_u = 1e300, highest_u = -1e300;
+    auto record = [&](double u) {
+        ++counted;
+        lowest_u = std::min(lowest_u, u);
+        highest_u = std::max(highest_u, u);
+    };
+    const MeasuredCurve counting{[&](double u) { record(u); return path.position(u); },
+                                 [&](double u) { record(u); return path.derivative(u); }};
+    table.remeasure(counting, changed.first, changed.last);
+
+    CHECK(table.curve_evaluations() - full_build == counted);
+    CHECK(counted > 0);
+    CHECK(counted < full_build);
+    CHECK(lowest_u >= path.segment_start(changed.first));
+    CHECK(highest_u <= path.segment_end(changed.last));
+    // Nodes of the segments before the edit are untouched.
+    for (std::size_t k = 0; k < nodes_before.size() && nodes_before[k] <= path.segment_start(changed.first); ++k)
+        CHECK(table.node_parameters()[k] == nodes_before[k]);
+    // The patched table agrees with a fresh measurement of the edited path.
+    const ArcLengthTable fresh = measure_arc_length(path);
+    CHECK(table.length() == Approx(fresh.length()).epsilon(1e-12));
+    for (int i = 0; i <= 500; ++i) {
+        const double s = fresh.length() * i / 500.0;
+        CHECK(table.parameter_at_length(s) == Approx(fresh.parameter_at_length(s)).margin(1e-8));
+    }
+    for (std::size_t i = 0; i < path.segment_count(); ++i)
+        CHECK(table.segment_length(i) == Approx(fresh.segment_length(i)).epsilon(1e-12));
+}
+
+TEST_CASE("an empty segment range re-measures nothing", "[arc_length][path]") {
+    const Path path = Path::catmull_rom({{0, 0, 0}, {1, 0, 0}, {2, 1, 0}});
+    ArcLengthTable table = measure_arc_length(path);
+    const std::size_t before = table.curve_evaluations();
+    remeasure_arc_length(table, path, SegmentRange::none());
+    CHECK(table.curve_evaluations() == before);
+}
+
+TEST_CASE("a path of two identical points has length 0 and finite lookups", "[arc_length][path][degenerate]") {
+    const Path path = Path::catmull_rom({{1, 2, 3}, {1, 2, 3}});
+    for (ArcLengthMethod method : {ArcLengthMethod::adaptive, ArcLengthMethod::chords}) {
+        ArcLengthOptions options;
+        options.method = method;
+        const ArcLengthTable table = measure_arc_length(path, options);
+        CHECK(table.length() == 0.0);
+        for (double s : {-1.0, 0.0, 0.5, 1.0}) {
+            const double u = table.parameter_at_length(s);
+            CHECK(std::isfinite(u));
+            CHECK(u >= path.u_begin());
+            CHECK(u <= path.u_end());
+        }
+        CHECK(table.length_at_parameter(0.5) == 0.0);
+    }
+}
+
+TEST_CASE("a cusp x(u) = (u^2, u^3) has its closed-form length and a monotone finite inverse",
+          "[arc_length][path][degenerate]") {
+    // Hermite data of (u², u³) at u = −1, 0, 1: the cubic Hermite reproduces it exactly.
+    const Path path = Path::hermite({{1, -1, 0}, {0, 0, 0}, {1, 1, 0}}, {{-2, 3, 0}, {0, 0, 0}, {2, 3, 0}}, {-1, 0, 1});
+    // |x'| = |u| sqrt(4 + 9u²); ∫_0^1 = ((13)^{3/2} − 8) / 27 per branch.
+    const double branch = (std::pow(13.0, 1.5) - 8.0) / 27.0;
+    auto exact_length_at = [branch](double u) {
+        const double partial = (std::pow(4.0 + 9.0 * u * u, 1.5) - 8.0) / 27.0;
+        return u < 0.0 ? branch - partial : branch + partial;
+    };
+    for (ArcLengthMethod method : {ArcLengthMethod::adaptive, ArcLengthMethod::chords}) {
+        ArcLengthOptions options;
+        options.method = method;
+        const ArcLengthTable table = measure_arc_length(path, options);
+        CHECK(table.length() == Approx(2.0 * branch).epsilon(method == ArcLengthMethod::adaptive ? 1e-12 : 1e-4));
+        double previous = -2.0, worst = 0.0;
+        for (int i = 0; i <= 4000; ++i) {
+            const double s = table.length() * i / 4000.0;
+            const double u = table.parameter_at_length(s);
+            REQUIRE(std::isfinite(u));
+            if (method == ArcLengthMethod::adaptive) CHECK(u >= previous);  // monotone by construction
+            previous = u;
+            worst = std::max(worst, std::abs(exact_length_at(u) - s));
+        }
+        CHECK(worst <= (method == ArcLengthMethod::adaptive ? 1e-8 : 1e-4) * table.length());
+        for (double slope : table.interval_start_slopes()) CHECK(std::isfinite(slope));
+        for (double slope : table.interval_end_slopes()) CHECK(std::isfinite(slope));
+    }
+}
+
+TEST_CASE("a held segment (equal points, zero tangents) measures 0 and is skipped by u(s)",
+          "[arc_length][path][degenerate]") {
+    const Path path = Path::hermite({{0, 0, 0}, {2, 0, 0}, {2, 0, 0}, {2, 3, 0}},
+                                    {{2, 0, 0}, {0, 0, 0}, {0, 0, 0}, {0, 3, 0}}, {0, 1, 2, 3});
+    const ArcLengthTable table = measure_arc_length(path);
+    CHECK(table.segment_length(1) == 0.0);
+    CHECK(table.length() == Approx(5.0).epsilon(1e-12));
+    // Distance 2 + δ lies on the last segment, past the held one.
+    CHECK(table.parameter_at_length(2.0 + 1e-9) >= 2.0);
+    CHECK(table.parameter_at_length(2.0 - 1e-9) <= 1.0);
+    double previous = -1.0;
+    for (int i = 0; i <= 1000; ++i) {
+        const double u = table.parameter_at_length(5.0 * i / 1000.0);
+        REQUIRE(std::isfinite(u));
+        CHECK(u >= previous);
+        previous = u;
+        // x-coordinate then y-coordinate: the path is two straight legs of lengths 2 and 3.
+        const glm::dvec3 x = path.position(u);
+        CHECK(x.x + x.y == Approx(5.0 * i / 1000.0).margin(1e-8));
+    }
+}
+
+TEST_CASE("collinear points: finite results and the length at least the span", "[arc_length][path][degenerate]") {
+    // Uneven spacing along a line: the uniform Catmull-Rom may slow down, but stays on the line.
+    const Path path = Path::catmull_rom({{0, 0, 0}, {0.1, 0, 0}, {5, 0, 0}, {5.2, 0, 0}});
+    const ArcLengthTable table = measure_arc_length(path);
+    CHECK(table.length() >= 5.2 - 1e-12);
+    for (int i = 0; i <= 1000; ++i) {
+        const double u = table.parameter_at_length(table.length() * i / 1000.0);
+        REQUIRE(std::isfinite(u));
+        CHECK(path.position(u).y == 0.0);
+    }
+}
+
+TEST_CASE("Newton polish turns a coarse adaptive lookup into an accurate one", "[arc_length][path]") {
+    const Path path = Path::catmull_rom({{0, 0, 0}, {0.05, 0.01, 0}, {3, 1, 0}, {3.5, 4, 1}, {12, 0, 0}});
+    // Exact node lengths, few nodes: the Hermite inverse between them is only good to ~1e-6·L.
+    ArcLengthOptions coarse_options;
+    coarse_options.inverse_relative_tolerance = 1e-6;
+    const ArcLengthTable coarse = measure_arc_length(path, coarse_options);
+    ArcLengthOptions reference_options;
+    reference_options.relative_tolerance = 1e-13;
+    reference_options.inverse_relative_tolerance = 1e-13;
+    const ArcLengthTable accurate = measure_arc_length(path, reference_options);
+    double worst_before = 0.0, worst_after = 0.0;
+    for (int i = 1; i < 500; ++i) {
+        const double s = coarse.length() * i / 500.0;
+        const double u = coarse.parameter_at_length(s);
+        const double polished = polish_parameter(coarse, path, s, u);
+        worst_before = std::max(worst_before, std::abs(accurate.length_at_parameter(u) - s));
+        worst_after = std::max(worst_after, std::abs(accurate.length_at_parameter(polished) - s));
+    }
+    INFO("nodes " << coarse.node_count() << " vs " << accurate.node_count() << "; error before " << worst_before
+                  << ", after " << worst_after);
+    CHECK(coarse.node_count() * 4 < accurate.node_count());
+    CHECK(worst_before > 1e-7 * coarse.length());
+    CHECK(worst_after <= 1e-10 * coarse.length());
 }

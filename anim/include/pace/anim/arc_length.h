@@ -38,6 +38,9 @@ struct ArcLengthOptions {
     // where table nodes go (the Hermite inverse error shrinks as the 4th power of the spacing).
     double inverse_relative_tolerance = 1e-9;
     int max_subdivision_depth = 40;   // adaptive: bisection levels per segment, caps work at cusps
+    // One Newton step on the curve itself after each table lookup (6 more derivative evaluations);
+    // the table cannot do it alone, so PositionMotion applies it (see polish_parameter).
+    bool newton_polish = false;
 
     // Throws std::invalid_argument naming the bad field.
     void validate() const;
