@@ -3,6 +3,9 @@
 # Arc length, timing curves, distance timing, position motion.
 add_executable(anim_timing_tests
   test_arc_length.cpp
+  test_timing.cpp
+  test_distance_timing.cpp
+  test_position_motion.cpp
 )
 target_link_libraries(anim_timing_tests PRIVATE pace_anim pace_catch_main pace_warnings)
 catch_discover_tests(anim_timing_tests)
