@@ -186,6 +186,42 @@ TEST_CASE("cursor evaluation equals plain evaluation for random times", "[curve]
   CHECK(curve.evaluate(3.2, stale).value == curve.value(3.2));
 }
 
+TEST_CASE("cursor evaluation equals plain evaluation for jumps of any size", "[curve][cursor]") {
+  // Increasing times with steps from a tiny fraction of a segment to hundreds of segments, which
+  // exercise the current-segment, next-segment and galloping-search paths.
+  std::vector<Knot> knots;
+  for (int i = 0; i < 2000; ++i) knots.push_back({i * 0.5 + (i % 7) * 0.05, std::sin(i * 0.3)});
+  const Curve curve(knots);
+  std::mt19937 random(5);
+  std::uniform_real_distribution<double> exponent(-4.0, 2.5);
+  CurveCursor cursor;
+  for (int sweep = 0; sweep < 20; ++sweep) {
+    for (double t = curve.start_time() - 1.0; t < curve.end_time() + 1.0;
+         t += std::pow(10.0, exponent(random))) {
+      const CurveSample a = curve.evaluate(t);
+      const CurveSample b = curve.evaluate(t, cursor);
+      REQUIRE(a.value == b.value);
+      REQUIRE(a.slope == b.slope);
+    }
+    CHECK(curve.evaluate(curve.end_time(), cursor).value == curve.knots().back().value);
+  }
+}
+
+TEST_CASE("the second derivative of a curve built from a cubic is the cubic's", "[curve]") {
+  // f(t) = 1 - t + 0.5 t^2 + 0.25 t^3, f' = -1 + t + 0.75 t^2, f'' = 1 + 1.5 t, knots with user slopes.
+  const auto f = [](double t) { return 1 - t + 0.5 * t * t + 0.25 * t * t * t; };
+  const auto df = [](double t) { return -1 + t + 0.75 * t * t; };
+  std::vector<Knot> knots;
+  for (double t : {-2.0, -0.5, 1.0, 4.0})
+    knots.push_back({t, f(t), df(t), df(t), SlopeRule::user});
+  const Curve curve(knots);
+  for (double t = -2.0; t <= 4.0; t += 0.125) {
+    CHECK(curve.value(t) == Approx(f(t)).margin(1e-12));
+    CHECK(curve.evaluate(t).slope == Approx(df(t)).margin(1e-12));
+    CHECK(curve.second_derivative(t) == Approx(1 + 1.5 * t).margin(1e-11));
+  }
+}
+
 TEST_CASE("bad knots throw std::invalid_argument naming the knot", "[curve][validation]") {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double inf = std::numeric_limits<double>::infinity();
