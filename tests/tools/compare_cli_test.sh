@@ -47,8 +47,9 @@ for set in "${thresholds[@]}"; do
     "$pace" compare "$first" "$second" "${pace_args[@]}" > pace.out 2>&1
     pace_code=$?
     expected=$idiff_code
-    # idiff 2.4 fails a size mismatch (code 2) after comparing the union; pace says so with code 3.
-    [ "$second" = small.png ] && { [ "$idiff_code" = 2 ] || fail "idiff on sizes gave $idiff_code"; expected=3; }
+    # idiff 2.4 has no size check: it compares the union of both windows (missing pixels black)
+    # and gives whatever verdict that earns; pace reports idiff's ErrDifferentSize code 3.
+    [ "$second" = small.png ] && expected=3
     [ "$pace_code" = "$expected" ] ||
       fail "pace compare $first $second [$set]: exit $pace_code, expected $expected (idiff $idiff_code): $(cat pace.out)"
   done

@@ -116,13 +116,13 @@ TEST_CASE("--diff writes a difference image only for the frames that do not pass
   write_sequence(scratch.file("a.{:04d}.png"), {1, 2, 3});
   write_sequence(scratch.file("b.{:04d}.png"), {1, 2, 3}, {2});
   SequenceRequest request{scratch.file("a.####.png"), scratch.file("b.####.png"), std::nullopt, {}};
-  request.options.difference_path = scratch.file("diff.@@@@.exr");
+  request.options.difference_path = scratch.file("diffs/diff.@@@@.exr");  // a directory not yet made
   const SequenceReport report = compare_sequences(request);
   CHECK(report.worst == CompareResult::failure);
-  CHECK_FALSE(std::filesystem::exists(scratch.file("diff.0001.exr")));
-  CHECK(std::filesystem::exists(scratch.file("diff.0002.exr")));
-  CHECK_FALSE(std::filesystem::exists(scratch.file("diff.0003.exr")));
-  CHECK(report.frames[1].report.difference_written == scratch.file("diff.0002.exr"));
+  CHECK_FALSE(std::filesystem::exists(scratch.file("diffs/diff.0001.exr")));
+  CHECK(std::filesystem::exists(scratch.file("diffs/diff.0002.exr")));
+  CHECK_FALSE(std::filesystem::exists(scratch.file("diffs/diff.0003.exr")));
+  CHECK(report.frames[1].report.difference_written == scratch.file("diffs/diff.0002.exr"));
 }
 
 TEST_CASE("a plain file facing a pattern is compared with every frame", "[compare][sequence]") {

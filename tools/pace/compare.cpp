@@ -1,6 +1,8 @@
 #include "compare.h"
 
 #include <algorithm>
+#include <filesystem>
+#include <system_error>
 
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
@@ -44,6 +46,10 @@ bool write_difference(const OIIO::ImageBuf& a, const OIIO::ImageBuf& b, const Co
     error = fmt::format("could not scale the difference image: {}", difference.geterror());
     return false;
   }
+  // Like the renderer's outputs, a difference pattern may name a directory that does not exist yet.
+  const std::filesystem::path parent = std::filesystem::path(options.difference_path).parent_path();
+  std::error_code directory_error;
+  if (!parent.empty()) std::filesystem::create_directories(parent, directory_error);
   if (!difference.write(options.difference_path)) {
     error = fmt::format("could not write difference image {}: {}", options.difference_path,
                         difference.geterror());
