@@ -96,3 +96,31 @@ TEST_CASE("misses show the frame's background", "[render]") {
   const Image image = renderer.render(sphere_over_floor(ambient_light()));
   check_color(image.pixel(width / 2, 0), background);  // above the horizon of a 20 x 20 floor
 }
+
+TEST_CASE("normals of a non-uniformly scaled sphere follow the ellipsoid", "[render][shading]") {
+  // Sphere of radius 1 scaled by (2, 1, 1): the ellipsoid x^2/4 + y^2 + z^2 = 1, whose normal at
+  // (x, y, z) is proportional to (x/4, y, z). Under a light straight down the Lambert factor is
+  // y / |(x/4, y, z)|. Seen from above with an orthographic camera, pixel centres map to (x, z).
+  Light sun;
+  sun.type = Light::Type::directional;
+  sun.direction = {0, -1, 0};
+  FrameDescription frame;
+  frame.camera = top_view(4.0);
+  frame.lights = {sun};
+  Instance ellipsoid = instance_at(0, {0, 0, 0}, {1, 1, 1});
+  ellipsoid.transform_open = glm::scale(glm::dmat4(1.0), glm::dvec3(2, 1, 1));
+  ellipsoid.transform_close = ellipsoid.transform_open;
+  frame.instances = {ellipsoid};
+  constexpr int size = 200;  // 50 pixels per unit
+  const Image image = Renderer({make_sphere(1)}, {size, size, 1, 0, 0}).render(frame);
+  const Camera camera(frame.camera, size, size);
+  for (const glm::ivec2 pixel : {glm::ivec2{150, 100}, glm::ivec2{160, 80}, glm::ivec2{40, 120}, glm::ivec2{130, 130}}) {
+    const Ray ray = camera.ray(pixel.x + 0.5, pixel.y + 0.5);
+    const double x = ray.origin.x;
+    const double z = ray.origin.z;
+    const double y = std::sqrt(1 - x * x / 4 - z * z);
+    const double expected = y / glm::length(glm::dvec3(x / 4, y, z));
+    INFO("pixel " << pixel.x << ", " << pixel.y << " at x " << x << ", z " << z);
+    CHECK(image.pixel(pixel.x, pixel.y).r == Approx(expected).epsilon(1e-3));
+  }
+}
