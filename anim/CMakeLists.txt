@@ -4,6 +4,7 @@ add_library(pace_anim STATIC)
 # Curves, slopes, editing, B-splines, paths, channels.
 set(pace_anim_curve_sources
   src/curve.cpp
+  src/curve_editing.cpp
   src/slopes.cpp
   src/bspline.cpp
   src/path.cpp

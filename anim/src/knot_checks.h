@@ -1,0 +1,40 @@
+#pragma once
+// Checks of knot data shared by Curve's construction and editing (internal to pace_anim). Each
+// throws std::invalid_argument naming the knot.
+#include <cmath>
+#include <cstddef>
+#include <stdexcept>
+#include <string>
+
+#include "number_text.h"
+#include "pace/anim/knot.h"
+
+namespace pace::anim::detail {
+
+inline std::string knot_label(std::size_t i) { return "knot " + std::to_string(i); }
+
+inline void require_finite(std::size_t knot, const char* what, double x) {
+  if (!std::isfinite(x))
+    throw std::invalid_argument(knot_label(knot) + ": " + what + " " + number_text(x) +
+                                " is not finite");
+}
+
+inline void require_known(std::size_t knot, SlopeRule rule) {
+  if (static_cast<unsigned>(rule) > static_cast<unsigned>(SlopeRule::user))
+    throw std::invalid_argument(knot_label(knot) + ": unknown slope rule " +
+                                std::to_string(static_cast<int>(rule)));
+}
+
+inline void require_known(std::size_t knot, Interpolation interpolation) {
+  if (static_cast<unsigned>(interpolation) > static_cast<unsigned>(Interpolation::step))
+    throw std::invalid_argument(knot_label(knot) + ": unknown interpolation " +
+                                std::to_string(static_cast<int>(interpolation)));
+}
+
+inline void require_known(const char* side, Extrapolation extrapolation) {
+  if (static_cast<unsigned>(extrapolation) > static_cast<unsigned>(Extrapolation::linear))
+    throw std::invalid_argument(std::string("unknown extrapolation ") +
+                                std::to_string(static_cast<int>(extrapolation)) + " " + side);
+}
+
+}  // namespace pace::anim::detail
