@@ -179,13 +179,14 @@ TEST_CASE("inserting a knot leaves the curve unchanged", "[editing][insert]") {
         CHECK(after.knots()[index].time == t);
       }
       CHECK(after.size() == before.size() + 5);
-      double worst = 0.0;
+      double worst_value = 0.0, worst_slope = 0.0;
       for (int i = 0; i <= 1000; ++i) {
         const double t = before.start_time() + (before.end_time() - before.start_time()) * i / 1000.0;
-        worst = std::max(worst, std::abs(after.value(t) - before.value(t)));
-        worst = std::max(worst, std::abs(after.evaluate(t).slope - before.evaluate(t).slope) * 1e-2);
+        worst_value = std::max(worst_value, std::abs(after.value(t) - before.value(t)));
+        worst_slope = std::max(worst_slope, std::abs(after.evaluate(t).slope - before.evaluate(t).slope));
       }
-      CHECK(worst <= 1e-12);
+      CHECK(worst_value <= 1e-12);
+      CHECK(worst_slope <= 1e-10);
       // Both sides of an inserted hermite knot share the slope: still C1 there.
       for (std::size_t i = 1; i + 1 < after.size(); ++i)
         if (!after.knots()[i].broken && interpolation == Interpolation::hermite)
