@@ -9,3 +9,8 @@ target_link_libraries(primary_rays_benchmark PRIVATE pace_render benchmark::benc
 # a cursor) beside one cubic segment alone; target: increasing times within 2x of the segment.
 add_executable(curve_benchmark curve_benchmark.cpp)
 target_link_libraries(curve_benchmark PRIVATE benchmark::benchmark pace_anim pace_warnings)
+
+# arc_length_benchmark: ns per u(s) lookup and per x(u(s(t))) beside x(u) alone (target: <= 3x);
+# table build evaluations, time and bytes per segment and max error, adaptive and chords side by side.
+add_executable(arc_length_benchmark arc_length_benchmark.cpp)
+target_link_libraries(arc_length_benchmark PRIVATE benchmark::benchmark pace_anim pace_warnings)

@@ -90,7 +90,15 @@ private:
             const HermiteInterval inverse(a, b, fine, start_slope, end_slope);
             // The error in s is about |Δu|·speed; the mean speed guards against a zero speed at the middle.
             const double speed_scale = std::max(speed_middle, fine / (b - a));
-            inverse_error = std::abs(inverse.value(left / fine) - middle) * speed_scale;
+            const double x = left / fine;  // the middle's normalised distance
+            // Even part of the error: the value at the middle. Odd part (zero at the middle, largest
+            // near x = 0.2 and 0.8, ~x²(1−x)²(x−½)): seen in the slope there, and its peak is about
+            // a quarter of the slope mismatch per unit x. Slopes limited as at nodes, so a cusp at
+            // the middle does not force endless splitting.
+            const double value_error = std::abs(inverse.value(x) - middle);
+            const double exact_slope = limited_slope(speed_middle, secant) * fine;  // du per unit x
+            const double slope_error = 0.25 * std::abs(inverse.derivative_in_x(x) - exact_slope);
+            inverse_error = std::max(value_error, slope_error) * speed_scale;
         }
         const bool accurate =
             quadrature_error <= quadrature_tolerance_ * (b - a) / width_ && inverse_error <= inverse_tolerance_;
@@ -185,10 +193,7 @@ ArcLengthTable::ArcLengthTable(const MeasuredCurve& curve, std::vector<double> s
     segment_length_.assign(segments, 0.0);
     // Start as if every segment had no intervals, then splice all of them in.
     segment_first_node_.assign(segments + 1, 0);
-    node_length_ = {0.0};
-    node_parameter_ = {segment_boundary_.front()};
-    start_slope_.clear();
-    end_slope_.clear();
+    nodes_ = {Node{0.0, segment_boundary_.front(), 0.0, 0.0}};
 
     std::vector<SegmentNodes> pieces = measure_segments(curve, 0, segments - 1);
     splice(0, segments - 1, pieces);
@@ -248,97 +253,129 @@ void ArcLengthTable::splice(std::size_t first_segment, std::size_t last_segment,
 
     std::size_t new_intervals = 0;
     for (const SegmentNodes& piece : pieces) new_intervals += piece.length.size() - 1;
-    const std::size_t interval_total = kept_prefix + new_intervals + (start_slope_.size() - old_suffix);
-    const auto prefix_end = static_cast<std::ptrdiff_t>(kept_prefix);
-
-    // Exact reservations: table_bytes() reports what is really held.
-    std::vector<double> lengths, parameters, start_slopes, end_slopes;
-    lengths.reserve(interval_total + 1);
-    parameters.reserve(interval_total + 1);
-    start_slopes.reserve(interval_total);
-    end_slopes.reserve(interval_total);
-    lengths.assign(node_length_.begin(), node_length_.begin() + prefix_end + 1);
-    parameters.assign(node_parameter_.begin(), node_parameter_.begin() + prefix_end + 1);
-    start_slopes.assign(start_slope_.begin(), start_slope_.begin() + prefix_end);
-    end_slopes.assign(end_slope_.begin(), end_slope_.begin() + prefix_end);
+    const std::size_t old_intervals = nodes_.size() - 1;
+    std::vector<Node> nodes;
+    nodes.reserve(kept_prefix + new_intervals + (old_intervals - old_suffix) + 1);  // exact: table_bytes() is true
+    nodes.assign(nodes_.begin(), nodes_.begin() + static_cast<std::ptrdiff_t>(kept_prefix) + 1);
 
     std::vector<std::size_t> first_nodes = segment_first_node_;
     for (std::size_t i = first_segment; i <= last_segment; ++i) {
-        SegmentNodes& piece = pieces[i - first_segment];
+        const SegmentNodes& piece = pieces[i - first_segment];
         curve_evaluations_ += piece.evaluations;
-        first_nodes[i] = lengths.size() - 1;
-        const double segment_start = lengths.back();
+        first_nodes[i] = nodes.size() - 1;
+        const double segment_start = nodes.back().length;
         for (std::size_t k = 1; k < piece.length.size(); ++k) {
-            lengths.push_back(segment_start + piece.length[k]);
-            parameters.push_back(piece.parameter[k]);
+            // The interval ending here starts at the previous node: its slopes go there.
+            nodes.back().start_slope = piece.start_slope[k - 1];
+            nodes.back().end_slope = piece.end_slope[k - 1];
+            nodes.push_back({segment_start + piece.length[k], piece.parameter[k], 0.0, 0.0});
         }
         // The segment's end node is its exact boundary, whatever rounding the bisection did.
-        parameters.back() = segment_boundary_[i + 1];
-        start_slopes.insert(start_slopes.end(), piece.start_slope.begin(), piece.start_slope.end());
-        end_slopes.insert(end_slopes.end(), piece.end_slope.begin(), piece.end_slope.end());
+        nodes.back().parameter = segment_boundary_[i + 1];
         segment_length_[i] = piece.length.back();
     }
-    const std::size_t new_suffix = lengths.size() - 1;
-    const double shift = lengths.back() - node_length_[old_suffix];
-    for (std::size_t k = old_suffix + 1; k < node_length_.size(); ++k) {
-        lengths.push_back(node_length_[k] + shift);
-        parameters.push_back(node_parameter_[k]);
+    const std::size_t new_suffix = nodes.size() - 1;
+    const double shift = nodes.back().length - nodes_[old_suffix].length;
+    // The kept node at the junction carries the slopes of the old interval that starts there.
+    nodes.back().start_slope = nodes_[old_suffix].start_slope;
+    nodes.back().end_slope = nodes_[old_suffix].end_slope;
+    for (std::size_t k = old_suffix + 1; k < nodes_.size(); ++k) {
+        Node node = nodes_[k];
+        node.length += shift;
+        nodes.push_back(node);
     }
-    start_slopes.insert(start_slopes.end(), start_slope_.begin() + static_cast<std::ptrdiff_t>(old_suffix),
-                        start_slope_.end());
-    end_slopes.insert(end_slopes.end(), end_slope_.begin() + static_cast<std::ptrdiff_t>(old_suffix), end_slope_.end());
     for (std::size_t i = last_segment + 1; i < first_nodes.size(); ++i)
         first_nodes[i] = first_nodes[i] - old_suffix + new_suffix;
 
-    node_length_ = std::move(lengths);
-    node_parameter_ = std::move(parameters);
-    start_slope_ = std::move(start_slopes);
-    end_slope_ = std::move(end_slopes);
+    nodes_ = std::move(nodes);
     segment_first_node_ = std::move(first_nodes);
     if (options_.method == ArcLengthMethod::chords) assign_chord_slopes();
+    build_length_index();
+}
+
+void ArcLengthTable::build_length_index() {
+    const std::size_t intervals = nodes_.size() - 1;
+    if (intervals > std::numeric_limits<std::uint32_t>::max())
+        throw std::invalid_argument("ArcLengthTable: more than 2^32 node intervals");
+    const double total = nodes_.back().length;
+    if (intervals == 0 || !(total > 0.0)) {
+        bucket_first_interval_.clear();
+        buckets_per_length_ = 0.0;
+        return;
+    }
+    const std::size_t buckets = intervals;  // about one node per bucket on average
+    buckets_per_length_ = static_cast<double>(buckets) / total;
+    bucket_first_interval_.assign(buckets + 1, 0);
+    std::size_t k = 0;
+    for (std::size_t j = 0; j <= buckets; ++j) {
+        const double s = static_cast<double>(j) / buckets_per_length_;
+        while (k + 1 < intervals && nodes_[k + 1].length <= s) ++k;
+        bucket_first_interval_[j] = static_cast<std::uint32_t>(k);
+    }
+}
+
+// The interval k with s_k <= s < s_{k+1}, for 0 < s < length(): zero-length intervals are skipped.
+std::size_t ArcLengthTable::interval_at_length(double s) const noexcept {
+    const std::size_t buckets = bucket_first_interval_.size() - 1;
+    const auto j = std::min(static_cast<std::size_t>(s * buckets_per_length_), buckets - 1);
+    std::size_t k = bucket_first_interval_[j];
+    const std::size_t last = bucket_first_interval_[j + 1];
+    // Rounding of s·B may land one bucket late: step back if the bucket starts after s.
+    while (k > 0 && nodes_[k].length > s) --k;
+    if (last - k > 8) {
+        const auto after = std::upper_bound(nodes_.begin() + static_cast<std::ptrdiff_t>(k) + 1,
+                                            nodes_.begin() + static_cast<std::ptrdiff_t>(last) + 1, s,
+                                            [](double value, const Node& node) { return value < node.length; });
+        return static_cast<std::size_t>(after - nodes_.begin()) - 1;
+    }
+    while (k < last && nodes_[k + 1].length <= s) ++k;
+    return k;
 }
 
 // Catmull-Rom with the s_i as knots: the slope at a node is the secant over its two neighbours
 // (one-sided at the ends); a zero span (repeated points) gives slope 0.
 void ArcLengthTable::assign_chord_slopes() noexcept {
-    const std::size_t last = node_length_.size() - 1;
+    const std::size_t last = nodes_.size() - 1;
     auto node_slope = [&](std::size_t j) {
         const std::size_t before = j > 0 ? j - 1 : j;
         const std::size_t after = j < last ? j + 1 : j;
-        const double span = node_length_[after] - node_length_[before];
-        return span > 0.0 ? (node_parameter_[after] - node_parameter_[before]) / span : 0.0;
+        const double span = nodes_[after].length - nodes_[before].length;
+        return span > 0.0 ? (nodes_[after].parameter - nodes_[before].parameter) / span : 0.0;
     };
-    for (std::size_t k = 0; k < start_slope_.size(); ++k) {
-        start_slope_[k] = node_slope(k);
-        end_slope_[k] = node_slope(k + 1);
+    double slope_here = node_slope(0);
+    for (std::size_t k = 0; k < last; ++k) {
+        const double slope_next = node_slope(k + 1);
+        nodes_[k].start_slope = slope_here;
+        nodes_[k].end_slope = slope_next;
+        slope_here = slope_next;
     }
 }
 
 double ArcLengthTable::parameter_at_length(double s) const noexcept {
-    if (!(s > 0.0)) return node_parameter_.front();
-    if (s >= node_length_.back()) return node_parameter_.back();
-    // s_k <= s < s_{k+1}: upper_bound skips zero-length intervals, so h > 0 below.
-    const auto next = std::upper_bound(node_length_.begin(), node_length_.end(), s);
-    const auto k = static_cast<std::size_t>(next - node_length_.begin()) - 1;
-    const double s0 = node_length_[k];
-    const double h = node_length_[k + 1] - s0;
-    const double u0 = node_parameter_[k];
-    const double u1 = node_parameter_[k + 1];
-    const HermiteInterval inverse(u0, u1, h, start_slope_[k], end_slope_[k]);
-    return std::clamp(inverse.value((s - s0) / h), u0, u1);
+    if (!(s > 0.0)) return nodes_.front().parameter;
+    if (s >= nodes_.back().length) return nodes_.back().parameter;
+    const std::size_t k = interval_at_length(s);  // s_k <= s < s_{k+1}, so h > 0 below
+    const Node& start = nodes_[k];
+    const Node& end = nodes_[k + 1];
+    const double h = end.length - start.length;
+    const HermiteInterval inverse(start.parameter, end.parameter, h, start.start_slope, start.end_slope);
+    return std::clamp(inverse.value((s - start.length) / h), start.parameter, end.parameter);
 }
 
 double ArcLengthTable::length_at_parameter(double u) const noexcept {
-    if (!(u > node_parameter_.front())) return 0.0;
-    if (u >= node_parameter_.back()) return node_length_.back();
-    const auto next = std::upper_bound(node_parameter_.begin(), node_parameter_.end(), u);
-    const auto k = static_cast<std::size_t>(next - node_parameter_.begin()) - 1;
-    const double s0 = node_length_[k];
-    const double h = node_length_[k + 1] - s0;
+    if (!(u > nodes_.front().parameter)) return 0.0;
+    if (u >= nodes_.back().parameter) return nodes_.back().length;
+    const auto after = std::upper_bound(nodes_.begin(), nodes_.end(), u,
+                                        [](double value, const Node& node) { return value < node.parameter; });
+    const auto k = static_cast<std::size_t>(after - nodes_.begin()) - 1;
+    const Node& start = nodes_[k];
+    const Node& end = nodes_[k + 1];
+    const double s0 = start.length;
+    const double h = end.length - s0;
     if (!(h > 0.0)) return s0;
-    const double u0 = node_parameter_[k];
-    const double u1 = node_parameter_[k + 1];
-    const HermiteInterval inverse(u0, u1, h, start_slope_[k], end_slope_[k]);
+    const double u0 = start.parameter;
+    const double u1 = end.parameter;
+    const HermiteInterval inverse(u0, u1, h, start.start_slope, start.end_slope);
     // Solve inverse(x) = u for x in [0, 1]: Newton, kept inside a bisection bracket.
     double low = 0.0, high = 1.0;
     double x = std::clamp((u - u0) / (u1 - u0), 0.0, 1.0);
@@ -362,13 +399,14 @@ double ArcLengthTable::segment_length(std::size_t segment) const noexcept {
 
 double ArcLengthTable::length_at_segment_start(std::size_t segment) const noexcept {
     if (segment >= segment_length_.size()) return length();
-    return node_length_[segment_first_node_[segment]];
+    return nodes_[segment_first_node_[segment]].length;
 }
 
 std::size_t ArcLengthTable::table_bytes() const noexcept {
-    return sizeof(double) * (segment_boundary_.capacity() + segment_length_.capacity() + node_length_.capacity() +
-                             node_parameter_.capacity() + start_slope_.capacity() + end_slope_.capacity()) +
-           sizeof(std::size_t) * segment_first_node_.capacity();
+    return sizeof(double) * (segment_boundary_.capacity() + segment_length_.capacity()) +
+           sizeof(Node) * nodes_.capacity() +
+           sizeof(std::size_t) * segment_first_node_.capacity() +
+           sizeof(std::uint32_t) * bucket_first_interval_.capacity();
 }
 
 double ArcLengthTable::bytes_per_segment() const noexcept {

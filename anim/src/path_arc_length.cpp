@@ -31,13 +31,14 @@ void remeasure_arc_length(ArcLengthTable& table, const Path& path, SegmentRange 
 }
 
 double polish_parameter(const ArcLengthTable& table, const Path& path, double s, double u) noexcept {
-    const std::vector<double>& parameters = table.node_parameters();
-    if (table.node_count() < 2 || !std::isfinite(u) || !std::isfinite(s)) return u;
-    const auto next = std::upper_bound(parameters.begin(), parameters.end(), u);
-    const auto k = static_cast<std::size_t>(std::clamp<std::ptrdiff_t>(next - parameters.begin() - 1, 0,
-                                                                      static_cast<std::ptrdiff_t>(parameters.size()) - 2));
+    const std::span<const ArcLengthTable::Node> nodes = table.nodes();
+    if (nodes.size() < 2 || !std::isfinite(u) || !std::isfinite(s)) return u;
+    const auto after = std::upper_bound(nodes.begin(), nodes.end(), u,
+                                        [](double value, const ArcLengthTable::Node& node) { return value < node.parameter; });
+    const auto k = static_cast<std::size_t>(
+        std::clamp<std::ptrdiff_t>(after - nodes.begin() - 1, 0, static_cast<std::ptrdiff_t>(nodes.size()) - 2));
     auto speed = [&path](double v) { return glm::length(path.derivative(v)); };
-    const double length_at_u = table.node_lengths()[k] + integrate_gauss_legendre<5>(speed, parameters[k], u);
+    const double length_at_u = nodes[k].length + integrate_gauss_legendre<5>(speed, nodes[k].parameter, u);
     const double speed_at_u = speed(u);
     if (!(speed_at_u > 0.0)) return u;  // a cusp: no better step than staying
     const double polished = u - (length_at_u - s) / speed_at_u;

@@ -294,7 +294,7 @@ TEST_CASE("editing one point re-measures only the segments it changed", "[arc_le
     Path path = Path::catmull_rom({{0, 0, 0}, {1, 2, 0}, {3, 2, 1}, {4, 0, 1}, {6, -1, 0}, {7, 1, 2}, {9, 1, 1}, {10, 3, 0}});
     ArcLengthTable table = measure_arc_length(path);
     const std::size_t full_build = table.curve_evaluations();
-    const std::vector<double> nodes_before = table.node_parameters();
+    const std::vector<ArcLengthTable::Node> nodes_before(table.nodes().begin(), table.nodes().end());
 
     const SegmentRange changed = path.set_point(4, {6, -3, 0.5});
     REQUIRE(!changed.empty());
@@ -318,8 +318,11 @@ TEST_CASE("editing one point re-measures only the segments it changed", "[arc_le
     CHECK(lowest_u >= path.segment_start(changed.first));
     CHECK(highest_u <= path.segment_end(changed.last));
     // Nodes of the segments before the edit are untouched.
-    for (std::size_t k = 0; k < nodes_before.size() && nodes_before[k] <= path.segment_start(changed.first); ++k)
-        CHECK(table.node_parameters()[k] == nodes_before[k]);
+    for (std::size_t k = 0; k < nodes_before.size() && nodes_before[k].parameter < path.segment_start(changed.first); ++k) {
+        CHECK(table.nodes()[k].parameter == nodes_before[k].parameter);
+        CHECK(table.nodes()[k].length == nodes_before[k].length);
+        CHECK(table.nodes()[k].start_slope == nodes_before[k].start_slope);
+    }
     // The patched table agrees with a fresh measurement of the edited path.
     const ArcLengthTable fresh = measure_arc_length(path);
     CHECK(table.length() == Approx(fresh.length()).epsilon(1e-12));
@@ -381,8 +384,11 @@ TEST_CASE("a cusp x(u) = (u^2, u^3) has its closed-form length and a monotone fi
             worst = std::max(worst, std::abs(exact_length_at(u) - s));
         }
         CHECK(worst <= (method == ArcLengthMethod::adaptive ? 1e-8 : 1e-4) * table.length());
-        for (double slope : table.interval_start_slopes()) CHECK(std::isfinite(slope));
-        for (double slope : table.interval_end_slopes()) CHECK(std::isfinite(slope));
+        for (const ArcLengthTable::Node& node : table.nodes()) {
+            CHECK(std::isfinite(node.start_slope));
+            CHECK(std::isfinite(node.end_slope));
+            CHECK(node.start_slope >= 0.0);
+        }
     }
 }
 

@@ -14,7 +14,9 @@
 // Units: u is the curve parameter, s is distance in scene units along the curve from u_begin.
 
 #include <cstddef>
+#include <cstdint>
 #include <functional>
+#include <span>
 #include <string_view>
 #include <vector>
 
@@ -72,16 +74,16 @@ public:
     // s(u): u clamped to [u_begin, u_end]; the inverse of the table's u(s).
     [[nodiscard]] double length_at_parameter(double u) const noexcept;
 
-    [[nodiscard]] double length() const noexcept { return node_length_.back(); }
+    [[nodiscard]] double length() const noexcept { return nodes_.back().length; }
     [[nodiscard]] std::size_t segment_count() const noexcept { return segment_length_.size(); }
     [[nodiscard]] double segment_length(std::size_t segment) const noexcept;
     // Distance from u_begin to the start of segment.
     [[nodiscard]] double length_at_segment_start(std::size_t segment) const noexcept;
-    [[nodiscard]] double u_begin() const noexcept { return node_parameter_.front(); }
-    [[nodiscard]] double u_end() const noexcept { return node_parameter_.back(); }
+    [[nodiscard]] double u_begin() const noexcept { return nodes_.front().parameter; }
+    [[nodiscard]] double u_end() const noexcept { return nodes_.back().parameter; }
     [[nodiscard]] const ArcLengthOptions& options() const noexcept { return options_; }
 
-    [[nodiscard]] std::size_t node_count() const noexcept { return node_length_.size(); }
+    [[nodiscard]] std::size_t node_count() const noexcept { return nodes_.size(); }
     // Heap bytes held by the node and segment arrays.
     [[nodiscard]] std::size_t table_bytes() const noexcept;
     [[nodiscard]] double bytes_per_segment() const noexcept;
@@ -90,12 +92,16 @@ public:
     // (a remeasure adds only what it re-measured).
     [[nodiscard]] std::size_t curve_evaluations() const noexcept { return curve_evaluations_; }
 
-    // Node arrays, for tests and diagnostics: s_i, u_i, and per interval i (nodes i, i+1) the
-    // Hermite slopes du/ds used at its start and at its end.
-    [[nodiscard]] const std::vector<double>& node_lengths() const noexcept { return node_length_; }
-    [[nodiscard]] const std::vector<double>& node_parameters() const noexcept { return node_parameter_; }
-    [[nodiscard]] const std::vector<double>& interval_start_slopes() const noexcept { return start_slope_; }
-    [[nodiscard]] const std::vector<double>& interval_end_slopes() const noexcept { return end_slope_; }
+    // A table node: distance s_i and parameter u_i, and the Hermite slopes du/ds of the interval
+    // from this node to the next at its start and its end (0 on the last node). Interleaved so
+    // that a lookup touches one or two cache lines.
+    struct Node {
+        double length = 0.0;     // s_i, non-decreasing
+        double parameter = 0.0;  // u_i, increasing
+        double start_slope = 0.0;
+        double end_slope = 0.0;
+    };
+    [[nodiscard]] std::span<const Node> nodes() const noexcept { return nodes_; }
 
     // The measured pieces of one segment, in segment-local s (0 at the segment start).
     struct SegmentNodes {
@@ -111,15 +117,18 @@ private:
                                                            std::size_t last_segment) const;
     void splice(std::size_t first_segment, std::size_t last_segment, std::vector<SegmentNodes>& pieces);
     void assign_chord_slopes() noexcept;
+    void build_length_index();
+    [[nodiscard]] std::size_t interval_at_length(double s) const noexcept;
 
     ArcLengthOptions options_{};
     std::vector<double> segment_boundary_{0.0};
     std::vector<double> segment_length_;
     std::vector<std::size_t> segment_first_node_{0};  // segment i owns nodes [first_i, first_{i+1}]
-    std::vector<double> node_length_{0.0};            // s_i, non-decreasing
-    std::vector<double> node_parameter_{0.0};         // u_i, non-decreasing
-    std::vector<double> start_slope_;                 // per interval, du/ds at its start
-    std::vector<double> end_slope_;                   // per interval, du/ds at its end
+    std::vector<Node> nodes_{Node{}};
+    // Uniform buckets over [0, length]: bucket j holds the interval containing s = j·length/B, so a
+    // lookup starts next to its interval instead of binary-searching the whole table.
+    std::vector<std::uint32_t> bucket_first_interval_;
+    double buckets_per_length_ = 0.0;
     std::size_t curve_evaluations_ = 0;
 };
 
