@@ -450,3 +450,25 @@ TEST_CASE("Newton polish turns a coarse adaptive lookup into an accurate one", "
     CHECK(worst_before > 1e-7 * coarse.length());
     CHECK(worst_after <= 1e-10 * coarse.length());
 }
+
+TEST_CASE("a straight Catmull-Rom path with uneven knot spacing has the closed-form s(u)", "[arc_length][path]") {
+    // Points at x = 2u for unevenly spaced u: the non-uniform Catmull-Rom slopes are exact for
+    // linear data, so x(u) = 2u·d and s(u) = 2u |d| = 2u (d a unit direction), length 10.
+    const glm::dvec3 direction = glm::normalize(glm::dvec3(1, 2, -2));
+    const std::vector<double> params{0.0, 0.3, 1.7, 2.0, 5.0};
+    std::vector<glm::dvec3> points;
+    for (double u : params) points.push_back(2.0 * u * direction);
+    const Path path = Path::catmull_rom(points, params);
+    for (ArcLengthMethod method : {ArcLengthMethod::adaptive, ArcLengthMethod::chords}) {
+        ArcLengthOptions options;
+        options.method = method;
+        const ArcLengthTable table = measure_arc_length(path, options);
+        CHECK(table.length() == Approx(10.0).epsilon(1e-13));
+        for (std::size_t i = 0; i < table.segment_count(); ++i)
+            CHECK(table.segment_length(i) == Approx(2.0 * (params[i + 1] - params[i])).epsilon(1e-13));
+        for (int i = 0; i <= 100; ++i) {
+            const double s = 10.0 * i / 100.0;
+            CHECK(table.parameter_at_length(s) == Approx(s / 2.0).margin(1e-12));
+        }
+    }
+}
