@@ -124,10 +124,19 @@ inline CurveSample Curve::evaluate_segment(std::size_t segment, double t) const 
 }
 
 inline CurveSample Curve::evaluate(double t, CurveCursor& cursor) const noexcept {
-  // t in the cursor's segment (never true for NaN, which takes the full path).
+  // t in the cursor's segment or the next one (never true for NaN, which takes the full path).
+  // Branches rather than a branch-free step: with several samples per segment they predict well
+  // and keep the cursor off the loop's critical dependency chain.
   const std::size_t i = cursor.segment;
-  if (i + 1 < times_.size() && times_[i] <= t && t < times_[i + 1]) [[likely]]
-    return evaluate_segment(i, t);
+  const std::size_t n = times_.size();
+  if (i + 1 < n && times_[i] <= t) [[likely]] {
+    if (t < times_[i + 1]) [[likely]]
+      return evaluate_segment(i, t);
+    if (i + 2 < n && t < times_[i + 2]) {
+      cursor.segment = i + 1;
+      return evaluate_segment(i + 1, t);
+    }
+  }
   return evaluate_moving_cursor(t, cursor);
 }
 
