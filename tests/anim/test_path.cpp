@@ -140,3 +140,22 @@ TEST_CASE("bad path input throws std::invalid_argument naming the point", "[path
         "point 2 does not exist: the path has 2 points");
   CHECK_THROWS_AS(path.set_point(0, {nan, 0, 0}), std::invalid_argument);
 }
+
+TEST_CASE("path derivatives agree with central differences of the positions", "[path]") {
+  const std::vector<double> params{0.0, 0.4, 1.9, 2.0, 3.5};
+  const Path paths[] = {Path::catmull_rom(square_points, params),
+                        Path::hermite(square_points, std::vector<glm::dvec3>(5, {0.5, -1.0, 2.0})),
+                        Path::bspline(square_points)};
+  const double h = 1e-6;  // truncation error h^2 x''' / 6 stays below 1e-8 on the short segment
+  for (const Path& path : paths) {
+    for (int j = 1; j < 40; ++j) {
+      const double u = path.u_begin() + (path.u_end() - path.u_begin()) * (j + 0.37) / 41.0;
+      if (path.segment_at(u - h) != path.segment_at(u + h)) continue;  // straddles a knot
+      const glm::dvec3 first = (path.position(u + h) - path.position(u - h)) / (2 * h);
+      const glm::dvec3 second =
+          (path.derivative(u + h) - path.derivative(u - h)) / (2 * h);
+      CHECK(distance(path.derivative(u), first) < 1e-7);
+      CHECK(distance(path.second_derivative(u), second) < 1e-6);
+    }
+  }
+}
