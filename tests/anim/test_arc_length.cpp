@@ -472,3 +472,24 @@ TEST_CASE("a straight Catmull-Rom path with uneven knot spacing has the closed-f
         }
     }
 }
+
+TEST_CASE("chords: an edit re-measures exactly chords+1 points per changed segment", "[arc_length][path]") {
+    Path path = Path::catmull_rom({{0, 0, 0}, {1, 2, 0}, {3, 2, 1}, {4, 0, 1}, {6, -1, 0}, {7, 1, 2}, {9, 1, 1}});
+    ArcLengthOptions options;
+    options.method = ArcLengthMethod::chords;
+    ArcLengthTable table = measure_arc_length(path, options);
+    CHECK(table.curve_evaluations() == 51 * path.segment_count());
+    const SegmentRange changed = path.set_point(3, {4, 1, 3});
+    const std::size_t before = table.curve_evaluations();
+    remeasure_arc_length(table, path, changed);
+    CHECK(table.curve_evaluations() - before == 51 * (changed.last - changed.first + 1));
+    // Slopes across the splice are recomputed, so the table equals a fresh one exactly.
+    const ArcLengthTable fresh = measure_arc_length(path, options);
+    REQUIRE(table.node_count() == fresh.node_count());
+    for (std::size_t k = 0; k < fresh.node_count(); ++k) {
+        CHECK(table.nodes()[k].parameter == fresh.nodes()[k].parameter);
+        CHECK(table.nodes()[k].length == Approx(fresh.nodes()[k].length).margin(1e-13));
+        CHECK(table.nodes()[k].start_slope == Approx(fresh.nodes()[k].start_slope).margin(1e-12));
+        CHECK(table.nodes()[k].end_slope == Approx(fresh.nodes()[k].end_slope).margin(1e-12));
+    }
+}
