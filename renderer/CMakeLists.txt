@@ -26,6 +26,13 @@ target_link_libraries(pace_render
 # Scene files: JSON to anim motions and geometry, and a scene evaluated at a frame.
 add_library(pace_scene STATIC)
 set(pace_scene_sources
+  src/scene_error.cpp
+  src/json_locations.cpp
+  src/json_reader.cpp
+  src/channel_reader.cpp
+  src/motion_reader.cpp
+  src/scene_loader.cpp
+  src/scene_evaluator.cpp
 )
 target_sources(pace_scene PRIVATE ${pace_scene_sources})
 target_include_directories(pace_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

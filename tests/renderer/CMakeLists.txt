@@ -16,3 +16,13 @@ add_executable(renderer_tests
 )
 target_link_libraries(renderer_tests PRIVATE pace_render pace_catch_main OpenImageIO::OpenImageIO pace_warnings)
 catch_discover_tests(renderer_tests)
+
+# scene_tests: scene files read, evaluated at frames, and rendered end to end.
+add_executable(scene_tests
+  test_scene_loader.cpp
+  test_scene_evaluation.cpp
+  test_scene_render.cpp
+)
+target_compile_definitions(scene_tests PRIVATE PACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(scene_tests PRIVATE pace_scene pace_render pace_anim pace_catch_main pace_warnings)
+catch_discover_tests(scene_tests TEST_PREFIX "scene: ")

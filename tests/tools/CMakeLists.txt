@@ -23,7 +23,7 @@ catch_discover_tests(compare_tests TEST_PREFIX "compare:")
 # The `pace` binary end to end: idiff's exit codes on oiiotool-made pairs, and sequences.
 add_test(NAME "compare: cli" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compare_cli_test.sh $<TARGET_FILE:pace>)
 
-# The bad-input catalogue (tests/bad_input/catalogue.tsv): every malformed or hostile input fails
+# The bad-input catalogue (tests/bad_input/catalogue.txt): every malformed or hostile input fails
 # with exit code 2, one line naming the file and the place, and no frame written.
 add_test(NAME "cli: bad input catalogue"
   COMMAND bash ${PROJECT_SOURCE_DIR}/tests/bad_input/run_catalogue.sh $<TARGET_FILE:pace>)

@@ -1,0 +1,244 @@
+#include "json_reader.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <fmt/core.h>
+
+namespace pace::render {
+namespace {
+
+// Deeper nesting than any scene needs; beyond it the text is rejected before parsing, so that
+// hostile inputs cannot exhaust the stack of a recursive consumer.
+constexpr int max_nesting_depth = 64;
+
+void check_nesting(const std::string& file, const std::string& text) {
+  int depth = 0;
+  bool in_string = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (in_string) {
+      if (c == '\\') ++i;
+      else if (c == '"') in_string = false;
+      continue;
+    }
+    if (c == '"') in_string = true;
+    else if (c == '[' || c == '{') {
+      if (++depth > max_nesting_depth) {
+        throw SceneError(file, "", JsonLocations::at_offset(text, i),
+                         fmt::format("nesting deeper than {} levels; expected a scene file", max_nesting_depth));
+      }
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
+}
+
+std::string type_name(const nlohmann::json& value) {
+  if (value.is_number()) return "a number";
+  if (value.is_string()) return fmt::format("the string \"{}\"", value.get<std::string>());
+  if (value.is_boolean()) return value.get<bool>() ? "true" : "false";
+  if (value.is_null()) return "null";
+  if (value.is_array()) return fmt::format("an array of {}", value.size());
+  return "an object";
+}
+
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      const std::size_t substitution = diagonal + (a[i - 1] == b[j - 1] ? 0 : 1);
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, substitution});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+}  // namespace
+
+std::optional<std::string> closest_match(std::string_view word, const std::vector<std::string>& candidates) {
+  std::optional<std::string> best;
+  std::size_t best_distance = std::numeric_limits<std::size_t>::max();
+  for (const auto& candidate : candidates) {
+    const std::size_t d = edit_distance(word, candidate);
+    if (d < best_distance) {
+      best_distance = d;
+      best = candidate;
+    }
+  }
+  // A typo changes a few letters; more than a third of the word is a different word.
+  if (best && best_distance <= std::max<std::size_t>(2, word.size() / 3)) return best;
+  return std::nullopt;
+}
+
+JsonDocument::JsonDocument(std::string file, std::string text) : file_(std::move(file)) {
+  check_nesting(file_, text);
+  try {
+    root_ = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    // e.byte is 1-based and points just past the offending character.
+    const std::size_t offset = e.byte > 0 ? e.byte - 1 : 0;
+    std::string reason = e.what();
+    const auto colon = reason.find("syntax error");
+    if (colon != std::string::npos) reason = reason.substr(colon);
+    throw SceneError(file_, "", JsonLocations::at_offset(text, offset), "invalid JSON: " + reason);
+  } catch (const nlohmann::json::exception& e) {
+    // A number too large for a double ("1e400"): nlohmann names the literal but not its place.
+    std::string reason = e.what();
+    const auto bracket = reason.find("] ");
+    if (bracket != std::string::npos) reason = reason.substr(bracket + 2);
+    SourceLocation where{};
+    const auto quote = reason.find('\'');
+    if (quote != std::string::npos) {
+      const std::string literal = reason.substr(quote + 1, reason.find('\'', quote + 1) - quote - 1);
+      const auto at = text.find(literal);
+      if (!literal.empty() && at != std::string::npos) where = JsonLocations::at_offset(text, at);
+    }
+    throw SceneError(file_, "", where, "invalid JSON: " + reason + "; expected a finite number");
+  }
+  locations_ = JsonLocations(text);
+}
+
+void JsonDocument::fail(const std::string& pointer, const std::string& what) const {
+  throw SceneError(file_, pointer.empty() ? "/" : pointer, locations_.find(pointer), what);
+}
+
+double JsonValue::number() const {
+  if (!value_->is_number()) fail("expected a number, got " + type_name(*value_));
+  const double x = value_->get<double>();
+  if (!std::isfinite(x)) fail("expected a finite number");
+  return x;
+}
+
+double JsonValue::number_in(double low, double high) const {
+  const double x = number();
+  if (x < low || x > high) fail(fmt::format("expected a number from {} to {}, got {}", low, high, x));
+  return x;
+}
+
+double JsonValue::positive_number() const {
+  const double x = number();
+  if (!(x > 0)) fail(fmt::format("expected a positive number, got {}", x));
+  return x;
+}
+
+int JsonValue::integer_in(int low, int high) const {
+  const double x = number();
+  if (x != std::floor(x)) fail(fmt::format("expected a whole number, got {}", x));
+  if (x < low || x > high) fail(fmt::format("expected a whole number from {} to {}, got {}", low, high, x));
+  return static_cast<int>(x);
+}
+
+bool JsonValue::boolean() const {
+  if (!value_->is_boolean()) fail("expected true or false, got " + type_name(*value_));
+  return value_->get<bool>();
+}
+
+std::string JsonValue::string() const {
+  if (!value_->is_string()) fail("expected a string, got " + type_name(*value_));
+  return value_->get<std::string>();
+}
+
+std::string JsonValue::choice(const std::vector<std::string>& choices) const {
+  const std::string word = string();
+  if (std::find(choices.begin(), choices.end(), word) != choices.end()) return word;
+  std::string list;
+  for (const auto& c : choices) list += (list.empty() ? "" : ", ") + c;
+  const auto suggestion = closest_match(word, choices);
+  fail(fmt::format("unknown value \"{}\"{}; expected one of: {}", word,
+                   suggestion ? fmt::format(" (did you mean \"{}\"?)", *suggestion) : "", list));
+}
+
+std::vector<JsonValue> JsonValue::elements(std::size_t min_size) const {
+  if (!value_->is_array()) fail("expected an array, got " + type_name(*value_));
+  if (value_->size() < min_size) {
+    fail(fmt::format("expected an array of at least {} element{}, got {}", min_size, min_size == 1 ? "" : "s",
+                     value_->size()));
+  }
+  std::vector<JsonValue> result;
+  result.reserve(value_->size());
+  for (std::size_t i = 0; i < value_->size(); ++i) result.push_back(element(i));
+  return result;
+}
+
+JsonValue JsonValue::element(std::size_t index) const {
+  return JsonValue(*document_, (*value_)[index], pointer_ + "/" + std::to_string(index));
+}
+
+glm::dvec3 JsonValue::vec3() const {
+  if (!value_->is_array() || value_->size() != 3) fail("expected [x, y, z], got " + type_name(*value_));
+  return {element(0).number(), element(1).number(), element(2).number()};
+}
+
+glm::dvec2 JsonValue::vec2() const {
+  if (!value_->is_array() || value_->size() != 2) fail("expected [x, y], got " + type_name(*value_));
+  return {element(0).number(), element(1).number()};
+}
+
+glm::dvec3 JsonValue::color() const {
+  if (!value_->is_array() || value_->size() != 3) fail("expected a colour [r, g, b], got " + type_name(*value_));
+  glm::dvec3 rgb;
+  for (int i = 0; i < 3; ++i) {
+    const JsonValue channel = element(static_cast<std::size_t>(i));
+    rgb[i] = channel.number();
+    if (rgb[i] < 0) channel.fail(fmt::format("expected a colour component ≥ 0, got {}", rgb[i]));
+  }
+  return rgb;
+}
+
+JsonObject::JsonObject(const JsonValue& value) : value_(value) {
+  if (!value.is_object()) value.fail("expected an object, got " + type_name(value.json()));
+}
+
+bool JsonObject::has(const std::string& key) {
+  known_.insert(key);
+  return value_.json().contains(key);
+}
+
+std::optional<JsonValue> JsonObject::optional(const std::string& key) {
+  if (!has(key)) return std::nullopt;
+  return JsonValue(value_.document(), value_.json()[key], value_.pointer() + "/" + escape_pointer_token(key));
+}
+
+JsonValue JsonObject::required(const std::string& key) {
+  auto v = optional(key);
+  if (!v) value_.fail(fmt::format("missing required key \"{}\"", key));
+  return *v;
+}
+
+double JsonObject::number_or(const std::string& key, double fallback) {
+  const auto v = optional(key);
+  return v ? v->number() : fallback;
+}
+
+std::string JsonObject::string_or(const std::string& key, const std::string& fallback) {
+  const auto v = optional(key);
+  return v ? v->string() : fallback;
+}
+
+std::string JsonObject::choice_or(const std::string& key, const std::vector<std::string>& choices,
+                                  const std::string& fallback) {
+  const auto v = optional(key);
+  return v ? v->choice(choices) : fallback;
+}
+
+void JsonObject::finish() const {
+  const std::vector<std::string> known(known_.begin(), known_.end());
+  for (const auto& [key, unused] : value_.json().items()) {
+    if (known_.count(key)) continue;
+    const auto suggestion = closest_match(key, known);
+    std::string list;
+    for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+    value_.document().fail(value_.pointer() + "/" + escape_pointer_token(key),
+                           fmt::format("unknown key \"{}\"{}; expected one of: {}", key,
+                                       suggestion ? fmt::format(" (did you mean \"{}\"?)", *suggestion) : "", list));
+  }
+}
+
+}  // namespace pace::render

@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Installs what is missing, builds pace and runs every test: the README's second command, and CI's.
+# In CI (CI=true) warnings are errors. PACE_TEST_SANITIZERS=1 (CI's default) also runs the whole suite
+# under AddressSanitizer + UndefinedBehaviorSanitizer in build-asan/.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+bash tools/setup.sh
+
+jobs=$(nproc 2>/dev/null || echo 2)
+werror=OFF
+[ "${CI:-}" = "true" ] && werror=ON
+
+echo "== build (Release) in build/"
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DPACE_WERROR=$werror >/dev/null
+cmake --build build -j"$jobs"
+echo "== tests"
+ctest --test-dir build --output-on-failure -j"$jobs"
+
+if [ "${PACE_TEST_SANITIZERS:-${CI:-false}}" = "1" ] || [ "${PACE_TEST_SANITIZERS:-${CI:-false}}" = "true" ]; then
+  echo "== build with AddressSanitizer + UndefinedBehaviorSanitizer in build-asan/"
+  cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPACE_SANITIZE=ON -DPACE_BUILD_BENCHMARKS=OFF \
+    -DPACE_WERROR=$werror >/dev/null
+  cmake --build build-asan -j"$jobs"
+  echo "== tests under sanitizers"
+  ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+    ctest --test-dir build-asan --output-on-failure -j"$jobs"
+fi
