@@ -10,6 +10,11 @@
 
 namespace pace::render {
 
+inline void flush_denormals_on_this_thread() noexcept {
+  _MM_SET_FLUSH_ZERO_MODE(_MM_FLUSH_ZERO_ON);
+  _MM_SET_DENORMALS_ZERO_MODE(_MM_DENORMALS_ZERO_ON);
+}
+
 class FlushDenormalsObserver : public tbb::task_scheduler_observer {
  public:
   explicit FlushDenormalsObserver(tbb::task_arena& arena) : tbb::task_scheduler_observer(arena) { observe(true); }
@@ -19,8 +24,7 @@ class FlushDenormalsObserver : public tbb::task_scheduler_observer {
 
   void on_scheduler_entry(bool /*is_worker*/) override {
     saved_csr() = _mm_getcsr();
-    _MM_SET_FLUSH_ZERO_MODE(_MM_FLUSH_ZERO_ON);
-    _MM_SET_DENORMALS_ZERO_MODE(_MM_DENORMALS_ZERO_ON);
+    flush_denormals_on_this_thread();
   }
   void on_scheduler_exit(bool /*is_worker*/) override { _mm_setcsr(saved_csr()); }
 
@@ -30,6 +34,19 @@ class FlushDenormalsObserver : public tbb::task_scheduler_observer {
     thread_local unsigned csr = _mm_getcsr();
     return csr;
   }
+};
+
+// Restores the calling thread's floating-point mode when it goes out of scope: a thread that
+// calls task_arena::execute works in the arena and so gets the observer's mode meanwhile.
+class FloatingPointModeGuard {
+ public:
+  FloatingPointModeGuard() noexcept : saved_(_mm_getcsr()) {}
+  ~FloatingPointModeGuard() { _mm_setcsr(saved_); }
+  FloatingPointModeGuard(const FloatingPointModeGuard&) = delete;
+  FloatingPointModeGuard& operator=(const FloatingPointModeGuard&) = delete;
+
+ private:
+  unsigned saved_;
 };
 
 }  // namespace pace::render

@@ -10,7 +10,6 @@
 #include <tbb/parallel_for.h>
 #include <tbb/partitioner.h>
 #include <tbb/task_arena.h>
-#include <xmmintrin.h>
 
 #include "flush_denormals_observer.h"
 #include "frame_context.h"
@@ -91,8 +90,13 @@ struct Renderer::Impl {
         instances(device, settings.shutter > 0.0),
         arena(settings.threads == 0 ? tbb::task_arena::automatic : settings.threads),
         observer(arena) {
+    // Inside the arena so that Embree's own TBB build tasks respect settings.threads too.
     prototype_scenes.reserve(prototypes.size());
-    for (const Prototype& prototype : prototypes) prototype_scenes.push_back(build_prototype_scene(device, prototype));
+    const FloatingPointModeGuard keep_callers_mode;
+    arena.execute([&] {
+      flush_denormals_on_this_thread();
+      for (const Prototype& prototype : prototypes) prototype_scenes.push_back(build_prototype_scene(device, prototype));
+    });
   }
 
   RenderSettings settings;
@@ -132,8 +136,12 @@ Image Renderer::render(const FrameDescription& frame, FrameStats* stats) {
   validate_lights(frame.lights);
   if (!is_finite(frame.background)) throw std::invalid_argument("frame background colour must be finite");
 
+  const FloatingPointModeGuard keep_callers_mode;
   const Clock::time_point commit_start = Clock::now();
-  impl.instances.update(frame.instances, impl.prototype_scenes);
+  impl.arena.execute([&] {
+    flush_denormals_on_this_thread();
+    impl.instances.update(frame.instances, impl.prototype_scenes);
+  });
   const double commit_seconds = seconds_since(commit_start);
 
   FrameContext context;
@@ -167,8 +175,8 @@ Image Renderer::render(const FrameDescription& frame, FrameStats* stats) {
   std::atomic<std::uint64_t> shadow_rays{0};
 
   const Clock::time_point trace_start = Clock::now();
-  const unsigned caller_csr = _mm_getcsr();  // the observer changes it while the caller helps
   impl.arena.execute([&] {
+    flush_denormals_on_this_thread();  // the caller works on tiles too, whether or not observed
     tbb::parallel_for(
         tbb::blocked_range<int>(0, tiles_x * tiles_y, 1),
         [&](const tbb::blocked_range<int>& range) {
@@ -183,7 +191,6 @@ Image Renderer::render(const FrameDescription& frame, FrameStats* stats) {
         },
         tbb::simple_partitioner());
   });
-  _mm_setcsr(caller_csr);
   const double trace_seconds = seconds_since(trace_start);
 
   if (stats != nullptr) {
