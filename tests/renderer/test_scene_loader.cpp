@@ -1,6 +1,7 @@
 // Scene files: the contract scenes load as written; errors name the place and the fix.
 #include <catch2/catch.hpp>
 
+#include <filesystem>
 #include <string>
 
 #include "pace/renderer/scene_error.h"
@@ -63,10 +64,14 @@ TEST_CASE("the orthographic contract scene loads every key as written", "[scene]
 }
 
 TEST_CASE("every scene shipped in scenes/ loads", "[scene]") {
-  for (const char* name : {"preview.json", "ball_constant_speed.json", "ball_parametric_top.json"}) {
-    INFO(name);
-    CHECK_NOTHROW(load_scene(scenes_dir + name));
+  int count = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(scenes_dir)) {
+    if (entry.path().extension() != ".json") continue;
+    INFO(entry.path().string());
+    CHECK_NOTHROW(load_scene(entry.path().string()));
+    ++count;
   }
+  CHECK(count >= 4);
 }
 
 TEST_CASE("scene errors give file, line:column, JSON pointer and what was expected", "[scene][errors]") {
