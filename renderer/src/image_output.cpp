@@ -75,8 +75,9 @@ OIIO::ImageSpec make_spec(const Image& image, FileFormat format, const OutputMet
     spec.attribute("compression", compression_name(compression));
     spec.attribute("oiio:ColorSpace", "Linear");
   } else {
-    // PNG keeps only text chunks.
-    spec.attribute("FramesPerSecond", fmt::format("{}", metadata.fps));
+    // PNG keeps only text chunks: the rate as "24" or "24000/1001".
+    const std::array<int, 2> rate = fps_rational(metadata.fps);
+    spec.attribute("FramesPerSecond", rate[1] == 1 ? fmt::format("{}", rate[0]) : fmt::format("{}/{}", rate[0], rate[1]));
     spec.attribute("pace:frame", fmt::format("{}", metadata.frame));
     spec.attribute("oiio:ColorSpace", "sRGB");
   }

@@ -74,6 +74,8 @@ TEST_CASE("NTSC frame rates are stored as exact rationals", "[image_output]") {
   CHECK(static_cast<const int*>(fps->data())[0] == 24000);
   CHECK(static_cast<const int*>(fps->data())[1] == 1001);
   CHECK(input->spec().get_string_attribute("compression") == "piz");
+  write_image(gradient(4, 4), directory.file("a.png"), {30000.0 / 1001.0, 1, "s.json"});
+  CHECK(open_file(directory.file("a.png"))->spec().get_string_attribute("FramesPerSecond") == "30000/1001");
 }
 
 TEST_CASE("EXR pixels read back equal to half precision", "[image_output]") {

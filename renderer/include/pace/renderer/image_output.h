@@ -19,7 +19,8 @@ struct OutputMetadata {
 //   .exr: RGB half float, linear, `compression`; attributes "FramesPerSecond" (rational, e.g.
 //         24/1 or 24000/1001), "pace:frame" (int), "pace:scene_file" (string) and a fixed
 //         "DateTime", so identical images give byte-identical files;
-//   .png: RGB 8-bit, sRGB-encoded (values clamped to [0, 1]), same attributes as text.
+//   .png: RGB 8-bit, sRGB-encoded (values clamped to [0, 1]), same attributes as text
+//         ("FramesPerSecond" "24" or "24000/1001").
 // Missing directories are created. The file is written under a temporary name in the target
 // directory and renamed into place, so `path` is either the old file or the complete new one.
 // Throws std::invalid_argument for an image whose buffer does not match its size or an
