@@ -66,3 +66,11 @@ TEST_CASE("instances can be added, removed, recoloured and switch prototypes bet
   const Image empty = renderer.render(frame_with({}));
   CHECK(footprint(empty, glm::vec3(0)).area == 0);
 }
+
+TEST_CASE("a renderer without prototypes draws the background", "[render][frames]") {
+  Renderer renderer({}, {width, height, 2, 0, 0});
+  FrameDescription frame = frame_with({});
+  frame.background = {0.25, 0.5, 0.75};
+  const Image image = renderer.render(frame);
+  CHECK(footprint(image, glm::vec3(0.25f, 0.5f, 0.75f)).area == 0);
+}
