@@ -17,6 +17,12 @@ option(PACE_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
 
 include(cmake/Warnings.cmake)
 include(cmake/Dependencies.cmake)
+if(PACE_BUILD_FUZZERS)
+  # Every pace library instrumented for libFuzzer's coverage, AddressSanitizer and UBSan.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 add_subdirectory(anim)
 add_subdirectory(renderer)
@@ -27,4 +33,7 @@ if(PACE_BUILD_TESTS)
 endif()
 if(PACE_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+if(PACE_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()

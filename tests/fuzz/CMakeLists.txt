@@ -1,0 +1,15 @@
+# libFuzzer targets (PACE_BUILD_FUZZERS=ON; clang only). tests/fuzz/run_fuzzers.sh configures a
+# separate build with them, seeds the corpora and runs each for a bounded time.
+if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "PACE_BUILD_FUZZERS needs clang++ for libFuzzer: configure with -DCMAKE_CXX_COMPILER=clang++")
+endif()
+
+# The anim constructors, editors and evaluators on hostile numbers.
+add_executable(fuzz_curves fuzz_curves.cpp)
+target_link_libraries(fuzz_curves PRIVATE pace_anim glm::glm pace_warnings)
+target_link_options(fuzz_curves PRIVATE -fsanitize=fuzzer)
+
+# parse_scene on arbitrary bytes, then the scene evaluated at a few frames.
+add_executable(fuzz_scene_loader fuzz_scene_loader.cpp)
+target_link_libraries(fuzz_scene_loader PRIVATE pace_scene pace_render pace_anim glm::glm pace_warnings)
+target_link_options(fuzz_scene_loader PRIVATE -fsanitize=fuzzer)
