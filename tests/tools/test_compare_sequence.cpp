@@ -78,7 +78,7 @@ TEST_CASE("a frame missing on either side fails with exit code 4", "[compare][se
   CHECK(format_summary(report) == "5 frames compared: 3 passed, 0 warned, 2 failed (2 missing or unreadable)");
 }
 
-TEST_CASE("--frames restricts the comparison, and a listed frame absent on disk fails", "[compare][sequence]") {
+TEST_CASE("a frame list restricts the comparison, and a listed frame absent on disk fails", "[compare][sequence]") {
   ScratchDirectory scratch;
   write_sequence(scratch.file("a.{:04d}.png"), {1, 2, 3, 4, 5, 6});
   write_sequence(scratch.file("b.{:04d}.png"), {1, 2, 3, 4, 5, 6}, {4});
@@ -111,7 +111,7 @@ TEST_CASE("the sequence's result is its worst frame's", "[compare][sequence]") {
   CHECK(report.warned == 1);
 }
 
-TEST_CASE("--diff writes a difference image only for the frames that do not pass", "[compare][sequence][diff]") {
+TEST_CASE("difference images are written only for the frames that do not pass", "[compare][sequence][diff]") {
   ScratchDirectory scratch;
   write_sequence(scratch.file("a.{:04d}.png"), {1, 2, 3});
   write_sequence(scratch.file("b.{:04d}.png"), {1, 2, 3}, {2});
