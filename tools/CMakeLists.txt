@@ -14,7 +14,19 @@ set(pace_compare_sources
   pace/compare_report.cpp
   pace/compare_sequence.cpp
 )
-target_sources(pace PRIVATE ${pace_cli_sources} ${pace_compare_sources})
+# speed: `pace speed` (numbers, speed graph, strobe image), `pace sheet`, `pace gif`.
+set(pace_speed_sources
+  pace/gif_command.cpp
+  pace/plot_canvas.cpp
+  pace/plot_sequence.cpp
+  pace/plot_speed.cpp
+  pace/sheet_command.cpp
+  pace/speed_command.cpp
+  pace/speed_report.cpp
+  pace/speed_samples.cpp
+  pace/strobe_image.cpp
+)
+target_sources(pace PRIVATE ${pace_cli_sources} ${pace_compare_sources} ${pace_speed_sources})
 target_compile_definitions(pace PRIVATE PACE_VERSION="${PROJECT_VERSION}"
   PACE_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
 target_link_libraries(pace PRIVATE pace_scene pace_render pace_anim CLI11::CLI11 fmt::fmt

@@ -20,5 +20,8 @@ using CommandAction = std::function<int()>;
 
 void add_render_command(CLI::App& app, CommandAction& action);
 void add_compare_command(CLI::App& app, CommandAction& action);
+void add_speed_command(CLI::App& app, CommandAction& action);
+void add_sheet_command(CLI::App& app, CommandAction& action);
+void add_gif_command(CLI::App& app, CommandAction& action);
 
 }  // namespace pace::cli

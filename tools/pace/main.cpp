@@ -15,6 +15,9 @@ int main(int argc, char** argv) {
   pace::cli::CommandAction action;
   pace::cli::add_render_command(app, action);
   pace::cli::add_compare_command(app, action);
+  pace::cli::add_speed_command(app, action);
+  pace::cli::add_sheet_command(app, action);
+  pace::cli::add_gif_command(app, action);
 
   try {
     app.parse(argc, argv);
