@@ -5,12 +5,17 @@
 #include <atomic>
 #include <cctype>
 #include <cmath>
+#include <cerrno>
 #include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <stdexcept>
+#include <vector>
 
 #include <fmt/core.h>
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
+#include <fcntl.h>
 #include <unistd.h>
 
 #include "srgb.h"
@@ -98,6 +103,31 @@ fs::path temporary_path_for(const fs::path& target) {
   return target.parent_path() / name;
 }
 
+// Writes `bytes` to a new file at `path` and flushes it to the disk; returns the reason on
+// failure (a full disk, a permission problem), an empty string on success.
+std::string write_file(const fs::path& path, const std::vector<unsigned char>& bytes) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+  if (fd < 0) return std::strerror(errno);
+  std::size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const std::string reason = n < 0 ? std::strerror(errno) : "short write";
+      ::close(fd);
+      return reason;
+    }
+    done += static_cast<std::size_t>(n);
+  }
+  if (::fsync(fd) != 0) {
+    const std::string reason = std::strerror(errno);
+    ::close(fd);
+    return reason;
+  }
+  if (::close(fd) != 0) return std::strerror(errno);
+  return {};
+}
+
 }  // namespace
 
 void write_image(const Image& image, const std::string& path, const OutputMetadata& metadata,
@@ -115,28 +145,36 @@ void write_image(const Image& image, const std::string& path, const OutputMetada
     if (error) throw std::runtime_error(fmt::format("{}: cannot create directory: {}", path, error.message()));
   }
 
-  std::unique_ptr<OIIO::ImageOutput> output = OIIO::ImageOutput::create(path);
-  if (!output) throw std::runtime_error(fmt::format("{}: {}", path, OIIO::geterror()));
-  const fs::path temporary = temporary_path_for(target);
-  const OIIO::ImageSpec spec = make_spec(image, format, metadata, compression);
-
-  bool written = output->open(temporary.string(), spec);
-  if (written) {
-    if (format == FileFormat::exr) {
-      written = output->write_image(OIIO::TypeDesc::FLOAT, image.rgb.data());
-    } else {
-      const std::vector<std::uint8_t> bytes = srgb_bytes(image.rgb);
-      written = output->write_image(OIIO::TypeDesc::UINT8, bytes.data());
+  // Encode into memory, then write the bytes ourselves: OpenEXR's writer does not report a full
+  // disk (it leaves an empty file and says nothing), so every write() and fsync() is checked here.
+  std::vector<unsigned char> encoded;
+  {
+    std::unique_ptr<OIIO::ImageOutput> output = OIIO::ImageOutput::create(path);
+    if (!output) throw std::runtime_error(fmt::format("{}: {}", path, OIIO::geterror()));
+    OIIO::Filesystem::IOVecOutput proxy(encoded);
+    const OIIO::ImageSpec spec = make_spec(image, format, metadata, compression);
+    bool written = output->set_ioproxy(&proxy) && output->open(path, spec);
+    if (written) {
+      if (format == FileFormat::exr) {
+        written = output->write_image(OIIO::TypeDesc::FLOAT, image.rgb.data());
+      } else {
+        const std::vector<std::uint8_t> bytes = srgb_bytes(image.rgb);
+        written = output->write_image(OIIO::TypeDesc::UINT8, bytes.data());
+      }
+      written = output->close() && written;
     }
-    written = output->close() && written;
+    if (!written) {
+      const std::string message = output->geterror();
+      throw std::runtime_error(fmt::format("{}: {}", path, message.empty() ? OIIO::geterror() : message));
+    }
   }
-  if (!written) {
-    const std::string message = output->geterror();
-    output.reset();
-    fs::remove(temporary, error);
-    throw std::runtime_error(fmt::format("{}: {}", path, message.empty() ? OIIO::geterror() : message));
+
+  const fs::path temporary = temporary_path_for(target);
+  if (const std::string failure = write_file(temporary, encoded); !failure.empty()) {
+    std::error_code ignored;
+    fs::remove(temporary, ignored);
+    throw std::runtime_error(fmt::format("{}: cannot write: {}", path, failure));
   }
-  output.reset();
   fs::rename(temporary, target, error);
   if (error) {
     std::error_code ignored;

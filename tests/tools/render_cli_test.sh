@@ -68,6 +68,25 @@ check "a killed render leaves only complete frames" $all_complete
 "$pace" render "$scene" -o "$work/single/b.####.exr" --samples 16 --quiet
 check "a resumed killed render equals a single run" diff -r "$work/killed" "$work/single"
 
+# A full disk: a clear error, exit 1, only complete frames left (a 64 KiB tmpfs holds ~16 frames).
+full=$work/full
+mkdir -p "$full"
+if mount -t tmpfs -o size=64k tmpfs "$full" 2>/dev/null; then
+  set +e
+  "$pace" render "$scene" --frames 1-25 -o "$full/b.####.exr" --quiet 2>"$work/full.err"
+  code=$?
+  set -e
+  check "a full disk exits with code 1" test "$code" -eq 1
+  check "a full disk is reported as such" grep -q "No space left on device" "$work/full.err"
+  complete=true
+  for f in "$full"/*; do [ -e "$f" ] || continue; oiiotool --info "$f" >/dev/null 2>&1 || complete=false; done
+  check "a full disk leaves only complete frames" $complete
+  check "a full disk leaves no temporary files" test -z "$(find "$full" -name '.*' -type f)"
+  umount "$full"
+else
+  echo "skip full-disk checks: cannot mount a tmpfs here (needs root)"
+fi
+
 # The default scene, from outside the source tree; the --stats line.
 (cd "$work" && "$pace" render --frames 1 -o "$work/default/p.####.png" --width 160 --height 90 --stats --quiet) > "$work/stats.txt"
 check "without a scene the default preview renders" test -f "$work/default/p.0001.png"
