@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds pace and runs every test: the README's second command, and CI's.
 # In CI (CI=true) warnings are errors. PACE_TEST_SANITIZERS=1 (CI's default) also runs the whole suite
-# under AddressSanitizer + UndefinedBehaviorSanitizer in build-asan/.
+# under AddressSanitizer + UndefinedBehaviorSanitizer in build-asan/; PACE_TEST_FUZZ=1 (CI's default)
+# runs the libFuzzer targets (tests/fuzz/run_fuzzers.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -25,4 +26,9 @@ if [ "${PACE_TEST_SANITIZERS:-${CI:-false}}" = "1" ] || [ "${PACE_TEST_SANITIZER
   echo "== tests under sanitizers"
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
     ctest --test-dir build-asan --output-on-failure -j"$jobs"
+fi
+
+# libFuzzer (clang) on the scene loader and the curves, 60 s each (PACE_FUZZ_SECONDS), in build-fuzz/.
+if [ "${PACE_TEST_FUZZ:-${CI:-false}}" = "1" ] || [ "${PACE_TEST_FUZZ:-${CI:-false}}" = "true" ]; then
+  PACE_FUZZ_JOBS=$jobs bash tests/fuzz/run_fuzzers.sh "${PACE_FUZZ_SECONDS:-60}"
 fi
