@@ -9,7 +9,8 @@ cd "$work" || exit 1
 failures=0
 fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
 
-# Image pairs: A is a 32x32 ramp; each B differs from it in one way.
+# Image pairs: A is a 32x32 ramp; each B differs from it in one way. (The full table of pairs and
+# thresholds runs in-process in test_compare_images.cpp; here the binary meets idiff on a few.)
 oiiotool --pattern fill:topleft=0.1,0.2,0.3:topright=0.9,0.5,0.2:bottomleft=0.2,0.8,0.4:bottomright=0.6,0.1,0.9 \
   32x32 3 -d float -o a.exr
 oiiotool a.exr -d uint8 -o a.png
@@ -25,7 +26,6 @@ thresholds=(
   ""
   "fail 0.004 failpercent 0.02 hardfail 0.012"
   "fail 0.004 failpercent 20 hardfail 0.012"
-  "fail 0.004 failpercent 100 hardfail 0.012"
   "fail 0.004 failpercent 100 hardwarn 0.005 warnpercent 100"
   "fail 0.004 failpercent 1 p 1"
 )

@@ -89,10 +89,11 @@ TEST_CASE("pace compare runs sequences with --frames and --diff", "[compare][com
   CHECK(run_pace_compare({a, b, "--diff", scratch.file("d.exr")}) == exit_bad_input);
 }
 
-TEST_CASE("pace compare rejects a malformed --frames list while parsing", "[compare][command]") {
+TEST_CASE("pace compare rejects a malformed frame list or failure count while parsing", "[compare][command]") {
   ThreePixelsOff images;
   CHECK_THROWS_AS(run_pace_compare({images.a, images.b, "--frames", "5-1"}), CLI::ValidationError);
   CHECK_THROWS_AS(run_pace_compare({images.a}), CLI::RequiredError);
+  CHECK_THROWS_AS(run_pace_compare({images.a, images.b, "--allowfailures", "-1"}), CLI::ValidationError);
 }
 
 TEST_CASE("pace compare reports size mismatch and unreadable files with idiff's codes 3 and 4",

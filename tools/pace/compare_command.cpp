@@ -82,7 +82,8 @@ void add_compare_command(CLI::App& app, CommandAction& action) {
   threshold("--hardfail", options.hard_fail, "Fail if any one pixel exceeds this error");
   compare->add_option("--allowfailures", options.allow_failures,
                       "OK for this number of pixels to fail by any amount")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);  // idiff casts a negative count to a huge unsigned one
   threshold("--warn", options.warn_threshold, "Warning absolute difference threshold");
   threshold("--warnrelative", options.warn_relative, "Warning relative threshold");
   threshold("--warnpercent", options.warn_percent, "Allow this percentage of warnings");
