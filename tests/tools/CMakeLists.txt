@@ -31,3 +31,32 @@ add_test(NAME "cli: bad input catalogue"
 # `pace render` end to end: formats, determinism, --skip-existing, the default scene.
 add_test(NAME "cli: render"
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render_cli_test.sh $<TARGET_FILE:pace> ${PROJECT_SOURCE_DIR})
+
+# speed: `pace speed`, `pace sheet`, `pace gif` (tools/pace/speed_*, plot_*, strobe_*, sheet/gif
+# commands), built here from their sources and tested in process against closed forms, the test's
+# own quadrature and rendered frames.
+add_executable(speed_tests
+  test_speed_samples.cpp
+  test_speed_pictures.cpp
+  ${PROJECT_SOURCE_DIR}/tools/pace/compare_frame_pattern.cpp
+  ${PROJECT_SOURCE_DIR}/tools/pace/gif_command.cpp
+  ${PROJECT_SOURCE_DIR}/tools/pace/output_check.cpp
+  ${PROJECT_SOURCE_DIR}/tools/pace/plot_canvas.cpp
+  ${PROJECT_SOURCE_DIR}/tools/pace/plot_sequence.cpp
+  ${PROJECT_SOURCE_DIR}/tools/pace/plot_speed.cpp
+  ${PROJECT_SOURCE_DIR}/tools/pace/scene_path.cpp
+  ${PROJECT_SOURCE_DIR}/tools/pace/sheet_command.cpp
+  ${PROJECT_SOURCE_DIR}/tools/pace/speed_command.cpp
+  ${PROJECT_SOURCE_DIR}/tools/pace/speed_report.cpp
+  ${PROJECT_SOURCE_DIR}/tools/pace/speed_samples.cpp
+  ${PROJECT_SOURCE_DIR}/tools/pace/strobe_image.cpp
+)
+target_include_directories(speed_tests PRIVATE ${PROJECT_SOURCE_DIR}/tools/pace)
+target_compile_definitions(speed_tests PRIVATE PACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  PACE_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
+target_link_libraries(speed_tests PRIVATE pace_catch_main pace_scene pace_render pace_anim OpenImageIO::OpenImageIO
+  CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json TBB::tbb pace_warnings)
+catch_discover_tests(speed_tests TEST_PREFIX "speed:")
+# The `pace` binary end to end: JSON shape, exit codes, pictures, sheet and GIF from a render.
+add_test(NAME "speed: cli" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/speed_cli_test.sh $<TARGET_FILE:pace>
+  ${PROJECT_SOURCE_DIR})
