@@ -8,7 +8,6 @@
 #include <optional>
 #include <string>
 
-
 namespace pace::cli {
 
 // idiff's exit codes (its enum idiffErrors), in order of severity: a sequence reports its worst frame.
