@@ -176,15 +176,21 @@ TEST_CASE("strobe image: the scene's size, each strobed frame shows the object a
       REQUIRE(centre);
       CHECK(*centre == glm::dvec2(object.samples[static_cast<std::size_t>(frame - 1)].screen.value()));
       int inside = 0, matching = 0;
+      glm::dvec2 matched_sum{0};
       for (int y = static_cast<int>(centre->y - radius_px); y <= static_cast<int>(centre->y + radius_px); ++y)
         for (int x = static_cast<int>(centre->x - radius_px); x <= static_cast<int>(centre->x + radius_px); ++x) {
           if (glm::distance(glm::dvec2(x + 0.5, y + 0.5), *centre) > 0.7 * radius_px) continue;
           ++inside;
-          if (close_to(picture.at(x, y), expected, 3.0f / 255)) ++matching;
+          if (close_to(picture.at(x, y), expected, 3.0f / 255)) {
+            ++matching;
+            matched_sum += glm::dvec2(x + 0.5, y + 0.5);
+          }
         }
       REQUIRE(inside > 20);
-      // The path line and the frame's tick cross the centre; the rest is the object.
-      CHECK(matching > inside * 6 / 10);
+      // The path line and the frame's tick cross the centre; the rest is the object, around it.
+      CHECK(matching > inside * 4 / 10);
+      REQUIRE(matching > 0);
+      CHECK(glm::distance(matched_sum / static_cast<double>(matching), *centre) < 1.5);
     }
   }
 }

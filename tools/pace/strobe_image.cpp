@@ -83,7 +83,10 @@ Canvas render_strobe(const render::Scene& scene, const std::vector<ObjectSpeed>&
 
   const render::Camera camera(description.camera, scene.image.width, scene.image.height);
   for (const ObjectSpeed& object : objects) {
-    canvas.polyline(path_on_screen(scene, object, camera), glm::vec3(0.92f), 1);
+    // A light line on a dark edge reads on dark and light backgrounds alike.
+    const std::vector<glm::dvec2> path = path_on_screen(scene, object, camera);
+    canvas.polyline(path, glm::vec3(0.1f), 3);
+    canvas.polyline(path, glm::vec3(0.92f), 1);
     const std::vector<SpeedSample>& samples = object.samples;
     for (std::size_t k = 0; k < samples.size(); ++k) {
       const auto here = camera.project(samples[k].position);
@@ -101,6 +104,7 @@ Canvas render_strobe(const render::Scene& scene, const std::vector<ObjectSpeed>&
   }
   // Key of the tick colours, bottom left.
   const int kx = 10, ky = canvas.height() - 34, kw = 150;
+  canvas.fill_rect(kx - 6, ky - 20, kx + kw + 66, ky + 28, glm::vec3(0.08f));
   for (int i = 0; i < kw; ++i)
     canvas.fill_rect(kx + i, ky, kx + i + 1, ky + 8, speed_ramp(static_cast<double>(i) / (kw - 1)));
   canvas.text(kx, ky + 22, "-50%", 12, glm::vec3(1), TextAlign::left);
