@@ -29,18 +29,19 @@ cmake -S "$repo" -B "$build" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=Rel
 # shellcheck disable=SC2086
 cmake --build "$build" -j"$jobs" --target $targets
 
-# Seeds: every scene we ship and every malformed one of the bad-input catalogue; a dictionary of
+# Seeds: every scene we ship, every malformed one of the bad-input catalogue, and tests/fuzz/seeds/
+# (small valid scenes, one feature each, so that mutations still load and reach evaluation); a dictionary of
 # the scene format's keys and enum words, taken from the same files, so mutations speak its language.
 seed_scene_corpus() {
   local corpus=$1 dict=$2
   mkdir -p "$corpus"
-  cp "$repo"/scenes/*.json "$repo"/tests/bad_input/scenes/*.json "$corpus"/ 2>/dev/null || true
+  cp "$repo"/scenes/*.json "$repo"/tests/bad_input/scenes/*.json "$here"/seeds/*.json "$corpus"/ 2>/dev/null || true
   {
     for token in '{' '}' '[' ']' ',' ':' 'true' 'false' 'null' '1e308' '-1e308' '1e-320' '0' '-0' '1' \
       '0.5' '1e999' '4294967296' '9007199254740993'; do
       printf '"%s"\n' "$token"
     done
-    cat "$repo"/scenes/*.json "$repo"/tests/bad_input/scenes/*.json 2>/dev/null |
+    cat "$repo"/scenes/*.json "$repo"/tests/bad_input/scenes/*.json "$here"/seeds/*.json 2>/dev/null |
       grep -oE '"[A-Za-z_][A-Za-z0-9_.-]{0,40}"' | sort -u |
       sed -e 's/\\/\\\\/g' -e 's/"/\\"/g' -e 's/^/"/' -e 's/$/"/'
   } >"$dict"
