@@ -3,6 +3,7 @@
 # oiiotool, and compares sequences frame by frame. Usage: compare_cli_test.sh PACE_EXECUTABLE
 set -uo pipefail
 pace=${1:?usage: compare_cli_test.sh PACE_EXECUTABLE}
+pace=$(realpath "$pace")  # the checks run in a scratch directory
 work=$(mktemp -d "${TMPDIR:-/tmp}/pace-compare-cli-XXXXXX")
 trap 'rm -rf "$work"' EXIT
 cd "$work" || exit 1
