@@ -99,6 +99,26 @@ bool close_to(glm::vec3 a, glm::vec3 b, float tolerance) {
   return std::abs(a.r - b.r) <= tolerance && std::abs(a.g - b.g) <= tolerance && std::abs(a.b - b.b) <= tolerance;
 }
 
+// Whether the disc of 0.7 `radius_px` around `centre` is mostly `expected` (the path line and a
+// tick cross an exposure's centre; the rest is the object) and centred on it within 1.5 px.
+bool disc_shows(const Picture& picture, glm::dvec2 centre, double radius_px, glm::vec3 expected) {
+  int inside = 0, matching = 0;
+  glm::dvec2 matched_sum{0};
+  for (int y = static_cast<int>(centre.y - radius_px); y <= static_cast<int>(centre.y + radius_px); ++y)
+    for (int x = static_cast<int>(centre.x - radius_px); x <= static_cast<int>(centre.x + radius_px); ++x) {
+      if (x < 0 || y < 0 || x >= picture.width || y >= picture.height) continue;
+      if (glm::distance(glm::dvec2(x + 0.5, y + 0.5), centre) > 0.7 * radius_px) continue;
+      ++inside;
+      if (close_to(picture.at(x, y), expected, 3.0f / 255)) {
+        ++matching;
+        matched_sum += glm::dvec2(x + 0.5, y + 0.5);
+      }
+    }
+  UNSCOPED_INFO("inside " << inside << ", matching " << matching);
+  return inside > 20 && matching > inside * 4 / 10 &&
+         glm::distance(matched_sum / static_cast<double>(matching), centre) < 1.5;
+}
+
 std::vector<ObjectSpeed> measure_scene(const render::Scene& scene) {
   std::vector<int> frames;
   for (int f = scene.frame_start; f <= scene.frame_end; ++f) frames.push_back(f);
@@ -175,23 +195,34 @@ TEST_CASE("strobe image: the scene's size, each strobed frame shows the object a
       const auto centre = camera.project(object.samples[static_cast<std::size_t>(frame - 1)].position);
       REQUIRE(centre);
       CHECK(*centre == glm::dvec2(object.samples[static_cast<std::size_t>(frame - 1)].screen.value()));
-      int inside = 0, matching = 0;
-      glm::dvec2 matched_sum{0};
-      for (int y = static_cast<int>(centre->y - radius_px); y <= static_cast<int>(centre->y + radius_px); ++y)
-        for (int x = static_cast<int>(centre->x - radius_px); x <= static_cast<int>(centre->x + radius_px); ++x) {
-          if (glm::distance(glm::dvec2(x + 0.5, y + 0.5), *centre) > 0.7 * radius_px) continue;
-          ++inside;
-          if (close_to(picture.at(x, y), expected, 3.0f / 255)) {
-            ++matching;
-            matched_sum += glm::dvec2(x + 0.5, y + 0.5);
-          }
-        }
-      REQUIRE(inside > 20);
-      // The path line and the frame's tick cross the centre; the rest is the object, around it.
-      CHECK(matching > inside * 4 / 10);
-      REQUIRE(matching > 0);
-      CHECK(glm::distance(matched_sum / static_cast<double>(matching), *centre) < 1.5);
+      CHECK(disc_shows(picture, *centre, radius_px, expected));
     }
+  }
+}
+
+TEST_CASE("strobe image: children of a strobed object are strobed with it", "[speed][strobe][render]") {
+  ScratchDirectory scratch;
+  const render::Scene scene = render::parse_scene(R"({"frames": {"start": 1, "end": 13},
+    "image": {"width": 320, "height": 240, "samples": 4},
+    "camera": {"projection": "orthographic", "position": [0, 10, 0], "look_at": [0, 0, 0], "up": [0, 0, -1], "height": 8},
+    "lights": [{"type": "ambient", "color": [1, 1, 1]}],
+    "objects": [
+      {"name": "carrier", "shape": "sphere", "radius": 0.3, "color": [1, 0, 0],
+       "position": {"path": {"type": "catmull-rom", "points": [[-4, 0, -1], [4, 0, -1]]}}},
+      {"name": "rider", "shape": "sphere", "radius": 0.3, "color": [0, 1, 0], "parent": "carrier", "position": [0, 0, 2]}]})",
+                                                  "children.json");
+  const std::vector<ObjectSpeed> objects = measure_scene(scene);
+  REQUIRE(objects.size() == 1);
+  const std::string path = scratch.file("strobe.png");
+  render_strobe(scene, objects, 4).write(path);
+  const Picture picture(path);
+  const render::Camera camera(render::camera_pose(scene, 1), scene.image.width, scene.image.height);
+  const double radius_px = 0.3 * scene.image.height / 8.0;
+  for (const int frame : {1, 5, 9, 13}) {
+    INFO("frame " << frame);
+    const glm::dvec3 carrier = objects[0].samples[static_cast<std::size_t>(frame - 1)].position;
+    CHECK(disc_shows(picture, camera.project(carrier).value(), radius_px, {1, 0, 0}));
+    CHECK(disc_shows(picture, camera.project(carrier + glm::dvec3(0, 0, 2)).value(), radius_px, {0, 1, 0}));
   }
 }
 

@@ -55,19 +55,23 @@ Canvas render_strobe(const render::Scene& scene, const std::vector<ObjectSpeed>&
   render::ScenePrototypes prototypes = render::build_prototypes(scene);
   const double first = frames.front();
   render::FrameDescription description = render::describe_frame(scene, prototypes, first, 0);
-  // Strobed objects leave the base frame and come back once per exposure.
+  // Strobed objects, and whatever hangs from them, leave the base frame and come back once per
+  // exposure (parents come before children in the evaluation order).
   std::vector<bool> strobed(scene.objects.size(), false);
   for (const ObjectSpeed& object : objects) strobed[object.object] = true;
+  for (const std::size_t i : scene.evaluation_order)
+    if (const auto parent = scene.objects[i].parent) strobed[i] = strobed[i] || strobed[*parent];
   std::vector<render::Instance> instances;
   for (std::size_t i = 0; i < description.instances.size(); ++i)
     if (!strobed[i]) instances.push_back(description.instances[i]);
   for (const int frame : exposures) {
     const std::vector<glm::dmat4> world = render::world_transforms(scene, frame);
-    for (const ObjectSpeed& object : objects) {
-      const render::SceneObject& scene_object = scene.objects[object.object];
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+      if (!strobed[i]) continue;
+      const render::SceneObject& scene_object = scene.objects[i];
       render::Instance instance;
-      instance.prototype = prototypes.object_prototype[object.object];
-      instance.transform_open = instance.transform_close = world[object.object];
+      instance.prototype = prototypes.object_prototype[i];
+      instance.transform_open = instance.transform_close = world[i];
       instance.color = scene_object.color.evaluate(render::timing_parameter(scene, scene_object.color.timing, frame));
       instances.push_back(instance);
     }

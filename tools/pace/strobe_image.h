@@ -1,7 +1,7 @@
 #pragma once
 // The stroboscopic picture of `pace speed --strobe`: one image rendered through Embree with the
-// path objects placed at every N-th frame (one instance per exposure, like an onion skin), the
-// rest of the scene as at the first frame, and over it each path drawn with a tick at every
+// path objects (and their children) placed at every N-th frame (one instance per exposure, like
+// an onion skin), the rest of the scene as at the first frame, and over it each path drawn with a tick at every
 // frame coloured by that frame's speed against the object's mean (as Maya's motion trails and
 // Blender's motion paths do): even spacing shows as even ticks of one colour.
 
