@@ -24,7 +24,9 @@ if [ "${PACE_TEST_SANITIZERS:-${CI:-false}}" = "1" ] || [ "${PACE_TEST_SANITIZER
     -DPACE_WERROR=$werror >/dev/null
   cmake --build build-asan -j"$jobs"
   echo "== tests under sanitizers"
+  # Suppressions cover only uninstrumented third-party libraries (tests/sanitizers/*.supp).
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+    LSAN_OPTIONS=suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=0 \
     ctest --test-dir build-asan --output-on-failure -j"$jobs"
 fi
 
