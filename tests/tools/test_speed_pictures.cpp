@@ -329,4 +329,10 @@ TEST_CASE("pace gif: one subimage per frame, the frames' size and colours, the r
     CHECK(close_to(frame.at(24, 16), srgb_from_linear(frame_colour(f)), 6.0f / 255));
   }
   CHECK(run_pace(add_gif_command, "gif", {scratch.file("f.####.png"), "-o", gif, "--fps", "0"}) == exit_bad_input);
+  // A frame of another size is bad input, found while writing: no partial GIF is left.
+  render::write_image(render::make_image(20, 20), scratch.file("f.0006.png"), render::OutputMetadata{});
+  const std::string partial = scratch.file("partial.gif");
+  CHECK(run_pace(add_gif_command, "gif", {scratch.file("f.####.png"), "-o", partial}) == exit_bad_input);
+  CHECK_FALSE(std::filesystem::exists(partial));
+  CHECK(std::distance(std::filesystem::directory_iterator(scratch.file("")), {}) == 7);  // 6 frames, preview.gif
 }

@@ -8,7 +8,10 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <system_error>
 #include <vector>
+
+#include <unistd.h>
 
 #include <OpenImageIO/imageio.h>
 #include <fmt/core.h>
@@ -39,6 +42,8 @@ std::vector<unsigned char> display_pixels(const render::Image& image) {
   return pixels;
 }
 
+// Frames are read one at a time while the GIF is written to a temporary name, renamed into place
+// when complete: a bad frame (std::invalid_argument) leaves no partial GIF behind.
 void write_gif(const std::vector<SequenceFrame>& frames, const std::string& path, double fps) {
   const std::filesystem::path directory = std::filesystem::path(path).parent_path();
   if (!directory.empty()) std::filesystem::create_directories(directory);
@@ -46,22 +51,41 @@ void write_gif(const std::vector<SequenceFrame>& frames, const std::string& path
   if (!out) throw std::runtime_error(fmt::format("{}: {}", path, OIIO::geterror()));
   if (!out->supports("multiimage") || !out->supports("appendsubimage"))
     throw std::invalid_argument(fmt::format("{}: this format cannot hold an animation; use .gif", path));
-  OIIO::ImageSpec spec(frames.front().image.width, frames.front().image.height, 3, OIIO::TypeDesc::UINT8);
+  render::Image image = read_sequence_frame(frames.front());
+  const int width = image.width, height = image.height;
+  const std::filesystem::path target(path);
+  const std::string temporary =
+      (target.parent_path() / fmt::format(".{}.pace-tmp-{}", target.filename().string(), getpid())).string();
+  struct RemoveUnlessRenamed {
+    const std::string& file;
+    bool renamed = false;
+    ~RemoveUnlessRenamed() {
+      std::error_code ignored;
+      if (!renamed) std::filesystem::remove(file, ignored);
+    }
+  } cleanup{temporary};
+  OIIO::ImageSpec spec(width, height, 3, OIIO::TypeDesc::UINT8);
   // GIF delays are in hundredths of a second; the writer derives them from this rational rate.
   const std::array<int, 2> rate = {static_cast<int>(std::lround(fps * 1000)), 1000};
   spec.attribute("FramesPerSecond", OIIO::TypeRational, rate.data());
   spec.attribute("oiio:LoopCount", 0);  // loop for ever
   const std::vector<OIIO::ImageSpec> specs(frames.size(), spec);
-  if (!out->open(path, static_cast<int>(specs.size()), specs.data()))
+  if (!out->open(temporary, static_cast<int>(specs.size()), specs.data()))
     throw std::runtime_error(fmt::format("{}: {}", path, out->geterror()));
   for (std::size_t i = 0; i < frames.size(); ++i) {
-    if (i > 0 && !out->open(path, spec, OIIO::ImageOutput::AppendSubimage))
-      throw std::runtime_error(fmt::format("{}: {}", path, out->geterror()));
-    const std::vector<unsigned char> pixels = display_pixels(frames[i].image);
+    if (i > 0) {
+      image = read_sequence_frame(frames[i], width, height);
+      if (!out->open(temporary, spec, OIIO::ImageOutput::AppendSubimage))
+        throw std::runtime_error(fmt::format("{}: {}", path, out->geterror()));
+    }
+    const std::vector<unsigned char> pixels = display_pixels(image);
     if (!out->write_image(OIIO::TypeDesc::UINT8, pixels.data()))
       throw std::runtime_error(fmt::format("{}: frame {}: {}", path, frames[i].frame, out->geterror()));
   }
   if (!out->close()) throw std::runtime_error(fmt::format("{}: {}", path, out->geterror()));
+  out.reset();
+  std::filesystem::rename(temporary, target);
+  cleanup.renamed = true;
 }
 
 int run_gif(const GifOptions& options) {
@@ -69,7 +93,7 @@ int run_gif(const GifOptions& options) {
   try {
     if (!(options.fps > 0 && options.fps <= 100))
       throw std::invalid_argument(fmt::format("--fps {}: expected more than 0 and at most 100", options.fps));
-    frames = read_sequence(options.pattern, options.frames);
+    frames = list_sequence(options.pattern, options.frames);
   } catch (const std::invalid_argument& e) {
     fmt::print(stderr, "pace gif: {}\n", e.what());
     return exit_bad_input;

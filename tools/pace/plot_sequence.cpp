@@ -12,14 +12,14 @@
 
 namespace pace::cli {
 
-std::vector<SequenceFrame> read_sequence(const std::string& pattern, const std::string& frame_list) {
-  std::vector<int> frames;
+std::vector<SequenceFrame> list_sequence(const std::string& pattern, const std::string& frame_list) {
   std::optional<FramePattern> sequence;
   try {
     sequence.emplace(pattern);
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(fmt::format("{}: {}", pattern, e.what()));
   }
+  std::vector<int> frames;
   if (frame_list.empty()) {
     frames = sequence->frames_on_disk();
     if (frames.empty()) throw std::invalid_argument(fmt::format("{}: no frames found on disk", pattern));
@@ -32,24 +32,25 @@ std::vector<SequenceFrame> read_sequence(const std::string& pattern, const std::
   }
   std::vector<SequenceFrame> result;
   for (const int frame : frames) {
-    SequenceFrame entry;
-    entry.frame = frame;
-    entry.path = sequence->path_for(frame);
+    SequenceFrame entry{frame, sequence->path_for(frame)};
     if (!std::filesystem::exists(entry.path))
       throw std::invalid_argument(fmt::format("{}: frame {} does not exist", entry.path, frame));
-    try {
-      entry.image = render::read_image(entry.path);
-    } catch (const std::runtime_error& e) {
-      throw std::invalid_argument(e.what());
-    }
-    if (!result.empty() &&
-        (entry.image.width != result.front().image.width || entry.image.height != result.front().image.height))
-      throw std::invalid_argument(fmt::format("{}: frame {} is {}x{}, frame {} is {}x{}", entry.path, frame,
-                                              entry.image.width, entry.image.height, result.front().frame,
-                                              result.front().image.width, result.front().image.height));
     result.push_back(std::move(entry));
   }
   return result;
+}
+
+render::Image read_sequence_frame(const SequenceFrame& frame, int width, int height) {
+  render::Image image;
+  try {
+    image = render::read_image(frame.path);
+  } catch (const std::runtime_error& e) {
+    throw std::invalid_argument(e.what());
+  }
+  if (width > 0 && height > 0 && (image.width != width || image.height != height))
+    throw std::invalid_argument(fmt::format("{}: frame {} is {}x{}, the sequence's first frame {}x{}", frame.path,
+                                            frame.frame, image.width, image.height, width, height));
+  return image;
 }
 
 }  // namespace pace::cli
