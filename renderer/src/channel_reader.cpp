@@ -93,6 +93,14 @@ anim::Curve make_curve(const JsonValue& knots_value, std::vector<anim::Knot> kno
 
 }  // namespace
 
+void check_spacing(const JsonValue& value, const std::vector<double>& times, const char* what) {
+  const std::size_t n = times.size();
+  // Equal or decreasing times are left to anim, which names both knots.
+  if (n < 2 || times[n - 1] - times[n - 2] >= min_knot_spacing || times[n - 1] <= times[n - 2]) return;
+  value.fail(fmt::format("{} {} is {:.6g} after the one before; expected at least {:g} between them", what, n - 1,
+                         times[n - 1] - times[n - 2], min_knot_spacing));
+}
+
 std::string read_timing_name(JsonObject& object, const TimingNames& timings) {
   const auto value = object.optional("timing");
   if (!value) return {};
@@ -112,9 +120,12 @@ anim::Curve read_curve(const JsonValue& value) {
   const CurveStyle style = read_curve_style(object);
   const JsonValue knots_value = object.required("knots");
   std::vector<anim::Knot> knots;
+  std::vector<double> times;
   for (const JsonValue& knot : knots_value.elements(1)) {
     knots.push_back(read_knot(
         knot, style, [](const JsonValue& v) { return v.number(); }, [](const JsonValue& v) { return v.number(); }));
+    times.push_back(knots.back().time);
+    check_spacing(knot, times, "knot");
   }
   object.has("timing");  // read by the channel that owns the curve
   object.finish();
@@ -152,6 +163,7 @@ anim::Vec3Channel read_vec3_channel(const JsonValue& value, const TimingNames& t
   std::string timing = read_timing_name(object, timings);
   const JsonValue knots_value = object.required("knots");
   std::array<std::vector<anim::Knot>, 3> knots;
+  std::vector<double> times;
   for (const JsonValue& knot : knots_value.elements(1)) {
     for (int axis = 0; axis < 3; ++axis) {
       const auto component = [&](const JsonValue& v) {
@@ -164,6 +176,8 @@ anim::Vec3Channel read_vec3_channel(const JsonValue& value, const TimingNames& t
       };
       knots[static_cast<std::size_t>(axis)].push_back(read_knot(knot, style, component, slope));
     }
+    times.push_back(knots[0].back().time);
+    check_spacing(knot, times, "knot");
   }
   object.finish();
   return anim::Vec3Channel(anim::ScalarChannel(make_curve(knots_value, std::move(knots[0]), style)),

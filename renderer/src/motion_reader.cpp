@@ -24,8 +24,8 @@ anim::ArcLengthOptions read_arc_length(const std::optional<JsonValue>& value) {
   options.method = object.choice_or("method", {"adaptive", "chords"}, "adaptive") == "chords"
                        ? anim::ArcLengthMethod::chords
                        : anim::ArcLengthMethod::adaptive;
-  if (const auto tolerance = object.optional("tolerance")) options.relative_tolerance = tolerance->number_in(1e-14, 0.1);
-  if (const auto chords = object.optional("chords")) options.chords_per_segment = chords->integer_in(1, 100000);
+  if (const auto tolerance = object.optional("tolerance")) options.relative_tolerance = tolerance->number_in(1e-12, 0.1);
+  if (const auto chords = object.optional("chords")) options.chords_per_segment = chords->integer_in(1, 1000);
   object.finish();
   return options;
 }
@@ -61,10 +61,13 @@ anim::DistanceTiming read_distance_curve(JsonObject& timing) {
   const bool absolute = timing.choice_or("distance", {"fraction", "absolute"}, "fraction") == "absolute";
   const JsonValue knots_value = timing.required("knots");
   std::vector<anim::DistanceKnot> knots;
+  std::vector<double> times;
   for (const JsonValue& knot : knots_value.elements(1)) {
     const auto parts = knot.elements();
     if (parts.size() != 2) knot.fail("expected a knot [frame, distance]");
     knots.push_back({parts[0].number(), parts[1].number()});
+    times.push_back(knots.back().time);
+    check_spacing(knot, times, "knot");
   }
   try {
     return anim::DistanceTiming::distance_curve(
@@ -110,7 +113,10 @@ anim::Path read_path(const JsonValue& value) {
   std::vector<double> params;
   if (type != "bspline") {
     if (const auto params_value = object.optional("params")) {
-      for (const JsonValue& u : params_value->elements()) params.push_back(u.number());
+      for (const JsonValue& u : params_value->elements()) {
+        params.push_back(u.number());
+        check_spacing(u, params, "parameter");
+      }
       if (params.size() != points.size()) {
         params_value->fail(fmt::format("expected one parameter per point ({}), got {}", points.size(), params.size()));
       }

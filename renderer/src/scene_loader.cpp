@@ -21,6 +21,7 @@ namespace {
 // Larger than any hand-written or exported scene; protects against feeding pace a wrong file.
 constexpr std::uintmax_t max_scene_bytes = 64u << 20;
 constexpr int max_image_side = 16384;
+constexpr int max_hierarchy_depth = 32;
 
 void read_frames(JsonObject& root, Scene& scene) {
   if (const auto fps = root.optional("fps")) scene.fps = fps->number_in(1e-3, 1e4);
@@ -191,6 +192,15 @@ void link_parents(const JsonValue& objects_value, const std::vector<std::optiona
     for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
       mark[*it] = Mark::done;
       scene.evaluation_order.push_back(*it);
+    }
+  }
+  // Every level multiplies transforms; a bound on depth keeps them finite (with magnitudes ≤ 1e9).
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    int depth = 0;
+    for (auto p = scene.objects[i].parent; p; p = scene.objects[*p].parent) {
+      if (++depth > max_hierarchy_depth) {
+        parent_values[i]->fail(fmt::format("the chain of parents is deeper than {} levels", max_hierarchy_depth));
+      }
     }
   }
   (void)objects_value;

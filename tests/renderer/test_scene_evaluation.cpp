@@ -89,3 +89,14 @@ TEST_CASE("motion blur carries the transform at the end of the shutter", "[scene
   check_near(apply(frame.instances[0].transform_open, {0, 0, 0}), {0, 0, 0});
   check_near(apply(frame.instances[0].transform_close, {0, 0, 0}), {0.5, 0, 0});
 }
+
+TEST_CASE("an object scaled to nothing is left out of that frame, not handed to Embree", "[scene]") {
+  // The scale passes through 0 at frame 2: the transform is singular there.
+  const Scene scene = scene_with_objects(
+      R"({"name": "b", "shape": "sphere", "scale": {"knots": [[1, [1, 1, 1]], [2, [0, 0, 0]], [3, [1, 1, 1]]], "interpolation": "linear"}},
+         {"name": "c", "shape": "box"})");
+  const ScenePrototypes prototypes = build_prototypes(scene);
+  CHECK(describe_frame(scene, prototypes, 1, 0).instances.size() == 2);
+  CHECK(describe_frame(scene, prototypes, 2, 0).instances.size() == 1);
+  CHECK(describe_frame(scene, prototypes, 3, 0).instances.size() == 2);
+}
