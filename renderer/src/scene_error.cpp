@@ -17,7 +17,7 @@ std::string format_message(const std::string& file, const std::string& pointer, 
 }  // namespace
 
 SceneError::SceneError(std::string file, std::string pointer, SourceLocation where, std::string what)
-    : std::runtime_error(format_message(file, pointer, where, what)),
+    : std::invalid_argument(format_message(file, pointer, where, what)),
       file_(std::move(file)),
       pointer_(std::move(pointer)),
       where_(where),

@@ -6,13 +6,7 @@ set -euo pipefail
 pace=$1
 source_dir=$2
 scene=$source_dir/scenes/ball_parametric_top.json
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-passed=0
-failed=0
-pass() { passed=$((passed + 1)); echo "ok   $1"; }
-fail() { failed=$((failed + 1)); echo "FAIL $1"; }
-check() { local name=$1; shift; if "$@"; then pass "$name"; else fail "$name"; fi; }
+source "$(dirname "$0")/cli_test_lib.sh"
 
 # Help and version.
 check "--version prints the version" bash -c "'$pace' --version | grep -q '^pace [0-9]'"
@@ -92,5 +86,4 @@ fi
 check "without a scene the default preview renders" test -f "$work/default/p.0001.png"
 check "--stats prints its one line" grep -Eq '^stats: frames=1 pixels=14400 rays=[0-9]+ trace_s=[0-9.]+ total_s=[0-9.]+ mrays_per_s=[0-9.]+$' "$work/stats.txt"
 
-echo "$passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+finish

@@ -6,14 +6,7 @@ set -euo pipefail
 pace=$1
 source_dir=$2
 scenes=$source_dir/scenes
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-passed=0
-failed=0
-pass() { passed=$((passed + 1)); echo "ok   $1"; }
-fail() { failed=$((failed + 1)); echo "FAIL $1"; }
-check() { local name=$1; shift; if "$@"; then pass "$name"; else fail "$name"; fi; }
-exit_code() { set +e; "$@" >/dev/null 2>"$work/stderr"; local code=$?; set -e; echo $code; }
+source "$(dirname "$0")/cli_test_lib.sh"
 
 check "speed --help lists --check-uniform" bash -c "'$pace' speed --help | grep -q -- '--check-uniform'"
 
@@ -62,5 +55,4 @@ check "the sheet is 3x2 cells of 320x320" bash -c "oiiotool --info '$work/sheet.
 check "the GIF has 6 subimages" bash -c "iinfo '$work/preview.gif' | grep -q '6 subimages'"
 check "sheet of a pattern with no frames: exit 2" test "$(exit_code "$pace" sheet "$work/none.####.png" -o "$work/s.png")" -eq 2
 
-echo "$passed passed, $failed failed"
-test "$failed" -eq 0
+finish

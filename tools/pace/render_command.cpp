@@ -23,7 +23,6 @@
 #include "pace/renderer/image_output.h"
 #include "pace/renderer/renderer.h"
 #include "pace/renderer/scene.h"
-#include "pace/renderer/scene_error.h"
 #include "pace/renderer/scene_evaluator.h"
 #include "pace/renderer/scene_loader.h"
 #include "progress.h"
@@ -151,10 +150,7 @@ int run_render(const RenderOptions& options) {
     compression = parse_exr_compression(options.exr_compression);
     check_output_pattern(pattern, frames);
     prototypes = render::build_prototypes(scene);
-  } catch (const render::SceneError& e) {
-    fmt::print(stderr, "pace render: {}\n", e.what());
-    return exit_bad_input;
-  } catch (const std::invalid_argument& e) {
+  } catch (const std::invalid_argument& e) {  // render::SceneError included
     fmt::print(stderr, "pace render: {}\n", e.what());
     return exit_bad_input;
   }

@@ -78,10 +78,7 @@ int run_speed(const SpeedOptions& options) {
   Measured measured;
   try {
     measured = measure(options, scene_file);
-  } catch (const render::SceneError& e) {
-    fmt::print(stderr, "pace speed: {}\n", e.what());
-    return exit_bad_input;
-  } catch (const std::invalid_argument& e) {
+  } catch (const std::invalid_argument& e) {  // render::SceneError included
     fmt::print(stderr, "pace speed: {}\n", e.what());
     return exit_bad_input;
   }

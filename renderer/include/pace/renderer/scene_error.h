@@ -12,7 +12,8 @@ struct SourceLocation {
   int column = 0;  // 1-based, in bytes
 };
 
-class SceneError : public std::runtime_error {
+// Bad input, so a std::invalid_argument: callers that turn bad input into exit code 2 need one catch.
+class SceneError : public std::invalid_argument {
  public:
   // Message: "<file>:<line>:<column>: <pointer>: <what>" (line:column and pointer left out when unknown).
   SceneError(std::string file, std::string pointer, SourceLocation where, std::string what);
