@@ -44,6 +44,8 @@ double limited_slope(double speed, double secant_slope) noexcept {
 // inverse built on its ends predicts the midpoint's u to within the inverse tolerance (in s).
 class AdaptiveSegmentMeasurer {
 public:
+    static constexpr std::size_t max_pieces_per_segment = std::size_t{1} << 16;
+
     AdaptiveSegmentMeasurer(const std::function<glm::dvec3(double)>& derivative, int max_depth,
                             ArcLengthTable::SegmentNodes& out)
         : derivative_(derivative), max_depth_(max_depth), out_(out) {}
@@ -102,7 +104,10 @@ private:
         }
         const bool accurate =
             quadrature_error <= quadrature_tolerance_ * (b - a) / width_ && inverse_error <= inverse_tolerance_;
-        const bool can_split = depth < max_depth_ && middle > a && middle < b;
+        // Work is bounded: a segment whose pieces never meet the tolerances (rounding at huge
+        // coordinates, say) stops splitting at max_pieces instead of running to 2^max_depth.
+        const bool can_split =
+            depth < max_depth_ && middle > a && middle < b && out_.length.size() < max_pieces_per_segment;
         if ((accurate && depth >= 1) || !can_split) {
             out_.length.push_back(out_.length.back() + fine);
             out_.parameter.push_back(b);

@@ -16,15 +16,15 @@ namespace {
 
 using detail::knot_label;
 using detail::number_text;
-using detail::require_finite;
+using detail::require_representable;
 using detail::require_known;
 
 void validate_knot(std::span<const Knot> knots, std::size_t i) {
   const Knot& k = knots[i];
-  require_finite(i, "time", k.time);
-  require_finite(i, "value", k.value);
-  require_finite(i, "in_slope", k.in_slope);
-  require_finite(i, "out_slope", k.out_slope);
+  require_representable(i, "time", k.time);
+  require_representable(i, "value", k.value);
+  require_representable(i, "in_slope", k.in_slope);
+  require_representable(i, "out_slope", k.out_slope);
   require_known(i, k.rule);
   require_known(i, k.interpolation);
   if (k.rule == SlopeRule::user && !k.broken && k.in_slope != k.out_slope)
@@ -35,6 +35,7 @@ void validate_knot(std::span<const Knot> knots, std::size_t i) {
     throw std::invalid_argument(knot_label(i) + ": time " + number_text(k.time) +
                                 " is not after " + knot_label(i - 1) + "'s time " +
                                 number_text(knots[i - 1].time));
+  if (i > 0) detail::require_spacing(i, knots[i - 1].time, k.time);
 }
 
 // Saturates instead of overflowing, for linear extrapolation far outside the curve.

@@ -15,7 +15,7 @@ namespace {
 
 using detail::knot_label;
 using detail::number_text;
-using detail::require_finite;
+using detail::require_representable;
 using detail::require_known;
 
 // The data that determines one segment's shape; equal data, equal shape.
@@ -77,13 +77,13 @@ SegmentRange Curve::edit_knot(std::size_t knot, Edit&& edit) {
 
 SegmentRange Curve::set_value(std::size_t knot, double value) {
   check_knot_index(knot);
-  require_finite(knot, "value", value);
+  require_representable(knot, "value", value);
   return edit_knot(knot, [&](Knot& k) { k.value = value; });
 }
 
 SegmentRange Curve::set_in_slope(std::size_t knot, double slope) {
   check_knot_index(knot);
-  require_finite(knot, "in_slope", slope);
+  require_representable(knot, "in_slope", slope);
   return edit_knot(knot, [&](Knot& k) {
     k.rule = SlopeRule::user;
     k.in_slope = slope;
@@ -93,7 +93,7 @@ SegmentRange Curve::set_in_slope(std::size_t knot, double slope) {
 
 SegmentRange Curve::set_out_slope(std::size_t knot, double slope) {
   check_knot_index(knot);
-  require_finite(knot, "out_slope", slope);
+  require_representable(knot, "out_slope", slope);
   return edit_knot(knot, [&](Knot& k) {
     k.rule = SlopeRule::user;
     k.out_slope = slope;
@@ -103,8 +103,8 @@ SegmentRange Curve::set_out_slope(std::size_t knot, double slope) {
 
 SegmentRange Curve::set_slopes(std::size_t knot, double in_slope, double out_slope) {
   check_knot_index(knot);
-  require_finite(knot, "in_slope", in_slope);
-  require_finite(knot, "out_slope", out_slope);
+  require_representable(knot, "in_slope", in_slope);
+  require_representable(knot, "out_slope", out_slope);
   return edit_knot(knot, [&](Knot& k) {
     k.rule = SlopeRule::user;
     k.in_slope = in_slope;
@@ -115,7 +115,7 @@ SegmentRange Curve::set_slopes(std::size_t knot, double in_slope, double out_slo
 
 SegmentRange Curve::set_slope(std::size_t knot, double slope) {
   check_knot_index(knot);
-  require_finite(knot, "slope", slope);
+  require_representable(knot, "slope", slope);
   return edit_knot(knot, [&](Knot& k) {
     k.rule = SlopeRule::user;
     k.in_slope = slope;
@@ -171,6 +171,8 @@ std::size_t Curve::insert_knot(double t) {
   if (times_[segment] == t)
     throw std::invalid_argument("insert_knot: " + knot_label(segment) + " is already at time " +
                                 number_text(t));
+  detail::require_spacing(segment + 1, times_[segment], t);
+  detail::require_spacing(segment + 2, t, times_[segment + 1]);
   Knot& a = knots_[segment];
   Knot& b = knots_[segment + 1];
   const CurveSample split = evaluate_segment(segment, t);
@@ -205,7 +207,7 @@ SegmentRange Curve::remove_knot(std::size_t knot) {
 
 std::size_t Curve::move_knot(std::size_t knot, double new_time) {
   check_knot_index(knot);
-  require_finite(knot, "new time", new_time);
+  require_representable(knot, "new time", new_time);
   if (knot > 0 && !(new_time > times_[knot - 1]))
     throw std::invalid_argument(knot_label(knot) + ": new time " + number_text(new_time) +
                                 " is not after " + knot_label(knot - 1) + "'s time " +
@@ -214,6 +216,8 @@ std::size_t Curve::move_knot(std::size_t knot, double new_time) {
     throw std::invalid_argument(knot_label(knot) + ": new time " + number_text(new_time) +
                                 " is not before " + knot_label(knot + 1) + "'s time " +
                                 number_text(times_[knot + 1]));
+  if (knot > 0) detail::require_spacing(knot, times_[knot - 1], new_time);
+  if (knot + 1 < knots_.size()) detail::require_spacing(knot + 1, new_time, times_[knot + 1]);
   edit_knot(knot, [&](Knot& k) { k.time = new_time; });
   return knot;
 }

@@ -261,3 +261,21 @@ TEST_CASE("segment_at finds the segment owning a time", "[curve]") {
   } table[] = {{-1.0, 0}, {0.0, 0}, {0.99, 0}, {1.0, 1}, {3.25, 2}, {3.5, 3}, {7.0, 3}, {8.0, 3}};
   for (const auto& row : table) CHECK(curve.segment_at(row.t) == row.segment);
 }
+
+TEST_CASE("curves reject numbers whose slopes could overflow, and stay finite at the limits", "[curve][errors]") {
+  using pace::anim::Curve;
+  using pace::anim::Knot;
+  // Beyond ±1e100, or knots closer than 1e-50: rejected, naming the knot.
+  CHECK_THROWS_WITH(Curve({Knot{0, 0}, Knot{1, 1e300}}), Catch::Contains("knot 1: value"));
+  CHECK_THROWS_WITH(Curve({Knot{0, 0}, Knot{1e-320, 1}}), Catch::Contains("knot 1: time"));
+  CHECK_THROWS_WITH(Curve({Knot{0, 0}, Knot{1e-60, 1}}), Catch::Contains("less than 1e-50"));
+  // At the limits every value, slope and second derivative is finite.
+  const Curve steep({Knot{0, -1e100}, Knot{1e-50, 1e100}, Knot{1, -1e100}});
+  for (const double t : {-1.0, 0.0, 0.5e-50, 1e-50, 0.5, 1.0, 2.0}) {
+    INFO("t = " << t);
+    const auto sample = steep.evaluate(t);
+    CHECK(std::isfinite(sample.value));
+    CHECK(std::isfinite(sample.slope));
+    CHECK(std::isfinite(steep.second_derivative(t)));
+  }
+}

@@ -82,15 +82,6 @@ void check_curve_invariants(const anim::Curve& curve) {
   }
 }
 
-// Known class (reported, owner to decide): knots closer than ~1e-154 overflow 1 / h or 1 / h^2 in
-// the Hermite evaluation and give NaN. Exempt from the NaN checks unless PACE_FUZZ_KNOWN_ISSUES.
-constexpr double tiny_spacing = 1e-150;
-bool has_tiny_spacing(const std::vector<double>& increasing) {
-  if (FuzzInput::known_issues()) return false;
-  for (std::size_t i = 0; i + 1 < increasing.size(); ++i)
-    if (increasing[i + 1] - increasing[i] < tiny_spacing) return true;
-  return false;
-}
 
 std::vector<double> knot_times(const anim::Curve& curve) {
   std::vector<double> times;
@@ -99,7 +90,6 @@ std::vector<double> knot_times(const anim::Curve& curve) {
 }
 
 void check_curve_evaluation(FuzzInput& in, const anim::Curve& curve) {
-  if (has_tiny_spacing(knot_times(curve))) return;
   std::vector<double> times = probe_times(in, knot_times(curve));
   for (double t : times) {
     if (dump) std::fprintf(stderr, "  evaluate at t=%.17g\n", t);
@@ -261,7 +251,6 @@ std::vector<double> boundaries(const anim::Path& path);
 
 void check_path_evaluation(FuzzInput& in, const anim::Path& path) {
   if (path.segment_count() == 0 || !(path.u_begin() < path.u_end())) fail("a path with no parameter range");
-  if (has_tiny_spacing(boundaries(path))) return;
   for (double u : path_probe_parameters(in, path)) {
     require_not_nan(path.position(u), "Path::position is NaN");
     require_not_nan(path.derivative(u), "Path::derivative is NaN");
@@ -295,10 +284,10 @@ anim::ArcLengthOptions arc_length_options(FuzzInput& in) {
   options.max_subdivision_depth = depth_kind == 0 ? in.integer(-1, 61) : depth_kind < 4 ? in.integer(1, 24) : 40;
   const bool attainable = options.relative_tolerance >= 1e-14 && options.inverse_relative_tolerance >= 1e-14;
   if (!attainable && options.max_subdivision_depth > 16) options.max_subdivision_depth = 16;
-  // Known class (reported): tolerances near 1e-14 on a path with very uneven params (a 1e-6 gap)
-  // take ~2M nodes and seconds per path even in Release. Kept shallow unless PACE_FUZZ_KNOWN_ISSUES.
+  // Tolerances near 1e-14 on a path with very uneven params (a 1e-6 gap) take ~2M nodes and
+  // seconds per path: correct but slow, so kept shallow here (scene files allow ≥ 1e-12 only).
   const double tightest = std::min(options.relative_tolerance, options.inverse_relative_tolerance);
-  if (!FuzzInput::known_issues() && tightest < 1e-11 && options.max_subdivision_depth > 16)
+  if (tightest < 1e-11 && options.max_subdivision_depth > 16)
     options.max_subdivision_depth = 16;
   if (dump)
     std::fprintf(stderr, "arc length method=%d chords=%d tolerance=%g inverse_tolerance=%g depth=%d\n",
@@ -349,7 +338,6 @@ void fuzz_path_and_arc_length(FuzzInput& in) {
   } catch (const std::invalid_argument&) {
     return;
   }
-  if (has_tiny_spacing(boundaries(*path))) return;
   check_path_evaluation(in, *path);
   std::optional<anim::ArcLengthTable> table;
   try {
@@ -416,7 +404,6 @@ void check_distance_timing(FuzzInput& in, const anim::DistanceTiming& timing, do
   const anim::FrameInterval frames = timing.frames();
   std::vector<double> times = probe_times(in, {frames.start, frames.end});
   if (const anim::Curve* curve = timing.distance_curve()) {
-    if (has_tiny_spacing(knot_times(*curve))) return;
     for (const anim::Knot& k : curve->knots()) times.push_back(k.time);
     for (std::size_t i = 0; i + 1 < curve->size(); ++i)
       for (int j = 1; j < 8; ++j) times.push_back(std::lerp(curve->knots()[i].time, curve->knots()[i + 1].time, j / 8.0));

@@ -21,24 +21,13 @@ class FuzzInput {
 
   bool empty() { return provider_.remaining_bytes() == 0; }
 
-  // Known failure classes (see docs in run_fuzzers.sh and the reliability report) that would
-  // otherwise hide every other finding: finite numbers near DBL_MAX, where Hermite and quadrature
-  // formulas overflow, and knot spacings below ~1e-154, where 1 / h or 1 / h^2 overflows.
-  // PACE_FUZZ_KNOWN_ISSUES=1 lets them through; by default magnitudes are clamped to 1e100 and
-  // steps kept above 1e-150.
-  static bool known_issues() {
-    static const bool enabled = std::getenv("PACE_FUZZ_KNOWN_ISSUES") != nullptr;
-    return enabled;
-  }
-  static double max_magnitude() { return known_issues() ? std::numeric_limits<double>::max() : 1e100; }
-
   // Any double, weighted towards the values that break numerical code.
   double number() {
     const auto kind = provider_.ConsumeIntegralInRange<int>(0, 15);
     switch (kind) {
-      case 0: return capped(std::bit_cast<double>(provider_.ConsumeIntegral<std::uint64_t>()));
-      case 1: return capped(special());
-      case 2: return capped(provider_.ConsumeFloatingPoint<double>());  // anywhere in ±DBL_MAX
+      case 0: return std::bit_cast<double>(provider_.ConsumeIntegral<std::uint64_t>());
+      case 1: return special();
+      case 2: return provider_.ConsumeFloatingPoint<double>();  // anywhere in ±DBL_MAX
       case 3: return provider_.ConsumeFloatingPointInRange<double>(-1e-6, 1e-6);
       default: return ordinary();
     }
@@ -54,10 +43,10 @@ class FuzzInput {
   double step() {
     switch (provider_.ConsumeIntegralInRange<int>(0, 9)) {
       case 0: return number();
-      case 1: return (known_issues() ? std::numeric_limits<double>::denorm_min() : 1e-150) *
+      case 1: return std::numeric_limits<double>::denorm_min() *
                      provider_.ConsumeIntegralInRange<int>(1, 8);
       case 2: return provider_.ConsumeFloatingPointInRange<double>(1e-12, 1e-6);
-      case 3: return capped(provider_.ConsumeFloatingPointInRange<double>(1e6, 1e300));
+      case 3: return provider_.ConsumeFloatingPointInRange<double>(1e6, 1e300);
       default: return provider_.ConsumeIntegralInRange<int>(1, 16) * 0.5;
     }
   }
@@ -95,10 +84,6 @@ class FuzzInput {
   }
 
  private:
-  static double capped(double x) {
-    if (std::isfinite(x) && std::abs(x) > max_magnitude()) return std::copysign(max_magnitude(), x);
-    return x;
-  }
 
   FuzzedDataProvider provider_;
 };

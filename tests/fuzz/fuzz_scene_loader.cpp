@@ -23,38 +23,6 @@ namespace {
 
 namespace render = pace::render;
 
-// Known failure classes, reported to the owners (see the reliability report), that the loader
-// accepts today: numbers beyond ~1e100 overflow when curves, scales and parents compose them (NaN /
-// inf transforms, inf box vertices); knot spacings below ~1e-150 overflow 1 / h; an arc-length
-// tolerance near 1e-14 on a path with uneven params takes minutes under ASan. Inputs in a known
-// class are still parsed and evaluated (so memory errors and crashes in them count), only the
-// finiteness verdict is skipped, or for the slow tolerance the input is not run. Set
-// PACE_FUZZ_KNOWN_ISSUES=1 to judge them too.
-struct KnownClasses {
-  bool extreme_numbers = false;
-  bool tight_arc_length_tolerance = false;
-};
-
-void classify(const nlohmann::json& value, const std::string& key, KnownClasses& known) {
-  if (value.is_number()) {
-    const double x = std::abs(value.get<double>());
-    if (x > 1e100 || (x > 0 && x < 1e-100)) known.extreme_numbers = true;
-    if (key == "tolerance" && x < 1e-11) known.tight_arc_length_tolerance = true;
-  } else if (value.is_object()) {
-    for (const auto& [child_key, child] : value.items()) classify(child, child_key, known);
-  } else if (value.is_array()) {
-    for (const auto& child : value) classify(child, key, known);
-  }
-}
-
-KnownClasses known_classes(const std::string& text) {
-  KnownClasses known;
-  if (std::getenv("PACE_FUZZ_KNOWN_ISSUES")) return known;
-  const nlohmann::json document = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
-  if (!document.is_discarded()) classify(document, "", known);
-  return known;
-}
-
 [[noreturn]] void fail(const std::string& what, double frame) {
   std::fprintf(stderr, "fuzz property violated: %s at frame %.17g\n", what.c_str(), frame);
   std::abort();
@@ -107,12 +75,11 @@ void check_frame(const render::FrameDescription& frame, double t) {
   }
 }
 
-void evaluate_scene(const render::Scene& scene, bool judge_finiteness) {
+void evaluate_scene(const render::Scene& scene) {
   const std::vector<double> frames = probe_frames(scene);
   for (double t : frames) {
     const std::vector<glm::dmat4> world = render::world_transforms(scene, t);
     if (world.size() != scene.objects.size()) fail("world_transforms returned the wrong count", t);
-    if (!judge_finiteness) continue;
     for (std::size_t i = 0; i < world.size(); ++i)
       require_finite(world[i], "object " + std::to_string(i) + " world transform", t);
     const render::CameraPose camera = render::camera_pose(scene, t);
@@ -122,10 +89,6 @@ void evaluate_scene(const render::Scene& scene, bool judge_finiteness) {
   // Meshes would be read from disk: the geometry is fuzzed only for the built-in shapes.
   if (has_mesh(scene)) return;
   const render::ScenePrototypes prototypes = render::build_prototypes(scene);
-  if (!judge_finiteness) {
-    for (double t : frames) (void)render::describe_frame(scene, prototypes, t, scene.shutter);
-    return;
-  }
   for (const render::Prototype& prototype : prototypes.prototypes)
     for (const glm::vec3& p : prototype.mesh.positions)
       if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) fail("a shape vertex is not finite", 0);
@@ -136,8 +99,6 @@ void evaluate_scene(const render::Scene& scene, bool judge_finiteness) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
-  const KnownClasses known = known_classes(text);
-  if (known.tight_arc_length_tolerance) return 0;
   render::Scene scene;
   try {
     scene = render::parse_scene(text, "fuzz.json");
@@ -147,6 +108,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     return 0;
   }
   if (std::getenv("PACE_FUZZ_DUMP")) std::fprintf(stderr, "loaded: %zu objects\n", scene.objects.size());
-  evaluate_scene(scene, !known.extreme_numbers);
+  evaluate_scene(scene);
   return 0;
 }

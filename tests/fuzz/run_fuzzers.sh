@@ -10,8 +10,6 @@
 #                         so that coverage accumulates)
 #   PACE_FUZZ_TARGETS     which fuzzers (default "fuzz_curves fuzz_scene_loader")
 #   PACE_FUZZ_JOBS        build parallelism (default: nproc)
-#   PACE_FUZZ_KNOWN_ISSUES=1  also explore the known, reported failure classes (fuzz_input.h),
-#                             which then fail the run
 # A failing input is left as <work dir>/<fuzzer>/crash-* (or timeout-*, leak-*, oom-*); replay it
 # with `<build dir>/tests/fuzz/<fuzzer> <file>` (PACE_FUZZ_DUMP=1 prints what fuzz_curves decoded).
 set -euo pipefail

@@ -40,7 +40,8 @@ struct ArcLengthOptions {
     // where table nodes go (the Hermite inverse error shrinks as the 4th power of the spacing).
     // Checked by an estimate at each interval's middle: measured errors stay within ~1.3x of it.
     double inverse_relative_tolerance = 1e-9;
-    int max_subdivision_depth = 40;   // adaptive: bisection levels per segment, caps work at cusps
+    int max_subdivision_depth = 40;   // adaptive: bisection levels per segment, caps work at cusps;
+                                      // work is also capped at 65,536 node intervals per segment
     // One Newton step on the curve itself after each table lookup (6 more derivative evaluations);
     // the table cannot do it alone, so PositionMotion applies it (see polish_parameter).
     bool newton_polish = false;
