@@ -13,28 +13,9 @@
 
 #include <OpenImageIO/imagebuf.h>
 
+#include "scratch_directory.h"
+
 namespace pace::cli::test {
-
-// A fresh directory under the system temp dir, removed with everything in it on destruction.
-class ScratchDirectory {
- public:
-  ScratchDirectory() {
-    std::string name = (std::filesystem::temp_directory_path() / "pace-compare-XXXXXX").string();
-    if (!mkdtemp(name.data())) throw std::runtime_error("mkdtemp failed for " + name);
-    path_ = name;
-  }
-  ~ScratchDirectory() {
-    std::error_code ignored;
-    std::filesystem::remove_all(path_, ignored);
-  }
-  ScratchDirectory(const ScratchDirectory&) = delete;
-  ScratchDirectory& operator=(const ScratchDirectory&) = delete;
-
-  std::string file(const std::string& name) const { return (path_ / name).string(); }
-
- private:
-  std::filesystem::path path_;
-};
 
 // Channel value at (x, y, channel), in [0, 1] for PNG.
 using PixelFunction = std::function<float(int x, int y, int channel)>;

@@ -22,6 +22,7 @@
 #include "pace/renderer/scene_evaluator.h"
 #include "pace/renderer/scene_loader.h"
 #include "plot_speed.h"
+#include "scratch_directory.h"
 #include "speed_samples.h"
 #include "strobe_image.h"
 
@@ -32,25 +33,7 @@ namespace {
 
 const std::string scenes_dir = PACE_SOURCE_DIR "/scenes/";
 
-// A fresh directory under the system temp dir, removed with everything in it on destruction.
-class ScratchDirectory {
- public:
-  ScratchDirectory() {
-    std::string name = (std::filesystem::temp_directory_path() / "pace-speed-XXXXXX").string();
-    if (!mkdtemp(name.data())) throw std::runtime_error("mkdtemp failed for " + name);
-    path_ = name;
-  }
-  ~ScratchDirectory() {
-    std::error_code ignored;
-    std::filesystem::remove_all(path_, ignored);
-  }
-  ScratchDirectory(const ScratchDirectory&) = delete;
-  ScratchDirectory& operator=(const ScratchDirectory&) = delete;
-  std::string file(const std::string& name) const { return (path_ / name).string(); }
-
- private:
-  std::filesystem::path path_;
-};
+using test::ScratchDirectory;
 
 using Register = void (*)(CLI::App&, CommandAction&);
 
