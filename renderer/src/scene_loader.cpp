@@ -152,8 +152,7 @@ ShapeSpec read_shape(JsonObject& object, const fs::path& scene_directory) {
 }
 
 // Parents by name, checked once every object is known; rejects unknown names and cycles.
-void link_parents(const JsonValue& objects_value, const std::vector<std::optional<JsonValue>>& parent_values,
-                  Scene& scene) {
+void link_parents(const std::vector<std::optional<JsonValue>>& parent_values, Scene& scene) {
   std::map<std::string, std::size_t> index_by_name;
   for (std::size_t i = 0; i < scene.objects.size(); ++i) index_by_name[scene.objects[i].name] = i;
   std::vector<std::string> names;
@@ -203,7 +202,6 @@ void link_parents(const JsonValue& objects_value, const std::vector<std::optiona
       }
     }
   }
-  (void)objects_value;
 }
 
 void read_objects(JsonObject& root, Scene& scene, const MotionContext& context, const fs::path& scene_directory) {
@@ -244,7 +242,7 @@ void read_objects(JsonObject& root, Scene& scene, const MotionContext& context, 
     object.finish();
     scene.objects.push_back(std::move(result));
   }
-  link_parents(objects, parents, scene);
+  link_parents(parents, scene);
 }
 
 // A moving camera must be usable at every frame of the range: never at its own look_at point,
