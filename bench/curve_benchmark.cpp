@@ -51,8 +51,7 @@ void single_cubic_segment_from_memory(benchmark::State& state) {
   const double step = 1.0 / 8.0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(segment);  // may have changed: reload it
-    const HermiteSample h =
-        hermite(t, segment.t0, segment.t1, segment.p0, segment.m0, segment.p1, segment.m1);
+    const HermiteSample h = hermite(t, segment.t0, segment.t1, segment.p0, segment.m0, segment.p1, segment.m1);
     benchmark::DoNotOptimize(h.value);
     benchmark::DoNotOptimize(h.first);
     t += step;
@@ -80,8 +79,7 @@ void curve_random_times(benchmark::State& state) {
 // Increasing times sweeping the whole curve, state.range(1) samples per segment on average.
 void curve_increasing_times(benchmark::State& state) {
   const Curve curve = random_curve(static_cast<std::size_t>(state.range(0)));
-  const double mean_segment = (curve.end_time() - curve.start_time()) /
-                              static_cast<double>(curve.segment_count());
+  const double mean_segment = (curve.end_time() - curve.start_time()) / static_cast<double>(curve.segment_count());
   const double step = mean_segment / static_cast<double>(state.range(1));
   CurveCursor cursor;
   double t = curve.start_time();

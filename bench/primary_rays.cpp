@@ -32,8 +32,8 @@ struct Options {
   glm::dvec3 look_at{0, 0, 0};
   glm::dvec3 up{0, 1, 0};
   double fov = 40;
-  int skip = 2;    // frames rendered before timing, like viewer --benchmark's first number
-  int frames = 10; // timed frames
+  int skip = 2;       // frames rendered before timing, like viewer --benchmark's first number
+  int frames = 10;    // timed frames
   std::string image;  // --write: also save one frame here, to check the view matches viewer's
 };
 

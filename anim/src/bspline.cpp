@@ -23,8 +23,8 @@ double clamped_knot(std::size_t j, std::size_t count) noexcept {
 // `shift` (derivative splines drop leading knots): knot j of this spline is u_{j + shift}. `span`
 // is the index k of this spline's knot vector with knot_k <= u < knot_{k+1}; control values
 // c[k - p .. k] are used. Any u is allowed: outside the span it extends the span's polynomial.
-double de_boor(std::size_t p, std::size_t shift, std::span<const double> c, std::size_t span,
-               double u, std::size_t count) noexcept {
+double de_boor(std::size_t p, std::size_t shift, std::span<const double> c, std::size_t span, double u,
+               std::size_t count) noexcept {
   std::array<double, degree + 1> d{};
   for (std::size_t i = 0; i <= p; ++i) d[i] = c[span - p + i];
   const auto knot = [&](std::size_t j) noexcept { return clamped_knot(j + shift, count); };
@@ -47,15 +47,14 @@ BSpline::BSpline(std::vector<double> control_values) : control_(std::move(contro
                                 std::to_string(control_.size()));
   for (std::size_t i = 0; i < control_.size(); ++i)
     if (!std::isfinite(control_[i]))
-      throw std::invalid_argument("control value " + std::to_string(i) + ": " +
-                                  detail::number_text(control_[i]) + " is not finite");
+      throw std::invalid_argument("control value " + std::to_string(i) + ": " + detail::number_text(control_[i]) +
+                                  " is not finite");
   first_.resize(control_.size() - 1);
   second_.resize(control_.size() - 2);
   update_derivative_controls(0, control_.size() - 1);
 }
 
-void BSpline::update_derivative_controls(std::size_t first_changed,
-                                         std::size_t last_changed) noexcept {
+void BSpline::update_derivative_controls(std::size_t first_changed, std::size_t last_changed) noexcept {
   const std::size_t n = control_.size();
   // Q_i uses P_i and P_{i+1}; R_i uses Q_i and Q_{i+1}.
   const std::size_t q_lo = first_changed > 0 ? first_changed - 1 : 0;
@@ -81,7 +80,7 @@ BSplineSample BSpline::evaluate_segment(std::size_t segment, double u) const noe
   const std::size_t span = segment + degree;  // u_span <= u < u_{span+1} in the cubic's knots
   // The derivative splines' knot vectors drop one (and two) leading knots, so the same interval
   // is span - 1 (and span - 2) in their numbering.
-  return {de_boor(3, 0, control_, span, u, n),  //
+  return {de_boor(3, 0, control_, span, u, n),    //
           de_boor(2, 1, first_, span - 1, u, n),  //
           de_boor(1, 2, second_, span - 2, u, n)};
 }
@@ -92,8 +91,7 @@ BSplineSample BSpline::evaluate(double u) const noexcept {
   return evaluate_segment(segment_at(u), u);
 }
 
-SegmentRange BSpline::segments_influenced_by(std::size_t control,
-                                             std::size_t control_count) noexcept {
+SegmentRange BSpline::segments_influenced_by(std::size_t control, std::size_t control_count) noexcept {
   // Basis function N_i is non-zero on [u_i, u_{i+4}): spans i .. i + 3, segments i - 3 .. i.
   if (control >= control_count || control_count < degree + 1) return SegmentRange::none();
   const std::size_t first = control >= degree ? control - degree : 0;
@@ -103,12 +101,11 @@ SegmentRange BSpline::segments_influenced_by(std::size_t control,
 
 SegmentRange BSpline::set_control_value(std::size_t i, double value) {
   if (i >= control_.size())
-    throw std::invalid_argument("control value " + std::to_string(i) +
-                                " does not exist: the spline has " +
+    throw std::invalid_argument("control value " + std::to_string(i) + " does not exist: the spline has " +
                                 std::to_string(control_.size()));
   if (!std::isfinite(value))
-    throw std::invalid_argument("control value " + std::to_string(i) + ": " +
-                                detail::number_text(value) + " is not finite");
+    throw std::invalid_argument("control value " + std::to_string(i) + ": " + detail::number_text(value) +
+                                " is not finite");
   control_[i] = value;
   update_derivative_controls(i, i);
   return segments_influenced_by(i, control_.size());

@@ -10,8 +10,7 @@ namespace pace::anim {
 ScalarChannel::ScalarChannel(double constant, std::string timing_name)
     : timing(std::move(timing_name)), source_(constant) {
   if (!std::isfinite(constant))
-    throw std::invalid_argument("channel constant " + detail::number_text(constant) +
-                                " is not finite");
+    throw std::invalid_argument("channel constant " + detail::number_text(constant) + " is not finite");
 }
 
 ScalarChannel::ScalarChannel(Curve curve, std::string timing_name)

@@ -16,8 +16,8 @@ namespace {
 
 using detail::knot_label;
 using detail::number_text;
-using detail::require_representable;
 using detail::require_known;
+using detail::require_representable;
 
 void validate_knot(std::span<const Knot> knots, std::size_t i) {
   const Knot& k = knots[i];
@@ -28,13 +28,11 @@ void validate_knot(std::span<const Knot> knots, std::size_t i) {
   require_known(i, k.rule);
   require_known(i, k.interpolation);
   if (k.rule == SlopeRule::user && !k.broken && k.in_slope != k.out_slope)
-    throw std::invalid_argument(knot_label(i) + ": in_slope " + number_text(k.in_slope) +
-                                " differs from out_slope " + number_text(k.out_slope) +
-                                " but the knot is not broken");
+    throw std::invalid_argument(knot_label(i) + ": in_slope " + number_text(k.in_slope) + " differs from out_slope " +
+                                number_text(k.out_slope) + " but the knot is not broken");
   if (i > 0 && !(k.time > knots[i - 1].time))
-    throw std::invalid_argument(knot_label(i) + ": time " + number_text(k.time) +
-                                " is not after " + knot_label(i - 1) + "'s time " +
-                                number_text(knots[i - 1].time));
+    throw std::invalid_argument(knot_label(i) + ": time " + number_text(k.time) + " is not after " + knot_label(i - 1) +
+                                "'s time " + number_text(knots[i - 1].time));
   if (i > 0) detail::require_spacing(i, knots[i - 1].time, k.time);
 }
 
@@ -57,8 +55,8 @@ Curve::Curve(std::vector<Knot> knots, Extrapolation before, Extrapolation after)
   for (const Knot& k : knots_) times_.push_back(k.time);
 }
 
-Curve Curve::from_values(std::span<const double> times, std::span<const double> values,
-                         SlopeRule rule, Interpolation interpolation) {
+Curve Curve::from_values(std::span<const double> times, std::span<const double> values, SlopeRule rule,
+                         Interpolation interpolation) {
   if (times.size() != values.size())
     throw std::invalid_argument("from_values: " + std::to_string(times.size()) + " times but " +
                                 std::to_string(values.size()) + " values");
@@ -135,9 +133,7 @@ CurveSample Curve::evaluate_moving_cursor(double t, CurveCursor& cursor) const n
   const std::size_t n = knots_.size();
   if (n == 1) return {knots_.front().value, 0.0};
   // t is inside [start, end]; segment i owns [t_i, t_{i+1}), the last one its end too.
-  const auto owns = [&](std::size_t i) noexcept {
-    return times_[i] <= t && (t < times_[i + 1] || i + 2 == n);
-  };
+  const auto owns = [&](std::size_t i) noexcept { return times_[i] <= t && (t < times_[i + 1] || i + 2 == n); };
   std::size_t i = cursor.segment;
   if (!(i + 1 < n && owns(i))) {
     if (i + 2 < n && owns(i + 1))

@@ -15,8 +15,8 @@ namespace {
 
 using detail::knot_label;
 using detail::number_text;
-using detail::require_representable;
 using detail::require_known;
+using detail::require_representable;
 
 // The data that determines one segment's shape; equal data, equal shape.
 bool same_shape(const Knot& a0, const Knot& a1, const Knot& b0, const Knot& b1) noexcept {
@@ -40,8 +40,8 @@ SegmentRange clamp_range(std::ptrdiff_t lo, std::ptrdiff_t hi, std::size_t segme
 
 void Curve::check_knot_index(std::size_t knot) const {
   if (knot >= knots_.size())
-    throw std::invalid_argument(knot_label(knot) + " does not exist: the curve has " +
-                                std::to_string(knots_.size()) + " knots");
+    throw std::invalid_argument(knot_label(knot) + " does not exist: the curve has " + std::to_string(knots_.size()) +
+                                " knots");
 }
 
 void Curve::reapply_rules_around(std::size_t knot) noexcept {
@@ -150,9 +150,7 @@ SegmentRange Curve::unify_slopes(std::size_t knot) {
   const bool first = knot == 0;
   const bool last = knot + 1 == knots_.size();
   return edit_knot(knot, [&](Knot& k) {
-    const double slope = first && !last   ? k.out_slope
-                         : last && !first ? k.in_slope
-                                          : 0.5 * (k.in_slope + k.out_slope);
+    const double slope = first && !last ? k.out_slope : last && !first ? k.in_slope : 0.5 * (k.in_slope + k.out_slope);
     k.rule = SlopeRule::user;
     k.in_slope = slope;
     k.out_slope = slope;
@@ -161,16 +159,13 @@ SegmentRange Curve::unify_slopes(std::size_t knot) {
 }
 
 std::size_t Curve::insert_knot(double t) {
-  if (!std::isfinite(t))
-    throw std::invalid_argument("insert_knot: time " + number_text(t) + " is not finite");
+  if (!std::isfinite(t)) throw std::invalid_argument("insert_knot: time " + number_text(t) + " is not finite");
   if (!(t > start_time() && t < end_time()))
-    throw std::invalid_argument("insert_knot: time " + number_text(t) +
-                                " is not strictly inside the curve's times [" +
+    throw std::invalid_argument("insert_knot: time " + number_text(t) + " is not strictly inside the curve's times [" +
                                 number_text(start_time()) + ", " + number_text(end_time()) + "]");
   const std::size_t segment = segment_at(t);
   if (times_[segment] == t)
-    throw std::invalid_argument("insert_knot: " + knot_label(segment) + " is already at time " +
-                                number_text(t));
+    throw std::invalid_argument("insert_knot: " + knot_label(segment) + " is already at time " + number_text(t));
   detail::require_spacing(segment + 1, times_[segment], t);
   detail::require_spacing(segment + 2, t, times_[segment + 1]);
   Knot& a = knots_[segment];
@@ -194,8 +189,7 @@ std::size_t Curve::insert_knot(double t) {
 
 SegmentRange Curve::remove_knot(std::size_t knot) {
   check_knot_index(knot);
-  if (knots_.size() == 1)
-    throw std::invalid_argument(knot_label(knot) + " is the only knot and cannot be removed");
+  if (knots_.size() == 1) throw std::invalid_argument(knot_label(knot) + " is the only knot and cannot be removed");
   const auto k = static_cast<std::ptrdiff_t>(knot);
   knots_.erase(knots_.begin() + k);
   times_.erase(times_.begin() + k);
@@ -209,13 +203,11 @@ std::size_t Curve::move_knot(std::size_t knot, double new_time) {
   check_knot_index(knot);
   require_representable(knot, "new time", new_time);
   if (knot > 0 && !(new_time > times_[knot - 1]))
-    throw std::invalid_argument(knot_label(knot) + ": new time " + number_text(new_time) +
-                                " is not after " + knot_label(knot - 1) + "'s time " +
-                                number_text(times_[knot - 1]));
+    throw std::invalid_argument(knot_label(knot) + ": new time " + number_text(new_time) + " is not after " +
+                                knot_label(knot - 1) + "'s time " + number_text(times_[knot - 1]));
   if (knot + 1 < knots_.size() && !(new_time < times_[knot + 1]))
-    throw std::invalid_argument(knot_label(knot) + ": new time " + number_text(new_time) +
-                                " is not before " + knot_label(knot + 1) + "'s time " +
-                                number_text(times_[knot + 1]));
+    throw std::invalid_argument(knot_label(knot) + ": new time " + number_text(new_time) + " is not before " +
+                                knot_label(knot + 1) + "'s time " + number_text(times_[knot + 1]));
   if (knot > 0) detail::require_spacing(knot, times_[knot - 1], new_time);
   if (knot + 1 < knots_.size()) detail::require_spacing(knot + 1, new_time, times_[knot + 1]);
   edit_knot(knot, [&](Knot& k) { k.time = new_time; });

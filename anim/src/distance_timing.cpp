@@ -11,8 +11,8 @@ namespace pace::anim {
 namespace {
 
 std::string number(double x) {
-    std::string text = std::to_string(x);
-    return std::isfinite(x) ? text : (std::isnan(x) ? "nan" : (x > 0 ? "inf" : "-inf"));
+  std::string text = std::to_string(x);
+  return std::isfinite(x) ? text : (std::isnan(x) ? "nan" : (x > 0 ? "inf" : "-inf"));
 }
 
 double clamp_unit(double x) noexcept { return std::clamp(x, 0.0, 1.0); }
@@ -20,120 +20,118 @@ double clamp_unit(double x) noexcept { return std::clamp(x, 0.0, 1.0); }
 }  // namespace
 
 void FrameInterval::validate() const {
-    if (!std::isfinite(start) || !std::isfinite(end))
-        throw std::invalid_argument("frame interval [" + number(start) + ", " + number(end) + "] is not finite");
-    if (end < start)
-        throw std::invalid_argument("frame interval [" + number(start) + ", " + number(end) +
-                                    "]: end is before start");
+  if (!std::isfinite(start) || !std::isfinite(end))
+    throw std::invalid_argument("frame interval [" + number(start) + ", " + number(end) + "] is not finite");
+  if (end < start)
+    throw std::invalid_argument("frame interval [" + number(start) + ", " + number(end) + "]: end is before start");
 }
 
 double sine_ease_progress(double x) noexcept { return 0.5 * (1.0 - std::cos(std::numbers::pi * clamp_unit(x))); }
 
 double acceleration_ease_progress(double x, double ease_in_end, double ease_out_start) noexcept {
-    x = clamp_unit(x);
-    const double k1 = ease_in_end, k2 = ease_out_start;
-    const double top_speed = 2.0 / (1.0 + k2 - k1);  // v0, so that progress(1) = 1
-    if (x < k1) return top_speed * x * x / (2.0 * k1);  // x < k1 implies k1 > 0
-    if (x <= k2) return top_speed * (0.5 * k1 + (x - k1));
-    const double into_ease_out = x - k2;  // x > k2 implies k2 < 1
-    const double progress = top_speed * (0.5 * k1 + (k2 - k1) + into_ease_out * (1.0 - into_ease_out / (2.0 * (1.0 - k2))));
-    return std::min(progress, 1.0);
+  x = clamp_unit(x);
+  const double k1 = ease_in_end, k2 = ease_out_start;
+  const double top_speed = 2.0 / (1.0 + k2 - k1);     // v0, so that progress(1) = 1
+  if (x < k1) return top_speed * x * x / (2.0 * k1);  // x < k1 implies k1 > 0
+  if (x <= k2) return top_speed * (0.5 * k1 + (x - k1));
+  const double into_ease_out = x - k2;  // x > k2 implies k2 < 1
+  const double progress =
+      top_speed * (0.5 * k1 + (k2 - k1) + into_ease_out * (1.0 - into_ease_out / (2.0 * (1.0 - k2))));
+  return std::min(progress, 1.0);
 }
 
 DistanceTiming DistanceTiming::constant_speed(FrameInterval frames) {
-    frames.validate();
-    DistanceTiming timing;
-    timing.kind_ = DistanceTimingKind::constant_speed;
-    timing.frames_ = frames;
-    timing.inverse_duration_ = frames.end > frames.start ? 1.0 / (frames.end - frames.start) : 0.0;
-    return timing;
+  frames.validate();
+  DistanceTiming timing;
+  timing.kind_ = DistanceTimingKind::constant_speed;
+  timing.frames_ = frames;
+  timing.inverse_duration_ = frames.end > frames.start ? 1.0 / (frames.end - frames.start) : 0.0;
+  return timing;
 }
 
 DistanceTiming DistanceTiming::sine_ease(FrameInterval frames) {
-    DistanceTiming timing = constant_speed(frames);
-    timing.kind_ = DistanceTimingKind::sine_ease;
-    return timing;
+  DistanceTiming timing = constant_speed(frames);
+  timing.kind_ = DistanceTimingKind::sine_ease;
+  return timing;
 }
 
 DistanceTiming DistanceTiming::acceleration_ease(FrameInterval frames, double ease_in_end, double ease_out_start) {
-    if (!std::isfinite(ease_in_end) || !std::isfinite(ease_out_start) || ease_in_end < 0.0 ||
-        ease_in_end > ease_out_start || ease_out_start > 1.0)
-        throw std::invalid_argument("acceleration ease: need 0 <= ease_in_end (k1) <= ease_out_start (k2) <= 1, got k1 = " +
-                                    number(ease_in_end) + ", k2 = " + number(ease_out_start));
-    DistanceTiming timing = constant_speed(frames);
-    timing.kind_ = DistanceTimingKind::acceleration_ease;
-    timing.ease_in_end_ = ease_in_end;
-    timing.ease_out_start_ = ease_out_start;
-    return timing;
+  if (!std::isfinite(ease_in_end) || !std::isfinite(ease_out_start) || ease_in_end < 0.0 ||
+      ease_in_end > ease_out_start || ease_out_start > 1.0)
+    throw std::invalid_argument("acceleration ease: need 0 <= ease_in_end (k1) <= ease_out_start (k2) <= 1, got k1 = " +
+                                number(ease_in_end) + ", k2 = " + number(ease_out_start));
+  DistanceTiming timing = constant_speed(frames);
+  timing.kind_ = DistanceTimingKind::acceleration_ease;
+  timing.ease_in_end_ = ease_in_end;
+  timing.ease_out_start_ = ease_out_start;
+  return timing;
 }
 
 DistanceTiming DistanceTiming::parametric(FrameInterval frames) {
-    DistanceTiming timing = constant_speed(frames);
-    timing.kind_ = DistanceTimingKind::parametric;
-    return timing;
+  DistanceTiming timing = constant_speed(frames);
+  timing.kind_ = DistanceTimingKind::parametric;
+  return timing;
 }
 
 DistanceTiming DistanceTiming::distance_curve(const std::vector<DistanceKnot>& knots, DistanceUnit unit) {
-    if (knots.empty()) throw std::invalid_argument("distance-time curve: needs at least one knot");
-    if (unit != DistanceUnit::fraction_of_length && unit != DistanceUnit::absolute)
-        throw std::invalid_argument("distance-time curve: unknown distance unit");
-    std::vector<double> times, distances;
-    times.reserve(knots.size());
-    distances.reserve(knots.size());
-    for (std::size_t i = 0; i < knots.size(); ++i) {
-        const DistanceKnot& knot = knots[i];
-        const std::string label = "distance-time knot " + std::to_string(i);
-        if (!std::isfinite(knot.time)) throw std::invalid_argument(label + ": time " + number(knot.time) + " is not finite");
-        if (!std::isfinite(knot.distance))
-            throw std::invalid_argument(label + ": distance " + number(knot.distance) + " is not finite");
-        if (knot.distance < 0.0)
-            throw std::invalid_argument(label + ": distance " + number(knot.distance) + " is negative");
-        if (unit == DistanceUnit::fraction_of_length && knot.distance > 1.0)
-            throw std::invalid_argument(label + ": distance " + number(knot.distance) +
-                                        " is more than 1 (the whole length)");
-        if (i > 0 && !(knot.time > knots[i - 1].time))
-            throw std::invalid_argument(label + ": time " + number(knot.time) + " is not after knot " +
-                                        std::to_string(i - 1) + "'s time " + number(knots[i - 1].time));
-        if (i > 0 && knot.distance < knots[i - 1].distance)
-            throw std::invalid_argument(label + ": distance " + number(knot.distance) + " is less than knot " +
-                                        std::to_string(i - 1) + "'s distance " + number(knots[i - 1].distance) +
-                                        " (distance along a path must not decrease)");
-        times.push_back(knot.time);
-        distances.push_back(knot.distance);
-    }
-    DistanceTiming timing;
-    timing.kind_ = DistanceTimingKind::distance_curve;
-    timing.frames_ = {times.front(), times.back()};
-    timing.inverse_duration_ = times.size() > 1 ? 1.0 / (times.back() - times.front()) : 0.0;
-    timing.unit_ = unit;
-    // Monotone slopes keep each Hermite piece within its knot values, so distance never decreases;
-    // held extrapolation clamps outside the knots.
-    timing.curve_ = Curve::from_values(times, distances, SlopeRule::monotone, Interpolation::hermite);
-    return timing;
+  if (knots.empty()) throw std::invalid_argument("distance-time curve: needs at least one knot");
+  if (unit != DistanceUnit::fraction_of_length && unit != DistanceUnit::absolute)
+    throw std::invalid_argument("distance-time curve: unknown distance unit");
+  std::vector<double> times, distances;
+  times.reserve(knots.size());
+  distances.reserve(knots.size());
+  for (std::size_t i = 0; i < knots.size(); ++i) {
+    const DistanceKnot& knot = knots[i];
+    const std::string label = "distance-time knot " + std::to_string(i);
+    if (!std::isfinite(knot.time))
+      throw std::invalid_argument(label + ": time " + number(knot.time) + " is not finite");
+    if (!std::isfinite(knot.distance))
+      throw std::invalid_argument(label + ": distance " + number(knot.distance) + " is not finite");
+    if (knot.distance < 0.0)
+      throw std::invalid_argument(label + ": distance " + number(knot.distance) + " is negative");
+    if (unit == DistanceUnit::fraction_of_length && knot.distance > 1.0)
+      throw std::invalid_argument(label + ": distance " + number(knot.distance) + " is more than 1 (the whole length)");
+    if (i > 0 && !(knot.time > knots[i - 1].time))
+      throw std::invalid_argument(label + ": time " + number(knot.time) + " is not after knot " +
+                                  std::to_string(i - 1) + "'s time " + number(knots[i - 1].time));
+    if (i > 0 && knot.distance < knots[i - 1].distance)
+      throw std::invalid_argument(label + ": distance " + number(knot.distance) + " is less than knot " +
+                                  std::to_string(i - 1) + "'s distance " + number(knots[i - 1].distance) +
+                                  " (distance along a path must not decrease)");
+    times.push_back(knot.time);
+    distances.push_back(knot.distance);
+  }
+  DistanceTiming timing;
+  timing.kind_ = DistanceTimingKind::distance_curve;
+  timing.frames_ = {times.front(), times.back()};
+  timing.inverse_duration_ = times.size() > 1 ? 1.0 / (times.back() - times.front()) : 0.0;
+  timing.unit_ = unit;
+  // Monotone slopes keep each Hermite piece within its knot values, so distance never decreases;
+  // held extrapolation clamps outside the knots.
+  timing.curve_ = Curve::from_values(times, distances, SlopeRule::monotone, Interpolation::hermite);
+  return timing;
 }
 
 double DistanceTiming::normalised_time(double t) const noexcept {
-    if (!(t > frames_.start)) return 0.0;  // NaN reads as the start
-    if (inverse_duration_ == 0.0) return 1.0;
-    return clamp_unit((t - frames_.start) * inverse_duration_);
+  if (!(t > frames_.start)) return 0.0;  // NaN reads as the start
+  if (inverse_duration_ == 0.0) return 1.0;
+  return clamp_unit((t - frames_.start) * inverse_duration_);
 }
 
 double DistanceTiming::progress(double t, double path_length) const noexcept {
-    switch (kind_) {
-        case DistanceTimingKind::constant_speed:
-        case DistanceTimingKind::parametric:
-            return normalised_time(t);
-        case DistanceTimingKind::sine_ease:
-            return sine_ease_progress(normalised_time(t));
-        case DistanceTimingKind::acceleration_ease:
-            return acceleration_ease_progress(normalised_time(t), ease_in_end_, ease_out_start_);
-        case DistanceTimingKind::distance_curve: {
-            const double distance = curve_->value(std::isnan(t) ? frames_.start : t);
-            if (unit_ == DistanceUnit::fraction_of_length) return clamp_unit(distance);
-            return path_length > 0.0 ? clamp_unit(distance / path_length) : 0.0;
-        }
+  switch (kind_) {
+    case DistanceTimingKind::constant_speed:
+    case DistanceTimingKind::parametric: return normalised_time(t);
+    case DistanceTimingKind::sine_ease: return sine_ease_progress(normalised_time(t));
+    case DistanceTimingKind::acceleration_ease:
+      return acceleration_ease_progress(normalised_time(t), ease_in_end_, ease_out_start_);
+    case DistanceTimingKind::distance_curve: {
+      const double distance = curve_->value(std::isnan(t) ? frames_.start : t);
+      if (unit_ == DistanceUnit::fraction_of_length) return clamp_unit(distance);
+      return path_length > 0.0 ? clamp_unit(distance / path_length) : 0.0;
     }
-    return 0.0;
+  }
+  return 0.0;
 }
 
 }  // namespace pace::anim

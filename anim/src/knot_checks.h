@@ -20,11 +20,9 @@ inline constexpr double min_knot_spacing = 1e-50;
 
 inline void require_representable(std::size_t knot, const char* what, double x) {
   if (!std::isfinite(x))
-    throw std::invalid_argument(knot_label(knot) + ": " + what + " " + number_text(x) +
-                                " is not finite");
+    throw std::invalid_argument(knot_label(knot) + ": " + what + " " + number_text(x) + " is not finite");
   if (std::abs(x) > max_curve_magnitude)
-    throw std::invalid_argument(knot_label(knot) + ": " + what + " " + number_text(x) +
-                                " is beyond ±1e100");
+    throw std::invalid_argument(knot_label(knot) + ": " + what + " " + number_text(x) + " is beyond ±1e100");
 }
 
 // `later` (the time of knot `knot`) must be at least min_knot_spacing after `earlier`.
@@ -36,8 +34,7 @@ inline void require_spacing(std::size_t knot, double earlier, double later) {
 
 inline void require_known(std::size_t knot, SlopeRule rule) {
   if (static_cast<unsigned>(rule) > static_cast<unsigned>(SlopeRule::user))
-    throw std::invalid_argument(knot_label(knot) + ": unknown slope rule " +
-                                std::to_string(static_cast<int>(rule)));
+    throw std::invalid_argument(knot_label(knot) + ": unknown slope rule " + std::to_string(static_cast<int>(rule)));
 }
 
 inline void require_known(std::size_t knot, Interpolation interpolation) {

@@ -20,18 +20,18 @@ std::string label(const char* what, std::size_t i) { return std::string(what) + 
 void require_finite(const char* what, std::size_t i, const glm::dvec3& p) {
   for (int axis = 0; axis < 3; ++axis) {
     if (!std::isfinite(p[axis]))
-      throw std::invalid_argument(label(what, i) + ": coordinate " + "xyz"[axis] + " " +
-                                  number_text(p[axis]) + " is not finite");
+      throw std::invalid_argument(label(what, i) + ": coordinate " + "xyz"[axis] + " " + number_text(p[axis]) +
+                                  " is not finite");
     if (std::abs(p[axis]) > detail::max_curve_magnitude)
-      throw std::invalid_argument(label(what, i) + ": coordinate " + "xyz"[axis] + " " +
-                                  number_text(p[axis]) + " is beyond ±1e100");
+      throw std::invalid_argument(label(what, i) + ": coordinate " + "xyz"[axis] + " " + number_text(p[axis]) +
+                                  " is beyond ±1e100");
   }
 }
 
 void require_at_least(std::size_t needed, std::size_t count, const char* kind) {
   if (count < needed)
-    throw std::invalid_argument(std::string("a ") + kind + " path needs at least " +
-                                std::to_string(needed) + " points, got " + std::to_string(count));
+    throw std::invalid_argument(std::string("a ") + kind + " path needs at least " + std::to_string(needed) +
+                                " points, got " + std::to_string(count));
 }
 
 // params given: one per point, finite, strictly increasing; none given: 0, 1, 2, ...
@@ -42,19 +42,16 @@ std::vector<double> checked_params(std::vector<double> params, std::size_t point
     return params;
   }
   if (params.size() != point_count)
-    throw std::invalid_argument(std::to_string(point_count) + " points but " +
-                                std::to_string(params.size()) + " parameters");
+    throw std::invalid_argument(std::to_string(point_count) + " points but " + std::to_string(params.size()) +
+                                " parameters");
   for (std::size_t i = 0; i < params.size(); ++i) {
     if (!std::isfinite(params[i]))
-      throw std::invalid_argument(label("point", i) + ": parameter " + number_text(params[i]) +
-                                  " is not finite");
+      throw std::invalid_argument(label("point", i) + ": parameter " + number_text(params[i]) + " is not finite");
     if (std::abs(params[i]) > detail::max_curve_magnitude)
-      throw std::invalid_argument(label("point", i) + ": parameter " + number_text(params[i]) +
-                                  " is beyond ±1e100");
+      throw std::invalid_argument(label("point", i) + ": parameter " + number_text(params[i]) + " is beyond ±1e100");
     if (i > 0 && !(params[i] > params[i - 1]))
-      throw std::invalid_argument(label("point", i) + ": parameter " + number_text(params[i]) +
-                                  " is not after point " + std::to_string(i - 1) +
-                                  "'s parameter " + number_text(params[i - 1]));
+      throw std::invalid_argument(label("point", i) + ": parameter " + number_text(params[i]) + " is not after point " +
+                                  std::to_string(i - 1) + "'s parameter " + number_text(params[i - 1]));
     if (i > 0 && params[i] - params[i - 1] < detail::min_knot_spacing)
       throw std::invalid_argument(label("point", i) + ": parameter " + number_text(params[i]) +
                                   " is less than 1e-50 after point " + std::to_string(i - 1) + "'s");
@@ -103,19 +100,17 @@ Path Path::catmull_rom(std::vector<glm::dvec3> points, std::vector<double> param
                         axis_curve(points, nullptr, params, 2)});
 }
 
-Path Path::hermite(std::vector<glm::dvec3> points, std::vector<glm::dvec3> tangents,
-                   std::vector<double> params) {
+Path Path::hermite(std::vector<glm::dvec3> points, std::vector<glm::dvec3> tangents, std::vector<double> params) {
   require_at_least(2, points.size(), "Hermite");
   if (tangents.size() != points.size())
-    throw std::invalid_argument(std::to_string(points.size()) + " points but " +
-                                std::to_string(tangents.size()) + " tangents");
+    throw std::invalid_argument(std::to_string(points.size()) + " points but " + std::to_string(tangents.size()) +
+                                " tangents");
   for (std::size_t i = 0; i < points.size(); ++i) {
     require_finite("point", i, points[i]);
     require_finite("tangent", i, tangents[i]);
   }
   params = checked_params(std::move(params), points.size());
-  return Path(CurveAxes{axis_curve(points, &tangents, params, 0),
-                        axis_curve(points, &tangents, params, 1),
+  return Path(CurveAxes{axis_curve(points, &tangents, params, 0), axis_curve(points, &tangents, params, 1),
                         axis_curve(points, &tangents, params, 2)});
 }
 
@@ -126,8 +121,7 @@ Path Path::bspline(std::vector<glm::dvec3> control_points) {
     require_finite("point", i, control_points[i]);
     for (int axis = 0; axis < 3; ++axis) values[axis].push_back(control_points[i][axis]);
   }
-  return Path(BSplineAxes{BSpline(std::move(values[0])), BSpline(std::move(values[1])),
-                          BSpline(std::move(values[2]))});
+  return Path(BSplineAxes{BSpline(std::move(values[0])), BSpline(std::move(values[1])), BSpline(std::move(values[2]))});
 }
 
 std::size_t Path::segment_count() const noexcept {
@@ -141,16 +135,15 @@ std::size_t Path::point_count() const noexcept {
 }
 
 glm::dvec3 Path::point(std::size_t i) const noexcept {
-  return std::visit(
-      Overloaded{[i](const CurveAxes& axes) {
-                   return glm::dvec3(axes[0].knots()[i].value, axes[1].knots()[i].value,
-                                     axes[2].knots()[i].value);
-                 },
-                 [i](const BSplineAxes& axes) {
-                   return glm::dvec3(axes[0].control_values()[i], axes[1].control_values()[i],
-                                     axes[2].control_values()[i]);
-                 }},
-      axes_);
+  return std::visit(Overloaded{[i](const CurveAxes& axes) {
+                                 return glm::dvec3(axes[0].knots()[i].value, axes[1].knots()[i].value,
+                                                   axes[2].knots()[i].value);
+                               },
+                               [i](const BSplineAxes& axes) {
+                                 return glm::dvec3(axes[0].control_values()[i], axes[1].control_values()[i],
+                                                   axes[2].control_values()[i]);
+                               }},
+                    axes_);
 }
 
 bool Path::is_bspline() const noexcept { return std::holds_alternative<BSplineAxes>(axes_); }
@@ -214,8 +207,8 @@ glm::dvec3 Path::second_derivative(double u) const noexcept {
 
 SegmentRange Path::set_point(std::size_t i, glm::dvec3 p) {
   if (i >= point_count())
-    throw std::invalid_argument(label("point", i) + " does not exist: the path has " +
-                                std::to_string(point_count()) + " points");
+    throw std::invalid_argument(label("point", i) + " does not exist: the path has " + std::to_string(point_count()) +
+                                " points");
   require_finite("point", i, p);
   return std::visit(Overloaded{[&](CurveAxes& axes) {
                                  SegmentRange changed = SegmentRange::none();
@@ -226,8 +219,7 @@ SegmentRange Path::set_point(std::size_t i, glm::dvec3 p) {
                                [&](BSplineAxes& axes) {
                                  SegmentRange changed = SegmentRange::none();
                                  for (int axis = 0; axis < 3; ++axis)
-                                   changed =
-                                       merge(changed, axes[axis].set_control_value(i, p[axis]));
+                                   changed = merge(changed, axes[axis].set_control_value(i, p[axis]));
                                  return changed;
                                }},
                     axes_);

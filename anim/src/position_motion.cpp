@@ -8,24 +8,24 @@ PositionMotion::PositionMotion(Path path, DistanceTiming timing, ArcLengthOption
     : path_(std::move(path)), table_(measure_arc_length(path_, options)), timing_(std::move(timing)) {}
 
 double PositionMotion::u_at_time(double t) const noexcept {
-    const double progress = timing_.progress(t, table_.length());
-    if (timing_.is_parametric()) return table_.u_begin() + progress * (table_.u_end() - table_.u_begin());
-    const double s = progress * table_.length();
-    const double u = table_.parameter_at_length(s);
-    return table_.options().newton_polish ? polish_parameter(table_, path_, s, u) : u;
+  const double progress = timing_.progress(t, table_.length());
+  if (timing_.is_parametric()) return table_.u_begin() + progress * (table_.u_end() - table_.u_begin());
+  const double s = progress * table_.length();
+  const double u = table_.parameter_at_length(s);
+  return table_.options().newton_polish ? polish_parameter(table_, path_, s, u) : u;
 }
 
 double PositionMotion::s_at_time(double t) const noexcept {
-    const double progress = timing_.progress(t, table_.length());
-    if (timing_.is_parametric())
-        return table_.length_at_parameter(table_.u_begin() + progress * (table_.u_end() - table_.u_begin()));
-    return progress * table_.length();
+  const double progress = timing_.progress(t, table_.length());
+  if (timing_.is_parametric())
+    return table_.length_at_parameter(table_.u_begin() + progress * (table_.u_end() - table_.u_begin()));
+  return progress * table_.length();
 }
 
 SegmentRange PositionMotion::set_point(std::size_t i, glm::dvec3 p) {
-    const SegmentRange changed = path_.set_point(i, p);
-    remeasure_arc_length(table_, path_, changed);
-    return changed;
+  const SegmentRange changed = path_.set_point(i, p);
+  remeasure_arc_length(table_, path_, changed);
+  return changed;
 }
 
 }  // namespace pace::anim

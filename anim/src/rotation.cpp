@@ -36,33 +36,27 @@ glm::dmat3 axis_angle_matrix(glm::dvec3 a, double angle_degrees) noexcept {
 HingeRotation::HingeRotation(glm::dvec3 axis, ScalarChannel angle_degrees, std::string timing_name)
     : timing(std::move(timing_name)), angle_(std::move(angle_degrees)) {
   const double length = glm::length(axis);
-  if (!std::isfinite(length) || !(length > 0.0))
-    throw std::invalid_argument("hinge axis must be finite and non-zero");
+  if (!std::isfinite(length) || !(length > 0.0)) throw std::invalid_argument("hinge axis must be finite and non-zero");
   axis_ = axis / length;
 }
 
-glm::dmat3 HingeRotation::evaluate(double u) const noexcept {
-  return axis_angle_matrix(axis_, angle_.evaluate(u));
-}
+glm::dmat3 HingeRotation::evaluate(double u) const noexcept { return axis_angle_matrix(axis_, angle_.evaluate(u)); }
 
-EulerRotation::EulerRotation(std::string order, std::vector<ScalarChannel> angles_degrees,
-                             std::string timing_name)
+EulerRotation::EulerRotation(std::string order, std::vector<ScalarChannel> angles_degrees, std::string timing_name)
     : timing(std::move(timing_name)), order_(std::move(order)), angles_(std::move(angles_degrees)) {
   if (order_.size() < 2 || order_.size() > 3)
     throw std::invalid_argument("Euler order \"" + order_ + "\" must have 2 or 3 axes");
   for (std::size_t i = 0; i < order_.size(); ++i) {
     const char letter = static_cast<char>(std::toupper(static_cast<unsigned char>(order_[i])));
     if (letter != 'X' && letter != 'Y' && letter != 'Z')
-      throw std::invalid_argument("Euler order \"" + order_ + "\": letter " + std::to_string(i) +
-                                  " '" + order_[i] + "' is not X, Y or Z");
+      throw std::invalid_argument("Euler order \"" + order_ + "\": letter " + std::to_string(i) + " '" + order_[i] +
+                                  "' is not X, Y or Z");
     order_[i] = letter;
     if (i > 0 && order_[i] == order_[i - 1])
-      throw std::invalid_argument("Euler order \"" + order_ + "\": axis " + letter +
-                                  " twice in a row");
+      throw std::invalid_argument("Euler order \"" + order_ + "\": axis " + letter + " twice in a row");
   }
   if (angles_.size() != order_.size())
-    throw std::invalid_argument("Euler order \"" + order_ + "\" has " +
-                                std::to_string(order_.size()) + " axes but " +
+    throw std::invalid_argument("Euler order \"" + order_ + "\" has " + std::to_string(order_.size()) + " axes but " +
                                 std::to_string(angles_.size()) + " angle channels");
 }
 

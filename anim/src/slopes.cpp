@@ -47,16 +47,13 @@ KnotSlopes slopes_from_rule(std::span<const Knot> knots, std::size_t i) noexcept
       const double m = catmull_rom_slope(knots, i);
       return {m, m};
     }
-    case SlopeRule::flat:
-      return {0.0, 0.0};
-    case SlopeRule::linear:
-      return linear_slopes(knots, i);
+    case SlopeRule::flat: return {0.0, 0.0};
+    case SlopeRule::linear: return linear_slopes(knots, i);
     case SlopeRule::monotone: {
       const double m = monotone_slope(knots, i);
       return {m, m};
     }
-    case SlopeRule::user:
-      break;
+    case SlopeRule::user: break;
   }
   return {knots[i].in_slope, knots[i].out_slope};
 }

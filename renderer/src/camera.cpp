@@ -37,8 +37,7 @@ Camera::Camera(const CameraPose& pose, int width, int height)
   const double aspect = static_cast<double>(width) / static_cast<double>(height);
   if (pose.projection == CameraPose::Projection::perspective) {
     if (!(pose.fov_y_degrees > 0.0 && pose.fov_y_degrees < 180.0)) {
-      throw std::invalid_argument(
-          fmt::format("camera: fov_y_degrees {} must be in (0, 180)", pose.fov_y_degrees));
+      throw std::invalid_argument(fmt::format("camera: fov_y_degrees {} must be in (0, 180)", pose.fov_y_degrees));
     }
     half_height_ = std::tan(0.5 * pose.fov_y_degrees * glm::pi<double>() / 180.0);
   } else {

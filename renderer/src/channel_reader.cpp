@@ -77,7 +77,8 @@ anim::Knot read_knot(const JsonValue& value, const CurveStyle& style, ReadValue 
     knot.rule = anim::SlopeRule::user;
     knot.broken = knot.in_slope != knot.out_slope;
   }
-  if (const auto shape = object.optional("interpolation")) knot.interpolation = interpolation(shape->choice(interpolation_names));
+  if (const auto shape = object.optional("interpolation"))
+    knot.interpolation = interpolation(shape->choice(interpolation_names));
   object.finish();
   return knot;
 }
@@ -150,7 +151,8 @@ anim::Vec3Channel read_vec3_channel(const JsonValue& value, const TimingNames& t
     const auto parts = value.elements();
     if (parts.size() != 3) value.fail(fmt::format("expected three components [x, y, z], got {}", parts.size()));
     if (parts[0].is_number() && parts[1].is_number() && parts[2].is_number()) {
-      return anim::Vec3Channel(glm::dvec3{read_component(parts[0]), read_component(parts[1]), read_component(parts[2])});
+      return anim::Vec3Channel(
+          glm::dvec3{read_component(parts[0]), read_component(parts[1]), read_component(parts[2])});
     }
     return anim::Vec3Channel(read_scalar_channel(parts[0], timings), read_scalar_channel(parts[1], timings),
                              read_scalar_channel(parts[2], timings));

@@ -34,8 +34,7 @@ EmbreeDevice::EmbreeDevice(const std::string& config) : errors_(std::make_unique
   RTCDevice device = rtcNewDevice(config.empty() ? nullptr : config.c_str());
   if (device == nullptr) {
     // No device to register a callback on: the error is reported per thread with a null device.
-    throw std::runtime_error(
-        fmt::format("Embree device creation failed: {}", error_name(rtcGetDeviceError(nullptr))));
+    throw std::runtime_error(fmt::format("Embree device creation failed: {}", error_name(rtcGetDeviceError(nullptr))));
   }
   device_ = EmbreeHandle<RTCDevice, rtcReleaseDevice>(device);
   rtcSetDeviceErrorFunction(device, &EmbreeDevice::record_error, errors_.get());

@@ -15,10 +15,10 @@ namespace pace::render {
 struct InstanceShading {
   const TriangleMesh* mesh = nullptr;  // null for spheres; normals empty = geometric normals
   glm::vec3 albedo{0.8f};
-  glm::mat3 normal_matrix{1.0f};       // inverse transpose of transform_open's linear part
-  glm::mat3 linear_open{1.0f};         // linear parts, for interpolating a moving instance
+  glm::mat3 normal_matrix{1.0f};  // inverse transpose of transform_open's linear part
+  glm::mat3 linear_open{1.0f};    // linear parts, for interpolating a moving instance
   glm::mat3 linear_close{1.0f};
-  bool moving = false;                 // motion blur on and transform_close differs
+  bool moving = false;  // motion blur on and transform_close differs
 };
 
 // A directional or point light, ready for shading.
@@ -34,7 +34,7 @@ struct FrameContext {
   const Camera* camera = nullptr;
   std::vector<InstanceShading> instances;  // by instance geometry ID
   std::vector<ShadowLight> shadow_lights;
-  glm::vec3 ambient{0.0f};                 // sum of ambient colour x intensity
+  glm::vec3 ambient{0.0f};  // sum of ambient colour x intensity
   glm::vec3 background{0.0f};
   int samples = 1;
   int strata_columns = 1;

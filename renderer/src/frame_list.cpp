@@ -32,8 +32,7 @@ std::optional<int> take_int(std::string_view& text) noexcept {
 }
 
 [[noreturn]] void fail(const std::string& spec, std::string_view item, std::string_view why) {
-  throw std::invalid_argument(
-      fmt::format("frame list \"{}\": item \"{}\": {}", spec, item, why));
+  throw std::invalid_argument(fmt::format("frame list \"{}\": item \"{}\": {}", spec, item, why));
 }
 
 void append_item(const std::string& spec, std::string_view item, std::vector<int>& frames) {

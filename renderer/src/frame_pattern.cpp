@@ -27,18 +27,17 @@ PrintfConversion parse_printf(const std::string& pattern, std::size_t at) {
     zero_padded = true;
     ++cursor;
   }
-  while (cursor < pattern.size() && std::isdigit(static_cast<unsigned char>(pattern[cursor])) &&
-         width < 100) {
+  while (cursor < pattern.size() && std::isdigit(static_cast<unsigned char>(pattern[cursor])) && width < 100) {
     width = width * 10 + (pattern[cursor] - '0');
     ++cursor;
   }
-  const bool well_formed = cursor < pattern.size() && pattern[cursor] == 'd' &&
-                           (zero_padded ? width > 0 : width == 0) && width <= 32;
+  const bool well_formed =
+      cursor < pattern.size() && pattern[cursor] == 'd' && (zero_padded ? width > 0 : width == 0) && width <= 32;
   if (!well_formed) {
     const std::size_t shown_end = std::min(pattern.size(), cursor + 1);
-    throw std::invalid_argument(fmt::format(
-        "frame pattern \"{}\": unsupported '%' sequence \"{}\" at position {} (use %d, %0Nd or %%)",
-        pattern, pattern.substr(at, shown_end - at), at));
+    throw std::invalid_argument(
+        fmt::format("frame pattern \"{}\": unsupported '%' sequence \"{}\" at position {} (use %d, %0Nd or %%)",
+                    pattern, pattern.substr(at, shown_end - at), at));
   }
   return {cursor + 1 - at, width, false};
 }

@@ -4,18 +4,18 @@
 #include <array>
 #include <atomic>
 #include <cctype>
-#include <cmath>
 #include <cerrno>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <stdexcept>
 #include <vector>
 
-#include <fmt/core.h>
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 #include <fcntl.h>
+#include <fmt/core.h>
 #include <unistd.h>
 
 #include "srgb.h"
@@ -40,7 +40,8 @@ FileFormat format_of(const std::string& path) {
   const std::string extension = lowercase(fs::path(path).extension().string());
   if (extension == ".exr") return FileFormat::exr;
   if (extension == ".png") return FileFormat::png;
-  throw std::invalid_argument(fmt::format("{}: unsupported image extension \"{}\" (use .exr or .png)", path, extension));
+  throw std::invalid_argument(
+      fmt::format("{}: unsupported image extension \"{}\" (use .exr or .png)", path, extension));
 }
 
 const char* compression_name(ExrCompression compression) noexcept {
@@ -82,7 +83,8 @@ OIIO::ImageSpec make_spec(const Image& image, FileFormat format, const OutputMet
   } else {
     // PNG keeps only text chunks: the rate as "24" or "24000/1001".
     const std::array<int, 2> rate = fps_rational(metadata.fps);
-    spec.attribute("FramesPerSecond", rate[1] == 1 ? fmt::format("{}", rate[0]) : fmt::format("{}/{}", rate[0], rate[1]));
+    spec.attribute("FramesPerSecond",
+                   rate[1] == 1 ? fmt::format("{}", rate[0]) : fmt::format("{}/{}", rate[0], rate[1]));
     spec.attribute("pace:frame", fmt::format("{}", metadata.frame));
     spec.attribute("oiio:ColorSpace", "sRGB");
   }
@@ -98,8 +100,8 @@ std::vector<std::uint8_t> srgb_bytes(const std::vector<float>& linear) {
 // A name beside the target that no other writer (thread or process) uses at the same time.
 fs::path temporary_path_for(const fs::path& target) {
   static std::atomic<unsigned> counter{0};
-  const fs::path name = fmt::format(".{}.pace-tmp-{}-{}{}", target.stem().string(), ::getpid(),
-                                    counter.fetch_add(1), target.extension().string());
+  const fs::path name = fmt::format(".{}.pace-tmp-{}-{}{}", target.stem().string(), ::getpid(), counter.fetch_add(1),
+                                    target.extension().string());
   return target.parent_path() / name;
 }
 
@@ -135,8 +137,8 @@ void write_image(const Image& image, const std::string& path, const OutputMetada
   const FileFormat format = format_of(path);
   if (image.width <= 0 || image.height <= 0 ||
       image.rgb.size() != 3 * static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height)) {
-    throw std::invalid_argument(fmt::format("{}: image {}x{} has {} floats, expected 3 per pixel", path,
-                                            image.width, image.height, image.rgb.size()));
+    throw std::invalid_argument(fmt::format("{}: image {}x{} has {} floats, expected 3 per pixel", path, image.width,
+                                            image.height, image.rgb.size()));
   }
   const fs::path target(path);
   std::error_code error;

@@ -22,11 +22,14 @@ void check_nesting(const std::string& file, const std::string& text) {
   for (std::size_t i = 0; i < text.size(); ++i) {
     const char c = text[i];
     if (in_string) {
-      if (c == '\\') ++i;
-      else if (c == '"') in_string = false;
+      if (c == '\\')
+        ++i;
+      else if (c == '"')
+        in_string = false;
       continue;
     }
-    if (c == '"') in_string = true;
+    if (c == '"')
+      in_string = true;
     else if (c == '[' || c == '{') {
       if (++depth > max_nesting_depth) {
         throw SceneError(file, "", JsonLocations::at_offset(text, i),
@@ -120,7 +123,8 @@ double JsonValue::number() const {
   // (other than 0) are mistakes, and would overflow or underflow once multiplied through a
   // hierarchy of transforms or divided by knot spacings.
   if (std::abs(x) > max_magnitude || (x != 0 && std::abs(x) < min_magnitude)) {
-    fail(fmt::format("expected a number of magnitude from {:g} to {:g} (or 0), got {:g}", min_magnitude, max_magnitude, x));
+    fail(fmt::format("expected a number of magnitude from {:g} to {:g} (or 0), got {:g}", min_magnitude, max_magnitude,
+                     x));
   }
   return x;
 }

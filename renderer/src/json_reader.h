@@ -50,17 +50,17 @@ class JsonValue {
   bool is_array() const noexcept { return value_->is_array(); }
   bool is_object() const noexcept { return value_->is_object(); }
 
-  double number() const;                        // finite
+  double number() const;                            // finite
   double number_in(double low, double high) const;  // finite, in [low, high]
-  double positive_number() const;              // finite, > 0
-  int integer_in(int low, int high) const;     // a whole number in [low, high]
+  double positive_number() const;                   // finite, > 0
+  int integer_in(int low, int high) const;          // a whole number in [low, high]
   bool boolean() const;
   std::string string() const;
   // One of `choices`; otherwise an error listing them (with a suggestion).
   std::string choice(const std::vector<std::string>& choices) const;
-  glm::dvec3 vec3() const;                      // [x, y, z], finite
-  glm::dvec2 vec2() const;                      // [x, y], finite
-  glm::dvec3 color() const;                     // [r, g, b], finite, each ≥ 0
+  glm::dvec3 vec3() const;   // [x, y, z], finite
+  glm::dvec2 vec2() const;   // [x, y], finite
+  glm::dvec3 color() const;  // [r, g, b], finite, each ≥ 0
 
   // Arrays: the elements, with their pointers. `min_size` is checked.
   std::vector<JsonValue> elements(std::size_t min_size = 0) const;
@@ -78,7 +78,7 @@ class JsonObject {
   explicit JsonObject(const JsonValue& value);  // an error unless `value` is an object
 
   const JsonValue& value() const noexcept { return value_; }
-  bool has(const std::string& key);                    // also marks `key` as known
+  bool has(const std::string& key);  // also marks `key` as known
   std::optional<JsonValue> optional(const std::string& key);
   JsonValue required(const std::string& key);
 

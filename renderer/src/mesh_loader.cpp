@@ -68,8 +68,7 @@ Prototype load_obj_mesh(const std::string& path) {
         }
         const auto key = (static_cast<std::uint64_t>(static_cast<std::uint32_t>(index.vertex_index)) << 32) |
                          static_cast<std::uint32_t>(index.normal_index);
-        const auto [slot, is_new] =
-            vertex_of_pair.try_emplace(key, static_cast<std::uint32_t>(mesh.positions.size()));
+        const auto [slot, is_new] = vertex_of_pair.try_emplace(key, static_cast<std::uint32_t>(mesh.positions.size()));
         mesh.indices.push_back(slot->second);
         if (!is_new) continue;
         const auto v = static_cast<std::size_t>(index.vertex_index);

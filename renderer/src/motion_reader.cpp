@@ -24,7 +24,8 @@ anim::ArcLengthOptions read_arc_length(const std::optional<JsonValue>& value) {
   options.method = object.choice_or("method", {"adaptive", "chords"}, "adaptive") == "chords"
                        ? anim::ArcLengthMethod::chords
                        : anim::ArcLengthMethod::adaptive;
-  if (const auto tolerance = object.optional("tolerance")) options.relative_tolerance = tolerance->number_in(1e-12, 0.1);
+  if (const auto tolerance = object.optional("tolerance"))
+    options.relative_tolerance = tolerance->number_in(1e-12, 0.1);
   if (const auto chords = object.optional("chords")) options.chords_per_segment = chords->integer_in(1, 1000);
   object.finish();
   return options;
@@ -52,7 +53,8 @@ anim::DistanceTiming read_acceleration_ease(JsonObject& timing, anim::FrameInter
   const double ease_out = ease_out_value ? ease_out_value->number_in(0, 1) : 0.25;
   if (ease_in + ease_out > 1) {
     (ease_out_value ? *ease_out_value : timing.value())
-        .fail(fmt::format("expected ease_in + ease_out ≤ 1 (fractions of the interval), got {} + {}", ease_in, ease_out));
+        .fail(
+            fmt::format("expected ease_in + ease_out ≤ 1 (fractions of the interval), got {} + {}", ease_in, ease_out));
   }
   return anim::DistanceTiming::acceleration_ease(frames, ease_in, 1 - ease_out);
 }
@@ -109,7 +111,8 @@ anim::Path read_path(const JsonValue& value) {
   std::vector<glm::dvec3> points = read_points(points_value, type == "bspline" ? 4 : 2);
   bool all_same = true;
   for (const glm::dvec3& p : points) all_same = all_same && p == points.front();
-  if (all_same) points_value.fail("all points are the same; expected a path that moves (or a fixed [x, y, z] position)");
+  if (all_same)
+    points_value.fail("all points are the same; expected a path that moves (or a fixed [x, y, z] position)");
   std::vector<double> params;
   if (type != "bspline") {
     if (const auto params_value = object.optional("params")) {
@@ -147,10 +150,10 @@ PointMotion read_point_motion(const JsonValue& value, const MotionContext& conte
     anim::Path path = read_path(object.required("path"));
     const anim::ArcLengthOptions arc_length = read_arc_length(object.optional("arc_length"));
     const auto timing_value = object.optional("timing");
-    anim::DistanceTiming timing =
-        timing_value ? read_distance_timing(*timing_value, context)
-                     : anim::DistanceTiming::constant_speed({static_cast<double>(context.frame_start),
-                                                             static_cast<double>(context.frame_end)});
+    anim::DistanceTiming timing = timing_value
+                                      ? read_distance_timing(*timing_value, context)
+                                      : anim::DistanceTiming::constant_speed({static_cast<double>(context.frame_start),
+                                                                              static_cast<double>(context.frame_end)});
     object.finish();
     return anim::PositionMotion(std::move(path), std::move(timing), arc_length);
   }

@@ -55,7 +55,8 @@ void validate_prototype(const Prototype& prototype, std::size_t index) {
   }
   for (std::size_t i = 0; i < mesh.indices.size(); ++i) {
     if (mesh.indices[i] >= mesh.positions.size()) {
-      reject(prototype, index, fmt::format("index {} is {}, past the {} vertices", i, mesh.indices[i], mesh.positions.size()));
+      reject(prototype, index,
+             fmt::format("index {} is {}, past the {} vertices", i, mesh.indices[i], mesh.positions.size()));
     }
   }
   for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
@@ -65,8 +66,9 @@ void validate_prototype(const Prototype& prototype, std::size_t index) {
     }
   }
   if (!mesh.normals.empty() && mesh.normals.size() != mesh.positions.size()) {
-    reject(prototype, index, fmt::format("mesh has {} normals for {} vertices (need 0 or one each)",
-                                         mesh.normals.size(), mesh.positions.size()));
+    reject(prototype, index,
+           fmt::format("mesh has {} normals for {} vertices (need 0 or one each)", mesh.normals.size(),
+                       mesh.positions.size()));
   }
 }
 

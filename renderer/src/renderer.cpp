@@ -32,9 +32,7 @@ constexpr int max_samples = 4096;
 
 using Clock = std::chrono::steady_clock;
 
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
+double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
 void validate_settings(const RenderSettings& settings) {
   if (settings.width <= 0 || settings.height <= 0) {
@@ -46,7 +44,8 @@ void validate_settings(const RenderSettings& settings) {
         fmt::format("render settings: samples {} must be in 1..{}", settings.samples, max_samples));
   }
   if (settings.threads < 0) {
-    throw std::invalid_argument(fmt::format("render settings: threads {} must be >= 0 (0 = all cores)", settings.threads));
+    throw std::invalid_argument(
+        fmt::format("render settings: threads {} must be >= 0 (0 = all cores)", settings.threads));
   }
   if (!(settings.shutter >= 0.0) || !std::isfinite(settings.shutter)) {
     throw std::invalid_argument(fmt::format("render settings: shutter {} must be finite and >= 0", settings.shutter));
@@ -61,7 +60,8 @@ void validate_lights(const std::vector<Light>& lights) {
     if (!is_finite(light.color) || !std::isfinite(light.intensity)) {
       throw std::invalid_argument(fmt::format("light {}: colour and intensity must be finite", i));
     }
-    if (light.type == Light::Type::directional && (!is_finite(light.direction) || glm::length(light.direction) == 0.0)) {
+    if (light.type == Light::Type::directional &&
+        (!is_finite(light.direction) || glm::length(light.direction) == 0.0)) {
       throw std::invalid_argument(fmt::format("light {}: directional light needs a finite non-zero direction", i));
     }
     if (light.type == Light::Type::point && !is_finite(light.position)) {
@@ -95,7 +95,8 @@ struct Renderer::Impl {
     const FloatingPointModeGuard keep_callers_mode;
     arena.execute([&] {
       flush_denormals_on_this_thread();
-      for (const Prototype& prototype : prototypes) prototype_scenes.push_back(build_prototype_scene(device, prototype));
+      for (const Prototype& prototype : prototypes)
+        prototype_scenes.push_back(build_prototype_scene(device, prototype));
     });
   }
 
@@ -160,7 +161,8 @@ Image Renderer::render(const FrameDescription& frame, FrameStats* stats) {
     switch (light.type) {
       case Light::Type::ambient: context.ambient += radiance; break;
       case Light::Type::directional:
-        context.shadow_lights.push_back({false, glm::vec3(-glm::normalize(light.direction)), glm::vec3(0.0f), radiance});
+        context.shadow_lights.push_back(
+            {false, glm::vec3(-glm::normalize(light.direction)), glm::vec3(0.0f), radiance});
         break;
       case Light::Type::point:
         context.shadow_lights.push_back({true, glm::vec3(0.0f), glm::vec3(light.position), radiance});
@@ -183,7 +185,8 @@ Image Renderer::render(const FrameDescription& frame, FrameStats* stats) {
           for (int t = range.begin(); t != range.end(); ++t) {
             const int x0 = (t % tiles_x) * tile_side;
             const int y0 = (t / tiles_x) * tile_side;
-            const TileRect tile{x0, y0, std::min(x0 + tile_side, settings.width), std::min(y0 + tile_side, settings.height)};
+            const TileRect tile{x0, y0, std::min(x0 + tile_side, settings.width),
+                                std::min(y0 + tile_side, settings.height)};
             const RayCounts counts = trace_tile(context, tile, image);
             primary_rays.fetch_add(counts.primary, std::memory_order_relaxed);
             shadow_rays.fetch_add(counts.shadow, std::memory_order_relaxed);

@@ -18,8 +18,7 @@ namespace {
 std::string prototype_key(const ShapeSpec& shape) {
   switch (shape.kind) {
     case ShapeSpec::Kind::sphere: return fmt::format("sphere {}", shape.radius);
-    case ShapeSpec::Kind::box:
-      return fmt::format("box {} {} {}", shape.box_size.x, shape.box_size.y, shape.box_size.z);
+    case ShapeSpec::Kind::box: return fmt::format("box {} {} {}", shape.box_size.x, shape.box_size.y, shape.box_size.z);
     case ShapeSpec::Kind::plane: return fmt::format("plane {} {}", shape.plane_size.x, shape.plane_size.y);
     case ShapeSpec::Kind::cylinder: return fmt::format("cylinder {} {}", shape.radius, shape.height);
     case ShapeSpec::Kind::mesh: return "mesh " + shape.mesh_file;
@@ -35,9 +34,7 @@ Prototype make_prototype(const Scene& scene, std::size_t object_index) {
     case ShapeSpec::Kind::box: return make_box(shape.box_size);
     case ShapeSpec::Kind::plane: return make_plane(shape.plane_size);
     case ShapeSpec::Kind::cylinder: return make_cylinder(shape.radius, shape.height);
-    case ShapeSpec::Kind::mesh:
-      try {
-        return load_obj_mesh(shape.mesh_file);
+    case ShapeSpec::Kind::mesh: try { return load_obj_mesh(shape.mesh_file);
       } catch (const std::exception& e) {
         throw SceneError(scene.file, fmt::format("/objects/{}/file", object_index), {},
                          fmt::format("cannot load mesh: {}", e.what()));
@@ -130,8 +127,7 @@ CameraPose camera_pose(const Scene& scene, double t) noexcept {
   return pose;
 }
 
-FrameDescription describe_frame(const Scene& scene, const ScenePrototypes& prototypes, double frame,
-                                double shutter) {
+FrameDescription describe_frame(const Scene& scene, const ScenePrototypes& prototypes, double frame, double shutter) {
   FrameDescription description;
   description.camera = camera_pose(scene, frame);
   description.lights = scene.lights;

@@ -109,7 +109,8 @@ void read_timings(JsonObject& root, Scene& scene, TimingNames& names) {
   if (!timings) return;
   if (!timings->is_object()) timings->fail("expected an object of named timing curves {\"name\": {\"knots\": ...}}");
   for (const auto& [name, unused] : timings->json().items()) {
-    const JsonValue curve(timings->document(), timings->json()[name], timings->pointer() + "/" + escape_pointer_token(name));
+    const JsonValue curve(timings->document(), timings->json()[name],
+                          timings->pointer() + "/" + escape_pointer_token(name));
     scene.timings.set(name, anim::ParameterTiming(read_curve(curve)));
     names[name] = true;
   }
@@ -286,8 +287,9 @@ Scene load_scene(const std::string& path) {
   if (fs::is_directory(path, error)) throw SceneError(path, "", {}, "is a directory; expected a scene file (JSON)");
   const auto size = fs::file_size(path, error);
   if (!error && size > max_scene_bytes) {
-    throw SceneError(path, "", {}, fmt::format("{} bytes is larger than the {} MiB a scene file may have", size,
-                                               max_scene_bytes >> 20));
+    throw SceneError(
+        path, "", {},
+        fmt::format("{} bytes is larger than the {} MiB a scene file may have", size, max_scene_bytes >> 20));
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw SceneError(path, "", {}, "cannot be read; expected a readable scene file (JSON)");

@@ -45,8 +45,7 @@ double basis_derivative(const std::vector<double>& u, std::size_t i, int p, int 
 double reference(const std::vector<double>& control, int order, double x) {
   const std::vector<double> u = knot_vector(control.size());
   double sum = 0.0;
-  for (std::size_t i = 0; i < control.size(); ++i)
-    sum += control[i] * basis_derivative(u, i, 3, order, x);
+  for (std::size_t i = 0; i < control.size(); ++i) sum += control[i] * basis_derivative(u, i, 3, order, x);
   return sum;
 }
 
@@ -83,11 +82,10 @@ TEST_CASE("interior B-spline segments follow the uniform cubic closed form", "[b
   // (1/6)[(1-s)^3, 3s^3 - 6s^2 + 4, -3s^3 + 3s^2 + 3s + 1, s^3] on P_j .. P_{j+3}.
   for (std::size_t j = 2; j + 6 <= control.size(); ++j) {
     for (double s : {0.0, 0.2, 0.5, 0.9}) {
-      const double expected = ((1 - s) * (1 - s) * (1 - s) * control[j] +
-                               (3 * s * s * s - 6 * s * s + 4) * control[j + 1] +
-                               (-3 * s * s * s + 3 * s * s + 3 * s + 1) * control[j + 2] +
-                               s * s * s * control[j + 3]) /
-                              6.0;
+      const double expected =
+          ((1 - s) * (1 - s) * (1 - s) * control[j] + (3 * s * s * s - 6 * s * s + 4) * control[j + 1] +
+           (-3 * s * s * s + 3 * s * s + 3 * s + 1) * control[j + 2] + s * s * s * control[j + 3]) /
+          6.0;
       CHECK(spline.evaluate(static_cast<double>(j) + s).value == Approx(expected).margin(1e-12));
     }
   }
@@ -122,10 +120,8 @@ TEST_CASE("a B-spline is discontinuous in its third derivative in general", "[bs
   const std::vector<double> control{0, 0, 0, 6, 0, 0, 0};
   const BSpline spline(control);
   const double h = 1e-3;
-  const double left = (spline.evaluate_segment(1, 2.0).second -
-                       spline.evaluate_segment(1, 2.0 - h).second) / h;
-  const double right = (spline.evaluate_segment(2, 2.0 + h).second -
-                        spline.evaluate_segment(2, 2.0).second) / h;
+  const double left = (spline.evaluate_segment(1, 2.0).second - spline.evaluate_segment(1, 2.0 - h).second) / h;
+  const double right = (spline.evaluate_segment(2, 2.0 + h).second - spline.evaluate_segment(2, 2.0).second) / h;
   CHECK(std::abs(left - right) > 1.0);
 }
 
@@ -200,10 +196,8 @@ TEST_CASE("bad B-spline controls throw std::invalid_argument naming them", "[bsp
     return "(no exception)";
   };
   CHECK(message({1, 2, 3}) == "a cubic B-spline needs at least 4 control values, got 3");
-  CHECK(message({1, 2, std::numeric_limits<double>::quiet_NaN(), 4}) ==
-        "control value 2: nan is not finite");
+  CHECK(message({1, 2, std::numeric_limits<double>::quiet_NaN(), 4}) == "control value 2: nan is not finite");
   BSpline spline(std::vector<double>{1, 2, 3, 4});
   CHECK_THROWS_AS(spline.set_control_value(4, 1.0), std::invalid_argument);
-  CHECK_THROWS_AS(spline.set_control_value(1, std::numeric_limits<double>::infinity()),
-                  std::invalid_argument);
+  CHECK_THROWS_AS(spline.set_control_value(1, std::numeric_limits<double>::infinity()), std::invalid_argument);
 }

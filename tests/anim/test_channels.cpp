@@ -16,8 +16,8 @@ using namespace pace::anim;
 namespace {
 
 Curve ramp(double from, double to) {
-  return Curve::from_values(std::vector<double>{0.0, 10.0}, std::vector<double>{from, to},
-                            SlopeRule::catmull_rom, Interpolation::linear);
+  return Curve::from_values(std::vector<double>{0.0, 10.0}, std::vector<double>{from, to}, SlopeRule::catmull_rom,
+                            Interpolation::linear);
 }
 
 void check_matrix(const glm::dmat3& actual, const glm::dmat3& expected) {
@@ -44,8 +44,7 @@ TEST_CASE("a scalar channel is a constant or follows its curve", "[channels]") {
 }
 
 TEST_CASE("a vector channel evaluates its three components at the same u", "[channels]") {
-  const Vec3Channel scale(ScalarChannel(1.0), ScalarChannel(ramp(1.0, 3.0)),
-                          ScalarChannel(ramp(2.0, 0.0)), "pulse");
+  const Vec3Channel scale(ScalarChannel(1.0), ScalarChannel(ramp(1.0, 3.0)), ScalarChannel(ramp(2.0, 0.0)), "pulse");
   CHECK(scale.timing == "pulse");
   const glm::dvec3 v = scale.evaluate(5.0);
   CHECK(v.x == 1.0);
@@ -81,8 +80,7 @@ TEST_CASE("Euler rotations apply their axes in order about fixed axes", "[rotati
 }
 
 TEST_CASE("every Euler rotation is orthonormal with determinant one", "[rotation]") {
-  const EulerRotation r("ZXZ", {ScalarChannel(ramp(0, 77)), ScalarChannel(ramp(10, -40)),
-                                ScalarChannel(ramp(5, 300))});
+  const EulerRotation r("ZXZ", {ScalarChannel(ramp(0, 77)), ScalarChannel(ramp(10, -40)), ScalarChannel(ramp(5, 300))});
   for (double u = 0.0; u <= 10.0; u += 0.5) {
     const glm::dmat3 m = r.evaluate(u);
     check_matrix(glm::transpose(m) * m, glm::dmat3(1.0));

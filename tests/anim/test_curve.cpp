@@ -31,15 +31,12 @@ std::string message_of_construction(std::vector<Knot> knots) {
 }  // namespace
 
 TEST_CASE("a curve passes through its knots for every slope rule and interpolation", "[curve]") {
-  for (SlopeRule rule : {SlopeRule::catmull_rom, SlopeRule::flat, SlopeRule::linear,
-                         SlopeRule::monotone}) {
-    for (Interpolation interpolation :
-         {Interpolation::hermite, Interpolation::linear, Interpolation::step}) {
+  for (SlopeRule rule : {SlopeRule::catmull_rom, SlopeRule::flat, SlopeRule::linear, SlopeRule::monotone}) {
+    for (Interpolation interpolation : {Interpolation::hermite, Interpolation::linear, Interpolation::step}) {
       const std::vector<double> times{-2.0, 0.5, 1.0, 4.0};
       const std::vector<double> values{3.0, -1.0, 2.5, 2.5};
       const Curve curve = Curve::from_values(times, values, rule, interpolation);
-      for (std::size_t i = 0; i < times.size(); ++i)
-        CHECK(curve.value(times[i]) == Approx(values[i]).margin(1e-14));
+      for (std::size_t i = 0; i < times.size(); ++i) CHECK(curve.value(times[i]) == Approx(values[i]).margin(1e-14));
     }
   }
 }
@@ -55,9 +52,8 @@ TEST_CASE("an unbroken knot joins its segments with equal slopes (C1)", "[curve]
 }
 
 TEST_CASE("a linear segment is the straight line between its knots", "[curve]") {
-  const Curve curve = Curve::from_values(std::vector<double>{1.0, 5.0},
-                                         std::vector<double>{2.0, 10.0}, SlopeRule::catmull_rom,
-                                         Interpolation::linear);
+  const Curve curve = Curve::from_values(std::vector<double>{1.0, 5.0}, std::vector<double>{2.0, 10.0},
+                                         SlopeRule::catmull_rom, Interpolation::linear);
   // v = 2 + 2 (t - 1)
   for (double t : {1.0, 1.5, 2.0, 4.25, 5.0}) {
     CHECK(curve.value(t) == Approx(2.0 + 2.0 * (t - 1.0)).margin(1e-14));
@@ -67,12 +63,9 @@ TEST_CASE("a linear segment is the straight line between its knots", "[curve]") 
 }
 
 TEST_CASE("a step segment holds its start value until the next knot", "[curve]") {
-  const Curve curve = Curve::from_values(std::vector<double>{0.0, 2.0, 3.0},
-                                         std::vector<double>{1.0, 5.0, -2.0},
+  const Curve curve = Curve::from_values(std::vector<double>{0.0, 2.0, 3.0}, std::vector<double>{1.0, 5.0, -2.0},
                                          SlopeRule::catmull_rom, Interpolation::step);
-  const struct {
-    double t, value;
-  } table[] = {{0.0, 1.0}, {1.999, 1.0}, {2.0, 5.0}, {2.5, 5.0}, {3.0, -2.0}};
+  const struct { double t, value; } table[] = {{0.0, 1.0}, {1.999, 1.0}, {2.0, 5.0}, {2.5, 5.0}, {3.0, -2.0}};
   for (const auto& row : table) {
     CHECK(curve.value(row.t) == row.value);
     CHECK(curve.evaluate(row.t).slope == 0.0);
@@ -196,8 +189,7 @@ TEST_CASE("cursor evaluation equals plain evaluation for jumps of any size", "[c
   std::uniform_real_distribution<double> exponent(-4.0, 2.5);
   CurveCursor cursor;
   for (int sweep = 0; sweep < 20; ++sweep) {
-    for (double t = curve.start_time() - 1.0; t < curve.end_time() + 1.0;
-         t += std::pow(10.0, exponent(random))) {
+    for (double t = curve.start_time() - 1.0; t < curve.end_time() + 1.0; t += std::pow(10.0, exponent(random))) {
       const CurveSample a = curve.evaluate(t);
       const CurveSample b = curve.evaluate(t, cursor);
       REQUIRE(a.value == b.value);
@@ -212,8 +204,7 @@ TEST_CASE("the second derivative of a curve built from a cubic is the cubic's", 
   const auto f = [](double t) { return 1 - t + 0.5 * t * t + 0.25 * t * t * t; };
   const auto df = [](double t) { return -1 + t + 0.75 * t * t; };
   std::vector<Knot> knots;
-  for (double t : {-2.0, -0.5, 1.0, 4.0})
-    knots.push_back({t, f(t), df(t), df(t), SlopeRule::user});
+  for (double t : {-2.0, -0.5, 1.0, 4.0}) knots.push_back({t, f(t), df(t), df(t), SlopeRule::user});
   const Curve curve(knots);
   for (double t = -2.0; t <= 4.0; t += 0.125) {
     CHECK(curve.value(t) == Approx(f(t)).margin(1e-12));
@@ -243,8 +234,7 @@ TEST_CASE("bad knots throw std::invalid_argument naming the knot", "[curve][vali
   Knot unbroken{1.0, 0.0, 1.0, 2.0, SlopeRule::user, false};
   CHECK(message_of_construction({{0, 0}, unbroken}) ==
         "knot 1: in_slope 1 differs from out_slope 2 but the knot is not broken");
-  CHECK_THROWS_AS(Curve::from_values(std::vector<double>{0, 1}, std::vector<double>{0}),
-                  std::invalid_argument);
+  CHECK_THROWS_AS(Curve::from_values(std::vector<double>{0, 1}, std::vector<double>{0}), std::invalid_argument);
 }
 
 TEST_CASE("rules other than user replace the slopes given with the knots", "[curve]") {

@@ -68,11 +68,11 @@ TEST_CASE("setting a value changes only the segments the returned range names", 
     std::size_t knot;
     std::size_t first, last;
   } table[] = {
-      {SlopeRule::catmull_rom, 5, 3, 6}, {SlopeRule::catmull_rom, 0, 0, 1},
-      {SlopeRule::catmull_rom, 1, 0, 2}, {SlopeRule::catmull_rom, 11, 9, 10},
-      {SlopeRule::monotone, 6, 5, 7},  // knot 5 is a minimum before and after: its slope stays 0
-      {SlopeRule::linear, 4, 3, 4},    // linear slopes read one neighbour per side
-      {SlopeRule::flat, 5, 4, 5},        // flat slopes do not depend on neighbours
+      {SlopeRule::catmull_rom, 5, 3, 6},   {SlopeRule::catmull_rom, 0, 0, 1}, {SlopeRule::catmull_rom, 1, 0, 2},
+      {SlopeRule::catmull_rom, 11, 9, 10}, {SlopeRule::monotone, 6, 5, 7},  // knot 5 is a minimum before and after: its
+                                                                            // slope stays 0
+      {SlopeRule::linear, 4, 3, 4},                                         // linear slopes read one neighbour per side
+      {SlopeRule::flat, 5, 4, 5},                                           // flat slopes do not depend on neighbours
   };
   for (const auto& row : table) {
     INFO("knot " << row.knot);
@@ -125,16 +125,14 @@ TEST_CASE("setting one side's slope breaks the knot; unify restores C1", "[editi
   const double original = curve.knots()[k].out_slope;
   curve.set_out_slope(k, original + 3.0);
   CHECK(curve.knots()[k].broken);
-  CHECK(curve.evaluate_segment(k, t).slope - curve.evaluate_segment(k - 1, t).slope ==
-        Approx(3.0));
+  CHECK(curve.evaluate_segment(k, t).slope - curve.evaluate_segment(k - 1, t).slope == Approx(3.0));
 
   const SegmentRange range = curve.unify_slopes(k);
   CHECK_FALSE(curve.knots()[k].broken);
   CHECK(curve.knots()[k].in_slope == Approx(original + 1.5));  // the average wins
   CHECK(range.first == k - 1);
   CHECK(range.last == k);
-  CHECK(curve.evaluate_segment(k - 1, t).slope ==
-        Approx(curve.evaluate_segment(k, t).slope).margin(1e-12));
+  CHECK(curve.evaluate_segment(k - 1, t).slope == Approx(curve.evaluate_segment(k, t).slope).margin(1e-12));
 }
 
 TEST_CASE("break_slopes keeps the shape and frees the two sides", "[editing]") {
@@ -162,8 +160,7 @@ TEST_CASE("unify at the ends keeps the slope that shapes the segment", "[editing
 
 TEST_CASE("inserting a knot leaves the curve unchanged", "[editing][insert]") {
   for (SlopeRule rule : {SlopeRule::catmull_rom, SlopeRule::monotone, SlopeRule::linear}) {
-    for (Interpolation interpolation :
-         {Interpolation::hermite, Interpolation::linear, Interpolation::step}) {
+    for (Interpolation interpolation : {Interpolation::hermite, Interpolation::linear, Interpolation::step}) {
       std::vector<double> times, values;
       for (int i = 0; i < 9; ++i) {
         times.push_back(i * 1.3 + (i % 3) * 0.4);
@@ -200,10 +197,8 @@ TEST_CASE("insert_knot rejects times outside the curve or on a knot", "[editing]
   Curve curve = wavy_curve();
   CHECK_THROWS_AS(curve.insert_knot(curve.start_time()), std::invalid_argument);
   CHECK_THROWS_AS(curve.insert_knot(curve.end_time() + 1.0), std::invalid_argument);
-  CHECK_THROWS_AS(curve.insert_knot(std::numeric_limits<double>::quiet_NaN()),
-                  std::invalid_argument);
-  CHECK(message_of([&] { curve.insert_knot(curve.knots()[3].time); }) ==
-        "insert_knot: knot 3 is already at time 2.5");
+  CHECK_THROWS_AS(curve.insert_knot(std::numeric_limits<double>::quiet_NaN()), std::invalid_argument);
+  CHECK(message_of([&] { curve.insert_knot(curve.knots()[3].time); }) == "insert_knot: knot 3 is already at time 2.5");
 }
 
 TEST_CASE("removing a knot re-applies the neighbours' rules", "[editing]") {
@@ -230,8 +225,7 @@ TEST_CASE("removing a knot re-applies the neighbours' rules", "[editing]") {
 
 TEST_CASE("the only knot cannot be removed", "[editing]") {
   Curve curve(std::vector<Knot>{{0.0, 1.0}});
-  CHECK(message_of([&] { curve.remove_knot(0); }) ==
-        "knot 0 is the only knot and cannot be removed");
+  CHECK(message_of([&] { curve.remove_knot(0); }) == "knot 0 is the only knot and cannot be removed");
 }
 
 TEST_CASE("moving a knot keeps its index and may not pass a neighbour", "[editing]") {
@@ -239,10 +233,8 @@ TEST_CASE("moving a knot keeps its index and may not pass a neighbour", "[editin
   CHECK(curve.move_knot(3, 2.75) == 3);
   CHECK(curve.knots()[3].time == 2.75);
   CHECK(curve.value(2.75) == curve.knots()[3].value);
-  CHECK(message_of([&] { curve.move_knot(3, 3.5); }) ==
-        "knot 3: new time 3.5 is not before knot 4's time 3");
-  CHECK(message_of([&] { curve.move_knot(3, 1.5); }) ==
-        "knot 3: new time 1.5 is not after knot 2's time 1.5");
+  CHECK(message_of([&] { curve.move_knot(3, 3.5); }) == "knot 3: new time 3.5 is not before knot 4's time 3");
+  CHECK(message_of([&] { curve.move_knot(3, 1.5); }) == "knot 3: new time 1.5 is not after knot 2's time 1.5");
   CHECK(curve.knots()[3].time == 2.75);  // a rejected edit changes nothing
 }
 
@@ -252,12 +244,9 @@ TEST_CASE("edits validate before changing anything", "[editing][validation]") {
   Curve curve = original;
   CHECK(message_of([&] { curve.set_value(2, nan); }) == "knot 2: value nan is not finite");
   CHECK(message_of([&] { curve.set_in_slope(4, nan); }) == "knot 4: in_slope nan is not finite");
-  CHECK(message_of([&] { curve.set_value(40, 1.0); }) ==
-        "knot 40 does not exist: the curve has 12 knots");
-  CHECK(message_of([&] { curve.set_rule(1, static_cast<SlopeRule>(42)); }) ==
-        "knot 1: unknown slope rule 42");
-  CHECK_THROWS_AS(curve.set_slopes(3, 1.0, std::numeric_limits<double>::infinity()),
-                  std::invalid_argument);
+  CHECK(message_of([&] { curve.set_value(40, 1.0); }) == "knot 40 does not exist: the curve has 12 knots");
+  CHECK(message_of([&] { curve.set_rule(1, static_cast<SlopeRule>(42)); }) == "knot 1: unknown slope rule 42");
+  CHECK_THROWS_AS(curve.set_slopes(3, 1.0, std::numeric_limits<double>::infinity()), std::invalid_argument);
   CHECK_THROWS_AS(curve.move_knot(3, nan), std::invalid_argument);
   CHECK(changed_segments(original, curve).empty());
 }

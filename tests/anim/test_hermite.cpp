@@ -24,19 +24,18 @@ TEST_CASE("hermite reproduces any cubic from its end values and derivatives", "[
     double t0, t1;
   };
   const Row rows[] = {
-      {{1, 0, 0, 0}, 0, 1},         // constant
-      {{-2, 3, 0, 0}, -1, 4},       // line
-      {{0, 0, 1, 0}, 0.5, 2.5},     // parabola
-      {{1, -2, 0.5, 3}, -2, 3},     // general cubic
-      {{0, 0, 0, -1}, 10, 10.25},   // short interval, pure t^3
+      {{1, 0, 0, 0}, 0, 1},          // constant
+      {{-2, 3, 0, 0}, -1, 4},        // line
+      {{0, 0, 1, 0}, 0.5, 2.5},      // parabola
+      {{1, -2, 0.5, 3}, -2, 3},      // general cubic
+      {{0, 0, 0, -1}, 10, 10.25},    // short interval, pure t^3
       {{5, 1, -7, 2}, -100, -97.5},  // far from the origin
   };
   for (const Row& row : rows) {
     const Cubic& f = row.cubic;
     for (int i = 0; i <= 20; ++i) {
       const double t = row.t0 + (row.t1 - row.t0) * i / 20.0;
-      const auto h = hermite(t, row.t0, row.t1, f.value(row.t0), f.first(row.t0), f.value(row.t1),
-                             f.first(row.t1));
+      const auto h = hermite(t, row.t0, row.t1, f.value(row.t0), f.first(row.t0), f.value(row.t1), f.first(row.t1));
       const double scale = 1.0 + std::abs(f.value(t));
       CHECK(h.value == Approx(f.value(t)).margin(1e-12 * scale));
       CHECK(h.first == Approx(f.first(t)).margin(1e-10 * (1.0 + std::abs(f.first(t)))));

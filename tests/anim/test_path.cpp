@@ -122,22 +122,20 @@ TEST_CASE("moving a path point changes only the segments returned", "[path][edit
 
 TEST_CASE("bad path input throws std::invalid_argument naming the point", "[path][validation]") {
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  CHECK(message_of([] { Path::catmull_rom({{0, 0, 0}}); }) ==
-        "a Catmull-Rom path needs at least 2 points, got 1");
-  CHECK(message_of([&] { Path::catmull_rom({{0, 0, 0}, {1, nan, 0}}); }) ==
-        "point 1: coordinate y nan is not finite");
-  CHECK(message_of([] { Path::catmull_rom({{0, 0, 0}, {1, 0, 0}, {2, 0, 0}}, {0.0, 1.0, 1.0}); }) ==
-        "point 2: parameter 1 is not after point 1's parameter 1");
-  CHECK(message_of([] { Path::catmull_rom({{0, 0, 0}, {1, 0, 0}}, {0.0}); }) ==
-        "2 points but 1 parameters");
-  CHECK(message_of([] { Path::bspline({{0, 0, 0}, {1, 0, 0}, {2, 0, 0}}); }) ==
-        "a B-spline path needs at least 4 points, got 3");
+  CHECK(message_of([] { Path::catmull_rom({{0, 0, 0}}); }) == "a Catmull-Rom path needs at least 2 points, got 1");
+  CHECK(message_of([&] { Path::catmull_rom({{0, 0, 0}, {1, nan, 0}}); }) == "point 1: coordinate y nan is not finite");
+  CHECK(message_of([] {
+          Path::catmull_rom({{0, 0, 0}, {1, 0, 0}, {2, 0, 0}}, {0.0, 1.0, 1.0});
+        }) == "point 2: parameter 1 is not after point 1's parameter 1");
+  CHECK(message_of([] { Path::catmull_rom({{0, 0, 0}, {1, 0, 0}}, {0.0}); }) == "2 points but 1 parameters");
+  CHECK(message_of([] {
+          Path::bspline({{0, 0, 0}, {1, 0, 0}, {2, 0, 0}});
+        }) == "a B-spline path needs at least 4 points, got 3");
   CHECK(message_of([&] {
           Path::hermite({{0, 0, 0}, {1, 0, 0}}, {{0, 0, 0}, {0, 0, nan}});
         }) == "tangent 1: coordinate z nan is not finite");
   Path path = Path::catmull_rom({{0, 0, 0}, {1, 0, 0}});
-  CHECK(message_of([&] { path.set_point(2, {0, 0, 0}); }) ==
-        "point 2 does not exist: the path has 2 points");
+  CHECK(message_of([&] { path.set_point(2, {0, 0, 0}); }) == "point 2 does not exist: the path has 2 points");
   CHECK_THROWS_AS(path.set_point(0, {nan, 0, 0}), std::invalid_argument);
 }
 
@@ -152,8 +150,7 @@ TEST_CASE("path derivatives agree with central differences of the positions", "[
       const double u = path.u_begin() + (path.u_end() - path.u_begin()) * (j + 0.37) / 41.0;
       if (path.segment_at(u - h) != path.segment_at(u + h)) continue;  // straddles a knot
       const glm::dvec3 first = (path.position(u + h) - path.position(u - h)) / (2 * h);
-      const glm::dvec3 second =
-          (path.derivative(u + h) - path.derivative(u - h)) / (2 * h);
+      const glm::dvec3 second = (path.derivative(u + h) - path.derivative(u - h)) / (2 * h);
       CHECK(distance(path.derivative(u), first) < 1e-7);
       CHECK(distance(path.second_derivative(u), second) < 1e-6);
     }

@@ -15,8 +15,8 @@ namespace {
 // times 0, 1, 3, 3.5, 7 (uneven); values 0, 2, -1, 4, 4.5.
 // Secants d0 = 2, d1 = -1.5, d2 = 10, d3 = 1/7.
 Curve uneven(SlopeRule rule) {
-  return Curve::from_values(std::vector<double>{0.0, 1.0, 3.0, 3.5, 7.0},
-                            std::vector<double>{0.0, 2.0, -1.0, 4.0, 4.5}, rule);
+  return Curve::from_values(std::vector<double>{0.0, 1.0, 3.0, 3.5, 7.0}, std::vector<double>{0.0, 2.0, -1.0, 4.0, 4.5},
+                            rule);
 }
 
 }  // namespace
@@ -72,8 +72,8 @@ TEST_CASE("monotone slopes match the Fritsch-Butland harmonic mean by hand", "[s
 }
 
 TEST_CASE("monotone slopes on equal secants reproduce the line", "[slopes]") {
-  const Curve curve = Curve::from_values(std::vector<double>{0, 1, 3, 6},
-                                         std::vector<double>{0, 2, 6, 12}, SlopeRule::monotone);
+  const Curve curve =
+      Curve::from_values(std::vector<double>{0, 1, 3, 6}, std::vector<double>{0, 2, 6, 12}, SlopeRule::monotone);
   for (const Knot& k : curve.knots()) CHECK(k.out_slope == Approx(2.0));
 }
 

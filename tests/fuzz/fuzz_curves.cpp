@@ -53,8 +53,8 @@ std::vector<double> probe_times(FuzzInput& in, const std::vector<double>& interi
     t.push_back(interior.back() + 1.0);
     t.push_back(std::nextafter(interior.back(), -infinity));
   }
-  for (double special : {nan, infinity, -infinity, std::numeric_limits<double>::max(),
-                         std::numeric_limits<double>::lowest(), 0.0, -0.0})
+  for (double special :
+       {nan, infinity, -infinity, std::numeric_limits<double>::max(), std::numeric_limits<double>::lowest(), 0.0, -0.0})
     t.push_back(special);
   for (int i = in.integer(0, 4); i > 0; --i) t.push_back(in.number());
   return t;
@@ -82,7 +82,6 @@ void check_curve_invariants(const anim::Curve& curve) {
   }
 }
 
-
 std::vector<double> knot_times(const anim::Curve& curve) {
   std::vector<double> times;
   for (const anim::Knot& k : curve.knots()) times.push_back(k.time);
@@ -108,8 +107,8 @@ void check_curve_evaluation(FuzzInput& in, const anim::Curve& curve) {
   for (double t : times) {
     const anim::CurveSample with_cursor = curve.evaluate(t, cursor);
     const anim::CurveSample without = curve.evaluate(t);
-    if (std::isnan(with_cursor.value) || with_cursor.value != without.value ||
-        std::isnan(with_cursor.slope) || with_cursor.slope != without.slope)
+    if (std::isnan(with_cursor.value) || with_cursor.value != without.value || std::isnan(with_cursor.slope) ||
+        with_cursor.slope != without.slope)
       fail("Curve::evaluate with a cursor differs from without", t);
   }
 }
@@ -152,8 +151,8 @@ void edit_curve(FuzzInput& in, anim::Curve& curve) {
     case 8: changed = curve.unify_slopes(knot); break;
     case 9: {
       // Splitting a segment must not change the curve's shape.
-      const double t = in.flag() ? in.number()
-                                 : std::lerp(curve.start_time(), curve.end_time(), in.integer(1, 15) / 16.0);
+      const double t =
+          in.flag() ? in.number() : std::lerp(curve.start_time(), curve.end_time(), in.integer(1, 15) / 16.0);
       const double before = curve.value(t);
       const std::size_t index = curve.insert_knot(t);
       if (index >= curve.size() || curve.knots()[index].time != t) fail("insert_knot index wrong", t);
@@ -185,8 +184,7 @@ void fuzz_curve(FuzzInput& in) {
   for (int edits = in.integer(0, 12); edits > 0 && !in.empty(); --edits) {
     try {
       edit_curve(in, *curve);
-    } catch (const std::invalid_argument&) {
-    }
+    } catch (const std::invalid_argument&) {}
     check_curve_invariants(*curve);
   }
   check_curve_evaluation(in, *curve);
@@ -199,12 +197,11 @@ void fuzz_curve_from_values(FuzzInput& in) {
   for (std::size_t i = 0, n = in.flag() ? count : in.integer<std::size_t>(0, 10); i < n; ++i)
     values.push_back(in.flag() ? in.ordinary() : in.number());
   try {
-    const anim::Curve curve = anim::Curve::from_values(times, values, in.choice<anim::SlopeRule>(5),
-                                                       in.choice<anim::Interpolation>(3));
+    const anim::Curve curve =
+        anim::Curve::from_values(times, values, in.choice<anim::SlopeRule>(5), in.choice<anim::Interpolation>(3));
     check_curve_invariants(curve);
     check_curve_evaluation(in, curve);
-  } catch (const std::invalid_argument&) {
-  }
+  } catch (const std::invalid_argument&) {}
 }
 
 glm::dvec3 point(FuzzInput& in) {
@@ -287,8 +284,7 @@ anim::ArcLengthOptions arc_length_options(FuzzInput& in) {
   // Tolerances near 1e-14 on a path with very uneven params (a 1e-6 gap) take ~2M nodes and
   // seconds per path: correct but slow, so kept shallow here (scene files allow ≥ 1e-12 only).
   const double tightest = std::min(options.relative_tolerance, options.inverse_relative_tolerance);
-  if (tightest < 1e-11 && options.max_subdivision_depth > 16)
-    options.max_subdivision_depth = 16;
+  if (tightest < 1e-11 && options.max_subdivision_depth > 16) options.max_subdivision_depth = 16;
   if (dump)
     std::fprintf(stderr, "arc length method=%d chords=%d tolerance=%g inverse_tolerance=%g depth=%d\n",
                  static_cast<int>(options.method), options.chords_per_segment, options.relative_tolerance,
@@ -355,8 +351,7 @@ void fuzz_path_and_arc_length(FuzzInput& in) {
         if (changed.last >= path->segment_count()) fail("Path::set_point range past the last segment");
         table->remeasure(measured(*path), changed.first, changed.last);
       }
-    } catch (const std::invalid_argument&) {
-    }
+    } catch (const std::invalid_argument&) {}
     check_arc_length_table(in, *table);
   }
 }
@@ -406,7 +401,8 @@ void check_distance_timing(FuzzInput& in, const anim::DistanceTiming& timing, do
   if (const anim::Curve* curve = timing.distance_curve()) {
     for (const anim::Knot& k : curve->knots()) times.push_back(k.time);
     for (std::size_t i = 0; i + 1 < curve->size(); ++i)
-      for (int j = 1; j < 8; ++j) times.push_back(std::lerp(curve->knots()[i].time, curve->knots()[i + 1].time, j / 8.0));
+      for (int j = 1; j < 8; ++j)
+        times.push_back(std::lerp(curve->knots()[i].time, curve->knots()[i + 1].time, j / 8.0));
   }
   std::sort(times.begin(), times.end(), [](double a, double b) { return std::isnan(b) ? !std::isnan(a) : a < b; });
   double previous = 0.0;
@@ -435,8 +431,7 @@ void fuzz_distance_timing(FuzzInput& in) {
   try {
     const anim::DistanceTiming timing = make_distance_timing(in);
     check_distance_timing(in, timing, path_length(in));
-  } catch (const std::invalid_argument&) {
-  }
+  } catch (const std::invalid_argument&) {}
 }
 
 void fuzz_position_motion(FuzzInput& in) {

@@ -43,8 +43,7 @@ class FuzzInput {
   double step() {
     switch (provider_.ConsumeIntegralInRange<int>(0, 9)) {
       case 0: return number();
-      case 1: return std::numeric_limits<double>::denorm_min() *
-                     provider_.ConsumeIntegralInRange<int>(1, 8);
+      case 1: return std::numeric_limits<double>::denorm_min() * provider_.ConsumeIntegralInRange<int>(1, 8);
       case 2: return provider_.ConsumeFloatingPointInRange<double>(1e-12, 1e-6);
       case 3: return provider_.ConsumeFloatingPointInRange<double>(1e6, 1e300);
       default: return provider_.ConsumeIntegralInRange<int>(1, 16) * 0.5;
@@ -84,7 +83,6 @@ class FuzzInput {
   }
 
  private:
-
   FuzzedDataProvider provider_;
 };
 

@@ -14,8 +14,8 @@ TEST_CASE("an Embree error becomes a runtime_error carrying Embree's message", "
     (void)device.new_geometry(static_cast<RTCGeometryType>(999));
     FAIL("no exception");
   } catch (const std::runtime_error& e) {
-    CHECK_THAT(e.what(), Catch::StartsWith("creating an Embree geometry: Embree: ") &&
-                             Catch::Contains("invalid geometry type"));
+    CHECK_THAT(e.what(),
+               Catch::StartsWith("creating an Embree geometry: Embree: ") && Catch::Contains("invalid geometry type"));
   }
 }
 

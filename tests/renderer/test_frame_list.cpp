@@ -17,13 +17,13 @@ TEST_CASE("frame lists expand single frames, ranges and stepped ranges", "[frame
       {"5", {5}},
       {"1-4", {1, 2, 3, 4}},
       {"1-10x3", {1, 4, 7, 10}},
-      {"1-9x3", {1, 4, 7}},                       // the step never passes the end
+      {"1-9x3", {1, 4, 7}},  // the step never passes the end
       {"3-3", {3}},
-      {"1-48x2,60", {}},                           // filled below
-      {"10,1-3", {1, 2, 3, 10}},                   // sorted
-      {"1-5,3-7", {1, 2, 3, 4, 5, 6, 7}},          // duplicates removed
-      {" 2 , 4 ", {2, 4}},                         // spaces around items
-      {"-3--1", {-3, -2, -1}},                     // negative frames
+      {"1-48x2,60", {}},                   // filled below
+      {"10,1-3", {1, 2, 3, 10}},           // sorted
+      {"1-5,3-7", {1, 2, 3, 4, 5, 6, 7}},  // duplicates removed
+      {" 2 , 4 ", {2, 4}},                 // spaces around items
+      {"-3--1", {-3, -2, -1}},             // negative frames
       {"-2-1", {-2, -1, 0, 1}},
       {"0", {0}},
       {"1-5X2", {1, 3, 5}},

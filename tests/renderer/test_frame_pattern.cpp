@@ -16,20 +16,20 @@ TEST_CASE("frame patterns expand hash, at-sign and printf placeholders", "[frame
   };
   const Row table[] = {
       {"out/frame.####.exr", 1, "out/frame.0001.exr"},
-      {"out/frame.#.exr", 1, "out/frame.0001.exr"},         // a lone '#' means four digits
+      {"out/frame.#.exr", 1, "out/frame.0001.exr"},  // a lone '#' means four digits
       {"f##.png", 7, "f07.png"},
       {"f######.exr", 42, "f000042.exr"},
-      {"f####.exr", 123456, "f123456.exr"},                  // wider numbers are not truncated
-      {"f@.exr", 5, "f5.exr"},                               // '@': one digit each
+      {"f####.exr", 123456, "f123456.exr"},  // wider numbers are not truncated
+      {"f@.exr", 5, "f5.exr"},               // '@': one digit each
       {"f@@@.exr", 5, "f005.exr"},
       {"f%04d.exr", 12, "f0012.exr"},
       {"f%d.exr", 12, "f12.exr"},
       {"f%d.exr", 0, "f0.exr"},
-      {"f%%_%03d.exr", 9, "f%_009.exr"},                    // "%%" is a literal percent
-      {"a#b##c", 3, "a0003b03c"},                            // every placeholder is expanded
-      {"f####.exr", -7, "f-007.exr"},                        // sign inside the width, like printf
+      {"f%%_%03d.exr", 9, "f%_009.exr"},  // "%%" is a literal percent
+      {"a#b##c", 3, "a0003b03c"},         // every placeholder is expanded
+      {"f####.exr", -7, "f-007.exr"},     // sign inside the width, like printf
       {"f%04d.exr", -7, "f-007.exr"},
-      {"still.exr", 3, "still.exr"},                         // no placeholder: unchanged
+      {"still.exr", 3, "still.exr"},  // no placeholder: unchanged
   };
   for (const Row& row : table) {
     INFO(row.pattern << " at frame " << row.frame);

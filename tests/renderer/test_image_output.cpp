@@ -3,8 +3,8 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include <catch2/catch.hpp>
 #include <OpenImageIO/imageio.h>
+#include <catch2/catch.hpp>
 
 #include "pace/renderer/image_output.h"
 #include "render_test_support.h"
@@ -146,6 +146,7 @@ TEST_CASE("a failed write throws OpenImageIO's reason and leaves nothing behind"
   Image bad = gradient(4, 4);
   bad.rgb.pop_back();
   CHECK_THROWS_AS(write_image(bad, directory.file("x.exr"), {}), std::invalid_argument);
-  CHECK(std::distance(std::filesystem::directory_iterator(directory.path()), std::filesystem::directory_iterator()) == 1);
+  CHECK(std::distance(std::filesystem::directory_iterator(directory.path()), std::filesystem::directory_iterator()) ==
+        1);
   CHECK_THROWS_WITH(read_image(directory.file("missing.exr")), Catch::Contains("missing.exr"));
 }

@@ -17,8 +17,8 @@ namespace {
 
 constexpr int width = 240;
 constexpr int height = 160;
-constexpr double view_height = 4;                                  // world units
-constexpr double pixels_per_unit = height / view_height;           // 40
+constexpr double view_height = 4;                         // world units
+constexpr double pixels_per_unit = height / view_height;  // 40
 
 FrameDescription top_view_frame(const Instance& instance) {
   FrameDescription frame;

@@ -114,7 +114,8 @@ TEST_CASE("normals of a non-uniformly scaled sphere follow the ellipsoid", "[ren
   constexpr int size = 200;  // 50 pixels per unit
   const Image image = Renderer({make_sphere(1)}, {size, size, 1, 0, 0}).render(frame);
   const Camera camera(frame.camera, size, size);
-  for (const glm::ivec2 pixel : {glm::ivec2{150, 100}, glm::ivec2{160, 80}, glm::ivec2{40, 120}, glm::ivec2{130, 130}}) {
+  for (const glm::ivec2 pixel :
+       {glm::ivec2{150, 100}, glm::ivec2{160, 80}, glm::ivec2{40, 120}, glm::ivec2{130, 130}}) {
     const Ray ray = camera.ray(pixel.x + 0.5, pixel.y + 0.5);
     const double x = ray.origin.x;
     const double z = ray.origin.z;

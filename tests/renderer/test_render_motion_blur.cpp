@@ -43,7 +43,8 @@ TEST_CASE("a moving sphere streaks along its motion when the shutter is open", "
   CHECK(streak.centroid.x == Approx(width / 2.0).margin(1.0));
 }
 
-TEST_CASE("a blurred streak is partly transparent where the sphere spent part of the shutter", "[render][motion_blur]") {
+TEST_CASE("a blurred streak is partly transparent where the sphere spent part of the shutter",
+          "[render][motion_blur]") {
   const Image image = Renderer({make_sphere(0.5)}, {width, height, 64, 0, 1.0}).render(moving_sphere());
   // The centre of the path (x = 0) is covered while the centre is within 0.5 of it: half the
   // shutter, so about half the albedo 0.8 on average over the samples.

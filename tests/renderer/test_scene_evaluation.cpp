@@ -21,8 +21,8 @@ Scene scene_with_objects(const std::string& objects, const std::string& extra = 
 glm::dvec3 apply(const glm::dmat4& m, glm::dvec3 p) { return glm::dvec3(m * glm::dvec4(p, 1.0)); }
 
 void check_near(glm::dvec3 actual, glm::dvec3 expected, double tolerance = 1e-12) {
-  INFO("actual " << actual.x << " " << actual.y << " " << actual.z << ", expected " << expected.x << " "
-                 << expected.y << " " << expected.z);
+  INFO("actual " << actual.x << " " << actual.y << " " << actual.z << ", expected " << expected.x << " " << expected.y
+                 << " " << expected.z);
   CHECK(glm::length(actual - expected) <= tolerance);
 }
 

@@ -17,7 +17,8 @@ const std::string scenes_dir = PACE_SOURCE_DIR "/scenes/";
 // A minimal valid scene with `objects` spliced in.
 std::string scene_with_objects(const std::string& objects) {
   return R"({"camera": {"projection": "perspective", "position": [0, 2, 6], "look_at": [0, 0, 0]},
-             "objects": [)" + objects + "]}";
+             "objects": [)" +
+         objects + "]}";
 }
 
 std::string error_of(const std::string& text) {
@@ -79,12 +80,14 @@ TEST_CASE("scene errors give file, line:column, JSON pointer and what was expect
   const std::pair<std::string, std::string> cases[] = {
       {"{\"fps\": 24,}", "test.json:1:12: invalid JSON"},
       {scene_with_objects(R"({"name": "b", "shape": "sphere",
-  "radius": -1})"), "test.json:3:13: /objects/0/radius: expected a positive number, got -1"},
+  "radius": -1})"),
+       "test.json:3:13: /objects/0/radius: expected a positive number, got -1"},
       {scene_with_objects(R"({"name": "b", "shape": "sphere", "raduis": 1})"),
        "/objects/0/raduis: unknown key \"raduis\" (did you mean \"radius\"?)"},
       {scene_with_objects(R"({"name": "b", "shape": "sphear"})"),
        "/objects/0/shape: unknown value \"sphear\" (did you mean \"sphere\"?)"},
-      {scene_with_objects(R"({"name": "a", "shape": "box", "parent": "b"}, {"name": "b", "shape": "box", "parent": "a"})"),
+      {scene_with_objects(
+           R"({"name": "a", "shape": "box", "parent": "b"}, {"name": "b", "shape": "box", "parent": "a"})"),
        "parent cycle"},
       {R"({"objects": []})", "/: missing required key \"camera\""},
   };

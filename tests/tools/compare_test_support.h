@@ -36,14 +36,11 @@ inline void write_test_image(const std::string& path, int width, int height, con
 
 // A smooth, clearly non-constant image whose 8-bit values are exact: channel c of pixel
 // (x, y) is ((7x + 5y + 60c) mod 200 + 20) / 255.
-inline float gradient(int x, int y, int c) {
-  return float((7 * x + 5 * y + 60 * c) % 200 + 20) / 255.0f;
-}
+inline float gradient(int x, int y, int c) { return float((7 * x + 5 * y + 60 * c) % 200 + 20) / 255.0f; }
 
 // Runs `idiff ARGS FILE_A FILE_B` quietly and returns its exit code.
 inline int idiff_exit_code(const std::string& arguments, const std::string& a, const std::string& b) {
-  const std::string command =
-      std::string(PACE_IDIFF) + " " + arguments + " '" + a + "' '" + b + "' > /dev/null 2>&1";
+  const std::string command = std::string(PACE_IDIFF) + " " + arguments + " '" + a + "' '" + b + "' > /dev/null 2>&1";
   const int status = std::system(command.c_str());
   if (status == -1 || !WIFEXITED(status)) throw std::runtime_error("could not run " + command);
   return WEXITSTATUS(status);

@@ -96,8 +96,7 @@ TEST_CASE("pace compare rejects a malformed frame list or failure count while pa
   CHECK_THROWS_AS(run_pace_compare({images.a, images.b, "--allowfailures", "-1"}), CLI::ValidationError);
 }
 
-TEST_CASE("pace compare reports size mismatch and unreadable files with idiff's codes 3 and 4",
-          "[compare][command]") {
+TEST_CASE("pace compare reports size mismatch and unreadable files with idiff's codes 3 and 4", "[compare][command]") {
   ScratchDirectory scratch;
   const std::string a = scratch.file("a.png"), small = scratch.file("small.png");
   write_test_image(a, 8, 8, gradient);

@@ -34,15 +34,24 @@ struct ThresholdSet {
     CompareOptions options;
     for (const auto& [name, value] : flags) {
       const float number = value.empty() ? 0.0f : std::stof(value);
-      if (name == "fail") options.fail_threshold = number;
-      else if (name == "failpercent") options.fail_percent = number;
-      else if (name == "hardfail") options.hard_fail = number;
-      else if (name == "warn") options.warn_threshold = number;
-      else if (name == "warnpercent") options.warn_percent = number;
-      else if (name == "hardwarn") options.hard_warn = number;
-      else if (name == "allowfailures") options.allow_failures = int(number);
-      else if (name == "p") options.perceptual = true;
-      else FAIL("unknown idiff flag " << name);
+      if (name == "fail")
+        options.fail_threshold = number;
+      else if (name == "failpercent")
+        options.fail_percent = number;
+      else if (name == "hardfail")
+        options.hard_fail = number;
+      else if (name == "warn")
+        options.warn_threshold = number;
+      else if (name == "warnpercent")
+        options.warn_percent = number;
+      else if (name == "hardwarn")
+        options.hard_warn = number;
+      else if (name == "allowfailures")
+        options.allow_failures = int(number);
+      else if (name == "p")
+        options.perceptual = true;
+      else
+        FAIL("unknown idiff flag " << name);
     }
     return options;
   }
@@ -111,8 +120,7 @@ std::vector<ImagePair> make_image_pairs(const ScratchDirectory& scratch) {
 
 }  // namespace
 
-TEST_CASE("compare_images gives idiff's exit code for every image pair and threshold set",
-          "[compare][idiff]") {
+TEST_CASE("compare_images gives idiff's exit code for every image pair and threshold set", "[compare][idiff]") {
   ScratchDirectory scratch;
   const std::vector<ImagePair> pairs = make_image_pairs(scratch);
   std::set<int> idiff_codes_seen;
@@ -125,8 +133,8 @@ TEST_CASE("compare_images gives idiff's exit code for every image pair and thres
       const int idiff_code = idiff_exit_code(thresholds.idiff_arguments(), pair.a, pair.b);
       const CompareReport report = compare_images(pair.a, pair.b, thresholds.options());
       idiff_codes_seen.insert(idiff_code);
-      INFO("pair " << pair.name << ", idiff" << thresholds.idiff_arguments() << ": idiff exits "
-                   << idiff_code << ", pace " << int(report.result) << " " << report.error);
+      INFO("pair " << pair.name << ", idiff" << thresholds.idiff_arguments() << ": idiff exits " << idiff_code
+                   << ", pace " << int(report.result) << " " << report.error);
       if (pair.sizes_differ) {
         // idiff 2.4 compares over the union of both windows (missing pixels as black) and
         // fails; pace names the cause with idiff's own ErrDifferentSize code instead.
@@ -159,12 +167,16 @@ TEST_CASE("compare_images reports the statistics of a hand-made difference", "[c
   // A is 0.5 everywhere (16x16 RGB); B adds 0.25 to G at (5, 7) and 0.125 to R at (1, 2).
   ScratchDirectory scratch;
   const std::string a = scratch.file("flat.exr"), b = scratch.file("two_off.exr");
-  write_test_image(a, 16, 16, [](int, int, int) { return 0.5f; }, OIIO::TypeFloat);
-  write_test_image(b, 16, 16, [](int x, int y, int c) {
-    if (x == 5 && y == 7 && c == 1) return 0.75f;
-    if (x == 1 && y == 2 && c == 0) return 0.625f;
-    return 0.5f;
-  }, OIIO::TypeFloat);
+  write_test_image(
+      a, 16, 16, [](int, int, int) { return 0.5f; }, OIIO::TypeFloat);
+  write_test_image(
+      b, 16, 16,
+      [](int x, int y, int c) {
+        if (x == 5 && y == 7 && c == 1) return 0.75f;
+        if (x == 1 && y == 2 && c == 0) return 0.625f;
+        return 0.5f;
+      },
+      OIIO::TypeFloat);
   CompareOptions options;
   options.fail_threshold = 0.1f;
   options.warn_threshold = 0.2f;
@@ -199,16 +211,19 @@ TEST_CASE("identical images pass with zero error and infinite PSNR", "[compare]"
   CHECK(std::isinf(report.psnr));
 }
 
-TEST_CASE("the difference image is |A-B| scaled so the max error is 1, or by the given scale",
-          "[compare][diff]") {
+TEST_CASE("the difference image is |A-B| scaled so the max error is 1, or by the given scale", "[compare][diff]") {
   ScratchDirectory scratch;
   const std::string a = scratch.file("flat.exr"), b = scratch.file("two_off.exr");
-  write_test_image(a, 16, 16, [](int, int, int) { return 0.5f; }, OIIO::TypeFloat);
-  write_test_image(b, 16, 16, [](int x, int y, int c) {
-    if (x == 5 && y == 7 && c == 1) return 0.75f;
-    if (x == 1 && y == 2 && c == 0) return 0.375f;  // below A: the image holds |A-B|
-    return 0.5f;
-  }, OIIO::TypeFloat);
+  write_test_image(
+      a, 16, 16, [](int, int, int) { return 0.5f; }, OIIO::TypeFloat);
+  write_test_image(
+      b, 16, 16,
+      [](int x, int y, int c) {
+        if (x == 5 && y == 7 && c == 1) return 0.75f;
+        if (x == 1 && y == 2 && c == 0) return 0.375f;  // below A: the image holds |A-B|
+        return 0.5f;
+      },
+      OIIO::TypeFloat);
 
   CompareOptions options;
   options.difference_path = scratch.file("diff_auto.exr");

@@ -50,9 +50,9 @@ TEST_CASE("matching sequences pass frame by frame", "[compare][sequence]") {
   write_sequence(scratch.file("a.{:04d}.png"), {1, 2, 3, 4});
   write_sequence(scratch.file("b.{:04d}.png"), {1, 2, 3, 4});
   std::vector<int> seen;
-  const SequenceReport report = compare_sequences(
-      {scratch.file("a.####.png"), scratch.file("b.%04d.png"), std::nullopt, {}},
-      [&](const FrameComparison& frame) { seen.push_back(*frame.frame); });
+  const SequenceReport report =
+      compare_sequences({scratch.file("a.####.png"), scratch.file("b.%04d.png"), std::nullopt, {}},
+                        [&](const FrameComparison& frame) { seen.push_back(*frame.frame); });
   CHECK(report.worst == CompareResult::pass);
   CHECK(report.passed == 4);
   CHECK(report.failed == 0);
@@ -151,7 +151,8 @@ TEST_CASE("contradictory sequence arguments are rejected", "[compare][sequence]"
   ScratchDirectory scratch;
   const std::string a = scratch.file("a.png");
   write_test_image(a, 4, 4, gradient);
-  CHECK_THROWS_WITH(compare_sequences({a, a, std::vector<int>{1}, {}}), Catch::Contains("--frames needs a frame pattern"));
+  CHECK_THROWS_WITH(compare_sequences({a, a, std::vector<int>{1}, {}}),
+                    Catch::Contains("--frames needs a frame pattern"));
   SequenceRequest plain_diff{scratch.file("a.####.png"), scratch.file("b.####.png"), std::nullopt, {}};
   plain_diff.options.difference_path = scratch.file("diff.png");
   CHECK_THROWS_WITH(compare_sequences(plain_diff), Catch::Contains("--diff"));

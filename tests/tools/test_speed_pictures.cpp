@@ -4,17 +4,17 @@
 
 #include <algorithm>
 #include <array>
-#include <cstdlib>
-#include <stdexcept>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
-#include <CLI/CLI.hpp>
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imageio.h>
 #include <fmt/core.h>
+#include <CLI/CLI.hpp>
 
 #include "command.h"
 #include "pace/renderer/camera.h"
@@ -218,10 +218,10 @@ TEST_CASE("tick colours: the ramp's middle at the mean speed, its ends at ±50%"
 
 TEST_CASE("pace speed --check-uniform: 1 on the parametric side, 0 on the constant-speed one", "[speed][command]") {
   const std::string side_by_side = scenes_dir + "side_by_side.json";
-  CHECK(run_pace(add_speed_command, "speed", {side_by_side, "--check-uniform", "0.01", "--object", "parametric",
-                                              "--csv"}) == exit_failure);
-  CHECK(run_pace(add_speed_command, "speed", {side_by_side, "--check-uniform", "0.01", "--object", "constant_speed",
-                                              "--csv"}) == exit_ok);
+  CHECK(run_pace(add_speed_command, "speed",
+                 {side_by_side, "--check-uniform", "0.01", "--object", "parametric", "--csv"}) == exit_failure);
+  CHECK(run_pace(add_speed_command, "speed",
+                 {side_by_side, "--check-uniform", "0.01", "--object", "constant_speed", "--csv"}) == exit_ok);
   CHECK(run_pace(add_speed_command, "speed", {side_by_side, "--check-uniform", "0.01", "--csv"}) == exit_failure);
   CHECK(run_pace(add_speed_command, "speed",
                  {scenes_dir + "ball_constant_speed.json", "--check-uniform", "1e-5", "--csv"}) == exit_ok);

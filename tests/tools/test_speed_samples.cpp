@@ -22,8 +22,9 @@ using Catch::Matchers::Contains;
 namespace {
 
 // A scene around one object line; orthographic top view unless a camera is given.
-std::string scene_text(const std::string& objects, const std::string& camera =
-                                                       R"({"projection": "orthographic", "position": [0, 10, 0],
+std::string scene_text(const std::string& objects,
+                       const std::string& camera =
+                           R"({"projection": "orthographic", "position": [0, 10, 0],
    "look_at": [0, 0, 0], "up": [0, 0, -1], "height": 12})",
                        int frame_end = 25, int width = 320, int height = 320) {
   return fmt::format(R"({{"fps": 24, "frames": {{"start": 1, "end": {}}},
@@ -76,12 +77,12 @@ ObjectSpeed measure_first(const render::Scene& scene) {
 TEST_CASE("constant-speed timing gives steps whose coefficient of variation is below 1e-5", "[speed]") {
   for (const char* method : {"adaptive", "chords"}) {
     INFO(method);
-    const render::Scene scene = render::parse_scene(
-        scene_text(fmt::format(R"({{"name": "ball", "shape": "sphere", "radius": 0.3,
+    const render::Scene scene =
+        render::parse_scene(scene_text(fmt::format(R"({{"name": "ball", "shape": "sphere", "radius": 0.3,
           "position": {{"path": {{"type": "catmull-rom", "points": [[-5, 0, 0], [-4, 0, 3], [0, 0, 4], [4, 0, -4], [5, 0, 0]]}},
                        "timing": {{"type": "constant-speed"}}, "arc_length": {{"method": "{}"}}}}}})",
-                               method)),
-        "constant.json");
+                                                   method)),
+                            "constant.json");
     const ObjectSpeed speed = measure_first(scene);
     CHECK(speed.summary.cv < 1e-5);
     CHECK(speed.summary.max_deviation < 1e-5);
@@ -189,12 +190,12 @@ TEST_CASE("screen positions match the pixel centroid of the rendered object with
       R"({"projection": "orthographic", "position": [0, 10, 0], "look_at": [0, 0, 0], "up": [0, 0, -1], "height": 12})";
   for (const std::string& camera : {perspective, orthographic}) {
     INFO(camera);
-    const render::Scene scene = render::parse_scene(
-        scene_text(R"({"name": "ball", "shape": "sphere", "radius": 0.25, "color": [1, 0, 0],
+    const render::Scene scene =
+        render::parse_scene(scene_text(R"({"name": "ball", "shape": "sphere", "radius": 0.25, "color": [1, 0, 0],
           "position": {"path": {"type": "catmull-rom", "points": [[-4, 0, 1], [-1, 0, -3], [2, 0, 2], [4, 0, -1]]},
                        "timing": {"type": "parametric"}}})",
-                   camera, 25, 480, 270),
-        "centroid.json");
+                                       camera, 25, 480, 270),
+                            "centroid.json");
     const ObjectSpeed speed = measure_first(scene);
     render::ScenePrototypes prototypes = render::build_prototypes(scene);
     render::RenderSettings settings;
@@ -224,11 +225,10 @@ TEST_CASE("screen positions match the pixel centroid of the rendered object with
 }
 
 TEST_CASE("path objects: all of them, or those named; unknown or non-path names are errors", "[speed][errors]") {
-  const render::Scene scene = render::parse_scene(
-      scene_text(R"({"name": "box", "shape": "box"},
+  const render::Scene scene = render::parse_scene(scene_text(R"({"name": "box", "shape": "box"},
                     {"name": "ball", "shape": "sphere",
                      "position": {"path": {"type": "catmull-rom", "points": [[-6, 0, 0], [6, 0, 0]]}}})"),
-      "names.json");
+                                                  "names.json");
   CHECK(path_objects(scene, {}) == std::vector<std::size_t>{1});
   CHECK(path_objects(scene, {"ball", "ball"}) == std::vector<std::size_t>{1});
   CHECK_THROWS_WITH(path_objects(scene, {"bal"}), Contains("--object \"bal\": no object of that name"));

@@ -32,16 +32,16 @@ bool same_size(const OIIO::ImageSpec& a, const OIIO::ImageSpec& b) noexcept {
 }
 
 // |A - B| times the scale, written where the options say; false with OIIO's reason on failure.
-bool write_difference(const OIIO::ImageBuf& a, const OIIO::ImageBuf& b, const CompareOptions& options,
-                      double max_error, std::string& error) {
+bool write_difference(const OIIO::ImageBuf& a, const OIIO::ImageBuf& b, const CompareOptions& options, double max_error,
+                      std::string& error) {
   OIIO::ImageBuf difference;
   if (!OIIO::ImageBufAlgo::absdiff(difference, a, b)) {
     error = fmt::format("could not compute the difference image: {}", difference.geterror());
     return false;
   }
   const float scale = options.difference_scale ? *options.difference_scale
-                      : max_error > 0           ? float(1.0 / max_error)
-                                                : 1.0f;
+                      : max_error > 0          ? float(1.0 / max_error)
+                                               : 1.0f;
   if (scale != 1.0f && !OIIO::ImageBufAlgo::mul(difference, difference, scale)) {
     error = fmt::format("could not scale the difference image: {}", difference.geterror());
     return false;
@@ -51,8 +51,7 @@ bool write_difference(const OIIO::ImageBuf& a, const OIIO::ImageBuf& b, const Co
   std::error_code directory_error;
   if (!parent.empty()) std::filesystem::create_directories(parent, directory_error);
   if (!difference.write(options.difference_path)) {
-    error = fmt::format("could not write difference image {}: {}", options.difference_path,
-                        difference.geterror());
+    error = fmt::format("could not write difference image {}: {}", options.difference_path, difference.geterror());
     return false;
   }
   return true;
@@ -68,9 +67,8 @@ const char* verdict_name(CompareResult result) noexcept {
   }
 }
 
-CompareResult idiff_verdict(const CompareOptions& options, std::uint64_t fail_pixels,
-                            std::uint64_t warn_pixels, double max_error,
-                            std::uint64_t perceptual_failures, std::uint64_t pixel_count) noexcept {
+CompareResult idiff_verdict(const CompareOptions& options, std::uint64_t fail_pixels, std::uint64_t warn_pixels,
+                            double max_error, std::uint64_t perceptual_failures, std::uint64_t pixel_count) noexcept {
   // The same comparisons, in the same order and precision, as idiff 2.4's main().
   const double allowed_failures = options.fail_percent / 100.0 * double(pixel_count);
   const double allowed_warnings = options.warn_percent / 100.0 * double(pixel_count);
@@ -78,13 +76,11 @@ CompareResult idiff_verdict(const CompareOptions& options, std::uint64_t fail_pi
   if (double(fail_pixels) > allowed_failures || max_error > options.hard_fail ||
       double(perceptual_failures) > allowed_failures)
     return CompareResult::failure;
-  if (double(warn_pixels) > allowed_warnings || max_error > options.hard_warn)
-    return CompareResult::warning;
+  if (double(warn_pixels) > allowed_warnings || max_error > options.hard_warn) return CompareResult::warning;
   return CompareResult::pass;
 }
 
-CompareReport compare_images(const std::string& path_a, const std::string& path_b,
-                             const CompareOptions& options) {
+CompareReport compare_images(const std::string& path_a, const std::string& path_b, const CompareOptions& options) {
   CompareReport report;
   OIIO::ImageBuf a, b;
   if (!read_as_float(path_a, a, report.error) || !read_as_float(path_b, b, report.error)) {
@@ -101,8 +97,7 @@ CompareReport compare_images(const std::string& path_a, const std::string& path_
   report.pixel_count = pixels == 0 ? 1 : pixels;  // idiff's guard against 0x0 images
 
   const OIIO::ImageBufAlgo::CompareResults numeric = OIIO::ImageBufAlgo::compare(
-      a, b, options.fail_threshold, options.warn_threshold, options.fail_relative,
-      options.warn_relative);
+      a, b, options.fail_threshold, options.warn_threshold, options.fail_relative, options.warn_relative);
   report.compared = true;
   report.mean_error = numeric.meanerror;
   report.rms_error = numeric.rms_error;
@@ -129,8 +124,8 @@ CompareReport compare_images(const std::string& path_a, const std::string& path_
     report.error = fmt::format("{} and {}: one image holds deep data, the other does not", path_a, path_b);
   } else if (!same_size(spec_a, spec_b)) {
     report.result = CompareResult::size_mismatch;
-    report.error = fmt::format("size mismatch: {} is {}x{}, {} is {}x{}", path_a, spec_a.width,
-                               spec_a.height, path_b, spec_b.width, spec_b.height);
+    report.error = fmt::format("size mismatch: {} is {}x{}, {} is {}x{}", path_a, spec_a.width, spec_a.height, path_b,
+                               spec_b.width, spec_b.height);
   }
 
   if (report.result != CompareResult::pass && !options.difference_path.empty()) {

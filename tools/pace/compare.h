@@ -27,16 +27,16 @@ const char* verdict_name(CompareResult result) noexcept;
 // are of the first image's pixel count. Kept as float because idiff parses them as float, so
 // that a threshold on the edge decides the same way.
 struct CompareOptions {
-  float fail_threshold = 1e-6f;      // a channel differing by more is a failing pixel
-  float fail_relative = 0;           // alternative failure threshold relative to the mean of the two values
-  float fail_percent = 0;            // fail when more than this percent of pixels fail
+  float fail_threshold = 1e-6f;  // a channel differing by more is a failing pixel
+  float fail_relative = 0;       // alternative failure threshold relative to the mean of the two values
+  float fail_percent = 0;        // fail when more than this percent of pixels fail
   float hard_fail = std::numeric_limits<float>::infinity();  // fail when any error exceeds this
-  int allow_failures = 0;            // pass outright when at most this many pixels fail
+  int allow_failures = 0;                                    // pass outright when at most this many pixels fail
   float warn_threshold = 1e-6f;
   float warn_relative = 0;
   float warn_percent = 0;
   float hard_warn = std::numeric_limits<float>::infinity();
-  bool perceptual = false;           // also run Yee's perceptual metric (ImageBufAlgo::compare_Yee)
+  bool perceptual = false;  // also run Yee's perceptual metric (ImageBufAlgo::compare_Yee)
 
   // Written for each comparison that does not pass, when not empty: |A - B| times the scale.
   std::string difference_path;
@@ -56,11 +56,11 @@ struct CompareReport {
   double psnr = 0;  // dB; inf for identical images
   double max_error = 0;
   int max_x = 0, max_y = 0, max_z = 0;
-  std::string max_channel;  // the channel's name ("R"), or its index when unnamed
-  std::uint64_t warn_pixels = 0;        // pixels over warn_threshold
-  std::uint64_t fail_pixels = 0;        // pixels over fail_threshold
+  std::string max_channel;                // the channel's name ("R"), or its index when unnamed
+  std::uint64_t warn_pixels = 0;          // pixels over warn_threshold
+  std::uint64_t fail_pixels = 0;          // pixels over fail_threshold
   std::uint64_t perceptual_failures = 0;  // pixels failing Yee's test (0 unless perceptual)
-  std::uint64_t pixel_count = 1;        // of the first image (at least 1, as idiff's)
+  std::uint64_t pixel_count = 1;          // of the first image (at least 1, as idiff's)
   int width_a = 0, height_a = 0, width_b = 0, height_b = 0;
 
   std::string difference_written;  // path of the difference image, when one was written
@@ -70,14 +70,12 @@ struct CompareReport {
 
 // Reads both files (any format OIIO reads) and compares them. Never throws for bad files:
 // a missing or unreadable file is a report with result file_error and OIIO's message.
-CompareReport compare_images(const std::string& path_a, const std::string& path_b,
-                             const CompareOptions& options);
+CompareReport compare_images(const std::string& path_a, const std::string& path_b, const CompareOptions& options);
 
 // idiff's verdict from the statistics. Note idiff 2.4's first test: when no more than
 // allow_failures pixels fail (by default: none), the images pass, whatever the warning
 // thresholds, hard_fail, hard_warn or the perceptual metric say.
-CompareResult idiff_verdict(const CompareOptions& options, std::uint64_t fail_pixels,
-                            std::uint64_t warn_pixels, double max_error,
-                            std::uint64_t perceptual_failures, std::uint64_t pixel_count) noexcept;
+CompareResult idiff_verdict(const CompareOptions& options, std::uint64_t fail_pixels, std::uint64_t warn_pixels,
+                            double max_error, std::uint64_t perceptual_failures, std::uint64_t pixel_count) noexcept;
 
 }  // namespace pace::cli

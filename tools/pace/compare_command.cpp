@@ -7,8 +7,8 @@
 
 #include <fmt/core.h>
 
-#include "pace/renderer/frame_list.h"
 #include "compare_report.h"
+#include "pace/renderer/frame_list.h"
 
 namespace pace::cli {
 namespace {
@@ -63,14 +63,16 @@ void add_compare_command(CLI::App& app, CommandAction& action) {
       "Compare two images or frame sequences as OpenImageIO's idiff does. Exit code: 0 pass, "
       "1 warning, 2 failure, 3 size mismatch, 4 missing or unreadable file (a sequence: its worst frame)");
 
-  compare->add_option("A", arguments->request.a,
-                      "Image file, or frame pattern: ball.####.png ('#' run pads to its length, lone '#' = 4 "
-                      "digits), ball.@@.png (one digit per '@'), ball.%04d.png")
+  compare
+      ->add_option("A", arguments->request.a,
+                   "Image file, or frame pattern: ball.####.png ('#' run pads to its length, lone '#' = 4 "
+                   "digits), ball.@@.png (one digit per '@'), ball.%04d.png")
       ->required();
   compare->add_option("B", arguments->request.b, "Image file or frame pattern to compare with A")->required();
   arguments->frames_option =
-      compare->add_option("--frames", arguments->frame_list,
-                          "Frames to compare, e.g. 1-48x2,60 (default: every frame found on either side)")
+      compare
+          ->add_option("--frames", arguments->frame_list,
+                       "Frames to compare, e.g. 1-48x2,60 (default: every frame found on either side)")
           ->check(CLI::Validator(frame_list_problem, "FRAMES"));
 
   auto threshold = [&](const char* name, float& value, const char* help) {
@@ -88,8 +90,7 @@ void add_compare_command(CLI::App& app, CommandAction& action) {
   threshold("--warnrelative", options.warn_relative, "Warning relative threshold");
   threshold("--warnpercent", options.warn_percent, "Allow this percentage of warnings");
   threshold("--hardwarn", options.hard_warn, "Warn if any one pixel exceeds this error");
-  compare->add_flag("-p,--perceptual", options.perceptual,
-                    "Also perform the perceptual comparison (Yee's metric)");
+  compare->add_flag("-p,--perceptual", options.perceptual, "Also perform the perceptual comparison (Yee's metric)");
   compare->add_option("--diff", options.difference_path,
                       "Write |A-B| for each frame that does not pass (a frame pattern for sequences)");
   arguments->scale_option = compare->add_option(

@@ -39,12 +39,12 @@ std::vector<int> numbers_in(std::string_view name) {
 
 FramePattern::FramePattern(std::string pattern) : pattern_(std::move(pattern)) {
   if (!render::has_frame_placeholder(pattern_))
-    throw std::invalid_argument(fmt::format(
-        "frame pattern \"{}\" has no frame placeholder ('#', '@', %d or %0Nd)", pattern_));
+    throw std::invalid_argument(
+        fmt::format("frame pattern \"{}\" has no frame placeholder ('#', '@', %d or %0Nd)", pattern_));
   namespace fs = std::filesystem;
   if (fs::path(path_for(0)).parent_path() != fs::path(path_for(1)).parent_path())
-    throw std::invalid_argument(fmt::format(
-        "frame pattern \"{}\": the frame placeholder must be in the file name, not a directory", pattern_));
+    throw std::invalid_argument(
+        fmt::format("frame pattern \"{}\": the frame placeholder must be in the file name, not a directory", pattern_));
 }
 
 bool FramePattern::has_frame_token(const std::string& text) { return render::has_frame_placeholder(text); }

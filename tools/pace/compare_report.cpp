@@ -13,9 +13,7 @@ std::string format_psnr(double psnr) {
   return fmt::format("{:.2f} dB", psnr);
 }
 
-std::string plural(int count, const char* noun) {
-  return fmt::format("{} {}{}", count, noun, count == 1 ? "" : "s");
-}
+std::string plural(int count, const char* noun) { return fmt::format("{} {}{}", count, noun, count == 1 ? "" : "s"); }
 
 }  // namespace
 
@@ -26,12 +24,10 @@ std::string format_frame_line(const FrameComparison& comparison, const CompareOp
   line += verdict_name(report.result);
   if (report.compared) {
     line += fmt::format("  max error {:.6g}", report.max_error);
-    if (report.max_error != 0)
-      line += fmt::format(" @ ({}, {}, {})", report.max_x, report.max_y, report.max_channel);
+    if (report.max_error != 0) line += fmt::format(" @ ({}, {}, {})", report.max_x, report.max_y, report.max_channel);
     line += fmt::format("  mean error {:.6g}  {:.3g}% of pixels over {:g}  PSNR {}", report.mean_error,
                         report.fail_percent_observed(), options.fail_threshold, format_psnr(report.psnr));
-    if (options.perceptual)
-      line += fmt::format("  {} pixels fail the perceptual test", report.perceptual_failures);
+    if (options.perceptual) line += fmt::format("  {} pixels fail the perceptual test", report.perceptual_failures);
   }
   if (!report.error.empty()) line += "  (" + report.error + ")";
   if (!report.difference_written.empty()) line += "  difference: " + report.difference_written;
@@ -39,9 +35,9 @@ std::string format_frame_line(const FrameComparison& comparison, const CompareOp
 }
 
 std::string format_summary(const SequenceReport& sequence) {
-  std::string summary = fmt::format("{} compared: {} passed, {} warned, {} failed",
-                                    plural(int(sequence.frames.size()), "frame"), sequence.passed,
-                                    sequence.warned, sequence.failed);
+  std::string summary =
+      fmt::format("{} compared: {} passed, {} warned, {} failed", plural(int(sequence.frames.size()), "frame"),
+                  sequence.passed, sequence.warned, sequence.failed);
   std::string details;
   if (sequence.missing_or_unreadable > 0)
     details += fmt::format("{} missing or unreadable", sequence.missing_or_unreadable);

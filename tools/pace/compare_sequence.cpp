@@ -28,8 +28,7 @@ std::vector<int> frames_on_either_side(const Side& a, const Side& b) {
   std::vector<int> frames_a = a.pattern ? a.pattern->frames_on_disk() : std::vector<int>{};
   std::vector<int> frames_b = b.pattern ? b.pattern->frames_on_disk() : std::vector<int>{};
   std::vector<int> frames;
-  std::set_union(frames_a.begin(), frames_a.end(), frames_b.begin(), frames_b.end(),
-                 std::back_inserter(frames));
+  std::set_union(frames_a.begin(), frames_a.end(), frames_b.begin(), frames_b.end(), std::back_inserter(frames));
   return frames;
 }
 
@@ -40,9 +39,12 @@ bool file_exists(const std::string& path) {
 
 void tally(SequenceReport& sequence, const FrameComparison& comparison) {
   const CompareResult result = comparison.report.result;
-  if (result == CompareResult::pass) ++sequence.passed;
-  else if (result == CompareResult::warning) ++sequence.warned;
-  else ++sequence.failed;
+  if (result == CompareResult::pass)
+    ++sequence.passed;
+  else if (result == CompareResult::warning)
+    ++sequence.warned;
+  else
+    ++sequence.failed;
   if (result == CompareResult::file_error) ++sequence.missing_or_unreadable;
   if (result == CompareResult::size_mismatch) ++sequence.size_mismatched;
   sequence.worst = std::max(sequence.worst, result);
@@ -62,10 +64,9 @@ SequenceReport compare_sequences(const SequenceRequest& request,
   const Side a(request.a), b(request.b);
   if (!a.pattern && !b.pattern) {
     if (request.frames)
-      throw std::invalid_argument(fmt::format(
-          "--frames needs a frame pattern, but \"{}\" and \"{}\" are single files", request.a, request.b));
-    record(FrameComparison{std::nullopt, request.a, request.b,
-                           compare_images(request.a, request.b, request.options)});
+      throw std::invalid_argument(
+          fmt::format("--frames needs a frame pattern, but \"{}\" and \"{}\" are single files", request.a, request.b));
+    record(FrameComparison{std::nullopt, request.a, request.b, compare_images(request.a, request.b, request.options)});
     return sequence;
   }
 
@@ -74,8 +75,7 @@ SequenceReport compare_sequences(const SequenceRequest& request,
   if (!difference_pattern.empty()) {
     if (!FramePattern::has_frame_token(difference_pattern))
       throw std::invalid_argument(fmt::format(
-          "--diff \"{}\" needs a frame token ('#', '@' or %0Nd) when comparing sequences",
-          difference_pattern));
+          "--diff \"{}\" needs a frame token ('#', '@' or %0Nd) when comparing sequences", difference_pattern));
     difference.emplace(difference_pattern);
   }
 
@@ -83,8 +83,8 @@ SequenceReport compare_sequences(const SequenceRequest& request,
   if (frames.empty()) {
     sequence.worst = CompareResult::file_error;
     sequence.error = request.frames
-        ? std::string("--frames lists no frames")
-        : fmt::format("no frames found on disk matching \"{}\" or \"{}\"", request.a, request.b);
+                         ? std::string("--frames lists no frames")
+                         : fmt::format("no frames found on disk matching \"{}\" or \"{}\"", request.a, request.b);
     return sequence;
   }
 

@@ -18,11 +18,11 @@ struct FrameComparison {
 
 struct SequenceReport {
   std::vector<FrameComparison> frames;
-  int passed = 0, warned = 0, failed = 0;  // failed counts every result worse than a warning
-  int missing_or_unreadable = 0;           // of the failed: result file_error
-  int size_mismatched = 0;                 // of the failed: result size_mismatch
+  int passed = 0, warned = 0, failed = 0;     // failed counts every result worse than a warning
+  int missing_or_unreadable = 0;              // of the failed: result file_error
+  int size_mismatched = 0;                    // of the failed: result size_mismatch
   CompareResult worst = CompareResult::pass;  // the exit code: the worst frame's
-  std::string error;  // set when nothing could be compared at all (e.g. no frames found)
+  std::string error;                          // set when nothing could be compared at all (e.g. no frames found)
 };
 
 // What `pace compare A B` compares. A and B are image files or frame patterns (see

@@ -40,9 +40,9 @@ void check_image_settings(int width, int height, int samples, double shutter) {
 void check_output_pattern(const std::string& pattern, const std::vector<int>& frames) {
   if (pattern.empty()) throw std::invalid_argument("output pattern is empty");
   if (frames.size() > 1 && !render::has_frame_placeholder(pattern)) {
-    throw std::invalid_argument(fmt::format(
-        "output \"{}\" has no frame placeholder (####, @ or %04d) but {} frames are to be rendered", pattern,
-        frames.size()));
+    throw std::invalid_argument(
+        fmt::format("output \"{}\" has no frame placeholder (####, @ or %04d) but {} frames are to be rendered",
+                    pattern, frames.size()));
   }
   const fs::path first = render::expand_frame_pattern(pattern, frames.empty() ? 0 : frames.front());
   std::string extension = first.extension().string();

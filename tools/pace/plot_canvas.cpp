@@ -94,7 +94,8 @@ void Canvas::polyline(const std::vector<glm::dvec2>& points, glm::vec3 color, in
       const double in_period = std::fmod(phase + at, period);
       const bool drawing = in_period < dash;
       const double run = std::min(length - at, drawing ? dash - in_period : period - in_period);
-      if (drawing && length > 0) line(a + (b - a) * (at / length), a + (b - a) * ((at + run) / length), color, thickness);
+      if (drawing && length > 0)
+        line(a + (b - a) * (at / length), a + (b - a) * ((at + run) / length), color, thickness);
       at += std::max(run, 1e-9);
     }
     phase = std::fmod(phase + length, period);
@@ -119,9 +120,7 @@ void Canvas::text(int x, int y, const std::string& text, int size, glm::vec3 col
   OIIO::ImageBufAlgo::render_text(buffer_, x, y, text, size, plot_font, channels(color), alignx);
 }
 
-void Canvas::paste(const Canvas& other, int x, int y) {
-  OIIO::ImageBufAlgo::paste(buffer_, x, y, 0, 0, other.buffer_);
-}
+void Canvas::paste(const Canvas& other, int x, int y) { OIIO::ImageBufAlgo::paste(buffer_, x, y, 0, 0, other.buffer_); }
 
 Canvas Canvas::resized(int width, int height) const {
   Canvas result(width, height, glm::vec3(0));

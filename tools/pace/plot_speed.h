@@ -15,17 +15,17 @@ namespace pace::cli {
 
 struct PlotSeries {
   std::string label;
-  glm::vec3 color{0};          // sRGB
+  glm::vec3 color{0};  // sRGB
   bool dashed = false;
   std::vector<glm::dvec2> points;  // (frame, speed in scene units per frame)
 };
 
 // Where data lands on the graph: the plotting area in pixels and the data range it shows.
 struct PlotLayout {
-  int width = 900, height = 500;                 // pixels
+  int width = 900, height = 500;                     // pixels
   int left = 80, right = 24, top = 48, bottom = 60;  // margins around the plotting area, pixels
-  double x_min = 0, x_max = 1;                   // frames
-  double y_min = 0, y_max = 1;                   // speed
+  double x_min = 0, x_max = 1;                       // frames
+  double y_min = 0, y_max = 1;                       // speed
 
   [[nodiscard]] glm::dvec2 to_pixel(glm::dvec2 data) const noexcept;
 };
@@ -36,8 +36,7 @@ std::vector<double> nice_ticks(double low, double high, int count);
 
 // One series per object: its speed at every frame but the last (the step to the next frame),
 // in the object's colour (darkened if too pale to read on white); `compared` adds lighter dashed ones.
-std::vector<PlotSeries> speed_series(const std::vector<ObjectSpeed>& objects,
-                                     const std::vector<ObjectSpeed>& compared);
+std::vector<PlotSeries> speed_series(const std::vector<ObjectSpeed>& objects, const std::vector<ObjectSpeed>& compared);
 
 // The data range of every series: x over the frames, y from 0 to a tick above the fastest speed.
 PlotLayout plot_layout(const std::vector<PlotSeries>& series, int width, int height);

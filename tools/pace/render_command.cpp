@@ -34,11 +34,11 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 struct RenderOptions {
-  std::string scene;          // empty: the default preview scene
-  std::string frames;         // frame list, e.g. "1-48x2,60"; empty: the scene's range
-  std::string output;         // pattern; empty: out/<scene name>.####.exr
+  std::string scene;   // empty: the default preview scene
+  std::string frames;  // frame list, e.g. "1-48x2,60"; empty: the scene's range
+  std::string output;  // pattern; empty: out/<scene name>.####.exr
   std::optional<int> width, height, samples;
-  int threads = 0;            // 0: all cores
+  int threads = 0;  // 0: all cores
   bool skip_existing = false;
   std::optional<double> shutter;  // in frames
   std::string exr_compression = "zip";
@@ -206,8 +206,8 @@ int run_render(const RenderOptions& options) {
   if (options.stats) {
     const double total_seconds = std::chrono::duration<double>(Clock::now() - started).count();
     const long long pixels = static_cast<long long>(todo.size()) * settings.width * settings.height;
-    fmt::print("stats: frames={} pixels={} rays={} trace_s={:.3f} total_s={:.3f} mrays_per_s={:.2f}\n",
-               todo.size(), pixels, total.rays, trace_seconds, total_seconds,
+    fmt::print("stats: frames={} pixels={} rays={} trace_s={:.3f} total_s={:.3f} mrays_per_s={:.2f}\n", todo.size(),
+               pixels, total.rays, trace_seconds, total_seconds,
                trace_seconds > 0 ? static_cast<double>(total.rays) / trace_seconds / 1e6 : 0.0);
   }
   return exit_ok;

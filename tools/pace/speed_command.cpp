@@ -133,8 +133,9 @@ void add_speed_command(CLI::App& app, CommandAction& action) {
   auto* json = speed->add_flag("--json", options->json, "Print JSON instead of a table");
   auto* csv = speed->add_flag("--csv", options->csv, "Print CSV instead of a table");
   json->excludes(csv);
-  speed->add_option("--check-uniform", options->check_uniform,
-                    "Exit 1 if any checked object's coefficient of variation of steps exceeds TOL")
+  speed
+      ->add_option("--check-uniform", options->check_uniform,
+                   "Exit 1 if any checked object's coefficient of variation of steps exceeds TOL")
       ->check(CLI::NonNegativeNumber);
   speed->add_option("--plot", options->plot, "Write a speed graph (speed against frame) to this PNG");
   speed->add_option("--compare-timing", options->compare_timing,

@@ -28,17 +28,16 @@ nlohmann::json speed_json(const std::string& scene_file, const std::vector<Objec
                         {"screen_step", sample.screen_step}});
     }
     const SpeedSummary& summary = object.summary;
-    result["objects"].push_back(
-        {{"name", object.name},
-         {"timing", object.timing},
-         {"steps", object.has_parent ? "world-distance" : "arc-length"},
-         {"length", object.length},
-         {"frames", std::move(frames)},
-         {"summary",
-          {{"mean_step", summary.mean_step},
-           {"cv", summary.cv},
-           {"max_deviation", summary.max_deviation},
-           {"max_deviation_frames", {summary.max_deviation_from, summary.max_deviation_to}}}}});
+    result["objects"].push_back({{"name", object.name},
+                                 {"timing", object.timing},
+                                 {"steps", object.has_parent ? "world-distance" : "arc-length"},
+                                 {"length", object.length},
+                                 {"frames", std::move(frames)},
+                                 {"summary",
+                                  {{"mean_step", summary.mean_step},
+                                   {"cv", summary.cv},
+                                   {"max_deviation", summary.max_deviation},
+                                   {"max_deviation_frames", {summary.max_deviation_from, summary.max_deviation_to}}}}});
   }
   return result;
 }

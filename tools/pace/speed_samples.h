@@ -17,22 +17,22 @@ namespace pace::cli {
 
 struct SpeedSample {
   int frame = 0;
-  double time = 0;             // seconds since the scene's first frame (frame_start)
-  double u = 0;                // path parameter
-  double s = 0;                // arc length from the path's start, scene units
-  glm::dvec3 position{0};      // world position of the object's pivot
-  double step = 0;             // distance travelled to the next listed frame, scene units (0 on the last)
-  double speed = 0;            // step / frames to the next listed frame: scene units per frame (0 on the last)
+  double time = 0;                   // seconds since the scene's first frame (frame_start)
+  double u = 0;                      // path parameter
+  double s = 0;                      // arc length from the path's start, scene units
+  glm::dvec3 position{0};            // world position of the object's pivot
+  double step = 0;                   // distance travelled to the next listed frame, scene units (0 on the last)
+  double speed = 0;                  // step / frames to the next listed frame: scene units per frame (0 on the last)
   std::optional<glm::dvec2> screen;  // pixels through the scene camera; none when behind it
-  double screen_step = 0;      // pixels moved on screen to the next listed frame (0 on the last or unknown)
+  double screen_step = 0;            // pixels moved on screen to the next listed frame (0 on the last or unknown)
 };
 
 struct SpeedSummary {
-  double mean_step = 0;       // mean speed over the steps, scene units per frame
-  double cv = 0;              // coefficient of variation of the steps' speeds (population std / mean)
-  double max_deviation = 0;   // largest |speed − mean| / mean
-  int max_deviation_from = 0; // the step where it happens: from this frame ...
-  int max_deviation_to = 0;   // ... to this one
+  double mean_step = 0;        // mean speed over the steps, scene units per frame
+  double cv = 0;               // coefficient of variation of the steps' speeds (population std / mean)
+  double max_deviation = 0;    // largest |speed − mean| / mean
+  int max_deviation_from = 0;  // the step where it happens: from this frame ...
+  int max_deviation_to = 0;    // ... to this one
 };
 
 struct ObjectSpeed {

@@ -13,7 +13,7 @@
 namespace pace::cli {
 namespace {
 
-constexpr int path_subsamples = 8;  // path polyline points per frame
+constexpr int path_subsamples = 8;      // path polyline points per frame
 constexpr double tick_half_length = 6;  // pixels
 
 // The path on screen, sampled between the frames of `object` (world positions through `camera`).

@@ -66,11 +66,11 @@ class Curve {
   // changing anything) and returns the segments whose shape changed, neighbours whose slope rule
   // was re-applied included. Slopes given by hand make the knot's rule `user`.
   SegmentRange set_value(std::size_t knot, double value);
-  SegmentRange set_in_slope(std::size_t knot, double slope);   // breaks the knot if != out_slope
-  SegmentRange set_out_slope(std::size_t knot, double slope);  // breaks the knot if != in_slope
+  SegmentRange set_in_slope(std::size_t knot, double slope);                     // breaks the knot if != out_slope
+  SegmentRange set_out_slope(std::size_t knot, double slope);                    // breaks the knot if != in_slope
   SegmentRange set_slopes(std::size_t knot, double in_slope, double out_slope);  // broken if they differ
-  SegmentRange set_slope(std::size_t knot, double slope);  // both sides, unified
-  SegmentRange set_rule(std::size_t knot, SlopeRule rule);  // `user` keeps the current slopes
+  SegmentRange set_slope(std::size_t knot, double slope);                        // both sides, unified
+  SegmentRange set_rule(std::size_t knot, SlopeRule rule);                       // `user` keeps the current slopes
   SegmentRange set_interpolation(std::size_t knot, Interpolation interpolation);
   // In and out slopes independent from now on: the knot keeps its current slopes as `user` ones.
   // The shape does not change, so the range is empty.

@@ -24,24 +24,24 @@ namespace pace::anim {
 
 // Frames [start, end]; end == start is a jump at start.
 struct FrameInterval {
-    double start = 0.0;  // t in frames
-    double end = 1.0;    // t in frames
+  double start = 0.0;  // t in frames
+  double end = 1.0;    // t in frames
 
-    // Throws std::invalid_argument if a bound is not finite or end < start.
-    void validate() const;
+  // Throws std::invalid_argument if a bound is not finite or end < start.
+  void validate() const;
 };
 
 enum class DistanceTimingKind { constant_speed, sine_ease, acceleration_ease, distance_curve, parametric };
 
 // How distance-time knots give distance.
 enum class DistanceUnit {
-    fraction_of_length,  // 0 at the path start, 1 at its end
-    absolute,            // scene units along the path (clamped to the path length)
+  fraction_of_length,  // 0 at the path start, 1 at its end
+  absolute,            // scene units along the path (clamped to the path length)
 };
 
 struct DistanceKnot {
-    double time = 0.0;      // t in frames
-    double distance = 0.0;  // fraction of the length or scene units, see DistanceUnit
+  double time = 0.0;      // t in frames
+  double distance = 0.0;  // fraction of the length or scene units, see DistanceUnit
 };
 
 // The constant-acceleration ease's normalised distance at normalised time x in [0, 1]
@@ -51,45 +51,45 @@ double acceleration_ease_progress(double x, double ease_in_end, double ease_out_
 double sine_ease_progress(double x) noexcept;
 
 class DistanceTiming {
-public:
-    // Constant speed over [0, 1] frames.
-    DistanceTiming() = default;
+ public:
+  // Constant speed over [0, 1] frames.
+  DistanceTiming() = default;
 
-    // Each factory throws std::invalid_argument naming what is wrong.
-    static DistanceTiming constant_speed(FrameInterval frames);
-    static DistanceTiming sine_ease(FrameInterval frames);
-    // ease_in_end k1 and ease_out_start k2 are fractions of the interval, 0 <= k1 <= k2 <= 1.
-    static DistanceTiming acceleration_ease(FrameInterval frames, double ease_in_end, double ease_out_start);
-    // Knots with strictly increasing times and non-decreasing, non-negative distances (fractions at
-    // most 1). Its interval is its first and last knot times; one knot holds still.
-    static DistanceTiming distance_curve(const std::vector<DistanceKnot>& knots,
-                                         DistanceUnit unit = DistanceUnit::fraction_of_length);
-    static DistanceTiming parametric(FrameInterval frames);
+  // Each factory throws std::invalid_argument naming what is wrong.
+  static DistanceTiming constant_speed(FrameInterval frames);
+  static DistanceTiming sine_ease(FrameInterval frames);
+  // ease_in_end k1 and ease_out_start k2 are fractions of the interval, 0 <= k1 <= k2 <= 1.
+  static DistanceTiming acceleration_ease(FrameInterval frames, double ease_in_end, double ease_out_start);
+  // Knots with strictly increasing times and non-decreasing, non-negative distances (fractions at
+  // most 1). Its interval is its first and last knot times; one knot holds still.
+  static DistanceTiming distance_curve(const std::vector<DistanceKnot>& knots,
+                                       DistanceUnit unit = DistanceUnit::fraction_of_length);
+  static DistanceTiming parametric(FrameInterval frames);
 
-    // Progress in [0, 1] at time t (frames): the fraction of path_length covered, or for
-    // parametric() the fraction of the parameter range. path_length (scene units) is used only by
-    // absolute distance curves; a zero length gives progress 0 there.
-    [[nodiscard]] double progress(double t, double path_length) const noexcept;
+  // Progress in [0, 1] at time t (frames): the fraction of path_length covered, or for
+  // parametric() the fraction of the parameter range. path_length (scene units) is used only by
+  // absolute distance curves; a zero length gives progress 0 there.
+  [[nodiscard]] double progress(double t, double path_length) const noexcept;
 
-    [[nodiscard]] DistanceTimingKind kind() const noexcept { return kind_; }
-    [[nodiscard]] bool is_parametric() const noexcept { return kind_ == DistanceTimingKind::parametric; }
-    [[nodiscard]] FrameInterval frames() const noexcept { return frames_; }
-    [[nodiscard]] double ease_in_end() const noexcept { return ease_in_end_; }
-    [[nodiscard]] double ease_out_start() const noexcept { return ease_out_start_; }
-    [[nodiscard]] DistanceUnit unit() const noexcept { return unit_; }
-    // The distance-time curve (time in frames → distance), or nullptr for the other kinds.
-    [[nodiscard]] const Curve* distance_curve() const noexcept { return curve_ ? &*curve_ : nullptr; }
+  [[nodiscard]] DistanceTimingKind kind() const noexcept { return kind_; }
+  [[nodiscard]] bool is_parametric() const noexcept { return kind_ == DistanceTimingKind::parametric; }
+  [[nodiscard]] FrameInterval frames() const noexcept { return frames_; }
+  [[nodiscard]] double ease_in_end() const noexcept { return ease_in_end_; }
+  [[nodiscard]] double ease_out_start() const noexcept { return ease_out_start_; }
+  [[nodiscard]] DistanceUnit unit() const noexcept { return unit_; }
+  // The distance-time curve (time in frames → distance), or nullptr for the other kinds.
+  [[nodiscard]] const Curve* distance_curve() const noexcept { return curve_ ? &*curve_ : nullptr; }
 
-private:
-    [[nodiscard]] double normalised_time(double t) const noexcept;
+ private:
+  [[nodiscard]] double normalised_time(double t) const noexcept;
 
-    DistanceTimingKind kind_ = DistanceTimingKind::constant_speed;
-    FrameInterval frames_{};
-    double inverse_duration_ = 1.0;  // 1 / (end − start), 0 for a jump
-    double ease_in_end_ = 0.0;
-    double ease_out_start_ = 1.0;
-    DistanceUnit unit_ = DistanceUnit::fraction_of_length;
-    std::optional<Curve> curve_;
+  DistanceTimingKind kind_ = DistanceTimingKind::constant_speed;
+  FrameInterval frames_{};
+  double inverse_duration_ = 1.0;  // 1 / (end − start), 0 for a jump
+  double ease_in_end_ = 0.0;
+  double ease_out_start_ = 1.0;
+  DistanceUnit unit_ = DistanceUnit::fraction_of_length;
+  std::optional<Curve> curve_;
 };
 
 }  // namespace pace::anim

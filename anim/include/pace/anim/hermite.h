@@ -16,15 +16,14 @@ struct HermiteSample {
 constexpr HermiteSample hermite_unit(double s, double p0, double m0, double p1, double m1) noexcept {
   const double c2 = 3.0 * (p1 - p0) - 2.0 * m0 - m1;
   const double c3 = 2.0 * (p0 - p1) + m0 + m1;
-  return {p0 + s * (m0 + s * (c2 + s * c3)),  //
+  return {p0 + s * (m0 + s * (c2 + s * c3)),   //
           m0 + s * (2.0 * c2 + s * 3.0 * c3),  //
           2.0 * c2 + 6.0 * s * c3};
 }
 
 // The same cubic on t in [t0, t1], with slopes m0, m1 per unit t; derivatives are with respect to t.
 // Requires t1 > t0.
-constexpr HermiteSample hermite(double t, double t0, double t1, double p0, double m0, double p1,
-                                double m1) noexcept {
+constexpr HermiteSample hermite(double t, double t0, double t1, double p0, double m0, double p1, double m1) noexcept {
   const double h = t1 - t0;
   const double inverse_h = 1.0 / h;  // one division instead of three
   const double s = (t - t0) * inverse_h;

@@ -15,12 +15,12 @@ enum class SlopeRule { catmull_rom, flat, linear, monotone, user };
 enum class Extrapolation { held, linear };
 
 struct Knot {
-  double time = 0;       // t, in the curve's time unit (frames for channels)
+  double time = 0;  // t, in the curve's time unit (frames for channels)
   double value = 0;
   double in_slope = 0;   // d value / d time arriving at the knot (used by the segment before it)
   double out_slope = 0;  // d value / d time leaving the knot (used by the segment after it)
   SlopeRule rule = SlopeRule::catmull_rom;
-  bool broken = false;   // in_slope and out_slope are independent (the curve may have a corner here)
+  bool broken = false;  // in_slope and out_slope are independent (the curve may have a corner here)
   Interpolation interpolation = Interpolation::hermite;  // of the segment starting at this knot
 };
 

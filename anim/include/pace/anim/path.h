@@ -38,7 +38,7 @@ class Path {
   double u_begin() const noexcept;
   double u_end() const noexcept;
   std::size_t segment_at(double u) const noexcept;  // clamped to [0, segment_count() - 1]
-  std::size_t point_count() const noexcept;          // points, or control points of a B-spline
+  std::size_t point_count() const noexcept;         // points, or control points of a B-spline
   glm::dvec3 point(std::size_t i) const noexcept;
   bool is_bspline() const noexcept;
 

@@ -15,31 +15,31 @@
 namespace pace::anim {
 
 class PositionMotion {
-public:
-    // Measures the path (throws std::invalid_argument if the options are invalid).
-    PositionMotion(Path path, DistanceTiming timing, ArcLengthOptions options = {});
+ public:
+  // Measures the path (throws std::invalid_argument if the options are invalid).
+  PositionMotion(Path path, DistanceTiming timing, ArcLengthOptions options = {});
 
-    // x(u(s(t))), t in frames.
-    [[nodiscard]] glm::dvec3 position(double t) const noexcept { return path_.position(u_at_time(t)); }
-    // u(s(t)); for a parametric timing, u linear in t from u_begin to u_end.
-    [[nodiscard]] double u_at_time(double t) const noexcept;
-    // s(t) in scene units, in [0, length()]; for a parametric timing, s(u(t)).
-    [[nodiscard]] double s_at_time(double t) const noexcept;
+  // x(u(s(t))), t in frames.
+  [[nodiscard]] glm::dvec3 position(double t) const noexcept { return path_.position(u_at_time(t)); }
+  // u(s(t)); for a parametric timing, u linear in t from u_begin to u_end.
+  [[nodiscard]] double u_at_time(double t) const noexcept;
+  // s(t) in scene units, in [0, length()]; for a parametric timing, s(u(t)).
+  [[nodiscard]] double s_at_time(double t) const noexcept;
 
-    [[nodiscard]] double length() const noexcept { return table_.length(); }
-    [[nodiscard]] const Path& path() const noexcept { return path_; }
-    [[nodiscard]] const ArcLengthTable& arc_length() const noexcept { return table_; }
-    [[nodiscard]] const DistanceTiming& timing() const noexcept { return timing_; }
+  [[nodiscard]] double length() const noexcept { return table_.length(); }
+  [[nodiscard]] const Path& path() const noexcept { return path_; }
+  [[nodiscard]] const ArcLengthTable& arc_length() const noexcept { return table_; }
+  [[nodiscard]] const DistanceTiming& timing() const noexcept { return timing_; }
 
-    // Retiming keeps the table: the positions visited stay the same, only when changes.
-    void set_timing(DistanceTiming timing) noexcept { timing_ = std::move(timing); }
-    // Moves a path point and re-measures only the segments it changed (Path::set_point's range).
-    SegmentRange set_point(std::size_t i, glm::dvec3 p);
+  // Retiming keeps the table: the positions visited stay the same, only when changes.
+  void set_timing(DistanceTiming timing) noexcept { timing_ = std::move(timing); }
+  // Moves a path point and re-measures only the segments it changed (Path::set_point's range).
+  SegmentRange set_point(std::size_t i, glm::dvec3 p);
 
-private:
-    Path path_;
-    ArcLengthTable table_;
-    DistanceTiming timing_;
+ private:
+  Path path_;
+  ArcLengthTable table_;
+  DistanceTiming timing_;
 };
 
 }  // namespace pace::anim

@@ -38,8 +38,7 @@ class EulerRotation {
   // "YX"); one angle channel per letter. The rotations are applied to the object in that order
   // about the fixed parent axes: "XYZ" gives R = Rz * Ry * Rx (Maya's xyz rotate order). Throws
   // std::invalid_argument naming the bad letter or the count mismatch.
-  EulerRotation(std::string order, std::vector<ScalarChannel> angles_degrees,
-                std::string timing = {});
+  EulerRotation(std::string order, std::vector<ScalarChannel> angles_degrees, std::string timing = {});
 
   glm::dmat3 evaluate(double u) const noexcept;
   const std::string& order() const noexcept { return order_; }  // upper case

@@ -10,9 +10,7 @@ struct SegmentRange {
   std::size_t last;
 
   constexpr bool empty() const noexcept { return last < first; }
-  constexpr bool contains(std::size_t segment) const noexcept {
-    return first <= segment && segment <= last;
-  }
+  constexpr bool contains(std::size_t segment) const noexcept { return first <= segment && segment <= last; }
   static constexpr SegmentRange none() noexcept { return {1, 0}; }
 };
 

@@ -18,56 +18,56 @@
 namespace pace::anim {
 
 class ParameterTiming {
-public:
-    // The identity u(t) = t.
-    ParameterTiming() = default;
-    // u as a curve of time in frames; its extrapolation decides u outside the curve's knots.
-    explicit ParameterTiming(Curve parameter_of_time) : curve_(std::move(parameter_of_time)) {}
+ public:
+  // The identity u(t) = t.
+  ParameterTiming() = default;
+  // u as a curve of time in frames; its extrapolation decides u outside the curve's knots.
+  explicit ParameterTiming(Curve parameter_of_time) : curve_(std::move(parameter_of_time)) {}
 
-    [[nodiscard]] static ParameterTiming identity() { return ParameterTiming(); }
+  [[nodiscard]] static ParameterTiming identity() { return ParameterTiming(); }
 
-    // u(t). Never throws, never NaN (a NaN t gives the curve's start value, or NaN → 0 for identity).
-    [[nodiscard]] double parameter_at(double t) const noexcept {
-        if (!curve_) return std::isnan(t) ? 0.0 : t;
-        return curve_->value(t);
-    }
+  // u(t). Never throws, never NaN (a NaN t gives the curve's start value, or NaN → 0 for identity).
+  [[nodiscard]] double parameter_at(double t) const noexcept {
+    if (!curve_) return std::isnan(t) ? 0.0 : t;
+    return curve_->value(t);
+  }
 
-    [[nodiscard]] bool is_identity() const noexcept { return !curve_.has_value(); }
-    // The timing curve, or nullptr for the identity.
-    [[nodiscard]] const Curve* curve() const noexcept { return curve_ ? &*curve_ : nullptr; }
+  [[nodiscard]] bool is_identity() const noexcept { return !curve_.has_value(); }
+  // The timing curve, or nullptr for the identity.
+  [[nodiscard]] const Curve* curve() const noexcept { return curve_ ? &*curve_ : nullptr; }
 
-private:
-    std::optional<Curve> curve_;
+ private:
+  std::optional<Curve> curve_;
 };
 
 // Which timing one channel follows: its own, or a shared one by name (empty name = global).
 struct TimingBinding {
-    std::string shared_name;
-    std::optional<ParameterTiming> own;  // when set, wins over shared_name
+  std::string shared_name;
+  std::optional<ParameterTiming> own;  // when set, wins over shared_name
 };
 
 class TimingRegistry {
-public:
-    // The empty name is the global timing; setting it replaces the global timing.
-    void set(std::string name, ParameterTiming timing);
-    void set_global(ParameterTiming timing) { global_ = std::move(timing); }
-    // Removes a named timing; returns whether it existed. The global one cannot be removed (an
-    // empty name resets it to the identity instead).
-    bool remove(std::string_view name);
+ public:
+  // The empty name is the global timing; setting it replaces the global timing.
+  void set(std::string name, ParameterTiming timing);
+  void set_global(ParameterTiming timing) { global_ = std::move(timing); }
+  // Removes a named timing; returns whether it existed. The global one cannot be removed (an
+  // empty name resets it to the identity instead).
+  bool remove(std::string_view name);
 
-    [[nodiscard]] const ParameterTiming& global() const noexcept { return global_; }
-    [[nodiscard]] bool contains(std::string_view name) const noexcept;
-    // The timing of that name; throws std::invalid_argument naming an unknown name (check scene
-    // references here, at load time, not per frame).
-    [[nodiscard]] const ParameterTiming& find(std::string_view name) const;
-    // The binding's own timing, or the shared one it names.
-    [[nodiscard]] const ParameterTiming& resolve(const TimingBinding& binding) const;
-    // Registered names, sorted, without the global one.
-    [[nodiscard]] std::vector<std::string> names() const;
+  [[nodiscard]] const ParameterTiming& global() const noexcept { return global_; }
+  [[nodiscard]] bool contains(std::string_view name) const noexcept;
+  // The timing of that name; throws std::invalid_argument naming an unknown name (check scene
+  // references here, at load time, not per frame).
+  [[nodiscard]] const ParameterTiming& find(std::string_view name) const;
+  // The binding's own timing, or the shared one it names.
+  [[nodiscard]] const ParameterTiming& resolve(const TimingBinding& binding) const;
+  // Registered names, sorted, without the global one.
+  [[nodiscard]] std::vector<std::string> names() const;
 
-private:
-    ParameterTiming global_;
-    std::map<std::string, ParameterTiming, std::less<>> named_;
+ private:
+  ParameterTiming global_;
+  std::map<std::string, ParameterTiming, std::less<>> named_;
 };
 
 }  // namespace pace::anim

@@ -15,8 +15,8 @@ struct Image {
 
   // Pixel (x, y) with x right and y down from the top-left corner; no bounds check.
   [[nodiscard]] glm::vec3 pixel(int x, int y) const noexcept {
-    const std::size_t at = 3 * (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
-                                static_cast<std::size_t>(x));
+    const std::size_t at =
+        3 * (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x));
     return {rgb[at], rgb[at + 1], rgb[at + 2]};
   }
 };

@@ -10,9 +10,9 @@ namespace pace::render {
 enum class ExrCompression { none, zip, zips, piz, rle, pxr24, b44, dwaa };
 
 struct OutputMetadata {
-  double fps = 24;             // frames per second of the sequence
-  int frame = 0;               // the frame number this image shows
-  std::string scene_file;      // the scene it was rendered from
+  double fps = 24;         // frames per second of the sequence
+  int frame = 0;           // the frame number this image shows
+  std::string scene_file;  // the scene it was rendered from
 };
 
 // Writes `image` to `path`, the format chosen by the extension (case-insensitive):

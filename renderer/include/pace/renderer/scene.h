@@ -24,11 +24,11 @@ namespace pace::render {
 struct ShapeSpec {
   enum class Kind { sphere, box, plane, cylinder, mesh };
   Kind kind = Kind::sphere;
-  double radius = 0.5;              // sphere, cylinder; world units
-  glm::dvec3 box_size{1, 1, 1};     // box: edge lengths along x, y, z
-  glm::dvec2 plane_size{10, 10};    // plane: extent along x and z, in y = 0
-  double height = 1;                // cylinder, along y
-  std::string mesh_file;            // mesh: resolved against the scene file's directory
+  double radius = 0.5;            // sphere, cylinder; world units
+  glm::dvec3 box_size{1, 1, 1};   // box: edge lengths along x, y, z
+  glm::dvec2 plane_size{10, 10};  // plane: extent along x and z, in y = 0
+  double height = 1;              // cylinder, along y
+  std::string mesh_file;          // mesh: resolved against the scene file's directory
 };
 
 // A point that may move: fixed, keyed per axis and following a timing curve (x(u(t))),
@@ -38,8 +38,8 @@ using PointMotion = std::variant<glm::dvec3, anim::Vec3Channel, anim::PositionMo
 struct SceneObject {
   std::string name;
   ShapeSpec shape;
-  std::optional<std::size_t> parent;  // index into Scene::objects; its transform is inherited
-  glm::dvec3 pivot{0, 0, 0};          // object space: rotation and scale happen about it
+  std::optional<std::size_t> parent;           // index into Scene::objects; its transform is inherited
+  glm::dvec3 pivot{0, 0, 0};                   // object space: rotation and scale happen about it
   PointMotion position = glm::dvec3{0, 0, 0};  // where the pivot goes, in the parent's space
   std::optional<anim::RotationChannel> rotation;
   anim::Vec3Channel scale{glm::dvec3{1, 1, 1}};

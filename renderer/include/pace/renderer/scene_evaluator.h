@@ -36,7 +36,6 @@ CameraPose camera_pose(const Scene& scene, double t) noexcept;
 
 // Everything the renderer needs for `frame`; with shutter > 0, instances also carry their
 // transforms at frame + shutter for motion blur.
-FrameDescription describe_frame(const Scene& scene, const ScenePrototypes& prototypes, double frame,
-                                double shutter);
+FrameDescription describe_frame(const Scene& scene, const ScenePrototypes& prototypes, double frame, double shutter);
 
 }  // namespace pace::render
