@@ -25,7 +25,7 @@ struct SurfacePoint {
   glm::vec3 geometric_normal;  // unit, world, facing the viewer
   glm::vec3 shading_normal;    // unit, world, same side as geometric_normal
   glm::vec3 albedo;
-  float offset;                // shadow ray origin offset along geometric_normal, world units
+  float offset;  // shadow ray origin offset along geometric_normal, world units
   float time;
 };
 
@@ -56,7 +56,8 @@ SurfacePoint surface_point(const FrameContext& frame, const RTCRayHit16& packet,
   point.position = origin + ray.tfar[lane] * direction;
   point.time = ray.time[lane];
   point.albedo = instance.albedo;
-  glm::vec3 geometric = safe_normalize(to_world * glm::vec3(hit.Ng_x[lane], hit.Ng_y[lane], hit.Ng_z[lane]), -direction);
+  glm::vec3 geometric =
+      safe_normalize(to_world * glm::vec3(hit.Ng_x[lane], hit.Ng_y[lane], hit.Ng_z[lane]), -direction);
   if (glm::dot(geometric, direction) > 0.0f) geometric = -geometric;  // two-sided: face the viewer
   glm::vec3 shading = geometric;
   if (instance.mesh != nullptr && !instance.mesh->normals.empty()) {
@@ -75,6 +76,21 @@ SurfacePoint surface_point(const FrameContext& frame, const RTCRayHit16& packet,
   return point;
 }
 
+// Gives an inactive lane an empty ray segment. Embree's AVX2 kernels trace a 16-wide packet as two
+// 8-wide halves and read tnear/tfar of every lane, masked or not (its debug build asserts
+// tnear >= 0 on them), so an inactive lane must not hold uninitialised floats.
+void disable_lane(RTCRay16& ray, int lane) noexcept {
+  ray.org_x[lane] = ray.org_y[lane] = ray.org_z[lane] = 0.0f;
+  ray.dir_x[lane] = ray.dir_y[lane] = 0.0f;
+  ray.dir_z[lane] = 1.0f;
+  ray.tnear[lane] = 0.0f;
+  ray.tfar[lane] = -infinity;
+  ray.time[lane] = 0.0f;
+  ray.mask[lane] = 0;
+  ray.id[lane] = static_cast<unsigned>(lane);
+  ray.flags[lane] = 0;
+}
+
 // Adds one light's unshadowed Lambert term for every lane in `lit`, tracing one shadow packet.
 std::uint64_t add_light(const FrameContext& frame, const ShadowLight& light, const std::array<bool, packet_size>& lit,
                         const std::array<SurfacePoint, packet_size>& points,
@@ -85,6 +101,7 @@ std::uint64_t add_light(const FrameContext& frame, const ShadowLight& light, con
   std::uint64_t rays = 0;
   for (int lane = 0; lane < packet_size; ++lane) {
     valid[lane] = 0;
+    disable_lane(shadow, lane);
     if (!lit[lane]) continue;
     const SurfacePoint& p = points[lane];
     glm::vec3 towards = light.towards_light;
@@ -151,7 +168,10 @@ RayCounts trace_tile(const FrameContext& frame, TileRect tile, Image& image) noe
       for (int sample = 0; sample < frame.samples; ++sample) {
         alignas(64) RTCRayHit16 packet;
         for (int lane = 0; lane < packet_size; ++lane) {
-          if (valid[lane] != lane_on) continue;
+          if (valid[lane] != lane_on) {
+            disable_lane(packet.ray, lane);
+            continue;
+          }
           const int x = block_x + lane % packet_side;
           const int y = block_y + lane / packet_side;
           const PixelSample where = pixel_sample(x, y, sample, frame.samples, frame.strata_columns);
@@ -197,8 +217,8 @@ RayCounts trace_tile(const FrameContext& frame, TileRect tile, Image& image) noe
         const int x = block_x + lane % packet_side;
         const int y = block_y + lane / packet_side;
         const glm::vec3 value = sum[lane] * inverse_samples;
-        const std::size_t at = 3 * (static_cast<std::size_t>(y) * static_cast<std::size_t>(image.width) +
-                                    static_cast<std::size_t>(x));
+        const std::size_t at =
+            3 * (static_cast<std::size_t>(y) * static_cast<std::size_t>(image.width) + static_cast<std::size_t>(x));
         image.rgb[at] = value.r;
         image.rgb[at + 1] = value.g;
         image.rgb[at + 2] = value.b;
