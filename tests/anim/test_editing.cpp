@@ -68,11 +68,15 @@ TEST_CASE("setting a value changes only the segments the returned range names", 
     std::size_t knot;
     std::size_t first, last;
   } table[] = {
-      {SlopeRule::catmull_rom, 5, 3, 6},   {SlopeRule::catmull_rom, 0, 0, 1}, {SlopeRule::catmull_rom, 1, 0, 2},
-      {SlopeRule::catmull_rom, 11, 9, 10}, {SlopeRule::monotone, 6, 5, 7},  // knot 5 is a minimum before and after: its
-                                                                            // slope stays 0
-      {SlopeRule::linear, 4, 3, 4},                                         // linear slopes read one neighbour per side
-      {SlopeRule::flat, 5, 4, 5},                                           // flat slopes do not depend on neighbours
+      {SlopeRule::catmull_rom, 5, 3, 6},
+      {SlopeRule::catmull_rom, 0, 0, 1},
+      {SlopeRule::catmull_rom, 1, 0, 2},
+      {SlopeRule::catmull_rom, 11, 9, 10},
+      // Knot 5 is a minimum before and after: its monotone slope stays 0.
+      {SlopeRule::monotone, 6, 5, 7},
+      // Linear slopes read one neighbour per side; flat slopes do not depend on neighbours.
+      {SlopeRule::linear, 4, 3, 4},
+      {SlopeRule::flat, 5, 4, 5},
   };
   for (const auto& row : table) {
     INFO("knot " << row.knot);
