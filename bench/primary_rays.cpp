@@ -18,9 +18,9 @@
 
 #include <benchmark/benchmark.h>
 
-#include "pace/renderer/image_output.h"
-#include "pace/renderer/mesh_loader.h"
-#include "pace/renderer/renderer.h"
+#include "pace/image/image_output.h"
+#include "pace/scene/mesh_loader.h"
+#include "pace/trace/renderer.h"
 
 namespace {
 

@@ -1,9 +1,10 @@
 # Every dependency comes from a Debian 12 package; tools/setup.sh installs them.
 find_package(glm REQUIRED)
+
+if(PACE_BUILD_RENDERER)
+# The renderer and the tools need these; anim needs none of them.
 find_package(fmt REQUIRED)
 find_package(Threads REQUIRED)
-
-# The renderer and the tools need these; anim needs none of them.
 find_package(embree 3 REQUIRED)
 find_package(TBB REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
@@ -29,6 +30,7 @@ foreach(oiio_target OpenImageIO::OpenImageIO OpenImageIO::OpenImageIO_Util)
     endforeach()
   endif()
 endforeach()
+endif()
 
 if(PACE_BUILD_TESTS)
   find_package(Catch2 2 REQUIRED)

@@ -8,7 +8,7 @@ packages=(
   libembree-dev libopenimageio-dev libglm-dev catch2 nlohmann-json3-dev
   libcli11-dev libfmt-dev libtinyobjloader-dev libbenchmark-dev libtbb-dev
   openimageio-tools openexr embree-tools fonts-dejavu-core
-  clang libclang-rt-14-dev time python3
+  clang libclang-rt-14-dev clang-format ccache time python3
 )
 
 missing=()

@@ -11,9 +11,29 @@ bash tools/setup.sh
 jobs=$(nproc 2>/dev/null || echo 2)
 werror=OFF
 [ "${CI:-}" = "true" ] && werror=ON
+# ccache, when installed, makes rebuilds of unchanged sources (a second build directory, a re-run)
+# nearly free; without it nothing changes.
+launcher=()
+command -v ccache >/dev/null 2>&1 && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+
+if [ "${CI:-}" = "true" ]; then
+  echo "== format"
+  bash tools/format.sh --check
+fi
+
+# anim is pure math: it must configure, build and pass its tests with none of the renderer's
+# libraries (find_package of each is disabled, as if they were not installed).
+echo "== anim alone (no Embree, OpenImageIO, TBB, fmt, JSON or CLI11) in build-anim/"
+cmake -S . -B build-anim -DCMAKE_BUILD_TYPE=Release -DPACE_WERROR=$werror -DPACE_BUILD_RENDERER=OFF \
+  -DPACE_BUILD_BENCHMARKS=OFF "${launcher[@]}" --no-warn-unused-cli \
+  -DCMAKE_DISABLE_FIND_PACKAGE_embree=ON -DCMAKE_DISABLE_FIND_PACKAGE_OpenImageIO=ON \
+  -DCMAKE_DISABLE_FIND_PACKAGE_TBB=ON -DCMAKE_DISABLE_FIND_PACKAGE_fmt=ON \
+  -DCMAKE_DISABLE_FIND_PACKAGE_nlohmann_json=ON -DCMAKE_DISABLE_FIND_PACKAGE_CLI11=ON >/dev/null
+cmake --build build-anim -j"$jobs"
+ctest --test-dir build-anim --output-on-failure -j"$jobs"
 
 echo "== build (Release) in build/"
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DPACE_WERROR=$werror >/dev/null
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DPACE_WERROR=$werror "${launcher[@]}" >/dev/null
 cmake --build build -j"$jobs"
 echo "== tests"
 ctest --test-dir build --output-on-failure -j"$jobs"
@@ -21,7 +41,7 @@ ctest --test-dir build --output-on-failure -j"$jobs"
 if [ "${PACE_TEST_SANITIZERS:-${CI:-false}}" = "1" ] || [ "${PACE_TEST_SANITIZERS:-${CI:-false}}" = "true" ]; then
   echo "== build with AddressSanitizer + UndefinedBehaviorSanitizer in build-asan/"
   cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPACE_SANITIZE=ON -DPACE_BUILD_BENCHMARKS=OFF \
-    -DPACE_WERROR=$werror >/dev/null
+    -DPACE_WERROR=$werror "${launcher[@]}" >/dev/null
   cmake --build build-asan -j"$jobs"
   echo "== tests under sanitizers"
   # Suppressions cover only uninstrumented third-party libraries (tests/sanitizers/*.supp).

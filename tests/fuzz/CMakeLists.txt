@@ -11,5 +11,5 @@ target_link_options(fuzz_curves PRIVATE -fsanitize=fuzzer)
 
 # parse_scene on arbitrary bytes, then the scene evaluated at a few frames.
 add_executable(fuzz_scene_loader fuzz_scene_loader.cpp)
-target_link_libraries(fuzz_scene_loader PRIVATE pace_scene pace_render pace_anim glm::glm nlohmann_json::nlohmann_json pace_warnings)
+target_link_libraries(fuzz_scene_loader PRIVATE pace_scene glm::glm nlohmann_json::nlohmann_json pace_warnings)
 target_link_options(fuzz_scene_loader PRIVATE -fsanitize=fuzzer)

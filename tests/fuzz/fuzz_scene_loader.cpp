@@ -13,11 +13,11 @@
 #include <glm/glm.hpp>
 #include <nlohmann/json.hpp>
 
-#include "pace/renderer/frame_description.h"
-#include "pace/renderer/scene.h"
-#include "pace/renderer/scene_error.h"
-#include "pace/renderer/scene_evaluator.h"
-#include "pace/renderer/scene_loader.h"
+#include "pace/scene/scene.h"
+#include "pace/scene/scene_error.h"
+#include "pace/scene/scene_evaluator.h"
+#include "pace/scene/scene_loader.h"
+#include "pace/trace/frame_description.h"
 
 namespace {
 

@@ -1,0 +1,36 @@
+#pragma once
+// Image files through OpenImageIO: OpenEXR for renders, PNG for quick looks.
+
+#include <string>
+
+#include "pace/image/image.h"
+
+namespace pace::render {
+
+enum class ExrCompression { none, zip, zips, piz, rle, pxr24, b44, dwaa };
+
+struct OutputMetadata {
+  double fps = 24;         // frames per second of the sequence
+  int frame = 0;           // the frame number this image shows
+  std::string scene_file;  // the scene it was rendered from
+};
+
+// Writes `image` to `path`, the format chosen by the extension (case-insensitive):
+//   .exr: RGB half float, linear, `compression`; attributes "FramesPerSecond" (rational, e.g.
+//         24/1 or 24000/1001), "pace:frame" (int), "pace:scene_file" (string) and a fixed
+//         "DateTime", so identical images give byte-identical files;
+//   .png: RGB 8-bit, sRGB-encoded (values clamped to [0, 1]), same attributes as text
+//         ("FramesPerSecond" "24" or "24000/1001").
+// Missing directories are created. The file is written under a temporary name in the target
+// directory and renamed into place, so `path` is either the old file or the complete new one.
+// Throws std::invalid_argument for an image whose buffer does not match its size or an
+// unsupported extension, std::runtime_error with OpenImageIO's message if writing fails.
+void write_image(const Image& image, const std::string& path, const OutputMetadata& metadata,
+                 ExrCompression compression = ExrCompression::zip);
+
+// Reads any image OpenImageIO can read as linear RGB: 8/16-bit integer files are taken to be
+// sRGB-encoded and decoded, float files are used as they are; grey is replicated, alpha and
+// further channels dropped. Throws std::runtime_error "<path>: <OpenImageIO's message>".
+Image read_image(const std::string& path);
+
+}  // namespace pace::render

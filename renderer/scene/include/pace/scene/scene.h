@@ -1,0 +1,82 @@
+#pragma once
+// A scene as read from a scene file: settings, a camera, lights, and objects whose every
+// moving property is an anim channel. scene_evaluator.h turns it into a FrameDescription
+// for one frame; scene_loader.h reads it from JSON. Times are in frames throughout.
+
+#include <cstddef>
+#include <map>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "pace/anim/channels.h"
+#include "pace/anim/curve.h"
+#include "pace/anim/position_motion.h"
+#include "pace/anim/rotation.h"
+#include "pace/anim/timing.h"
+#include "pace/trace/frame_description.h"
+
+namespace pace::render {
+
+struct ShapeSpec {
+  enum class Kind { sphere, box, plane, cylinder, mesh };
+  Kind kind = Kind::sphere;
+  double radius = 0.5;            // sphere, cylinder; world units
+  glm::dvec3 box_size{1, 1, 1};   // box: edge lengths along x, y, z
+  glm::dvec2 plane_size{10, 10};  // plane: extent along x and z, in y = 0
+  double height = 1;              // cylinder, along y
+  std::string mesh_file;          // mesh: resolved against the scene file's directory
+};
+
+// A point that may move: fixed, keyed per axis and following a timing curve (x(u(t))),
+// or along a path whose timing is by distance travelled (x(u(s(t)))).
+using PointMotion = std::variant<glm::dvec3, anim::Vec3Channel, anim::PositionMotion>;
+
+struct SceneObject {
+  std::string name;
+  ShapeSpec shape;
+  std::optional<std::size_t> parent;           // index into Scene::objects; its transform is inherited
+  glm::dvec3 pivot{0, 0, 0};                   // object space: rotation and scale happen about it
+  PointMotion position = glm::dvec3{0, 0, 0};  // where the pivot goes, in the parent's space
+  std::optional<anim::RotationChannel> rotation;
+  anim::Vec3Channel scale{glm::dvec3{1, 1, 1}};
+  anim::Vec3Channel color{glm::dvec3{0.8, 0.8, 0.8}};  // linear RGB
+};
+
+struct SceneCamera {
+  CameraPose::Projection projection = CameraPose::Projection::perspective;
+  PointMotion position = glm::dvec3{0, 0, 5};
+  PointMotion look_at = glm::dvec3{0, 0, 0};
+  glm::dvec3 up{0, 1, 0};
+  double fov_y_degrees = 40;
+  double view_height = 10;
+};
+
+struct ImageSettings {
+  int width = 640;
+  int height = 360;
+  int samples = 1;  // per pixel
+};
+
+struct Scene {
+  std::string file;  // where it was read from, for messages and metadata
+  double fps = 24;
+  int frame_start = 1;
+  int frame_end = 48;
+  ImageSettings image;
+  double shutter = 0;  // motion blur interval in frames; 0: none
+  glm::dvec3 background{0, 0, 0};
+  SceneCamera camera;
+  std::vector<Light> lights;
+  std::vector<SceneObject> objects;
+  // Named timing curves u(t): t in frames to the parameter u of the channels that follow them.
+  // A channel whose timing name is empty follows the global timing, u = t.
+  anim::TimingRegistry timings;
+  // Object indices, every parent before its children (the loader rejects cycles).
+  std::vector<std::size_t> evaluation_order;
+};
+
+}  // namespace pace::render

@@ -1,0 +1,11 @@
+# pace_sequence: the one sequence pipeline (evaluate, trace, encode on a writer thread, atomic
+# write) and the checks of where its frames go. Every command that renders frames calls it.
+add_library(pace_sequence STATIC
+  src/frame_writer.cpp
+  src/output_files.cpp
+  src/sequence_render.cpp
+)
+target_include_directories(pace_sequence PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(pace_sequence
+  PUBLIC pace_scene pace_trace pace_image
+  PRIVATE fmt::fmt Threads::Threads pace_warnings)

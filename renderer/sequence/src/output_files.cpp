@@ -1,0 +1,101 @@
+#include "pace/sequence/output_files.h"
+
+#include <array>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+#include <system_error>
+#include <utility>
+
+#include <string_view>
+
+#include <fmt/core.h>
+#include <unistd.h>
+
+#include "pace/image/frame_pattern.h"
+#include "pace/image/input_error.h"
+
+namespace pace::render {
+namespace fs = std::filesystem;
+
+void check_output_pattern(const std::string& pattern, const std::vector<int>& frames) {
+  if (pattern.empty()) throw InputError("output pattern is empty");
+  if (frames.size() > 1 && !has_frame_placeholder(pattern)) {
+    throw InputError(
+        fmt::format("output \"{}\" has no frame placeholder (####, @ or %04d) but {} frames are to be rendered",
+                    pattern, frames.size()));
+  }
+  const fs::path first = expand_frame_pattern(pattern, frames.empty() ? 0 : frames.front());
+  std::string extension = first.extension().string();
+  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (extension != ".exr" && extension != ".png") {
+    throw InputError(fmt::format("output \"{}\": expected a .exr or .png file name", pattern));
+  }
+  fs::path directory = first.parent_path();
+  if (directory.empty()) directory = ".";
+  std::error_code error;
+  fs::create_directories(directory, error);
+  if (error) {
+    throw InputError(fmt::format("output directory \"{}\" cannot be created: {}", directory.string(), error.message()));
+  }
+  if (!fs::is_directory(directory) || ::access(directory.c_str(), W_OK | X_OK) != 0) {
+    throw InputError(fmt::format("output directory \"{}\" is not writable", directory.string()));
+  }
+  if (fs::is_directory(first)) {
+    throw InputError(fmt::format("output \"{}\" is a directory, expected a file name", first.string()));
+  }
+}
+
+std::string default_output_pattern(const std::string& scene_file) {
+  return fmt::format("out/{}.####.exr", fs::path(scene_file).stem().string());
+}
+
+bool is_complete_image(const std::string& path) {
+  if (!fs::is_regular_file(path)) return false;
+  // A PNG ends with its IEND chunk; checking for it first spares libpng's complaints about
+  // truncated files on stderr.
+  if (fs::path(path).extension() == ".png") {
+    constexpr std::string_view iend{"IEND\xae\x42\x60\x82", 8};
+    std::ifstream in(path, std::ios::binary | std::ios::ate);
+    if (!in || in.tellg() < static_cast<std::streamoff>(iend.size())) return false;
+    in.seekg(-static_cast<std::streamoff>(iend.size()), std::ios::end);
+    std::string tail(iend.size(), '\0');
+    in.read(tail.data(), static_cast<std::streamsize>(tail.size()));
+    if (tail != iend) return false;
+  }
+  try {
+    read_image(path);
+    return true;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+ExrCompression parse_exr_compression(const std::string& name) {
+  static const std::array<std::pair<const char*, ExrCompression>, 8> names{{
+      {"none", ExrCompression::none},
+      {"zip", ExrCompression::zip},
+      {"zips", ExrCompression::zips},
+      {"piz", ExrCompression::piz},
+      {"rle", ExrCompression::rle},
+      {"pxr24", ExrCompression::pxr24},
+      {"b44", ExrCompression::b44},
+      {"dwaa", ExrCompression::dwaa},
+  }};
+  std::string list;
+  for (const auto& [text, value] : names) {
+    if (name == text) return value;
+    list += (list.empty() ? "" : ", ") + std::string(text);
+  }
+  throw InputError(fmt::format("EXR compression \"{}\": expected one of {}", name, list));
+}
+
+std::vector<int> frames_missing_on_disk(const std::string& pattern, const std::vector<int>& frames) {
+  std::vector<int> missing;
+  for (const int frame : frames) {
+    if (!is_complete_image(expand_frame_pattern(pattern, frame))) missing.push_back(frame);
+  }
+  return missing;
+}
+
+}  // namespace pace::render

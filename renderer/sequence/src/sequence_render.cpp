@@ -1,0 +1,68 @@
+#include "pace/sequence/sequence_render.h"
+
+#include <chrono>
+#include <exception>
+#include <filesystem>
+#include <utility>
+
+#include "pace/image/atomic_file.h"
+#include "pace/image/frame_pattern.h"
+#include "pace/sequence/frame_writer.h"
+#include "pace/sequence/output_files.h"
+
+namespace pace::render {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+}  // namespace
+
+SequenceResult render_sequence(const Scene& scene, ScenePrototypes prototypes, const SequenceJob& job,
+                               const SequenceHooks& hooks) {
+  const auto started = Clock::now();
+  SequenceResult result;
+  if (job.frames.empty()) return result;
+
+  // A killed render may have left temporary files; with skip_existing, frames already on disk and
+  // readable are kept and truncated ones are redone.
+  remove_stale_temporaries(std::filesystem::path(expand_frame_pattern(job.pattern, job.frames.front())).parent_path());
+  std::vector<int> todo = job.skip_existing ? frames_missing_on_disk(job.pattern, job.frames) : job.frames;
+  result.kept = static_cast<int>(job.frames.size() - todo.size());
+  if (hooks.started) hooks.started(static_cast<int>(todo.size()));
+
+  try {
+    Renderer renderer(std::move(prototypes.prototypes), job.settings);
+    FrameWriter writer(OutputMetadata{scene.fps, 0, job.scene_label}, job.compression, hooks.frame_written);
+    for (const int frame : todo) {
+      if (writer.failed()) break;
+      if (hooks.cancel_requested && hooks.cancel_requested()) {
+        result.cancelled = true;
+        break;
+      }
+      const auto frame_started = Clock::now();
+      const FrameDescription description =
+          describe_frame(scene, prototypes, static_cast<double>(frame), job.settings.shutter);
+      FrameStats stats;
+      Image image = renderer.render(description, &stats);
+      result.trace_seconds += seconds_since(frame_started);
+      result.totals.rays += stats.rays;
+      result.totals.primary_rays += stats.primary_rays;
+      result.totals.shadow_rays += stats.shadow_rays;
+      result.totals.trace_seconds += stats.trace_seconds;
+      result.totals.commit_seconds += stats.commit_seconds;
+      std::string path = expand_frame_pattern(job.pattern, frame);
+      writer.push(frame, path, std::move(image));
+      result.rendered.push_back(frame);
+      if (hooks.frame_rendered) hooks.frame_rendered(frame, path);
+    }
+    result.error = writer.finish();
+  } catch (const std::exception& e) {
+    result.error = e.what();
+  }
+  result.total_seconds = seconds_since(started);
+  return result;
+}
+
+}  // namespace pace::render

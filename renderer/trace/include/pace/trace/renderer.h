@@ -1,0 +1,49 @@
+#pragma once
+// The ray tracer: Embree BVHs built once per prototype, instances placed per frame, tiles traced
+// in parallel with coherent ray packets, Lambert shading with hard shadows.
+
+#include <memory>
+#include <vector>
+
+#include "pace/image/image.h"
+#include "pace/trace/frame_description.h"
+#include "pace/trace/render_stats.h"
+
+namespace pace::render {
+
+struct RenderSettings {
+  int width = 640;     // pixels
+  int height = 360;    // pixels
+  int samples = 1;     // per pixel, stratified; 1 = the pixel centre
+  int threads = 0;     // 0 = all cores
+  double shutter = 0;  // > 0 enables motion blur between Instance::transform_open and _close;
+                       // the length itself is the caller's business (it chose the transforms)
+};
+
+class Renderer {
+ public:
+  // Builds one BVH per prototype. Throws std::invalid_argument for invalid settings or a
+  // malformed prototype (naming it and what is wrong), std::runtime_error with Embree's message
+  // if Embree fails.
+  Renderer(std::vector<Prototype> prototypes, RenderSettings settings);
+  ~Renderer();
+  Renderer(Renderer&&) noexcept;
+  Renderer& operator=(Renderer&&) noexcept;
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  // Renders one frame: only the instance transforms and the top-level BVH are updated. The image
+  // depends only on `frame` and the settings, never on the thread count. Throws
+  // std::invalid_argument for an instance naming a missing prototype or with a non-finite or
+  // singular transform, or for an invalid camera; std::runtime_error if Embree fails.
+  // Call from one thread at a time.
+  Image render(const FrameDescription& frame, FrameStats* stats = nullptr);
+
+  [[nodiscard]] const RenderSettings& settings() const noexcept;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace pace::render

@@ -1,0 +1,80 @@
+#include "pace/trace/camera.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include <fmt/core.h>
+#include <glm/gtc/constants.hpp>
+
+namespace pace::render {
+namespace {
+
+bool is_finite(glm::dvec3 v) noexcept { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
+// Below this |sin(angle between up and view)| the image orientation is numerically meaningless.
+constexpr double min_up_sine = 1e-9;
+
+}  // namespace
+
+Camera::Camera(const CameraPose& pose, int width, int height)
+    : projection_(pose.projection), width_(width), height_(height) {
+  if (width <= 0 || height <= 0) {
+    throw std::invalid_argument(fmt::format("camera: image size {}x{} must be positive", width, height));
+  }
+  if (!is_finite(pose.position) || !is_finite(pose.look_at) || !is_finite(pose.up)) {
+    throw std::invalid_argument("camera: position, look_at and up must be finite");
+  }
+  const glm::dvec3 view = pose.look_at - pose.position;
+  if (glm::length(view) == 0.0) throw std::invalid_argument("camera: look_at equals position");
+  forward_ = glm::normalize(view);
+  if (glm::length(pose.up) == 0.0) throw std::invalid_argument("camera: up is the zero vector");
+  const glm::dvec3 side = glm::cross(forward_, glm::normalize(pose.up));
+  if (glm::length(side) < min_up_sine) throw std::invalid_argument("camera: up is parallel to the view direction");
+  right_ = glm::normalize(side);
+  up_ = glm::cross(right_, forward_);
+  position_ = pose.position;
+
+  const double aspect = static_cast<double>(width) / static_cast<double>(height);
+  if (pose.projection == CameraPose::Projection::perspective) {
+    if (!(pose.fov_y_degrees > 0.0 && pose.fov_y_degrees < 180.0)) {
+      throw std::invalid_argument(fmt::format("camera: fov_y_degrees {} must be in (0, 180)", pose.fov_y_degrees));
+    }
+    half_height_ = std::tan(0.5 * pose.fov_y_degrees * glm::pi<double>() / 180.0);
+  } else {
+    if (!(pose.view_height > 0.0 && std::isfinite(pose.view_height))) {
+      throw std::invalid_argument(fmt::format("camera: view_height {} must be positive", pose.view_height));
+    }
+    half_height_ = 0.5 * pose.view_height;
+  }
+  half_width_ = half_height_ * aspect;
+}
+
+Ray Camera::ray(double px, double py) const noexcept {
+  // Image plane coordinates in [-1, 1], y up.
+  const double sx = 2.0 * px / width_ - 1.0;
+  const double sy = 1.0 - 2.0 * py / height_;
+  const glm::dvec3 offset = (sx * half_width_) * right_ + (sy * half_height_) * up_;
+  if (projection_ == CameraPose::Projection::perspective) {
+    return {position_, glm::normalize(forward_ + offset)};
+  }
+  return {position_ + offset, forward_};
+}
+
+std::optional<glm::dvec2> Camera::project(glm::dvec3 world) const noexcept {
+  const glm::dvec3 d = world - position_;
+  const double depth = glm::dot(d, forward_);
+  double x = glm::dot(d, right_);
+  double y = glm::dot(d, up_);
+  if (projection_ == CameraPose::Projection::perspective) {
+    if (!(depth > 0.0)) return std::nullopt;
+    x /= depth;
+    y /= depth;
+  } else if (!(depth >= 0.0)) {
+    return std::nullopt;
+  }
+  const double sx = x / half_width_;
+  const double sy = y / half_height_;
+  return glm::dvec2{0.5 * (sx + 1.0) * width_, 0.5 * (1.0 - sy) * height_};
+}
+
+}  // namespace pace::render

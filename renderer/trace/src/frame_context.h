@@ -1,0 +1,44 @@
+#pragma once
+// Everything the tile tracer reads while rendering one frame, prepared once per frame in
+// single precision (Embree's).
+
+#include <vector>
+
+#include <embree3/rtcore.h>
+#include <glm/glm.hpp>
+
+#include "pace/trace/camera.h"
+#include "pace/trace/frame_description.h"
+
+namespace pace::render {
+
+struct InstanceShading {
+  const TriangleMesh* mesh = nullptr;  // null for spheres; normals empty = geometric normals
+  glm::vec3 albedo{0.8f};
+  glm::mat3 normal_matrix{1.0f};  // inverse transpose of transform_open's linear part
+  glm::mat3 linear_open{1.0f};    // linear parts, for interpolating a moving instance
+  glm::mat3 linear_close{1.0f};
+  bool moving = false;  // motion blur on and transform_close differs
+};
+
+// A directional or point light, ready for shading.
+struct ShadowLight {
+  bool is_point = false;
+  glm::vec3 towards_light{0.0f, 1.0f, 0.0f};  // directional: unit vector from surface to light
+  glm::vec3 position{0.0f};                   // point light position, world
+  glm::vec3 radiance{0.0f};                   // colour x intensity (point: at unit distance)
+};
+
+struct FrameContext {
+  RTCScene scene = nullptr;
+  const Camera* camera = nullptr;
+  std::vector<InstanceShading> instances;  // by instance geometry ID
+  std::vector<ShadowLight> shadow_lights;
+  glm::vec3 ambient{0.0f};  // sum of ambient colour x intensity
+  glm::vec3 background{0.0f};
+  int samples = 1;
+  int strata_columns = 1;
+  bool motion_blur = false;
+};
+
+}  // namespace pace::render

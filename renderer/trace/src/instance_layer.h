@@ -1,0 +1,40 @@
+#pragma once
+// The top-level Embree scene: one instance geometry per object, pointing at its prototype's BVH.
+// Between frames the instance geometries are kept; only changed transforms are re-committed.
+
+#include <cstddef>
+#include <vector>
+
+#include "embree_device.h"
+#include "pace/trace/frame_description.h"
+
+namespace pace::render {
+
+// Throws std::invalid_argument naming instance i if its prototype index is not below
+// `prototype_count`, or a transform is not finite or has a singular linear part.
+void validate_instances(const std::vector<Instance>& instances, std::size_t prototype_count);
+
+class InstanceLayer {
+ public:
+  // With motion blur every instance has two time steps (transform_open at ray time 0,
+  // transform_close at 1); without it one (transform_open).
+  InstanceLayer(const EmbreeDevice& device, bool motion_blur);
+
+  // Makes the top-level scene hold exactly `instances` (already validated), instance i having
+  // geometry ID i. Commits only what changed. Throws std::runtime_error with Embree's message.
+  void update(const std::vector<Instance>& instances, const std::vector<EmbreeScene>& prototype_scenes);
+
+  [[nodiscard]] RTCScene scene() const noexcept { return top_.get(); }
+
+ private:
+  void set_transforms(RTCGeometry geometry, const Instance& instance) const noexcept;
+
+  const EmbreeDevice* device_;
+  bool motion_blur_;
+  EmbreeScene top_;
+  std::vector<EmbreeGeometry> geometries_;  // geometries_[i] has ID i in top_
+  std::vector<Instance> committed_;         // what geometries_ currently show
+  bool ever_committed_ = false;
+};
+
+}  // namespace pace::render

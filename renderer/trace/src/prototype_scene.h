@@ -1,0 +1,20 @@
+#pragma once
+// One Embree BVH (RTCScene) per prototype, built once and instanced by every object using it.
+
+#include <cstddef>
+
+#include "embree_device.h"
+#include "pace/trace/frame_description.h"
+
+namespace pace::render {
+
+// Throws std::invalid_argument naming prototype `index` and what is wrong: a non-positive or
+// non-finite sphere radius; a mesh with no triangles, an index count not a multiple of 3, an index
+// past the vertex array, a non-finite position, or a normal count other than 0 or the vertex count.
+void validate_prototype(const Prototype& prototype, std::size_t index);
+
+// The committed BVH of a validated prototype (robust traversal, high build quality since it is
+// built once). Throws std::runtime_error with Embree's message.
+EmbreeScene build_prototype_scene(const EmbreeDevice& device, const Prototype& prototype);
+
+}  // namespace pace::render

@@ -1,0 +1,207 @@
+#include "pace/trace/renderer.h"
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include <fmt/core.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/partitioner.h>
+#include <tbb/task_arena.h>
+
+#include "embree_device.h"
+#include "flush_denormals_observer.h"
+#include "frame_context.h"
+#include "instance_layer.h"
+#include "pace/trace/camera.h"
+#include "pace/trace/render_limits.h"
+#include "prototype_scene.h"
+#include "sample_pattern.h"
+#include "tile_tracer.h"
+
+namespace pace::render {
+namespace {
+
+// Tiles are the unit of parallel work: small enough to balance, large enough that a 4x4 packet
+// walk stays in cache.
+constexpr int tile_side = 16;
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+void validate_settings(const RenderSettings& settings) {
+  if (settings.width <= 0 || settings.height <= 0) {
+    throw std::invalid_argument(
+        fmt::format("render settings: image size {}x{} must be positive", settings.width, settings.height));
+  }
+  if (settings.samples < 1 || settings.samples > max_samples) {
+    throw std::invalid_argument(
+        fmt::format("render settings: samples {} must be in 1..{}", settings.samples, max_samples));
+  }
+  if (settings.threads < 0) {
+    throw std::invalid_argument(
+        fmt::format("render settings: threads {} must be >= 0 (0 = all cores)", settings.threads));
+  }
+  if (!(settings.shutter >= 0.0) || !std::isfinite(settings.shutter)) {
+    throw std::invalid_argument(fmt::format("render settings: shutter {} must be finite and >= 0", settings.shutter));
+  }
+}
+
+bool is_finite(glm::dvec3 v) noexcept { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
+void validate_lights(const std::vector<Light>& lights) {
+  for (std::size_t i = 0; i < lights.size(); ++i) {
+    const Light& light = lights[i];
+    if (!is_finite(light.color) || !std::isfinite(light.intensity)) {
+      throw std::invalid_argument(fmt::format("light {}: colour and intensity must be finite", i));
+    }
+    if (light.type == Light::Type::directional &&
+        (!is_finite(light.direction) || glm::length(light.direction) == 0.0)) {
+      throw std::invalid_argument(fmt::format("light {}: directional light needs a finite non-zero direction", i));
+    }
+    if (light.type == Light::Type::point && !is_finite(light.position)) {
+      throw std::invalid_argument(fmt::format("light {}: point light position must be finite", i));
+    }
+  }
+}
+
+InstanceShading shading_of(const Instance& instance, const Prototype& prototype, bool motion_blur) noexcept {
+  InstanceShading shading;
+  shading.mesh = prototype.kind == Prototype::Kind::mesh ? &prototype.mesh : nullptr;
+  shading.albedo = glm::vec3(instance.color);
+  shading.linear_open = glm::mat3(glm::dmat3(instance.transform_open));
+  shading.linear_close = glm::mat3(glm::dmat3(instance.transform_close));
+  shading.normal_matrix = glm::mat3(glm::transpose(glm::inverse(glm::dmat3(instance.transform_open))));
+  shading.moving = motion_blur && instance.transform_open != instance.transform_close;
+  return shading;
+}
+
+}  // namespace
+
+struct Renderer::Impl {
+  Impl(std::vector<Prototype> prototypes_in, RenderSettings settings_in)
+      : settings(settings_in),
+        prototypes(std::move(prototypes_in)),
+        instances(device, settings.shutter > 0.0),
+        arena(settings.threads == 0 ? tbb::task_arena::automatic : settings.threads),
+        observer(arena) {
+    // Inside the arena so that Embree's own TBB build tasks respect settings.threads too.
+    prototype_scenes.reserve(prototypes.size());
+    const FloatingPointModeGuard keep_callers_mode;
+    arena.execute([&] {
+      flush_denormals_on_this_thread();
+      for (const Prototype& prototype : prototypes)
+        prototype_scenes.push_back(build_prototype_scene(device, prototype));
+    });
+  }
+
+  RenderSettings settings;
+  std::vector<Prototype> prototypes;
+  EmbreeDevice device;  // declared before every Embree handle, so released after them
+  std::vector<EmbreeScene> prototype_scenes;
+  InstanceLayer instances;
+  tbb::task_arena arena;
+  FlushDenormalsObserver observer;
+};
+
+namespace {
+
+// Validation before anything is built, so bad input never reaches Embree.
+std::vector<Prototype> validated(std::vector<Prototype> prototypes, const RenderSettings& settings) {
+  validate_settings(settings);
+  for (std::size_t i = 0; i < prototypes.size(); ++i) validate_prototype(prototypes[i], i);
+  return prototypes;
+}
+
+}  // namespace
+
+Renderer::Renderer(std::vector<Prototype> prototypes, RenderSettings settings)
+    : impl_(std::make_unique<Impl>(validated(std::move(prototypes), settings), settings)) {}
+
+Renderer::~Renderer() = default;
+Renderer::Renderer(Renderer&&) noexcept = default;
+Renderer& Renderer::operator=(Renderer&&) noexcept = default;
+
+const RenderSettings& Renderer::settings() const noexcept { return impl_->settings; }
+
+Image Renderer::render(const FrameDescription& frame, FrameStats* stats) {
+  Impl& impl = *impl_;
+  const RenderSettings& settings = impl.settings;
+  const Camera camera(frame.camera, settings.width, settings.height);
+  validate_instances(frame.instances, impl.prototypes.size());
+  validate_lights(frame.lights);
+  if (!is_finite(frame.background)) throw std::invalid_argument("frame background colour must be finite");
+
+  const FloatingPointModeGuard keep_callers_mode;
+  const Clock::time_point commit_start = Clock::now();
+  impl.arena.execute([&] {
+    flush_denormals_on_this_thread();
+    impl.instances.update(frame.instances, impl.prototype_scenes);
+  });
+  const double commit_seconds = seconds_since(commit_start);
+
+  FrameContext context;
+  context.scene = impl.instances.scene();
+  context.camera = &camera;
+  context.background = glm::vec3(frame.background);
+  context.samples = settings.samples;
+  context.strata_columns = strata_columns(settings.samples);
+  context.motion_blur = settings.shutter > 0.0;
+  context.instances.reserve(frame.instances.size());
+  for (const Instance& instance : frame.instances) {
+    context.instances.push_back(shading_of(instance, impl.prototypes[instance.prototype], context.motion_blur));
+  }
+  for (const Light& light : frame.lights) {
+    const glm::vec3 radiance = glm::vec3(light.color * light.intensity);
+    switch (light.type) {
+      case Light::Type::ambient: context.ambient += radiance; break;
+      case Light::Type::directional:
+        context.shadow_lights.push_back(
+            {false, glm::vec3(-glm::normalize(light.direction)), glm::vec3(0.0f), radiance});
+        break;
+      case Light::Type::point:
+        context.shadow_lights.push_back({true, glm::vec3(0.0f), glm::vec3(light.position), radiance});
+        break;
+    }
+  }
+
+  Image image = make_image(settings.width, settings.height);
+  const int tiles_x = (settings.width + tile_side - 1) / tile_side;
+  const int tiles_y = (settings.height + tile_side - 1) / tile_side;
+  std::atomic<std::uint64_t> primary_rays{0};
+  std::atomic<std::uint64_t> shadow_rays{0};
+
+  const Clock::time_point trace_start = Clock::now();
+  impl.arena.execute([&] {
+    flush_denormals_on_this_thread();  // the caller works on tiles too, whether or not observed
+    tbb::parallel_for(
+        tbb::blocked_range<int>(0, tiles_x * tiles_y, 1),
+        [&](const tbb::blocked_range<int>& range) {
+          for (int t = range.begin(); t != range.end(); ++t) {
+            const int x0 = (t % tiles_x) * tile_side;
+            const int y0 = (t / tiles_x) * tile_side;
+            const TileRect tile{x0, y0, std::min(x0 + tile_side, settings.width),
+                                std::min(y0 + tile_side, settings.height)};
+            const RayCounts counts = trace_tile(context, tile, image);
+            primary_rays.fetch_add(counts.primary, std::memory_order_relaxed);
+            shadow_rays.fetch_add(counts.shadow, std::memory_order_relaxed);
+          }
+        },
+        tbb::simple_partitioner());
+  });
+  const double trace_seconds = seconds_since(trace_start);
+
+  if (stats != nullptr) {
+    stats->primary_rays = primary_rays.load();
+    stats->shadow_rays = shadow_rays.load();
+    stats->rays = stats->primary_rays + stats->shadow_rays;
+    stats->trace_seconds = trace_seconds;
+    stats->commit_seconds = commit_seconds;
+  }
+  return image;
+}
+
+}  // namespace pace::render

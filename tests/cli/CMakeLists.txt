@@ -1,0 +1,32 @@
+# cli_tests: the command-line library pace_cli in process — `pace compare` (cross-checked against
+# OpenImageIO's idiff), `pace speed`, `pace sheet` and `pace gif` against closed forms, the test's own
+# quadrature and rendered frames. The shell tests below run the `pace` executable end to end.
+find_program(PACE_IDIFF_EXECUTABLE idiff REQUIRED)
+add_executable(cli_tests
+  test_compare_command.cpp
+  test_compare_images.cpp
+  test_compare_sequence.cpp
+  test_speed_pictures.cpp
+  test_speed_samples.cpp
+)
+target_compile_definitions(cli_tests PRIVATE PACE_IDIFF="${PACE_IDIFF_EXECUTABLE}"
+  PACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(cli_tests PRIVATE pace_cli pace_test_support fmt::fmt)
+catch_discover_tests(cli_tests TEST_SPEC "[compare]" TEST_PREFIX "compare:")
+catch_discover_tests(cli_tests TEST_SPEC "~[compare]" TEST_PREFIX "speed:")
+
+# The `pace` binary end to end: idiff's exit codes on oiiotool-made pairs, and sequences.
+add_test(NAME "compare: cli" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compare_cli_test.sh $<TARGET_FILE:pace>)
+
+# The bad-input catalogue (tests/bad_input/catalogue.txt): every malformed or hostile input fails
+# with exit code 2, one line naming the file and the place, and no frame written.
+add_test(NAME "cli: bad input catalogue"
+  COMMAND bash ${PROJECT_SOURCE_DIR}/tests/bad_input/run_catalogue.sh $<TARGET_FILE:pace>)
+
+# `pace render` end to end: formats, determinism, --skip-existing, the default scene.
+add_test(NAME "cli: render"
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render_cli_test.sh $<TARGET_FILE:pace> ${PROJECT_SOURCE_DIR})
+
+# `pace speed`, `sheet` and `gif` end to end: JSON shape, exit codes, pictures, sheet and GIF.
+add_test(NAME "speed: cli" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/speed_cli_test.sh $<TARGET_FILE:pace>
+  ${PROJECT_SOURCE_DIR})

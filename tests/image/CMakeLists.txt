@@ -1,0 +1,9 @@
+# image_tests: pace_image — frame lists and patterns, sequences on disk, image files.
+add_executable(image_tests
+  test_frame_list.cpp
+  test_frame_pattern.cpp
+  test_image_output.cpp
+  test_sequence_pattern.cpp
+)
+target_link_libraries(image_tests PRIVATE pace_image pace_test_support OpenImageIO::OpenImageIO)
+catch_discover_tests(image_tests)

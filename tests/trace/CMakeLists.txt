@@ -1,0 +1,15 @@
+# trace_tests: pace_trace — the camera, the Embree device, and rendered pixels (geometry, lighting,
+# motion blur, determinism, frames).
+add_executable(trace_tests
+  test_camera.cpp
+  test_embree_device.cpp
+  test_render_determinism.cpp
+  test_render_frames.cpp
+  test_render_geometry.cpp
+  test_render_lighting.cpp
+  test_render_motion_blur.cpp
+)
+# test_embree_device.cpp tests the library's internal Embree wrapper (trace/src/embree_device.h).
+target_include_directories(trace_tests PRIVATE ${PROJECT_SOURCE_DIR}/renderer/trace/src)
+target_link_libraries(trace_tests PRIVATE pace_trace pace_test_support embree)
+catch_discover_tests(trace_tests)

@@ -1,0 +1,22 @@
+#pragma once
+// `pace compare A B [options]`: idiff's comparison for frames and frame sequences.
+//
+// Exit codes are idiff's own (CompareResult in compare.h), not command.h's ExitCode:
+//   0 pass, 1 warning, 2 failure, 3 size mismatch, 4 a file missing or unreadable;
+// a sequence exits with its worst frame's code. Malformed arguments (a bad --frames list,
+// --frames for two single files, a --diff without a frame token for a sequence) exit with
+// exit_bad_input (2), as every CLI11 usage error of `pace` does.
+
+#include <CLI/CLI.hpp>
+
+#include "pace/cli/command.h"
+#include "pace/cli/compare.h"
+#include "pace/cli/compare_sequence.h"
+
+namespace pace::cli {
+
+// Runs a parsed request: prints one line per frame (only those that do not pass when quiet)
+// and the summary to stdout, and returns the exit code.
+int run_compare(const SequenceRequest& request, bool quiet);
+
+}  // namespace pace::cli

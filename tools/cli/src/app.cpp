@@ -1,0 +1,62 @@
+#include "pace/cli/app.h"
+
+#include <cstdio>
+#include <exception>
+
+#include <CLI/CLI.hpp>
+#include <fmt/core.h>
+
+#include "pace/cli/command.h"
+#include "pace/image/input_error.h"
+
+namespace pace::cli {
+namespace {
+
+// The order subcommands are listed in `pace --help`.
+constexpr void (*subcommands[])(CLI::App&, CommandAction&) = {
+    add_render_command, add_compare_command, add_speed_command, add_sheet_command, add_gif_command,
+};
+
+int run_action(const CommandAction& action) {
+  try {
+    return action();
+  } catch (const render::InputError& e) {
+    fmt::print(stderr, "pace: {}\n", e.what());
+    return exit_bad_input;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "pace: {}\n", e.what());
+    return exit_failure;
+  }
+}
+
+}  // namespace
+
+std::string version_text() { return std::string("pace ") + PACE_VERSION; }
+
+int run_command_line(const std::vector<std::string>& arguments) {
+  CLI::App app{"pace: motion preview renderer — render motion curves, measure and compare them"};
+  app.set_version_flag("--version", version_text());
+  app.require_subcommand(0, 1);
+  CommandAction action;
+  for (const auto add : subcommands) add(app, action);
+
+  try {
+    // CLI11 wants the arguments in reverse order when given as a vector.
+    app.parse(std::vector<std::string>(arguments.rbegin(), arguments.rend()));
+  } catch (const CLI::ParseError& e) {
+    // CLI11 reports --help and --version as "errors" with exit code 0; real usage errors are bad input.
+    const int code = app.exit(e);
+    return code == 0 ? exit_ok : exit_bad_input;
+  }
+  if (!action) {
+    // No subcommand: `pace` alone renders the default preview, as the README promises.
+    app.parse(std::vector<std::string>{"render"});
+  }
+  return run_action(action);
+}
+
+int run_command_line(int argc, const char* const* argv) {
+  return run_command_line(std::vector<std::string>(argv + 1, argv + argc));
+}
+
+}  // namespace pace::cli

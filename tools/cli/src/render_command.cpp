@@ -1,0 +1,73 @@
+// `pace render`: a scene file to an image sequence, through the sequence pipeline
+// (pace/sequence/sequence_render.h): frames render one after another, each frame's tiles in
+// parallel on all cores, while a writer thread encodes and writes the previous frame.
+
+#include <chrono>
+#include <cstdio>
+#include <memory>
+
+#include <fmt/core.h>
+#include <unistd.h>
+
+#include "pace/cli/command.h"
+#include "pace/cli/progress.h"
+#include "pace/cli/render_options.h"
+#include "pace/image/input_error.h"
+#include "pace/sequence/sequence_render.h"
+
+namespace pace::cli {
+namespace {
+
+struct RenderCommandOptions {
+  RenderOptions render;
+  bool stats = false;
+  bool quiet = false;
+};
+
+int run_render(const RenderCommandOptions& options) {
+  const auto started = std::chrono::steady_clock::now();
+  PreparedRender prepared;
+  try {
+    prepared = prepare_render(options.render);
+  } catch (const render::InputError& e) {
+    fmt::print(stderr, "pace render: {}\n", e.what());
+    return exit_bad_input;
+  }
+
+  std::unique_ptr<Progress> progress;
+  render::SequenceHooks hooks;
+  hooks.started = [&](int frame_count) {
+    progress = std::make_unique<Progress>(frame_count, options.quiet, isatty(fileno(stderr)) != 0);
+  };
+  hooks.frame_rendered = [&](int frame, const std::string& path) { progress->frame_done(frame, path); };
+  const render::SequenceResult result =
+      render::render_sequence(prepared.scene, std::move(prepared.prototypes), prepared.job, hooks);
+  if (progress) progress->finish();
+  if (result.error) {
+    fmt::print(stderr, "pace render: {}\n", *result.error);
+    return exit_failure;
+  }
+
+  if (options.stats) {
+    const double total_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    const render::RenderSettings& settings = prepared.job.settings;
+    const long long pixels = static_cast<long long>(result.rendered.size()) * settings.width * settings.height;
+    fmt::print("stats: frames={} pixels={} rays={} trace_s={:.3f} total_s={:.3f} mrays_per_s={:.2f}\n",
+               result.rendered.size(), pixels, result.totals.rays, result.trace_seconds, total_seconds,
+               result.trace_seconds > 0 ? static_cast<double>(result.totals.rays) / result.trace_seconds / 1e6 : 0.0);
+  }
+  return exit_ok;
+}
+
+}  // namespace
+
+void add_render_command(CLI::App& app, CommandAction& action) {
+  auto options = std::make_shared<RenderCommandOptions>();
+  CLI::App* render = app.add_subcommand("render", "Render a scene to an image sequence (EXR or PNG)");
+  add_render_options(*render, options->render);
+  render->add_flag("--stats", options->stats, "End with a line of render statistics");
+  render->add_flag("--quiet", options->quiet, "No progress output");
+  render->callback([options, &action] { action = [options] { return run_render(*options); }; });
+}
+
+}  // namespace pace::cli

@@ -1,0 +1,148 @@
+// `pace speed`: how evenly path objects travel — numbers per frame (table, JSON or CSV), a
+// uniformity check for scripts and CI, a speed graph and a stroboscopic image.
+
+#include <cstdio>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <fmt/core.h>
+
+#include "pace/cli/command.h"
+#include "pace/cli/plot_speed.h"
+#include "pace/cli/render_options.h"
+#include "pace/cli/scene_path.h"
+#include "pace/cli/speed_report.h"
+#include "pace/cli/speed_samples.h"
+#include "pace/cli/strobe_image.h"
+#include "pace/image/frame_list.h"
+#include "pace/scene/scene_error.h"
+#include "pace/scene/scene_loader.h"
+
+namespace pace::cli {
+namespace {
+
+struct SpeedOptions {
+  std::string scene;
+  std::vector<std::string> objects;
+  std::string frames;  // empty: the scene's range
+  bool json = false;
+  bool csv = false;
+  std::optional<double> check_uniform;  // tolerance on the coefficient of variation
+  std::string plot;
+  std::string compare_timing;
+  int plot_width = 900;
+  int plot_height = 500;
+  std::string strobe;
+  int strobe_every = 4;
+};
+
+struct Measured {
+  render::Scene scene;
+  std::vector<ObjectSpeed> objects;
+  std::vector<ObjectSpeed> compared;  // the same objects under --compare-timing
+};
+
+// Everything that depends only on the input; throws SceneError / std::invalid_argument for bad input.
+Measured measure(const SpeedOptions& options, const std::string& scene_file) {
+  Measured result;
+  result.scene = render::load_scene(scene_file);
+  const render::Scene& scene = result.scene;
+  const std::vector<int> frames = frames_option(options.frames, scene);
+  if (options.strobe_every < 1)
+    throw std::invalid_argument(fmt::format("--strobe-every {}: expected 1 or more", options.strobe_every));
+  if (!options.compare_timing.empty() && options.plot.empty())
+    throw std::invalid_argument("--compare-timing draws on the speed graph: give --plot FILE.png too");
+  std::optional<anim::DistanceTiming> other_timing;
+  if (!options.compare_timing.empty()) other_timing = timing_for_mode(options.compare_timing, scene);
+  for (const std::size_t index : path_objects(scene, options.objects)) {
+    result.objects.push_back(measure_object_speed(scene, index, frames));
+    if (other_timing) result.compared.push_back(measure_object_speed(scene, index, frames, other_timing));
+  }
+  return result;
+}
+
+int run_speed(const SpeedOptions& options) {
+  const std::string scene_file = resolve_scene_path(options.scene).file;
+  Measured measured;
+  try {
+    measured = measure(options, scene_file);
+  } catch (const std::invalid_argument& e) {  // render::SceneError included
+    fmt::print(stderr, "pace speed: {}\n", e.what());
+    return exit_bad_input;
+  }
+
+  if (options.json) {
+    fmt::print("{}\n", speed_json(scene_file, measured.objects).dump(2));
+  } else if (options.csv) {
+    fmt::print("{}", speed_csv(measured.objects));
+  } else {
+    fmt::print("{}", speed_table(scene_file, measured.objects));
+  }
+  std::fflush(stdout);
+
+  try {
+    if (!options.plot.empty()) {
+      const std::vector<PlotSeries> series = speed_series(measured.objects, measured.compared);
+      const PlotLayout layout = plot_layout(series, options.plot_width, options.plot_height);
+      draw_speed_plot(series, layout, fmt::format("speed along the path: {}", scene_file)).write(options.plot);
+    }
+    if (!options.strobe.empty())
+      render_strobe(measured.scene, measured.objects, options.strobe_every).write(options.strobe);
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "pace speed: {}\n", e.what());
+    return exit_failure;
+  }
+
+  int code = exit_ok;
+  if (options.check_uniform) {
+    for (const ObjectSpeed& object : measured.objects) {
+      if (object.summary.cv > *options.check_uniform) {
+        fmt::print(stderr,
+                   "pace speed: {}: not uniform: coefficient of variation {:.3g} exceeds {:.3g} (largest deviation "
+                   "{:.1f}% from frame {} to {})\n",
+                   object.name, object.summary.cv, *options.check_uniform, 100 * object.summary.max_deviation,
+                   object.summary.max_deviation_from, object.summary.max_deviation_to);
+        code = exit_failure;
+      }
+    }
+  }
+  return code;
+}
+
+}  // namespace
+
+void add_speed_command(CLI::App& app, CommandAction& action) {
+  auto options = std::make_shared<SpeedOptions>();
+  CLI::App* speed = app.add_subcommand(
+      "speed", "Measure how evenly path objects travel: per-frame arc length, speed and screen position");
+  speed->add_option("scene", options->scene, "Scene file (JSON); default: the preview scene in scenes/");
+  speed->add_option("--object", options->objects, "Only this path object (repeat for more); default: every one");
+  speed->add_option("--frames", options->frames, "Frames to measure, e.g. 1-48x2,60 (default: the scene's range)");
+  auto* json = speed->add_flag("--json", options->json, "Print JSON instead of a table");
+  auto* csv = speed->add_flag("--csv", options->csv, "Print CSV instead of a table");
+  json->excludes(csv);
+  speed
+      ->add_option("--check-uniform", options->check_uniform,
+                   "Exit 1 if any checked object's coefficient of variation of steps exceeds TOL")
+      ->check(CLI::NonNegativeNumber);
+  speed->add_option("--plot", options->plot, "Write a speed graph (speed against frame) to this PNG");
+  speed->add_option("--compare-timing", options->compare_timing,
+                    "Also graph the same paths under this timing, dashed: parametric, constant-speed, sine, "
+                    "acceleration");
+  speed->add_option("--plot-width", options->plot_width, "Speed graph width in pixels")
+      ->check(CLI::Range(200, 8192))
+      ->capture_default_str();
+  speed->add_option("--plot-height", options->plot_height, "Speed graph height in pixels")
+      ->check(CLI::Range(150, 8192))
+      ->capture_default_str();
+  speed->add_option("--strobe", options->strobe,
+                    "Write a stroboscopic image (objects at every N-th frame, path ticked every frame) to this PNG");
+  speed->add_option("--strobe-every", options->strobe_every, "Exposure every N-th measured frame")
+      ->capture_default_str();
+  speed->callback([options, &action] { action = [options] { return run_speed(*options); }; });
+}
+
+}  // namespace pace::cli

@@ -1,0 +1,147 @@
+#include "pace/cli/speed_samples.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <variant>
+
+#include <fmt/core.h>
+
+#include "pace/scene/scene_evaluator.h"
+#include "pace/trace/camera.h"
+
+namespace pace::cli {
+namespace {
+
+const anim::PositionMotion* path_motion(const render::SceneObject& object) noexcept {
+  return std::get_if<anim::PositionMotion>(&object.position);
+}
+
+anim::FrameInterval scene_interval(const render::Scene& scene) {
+  return {static_cast<double>(scene.frame_start), static_cast<double>(scene.frame_end)};
+}
+
+}  // namespace
+
+std::string timing_kind_name(anim::DistanceTimingKind kind) {
+  switch (kind) {
+    case anim::DistanceTimingKind::constant_speed: return "constant-speed";
+    case anim::DistanceTimingKind::sine_ease: return "sine-ease";
+    case anim::DistanceTimingKind::acceleration_ease: return "acceleration-ease";
+    case anim::DistanceTimingKind::distance_curve: return "distance-time";
+    case anim::DistanceTimingKind::parametric: return "parametric";
+  }
+  return "unknown";
+}
+
+anim::DistanceTiming timing_for_mode(const std::string& mode, const render::Scene& scene) {
+  const anim::FrameInterval frames = scene_interval(scene);
+  if (mode == "parametric") return anim::DistanceTiming::parametric(frames);
+  if (mode == "constant-speed") return anim::DistanceTiming::constant_speed(frames);
+  if (mode == "sine") return anim::DistanceTiming::sine_ease(frames);
+  if (mode == "acceleration") return anim::DistanceTiming::acceleration_ease(frames, 0.25, 0.75);
+  throw std::invalid_argument(fmt::format(
+      "--compare-timing \"{}\": unknown timing (expected parametric, constant-speed, sine or acceleration)", mode));
+}
+
+std::vector<std::size_t> path_objects(const render::Scene& scene, const std::vector<std::string>& names) {
+  std::vector<std::size_t> result;
+  if (names.empty()) {
+    for (std::size_t i = 0; i < scene.objects.size(); ++i)
+      if (path_motion(scene.objects[i])) result.push_back(i);
+    if (result.empty()) throw std::invalid_argument(fmt::format("{}: no object follows a path", scene.file));
+    return result;
+  }
+  for (const std::string& name : names) {
+    const auto found = std::find_if(scene.objects.begin(), scene.objects.end(),
+                                    [&](const render::SceneObject& object) { return object.name == name; });
+    if (found == scene.objects.end())
+      throw std::invalid_argument(fmt::format("{}: --object \"{}\": no object of that name", scene.file, name));
+    if (!path_motion(*found))
+      throw std::invalid_argument(
+          fmt::format("{}: --object \"{}\": its position does not follow a path", scene.file, name));
+    const auto index = static_cast<std::size_t>(found - scene.objects.begin());
+    if (std::find(result.begin(), result.end(), index) == result.end()) result.push_back(index);
+  }
+  return result;
+}
+
+ObjectSpeed measure_object_speed(const render::Scene& scene, std::size_t index, const std::vector<int>& frames,
+                                 const std::optional<anim::DistanceTiming>& timing) {
+  if (index >= scene.objects.size() || !path_motion(scene.objects[index]))
+    throw std::invalid_argument(fmt::format("object {} does not follow a path", index));
+  if (frames.empty()) throw std::invalid_argument("no frames to measure");
+
+  // A retimed copy keeps the original scene untouched; the arc-length table is shared by value.
+  std::optional<render::Scene> retimed;
+  if (timing) {
+    retimed = scene;
+    std::get<anim::PositionMotion>(retimed->objects[index].position).set_timing(*timing);
+  }
+  const render::Scene& measured = retimed ? *retimed : scene;
+  const render::SceneObject& object = measured.objects[index];
+  const anim::PositionMotion& motion = *path_motion(object);
+
+  ObjectSpeed result;
+  result.name = object.name;
+  result.object = index;
+  result.timing = timing_kind_name(motion.timing().kind());
+  result.has_parent = object.parent.has_value();
+  result.length = motion.length();
+  const auto color_at = [&](double t) {
+    return object.color.evaluate(render::timing_parameter(measured, object.color.timing, t));
+  };
+  result.color = color_at(frames.front());
+
+  result.samples.reserve(frames.size());
+  for (const int frame : frames) {
+    const double t = frame;
+    SpeedSample sample;
+    sample.frame = frame;
+    sample.time = (t - measured.frame_start) / measured.fps;
+    sample.u = motion.u_at_time(t);
+    sample.s = motion.s_at_time(t);
+    const glm::dmat4 world = render::world_transforms(measured, t)[index];
+    sample.position = glm::dvec3(world * glm::dvec4(object.pivot, 1.0));
+    const render::Camera camera(render::camera_pose(measured, t), measured.image.width, measured.image.height);
+    sample.screen = camera.project(sample.position);
+    result.samples.push_back(sample);
+  }
+  for (std::size_t k = 0; k + 1 < result.samples.size(); ++k) {
+    SpeedSample& here = result.samples[k];
+    const SpeedSample& next = result.samples[k + 1];
+    here.step = result.has_parent ? glm::distance(next.position, here.position) : next.s - here.s;
+    here.speed = here.step / static_cast<double>(next.frame - here.frame);
+    if (here.screen && next.screen) here.screen_step = glm::distance(*next.screen, *here.screen);
+  }
+  result.summary = summarize_steps(result.samples);
+  return result;
+}
+
+SpeedSummary summarize_steps(const std::vector<SpeedSample>& samples) noexcept {
+  SpeedSummary summary;
+  if (samples.size() < 2) return summary;
+  const std::size_t steps = samples.size() - 1;
+  double sum = 0;
+  for (std::size_t k = 0; k < steps; ++k) sum += samples[k].speed;
+  const double mean = sum / static_cast<double>(steps);
+  summary.mean_step = mean;
+  summary.max_deviation_from = samples[0].frame;
+  summary.max_deviation_to = samples[1].frame;
+  if (!(std::abs(mean) > 0)) return summary;
+  double squares = 0;
+  for (std::size_t k = 0; k < steps; ++k) {
+    const double deviation = samples[k].speed - mean;
+    squares += deviation * deviation;
+    const double relative = std::abs(deviation) / std::abs(mean);
+    if (relative > summary.max_deviation) {
+      summary.max_deviation = relative;
+      summary.max_deviation_from = samples[k].frame;
+      summary.max_deviation_to = samples[k + 1].frame;
+    }
+  }
+  summary.cv = std::sqrt(squares / static_cast<double>(steps)) / std::abs(mean);
+  return summary;
+}
+
+}  // namespace pace::cli
