@@ -9,7 +9,15 @@ packages=(
   libcli11-dev libfmt-dev libtinyobjloader-dev libbenchmark-dev libtbb-dev
   openimageio-tools openexr embree-tools fonts-dejavu-core
   clang libclang-rt-14-dev clang-format ccache time python3
+  # glTF (tinygltf), the live server (cpp-httplib), movies (libav*), their checks (ffprobe)
+  libtinygltf-dev libcpp-httplib-dev libavcodec-dev libavformat-dev libavutil-dev libswscale-dev ffmpeg
+  # independent references and services the tests start themselves: Blender (glTF import, Cycles),
+  # Chromium (review pages, driven by playwright-core), a one-node Slurm cluster with munge
+  blender chromium slurm-wlm munge
 )
+# Node.js and npm run the JavaScript references (tests/js, tools/js_setup.sh); machines of this kind
+# come with Node 20, elsewhere Debian's own is enough.
+command -v npm >/dev/null 2>&1 || packages+=(nodejs npm)
 
 missing=()
 for p in "${packages[@]}"; do
