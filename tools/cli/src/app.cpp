@@ -3,8 +3,8 @@
 #include <cstdio>
 #include <exception>
 
-#include <CLI/CLI.hpp>
 #include <fmt/core.h>
+#include <CLI/CLI.hpp>
 
 #include "pace/cli/command.h"
 #include "pace/image/input_error.h"
@@ -12,10 +12,16 @@
 namespace pace::cli {
 namespace {
 
-// The order subcommands are listed in `pace --help`.
+// The subcommands, in the order `pace --help` lists them. One line each.
+// clang-format off
 constexpr void (*subcommands[])(CLI::App&, CommandAction&) = {
-    add_render_command, add_compare_command, add_speed_command, add_sheet_command, add_gif_command,
+    add_render_command,
+    add_compare_command,
+    add_speed_command,
+    add_sheet_command,
+    add_gif_command,
 };
+// clang-format on
 
 int run_action(const CommandAction& action) {
   try {

@@ -57,9 +57,10 @@ Measured measure(const SpeedOptions& options, const std::string& scene_file) {
     throw std::invalid_argument("--compare-timing draws on the speed graph: give --plot FILE.png too");
   std::optional<anim::DistanceTiming> other_timing;
   if (!options.compare_timing.empty()) other_timing = timing_for_mode(options.compare_timing, scene);
-  for (const std::size_t index : path_objects(scene, options.objects)) {
-    result.objects.push_back(measure_object_speed(scene, index, frames));
-    if (other_timing) result.compared.push_back(measure_object_speed(scene, index, frames, other_timing));
+  result.objects = measure_speeds(scene, frames, options.objects);
+  if (other_timing) {
+    for (const ObjectSpeed& object : result.objects)
+      result.compared.push_back(measure_object_speed(scene, object.object, frames, other_timing));
   }
   return result;
 }

@@ -118,6 +118,14 @@ ObjectSpeed measure_object_speed(const render::Scene& scene, std::size_t index, 
   return result;
 }
 
+std::vector<ObjectSpeed> measure_speeds(const render::Scene& scene, const std::vector<int>& frames,
+                                        const std::vector<std::string>& names) {
+  std::vector<ObjectSpeed> measured;
+  for (const std::size_t index : path_objects(scene, names))
+    measured.push_back(measure_object_speed(scene, index, frames));
+  return measured;
+}
+
 SpeedSummary summarize_steps(const std::vector<SpeedSample>& samples) noexcept {
   SpeedSummary summary;
   if (samples.size() < 2) return summary;

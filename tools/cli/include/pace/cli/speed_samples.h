@@ -66,6 +66,11 @@ std::vector<std::size_t> path_objects(const render::Scene& scene, const std::vec
 ObjectSpeed measure_object_speed(const render::Scene& scene, std::size_t index, const std::vector<int>& frames,
                                  const std::optional<anim::DistanceTiming>& timing = std::nullopt);
 
+// What `pace speed` measures, and `pace review` graphs: every moving object of the scene that it
+// measures (those named in `names`, when not empty) at `frames`. Throws like path_objects().
+std::vector<ObjectSpeed> measure_speeds(const render::Scene& scene, const std::vector<int>& frames,
+                                        const std::vector<std::string>& names = {});
+
 // Mean, coefficient of variation and largest relative deviation of `samples`' speeds, over every
 // sample but the last (which has no next frame). All zero for fewer than two samples or no motion.
 SpeedSummary summarize_steps(const std::vector<SpeedSample>& samples) noexcept;
