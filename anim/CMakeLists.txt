@@ -10,6 +10,7 @@ set(pace_anim_curve_sources
   src/path.cpp
   src/channels.cpp
   src/rotation.cpp
+  src/quaternion_curve.cpp
 )
 
 # Arc length, timing curves, distance timing, position motion.

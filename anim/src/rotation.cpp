@@ -68,6 +68,23 @@ glm::dmat3 EulerRotation::evaluate(double u) const noexcept {
   return r;
 }
 
+QuaternionRotation::QuaternionRotation(glm::dquat fixed, std::string timing_name) : timing(std::move(timing_name)) {
+  const double length = glm::length(fixed);
+  if (!std::isfinite(length) || !(length > 0.0))
+    throw std::invalid_argument("a fixed rotation quaternion must be finite and non-zero");
+  source_ = fixed / length;
+}
+
+QuaternionRotation::QuaternionRotation(QuaternionCurve curve, std::string timing_name)
+    : timing(std::move(timing_name)), source_(std::move(curve)) {}
+
+glm::dquat QuaternionRotation::quaternion(double u) const noexcept {
+  if (const QuaternionCurve* keyed = curve()) return keyed->value(u);
+  return std::get<glm::dquat>(source_);
+}
+
+glm::dmat3 QuaternionRotation::evaluate(double u) const noexcept { return glm::mat3_cast(quaternion(u)); }
+
 glm::dmat3 evaluate(const RotationChannel& rotation, double u) noexcept {
   return std::visit([u](const auto& r) { return r.evaluate(u); }, rotation);
 }

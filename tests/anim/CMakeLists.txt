@@ -10,6 +10,7 @@ add_executable(anim_tests
   test_hermite.cpp
   test_path.cpp
   test_position_motion.cpp
+  test_quaternion_curve.cpp
   test_slopes.cpp
   test_timing.cpp
 )

@@ -120,7 +120,8 @@ inline CurveSample Curve::evaluate_segment(std::size_t segment, double t) const 
   if (a.interpolation == Interpolation::step) [[unlikely]]
     return {t < b.time ? a.value : b.value, 0.0};
   const HermiteSample h = hermite(t, a.time, b.time, a.value, a.out_slope, b.value, b.in_slope);
-  return {h.value, h.first};
+  // The power form can miss p1 at s = 1 by an ulp; a knot's own time gives its value exactly.
+  return {t == b.time ? b.value : h.value, h.first};
 }
 
 inline CurveSample Curve::evaluate(double t, CurveCursor& cursor) const noexcept {

@@ -1,6 +1,7 @@
 #pragma once
-// Rotation channels: a hinge about a fixed axis, or Euler angles in a given axis order. Angles are
-// ScalarChannels in degrees; evaluate(u) returns the rotation matrix (acting on column vectors).
+// Rotation channels: a hinge about a fixed axis, Euler angles in a given axis order, or a quaternion
+// (fixed or keyed, as glTF's rotation sampler). Angles are ScalarChannels in degrees; evaluate(u)
+// returns the rotation matrix (acting on column vectors).
 #include <string>
 #include <variant>
 #include <vector>
@@ -9,6 +10,7 @@
 #include <glm/vec3.hpp>
 
 #include "pace/anim/channels.h"
+#include "pace/anim/quaternion_curve.h"
 
 namespace pace::anim {
 
@@ -51,7 +53,23 @@ class EulerRotation {
   std::vector<ScalarChannel> angles_;
 };
 
-using RotationChannel = std::variant<HingeRotation, EulerRotation>;
+class QuaternionRotation {
+ public:
+  // A fixed rotation; normalised. Throws std::invalid_argument if it is zero or not finite.
+  explicit QuaternionRotation(glm::dquat fixed = glm::dquat(1, 0, 0, 0), std::string timing = {});
+  explicit QuaternionRotation(QuaternionCurve curve, std::string timing = {});
+
+  glm::dquat quaternion(double u) const noexcept;  // unit
+  glm::dmat3 evaluate(double u) const noexcept;
+  const QuaternionCurve* curve() const noexcept { return std::get_if<QuaternionCurve>(&source_); }
+
+  std::string timing;
+
+ private:
+  std::variant<glm::dquat, QuaternionCurve> source_;
+};
+
+using RotationChannel = std::variant<HingeRotation, EulerRotation, QuaternionRotation>;
 
 glm::dmat3 evaluate(const RotationChannel& rotation, double u) noexcept;
 const std::string& timing_of(const RotationChannel& rotation) noexcept;

@@ -1,0 +1,93 @@
+#include "pace/anim/quaternion_curve.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "knot_checks.h"
+#include "number_text.h"
+
+namespace pace::anim {
+namespace {
+
+using detail::knot_label;
+using detail::require_representable;
+
+// Below this angle between the keys (radians, on the unit 4-sphere) slerp's weights
+// sin(kΩ) / sin(Ω) equal k to within Ω² ~ 1e-12, so linear interpolation is as exact and stable.
+constexpr double linear_below_angle = 1e-6;
+
+void require_representable(std::size_t key, const char* what, const glm::dquat& q) {
+  const char* names[] = {"x", "y", "z", "w"};
+  const double components[] = {q.x, q.y, q.z, q.w};
+  for (int i = 0; i < 4; ++i)
+    require_representable(key, (std::string(what) + "." + names[i]).c_str(), components[i]);
+}
+
+void validate_key(std::span<const QuaternionKey> keys, std::size_t i) {
+  const QuaternionKey& k = keys[i];
+  require_representable(i, "time", k.time);
+  require_representable(i, "value", k.value);
+  require_representable(i, "in_tangent", k.in_tangent);
+  require_representable(i, "out_tangent", k.out_tangent);
+  if (!(glm::length(k.value) > 0.0)) throw std::invalid_argument(knot_label(i) + ": the quaternion is zero");
+  if (i > 0 && !(k.time > keys[i - 1].time))
+    throw std::invalid_argument(knot_label(i) + ": time " + detail::number_text(k.time) + " is not after " +
+                                knot_label(i - 1) + "'s time " + detail::number_text(keys[i - 1].time));
+  if (i > 0) detail::require_spacing(i, keys[i - 1].time, k.time);
+}
+
+}  // namespace
+
+glm::dquat slerp_shortest(const glm::dquat& a, const glm::dquat& b, double s) noexcept {
+  double cosine = glm::dot(a, b);
+  const glm::dquat near_b = cosine < 0.0 ? -b : b;
+  // The angle between a and near_b from the chord and its complement: accurate at every angle,
+  // where acos(a · b) loses half the digits near 0.
+  const double angle = 2.0 * std::atan2(glm::length(a - near_b), glm::length(a + near_b));
+  if (angle < linear_below_angle) return glm::normalize(a * (1.0 - s) + near_b * s);
+  const double inverse_sine = 1.0 / std::sin(angle);
+  return a * (std::sin((1.0 - s) * angle) * inverse_sine) + near_b * (std::sin(s * angle) * inverse_sine);
+}
+
+QuaternionCurve::QuaternionCurve(std::vector<QuaternionKey> keys, Interpolation interpolation)
+    : keys_(std::move(keys)), interpolation_(interpolation) {
+  if (keys_.empty()) throw std::invalid_argument("a quaternion curve needs at least 1 knot, got 0");
+  detail::require_known(0, interpolation);
+  for (std::size_t i = 0; i < keys_.size(); ++i) validate_key(keys_, i);
+  times_.reserve(keys_.size());
+  for (QuaternionKey& key : keys_) {
+    key.value = glm::normalize(key.value);
+    times_.push_back(key.time);
+  }
+}
+
+std::size_t QuaternionCurve::segment_at(double t) const noexcept {
+  const auto after_t = std::upper_bound(times_.begin(), times_.end(), t);
+  return static_cast<std::size_t>(after_t - times_.begin()) - 1;
+}
+
+glm::dquat QuaternionCurve::value(double t) const noexcept {
+  if (std::isnan(t)) t = start_time();
+  if (t <= start_time()) return keys_.front().value;
+  if (t >= end_time()) return keys_.back().value;
+  const std::size_t i = segment_at(t);
+  const QuaternionKey& a = keys_[i];
+  const QuaternionKey& b = keys_[i + 1];
+  if (t == a.time || interpolation_ == Interpolation::step) return a.value;
+  const double h = b.time - a.time;
+  const double s = (t - a.time) / h;
+  if (interpolation_ == Interpolation::linear) return slerp_shortest(a.value, b.value, s);
+  // The Hermite basis h00 p0 + h10 h m0 + h01 p1 + h11 h m1 on each component (glTF's
+  // CUBICSPLINE: tangents scaled by the key interval), then back onto the unit sphere.
+  const double s2 = s * s;
+  const double s3 = s2 * s;
+  const glm::dquat cubic = a.value * (2 * s3 - 3 * s2 + 1) + a.out_tangent * (h * (s3 - 2 * s2 + s)) +
+                           b.value * (3 * s2 - 2 * s3) + b.in_tangent * (h * (s3 - s2));
+  const double length = glm::length(cubic);
+  if (!(length > 1e-12) || !std::isfinite(length)) return slerp_shortest(a.value, b.value, s);
+  return cubic / length;
+}
+
+}  // namespace pace::anim
