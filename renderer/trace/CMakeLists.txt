@@ -3,6 +3,7 @@
 # only glm and pace_image.
 add_library(pace_trace STATIC
   src/camera.cpp
+  src/deforming_meshes.cpp
   src/embree_device.cpp
   src/instance_layer.cpp
   src/prototype_scene.cpp

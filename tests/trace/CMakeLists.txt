@@ -3,11 +3,13 @@
 add_executable(trace_tests
   test_camera.cpp
   test_embree_device.cpp
+  test_render_deforming.cpp
   test_render_determinism.cpp
   test_render_frames.cpp
   test_render_geometry.cpp
   test_render_lighting.cpp
   test_render_motion_blur.cpp
+  test_render_punctual_lights.cpp
 )
 # test_embree_device.cpp tests the library's internal Embree wrapper (trace/src/embree_device.h).
 target_include_directories(trace_tests PRIVATE ${PROJECT_SOURCE_DIR}/renderer/trace/src)

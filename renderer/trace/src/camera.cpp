@@ -47,6 +47,10 @@ Camera::Camera(const CameraPose& pose, int width, int height)
     half_height_ = 0.5 * pose.view_height;
   }
   half_width_ = half_height_ * aspect;
+  if (!(pose.near_clip >= 0.0 && std::isfinite(pose.near_clip))) {
+    throw std::invalid_argument(fmt::format("camera: near_clip {} must be finite and >= 0", pose.near_clip));
+  }
+  near_clip_ = pose.near_clip;
 }
 
 Ray Camera::ray(double px, double py) const noexcept {
@@ -55,9 +59,11 @@ Ray Camera::ray(double px, double py) const noexcept {
   const double sy = 1.0 - 2.0 * py / height_;
   const glm::dvec3 offset = (sx * half_width_) * right_ + (sy * half_height_) * up_;
   if (projection_ == CameraPose::Projection::perspective) {
-    return {position_, glm::normalize(forward_ + offset)};
+    const glm::dvec3 direction = glm::normalize(forward_ + offset);
+    // The ray starts on the near plane: near_clip along the view axis, further along an oblique ray.
+    return {position_ + direction * (near_clip_ / glm::dot(direction, forward_)), direction};
   }
-  return {position_ + offset, forward_};
+  return {position_ + offset + forward_ * near_clip_, forward_};
 }
 
 std::optional<glm::dvec2> Camera::project(glm::dvec3 world) const noexcept {

@@ -21,12 +21,17 @@ struct InstanceShading {
   bool moving = false;  // motion blur on and transform_close differs
 };
 
-// A directional or point light, ready for shading.
+// A directional, point or spot light, ready for shading.
 struct ShadowLight {
-  bool is_point = false;
+  bool is_point = false;                      // point or spot: placed at `position`
   glm::vec3 towards_light{0.0f, 1.0f, 0.0f};  // directional: unit vector from surface to light
   glm::vec3 position{0.0f};                   // point light position, world
   glm::vec3 radiance{0.0f};                   // colour x intensity (point: at unit distance)
+  float inverse_range = 0.0f;                 // point, spot: 1 / range; 0: unlimited
+  bool is_spot = false;
+  glm::vec3 spot_direction{0.0f, -1.0f, 0.0f};  // spot: unit, the way the light travels
+  float cone_scale = 0.0f;                      // spot: KHR_lights_punctual's lightAngleScale
+  float cone_offset = 0.0f;                     // spot: and lightAngleOffset
 };
 
 struct FrameContext {

@@ -68,7 +68,8 @@ void InstanceLayer::set_transforms(RTCGeometry geometry, const Instance& instanc
   }
 }
 
-void InstanceLayer::update(const std::vector<Instance>& instances, const std::vector<EmbreeScene>& prototype_scenes) {
+void InstanceLayer::update(const std::vector<Instance>& instances, const std::vector<EmbreeScene>& prototype_scenes,
+                           const std::vector<bool>& changed_prototypes) {
   bool changed = !ever_committed_;
   // Objects that went away.
   while (geometries_.size() > instances.size()) {
@@ -79,7 +80,8 @@ void InstanceLayer::update(const std::vector<Instance>& instances, const std::ve
   }
   for (std::size_t i = 0; i < instances.size(); ++i) {
     const Instance& instance = instances[i];
-    if (i < geometries_.size() && same_placement(committed_[i], instance)) continue;
+    const bool refitted = instance.prototype < changed_prototypes.size() && changed_prototypes[instance.prototype];
+    if (i < geometries_.size() && same_placement(committed_[i], instance) && !refitted) continue;
     changed = true;
     const bool is_new = i >= geometries_.size();
     if (is_new) {

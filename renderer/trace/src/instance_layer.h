@@ -21,8 +21,11 @@ class InstanceLayer {
   InstanceLayer(const EmbreeDevice& device, bool motion_blur);
 
   // Makes the top-level scene hold exactly `instances` (already validated), instance i having
-  // geometry ID i. Commits only what changed. Throws std::runtime_error with Embree's message.
-  void update(const std::vector<Instance>& instances, const std::vector<EmbreeScene>& prototype_scenes);
+  // geometry ID i. Commits only what changed: moved instances, and instances of the prototypes
+  // whose BVH changed (`changed_prototypes`, per prototype; may be empty). Throws
+  // std::runtime_error with Embree's message.
+  void update(const std::vector<Instance>& instances, const std::vector<EmbreeScene>& prototype_scenes,
+              const std::vector<bool>& changed_prototypes = {});
 
   [[nodiscard]] RTCScene scene() const noexcept { return top_.get(); }
 

@@ -39,6 +39,45 @@ EmbreeGeometry mesh_geometry(const EmbreeDevice& device, const TriangleMesh& mes
   return geometry;
 }
 
+bool is_finite(glm::vec4 v) noexcept {
+  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z) && std::isfinite(v.w);
+}
+
+void validate_texture(const Prototype& prototype, std::size_t index, const Texture* texture, const Material& material) {
+  if (texture == nullptr) return;
+  if (texture->width <= 0 || texture->height <= 0 ||
+      texture->texels.size() != static_cast<std::size_t>(texture->width) * static_cast<std::size_t>(texture->height)) {
+    reject(prototype, index,
+           fmt::format("material \"{}\": texture \"{}\" is {}x{} with {} texels", material.name, texture->name,
+                       texture->width, texture->height, texture->texels.size()));
+  }
+}
+
+void validate_materials(const Prototype& prototype, std::size_t index) {
+  const TriangleMesh& mesh = prototype.mesh;
+  if (!mesh.triangle_materials.empty()) {
+    if (mesh.triangle_materials.size() != mesh.indices.size() / 3) {
+      reject(prototype, index,
+             fmt::format("mesh has {} triangle materials for {} triangles", mesh.triangle_materials.size(),
+                         mesh.indices.size() / 3));
+    }
+    for (std::size_t t = 0; t < mesh.triangle_materials.size(); ++t) {
+      if (mesh.triangle_materials[t] >= prototype.materials.size()) {
+        reject(prototype, index,
+               fmt::format("triangle {} has material {}, past the {} materials", t, mesh.triangle_materials[t],
+                           prototype.materials.size()));
+      }
+    }
+  }
+  for (const Material& material : prototype.materials) {
+    if (!is_finite(material.base_color) || !is_finite(glm::vec4(material.emissive, material.alpha_cutoff))) {
+      reject(prototype, index, fmt::format("material \"{}\" has a number that is not finite", material.name));
+    }
+    validate_texture(prototype, index, material.base_color_texture.get(), material);
+    validate_texture(prototype, index, material.emissive_texture.get(), material);
+  }
+}
+
 }  // namespace
 
 void validate_prototype(const Prototype& prototype, std::size_t index) {
@@ -65,20 +104,29 @@ void validate_prototype(const Prototype& prototype, std::size_t index) {
       reject(prototype, index, fmt::format("vertex {} is not finite", v));
     }
   }
-  if (!mesh.normals.empty() && mesh.normals.size() != mesh.positions.size()) {
-    reject(prototype, index,
-           fmt::format("mesh has {} normals for {} vertices (need 0 or one each)", mesh.normals.size(),
-                       mesh.positions.size()));
-  }
+  const auto check_per_vertex = [&](std::size_t count, const char* what) {
+    if (count != 0 && count != mesh.positions.size()) {
+      reject(prototype, index,
+             fmt::format("mesh has {} {} for {} vertices (need 0 or one each)", count, what, mesh.positions.size()));
+    }
+  };
+  check_per_vertex(mesh.normals.size(), "normals");
+  check_per_vertex(mesh.texcoords.size(), "texture coordinates");
+  check_per_vertex(mesh.colors.size(), "colours");
+  validate_materials(prototype, index);
 }
 
 EmbreeScene build_prototype_scene(const EmbreeDevice& device, const Prototype& prototype) {
   EmbreeScene scene = device.new_scene();
-  rtcSetSceneFlags(scene.get(), RTC_SCENE_FLAG_ROBUST);
-  rtcSetSceneBuildQuality(scene.get(), RTC_BUILD_QUALITY_HIGH);
+  const bool deforming = prototype.deforming && prototype.kind == Prototype::Kind::mesh;
+  // A deforming mesh keeps its topology and gets new vertices every frame: Embree refits its BVH
+  // (a per-geometry quality, which Embree honours under a low-quality scene) instead of building
+  // it again.
+  rtcSetSceneFlags(scene.get(), deforming ? RTC_SCENE_FLAG_ROBUST | RTC_SCENE_FLAG_DYNAMIC : RTC_SCENE_FLAG_ROBUST);
+  rtcSetSceneBuildQuality(scene.get(), deforming ? RTC_BUILD_QUALITY_LOW : RTC_BUILD_QUALITY_HIGH);
   EmbreeGeometry geometry = prototype.kind == Prototype::Kind::sphere ? sphere_geometry(device, prototype)
                                                                       : mesh_geometry(device, prototype.mesh);
-  rtcSetGeometryBuildQuality(geometry.get(), RTC_BUILD_QUALITY_HIGH);
+  rtcSetGeometryBuildQuality(geometry.get(), deforming ? RTC_BUILD_QUALITY_REFIT : RTC_BUILD_QUALITY_HIGH);
   rtcCommitGeometry(geometry.get());
   rtcAttachGeometryByID(scene.get(), geometry.get(), 0);  // the scene keeps its own reference
   rtcCommitScene(scene.get());

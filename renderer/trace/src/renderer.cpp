@@ -10,7 +10,9 @@
 #include <tbb/parallel_for.h>
 #include <tbb/partitioner.h>
 #include <tbb/task_arena.h>
+#include <glm/gtc/constants.hpp>
 
+#include "deforming_meshes.h"
 #include "embree_device.h"
 #include "flush_denormals_observer.h"
 #include "frame_context.h"
@@ -62,10 +64,39 @@ void validate_lights(const std::vector<Light>& lights) {
         (!is_finite(light.direction) || glm::length(light.direction) == 0.0)) {
       throw std::invalid_argument(fmt::format("light {}: directional light needs a finite non-zero direction", i));
     }
-    if (light.type == Light::Type::point && !is_finite(light.position)) {
-      throw std::invalid_argument(fmt::format("light {}: point light position must be finite", i));
+    const bool placed = light.type == Light::Type::point || light.type == Light::Type::spot;
+    if (placed && !is_finite(light.position)) {
+      throw std::invalid_argument(fmt::format("light {}: point and spot light positions must be finite", i));
+    }
+    if (placed && !(light.range >= 0.0 && std::isfinite(light.range))) {
+      throw std::invalid_argument(fmt::format("light {}: range {} must be finite and >= 0", i, light.range));
+    }
+    if (light.type == Light::Type::spot &&
+        (!is_finite(light.direction) || glm::length(light.direction) == 0.0 || !(light.inner_cone_degrees >= 0.0) ||
+         !(light.inner_cone_degrees < light.outer_cone_degrees) || !(light.outer_cone_degrees <= 90.0))) {
+      throw std::invalid_argument(fmt::format(
+          "light {}: a spot light needs a finite non-zero direction and cone angles 0 <= inner < outer <= 90", i));
     }
   }
+}
+
+// A point or spot light for shading: KHR_lights_punctual's range window and cone factors.
+ShadowLight placed_light(const Light& light, glm::vec3 radiance) noexcept {
+  ShadowLight placed;
+  placed.is_point = true;
+  placed.position = glm::vec3(light.position);
+  placed.radiance = radiance;
+  placed.inverse_range = light.range > 0.0 ? static_cast<float>(1.0 / light.range) : 0.0f;
+  if (light.type == Light::Type::spot) {
+    const double degrees = glm::pi<double>() / 180.0;
+    const double cos_inner = std::cos(light.inner_cone_degrees * degrees);
+    const double cos_outer = std::cos(light.outer_cone_degrees * degrees);
+    placed.is_spot = true;
+    placed.spot_direction = glm::vec3(glm::normalize(light.direction));
+    placed.cone_scale = static_cast<float>(1.0 / std::max(0.001, cos_inner - cos_outer));
+    placed.cone_offset = static_cast<float>(-cos_outer) * placed.cone_scale;
+  }
+  return placed;
 }
 
 InstanceShading shading_of(const Instance& instance, const Prototype& prototype, bool motion_blur) noexcept {
@@ -135,11 +166,20 @@ Image Renderer::render(const FrameDescription& frame, FrameStats* stats) {
   validate_lights(frame.lights);
   if (!is_finite(frame.background)) throw std::invalid_argument("frame background colour must be finite");
 
+  validate_deformed(frame.deformed, impl.prototypes);
+
   const FloatingPointModeGuard keep_callers_mode;
+  const Clock::time_point deform_start = Clock::now();
+  std::vector<bool> refitted;
+  impl.arena.execute([&] {
+    flush_denormals_on_this_thread();
+    refitted = apply_deformed(frame.deformed, impl.prototypes, impl.prototype_scenes, impl.device);
+  });
+  const double deform_seconds = seconds_since(deform_start);
   const Clock::time_point commit_start = Clock::now();
   impl.arena.execute([&] {
     flush_denormals_on_this_thread();
-    impl.instances.update(frame.instances, impl.prototype_scenes);
+    impl.instances.update(frame.instances, impl.prototype_scenes, refitted);
   });
   const double commit_seconds = seconds_since(commit_start);
 
@@ -163,8 +203,7 @@ Image Renderer::render(const FrameDescription& frame, FrameStats* stats) {
             {false, glm::vec3(-glm::normalize(light.direction)), glm::vec3(0.0f), radiance});
         break;
       case Light::Type::point:
-        context.shadow_lights.push_back({true, glm::vec3(0.0f), glm::vec3(light.position), radiance});
-        break;
+      case Light::Type::spot: context.shadow_lights.push_back(placed_light(light, radiance)); break;
     }
   }
 
@@ -200,6 +239,7 @@ Image Renderer::render(const FrameDescription& frame, FrameStats* stats) {
     stats->rays = stats->primary_rays + stats->shadow_rays;
     stats->trace_seconds = trace_seconds;
     stats->commit_seconds = commit_seconds;
+    stats->deform_seconds = deform_seconds;
   }
   return image;
 }

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "light_falloff.h"
 #include "sample_pattern.h"
 
 namespace pace::render {
@@ -113,7 +114,7 @@ std::uint64_t add_light(const FrameContext& frame, const ShadowLight& light, con
       if (!(squared > 0.0f) || !std::isfinite(squared)) continue;
       distance = std::sqrt(squared);
       towards = to_light / distance;
-      falloff = 1.0f / squared;
+      falloff = punctual_falloff(light, towards, squared);
     }
     const float cosine = glm::dot(p.shading_normal, towards);
     // Lights below the geometric surface are blocked by the surface itself.

@@ -20,11 +20,11 @@ class Camera {
  public:
   // Throws std::invalid_argument for a non-positive image size, a camera looking at its own
   // position, an `up` parallel to the view, a field of view outside (0, 180) degrees or a
-  // non-positive orthographic view height.
+  // non-positive orthographic view height, or a negative or non-finite near_clip.
   Camera(const CameraPose& pose, int width, int height);
 
-  // The ray through continuous pixel position (px, py). Orthographic rays start on the plane
-  // through the camera position, perpendicular to the view.
+  // The ray through continuous pixel position (px, py). Rays start on the near plane (the plane
+  // through the camera position, perpendicular to the view, when near_clip is 0).
   [[nodiscard]] Ray ray(double px, double py) const noexcept;
 
   // Where `world` lands in continuous pixel coordinates, or nothing if it is not in front of
@@ -45,6 +45,7 @@ class Camera {
   // orthographic.
   double half_width_;
   double half_height_;
+  double near_clip_ = 0;  // world units along the view axis
   int width_;
   int height_;
 };

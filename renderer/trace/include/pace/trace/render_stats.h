@@ -11,6 +11,7 @@ struct FrameStats {
   std::uint64_t shadow_rays = 0;   // occlusion rays towards directional and point lights
   double trace_seconds = 0;        // wall time tracing and shading the tiles
   double commit_seconds = 0;       // wall time updating instance transforms and the top-level BVH
+  double deform_seconds = 0;       // wall time writing deformed vertices and refitting their BVHs
 };
 
 }  // namespace pace::render
