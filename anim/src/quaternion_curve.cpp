@@ -21,8 +21,7 @@ constexpr double linear_below_angle = 1e-6;
 void require_representable(std::size_t key, const char* what, const glm::dquat& q) {
   const char* names[] = {"x", "y", "z", "w"};
   const double components[] = {q.x, q.y, q.z, q.w};
-  for (int i = 0; i < 4; ++i)
-    require_representable(key, (std::string(what) + "." + names[i]).c_str(), components[i]);
+  for (int i = 0; i < 4; ++i) require_representable(key, (std::string(what) + "." + names[i]).c_str(), components[i]);
 }
 
 void validate_key(std::span<const QuaternionKey> keys, std::size_t i) {

@@ -121,8 +121,8 @@ TEST_CASE("before the first and after the last key the curve is clamped", "[quat
 }
 
 TEST_CASE("STEP holds each key until the next one's time", "[quaternion]") {
-  const QuaternionCurve curve(
-      {{1, about(z_axis, 10)}, {2, about(z_axis, 50)}, {4, about(z_axis, 170)}}, Interpolation::step);
+  const QuaternionCurve curve({{1, about(z_axis, 10)}, {2, about(z_axis, 50)}, {4, about(z_axis, 170)}},
+                              Interpolation::step);
   check_same_rotation(curve.value(1.999999), about(z_axis, 10));
   check_same_rotation(curve.value(2), about(z_axis, 50));
   check_same_rotation(curve.value(3.5), about(z_axis, 50));
@@ -158,12 +158,12 @@ TEST_CASE("keys are normalised; bad keys are refused naming the key", "[quaterni
   const QuaternionCurve curve({{0, quaternion_xyzw(0, 0, 0, 2)}}, Interpolation::linear);
   check_same_rotation(curve.value(0), quaternion_xyzw(0, 0, 0, 1), 0);
   CHECK_THROWS_WITH(QuaternionCurve({}, Interpolation::linear), Catch::Contains("at least 1"));
-  CHECK_THROWS_WITH(QuaternionCurve({{0, quaternion_xyzw(0, 0, 0, 1)}, {1, quaternion_xyzw(0, 0, 0, 0)}},
-                                    Interpolation::linear),
-                    Catch::Contains("knot 1: the quaternion is zero"));
-  CHECK_THROWS_WITH(QuaternionCurve({{1, quaternion_xyzw(0, 0, 0, 1)}, {1, quaternion_xyzw(0, 0, 0, 1)}},
-                                    Interpolation::step),
-                    Catch::Contains("knot 1: time 1 is not after knot 0"));
+  CHECK_THROWS_WITH(
+      QuaternionCurve({{0, quaternion_xyzw(0, 0, 0, 1)}, {1, quaternion_xyzw(0, 0, 0, 0)}}, Interpolation::linear),
+      Catch::Contains("knot 1: the quaternion is zero"));
+  CHECK_THROWS_WITH(
+      QuaternionCurve({{1, quaternion_xyzw(0, 0, 0, 1)}, {1, quaternion_xyzw(0, 0, 0, 1)}}, Interpolation::step),
+      Catch::Contains("knot 1: time 1 is not after knot 0"));
   const double nan = std::numeric_limits<double>::quiet_NaN();
   CHECK_THROWS_WITH(QuaternionCurve({{0, quaternion_xyzw(nan, 0, 0, 1)}}, Interpolation::linear),
                     Catch::Contains("knot 0: value.x nan is not finite"));
@@ -178,8 +178,8 @@ TEST_CASE("a quaternion rotation channel gives the rotation matrix", "[quaternio
   const glm::dmat3 z90{{0, 1, 0}, {-1, 0, 0}, {0, 0, 1}};
   for (int c = 0; c < 3; ++c)
     for (int r = 0; r < 3; ++r) CHECK(m[c][r] == Approx(z90[c][r]).margin(1e-15));
-  const RotationChannel keyed = QuaternionRotation(
-      two_keys(glm::dquat(1, 0, 0, 0), about(x_axis, 90), Interpolation::linear), "walk");
+  const RotationChannel keyed =
+      QuaternionRotation(two_keys(glm::dquat(1, 0, 0, 0), about(x_axis, 90), Interpolation::linear), "walk");
   CHECK(timing_of(keyed) == "walk");
   CHECK(evaluate(keyed, 1)[1][2] == Approx(1).margin(1e-15));  // y -> z
   CHECK_THROWS_AS(QuaternionRotation(quaternion_xyzw(0, 0, 0, 0)), std::invalid_argument);

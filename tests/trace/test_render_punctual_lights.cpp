@@ -15,7 +15,7 @@ using namespace pace::render::test;
 
 namespace {
 
-constexpr int side = 101;   // pixels; the top view shows 10 x 10 world units
+constexpr int side = 101;  // pixels; the top view shows 10 x 10 world units
 constexpr double albedo = 0.5;
 
 // A floor (y = 0) seen from straight above, lit by `light` alone.

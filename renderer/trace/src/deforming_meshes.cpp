@@ -23,7 +23,8 @@ void validate_deformed(const std::vector<DeformedMesh>& deformed, const std::vec
       reject(i, fmt::format("prototype {} does not exist (there are {})", entry.prototype, prototypes.size()));
     }
     const Prototype& prototype = prototypes[entry.prototype];
-    if (!prototype.deforming) reject(i, fmt::format("prototype {} (\"{}\") is not deforming", entry.prototype, prototype.name));
+    if (!prototype.deforming)
+      reject(i, fmt::format("prototype {} (\"{}\") is not deforming", entry.prototype, prototype.name));
     if (seen[entry.prototype]) reject(i, fmt::format("prototype {} is deformed twice", entry.prototype));
     seen[entry.prototype] = true;
     if (entry.positions.size() != prototype.mesh.positions.size()) {
@@ -36,7 +37,8 @@ void validate_deformed(const std::vector<DeformedMesh>& deformed, const std::vec
     }
     for (std::size_t v = 0; v < entry.positions.size(); ++v) {
       const glm::vec3 p = entry.positions[v];
-      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) reject(i, fmt::format("vertex {} is not finite", v));
+      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+        reject(i, fmt::format("vertex {} is not finite", v));
     }
   }
 }

@@ -46,10 +46,11 @@ bool is_finite(glm::vec4 v) noexcept {
 void validate_texture(const Prototype& prototype, std::size_t index, const Texture* texture, const Material& material) {
   if (texture == nullptr) return;
   if (texture->width <= 0 || texture->height <= 0 ||
-      texture->texels.size() != static_cast<std::size_t>(texture->width) * static_cast<std::size_t>(texture->height)) {
+      texture->rgba.size() !=
+          4 * static_cast<std::size_t>(texture->width) * static_cast<std::size_t>(texture->height)) {
     reject(prototype, index,
-           fmt::format("material \"{}\": texture \"{}\" is {}x{} with {} texels", material.name, texture->name,
-                       texture->width, texture->height, texture->texels.size()));
+           fmt::format("material \"{}\": texture \"{}\" is {}x{} with {} bytes of RGBA", material.name, texture->name,
+                       texture->width, texture->height, texture->rgba.size()));
   }
 }
 

@@ -12,7 +12,7 @@ namespace pace::render {
 // non-finite sphere radius; a mesh with no triangles, an index count not a multiple of 3, an index
 // past the vertex array, a non-finite position, a normal, texture coordinate or colour count other
 // than 0 or the vertex count, a triangle material past the materials, a non-finite material number
-// or a texture whose texel count is not its width times height.
+// or a texture whose RGBA bytes are not 4 x width x height.
 void validate_prototype(const Prototype& prototype, std::size_t index);
 
 // The committed BVH of a validated prototype (robust traversal, high build quality since it is

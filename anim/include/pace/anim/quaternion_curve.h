@@ -20,10 +20,10 @@ namespace pace::anim {
 constexpr glm::dquat quaternion_xyzw(double x, double y, double z, double w) noexcept { return {w, x, y, z}; }
 
 struct QuaternionKey {
-  double time = 0;                              // in the curve's time unit (frames for channels)
-  glm::dquat value{1, 0, 0, 0};                 // need not be unit on input: the curve normalises it
-  glm::dquat in_tangent{0, 0, 0, 0};            // hermite: d value / d time arriving at the key
-  glm::dquat out_tangent{0, 0, 0, 0};           // hermite: d value / d time leaving the key
+  double time = 0;                     // in the curve's time unit (frames for channels)
+  glm::dquat value{1, 0, 0, 0};        // need not be unit on input: the curve normalises it
+  glm::dquat in_tangent{0, 0, 0, 0};   // hermite: d value / d time arriving at the key
+  glm::dquat out_tangent{0, 0, 0, 0};  // hermite: d value / d time leaving the key
 };
 
 // The unit quaternion between unit quaternions a (s = 0) and b (s = 1) along the shorter great

@@ -53,17 +53,17 @@ struct TriangleMesh {
   std::vector<std::uint32_t> triangle_materials;
 };
 
-// An image that texture coordinates look up: RGBA, linear (colour decoded from sRGB when the
-// material stores colour), rows from the top.
+// An image that texture coordinates look up: 8-bit RGBA as stored in the file, rows from the top.
 struct Texture {
   enum class Wrap { repeat, clamp, mirror };
   int width = 0;
   int height = 0;
-  std::vector<glm::vec4> texels;  // width x height, row-major
-  Wrap wrap_s = Wrap::repeat;     // along u (x)
-  Wrap wrap_t = Wrap::repeat;     // along v (y)
-  bool nearest = false;           // nearest texel rather than bilinear
-  std::string name;               // for messages
+  std::vector<std::uint8_t> rgba;  // 4 x width x height, row-major
+  bool srgb = true;                // RGB is sRGB-encoded colour (alpha is always linear)
+  Wrap wrap_s = Wrap::repeat;      // along u (x)
+  Wrap wrap_t = Wrap::repeat;      // along v (y)
+  bool nearest = false;            // nearest texel rather than bilinear
+  std::string name;                // for messages
 };
 
 // How a triangle is shaded (glTF's metallic-roughness material, seen by a Lambert renderer: its

@@ -1,0 +1,141 @@
+#include "material_table.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include <fmt/core.h>
+
+#include "pace/image/encoded_image.h"
+
+namespace pace::gltf {
+namespace {
+
+render::Texture::Wrap wrap_of(int mode) noexcept {
+  switch (mode) {
+    case TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE: return render::Texture::Wrap::clamp;
+    case TINYGLTF_TEXTURE_WRAP_MIRRORED_REPEAT: return render::Texture::Wrap::mirror;
+    default: return render::Texture::Wrap::repeat;
+  }
+}
+
+// `count` finite numbers ≥ 0 (a colour factor), or `fallback` when the file gives none.
+std::vector<double> factor(const std::vector<double>& given, std::size_t count, std::vector<double> fallback,
+                           const std::string& where, const LoadContext& context) {
+  if (given.empty()) return fallback;
+  if (given.size() != count) context.fail(where, fmt::format("expected {} numbers, got {}", count, given.size()));
+  for (const double x : given) {
+    if (!std::isfinite(x) || x < 0) context.fail(where, fmt::format("expected numbers ≥ 0, got {}", x));
+  }
+  return given;
+}
+
+}  // namespace
+
+MaterialTable::MaterialTable(const Document& document, const LoadContext& context)
+    : context_(&context), textures_(document.model.textures.size()) {
+  // The spec's default material: white, opaque, single-sided.
+  default_material_.double_sided = false;
+  default_material_.name = "default";
+  for (std::size_t i = 0; i < document.model.materials.size(); ++i) {
+    const tinygltf::Material& source = document.model.materials[i];
+    const std::string where = pointer("materials", i);
+    render::Material material;
+    material.name = source.name.empty() ? fmt::format("material {}", i) : source.name;
+    const std::vector<double> base = factor(source.pbrMetallicRoughness.baseColorFactor, 4, {1, 1, 1, 1},
+                                            where + "/pbrMetallicRoughness/baseColorFactor", context);
+    material.base_color = glm::vec4(base[0], base[1], base[2], base[3]);
+    material.base_color_texture =
+        texture(document, source.pbrMetallicRoughness.baseColorTexture.index,
+                source.pbrMetallicRoughness.baseColorTexture.texCoord, where + "/pbrMetallicRoughness/baseColorTexture");
+    double strength = 1;
+    if (const auto found = source.extensions.find("KHR_materials_emissive_strength"); found != source.extensions.end()) {
+      const tinygltf::Value& value = found->second.Get("emissiveStrength");
+      if (value.IsNumber()) strength = value.GetNumberAsDouble();
+      if (!(strength >= 0) || !std::isfinite(strength)) {
+        context.fail(where + "/extensions/KHR_materials_emissive_strength/emissiveStrength",
+                     "expected a number ≥ 0");
+      }
+    }
+    const std::vector<double> emissive = factor(source.emissiveFactor, 3, {0, 0, 0}, where + "/emissiveFactor", context);
+    material.emissive = glm::vec3(glm::dvec3(emissive[0], emissive[1], emissive[2]) * strength);
+    material.emissive_texture =
+        texture(document, source.emissiveTexture.index, source.emissiveTexture.texCoord, where + "/emissiveTexture");
+    if (source.alphaMode == "MASK") {
+      material.alpha_mode = render::Material::AlphaMode::mask;
+    } else if (source.alphaMode == "BLEND") {
+      material.alpha_mode = render::Material::AlphaMode::blend;
+      context.warn("alphaMode BLEND is drawn opaque (pace draws no transparency)");
+    } else if (source.alphaMode != "OPAQUE") {
+      context.fail(where + "/alphaMode", fmt::format("unknown value \"{}\" (expected OPAQUE, MASK or BLEND)",
+                                                     source.alphaMode));
+    }
+    if (!std::isfinite(source.alphaCutoff) || source.alphaCutoff < 0) {
+      context.fail(where + "/alphaCutoff", fmt::format("expected a number ≥ 0, got {}", source.alphaCutoff));
+    }
+    material.alpha_cutoff = static_cast<float>(source.alphaCutoff);
+    material.double_sided = source.doubleSided;
+    materials_.push_back(std::move(material));
+  }
+}
+
+const render::Material& MaterialTable::material(int index, const std::string& used_at) const {
+  if (index == -1) return default_material_;
+  if (index < 0 || static_cast<std::size_t>(index) >= materials_.size()) {
+    context_->fail(used_at, fmt::format("material {} does not exist (there are {})", index, materials_.size()));
+  }
+  return materials_[static_cast<std::size_t>(index)];
+}
+
+std::shared_ptr<const render::Texture> MaterialTable::texture(const Document& document, int index, int texcoord,
+                                                              const std::string& used_at) {
+  if (index == -1) return nullptr;
+  const tinygltf::Model& model = document.model;
+  if (index < 0 || static_cast<std::size_t>(index) >= model.textures.size()) {
+    context_->fail(used_at + "/index", fmt::format("texture {} does not exist (there are {})", index,
+                                                    model.textures.size()));
+  }
+  if (texcoord != 0) context_->warn(fmt::format("{} uses TEXCOORD_{}; pace reads TEXCOORD_0 only", used_at, texcoord));
+  auto& cached = textures_[static_cast<std::size_t>(index)];
+  if (cached) return cached;
+  const tinygltf::Texture& source = model.textures[static_cast<std::size_t>(index)];
+  const std::string where = pointer("textures", static_cast<std::size_t>(index));
+  if (source.source == -1) {
+    context_->warn(fmt::format("{} has no image pace can read (an extension's image format?); drawn untextured", where));
+    return nullptr;
+  }
+  if (source.source < 0 || static_cast<std::size_t>(source.source) >= model.images.size()) {
+    context_->fail(where + "/source", fmt::format("image {} does not exist (there are {})", source.source,
+                                                   model.images.size()));
+  }
+  const std::string image_at = pointer("images", static_cast<std::size_t>(source.source));
+  const auto encoded = document.encoded_images.find(source.source);
+  if (encoded == document.encoded_images.end()) context_->fail(image_at, "the image's bytes were not found");
+  const tinygltf::Image& image = model.images[static_cast<std::size_t>(source.source)];
+  auto texture = std::make_shared<render::Texture>();
+  try {
+    render::Rgba8Image decoded =
+        render::decode_rgba8(encoded->second, image.mimeType.empty() ? image.uri : image.mimeType);
+    texture->width = decoded.width;
+    texture->height = decoded.height;
+    texture->rgba = std::move(decoded.rgba);
+  } catch (const std::runtime_error& e) {
+    context_->fail(image_at, e.what());
+  }
+  texture->name = image.name.empty() ? image.uri : image.name;
+  if (source.sampler >= 0) {
+    if (static_cast<std::size_t>(source.sampler) >= model.samplers.size()) {
+      context_->fail(where + "/sampler", fmt::format("sampler {} does not exist (there are {})", source.sampler,
+                                                      model.samplers.size()));
+    }
+    const tinygltf::Sampler& sampler = model.samplers[static_cast<std::size_t>(source.sampler)];
+    texture->wrap_s = wrap_of(sampler.wrapS);
+    texture->wrap_t = wrap_of(sampler.wrapT);
+    texture->nearest = sampler.magFilter == TINYGLTF_TEXTURE_FILTER_NEAREST;
+  } else if (source.sampler < -1) {
+    context_->fail(where + "/sampler", fmt::format("sampler {} does not exist", source.sampler));
+  }
+  cached = texture;
+  return cached;
+}
+
+}  // namespace pace::gltf

@@ -1,0 +1,8 @@
+# gltf_tests: pace_gltf — glTF files built by the tests (tests/support/gltf_builder.h) read back:
+# accessors, meshes, materials, nodes, cameras, lights, skins, animations, and bad input.
+add_executable(gltf_tests
+  test_gltf_accessors.cpp
+)
+target_include_directories(gltf_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(gltf_tests PRIVATE pace_gltf pace_test_support nlohmann_json::nlohmann_json)
+catch_discover_tests(gltf_tests TEST_PREFIX "gltf: ")
