@@ -2,7 +2,6 @@
 # sources; its headers expose only glm and the standard library.
 add_library(pace_image STATIC
   src/atomic_file.cpp
-  src/encoded_image.cpp
   src/frame_list.cpp
   src/frame_pattern.cpp
   src/image.cpp

@@ -18,13 +18,16 @@ inline Asset load_text(const std::string& text, const std::string& file = "memor
   return parse_gltf(std::span(reinterpret_cast<const std::uint8_t*>(text.data()), text.size()), file, options);
 }
 
-inline Asset load(const GltfBuilder& builder, double fps = 24) { return load_text(builder.gltf_with_data_uri(), "memory.gltf", fps); }
+inline Asset load(const GltfBuilder& builder, double fps = 24) {
+  return load_text(builder.gltf_with_data_uri(), "memory.gltf", fps);
+}
 
 // A mesh of one primitive with these attributes (name -> accessor), in a node of the default scene.
 inline int add_mesh_node(GltfBuilder& b, const nlohmann::json& primitive, const std::string& node_name = "shape") {
   const int mesh = b.add("meshes", {{"primitives", nlohmann::json::array({primitive})}});
   const int node = b.add("nodes", {{"name", node_name}, {"mesh", mesh}});
-  if (!b.document.contains("scenes")) b.document["scenes"] = nlohmann::json::array({{{"nodes", nlohmann::json::array()}}});
+  if (!b.document.contains("scenes"))
+    b.document["scenes"] = nlohmann::json::array({{{"nodes", nlohmann::json::array()}}});
   b.document["scenes"][0]["nodes"].push_back(node);
   b.document["scene"] = 0;
   return node;

@@ -33,18 +33,18 @@ TEST_CASE("every component type, normalised or not, reads as the spec says", "[g
   const int positions = b.accessor(b.view(std::vector<std::uint16_t>{0, 0, 0, 300, 0, 0, 0, 65535, 7}), u16, 3, "VEC3");
   // Normals as normalised signed bytes, 4 bytes apart (vertex attributes are 4-byte aligned):
   // c / 127, and -128 clamps to -1.
-  const int normals = b.accessor(b.view(std::vector<std::int8_t>{127, 0, 0, 0, 0, -128, 0, 0, 0, 0, 127, 0}, 4), i8,
-                                 3, "VEC3", {{"normalized", true}});
+  const int normals = b.accessor(b.view(std::vector<std::int8_t>{127, 0, 0, 0, 0, -128, 0, 0, 0, 0, 127, 0}, 4), i8, 3,
+                                 "VEC3", {{"normalized", true}});
   // Texture coordinates as normalised unsigned bytes (c / 255) and colours as normalised unsigned
   // shorts (c / 65535, RGB: alpha 1).
-  const int texcoords = b.accessor(b.view(std::vector<std::uint8_t>{0, 255, 51, 102, 255, 0}), u8, 3, "VEC2",
-                                   {{"normalized", true}});
+  const int texcoords =
+      b.accessor(b.view(std::vector<std::uint8_t>{0, 255, 51, 102, 255, 0}), u8, 3, "VEC2", {{"normalized", true}});
   const int colors = b.accessor(b.view(std::vector<std::uint16_t>{65535, 0, 13107, 0, 65535, 0, 0, 0, 65535}), u16, 3,
                                 "VEC3", {{"normalized", true}});
   // Indices as unsigned bytes.
   const int indices = b.accessor(b.view(std::vector<std::uint8_t>{0, 1, 2}), u8, 3, "SCALAR");
-  add_mesh_node(b, {{"attributes", {{"POSITION", positions}, {"NORMAL", normals}, {"TEXCOORD_0", texcoords},
-                                    {"COLOR_0", colors}}},
+  add_mesh_node(b, {{"attributes",
+                     {{"POSITION", positions}, {"NORMAL", normals}, {"TEXCOORD_0", texcoords}, {"COLOR_0", colors}}},
                     {"indices", indices}});
   const render::TriangleMesh mesh = mesh_of(load(b));
   REQUIRE(mesh.positions.size() == 3);
@@ -66,8 +66,8 @@ TEST_CASE("every component type, normalised or not, reads as the spec says", "[g
 TEST_CASE("signed shorts, unsigned ints and normalised signed shorts", "[gltf][accessor]") {
   GltfBuilder b;
   const int positions = b.accessor(b.view(std::vector<std::int16_t>{-2, 0, 0, 5, 0, 0, 0, 9, 0, 0}), i16, 3, "VEC3");
-  const int normals = b.accessor(b.view(std::vector<std::int16_t>{0, 32767, 0, 0, -32768, 0, -32767, 0, 0, 0}), i16,
-                                 3, "VEC3", {{"normalized", true}});
+  const int normals = b.accessor(b.view(std::vector<std::int16_t>{0, 32767, 0, 0, -32768, 0, -32767, 0, 0, 0}), i16, 3,
+                                 "VEC3", {{"normalized", true}});
   const int indices = b.accessor(b.view(std::vector<std::uint32_t>{2, 1, 0}), u32, 3, "SCALAR");
   add_mesh_node(b, {{"attributes", {{"POSITION", positions}, {"NORMAL", normals}}}, {"indices", indices}});
   const render::TriangleMesh mesh = mesh_of(load(b));

@@ -63,7 +63,8 @@ class GltfBuilder {
   }
 
   // Float data in a view of its own.
-  int floats(const std::vector<float>& values, const std::string& type, const nlohmann::json& extra = nlohmann::json::object()) {
+  int floats(const std::vector<float>& values, const std::string& type,
+             const nlohmann::json& extra = nlohmann::json::object()) {
     const std::size_t per = type == "SCALAR" ? 1 : type == "VEC2" ? 2 : type == "VEC3" ? 3 : type == "VEC4" ? 4 : 16;
     return accessor(view(values), f32, values.size() / per, type, extra);
   }
@@ -120,8 +121,8 @@ class GltfBuilder {
   }
 
   static void write_bytes(const std::string& path, const std::vector<std::uint8_t>& bytes) {
-    std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()),
-                                                static_cast<std::streamsize>(bytes.size()));
+    std::ofstream(path, std::ios::binary)
+        .write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
   }
 
  private:

@@ -90,8 +90,8 @@ double read_component(const std::uint8_t* at, int component_type, bool normalize
 std::span<const std::uint8_t> view_bytes(const tinygltf::Model& model, int view_index, const std::string& where,
                                          const LoadContext& context) {
   if (view_index < 0 || static_cast<std::size_t>(view_index) >= model.bufferViews.size()) {
-    context.fail(where, fmt::format("buffer view {} does not exist (there are {})", view_index,
-                                    model.bufferViews.size()));
+    context.fail(where,
+                 fmt::format("buffer view {} does not exist (there are {})", view_index, model.bufferViews.size()));
   }
   const tinygltf::BufferView& view = model.bufferViews[static_cast<std::size_t>(view_index)];
   if (view.buffer < 0 || static_cast<std::size_t>(view.buffer) >= model.buffers.size()) {
@@ -134,15 +134,15 @@ void check_accessor(const tinygltf::Model& model, std::size_t index, const LoadC
     const std::span<const std::uint8_t> bytes = view_bytes(model, accessor.bufferView, where + "/bufferView", context);
     const std::uint64_t declared = model.bufferViews[static_cast<std::size_t>(accessor.bufferView)].byteStride;
     if (declared != 0 && declared < element) {
-      context.fail(where, fmt::format("its buffer view's byteStride {} is less than its {}-byte elements", declared,
-                                      element));
+      context.fail(where,
+                   fmt::format("its buffer view's byteStride {} is less than its {}-byte elements", declared, element));
     }
     const std::uint64_t stride = declared != 0 ? declared : element;
     if (!fits(accessor.byteOffset, accessor.count, stride, element, bytes.size())) {
-      context.fail(where, fmt::format("{} elements of {} bytes, {} apart from byte {}, do not fit in buffer view {} "
-                                      "({} bytes)",
-                                      accessor.count, element, stride, accessor.byteOffset, accessor.bufferView,
-                                      bytes.size()));
+      context.fail(
+          where, fmt::format("{} elements of {} bytes, {} apart from byte {}, do not fit in buffer view {} "
+                             "({} bytes)",
+                             accessor.count, element, stride, accessor.byteOffset, accessor.bufferView, bytes.size()));
     }
   }
   if (!accessor.sparse.isSparse) return;
@@ -169,14 +169,14 @@ void check_accessor(const tinygltf::Model& model, std::size_t index, const LoadC
       view_bytes(model, sparse.values.bufferView, at + "/values/bufferView", context);
   if (sparse.values.byteOffset < 0 ||
       !fits(static_cast<std::uint64_t>(sparse.values.byteOffset), count, element, element, values.size())) {
-    context.fail(at + "/values", fmt::format("{} values of {} bytes from byte {} do not fit in buffer view {} ({} bytes)",
-                                             count, element, sparse.values.byteOffset, sparse.values.bufferView,
-                                             values.size()));
+    context.fail(at + "/values",
+                 fmt::format("{} values of {} bytes from byte {} do not fit in buffer view {} ({} bytes)", count,
+                             element, sparse.values.byteOffset, sparse.values.bufferView, values.size()));
   }
   double previous = -1;
   for (std::uint64_t k = 0; k < count; ++k) {
-    const double i =
-        read_component(indices.data() + sparse.indices.byteOffset + k * index_bytes, sparse.indices.componentType, false);
+    const double i = read_component(indices.data() + sparse.indices.byteOffset + k * index_bytes,
+                                    sparse.indices.componentType, false);
     if (!(i > previous) || i >= static_cast<double>(accessor.count)) {
       context.fail(at + "/indices", fmt::format("index {} is {}: sparse indices must increase and stay below the "
                                                 "accessor's count {}",
@@ -222,7 +222,8 @@ AccessorReader::AccessorReader(const tinygltf::Model& model, const LoadContext& 
 
 std::size_t AccessorReader::checked_index(int accessor, const std::string& used_at) const {
   if (accessor < 0 || static_cast<std::size_t>(accessor) >= model_->accessors.size()) {
-    context_->fail(used_at, fmt::format("accessor {} does not exist (there are {})", accessor, model_->accessors.size()));
+    context_->fail(used_at,
+                   fmt::format("accessor {} does not exist (there are {})", accessor, model_->accessors.size()));
   }
   return static_cast<std::size_t>(accessor);
 }
@@ -241,18 +242,17 @@ std::vector<double> AccessorReader::numbers(int accessor_index, const std::strin
   const tinygltf::Accessor& accessor = model_->accessors[index];
   const std::string where = pointer("accessors", index);
   if (accessor.type != type) {
-    context_->fail(where, fmt::format("used at {} as {}, but it is {}", used_at, type_name(type),
-                                      type_name(accessor.type)));
+    context_->fail(where,
+                   fmt::format("used at {} as {}, but it is {}", used_at, type_name(type), type_name(accessor.type)));
   }
   const ComponentFormat format{accessor.componentType, accessor.normalized};
-  if (formats.size() > 0 &&
-      std::none_of(formats.begin(), formats.end(), [&](ComponentFormat allowed) {
+  if (formats.size() > 0 && std::none_of(formats.begin(), formats.end(), [&](ComponentFormat allowed) {
         return allowed.component_type == format.component_type && allowed.normalized == format.normalized;
       })) {
     std::vector<std::string> names;
     for (const ComponentFormat allowed : formats) names.push_back(format_name(allowed));
-    context_->fail(where, fmt::format("used at {} as {}, but its components are {}", used_at,
-                                      fmt::join(names, " or "), format_name(format)));
+    context_->fail(where, fmt::format("used at {} as {}, but its components are {}", used_at, fmt::join(names, " or "),
+                                      format_name(format)));
   }
   const Shape shape = shape_of(accessor.type);
   const std::size_t per_element = static_cast<std::size_t>(shape.columns * shape.rows);
@@ -297,11 +297,10 @@ std::vector<double> AccessorReader::numbers(int accessor_index, const std::strin
 }
 
 std::vector<std::uint32_t> AccessorReader::unsigned_integers(int accessor, const std::string& used_at, int type) const {
-  const std::vector<double> values =
-      numbers(accessor, used_at, type,
-              {{TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, false},
-               {TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, false},
-               {TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, false}});
+  const std::vector<double> values = numbers(accessor, used_at, type,
+                                             {{TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, false},
+                                              {TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, false},
+                                              {TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, false}});
   std::vector<std::uint32_t> result(values.size());
   for (std::size_t i = 0; i < values.size(); ++i) result[i] = static_cast<std::uint32_t>(values[i]);
   return result;

@@ -37,8 +37,8 @@ SamplerData read_sampler(const tinygltf::Animation& animation, int index, const 
   } else if (sampler.interpolation == "CUBICSPLINE") {
     data.interpolation = anim::Interpolation::hermite;
   } else if (sampler.interpolation != "LINEAR") {
-    context.fail(where + "/interpolation", fmt::format("unknown value \"{}\" (expected LINEAR, STEP or CUBICSPLINE)",
-                                                       sampler.interpolation));
+    context.fail(where + "/interpolation",
+                 fmt::format("unknown value \"{}\" (expected LINEAR, STEP or CUBICSPLINE)", sampler.interpolation));
   }
   const std::string input_at = where + "/input";
   const std::vector<double> seconds = accessors.numbers(sampler.input, input_at, TINYGLTF_TYPE_SCALAR, {float32});
@@ -51,19 +51,22 @@ SamplerData read_sampler(const tinygltf::Animation& animation, int index, const 
   }
   for (const double t : seconds) data.frames.push_back(t * fps);
   data.output_at = where + "/output";
-  const int type = path == TargetPath::weights     ? TINYGLTF_TYPE_SCALAR
+  const int type = path == TargetPath::weights    ? TINYGLTF_TYPE_SCALAR
                    : path == TargetPath::rotation ? TINYGLTF_TYPE_VEC4
                                                   : TINYGLTF_TYPE_VEC3;
-  data.output = path == TargetPath::translation || path == TargetPath::scale
-                    ? accessors.numbers(sampler.output, data.output_at, type, {float32})
-                    : accessors.numbers(sampler.output, data.output_at, type, {float32, snorm8, unorm8, snorm16, unorm16});
+  data.output =
+      path == TargetPath::translation || path == TargetPath::scale
+          ? accessors.numbers(sampler.output, data.output_at, type, {float32})
+          : accessors.numbers(sampler.output, data.output_at, type, {float32, snorm8, unorm8, snorm16, unorm16});
   const std::size_t expected = seconds.size() * static_cast<std::size_t>(data.slots()) * components;
   if (data.output.size() != expected) {
-    context.fail(data.output_at,
-                 fmt::format("accessor {} holds {} numbers; {} keys{} of {} need {}", sampler.output,
-                             data.output.size(), seconds.size(), data.slots() == 3 ? " (tangents, value, tangents)" : "",
-                             path == TargetPath::weights ? fmt::format("{} weights", components) : type == TINYGLTF_TYPE_VEC4 ? "VEC4" : "VEC3",
-                             expected));
+    context.fail(data.output_at, fmt::format("accessor {} holds {} numbers; {} keys{} of {} need {}", sampler.output,
+                                             data.output.size(), seconds.size(),
+                                             data.slots() == 3 ? " (tangents, value, tangents)" : "",
+                                             path == TargetPath::weights  ? fmt::format("{} weights", components)
+                                             : type == TINYGLTF_TYPE_VEC4 ? "VEC4"
+                                                                          : "VEC3",
+                                             expected));
   }
   return data;
 }
@@ -136,7 +139,8 @@ std::vector<Animation> build_animations(const Document& document, const Accessor
         context.warn(fmt::format("{}: a channel without a target node is ignored", where));
         continue;
       }
-      if (channel_source.target_node < 0 || static_cast<std::size_t>(channel_source.target_node) >= asset.nodes.size()) {
+      if (channel_source.target_node < 0 ||
+          static_cast<std::size_t>(channel_source.target_node) >= asset.nodes.size()) {
         context.fail(where + "/target/node", fmt::format("node {} does not exist (there are {})",
                                                          channel_source.target_node, asset.nodes.size()));
       }
@@ -182,9 +186,10 @@ std::vector<Animation> build_animations(const Document& document, const Accessor
       }
       channel.start_frame = data.frames.front();
       channel.end_frame = data.frames.back();
-      animation.start_frame = animation.channels.empty() ? channel.start_frame
-                                                         : std::min(animation.start_frame, channel.start_frame);
-      animation.end_frame = animation.channels.empty() ? channel.end_frame : std::max(animation.end_frame, channel.end_frame);
+      animation.start_frame =
+          animation.channels.empty() ? channel.start_frame : std::min(animation.start_frame, channel.start_frame);
+      animation.end_frame =
+          animation.channels.empty() ? channel.end_frame : std::max(animation.end_frame, channel.end_frame);
       animation.channels.push_back(std::move(channel));
     }
     animations.push_back(std::move(animation));

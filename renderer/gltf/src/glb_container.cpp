@@ -23,16 +23,16 @@ bool is_glb(std::span<const std::uint8_t> bytes) noexcept {
 
 GlbChunks split_glb(std::span<const std::uint8_t> bytes, const LoadContext& context) {
   if (bytes.size() < header_bytes + chunk_header_bytes) {
-    context.fail("GLB header", fmt::format("truncated: {} bytes, fewer than the 20 of a header and a chunk header",
-                                           bytes.size()));
+    context.fail("GLB header",
+                 fmt::format("truncated: {} bytes, fewer than the 20 of a header and a chunk header", bytes.size()));
   }
   const std::uint32_t version = little_endian_u32(bytes, 4);
   if (version != 2) context.fail("GLB header", fmt::format("version {}; pace reads binary glTF version 2", version));
   const std::uint32_t length = little_endian_u32(bytes, 8);
   if (length != bytes.size()) {
-    context.fail("GLB header", fmt::format("{}: the header declares {} bytes but the file has {}",
-                                           length > bytes.size() ? "truncated" : "trailing bytes", length,
-                                           bytes.size()));
+    context.fail("GLB header",
+                 fmt::format("{}: the header declares {} bytes but the file has {}",
+                             length > bytes.size() ? "truncated" : "trailing bytes", length, bytes.size()));
   }
   const std::uint64_t json_length = little_endian_u32(bytes, 12);
   if (little_endian_u32(bytes, 16) != json_chunk) {
@@ -40,9 +40,8 @@ GlbChunks split_glb(std::span<const std::uint8_t> bytes, const LoadContext& cont
   }
   const std::uint64_t json_end = header_bytes + chunk_header_bytes + json_length;
   if (json_length == 0 || json_end > bytes.size()) {
-    context.fail("GLB chunk 0 (byte 12)",
-                 fmt::format("truncated: the JSON chunk declares {} bytes, {} are there", json_length,
-                             bytes.size() - header_bytes - chunk_header_bytes));
+    context.fail("GLB chunk 0 (byte 12)", fmt::format("truncated: the JSON chunk declares {} bytes, {} are there",
+                                                      json_length, bytes.size() - header_bytes - chunk_header_bytes));
   }
   GlbChunks chunks;
   chunks.json = bytes.subspan(header_bytes + chunk_header_bytes, json_length);

@@ -77,12 +77,11 @@ Document read_document(std::span<const std::uint8_t> json_text, std::optional<st
   loader.SetFsCallbacks({&file_exists, &expand_file_path, &read_whole_file, &write_whole_file, &callbacks});
   loader.SetImageLoader(&keep_encoded_image, &callbacks);
   std::string error, warning;
-  const bool read =
-      whole_glb ? loader.LoadBinaryFromMemory(&document.model, &error, &warning, whole_glb->data(),
-                                              static_cast<unsigned int>(whole_glb->size()), "")
-                : loader.LoadASCIIFromString(&document.model, &error, &warning,
-                                             reinterpret_cast<const char*>(json_text.data()),
-                                             static_cast<unsigned int>(json_text.size()), "");
+  const bool read = whole_glb ? loader.LoadBinaryFromMemory(&document.model, &error, &warning, whole_glb->data(),
+                                                            static_cast<unsigned int>(whole_glb->size()), "")
+                              : loader.LoadASCIIFromString(&document.model, &error, &warning,
+                                                           reinterpret_cast<const char*>(json_text.data()),
+                                                           static_cast<unsigned int>(json_text.size()), "");
   if (!read) {
     const std::string reason = first_line(error);
     context.fail("", fmt::format("not a readable glTF file: {}", reason.empty() ? "tinygltf failed" : reason));

@@ -66,8 +66,8 @@ Asset load_gltf(const std::string& path, const LoadOptions& options) {
   const std::uintmax_t size = fs::file_size(path, error);
   if (error) throw AssetError(path, "", "cannot be read");
   if (size > max_asset_bytes) {
-    throw AssetError(path, "", fmt::format("{} bytes is larger than the {} GiB an asset may have", size,
-                                           max_asset_bytes >> 30));
+    throw AssetError(path, "",
+                     fmt::format("{} bytes is larger than the {} GiB an asset may have", size, max_asset_bytes >> 30));
   }
   std::vector<std::uint8_t> bytes(size);
   std::ifstream in(path, std::ios::binary);

@@ -49,13 +49,12 @@ std::vector<const json*> objects_of(const json& root, const char* key, const Loa
 
 std::uint64_t whole_number(const json& value, const std::string& where, std::uint64_t low, std::uint64_t high,
                            const LoadContext& context) {
-  const bool whole = value.is_number_unsigned() ||
-                     (value.is_number_integer() && value.get<std::int64_t>() >= 0) ||
+  const bool whole = value.is_number_unsigned() || (value.is_number_integer() && value.get<std::int64_t>() >= 0) ||
                      (value.is_number_float() && value.get<double>() >= 0 &&
                       value.get<double>() == static_cast<double>(static_cast<std::uint64_t>(value.get<double>())));
-  const std::uint64_t number = !whole                     ? 0
+  const std::uint64_t number = !whole                    ? 0
                                : value.is_number_float() ? static_cast<std::uint64_t>(value.get<double>())
-                                                          : value.get<std::uint64_t>();
+                                                         : value.get<std::uint64_t>();
   if (!whole || number < low || number > high) {
     context.fail(where, fmt::format("expected a whole number from {} to {}, got {}", low, high, describe(value)));
   }
@@ -100,8 +99,9 @@ bool has_scheme(const std::string& uri) {
   const std::size_t colon = uri.find(':');
   if (colon == std::string::npos || colon < 2 || uri.find('/') < colon) return false;
   return std::isalpha(static_cast<unsigned char>(uri[0])) &&
-         std::all_of(uri.begin(), uri.begin() + static_cast<std::ptrdiff_t>(colon),
-                     [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '+' || c == '-' || c == '.'; });
+         std::all_of(uri.begin(), uri.begin() + static_cast<std::ptrdiff_t>(colon), [](char c) {
+           return std::isalnum(static_cast<unsigned char>(c)) || c == '+' || c == '-' || c == '.';
+         });
 }
 
 // The bytes a base64 payload decodes to; an error unless it is well-formed base64.
@@ -121,8 +121,9 @@ std::uint64_t base64_bytes(std::string_view payload, const std::string& where, c
 // A data: URI tinygltf decodes (it knows these media types, base64 only); the bytes it holds.
 std::uint64_t data_uri_bytes(const std::string& uri, const std::string& where, const LoadContext& context) {
   if (!tinygltf::IsDataURI(uri)) {
-    context.fail(where, "a data: URI must be base64 of type application/octet-stream, application/gltf-buffer, "
-                        "image/png, image/jpeg, image/bmp or image/gif");
+    context.fail(where,
+                 "a data: URI must be base64 of type application/octet-stream, application/gltf-buffer, "
+                 "image/png, image/jpeg, image/bmp or image/gif");
   }
   const std::size_t comma = uri.find(',');
   return base64_bytes(std::string_view(uri).substr(comma + 1), where, context);
@@ -169,8 +170,8 @@ void check_required_extensions(const json& root, const LoadContext& context) {
                              : name == "EXT_meshopt_compression"  ? " (meshoptimizer-compressed buffers)"
                              : name == "KHR_texture_basisu"       ? " (Basis Universal KTX2 textures)"
                                                                   : "";
-    context.fail(where, fmt::format("the file requires extension \"{}\"{}, which pace does not read; it reads {}",
-                                    name, what, fmt::join(supported_extensions, ", ")));
+    context.fail(where, fmt::format("the file requires extension \"{}\"{}, which pace does not read; it reads {}", name,
+                                    what, fmt::join(supported_extensions, ", ")));
   }
 }
 
@@ -183,7 +184,9 @@ std::string tinygltf_decoded_uri(const std::string& uri) {
       result += ' ';
     } else if (uri[i] == '%' && uri.size() > i + 2) {
       const auto hex = [](char c) -> int {
-        return std::isdigit(static_cast<unsigned char>(c)) ? c - '0' : (std::tolower(static_cast<unsigned char>(c)) - 'a' + 10) & 15;
+        return std::isdigit(static_cast<unsigned char>(c))
+                   ? c - '0'
+                   : (std::tolower(static_cast<unsigned char>(c)) - 'a' + 10) & 15;
       };
       result += static_cast<char>(hex(uri[i + 1]) << 4 | hex(uri[i + 2]));
       i += 2;
@@ -284,7 +287,8 @@ ExternalFiles check_document(const json& root, std::optional<std::uint64_t> bin_
     const std::string where = pointer("images", i);
     const std::string* uri = optional_string(image, "uri", where, context);
     const json* view = member(image, "bufferView");
-    if ((uri == nullptr) == (view == nullptr)) context.fail(where, "expected exactly one of \"uri\" and \"bufferView\"");
+    if ((uri == nullptr) == (view == nullptr))
+      context.fail(where, "expected exactly one of \"uri\" and \"bufferView\"");
     if (view != nullptr) {
       if (views.empty()) context.fail(where + "/bufferView", "the file has no buffer views");
       whole_number(*view, where + "/bufferView", 0, views.size() - 1, context);
@@ -292,6 +296,21 @@ ExternalFiles check_document(const json& root, std::optional<std::uint64_t> bin_
       data_uri_bytes(*uri, where + "/uri", context);
     } else {
       files[tinygltf_decoded_uri(*uri)] = {external_file(*uri, where + "/uri", context), 0};
+    }
+  }
+  // tinygltf refuses these itself, without saying where.
+  const std::vector<const json*> cameras = objects_of(root, "cameras", context);
+  for (std::size_t i = 0; i < cameras.size(); ++i) {
+    const std::string where = pointer("cameras", i);
+    const std::string* type = optional_string(*cameras[i], "type", where, context);
+    if (type == nullptr) context.fail(where, "missing required key \"type\"");
+    if (*type != "perspective" && *type != "orthographic") {
+      context.fail(where + "/type",
+                   fmt::format("unknown camera type \"{}\" (expected perspective or orthographic)", *type));
+    }
+    const json* parameters = member(*cameras[i], type->c_str());
+    if (parameters == nullptr || !parameters->is_object()) {
+      context.fail(where, fmt::format("a {} camera needs an object \"{}\"", *type, *type));
     }
   }
   return files;

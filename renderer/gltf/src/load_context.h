@@ -18,7 +18,9 @@ struct LoadContext {
   std::vector<std::string>* warnings = nullptr;
 
   // Bad input at a JSON pointer ("/accessors/3") or other place.
-  [[noreturn]] void fail(const std::string& place, const std::string& what) const { throw AssetError(file, place, what); }
+  [[noreturn]] void fail(const std::string& place, const std::string& what) const {
+    throw AssetError(file, place, what);
+  }
   // Each distinct warning once.
   void warn(const std::string& text) const;
 };

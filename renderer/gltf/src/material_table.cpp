@@ -5,7 +5,7 @@
 
 #include <fmt/core.h>
 
-#include "pace/image/encoded_image.h"
+#include "texture_decode.h"
 
 namespace pace::gltf {
 namespace {
@@ -44,19 +44,20 @@ MaterialTable::MaterialTable(const Document& document, const LoadContext& contex
     const std::vector<double> base = factor(source.pbrMetallicRoughness.baseColorFactor, 4, {1, 1, 1, 1},
                                             where + "/pbrMetallicRoughness/baseColorFactor", context);
     material.base_color = glm::vec4(base[0], base[1], base[2], base[3]);
-    material.base_color_texture =
-        texture(document, source.pbrMetallicRoughness.baseColorTexture.index,
-                source.pbrMetallicRoughness.baseColorTexture.texCoord, where + "/pbrMetallicRoughness/baseColorTexture");
+    material.base_color_texture = texture(document, source.pbrMetallicRoughness.baseColorTexture.index,
+                                          source.pbrMetallicRoughness.baseColorTexture.texCoord,
+                                          where + "/pbrMetallicRoughness/baseColorTexture");
     double strength = 1;
-    if (const auto found = source.extensions.find("KHR_materials_emissive_strength"); found != source.extensions.end()) {
+    if (const auto found = source.extensions.find("KHR_materials_emissive_strength");
+        found != source.extensions.end()) {
       const tinygltf::Value& value = found->second.Get("emissiveStrength");
       if (value.IsNumber()) strength = value.GetNumberAsDouble();
       if (!(strength >= 0) || !std::isfinite(strength)) {
-        context.fail(where + "/extensions/KHR_materials_emissive_strength/emissiveStrength",
-                     "expected a number ≥ 0");
+        context.fail(where + "/extensions/KHR_materials_emissive_strength/emissiveStrength", "expected a number ≥ 0");
       }
     }
-    const std::vector<double> emissive = factor(source.emissiveFactor, 3, {0, 0, 0}, where + "/emissiveFactor", context);
+    const std::vector<double> emissive =
+        factor(source.emissiveFactor, 3, {0, 0, 0}, where + "/emissiveFactor", context);
     material.emissive = glm::vec3(glm::dvec3(emissive[0], emissive[1], emissive[2]) * strength);
     material.emissive_texture =
         texture(document, source.emissiveTexture.index, source.emissiveTexture.texCoord, where + "/emissiveTexture");
@@ -66,8 +67,8 @@ MaterialTable::MaterialTable(const Document& document, const LoadContext& contex
       material.alpha_mode = render::Material::AlphaMode::blend;
       context.warn("alphaMode BLEND is drawn opaque (pace draws no transparency)");
     } else if (source.alphaMode != "OPAQUE") {
-      context.fail(where + "/alphaMode", fmt::format("unknown value \"{}\" (expected OPAQUE, MASK or BLEND)",
-                                                     source.alphaMode));
+      context.fail(where + "/alphaMode",
+                   fmt::format("unknown value \"{}\" (expected OPAQUE, MASK or BLEND)", source.alphaMode));
     }
     if (!std::isfinite(source.alphaCutoff) || source.alphaCutoff < 0) {
       context.fail(where + "/alphaCutoff", fmt::format("expected a number ≥ 0, got {}", source.alphaCutoff));
@@ -91,8 +92,8 @@ std::shared_ptr<const render::Texture> MaterialTable::texture(const Document& do
   if (index == -1) return nullptr;
   const tinygltf::Model& model = document.model;
   if (index < 0 || static_cast<std::size_t>(index) >= model.textures.size()) {
-    context_->fail(used_at + "/index", fmt::format("texture {} does not exist (there are {})", index,
-                                                    model.textures.size()));
+    context_->fail(used_at + "/index",
+                   fmt::format("texture {} does not exist (there are {})", index, model.textures.size()));
   }
   if (texcoord != 0) context_->warn(fmt::format("{} uses TEXCOORD_{}; pace reads TEXCOORD_0 only", used_at, texcoord));
   auto& cached = textures_[static_cast<std::size_t>(index)];
@@ -100,32 +101,28 @@ std::shared_ptr<const render::Texture> MaterialTable::texture(const Document& do
   const tinygltf::Texture& source = model.textures[static_cast<std::size_t>(index)];
   const std::string where = pointer("textures", static_cast<std::size_t>(index));
   if (source.source == -1) {
-    context_->warn(fmt::format("{} has no image pace can read (an extension's image format?); drawn untextured", where));
+    context_->warn(
+        fmt::format("{} has no image pace can read (an extension's image format?); drawn untextured", where));
     return nullptr;
   }
   if (source.source < 0 || static_cast<std::size_t>(source.source) >= model.images.size()) {
-    context_->fail(where + "/source", fmt::format("image {} does not exist (there are {})", source.source,
-                                                   model.images.size()));
+    context_->fail(where + "/source",
+                   fmt::format("image {} does not exist (there are {})", source.source, model.images.size()));
   }
   const std::string image_at = pointer("images", static_cast<std::size_t>(source.source));
   const auto encoded = document.encoded_images.find(source.source);
   if (encoded == document.encoded_images.end()) context_->fail(image_at, "the image's bytes were not found");
   const tinygltf::Image& image = model.images[static_cast<std::size_t>(source.source)];
   auto texture = std::make_shared<render::Texture>();
-  try {
-    render::Rgba8Image decoded =
-        render::decode_rgba8(encoded->second, image.mimeType.empty() ? image.uri : image.mimeType);
-    texture->width = decoded.width;
-    texture->height = decoded.height;
-    texture->rgba = std::move(decoded.rgba);
-  } catch (const std::runtime_error& e) {
-    context_->fail(image_at, e.what());
-  }
+  DecodedImage decoded = decode_texture(encoded->second, image_at, *context_);
+  texture->width = decoded.width;
+  texture->height = decoded.height;
+  texture->rgba = std::move(decoded.rgba);
   texture->name = image.name.empty() ? image.uri : image.name;
   if (source.sampler >= 0) {
     if (static_cast<std::size_t>(source.sampler) >= model.samplers.size()) {
-      context_->fail(where + "/sampler", fmt::format("sampler {} does not exist (there are {})", source.sampler,
-                                                      model.samplers.size()));
+      context_->fail(where + "/sampler",
+                     fmt::format("sampler {} does not exist (there are {})", source.sampler, model.samplers.size()));
     }
     const tinygltf::Sampler& sampler = model.samplers[static_cast<std::size_t>(source.sampler)];
     texture->wrap_s = wrap_of(sampler.wrapS);

@@ -10,10 +10,10 @@ namespace {
 
 // One primitive's vertices as read, before merging.
 struct PrimitiveData {
-  std::vector<double> positions, normals, texcoords, colors;  // 3, 3, 2 and 4 numbers per vertex
-  std::vector<std::uint32_t> corners;                         // three per triangle
+  std::vector<double> positions, normals, texcoords, colors;          // 3, 3, 2 and 4 numbers per vertex
+  std::vector<std::uint32_t> corners;                                 // three per triangle
   std::vector<std::vector<double>> target_positions, target_normals;  // per target: 3 per vertex or empty
-  std::vector<std::uint32_t> joints;                                   // per vertex: 4 per set
+  std::vector<std::uint32_t> joints;                                  // per vertex: 4 per set
   std::vector<double> weights;
   int joint_sets = 0;
   int material = -1;
@@ -26,8 +26,8 @@ const int* attribute(const std::map<std::string, int>& attributes, const std::st
 }
 
 // Corner indices of the primitive's triangles (glTF 2.0 spec 3.7.2.1 for strips and fans).
-std::vector<std::uint32_t> triangle_corners(const std::vector<std::uint32_t>& order, int mode,
-                                            const std::string& where, const LoadContext& context) {
+std::vector<std::uint32_t> triangle_corners(const std::vector<std::uint32_t>& order, int mode, const std::string& where,
+                                            const LoadContext& context) {
   const std::size_t n = order.size();
   if (mode == TINYGLTF_MODE_TRIANGLES) {
     if (n % 3 != 0) context.fail(where, fmt::format("{} vertices do not make whole triangles", n));
@@ -50,7 +50,10 @@ class AttributeReader {
  public:
   AttributeReader(const std::map<std::string, int>& attributes, std::string where, const AccessorReader& accessors,
                   const LoadContext& context, std::size_t vertices)
-      : attributes_(&attributes), where_(std::move(where)), accessors_(&accessors), context_(&context),
+      : attributes_(&attributes),
+        where_(std::move(where)),
+        accessors_(&accessors),
+        context_(&context),
         vertices_(vertices) {}
 
   // Empty when the attribute is absent.
@@ -73,11 +76,12 @@ class AttributeReader {
     if (accessor == nullptr) return {};
     const std::string at = where_ + "COLOR_0";
     const bool rgb = accessors_->type(*accessor, at) == TINYGLTF_TYPE_VEC3;
-    std::vector<double> values = numbers("COLOR_0", rgb ? TINYGLTF_TYPE_VEC3 : TINYGLTF_TYPE_VEC4,
-                                         {float32, unorm8, unorm16});
+    std::vector<double> values =
+        numbers("COLOR_0", rgb ? TINYGLTF_TYPE_VEC3 : TINYGLTF_TYPE_VEC4, {float32, unorm8, unorm16});
     if (!rgb) return values;
     std::vector<double> rgba;
-    for (std::size_t v = 0; v < vertices_; ++v) rgba.insert(rgba.end(), {values[3 * v], values[3 * v + 1], values[3 * v + 2], 1.0});
+    for (std::size_t v = 0; v < vertices_; ++v)
+      rgba.insert(rgba.end(), {values[3 * v], values[3 * v + 1], values[3 * v + 2], 1.0});
     return rgba;
   }
 
@@ -161,7 +165,8 @@ PrimitiveData read_primitive(const tinygltf::Primitive& primitive, const std::st
 }
 
 glm::vec3 vec3_at(const std::vector<double>& values, std::size_t v) {
-  return {static_cast<float>(values[3 * v]), static_cast<float>(values[3 * v + 1]), static_cast<float>(values[3 * v + 2])};
+  return {static_cast<float>(values[3 * v]), static_cast<float>(values[3 * v + 1]),
+          static_cast<float>(values[3 * v + 2])};
 }
 
 // Normals are stored unit length; a zero one stays zero (the renderer then uses the geometric normal).
@@ -251,9 +256,8 @@ std::shared_ptr<const Mesh> build_mesh(const Document& document, std::size_t ind
       for (std::size_t t = 0; t < target_count; ++t) {
         mesh->targets[t].positions.push_back(vec3_at(primitive.target_positions[t], v));
         if (normals) {
-          mesh->targets[t].normals.push_back(primitive.target_normals[t].empty()
-                                                 ? glm::vec3(0.0f)
-                                                 : vec3_at(primitive.target_normals[t], v));
+          mesh->targets[t].normals.push_back(
+              primitive.target_normals[t].empty() ? glm::vec3(0.0f) : vec3_at(primitive.target_normals[t], v));
         }
       }
       // Joint slots, padded with zero weights to the mesh's widest set count; weights rescaled to
@@ -269,12 +273,14 @@ std::shared_ptr<const Mesh> build_mesh(const Document& document, std::size_t ind
     }
     for (const std::uint32_t corner : primitive.corners) geometry.indices.push_back(base + corner);
     const std::string used_at = fmt::format("{}/primitives/{}/material", where, p);
-    auto [slot, is_new] = local_material.try_emplace(primitive.material, static_cast<std::uint32_t>(rest.materials.size()));
+    auto [slot, is_new] =
+        local_material.try_emplace(primitive.material, static_cast<std::uint32_t>(rest.materials.size()));
     if (is_new) rest.materials.push_back(materials.material(primitive.material, used_at));
     geometry.triangle_materials.insert(geometry.triangle_materials.end(), primitive.corners.size() / 3, slot->second);
   }
   if (!source.weights.empty() && source.weights.size() != target_count) {
-    context.fail(where + "/weights", fmt::format("{} weights for {} morph targets", source.weights.size(), target_count));
+    context.fail(where + "/weights",
+                 fmt::format("{} weights for {} morph targets", source.weights.size(), target_count));
   }
   mesh->default_weights = source.weights.empty() ? std::vector<double>(target_count, 0.0) : source.weights;
   for (const double w : mesh->default_weights) {

@@ -14,8 +14,8 @@ namespace {
 constexpr double max_transform_magnitude = 1e9;
 
 // An optional vector of `count` finite numbers within ±`limit`.
-std::vector<double> numbers(const std::vector<double>& given, std::size_t count, double limit,
-                            const std::string& where, const LoadContext& context) {
+std::vector<double> numbers(const std::vector<double>& given, std::size_t count, double limit, const std::string& where,
+                            const LoadContext& context) {
   if (given.empty()) return given;
   if (given.size() != count) context.fail(where, fmt::format("expected {} numbers, got {}", count, given.size()));
   for (const double x : given) {
@@ -50,7 +50,8 @@ Node read_node(const tinygltf::Model& model, std::size_t i, const Asset& asset, 
   const std::string where = pointer("nodes", i);
   Node node;
   node.name = source.name;
-  const std::vector<double> t = numbers(source.translation, 3, max_transform_magnitude, where + "/translation", context);
+  const std::vector<double> t =
+      numbers(source.translation, 3, max_transform_magnitude, where + "/translation", context);
   if (!t.empty()) node.translation = {t[0], t[1], t[2]};
   const std::vector<double> r = numbers(source.rotation, 4, 2, where + "/rotation", context);
   if (!r.empty()) {
@@ -76,13 +77,13 @@ Node read_node(const tinygltf::Model& model, std::size_t i, const Asset& asset, 
     const Mesh* mesh = node.mesh ? asset.meshes[*node.mesh].get() : nullptr;
     const std::size_t targets = mesh != nullptr ? mesh->targets.size() : node.weights.size();
     if (node.weights.size() != targets) {
-      context.fail(where + "/weights", fmt::format("{} weights for the {} morph targets of mesh {}", node.weights.size(),
-                                                   targets, *node.mesh));
+      context.fail(where + "/weights", fmt::format("{} weights for the {} morph targets of mesh {}",
+                                                   node.weights.size(), targets, *node.mesh));
     }
   }
   for (std::size_t k = 0; k < source.children.size(); ++k) {
-    node.children.push_back(*optional_index(source.children[k] < 0 ? -2 : source.children[k], model.nodes.size(), "node",
-                                            fmt::format("{}/children/{}", where, k), context));
+    node.children.push_back(*optional_index(source.children[k] < 0 ? -2 : source.children[k], model.nodes.size(),
+                                            "node", fmt::format("{}/children/{}", where, k), context));
   }
   return node;
 }
@@ -94,7 +95,8 @@ void link_parents(Asset& asset, const LoadContext& context) {
       const std::string where = fmt::format("/nodes/{}/children/{}", i, k);
       if (child == i) context.fail(where, "a node cannot be its own child");
       if (const auto parent = asset.nodes[child].parent) {
-        context.fail(where, fmt::format("node {} is already a child of node {} (a node has one parent)", child, *parent));
+        context.fail(where,
+                     fmt::format("node {} is already a child of node {} (a node has one parent)", child, *parent));
       }
       asset.nodes[child].parent = i;
     }
@@ -116,8 +118,8 @@ void choose_scene(const tinygltf::Model& model, Asset& asset, const LoadContext&
       if (!asset.nodes[i].parent) asset.scene_nodes.push_back(i);
     return;
   }
-  const std::size_t scene = *optional_index(model.defaultScene < 0 ? 0 : model.defaultScene, model.scenes.size(),
-                                            "scene", "/scene", context);
+  const std::size_t scene =
+      *optional_index(model.defaultScene < 0 ? 0 : model.defaultScene, model.scenes.size(), "scene", "/scene", context);
   std::set<std::size_t> seen;
   const std::vector<int>& roots = model.scenes[scene].nodes;
   for (std::size_t k = 0; k < roots.size(); ++k) {
@@ -131,7 +133,8 @@ void choose_scene(const tinygltf::Model& model, Asset& asset, const LoadContext&
   }
 }
 
-Skin read_skin(const tinygltf::Model& model, std::size_t i, const AccessorReader& accessors, const LoadContext& context) {
+Skin read_skin(const tinygltf::Model& model, std::size_t i, const AccessorReader& accessors,
+               const LoadContext& context) {
   const tinygltf::Skin& source = model.skins[i];
   const std::string where = pointer("skins", i);
   Skin skin;
@@ -151,7 +154,8 @@ Skin read_skin(const tinygltf::Model& model, std::size_t i, const AccessorReader
     }
     for (std::size_t j = 0; j < skin.joints.size(); ++j)
       for (int c = 0; c < 4; ++c)
-        for (int row = 0; row < 4; ++row) skin.inverse_bind_matrices[j][c][row] = m[16 * j + static_cast<std::size_t>(4 * c + row)];
+        for (int row = 0; row < 4; ++row)
+          skin.inverse_bind_matrices[j][c][row] = m[16 * j + static_cast<std::size_t>(4 * c + row)];
   } else if (source.inverseBindMatrices != -1) {
     context.fail(where + "/inverseBindMatrices", "expected an accessor index");
   }
@@ -206,8 +210,8 @@ Camera read_camera(const tinygltf::Camera& source, const std::string& where, con
     camera.ymag = positive(std::abs(source.orthographic.ymag), where + "/orthographic/ymag");
     camera.znear = non_negative(source.orthographic.znear, where + "/orthographic/znear");
   } else {
-    context.fail(where + "/type", fmt::format("unknown camera type \"{}\" (expected perspective or orthographic)",
-                                              source.type));
+    context.fail(where + "/type",
+                 fmt::format("unknown camera type \"{}\" (expected perspective or orthographic)", source.type));
   }
   return camera;
 }
@@ -224,14 +228,14 @@ Light read_light(const tinygltf::Light& source, const std::string& where, const 
     light.type = render::Light::Type::spot;
     const double inner = source.spot.innerConeAngle, outer = source.spot.outerConeAngle;
     if (!(inner >= 0 && inner < outer && outer <= std::numbers::pi / 2)) {
-      context.fail(where + "/spot", fmt::format("expected 0 ≤ innerConeAngle < outerConeAngle ≤ π/2, got {} and {}",
-                                                inner, outer));
+      context.fail(where + "/spot",
+                   fmt::format("expected 0 ≤ innerConeAngle < outerConeAngle ≤ π/2, got {} and {}", inner, outer));
     }
     light.inner_cone_degrees = inner * 180 / std::numbers::pi;
     light.outer_cone_degrees = outer * 180 / std::numbers::pi;
   } else {
-    context.fail(where + "/type", fmt::format("unknown light type \"{}\" (expected directional, point or spot)",
-                                              source.type));
+    context.fail(where + "/type",
+                 fmt::format("unknown light type \"{}\" (expected directional, point or spot)", source.type));
   }
   const std::vector<double> color = numbers(source.color, 3, 1e9, where + "/color", context);
   if (!color.empty()) light.color = {color[0], color[1], color[2]};
@@ -285,8 +289,8 @@ void build_scene_graph(const Document& document, const AccessorReader& accessors
   for (std::size_t i = 0; i < model.cameras.size(); ++i)
     asset.cameras.push_back(read_camera(model.cameras[i], pointer("cameras", i), context));
   for (std::size_t i = 0; i < model.lights.size(); ++i) {
-    asset.lights.push_back(read_light(model.lights[i], "/extensions/KHR_lights_punctual/lights/" + std::to_string(i),
-                                      context));
+    asset.lights.push_back(
+        read_light(model.lights[i], "/extensions/KHR_lights_punctual/lights/" + std::to_string(i), context));
   }
 }
 

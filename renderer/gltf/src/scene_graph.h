@@ -19,7 +19,4 @@ namespace pace::gltf {
 void build_scene_graph(const Document& document, const AccessorReader& accessors, Asset& asset,
                        const LoadContext& context);
 
-// The names objects get: `name` when it is not empty and no other node has it, else `name#index`.
-std::vector<std::string> object_names(const std::vector<std::string>& node_names);
-
 }  // namespace pace::gltf

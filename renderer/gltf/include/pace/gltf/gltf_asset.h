@@ -36,9 +36,9 @@ struct SkinWeights {
 
 // A glTF mesh, all its triangle primitives in one prototype (one material per primitive).
 struct Mesh {
-  render::Prototype rest;                // the rest pose; its mesh has normals, flat where the file had none
+  render::Prototype rest;  // the rest pose; its mesh has normals, flat where the file had none
   std::vector<MorphTarget> targets;
-  std::vector<double> default_weights;   // one per target (the mesh's `weights`, else 0)
+  std::vector<double> default_weights;  // one per target (the mesh's `weights`, else 0)
   SkinWeights skin;
   std::string name;
 };
@@ -83,11 +83,11 @@ enum class TargetPath { translation, rotation, scale, weights };
 struct Channel {
   std::size_t node = 0;
   TargetPath path = TargetPath::translation;
-  std::optional<anim::Vec3Channel> vector;     // translation, scale
+  std::optional<anim::Vec3Channel> vector;  // translation, scale
   std::optional<anim::QuaternionCurve> rotation;
-  std::vector<anim::ScalarChannel> weights;    // weights: one per morph target
-  double start_frame = 0, end_frame = 0;       // first and last key
-  std::string pointer;                         // "/animations/a/channels/c", for messages
+  std::vector<anim::ScalarChannel> weights;  // weights: one per morph target
+  double start_frame = 0, end_frame = 0;     // first and last key
+  std::string pointer;                       // "/animations/a/channels/c", for messages
 };
 
 struct Animation {
@@ -98,15 +98,15 @@ struct Animation {
 
 struct Asset {
   std::string file;
-  double fps = 24;                                   // key times were converted with it
-  std::vector<Node> nodes;                           // every node of the file
-  std::vector<std::size_t> scene_nodes;              // the scene shown: its root nodes, in order
-  std::vector<std::shared_ptr<const Mesh>> meshes;   // by mesh index; null for a mesh with no triangles
+  double fps = 24;                                  // key times were converted with it
+  std::vector<Node> nodes;                          // every node of the file
+  std::vector<std::size_t> scene_nodes;             // the scene shown: its root nodes, in order
+  std::vector<std::shared_ptr<const Mesh>> meshes;  // by mesh index; null for a mesh with no triangles
   std::vector<Skin> skins;
   std::vector<Camera> cameras;
-  std::vector<Light> lights;                         // KHR_lights_punctual, by index
+  std::vector<Light> lights;  // KHR_lights_punctual, by index
   std::vector<Animation> animations;
-  std::vector<std::string> warnings;                 // each once, one line, for the command to print
+  std::vector<std::string> warnings;  // each once, one line, for the command to print
 };
 
 }  // namespace pace::gltf

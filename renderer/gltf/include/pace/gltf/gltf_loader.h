@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <span>
 #include <string>
+#include <vector>
 
 #include "pace/gltf/asset_error.h"
 #include "pace/gltf/gltf_asset.h"
@@ -30,6 +31,11 @@ Asset load_gltf(const std::string& path, const LoadOptions& options = {});
 // The same from bytes in memory (a .glb when they start with "glTF", else JSON); `file` names them in
 // messages, and external files are looked for in its directory.
 Asset parse_gltf(std::span<const std::uint8_t> bytes, const std::string& file, const LoadOptions& options = {});
+
+// The object names of nodes (docs/gltf.md, "Names"): a node's `name` when it is not empty and no
+// other node has it, else `name#index` (index into `node_names`); should such a name be another
+// node's own name, that node gets `#index` too.
+std::vector<std::string> object_names(const std::vector<std::string>& node_names);
 
 // Whether `path` names a glTF asset by its extension (.gltf or .glb, any case).
 bool is_gltf_path(const std::string& path);
