@@ -1,9 +1,12 @@
-# pace_scene: scene files (JSON, docs/scene-format.md) and OBJ meshes read into anim motions and
-# trace prototypes; a scene evaluated at a frame into a trace::FrameDescription.
+# pace_scene: scene files (JSON, docs/scene-format.md), glTF assets (pace_gltf) and OBJ meshes read
+# into anim motions and trace prototypes; a scene evaluated at a frame into a trace::FrameDescription.
 add_library(pace_scene STATIC
+  src/asset_framing.cpp
+  src/asset_scene.cpp
   src/channel_reader.cpp
   src/json_locations.cpp
   src/json_reader.cpp
+  src/mesh_deformation.cpp
   src/mesh_loader.cpp
   src/motion_reader.cpp
   src/scene_error.cpp
@@ -12,5 +15,5 @@ add_library(pace_scene STATIC
 )
 target_include_directories(pace_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(pace_scene
-  PUBLIC pace_anim pace_trace glm::glm
+  PUBLIC pace_anim pace_trace pace_gltf glm::glm
   PRIVATE nlohmann_json::nlohmann_json fmt::fmt tinyobjloader::tinyobjloader pace_warnings)

@@ -59,7 +59,9 @@ TEST_CASE("node transforms: TRS as given, a matrix column by column", "[gltf][no
 TEST_CASE("cameras: radians to degrees, aspect ratio, near plane, orthographic half sizes", "[gltf][camera]") {
   GltfBuilder b;
   b.document["cameras"] = {
-      {{"type", "perspective"}, {"name", "lens"}, {"perspective", {{"yfov", 0.5}, {"aspectRatio", 1.5}, {"znear", 0.1}}}},
+      {{"type", "perspective"},
+       {"name", "lens"},
+       {"perspective", {{"yfov", 0.5}, {"aspectRatio", 1.5}, {"znear", 0.1}}}},
       {{"type", "orthographic"}, {"orthographic", {{"xmag", 2}, {"ymag", 1.5}, {"znear", 0}, {"zfar", 10}}}}};
   const Asset asset = load(b);
   CHECK(asset.cameras[0].yfov_degrees == Approx(0.5 * 180 / pi));
@@ -138,8 +140,9 @@ TEST_CASE("two primitives of one mesh: one prototype, a material each", "[gltf][
   GltfBuilder b;
   const int positions = b.floats({0, 0, 0, 1, 0, 0, 0, 1, 0}, "VEC3");
   const int more = b.floats({5, 0, 0, 6, 0, 0, 5, 1, 0}, "VEC3");
-  b.add("meshes", {{"primitives", {{{"attributes", {{"POSITION", positions}}}, {"material", 1}},
-                                   {{"attributes", {{"POSITION", more}}}, {"material", 0}}}}});
+  b.add("meshes", {{"primitives",
+                    {{{"attributes", {{"POSITION", positions}}}, {"material", 1}},
+                     {{"attributes", {{"POSITION", more}}}, {"material", 0}}}}});
   b.document["materials"] = {{{"name", "zero"}}, {{"name", "one"}}};
   const Asset asset = load(b);
   const Mesh& mesh = *asset.meshes.at(0);
@@ -150,25 +153,26 @@ TEST_CASE("two primitives of one mesh: one prototype, a material each", "[gltf][
   CHECK(mesh.rest.materials.at(1).name == "zero");
 }
 
-TEST_CASE("skins: joints, inverse bind matrices, every JOINTS_n/WEIGHTS_n set, weights summing to 1",
-          "[gltf][skin]") {
+TEST_CASE("skins: joints, inverse bind matrices, every JOINTS_n/WEIGHTS_n set, weights summing to 1", "[gltf][skin]") {
   GltfBuilder b;
   const int positions = b.floats({0, 0, 0, 1, 0, 0, 0, 1, 0}, "VEC3");
   const int joints0 = b.accessor(b.view(std::vector<std::uint8_t>{0, 1, 0, 0, 1, 0, 0, 0, 0, 0, 0, 0}), u8, 3, "VEC4");
   const int weights0 = b.floats({0.3f, 0.3f, 0, 0, 1, 0, 0, 0, 0.5f, 0, 0, 0}, "VEC4");
-  const int joints1 = b.accessor(b.view(std::vector<std::uint16_t>{0, 0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0}), u16, 3, "VEC4");
+  const int joints1 =
+      b.accessor(b.view(std::vector<std::uint16_t>{0, 0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0}), u16, 3, "VEC4");
   const int weights1 = b.accessor(b.view(std::vector<std::uint8_t>{0, 0, 0, 0, 0, 0, 0, 0, 255, 0, 0, 0}), u8, 3,
                                   "VEC4", {{"normalized", true}});
-  const int node = add_mesh_node(b, {{"attributes", {{"POSITION", positions},
-                                                     {"JOINTS_0", joints0},
-                                                     {"WEIGHTS_0", weights0},
-                                                     {"JOINTS_1", joints1},
-                                                     {"WEIGHTS_1", weights1}}}});
+  const int node = add_mesh_node(b, {{"attributes",
+                                      {{"POSITION", positions},
+                                       {"JOINTS_0", joints0},
+                                       {"WEIGHTS_0", weights0},
+                                       {"JOINTS_1", joints1},
+                                       {"WEIGHTS_1", weights1}}}});
   b.add("nodes", {{"name", "root"}});
   b.add("nodes", {{"name", "tip"}, {"translation", {0, 1, 0}}});
   b.document["nodes"][1]["children"] = {2};
   b.document["scenes"][0]["nodes"].push_back(1);
-  const int ibm = b.floats({1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1,  //
+  const int ibm = b.floats({1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0,  0, 1,  //
                             1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, -1, 0, 1},
                            "MAT4");
   b.add("skins", {{"joints", {1, 2}}, {"inverseBindMatrices", ibm}});
@@ -177,7 +181,8 @@ TEST_CASE("skins: joints, inverse bind matrices, every JOINTS_n/WEIGHTS_n set, w
   const SkinWeights& skin = asset.meshes[0]->skin;
   CHECK(skin.influences == 8);
   // Vertex 0: 0.3 and 0.3 rescaled to 0.5 each; vertex 2: 0.5 (set 0) and 1.0 (set 1) to 1/3, 2/3.
-  CHECK(skin.joints == std::vector<std::uint32_t>{0, 1, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0});
+  CHECK(skin.joints ==
+        std::vector<std::uint32_t>{0, 1, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0});
   CHECK(skin.weights[0] == 0.5f);
   CHECK(skin.weights[1] == 0.5f);
   CHECK(skin.weights[8] == 1.0f);
@@ -203,14 +208,15 @@ TEST_CASE("animation keys become frames; tangents are per second", "[gltf][anima
   const int rotations = b.floats({0, 0, 0, 1, 0, h, 0, h}, "VEC4");
   // Scale: STEP.
   const int steps = b.floats({1, 1, 1, 3, 3, 3}, "VEC3");
-  b.add("animations",
-        {{"name", "Walk"},
-         {"channels", {{{"sampler", 0}, {"target", {{"node", 0}, {"path", "translation"}}}},
-                       {{"sampler", 1}, {"target", {{"node", 0}, {"path", "rotation"}}}},
-                       {{"sampler", 2}, {"target", {{"node", 0}, {"path", "scale"}}}}}},
-         {"samplers", {{{"input", times}, {"output", cubic}, {"interpolation", "CUBICSPLINE"}},
-                       {{"input", later}, {"output", rotations}},
-                       {{"input", times}, {"output", steps}, {"interpolation", "STEP"}}}}});
+  b.add("animations", {{"name", "Walk"},
+                       {"channels",
+                        {{{"sampler", 0}, {"target", {{"node", 0}, {"path", "translation"}}}},
+                         {{"sampler", 1}, {"target", {{"node", 0}, {"path", "rotation"}}}},
+                         {{"sampler", 2}, {"target", {{"node", 0}, {"path", "scale"}}}}}},
+                       {"samplers",
+                        {{{"input", times}, {"output", cubic}, {"interpolation", "CUBICSPLINE"}},
+                         {{"input", later}, {"output", rotations}},
+                         {{"input", times}, {"output", steps}, {"interpolation", "STEP"}}}}});
   const Asset asset = load(b, 24);
   REQUIRE(asset.animations.size() == 1);
   const Animation& walk = asset.animations[0];

@@ -36,8 +36,7 @@ TEST_CASE("broken JSON names line and column", "[gltf][bad]") {
              StartsWith("broken.gltf: 2:13: invalid JSON: syntax error"));
   CHECK_THAT(error_of([] { load_text("", "empty.gltf"); }), StartsWith("empty.gltf: 1:1: invalid JSON"));
   CHECK(error_of([] { load_text("[1, 2]"); }) == "memory.gltf: /: expected an object, got an array of 2");
-  CHECK(error_of([] { load_text("{}"); }) ==
-        "memory.gltf: /: missing required key \"asset\" (not a glTF 2.0 file?)");
+  CHECK(error_of([] { load_text("{}"); }) == "memory.gltf: /: missing required key \"asset\" (not a glTF 2.0 file?)");
   CHECK(error_of([] { load_text(R"({"asset": {"version": "1.0"}})"); }) ==
         "memory.gltf: /asset/version: glTF version \"1.0\"; pace reads glTF 2.x");
 }
@@ -68,10 +67,12 @@ TEST_CASE("accessors and buffer views out of range are refused before any read",
   nlohmann::json bad = d;
   bad["accessors"][0]["count"] = 4;
   CHECK(error_of_document(bad) ==
-        "memory.gltf: /accessors/0: 4 elements of 12 bytes, 12 apart from byte 0, do not fit in buffer view 0 (36 bytes)");
+        "memory.gltf: /accessors/0: 4 elements of 12 bytes, 12 apart from byte 0, do not fit in buffer view 0 (36 "
+        "bytes)");
   bad = d;
   bad["accessors"][0]["byteOffset"] = 4;
-  CHECK_THAT(error_of_document(bad), Contains("/accessors/0: 3 elements of 12 bytes, 12 apart from byte 4, do not fit"));
+  CHECK_THAT(error_of_document(bad),
+             Contains("/accessors/0: 3 elements of 12 bytes, 12 apart from byte 4, do not fit"));
   bad = d;
   bad["bufferViews"][0]["byteLength"] = 40;
   CHECK(error_of_document(bad) == "memory.gltf: /bufferViews/0: bytes 0 to 40 are past the end of buffer 0 (36 bytes)");
@@ -113,12 +114,14 @@ TEST_CASE("sparse accessors out of order or out of range are refused", "[gltf][b
   const int base = b.view(std::vector<float>{0, 0, 0, 1, 0, 0, 0, 1, 0});
   const int sparse_indices = b.view(std::vector<std::uint16_t>{2, 1});
   const int sparse_values = b.view(std::vector<float>{5, 0, 0, 7, 7, 0});
-  const int positions =
-      b.accessor(base, f32, 3, "VEC3",
-                 {{"sparse", {{"count", 2}, {"indices", {{"bufferView", sparse_indices}, {"componentType", u16}}},
-                              {"values", {{"bufferView", sparse_values}}}}}});
+  const int positions = b.accessor(base, f32, 3, "VEC3",
+                                   {{"sparse",
+                                     {{"count", 2},
+                                      {"indices", {{"bufferView", sparse_indices}, {"componentType", u16}}},
+                                      {"values", {{"bufferView", sparse_values}}}}}});
   add_mesh_node(b, {{"attributes", {{"POSITION", positions}}}});
-  CHECK_THAT(error_of([&] { load(b); }), Contains("/accessors/0/sparse/indices: index 1 is 1: sparse indices must increase"));
+  CHECK_THAT(error_of([&] { load(b); }),
+             Contains("/accessors/0/sparse/indices: index 1 is 1: sparse indices must increase"));
   b.document["accessors"][0]["sparse"]["count"] = 3;
   CHECK_THAT(error_of([&] { load(b); }), Contains("/accessors/0/sparse/indices: 3 indices from byte 0 do not fit"));
 }
@@ -138,22 +141,24 @@ TEST_CASE("a missing .bin or image names the buffer or image and the file looked
   // A .bin shorter than its byteLength.
   GltfBuilder::write_bytes(scratch.file("a.bin"), {1, 2, 3});
   pace::test::write_text(scratch.file("a.gltf"), b.finished("a.bin").dump());
-  CHECK_THAT(error_of([&] { load_gltf(scratch.file("a.gltf")); }), Contains("/buffers/0: \"" + scratch.file("a.bin") +
-                                                                              "\" has 3 bytes, fewer than its byteLength 36"));
+  CHECK_THAT(error_of([&] { load_gltf(scratch.file("a.gltf")); }),
+             Contains("/buffers/0: \"" + scratch.file("a.bin") + "\" has 3 bytes, fewer than its byteLength 36"));
   CHECK_THAT(error_of([&] { load_gltf(scratch.file("none.glb")); }), Contains("none.glb: no such file"));
   // URLs are not fetched; in memory (the fuzzer) no file is read at all.
   d = b.finished("https://example.com/a.bin");
-  CHECK_THAT(error_of_document(d), Contains("/buffers/0/uri: \"https://example.com/a.bin\": pace reads files beside the "
-                                            "asset, not URLs"));
-  CHECK_THAT(error_of_document(b.finished("a.bin")), Contains("/buffers/0/uri: \"a.bin\": external files are not read"));
+  CHECK_THAT(error_of_document(d),
+             Contains("/buffers/0/uri: \"https://example.com/a.bin\": pace reads files beside the "
+                      "asset, not URLs"));
+  CHECK_THAT(error_of_document(b.finished("a.bin")),
+             Contains("/buffers/0/uri: \"a.bin\": external files are not read"));
 }
 
 TEST_CASE("a required extension pace lacks is refused by name", "[gltf][bad]") {
   nlohmann::json d = nlohmann::json::parse(triangle().gltf_with_data_uri());
   for (const std::string name : {"KHR_draco_mesh_compression", "EXT_meshopt_compression", "KHR_texture_basisu"}) {
     d["extensionsRequired"] = {"KHR_lights_punctual", name};
-    CHECK_THAT(error_of_document(d), StartsWith("memory.gltf: /extensionsRequired/1: the file requires extension \"" +
-                                                name + "\""));
+    CHECK_THAT(error_of_document(d),
+               StartsWith("memory.gltf: /extensionsRequired/1: the file requires extension \"" + name + "\""));
   }
   d["extensionsRequired"] = {"KHR_mesh_quantization", "KHR_materials_emissive_strength"};
   CHECK(error_of_document(d).empty());
@@ -170,12 +175,14 @@ TEST_CASE("broken hierarchies are refused at the node", "[gltf][bad]") {
         "memory.gltf: /nodes/2/children/0: node 0 is already a child of node 1 (a node has one parent)");
   b.document["nodes"][2]["children"] = nlohmann::json::array();
   b.document["scenes"][0]["nodes"] = {0};
-  CHECK(error_of([&] { load(b); }) == "memory.gltf: /scenes/0/nodes/0: node 0 is not a root node: it is a child of node 1");
+  CHECK(error_of([&] { load(b); }) ==
+        "memory.gltf: /scenes/0/nodes/0: node 0 is not a root node: it is a child of node 1");
   b.document["nodes"][1]["children"] = {7};
   CHECK(error_of([&] { load(b); }) == "memory.gltf: /nodes/1/children/0: node 7 does not exist (there are 3)");
   b.document["nodes"][1]["children"] = nlohmann::json::array();
   b.document["nodes"][0]["rotation"] = {0, 0, 0, 0};
-  CHECK(error_of([&] { load(b); }) == "memory.gltf: /nodes/0/rotation: expected a unit quaternion, got one of length 0");
+  CHECK(error_of([&] { load(b); }) ==
+        "memory.gltf: /nodes/0/rotation: expected a unit quaternion, got one of length 0");
 }
 
 TEST_CASE("bad animation samplers are refused at the sampler or its accessor", "[gltf][bad]") {
@@ -184,17 +191,20 @@ TEST_CASE("bad animation samplers are refused at the sampler or its accessor", "
   const int values = b.floats({0, 0, 0, 1, 0, 0, 2, 0, 0}, "VEC3");
   b.add("animations", {{"channels", {{{"sampler", 0}, {"target", {{"node", 0}, {"path", "translation"}}}}}},
                        {"samplers", {{{"input", times}, {"output", values}}}}});
-  CHECK_THAT(error_of([&] { load(b); }), StartsWith("memory.gltf: /accessors/1: key 2 at 1 s is not after key 1 at 1 s"));
+  CHECK_THAT(error_of([&] { load(b); }),
+             StartsWith("memory.gltf: /accessors/1: key 2 at 1 s is not after key 1 at 1 s"));
   b.document["accessors"][1]["count"] = 2;
   CHECK(error_of([&] { load(b); }) ==
         "memory.gltf: /animations/0/samplers/0/output: accessor 2 holds 9 numbers; 2 keys of VEC3 need 6");
   b.document["animations"][0]["samplers"][0]["interpolation"] = "CUBIC";
-  CHECK(error_of([&] { load(b); }) == "memory.gltf: /animations/0/samplers/0/interpolation: unknown value \"CUBIC\" "
-                                      "(expected LINEAR, STEP or CUBICSPLINE)");
+  CHECK(error_of([&] { load(b); }) ==
+        "memory.gltf: /animations/0/samplers/0/interpolation: unknown value \"CUBIC\" "
+        "(expected LINEAR, STEP or CUBICSPLINE)");
   b.document["animations"][0]["samplers"][0]["interpolation"] = "LINEAR";
   b.document["animations"][0]["channels"][0]["target"]["path"] = "weights";
-  CHECK(error_of([&] { load(b); }) == "memory.gltf: /animations/0/channels/0/target: animates the morph weights of node "
-                                      "0, whose mesh has no morph targets");
+  CHECK(error_of([&] { load(b); }) ==
+        "memory.gltf: /animations/0/channels/0/target: animates the morph weights of node "
+        "0, whose mesh has no morph targets");
   b.document["animations"][0]["channels"][0]["target"]["path"] = "translation";
   b.document["nodes"][0]["matrix"] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
   CHECK_THAT(error_of([&] { load(b); }), Contains("/animations/0/channels/0/target/node: node 0 has a matrix"));
@@ -223,7 +233,8 @@ TEST_CASE("images that do not decode name the image", "[gltf][bad]") {
   b.document["textures"] = {{{"source", 0}}};
   b.document["materials"] = {{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}};
   b.document["meshes"][0]["primitives"][0]["material"] = 0;
-  CHECK(error_of([&] { load(b); }) == "memory.gltf: /images/0: not a PNG or JPEG image (the image formats of glTF 2.0)");
+  CHECK(error_of([&] { load(b); }) ==
+        "memory.gltf: /images/0: not a PNG or JPEG image (the image formats of glTF 2.0)");
   // A 2x2 PNG cut after its header (the first 36 bytes of tiny_png_base64).
   b.document["images"][0]["uri"] = "data:image/png;base64,iVBORw0KGgoAAAANSUhEUgAAAAIAAAACCAYAAABytg0kAAAAGEl=";
   CHECK(error_of([&] { load(b); }) == "memory.gltf: /images/0: cannot decode the image (broken or truncated)");

@@ -1,11 +1,14 @@
 # scene_tests: pace_scene — scene files read, OBJ meshes, scenes evaluated at frames and rendered
 # end to end.
 add_executable(scene_tests
+  test_asset_cameras_lights.cpp
+  test_asset_deformation.cpp
+  test_asset_evaluation.cpp
   test_mesh_loader.cpp
   test_scene_evaluation.cpp
   test_scene_loader.cpp
   test_scene_render.cpp
 )
 target_compile_definitions(scene_tests PRIVATE PACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(scene_tests PRIVATE pace_scene pace_test_support)
+target_link_libraries(scene_tests PRIVATE pace_scene pace_test_support nlohmann_json::nlohmann_json)
 catch_discover_tests(scene_tests TEST_PREFIX "scene: ")

@@ -1,10 +1,11 @@
 #include "pace/scene/scene_evaluator.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <string>
 
-#include <fmt/core.h>
+#include <fmt/format.h>
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "pace/scene/mesh_loader.h"
@@ -14,16 +15,51 @@
 namespace pace::render {
 namespace {
 
-// Objects with equal keys share one prototype (one BVH).
-std::string prototype_key(const ShapeSpec& shape) {
+// Fixed morph weights (no skin, nothing keyed) are baked into the object's prototype.
+std::vector<double> fixed_weights(const SceneObject& object) {
+  std::vector<double> weights;
+  if (!object.deformer) return weights;
+  for (const anim::ScalarChannel& w : object.deformer->weights) weights.push_back(w.evaluate(0));
+  return weights;
+}
+
+bool all_zero(const std::vector<double>& values) noexcept {
+  return std::all_of(values.begin(), values.end(), [](double x) { return x == 0.0; });
+}
+
+// Objects with equal keys share one prototype (one BVH); a deforming object has its own.
+std::string prototype_key(const Scene& scene, std::size_t object_index) {
+  const SceneObject& object = scene.objects[object_index];
+  const ShapeSpec& shape = object.shape;
   switch (shape.kind) {
     case ShapeSpec::Kind::sphere: return fmt::format("sphere {}", shape.radius);
     case ShapeSpec::Kind::box: return fmt::format("box {} {} {}", shape.box_size.x, shape.box_size.y, shape.box_size.z);
     case ShapeSpec::Kind::plane: return fmt::format("plane {} {}", shape.plane_size.x, shape.plane_size.y);
     case ShapeSpec::Kind::cylinder: return fmt::format("cylinder {} {}", shape.radius, shape.height);
     case ShapeSpec::Kind::mesh: return "mesh " + shape.mesh_file;
+    case ShapeSpec::Kind::none: return {};
+    case ShapeSpec::Kind::asset_mesh: {
+      const std::string mesh =
+          fmt::format("{} (asset mesh {})", scene.meshes[shape.asset_mesh]->name, shape.asset_mesh);
+      if (deforms(object)) return fmt::format("{} of {}", mesh, object.name);
+      const std::vector<double> weights = fixed_weights(object);
+      return all_zero(weights) ? mesh : fmt::format("{} weights {}", mesh, fmt::join(weights, " "));
+    }
   }
   return {};
+}
+
+Prototype asset_prototype(const Scene& scene, const SceneObject& object) {
+  const gltf::Mesh& mesh = *scene.meshes[object.shape.asset_mesh];
+  Prototype prototype = mesh.rest;
+  prototype.deforming = deforms(object);
+  const std::vector<double> weights = fixed_weights(object);
+  if (!prototype.deforming && !all_zero(weights)) {
+    MeshVertices baked = morphed(mesh, weights);
+    prototype.mesh.positions = std::move(baked.positions);
+    prototype.mesh.normals = std::move(baked.normals);
+  }
+  return prototype;
 }
 
 Prototype make_prototype(const Scene& scene, std::size_t object_index) {
@@ -39,12 +75,15 @@ Prototype make_prototype(const Scene& scene, std::size_t object_index) {
         throw SceneError(scene.file, fmt::format("/objects/{}/file", object_index), {},
                          fmt::format("cannot load mesh: {}", e.what()));
       }
+    case ShapeSpec::Kind::asset_mesh: return asset_prototype(scene, object);
+    case ShapeSpec::Kind::none: break;
   }
   return {};
 }
 
 // The object's own transform at t: its pivot placed at its position, rotated and scaled about it.
 glm::dmat4 local_transform(const Scene& scene, const SceneObject& object, double t) noexcept {
+  if (object.matrix) return *object.matrix;
   const glm::dvec3 position = evaluate_point(scene, object.position, t);
   const glm::dvec3 scale = object.scale.evaluate(timing_parameter(scene, object.scale.timing, t));
   glm::dmat4 m = glm::translate(glm::dmat4(1.0), position);
@@ -54,6 +93,15 @@ glm::dmat4 local_transform(const Scene& scene, const SceneObject& object, double
   }
   m = glm::scale(m, scale);
   return glm::translate(m, -object.pivot);
+}
+
+bool is_finite(const glm::dmat4& m) noexcept {
+  for (int c = 0; c < 4; ++c) {
+    for (int r = 0; r < 4; ++r) {
+      if (!std::isfinite(m[c][r])) return false;
+    }
+  }
+  return true;
 }
 
 // Whether Embree can place an instance with this transform: finite in single precision, and not
@@ -69,13 +117,54 @@ bool is_renderable(const glm::dmat4& m) noexcept {
   return std::isfinite(det) && std::abs(det) > 1e-30;
 }
 
+bool is_finite(const MeshVertices& vertices) noexcept {
+  constexpr float limit = 1e30f;
+  return std::all_of(vertices.positions.begin(), vertices.positions.end(), [&](glm::vec3 p) {
+    return std::abs(p.x) < limit && std::abs(p.y) < limit && std::abs(p.z) < limit;
+  });
+}
+
+// A node light at its object's origin, shining down its −Z; nothing when the transform is degenerate.
+std::optional<Light> placed_light(const NodeLight& node_light, const glm::dmat4& world) noexcept {
+  Light light = node_light.light;
+  light.position = glm::dvec3(world[3]);
+  light.direction = -glm::dvec3(world[2]);
+  const double length = glm::length(light.direction);
+  if (!is_finite(world) || !(length > 1e-12)) return std::nullopt;
+  light.direction /= length;
+  return light;
+}
+
+void add_curve_knots(const anim::Curve* curve, std::vector<double>& times) {
+  if (curve == nullptr) return;
+  for (const anim::Knot& knot : curve->knots()) times.push_back(knot.time);
+}
+
+void add_channel_knots(const anim::Vec3Channel& channel, std::vector<double>& times) {
+  if (!channel.timing.empty()) return;
+  for (int axis = 0; axis < 3; ++axis) {
+    if (channel.component(axis).timing.empty()) add_curve_knots(channel.component(axis).curve(), times);
+  }
+}
+
 }  // namespace
+
+bool deforms(const SceneObject& object) noexcept {
+  if (!object.deformer || object.shape.kind != ShapeSpec::Kind::asset_mesh) return false;
+  if (object.deformer->skin) return true;
+  return std::any_of(object.deformer->weights.begin(), object.deformer->weights.end(),
+                     [](const anim::ScalarChannel& w) { return !w.is_constant(); });
+}
 
 ScenePrototypes build_prototypes(const Scene& scene) {
   ScenePrototypes result;
   std::map<std::string, std::uint32_t> index_by_key;
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
-    const std::string key = prototype_key(scene.objects[i].shape);
+    if (scene.objects[i].shape.kind == ShapeSpec::Kind::none) {
+      result.object_prototype.push_back(ScenePrototypes::no_prototype);
+      continue;
+    }
+    const std::string key = prototype_key(scene, i);
     auto found = index_by_key.find(key);
     if (found == index_by_key.end()) {
       result.prototypes.push_back(make_prototype(scene, i));
@@ -116,14 +205,72 @@ std::vector<glm::dmat4> world_transforms(const Scene& scene, double t) {
   return world;
 }
 
+glm::dmat4 world_transform(const Scene& scene, std::size_t object, double t) noexcept {
+  const SceneObject& o = scene.objects[object];
+  const glm::dmat4 local = local_transform(scene, o, t);
+  return o.parent ? world_transform(scene, *o.parent, t) * local : local;
+}
+
+std::vector<double> motion_breakpoints(const Scene& scene, std::size_t object) {
+  std::vector<double> times;
+  for (std::optional<std::size_t> i = object; i; i = scene.objects[*i].parent) {
+    const SceneObject& o = scene.objects[*i];
+    if (const auto* keyed = std::get_if<anim::Vec3Channel>(&o.position)) add_channel_knots(*keyed, times);
+    add_channel_knots(o.scale, times);
+    if (o.rotation && anim::timing_of(*o.rotation).empty()) {
+      if (const auto* q = std::get_if<anim::QuaternionRotation>(&*o.rotation); q != nullptr && q->curve()) {
+        for (const anim::QuaternionKey& key : q->curve()->keys()) times.push_back(key.time);
+      } else if (const auto* hinge = std::get_if<anim::HingeRotation>(&*o.rotation)) {
+        if (hinge->angle_degrees().timing.empty()) add_curve_knots(hinge->angle_degrees().curve(), times);
+      } else if (const auto* euler = std::get_if<anim::EulerRotation>(&*o.rotation)) {
+        for (const anim::ScalarChannel& angle : euler->angles_degrees())
+          if (angle.timing.empty()) add_curve_knots(angle.curve(), times);
+      }
+    }
+  }
+  std::sort(times.begin(), times.end());
+  times.erase(std::unique(times.begin(), times.end()), times.end());
+  return times;
+}
+
+double seconds_at(const Scene& scene, double frame) noexcept {
+  return (scene.time_from_frame_zero ? frame : frame - scene.frame_start) / scene.fps;
+}
+
+MeshVertices deformed_vertices(const Scene& scene, std::size_t object_index, const std::vector<glm::dmat4>& world,
+                               double t) {
+  const SceneObject& object = scene.objects[object_index];
+  const gltf::Mesh& mesh = *scene.meshes[object.shape.asset_mesh];
+  std::vector<double> weights;
+  for (const anim::ScalarChannel& w : object.deformer->weights)
+    weights.push_back(w.evaluate(timing_parameter(scene, w.timing, t)));
+  MeshVertices vertices = morphed(mesh, weights);
+  if (object.deformer->skin) {
+    const SceneSkin& skin = scene.skins[*object.deformer->skin];
+    std::vector<glm::dmat4> joint_world;
+    for (const std::size_t joint : skin.joints) joint_world.push_back(world[joint]);
+    skin_vertices(mesh.skin, joint_matrices(joint_world, skin.inverse_bind_matrices), vertices);
+  }
+  return vertices;
+}
+
 CameraPose camera_pose(const Scene& scene, double t) noexcept {
   CameraPose pose;
   pose.projection = scene.camera.projection;
-  pose.position = evaluate_point(scene, scene.camera.position, t);
-  pose.look_at = evaluate_point(scene, scene.camera.look_at, t);
-  pose.up = scene.camera.up;
+  if (scene.camera.node) {
+    // glTF cameras look down their node's −Z, +Y up.
+    const glm::dmat4 world = world_transform(scene, *scene.camera.node, t);
+    pose.position = glm::dvec3(world[3]);
+    pose.look_at = pose.position - glm::dvec3(world[2]);
+    pose.up = glm::dvec3(world[1]);
+  } else {
+    pose.position = evaluate_point(scene, scene.camera.position, t);
+    pose.look_at = evaluate_point(scene, scene.camera.look_at, t);
+    pose.up = scene.camera.up;
+  }
   pose.fov_y_degrees = scene.camera.fov_y_degrees;
   pose.view_height = scene.camera.view_height;
+  pose.near_clip = scene.camera.near_clip;
   return pose;
 }
 
@@ -134,14 +281,26 @@ FrameDescription describe_frame(const Scene& scene, const ScenePrototypes& proto
   description.background = scene.background;
   const std::vector<glm::dmat4> open = world_transforms(scene, frame);
   const std::vector<glm::dmat4> close = shutter > 0 ? world_transforms(scene, frame + shutter) : open;
+  for (const NodeLight& node_light : scene.node_lights) {
+    if (const auto light = placed_light(node_light, open[node_light.object])) description.lights.push_back(*light);
+  }
   description.instances.reserve(scene.objects.size());
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     const SceneObject& object = scene.objects[i];
-    if (!is_renderable(open[i]) || !is_renderable(close[i])) continue;
+    const std::uint32_t prototype = prototypes.object_prototype[i];
+    if (prototype == ScenePrototypes::no_prototype) continue;
     Instance instance;
-    instance.prototype = prototypes.object_prototype[i];
+    instance.prototype = prototype;
     instance.transform_open = open[i];
     instance.transform_close = close[i];
+    if (deforms(object)) {
+      MeshVertices vertices = deformed_vertices(scene, i, open, frame);
+      if (!is_finite(vertices)) continue;  // joints gone to infinity: nothing to draw this frame
+      // Deformation is not motion-blurred: the frame's shape, sharp.
+      if (object.deformer->skin) instance.transform_open = instance.transform_close = glm::dmat4(1.0);
+      description.deformed.push_back({prototype, std::move(vertices.positions), std::move(vertices.normals)});
+    }
+    if (!is_renderable(instance.transform_open) || !is_renderable(instance.transform_close)) continue;
     instance.color = object.color.evaluate(timing_parameter(scene, object.color.timing, frame));
     description.instances.push_back(instance);
   }

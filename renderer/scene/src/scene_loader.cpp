@@ -10,6 +10,7 @@
 #include "channel_reader.h"
 #include "json_reader.h"
 #include "motion_reader.h"
+#include "pace/gltf/gltf_loader.h"
 #include "pace/scene/scene_error.h"
 #include "pace/scene/scene_evaluator.h"
 #include "pace/trace/camera.h"
@@ -118,7 +119,7 @@ void read_timings(JsonObject& root, Scene& scene, TimingNames& names) {
 
 ShapeSpec read_shape(JsonObject& object, const fs::path& scene_directory) {
   ShapeSpec shape;
-  const std::string kind = object.required("shape").choice({"sphere", "box", "plane", "cylinder", "mesh"});
+  const std::string kind = object.required("shape").choice({"sphere", "box", "plane", "cylinder", "mesh", "gltf"});
   if (kind == "sphere") {
     shape.kind = ShapeSpec::Kind::sphere;
     if (const auto r = object.optional("radius")) shape.radius = r->positive_number();
@@ -143,13 +144,53 @@ ShapeSpec read_shape(JsonObject& object, const fs::path& scene_directory) {
     if (const auto r = object.optional("radius")) shape.radius = r->positive_number();
     if (const auto h = object.optional("height")) shape.height = h->positive_number();
   } else {
-    shape.kind = ShapeSpec::Kind::mesh;
+    const bool asset = kind == "gltf";
+    shape.kind = asset ? ShapeSpec::Kind::none : ShapeSpec::Kind::mesh;
     const JsonValue file = object.required("file");
     const fs::path path = scene_directory / file.string();
-    if (!fs::is_regular_file(path)) file.fail(fmt::format("mesh file \"{}\" does not exist", path.string()));
-    shape.mesh_file = path.string();
+    if (!fs::is_regular_file(path)) {
+      file.fail(fmt::format("{} file \"{}\" does not exist", asset ? "glTF" : "mesh", path.string()));
+    }
+    if (asset && !gltf::is_gltf_path(path.string())) file.fail("expected a glTF asset: a .gltf or .glb file");
+    (asset ? shape.asset_file : shape.mesh_file) = path.string();
   }
   return shape;
+}
+
+// An object that places a glTF asset: its nodes become children named "<object>/<node>", read
+// once every scene object is known.
+struct AssetPlacement {
+  std::size_t object = 0;
+  std::string animation;  // a name or an index; empty: every animation
+  std::string pointer;    // the object's JSON pointer
+};
+
+void place_assets(const std::vector<AssetPlacement>& placements, Scene& scene) {
+  for (const AssetPlacement& placement : placements) {
+    const std::string file = scene.objects[placement.object].shape.asset_file;
+    const auto fail = [&](const std::string& key, const std::string& what) {
+      throw SceneError(scene.file, placement.pointer + key, {}, what);
+    };
+    gltf::LoadOptions options;
+    options.fps = scene.fps;
+    gltf::Asset asset;
+    try {
+      asset = gltf::load_gltf(file, options);
+    } catch (const InputError& e) {
+      fail("/file", e.what());
+    }
+    std::vector<std::size_t> animations;
+    try {
+      animations = played_animations(asset, placement.animation);
+    } catch (const std::invalid_argument& e) {
+      fail("/animation", e.what());
+    }
+    try {
+      place_asset(scene, asset, animations, scene.objects[placement.object].name + "/", placement.object, false);
+    } catch (const std::invalid_argument& e) {
+      fail("", fmt::format("{}: {}", file, e.what()));
+    }
+  }
 }
 
 // Parents by name, checked once every object is known; rejects unknown names and cycles.
@@ -208,6 +249,7 @@ void link_parents(const std::vector<std::optional<JsonValue>>& parent_values, Sc
 void read_objects(JsonObject& root, Scene& scene, const MotionContext& context, const fs::path& scene_directory) {
   const JsonValue objects = root.required("objects");
   std::vector<std::optional<JsonValue>> parents;
+  std::vector<AssetPlacement> placements;
   std::map<std::string, std::string> pointer_by_name;
   for (const JsonValue& value : objects.elements()) {
     JsonObject object(value);
@@ -220,6 +262,14 @@ void read_objects(JsonObject& root, Scene& scene, const MotionContext& context, 
     }
     pointer_by_name[result.name] = value.pointer();
     result.shape = read_shape(object, scene_directory);
+    if (!result.shape.asset_file.empty()) {
+      AssetPlacement placement{scene.objects.size(), {}, value.pointer()};
+      if (const auto animation = object.optional("animation")) {
+        placement.animation =
+            animation->is_number() ? std::to_string(animation->integer_in(0, 1000000)) : animation->string();
+      }
+      placements.push_back(placement);
+    }
     parents.push_back(object.optional("parent"));
     if (const auto pivot = object.optional("pivot")) result.pivot = pivot->vec3();
     if (const auto position = object.optional("position")) result.position = read_point_motion(*position, context);
@@ -244,6 +294,7 @@ void read_objects(JsonObject& root, Scene& scene, const MotionContext& context, 
     scene.objects.push_back(std::move(result));
   }
   link_parents(parents, scene);
+  place_assets(placements, scene);
 }
 
 // A moving camera must be usable at every frame of the range: never at its own look_at point,
@@ -281,7 +332,21 @@ Scene parse_scene(const std::string& text, const std::string& file) {
   return scene;
 }
 
-Scene load_scene(const std::string& path) {
+Scene load_scene(const std::string& path, const AssetOptions& asset) {
+  if (gltf::is_gltf_path(path)) {
+    gltf::LoadOptions options;
+    options.fps = asset.fps.value_or(default_asset_fps);
+    if (!(options.fps >= 1e-3 && options.fps <= 1e4)) {
+      throw InputError(fmt::format("--fps {}: expected a frame rate from 0.001 to 10000", options.fps));
+    }
+    return scene_from_asset(gltf::load_gltf(path, options), asset);
+  }
+  if (asset.any()) {
+    throw InputError(
+        fmt::format("{}: --camera, --animation and --fps are for glTF assets (.gltf, .glb); a scene "
+                    "file sets its own camera and fps",
+                    path));
+  }
   std::error_code error;
   if (!fs::exists(path, error)) throw SceneError(path, "", {}, "no such file; expected a scene file (JSON)");
   if (fs::is_directory(path, error)) throw SceneError(path, "", {}, "is a directory; expected a scene file (JSON)");

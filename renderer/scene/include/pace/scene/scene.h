@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <variant>
@@ -17,18 +18,35 @@
 #include "pace/anim/position_motion.h"
 #include "pace/anim/rotation.h"
 #include "pace/anim/timing.h"
+#include "pace/gltf/gltf_asset.h"
 #include "pace/trace/frame_description.h"
 
 namespace pace::render {
 
 struct ShapeSpec {
-  enum class Kind { sphere, box, plane, cylinder, mesh };
+  // none: a transform alone (a glTF node without a mesh, the object that places an asset);
+  // asset_mesh: a glTF mesh, Scene::meshes[asset_mesh].
+  enum class Kind { sphere, box, plane, cylinder, mesh, none, asset_mesh };
   Kind kind = Kind::sphere;
   double radius = 0.5;            // sphere, cylinder; world units
   glm::dvec3 box_size{1, 1, 1};   // box: edge lengths along x, y, z
   glm::dvec2 plane_size{10, 10};  // plane: extent along x and z, in y = 0
   double height = 1;              // cylinder, along y
   std::string mesh_file;          // mesh: resolved against the scene file's directory
+  std::size_t asset_mesh = 0;     // asset_mesh: index into Scene::meshes
+  std::string asset_file;         // none: the glTF asset this object places (its nodes become its children)
+};
+
+// How an object's asset mesh changes shape each frame: a glTF skin and morph target weights.
+struct Deformer {
+  std::optional<std::size_t> skin;           // index into Scene::skins
+  std::vector<anim::ScalarChannel> weights;  // one per morph target of the mesh (fixed or keyed)
+};
+
+// A glTF skin: vertices follow joints' world transforms times their inverse bind matrices.
+struct SceneSkin {
+  std::vector<std::size_t> joints;  // object indices
+  std::vector<glm::dmat4> inverse_bind_matrices;
 };
 
 // A point that may move: fixed, keyed per axis and following a timing curve (x(u(t))),
@@ -44,6 +62,18 @@ struct SceneObject {
   std::optional<anim::RotationChannel> rotation;
   anim::Vec3Channel scale{glm::dvec3{1, 1, 1}};
   anim::Vec3Channel color{glm::dvec3{0.8, 0.8, 0.8}};  // linear RGB
+  // A fixed local transform (a glTF node's `matrix`) in place of pivot, position, rotation and scale.
+  std::optional<glm::dmat4> matrix;
+  std::optional<Deformer> deformer;  // asset meshes with a skin or morph targets
+  bool from_asset = false;           // a glTF node (pace speed reports its world rotation too)
+  bool animated = false;             // a glTF node an animation moves, or one below it: pace speed measures it
+};
+
+// A light placed and aimed by an object's world transform each frame: at its origin, shining down
+// its −Z (KHR_lights_punctual).
+struct NodeLight {
+  Light light;
+  std::size_t object = 0;
 };
 
 struct SceneCamera {
@@ -53,6 +83,11 @@ struct SceneCamera {
   glm::dvec3 up{0, 1, 0};
   double fov_y_degrees = 40;
   double view_height = 10;
+  // An object whose world transform places the camera instead of position and look_at: it looks
+  // down the object's −Z with +Y up (a glTF camera node).
+  std::optional<std::size_t> node;
+  double near_clip = 0;                // world units along the view
+  std::optional<double> aspect_ratio;  // width / height the camera was made for (glTF)
 };
 
 struct ImageSettings {
@@ -77,6 +112,12 @@ struct Scene {
   anim::TimingRegistry timings;
   // Object indices, every parent before its children (the loader rejects cycles).
   std::vector<std::size_t> evaluation_order;
+  std::vector<NodeLight> node_lights;                     // besides `lights`
+  std::vector<std::shared_ptr<const gltf::Mesh>> meshes;  // asset meshes (ShapeSpec::asset_mesh)
+  std::vector<SceneSkin> skins;
+  // A glTF asset: frame n shows t = n / fps seconds. A scene file: t = 0 at frame_start.
+  bool time_from_frame_zero = false;
+  std::vector<std::string> warnings;  // each once, for the command to print
 };
 
 }  // namespace pace::render

@@ -6,21 +6,27 @@
 
 #include <glm/glm.hpp>
 
+#include "pace/scene/mesh_deformation.h"
 #include "pace/scene/scene.h"
 #include "pace/trace/frame_description.h"
 
 namespace pace::render {
 
-// The geometry of a scene, built once: one prototype per distinct shape, and for each object
-// the prototype it instances.
+// The geometry of a scene, built once: one prototype per distinct shape (and one of its own for
+// each object whose mesh deforms), and for each object the prototype it instances.
 struct ScenePrototypes {
+  static constexpr std::uint32_t no_prototype = 0xFFFFFFFFu;  // an object with nothing to draw
+
   std::vector<Prototype> prototypes;
-  std::vector<std::uint32_t> object_prototype;  // per Scene::objects entry
+  std::vector<std::uint32_t> object_prototype;  // per Scene::objects entry, or no_prototype
 };
 
 // Loads meshes and tessellates shapes. Throws SceneError naming the object's mesh file when a
 // mesh cannot be loaded.
 ScenePrototypes build_prototypes(const Scene& scene);
+
+// Whether the object's mesh changes shape from frame to frame (a skin, or keyed morph weights).
+bool deforms(const SceneObject& object) noexcept;
 
 // The parameter u that a channel following timing `timing_name` sees at time t (frames).
 double timing_parameter(const Scene& scene, const std::string& timing_name, double t) noexcept;
@@ -30,6 +36,21 @@ glm::dvec3 evaluate_point(const Scene& scene, const PointMotion& motion, double 
 
 // Object-to-world transforms of every object at time t (frames), parents applied.
 std::vector<glm::dmat4> world_transforms(const Scene& scene, double t);
+
+// One object's world transform at t: only its chain of parents is evaluated.
+glm::dmat4 world_transform(const Scene& scene, std::size_t object, double t) noexcept;
+
+// The times (frames) where the object's world motion may kink or jump: the knots of its own and its
+// parents' channels that follow the global timing, sorted, without repeats.
+std::vector<double> motion_breakpoints(const Scene& scene, std::size_t object);
+
+// Seconds at a frame: frame / fps for an asset (Scene::time_from_frame_zero), else
+// (frame − frame_start) / fps.
+double seconds_at(const Scene& scene, double frame) noexcept;
+
+// The vertices of a deforming object's mesh at t, given every object's world transform at t: morph
+// weights applied, then the skin (in world space: a skinned mesh is placed by its joints alone).
+MeshVertices deformed_vertices(const Scene& scene, std::size_t object, const std::vector<glm::dmat4>& world, double t);
 
 // The camera at time t (frames).
 CameraPose camera_pose(const Scene& scene, double t) noexcept;
