@@ -21,7 +21,7 @@ assert d["scene"].endswith("ball_parametric_top.json")
 assert o["name"] == "ball" and o["length"] > 0 and len(o["frames"]) == 25
 assert {"frame", "time", "u", "s", "position", "speed", "screen"} <= f.keys()
 assert f["frame"] == 1 and f["time"] == 0 and abs(f["screen"][0] - 26.667) < 1e-3 and f["screen"][1] == 160
-assert o["frames"][-1]["speed"] == 0
+assert o["frames"][-1]["speed"] == o["frames"][-2]["speed"] > 0 and o["frames"][-1]["step"] == 0  # the step into it
 assert {"mean_step", "cv", "max_deviation"} <= o["summary"].keys()
 PY
 check "--csv has a header and a line per frame" test "$("$pace" speed "$scenes/ball_parametric_top.json" --csv | wc -l)" -eq 26

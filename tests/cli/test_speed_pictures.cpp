@@ -247,6 +247,31 @@ TEST_CASE("pace speed --plot and --strobe write pictures of the expected sizes",
   CHECK(image.colour_count() > 10);
 }
 
+TEST_CASE("pace speed --plot titles the graph with the scene's file name, inside the picture", "[speed][command]") {
+  ScratchDirectory scratch;
+  // A deep directory: its full path would be far wider than the 900-pixel graph.
+  const std::filesystem::path deep = scratch.path() / std::string(120, 'd') / std::string(120, 'e');
+  std::filesystem::create_directories(deep);
+  std::filesystem::copy_file(scenes_dir + "side_by_side.json", deep / "side_by_side.json");
+  const std::string plot = scratch.file("plot.png");
+  REQUIRE(run_pace(add_speed_command, "speed", {(deep / "side_by_side.json").string(), "--csv", "--plot", plot}) ==
+          exit_ok);
+  const Picture graph(plot);
+  REQUIRE(graph.width == 900);
+  // The title's glyphs (16 px, baseline at y = 22) fill rows 8-20 and nothing else does. Its
+  // 39 characters take about 330 px, centred on the plotting area (x = 478): the outer 100 px on
+  // each side stay white, the middle does not.
+  int inked_middle = 0, inked_edges = 0;
+  for (int y = 8; y <= 20; ++y)
+    for (int x = 0; x < graph.width; ++x) {
+      if (close_to(graph.at(x, y), {1, 1, 1}, 0.02f)) continue;
+      if (x < 100 || x >= graph.width - 100) ++inked_edges;
+      if (x >= 400 && x < 560) ++inked_middle;
+    }
+  CHECK(inked_edges == 0);
+  CHECK(inked_middle > 50);
+}
+
 namespace {
 
 // Frames 1..count of a w x h sequence, frame f a flat grey-ish colour of its own (linear).

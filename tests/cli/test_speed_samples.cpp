@@ -109,7 +109,8 @@ TEST_CASE("parametric timing on a straight Hermite cubic: per-frame steps are th
     CHECK(sample.s == Approx(x(u)).margin(1e-7));
     CHECK(sample.position.x == Approx(x(u)).margin(1e-12));
     CHECK(sample.time == Approx((sample.frame - 1) / 24.0).margin(1e-15));
-    const double expected = sample.frame < 25 ? x(sample.frame / 24.0) - x(u) : 0.0;
+    // The last frame has no step of its own: it reports the step into it.
+    const double expected = sample.frame < 25 ? x(sample.frame / 24.0) - x(u) : x(1.0) - x(23.0 / 24.0);
     CHECK(sample.speed == Approx(expected).margin(1e-7));
   }
   CHECK(speed.summary.cv > 0.2);
@@ -160,7 +161,9 @@ TEST_CASE("steps over a frame list with gaps are per frame, and the summary is o
   CHECK(speed.samples[0].step == Approx(1.0).epsilon(1e-9));  // 12 units over 24 frames: 0.5 per frame
   CHECK(speed.samples[1].step == Approx(3.0).epsilon(1e-9));
   CHECK(speed.samples[1].speed == Approx(0.5).epsilon(1e-9));
-  CHECK(speed.samples[3].speed == 0);
+  CHECK(speed.samples[2].speed == Approx(0.5).epsilon(1e-9));
+  CHECK(speed.samples[3].speed == Approx(0.5).epsilon(1e-9));  // the last: the step into it, from frame 9
+  CHECK(speed.samples[3].step == 0);
   CHECK(speed.summary.cv < 1e-9);
 }
 

@@ -62,9 +62,8 @@ std::vector<PlotSeries> speed_series(const std::vector<ObjectSpeed>& objects,
     s.color = dashed ? color * 0.55f + white * 0.45f : color;
     s.dashed = dashed;
     s.label = fmt::format("{} ({})", object.name, object.timing);
-    for (std::size_t k = 0; k + 1 < object.samples.size(); ++k)
-      s.points.push_back({static_cast<double>(object.samples[k].frame), object.samples[k].speed});
-    if (object.samples.size() == 1) s.points.push_back({static_cast<double>(object.samples[0].frame), 0.0});
+    for (const SpeedSample& sample : object.samples)
+      s.points.push_back({static_cast<double>(sample.frame), sample.speed});
     series.push_back(std::move(s));
   };
   for (const ObjectSpeed& object : objects) add(object, false);

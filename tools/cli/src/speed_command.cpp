@@ -2,6 +2,7 @@
 // uniformity check for scripts and CI, a speed graph and a stroboscopic image.
 
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -88,7 +89,10 @@ int run_speed(const SpeedOptions& options) {
     if (!options.plot.empty()) {
       const std::vector<PlotSeries> series = speed_series(measured.objects, measured.compared);
       const PlotLayout layout = plot_layout(series, options.plot_width, options.plot_height);
-      draw_speed_plot(series, layout, fmt::format("speed along the path: {}", scene_file)).write(options.plot);
+      // The file name, not the path: a long directory would run off the graph.
+      const std::string title =
+          fmt::format("speed along the path: {}", std::filesystem::path(scene_file).filename().string());
+      draw_speed_plot(series, layout, title).write(options.plot);
     }
     if (!options.strobe.empty())
       render_strobe(measured.scene, measured.objects, options.strobe_every).write(options.strobe);

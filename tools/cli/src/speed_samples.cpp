@@ -114,6 +114,8 @@ ObjectSpeed measure_object_speed(const render::Scene& scene, std::size_t index, 
     here.speed = here.step / static_cast<double>(next.frame - here.frame);
     if (here.screen && next.screen) here.screen_step = glm::distance(*next.screen, *here.screen);
   }
+  // The last frame has no step of its own: its speed is that of the step into it.
+  if (result.samples.size() > 1) result.samples.back().speed = result.samples[result.samples.size() - 2].speed;
   result.summary = summarize_steps(result.samples);
   return result;
 }

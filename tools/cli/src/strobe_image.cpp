@@ -101,9 +101,7 @@ Canvas render_strobe(const render::Scene& scene, const std::vector<ObjectSpeed>&
       glm::dvec2 along = (after && before) ? *after - *before : glm::dvec2(1, 0);
       if (!(glm::length(along) > 1e-9)) along = {1, 0};
       const glm::dvec2 across = glm::normalize(glm::dvec2(-along.y, along.x)) * tick_half_length;
-      // The last frame has no step of its own: it shows the step that arrived there.
-      const double speed = k + 1 < samples.size() || k == 0 ? samples[k].speed : samples[k - 1].speed;
-      canvas.line(*here - across, *here + across, relative_speed_color(speed, object.summary.mean_step), 2);
+      canvas.line(*here - across, *here + across, relative_speed_color(samples[k].speed, object.summary.mean_step), 2);
     }
   }
   // Key of the tick colours, bottom left.

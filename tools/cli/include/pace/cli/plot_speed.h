@@ -34,8 +34,8 @@ struct PlotLayout {
 // about `count` of them. Empty for an empty or non-finite range.
 std::vector<double> nice_ticks(double low, double high, int count);
 
-// One series per object: its speed at every frame but the last (the step to the next frame),
-// in the object's colour (darkened if too pale to read on white); `compared` adds lighter dashed ones.
+// One series per object: its speed at every frame (the step to the next frame; on the last, the
+// step into it), in the object's colour (darkened if too pale to read on white); `compared` adds lighter dashed ones.
 std::vector<PlotSeries> speed_series(const std::vector<ObjectSpeed>& objects, const std::vector<ObjectSpeed>& compared);
 
 // The data range of every series: x over the frames, y from 0 to a tick above the fastest speed.

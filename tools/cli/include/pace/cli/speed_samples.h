@@ -22,7 +22,8 @@ struct SpeedSample {
   double s = 0;                      // arc length from the path's start, scene units
   glm::dvec3 position{0};            // world position of the object's pivot
   double step = 0;                   // distance travelled to the next listed frame, scene units (0 on the last)
-  double speed = 0;                  // step / frames to the next listed frame: scene units per frame (0 on the last)
+  double speed = 0;                  // step / frames to the next listed frame: scene units per frame; on the
+                                     // last frame that of the step into it (0 for a single frame)
   std::optional<glm::dvec2> screen;  // pixels through the scene camera; none when behind it
   double screen_step = 0;            // pixels moved on screen to the next listed frame (0 on the last or unknown)
 };
@@ -72,7 +73,7 @@ std::vector<ObjectSpeed> measure_speeds(const render::Scene& scene, const std::v
                                         const std::vector<std::string>& names = {});
 
 // Mean, coefficient of variation and largest relative deviation of `samples`' speeds, over every
-// sample but the last (which has no next frame). All zero for fewer than two samples or no motion.
+// sample but the last (whose speed repeats the step into it). All zero for fewer than two samples or no motion.
 SpeedSummary summarize_steps(const std::vector<SpeedSample>& samples) noexcept;
 
 }  // namespace pace::cli
