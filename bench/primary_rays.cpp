@@ -105,7 +105,7 @@ void primary_rays(benchmark::State& state, const Options& options, const pace::r
     const auto start = std::chrono::steady_clock::now();
     pace::render::Image image = renderer.render(frame, &stats);
     seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    benchmark::DoNotOptimize(image.rgb.data());
+    benchmark::DoNotOptimize(image.rgba.data());
     rays += stats.primary_rays;
   }
   g_average_mrays = static_cast<double>(rays) / seconds / 1e6;

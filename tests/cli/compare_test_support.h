@@ -20,16 +20,16 @@ namespace pace::cli::test {
 // Channel value at (x, y, channel), in [0, 1] for PNG.
 using PixelFunction = std::function<float(int x, int y, int channel)>;
 
-// Writes an RGB image; the file's extension picks the format and `type` its pixel type
-// (PNG is 8-bit; EXR takes half or float).
+// Writes an RGB image (RGBA with channels = 4, channel 3 alpha); the file's extension picks the
+// format and `type` its pixel type (PNG is 8-bit; EXR takes half or float).
 inline void write_test_image(const std::string& path, int width, int height, const PixelFunction& value,
-                             OIIO::TypeDesc type = OIIO::TypeUInt8) {
-  OIIO::ImageBuf image(OIIO::ImageSpec(width, height, 3, OIIO::TypeFloat));
-  std::vector<float> pixel(3);
+                             OIIO::TypeDesc type = OIIO::TypeUInt8, int channels = 3) {
+  OIIO::ImageBuf image(OIIO::ImageSpec(width, height, channels, OIIO::TypeFloat));
+  std::vector<float> pixel(static_cast<std::size_t>(channels));
   for (int y = 0; y < height; ++y)
     for (int x = 0; x < width; ++x) {
-      for (int c = 0; c < 3; ++c) pixel[std::size_t(c)] = value(x, y, c);
-      image.setpixel(x, y, pixel.data(), 3);
+      for (int c = 0; c < channels; ++c) pixel[std::size_t(c)] = value(x, y, c);
+      image.setpixel(x, y, pixel.data(), channels);
     }
   if (!image.write(path, type)) throw std::runtime_error("cannot write " + path + ": " + image.geterror());
 }

@@ -15,10 +15,12 @@ check "render --help lists the options" bash -c "'$pace' render --help | grep -q
 # PNG: size, channels, 8-bit; EXR: half float, zip, metadata.
 "$pace" render "$scene" --frames 1-3 -o "$work/png/ball.####.png" --quiet
 check "three PNG frames are written" test "$(ls "$work/png" | wc -l)" -eq 3
-check "PNG frames are 320x320 RGB uint8" bash -c "oiiotool --info '$work/png/ball.0002.png' | grep -Eq '320 x +320, 3 channel, uint8'"
+check "PNG frames are 320x320 RGBA uint8" bash -c "oiiotool --info '$work/png/ball.0002.png' | grep -Eq '320 x +320, 4 channel, uint8'"
+check "PNG frames name their alpha channel" bash -c "oiiotool --info -v '$work/png/ball.0002.png' | grep -q 'channel list: R, G, B, A'"
 "$pace" render "$scene" --frames 5 -o "$work/exr/ball.%04d.exr" --quiet
 exr=$work/exr/ball.0005.exr
-check "EXR frames are half float" bash -c "oiiotool --info '$exr' | grep -q '3 channel, half'"
+check "EXR frames are RGBA half float" bash -c "oiiotool --info '$exr' | grep -q '4 channel, half'"
+check "EXR frames name their alpha channel" bash -c "exrheader '$exr' | grep -A5 channels | grep -q '^ *A, 16-bit floating-point'"
 check "EXR frames are zip-compressed" bash -c "exrheader '$exr' | grep -q 'compression.*zip'"
 check "EXR frames record FramesPerSecond" bash -c "exrheader '$exr' | grep -q 'FramesPerSecond'"
 check "EXR frames record the frame number" bash -c "oiiotool --info -v '$exr' | grep -q 'pace:frame: 5'"

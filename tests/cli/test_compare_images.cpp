@@ -85,11 +85,11 @@ std::vector<ImagePair> make_image_pairs(const ScratchDirectory& scratch) {
   using OIIO::TypeFloat;
   std::vector<ImagePair> pairs;
   auto add = [&](const std::string& name, const std::string& extension, OIIO::TypeDesc type,
-                 const test::PixelFunction& b_value, int b_height = side) {
+                 const test::PixelFunction& b_value, int b_height = side, int channels = 3) {
     const std::string a = scratch.file(name + "_a." + extension);
     const std::string b = scratch.file(name + "_b." + extension);
-    write_test_image(a, side, side, gradient, type);
-    write_test_image(b, side, b_height, b_value, type);
+    write_test_image(a, side, side, gradient, type, channels);
+    write_test_image(b, side, b_height, b_value, type, channels);
     pairs.push_back({name, a, b, b_height != side});
   };
   add("identical", "png", OIIO::TypeUInt8, gradient);
@@ -110,6 +110,13 @@ std::vector<ImagePair> make_image_pairs(const ScratchDirectory& scratch) {
   add("shifted_one_pixel", "png", OIIO::TypeUInt8,
       [](int x, int y, int c) { return gradient(std::min(x + 1, side - 1), y, c); });
   add("different_size", "png", OIIO::TypeUInt8, gradient, side - 2);
+  // RGBA frames whose colour agrees and whose alpha (channel 3) differs in a few pixels: every
+  // channel counts, alpha too.
+  const auto alpha_off = [](int x, int y, int c) {
+    return gradient(x, y, c) - (c == 3 && y == 4 && x < 6 ? 0.05f : 0.0f);
+  };
+  add("alpha_off_exr", "exr", TypeFloat, alpha_off, side, 4);
+  add("identical_rgba", "exr", TypeFloat, gradient, side, 4);
 
   const std::string garbage = scratch.file("garbage.png");
   std::ofstream(garbage) << "not a PNG file\n";
@@ -197,6 +204,26 @@ TEST_CASE("compare_images reports the statistics of a hand-made difference", "[c
   CHECK(report.pixel_count == 256);
   CHECK(report.fail_percent_observed() == Approx(100.0 * 2 / 256));
   CHECK(report.result == CompareResult::failure);  // 2 failing pixels > 0% of 256
+}
+
+TEST_CASE("an alpha-only difference fails on channel A", "[compare]") {
+  // Colour equal, alpha 0.5 against 0.25 in one pixel of 8x8 RGBA.
+  ScratchDirectory scratch;
+  const std::string a = scratch.file("a.exr"), b = scratch.file("b.exr");
+  write_test_image(
+      a, 8, 8, [](int, int, int c) { return c == 3 ? 0.5f : 0.25f; }, OIIO::TypeFloat, 4);
+  write_test_image(
+      b, 8, 8, [](int x, int y, int c) { return c == 3 && x == 2 && y == 3 ? 0.25f
+                                                : c == 3                   ? 0.5f
+                                                                           : 0.25f; },
+      OIIO::TypeFloat, 4);
+  const CompareReport report = compare_images(a, b, CompareOptions{});
+  CHECK(report.result == CompareResult::failure);
+  CHECK(report.max_error == Approx(0.25));
+  CHECK(report.max_channel == "A");
+  CHECK(report.max_x == 2);
+  CHECK(report.max_y == 3);
+  CHECK(report.mean_error == Approx(0.25 / (8 * 8 * 4)));
 }
 
 TEST_CASE("identical images pass with zero error and infinite PSNR", "[compare]") {

@@ -255,10 +255,8 @@ glm::vec3 frame_colour(int frame) { return {0.1f * frame, 0.5f, 1.0f - 0.1f * fr
 void write_sequence(const std::string& pattern, int count, int width, int height) {
   for (int f = 1; f <= count; ++f) {
     render::Image image = render::make_image(width, height);
-    for (std::size_t i = 0; i < image.rgb.size(); i += 3) {
-      const glm::vec3 c = frame_colour(f);
-      image.rgb[i] = c.r, image.rgb[i + 1] = c.g, image.rgb[i + 2] = c.b;
-    }
+    for (int y = 0; y < height; ++y)
+      for (int x = 0; x < width; ++x) image.set_pixel(x, y, frame_colour(f));
     render::write_image(image, fmt::format(fmt::runtime(pattern), f), render::OutputMetadata{});
   }
 }

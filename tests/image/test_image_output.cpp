@@ -1,5 +1,7 @@
 // Image files written through OpenImageIO, read back through OpenImageIO.
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <stdexcept>
 
@@ -14,15 +16,14 @@ using namespace pace::test;
 
 namespace {
 
-// A horizontal ramp 0..1.5 in red, a vertical ramp in green, constant blue: every pixel differs.
+// A horizontal ramp 0..1.5 in red, a vertical ramp in green, constant blue, alpha falling from 1
+// at the top-left corner: every pixel differs.
 Image gradient(int width, int height) {
   Image image = make_image(width, height);
   for (int y = 0; y < height; ++y) {
     for (int x = 0; x < width; ++x) {
-      const std::size_t at = 3 * (static_cast<std::size_t>(y) * width + x);
-      image.rgb[at] = 1.5f * x / (width - 1);
-      image.rgb[at + 1] = static_cast<float>(y) / (height - 1);
-      image.rgb[at + 2] = 0.25f;
+      const float alpha = 1.0f - 0.5f * (static_cast<float>(x) / (width - 1) + static_cast<float>(y) / (height - 1));
+      image.set_pixel(x, y, {1.5f * x / (width - 1), static_cast<float>(y) / (height - 1), 0.25f}, alpha);
     }
   }
   return image;
@@ -38,19 +39,24 @@ float srgb_decoded(float encoded) {
   return encoded <= 0.04045f ? encoded / 12.92f : std::pow((encoded + 0.055f) / 1.055f, 2.4f);
 }
 
-}  // namespace
-
-TEST_CASE("EXR files are RGB half float with frame rate, frame and scene metadata", "[image_output]") {
+TEST_CASE("EXR files are RGBA half float with frame rate, frame and scene metadata", "[image_output]") {
   const ScratchDirectory directory;
   const std::string path = directory.file("nested/dir/frame.0012.exr");  // directories are created
-  write_image(gradient(33, 17), path, {24.0, 12, "scenes/bounce.json"});
+  Image image = gradient(33, 17);
+  image.background = {0.05f, 0.06f, 0.09f};
+  write_image(image, path, {24.0, 12, "scenes/bounce.json"});
 
   auto input = open_file(path);
   const OIIO::ImageSpec& spec = input->spec();
   CHECK(spec.width == 33);
   CHECK(spec.height == 17);
-  CHECK(spec.nchannels == 3);
-  CHECK(spec.channelnames == std::vector<std::string>{"R", "G", "B"});
+  CHECK(spec.nchannels == 4);
+  CHECK(spec.channelnames == std::vector<std::string>{"R", "G", "B", "A"});
+  CHECK(spec.alpha_channel == 3);
+  const OIIO::ParamValue* background = spec.find_attribute("pace:background");
+  REQUIRE(background != nullptr);
+  REQUIRE(background->type() == OIIO::TypeVector);  // OpenEXR's v3f
+  CHECK(static_cast<const float*>(background->data())[2] == 0.09f);
   CHECK(spec.format == OIIO::TypeDesc::HALF);
   const OIIO::ParamValue* fps = spec.find_attribute("FramesPerSecond");
   REQUIRE(fps != nullptr);
@@ -78,49 +84,130 @@ TEST_CASE("NTSC frame rates are stored as exact rationals", "[image_output]") {
   CHECK(open_file(directory.file("a.png"))->spec().get_string_attribute("FramesPerSecond") == "30000/1001");
 }
 
-TEST_CASE("EXR pixels read back equal to half precision", "[image_output]") {
+TEST_CASE("EXR pixels, alpha included, read back equal to half precision", "[image_output]") {
   const ScratchDirectory directory;
-  const Image original = gradient(40, 20);
+  Image original = gradient(40, 20);
+  original.background = {0.25f, 0.5f, 0.125f};
   write_image(original, directory.file("g.exr"), {25.0, 3, "s.json"}, ExrCompression::none);
   const Image back = read_image(directory.file("g.exr"));
   REQUIRE(back.width == 40);
   REQUIRE(back.height == 20);
-  for (std::size_t i = 0; i < original.rgb.size(); ++i) {
-    REQUIRE(back.rgb[i] == Approx(original.rgb[i]).margin(1e-3));  // half: 11-bit mantissa
+  CHECK(back.background == original.background);
+  for (std::size_t i = 0; i < original.rgba.size(); ++i) {
+    REQUIRE(back.rgba[i] == Approx(original.rgba[i]).margin(1e-3));  // half: 11-bit mantissa
   }
 }
 
-TEST_CASE("PNG files are RGB 8-bit sRGB-encoded with the metadata as text", "[image_output]") {
+TEST_CASE("an image file without alpha reads back opaque", "[image_output]") {
+  const ScratchDirectory directory;
+  const std::string path = directory.file("rgb.exr");
+  auto output = OIIO::ImageOutput::create(path);
+  REQUIRE(output != nullptr);
+  const std::vector<float> pixels = {0.5f, 0.25f, 0.125f, 1.0f, 2.0f, 3.0f};
+  REQUIRE(output->open(path, OIIO::ImageSpec(2, 1, 3, OIIO::TypeDesc::FLOAT)));
+  REQUIRE(output->write_image(OIIO::TypeDesc::FLOAT, pixels.data()));
+  REQUIRE(output->close());
+  const Image image = read_image(path);
+  CHECK(image.pixel(1, 0) == glm::vec3(1.0f, 2.0f, 3.0f));
+  CHECK(image.alpha(0, 0) == 1.0f);
+  CHECK(image.alpha(1, 0) == 1.0f);
+}
+
+// IEC 61966-2-1 in double, computed here: the reference 8-bit code of a linear value.
+int expected_code(double linear) {
+  const double v = std::clamp(linear, 0.0, 1.0);
+  const double encoded = v <= 0.0031308 ? 12.92 * v : 1.055 * std::pow(v, 1 / 2.4) - 0.055;
+  return static_cast<int>(std::lround(encoded * 255));
+}
+
+// The file's bytes as stored: OpenImageIO told not to multiply colour by alpha on reading.
+std::vector<std::uint8_t> stored_bytes(const std::string& path, OIIO::ImageSpec& spec) {
+  OIIO::ImageSpec config;
+  config.attribute("oiio:UnassociatedAlpha", 1);
+  auto input = OIIO::ImageInput::open(path, &config);
+  REQUIRE(input != nullptr);
+  spec = input->spec();
+  std::vector<std::uint8_t> codes(static_cast<std::size_t>(spec.width * spec.height * spec.nchannels));
+  REQUIRE(input->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UINT8, codes.data()));
+  return codes;
+}
+
+}  // namespace
+
+TEST_CASE("PNG files are RGBA 8-bit sRGB-encoded with the metadata as text", "[image_output]") {
   const ScratchDirectory directory;
   const Image original = gradient(30, 10);
   write_image(original, directory.file("f.png"), {30.0, 7, "scenes/x.json"});
-  auto input = open_file(directory.file("f.png"));
-  const OIIO::ImageSpec& spec = input->spec();
+  OIIO::ImageSpec spec;
+  const std::vector<std::uint8_t> codes = stored_bytes(directory.file("f.png"), spec);
   CHECK(spec.width == 30);
   CHECK(spec.height == 10);
-  CHECK(spec.nchannels == 3);
+  CHECK(spec.nchannels == 4);
+  CHECK(spec.alpha_channel == 3);
   CHECK(spec.format == OIIO::TypeDesc::UINT8);
   CHECK(spec.get_string_attribute("FramesPerSecond") == "30");
   CHECK(spec.get_string_attribute("pace:frame") == "7");
   CHECK(spec.get_string_attribute("pace:scene_file") == "scenes/x.json");
+  CHECK(spec.get_string_attribute("pace:background") == "0 0 0");
 
-  std::vector<std::uint8_t> codes(30 * 10 * 3);
-  REQUIRE(input->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT8, codes.data()));
-  // Pixel (15, 5): red 1.5 * 15 / 29 linear, green 5/9, blue 0.25; reference sRGB codes from
-  // the IEC 61966-2-1 formula computed here in double.
-  const auto expected_code = [](double linear) {
-    const double v = std::clamp(linear, 0.0, 1.0);
-    const double encoded = v <= 0.0031308 ? 12.92 * v : 1.055 * std::pow(v, 1 / 2.4) - 0.055;
-    return static_cast<int>(std::lround(encoded * 255));
-  };
-  const std::size_t at = 3 * (5 * 30 + 15);
-  CHECK(static_cast<int>(codes[at]) == expected_code(1.5 * 15 / 29));
-  CHECK(static_cast<int>(codes[at + 1]) == expected_code(5.0 / 9));
-  CHECK(static_cast<int>(codes[at + 2]) == expected_code(0.25));
-  CHECK(static_cast<int>(codes[3 * (5 * 30 + 29)]) == 255);  // 1.5 clamps to white
+  // Pixel (0, 0) is opaque: red 0, green 0, blue 0.25 linear. Over a black background straight
+  // colour is RGB / A: pixel (15, 5) has A = 1 - (15/29 + 5/9) / 2.
+  CHECK(static_cast<int>(codes[0]) == 0);
+  CHECK(static_cast<int>(codes[2]) == expected_code(0.25));
+  CHECK(static_cast<int>(codes[3]) == 255);
+  const double alpha = 1.0 - 0.5 * (15.0 / 29 + 5.0 / 9);
+  const std::size_t at = 4 * (5 * 30 + 15);
+  CHECK(static_cast<int>(codes[at]) == expected_code(1.5 * 15 / 29 / alpha));
+  CHECK(static_cast<int>(codes[at + 1]) == expected_code(5.0 / 9 / alpha));
+  CHECK(static_cast<int>(codes[at + 2]) == expected_code(0.25 / alpha));
+  CHECK(static_cast<int>(codes[at + 3]) == static_cast<int>(std::lround(alpha * 255)));  // alpha is linear
+}
 
+TEST_CASE("PNG alpha is straight: the foreground colour, uncomposited from the background", "[image_output]") {
+  // Three pixels over a blue-grey background: nothing covered, a quarter covered by orange, fully
+  // covered by orange. What a render holds is the mix RGB = A * F + (1 - A) * background.
+  const glm::dvec3 background{0.05, 0.06, 0.09};
+  const glm::dvec3 orange{0.8, 0.4, 0.2};
+  Image image = make_image(3, 1);
+  image.background = glm::vec3(background);
+  image.set_pixel(0, 0, glm::vec3(background), 0.0f);
+  image.set_pixel(1, 0, glm::vec3(0.25 * orange + 0.75 * background), 0.25f);
+  image.set_pixel(2, 0, glm::vec3(orange), 1.0f);
+  const ScratchDirectory directory;
+  write_image(image, directory.file("edge.png"), {});
+
+  OIIO::ImageSpec spec;
+  const std::vector<std::uint8_t> codes = stored_bytes(directory.file("edge.png"), spec);
+  CHECK(spec.get_string_attribute("pace:background") == "0.05 0.06 0.09");
+  for (int c = 0; c < 3; ++c) {
+    INFO("channel " << c);
+    CHECK(static_cast<int>(codes[static_cast<std::size_t>(c)]) == expected_code(background[c]));
+    CHECK(static_cast<int>(codes[4 + static_cast<std::size_t>(c)]) == expected_code(orange[c]));
+    CHECK(static_cast<int>(codes[8 + static_cast<std::size_t>(c)]) == expected_code(orange[c]));
+  }
+  CHECK(static_cast<int>(codes[3]) == 0);
+  CHECK(static_cast<int>(codes[7]) == 64);  // 0.25 * 255 = 63.75
+  CHECK(static_cast<int>(codes[11]) == 255);
+
+  // Read back, the straight colour goes over the background again: the mix the render held.
+  const Image back = read_image(directory.file("edge.png"));
+  CHECK(back.background == image.background);
+  const double quarter = 64.0 / 255;
+  for (int c = 0; c < 3; ++c) {
+    INFO("channel " << c);
+    const double foreground = srgb_decoded(expected_code(orange[c]) / 255.0f);
+    CHECK(back.pixel(1, 0)[c] == Approx(quarter * foreground + (1 - quarter) * background[c]).margin(1e-6));
+    CHECK(back.pixel(0, 0)[c] == Approx(background[c]).margin(1e-6));
+  }
+  CHECK(back.alpha(1, 0) == Approx(quarter));
+}
+
+TEST_CASE("PNG pixels decode back to linear", "[image_output]") {
+  const ScratchDirectory directory;
+  write_image(gradient(30, 10), directory.file("f.png"), {30.0, 7, "scenes/x.json"});
   const Image back = read_image(directory.file("f.png"));  // decoded back to linear
-  CHECK(back.pixel(15, 5).b == Approx(srgb_decoded(expected_code(0.25) / 255.0f)));
+  CHECK(back.pixel(0, 0).b == Approx(srgb_decoded(expected_code(0.25) / 255.0f)));
+  CHECK(back.alpha(0, 0) == 1.0f);
 }
 
 TEST_CASE("writing the same image twice gives byte-identical files", "[image_output]") {
@@ -144,7 +231,7 @@ TEST_CASE("a failed write throws OpenImageIO's reason and leaves nothing behind"
   CHECK_THROWS_AS(write_image(gradient(4, 4), directory.file("blocker/x.exr"), {}), std::runtime_error);
   CHECK_THROWS_WITH(write_image(gradient(4, 4), directory.file("x.tiff"), {}), Catch::Contains(".tiff"));
   Image bad = gradient(4, 4);
-  bad.rgb.pop_back();
+  bad.rgba.pop_back();
   CHECK_THROWS_AS(write_image(bad, directory.file("x.exr"), {}), std::invalid_argument);
   CHECK(std::distance(std::filesystem::directory_iterator(directory.path()), std::filesystem::directory_iterator()) ==
         1);

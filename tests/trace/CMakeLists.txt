@@ -1,6 +1,7 @@
 # trace_tests: pace_trace — the camera, the Embree device, and rendered pixels (geometry, lighting,
-# motion blur, determinism, frames).
+# alpha, motion blur, determinism, frames).
 add_executable(trace_tests
+  test_render_alpha.cpp
   test_camera.cpp
   test_embree_device.cpp
   test_render_determinism.cpp

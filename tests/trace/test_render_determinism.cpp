@@ -42,8 +42,8 @@ TEST_CASE("renders are identical with one thread and two", "[render][determinism
   two_threads.threads = 2;
   const Image a = Renderer(busy_prototypes(), one_thread).render(busy_frame());
   const Image b = Renderer(busy_prototypes(), two_threads).render(busy_frame());
-  REQUIRE(a.rgb.size() == b.rgb.size());
-  CHECK(a.rgb == b.rgb);
+  REQUIRE(a.rgba.size() == b.rgba.size());
+  CHECK(a.rgba == b.rgba);
   // Not a blank image: something was drawn and lit.
   const Footprint drawn = footprint(a, glm::vec3(0.05f, 0.05f, 0.1f));
   CHECK(drawn.area > 0.3 * 97 * 61);
@@ -58,6 +58,6 @@ TEST_CASE("rendering the same frame twice gives the same image", "[render][deter
   other.instances.pop_back();
   const Image different = renderer.render(other);
   const Image again = renderer.render(busy_frame());
-  CHECK(first.rgb == again.rgb);
-  CHECK(first.rgb != different.rgb);
+  CHECK(first.rgba == again.rgba);
+  CHECK(first.rgba != different.rgba);
 }

@@ -13,7 +13,9 @@ Image make_image(int width, int height) {
   Image image;
   image.width = width;
   image.height = height;
-  image.rgb.assign(3 * static_cast<std::size_t>(width) * static_cast<std::size_t>(height), 0.0f);
+  const std::size_t pixels = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+  image.rgba.assign(Image::channels * pixels, 0.0f);
+  for (std::size_t p = 0; p < pixels; ++p) image.rgba[Image::channels * p + 3] = 1.0f;
   return image;
 }
 

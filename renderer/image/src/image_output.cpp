@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
+#include <sstream>
 #include <stdexcept>
 #include <vector>
 
@@ -23,6 +24,8 @@ namespace fs = std::filesystem;
 
 // Identical images must give identical files, so the file's date is not the wall clock.
 constexpr const char* fixed_date_time = "2000:01:01 00:00:00";
+// The scene background, so that a reader can put a straight-alpha PNG back over it.
+constexpr const char* background_attribute = "pace:background";
 
 enum class FileFormat { exr, png };
 
@@ -67,7 +70,8 @@ std::array<int, 2> fps_rational(double fps) noexcept {
 OIIO::ImageSpec make_spec(const Image& image, FileFormat format, const OutputMetadata& metadata,
                           ExrCompression compression) {
   const OIIO::TypeDesc pixel_type = format == FileFormat::exr ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::UINT8;
-  OIIO::ImageSpec spec(image.width, image.height, 3, pixel_type);
+  OIIO::ImageSpec spec(image.width, image.height, static_cast<int>(Image::channels), pixel_type);  // R, G, B, A
+  spec.alpha_channel = 3;
   spec.attribute("DateTime", fixed_date_time);
   spec.attribute("pace:scene_file", metadata.scene_file);
   if (format == FileFormat::exr) {
@@ -76,6 +80,7 @@ OIIO::ImageSpec make_spec(const Image& image, FileFormat format, const OutputMet
     spec.attribute("pace:frame", metadata.frame);
     spec.attribute("compression", compression_name(compression));
     spec.attribute("oiio:ColorSpace", "Linear");
+    spec.attribute(background_attribute, OIIO::TypeVector, &image.background[0]);  // OpenEXR's v3f
   } else {
     // PNG keeps only text chunks: the rate as "24" or "24000/1001".
     const std::array<int, 2> rate = fps_rational(metadata.fps);
@@ -83,14 +88,40 @@ OIIO::ImageSpec make_spec(const Image& image, FileFormat format, const OutputMet
                    rate[1] == 1 ? fmt::format("{}", rate[0]) : fmt::format("{}/{}", rate[0], rate[1]));
     spec.attribute("pace:frame", fmt::format("{}", metadata.frame));
     spec.attribute("oiio:ColorSpace", "sRGB");
+    spec.attribute(background_attribute,
+                   fmt::format("{} {} {}", image.background.r, image.background.g, image.background.b));
+    // The bytes are straight alpha already: OpenImageIO must not divide them by alpha again.
+    spec.attribute("oiio:UnassociatedAlpha", 1);
   }
   return spec;
 }
 
-std::vector<std::uint8_t> srgb_bytes(const std::vector<float>& linear) {
-  std::vector<std::uint8_t> bytes(linear.size());
-  std::transform(linear.begin(), linear.end(), bytes.begin(), [](float v) { return encode_srgb8(v); });
+// PNG bytes: straight (unassociated) alpha, as the PNG specification defines it. A covered part of
+// a pixel shows the foreground colour F = (RGB - (1 - A) * background) / A; a pixel nothing covers
+// keeps the background colour, which straight alpha ignores. Colour sRGB-encoded, alpha linear.
+std::vector<std::uint8_t> png_bytes(const Image& image) {
+  std::vector<std::uint8_t> bytes(image.rgba.size());
+  for (std::size_t at = 0; at < image.rgba.size(); at += Image::channels) {
+    const glm::vec3 seen(image.rgba[at], image.rgba[at + 1], image.rgba[at + 2]);
+    const float alpha = std::clamp(image.rgba[at + 3], 0.0f, 1.0f);
+    const glm::vec3 straight = alpha > 0.0f ? (seen - (1.0f - alpha) * image.background) / alpha : seen;
+    for (int c = 0; c < 3; ++c) bytes[at + c] = encode_srgb8(straight[c]);
+    bytes[at + 3] = static_cast<std::uint8_t>(std::lround(alpha * 255.0f));
+  }
   return bytes;
+}
+
+glm::vec3 background_of(const OIIO::ImageSpec& spec) {
+  const OIIO::ParamValue* found = spec.find_attribute(background_attribute);
+  if (found == nullptr) return glm::vec3(0.0f);
+  if (found->type().basetype == OIIO::TypeDesc::FLOAT && found->type().aggregate == OIIO::TypeDesc::VEC3) {
+    const auto* value = static_cast<const float*>(found->data());
+    return {value[0], value[1], value[2]};
+  }
+  glm::vec3 value(0.0f);
+  std::istringstream text(found->get_string());
+  text >> value.r >> value.g >> value.b;
+  return text.fail() ? glm::vec3(0.0f) : value;
 }
 
 }  // namespace
@@ -99,9 +130,10 @@ void write_image(const Image& image, const std::string& path, const OutputMetada
                  ExrCompression compression) {
   const FileFormat format = format_of(path);
   if (image.width <= 0 || image.height <= 0 ||
-      image.rgb.size() != 3 * static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height)) {
-    throw std::invalid_argument(fmt::format("{}: image {}x{} has {} floats, expected 3 per pixel", path, image.width,
-                                            image.height, image.rgb.size()));
+      image.rgba.size() !=
+          Image::channels * static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height)) {
+    throw std::invalid_argument(fmt::format("{}: image {}x{} has {} floats, expected {} per pixel", path, image.width,
+                                            image.height, image.rgba.size(), Image::channels));
   }
   // Encode into memory, then write the bytes ourselves: OpenEXR's writer does not report a full
   // disk (it leaves an empty file and says nothing), so every write() and fsync() is checked here.
@@ -114,9 +146,9 @@ void write_image(const Image& image, const std::string& path, const OutputMetada
     bool written = output->set_ioproxy(&proxy) && output->open(path, spec);
     if (written) {
       if (format == FileFormat::exr) {
-        written = output->write_image(OIIO::TypeDesc::FLOAT, image.rgb.data());
+        written = output->write_image(OIIO::TypeDesc::FLOAT, image.rgba.data());
       } else {
-        const std::vector<std::uint8_t> bytes = srgb_bytes(image.rgb);
+        const std::vector<std::uint8_t> bytes = png_bytes(image);
         written = output->write_image(OIIO::TypeDesc::UINT8, bytes.data());
       }
       written = output->close() && written;
@@ -131,7 +163,10 @@ void write_image(const Image& image, const std::string& path, const OutputMetada
 }
 
 Image read_image(const std::string& path) {
-  std::unique_ptr<OIIO::ImageInput> input = OIIO::ImageInput::open(path);
+  // Straight-alpha files (PNG) as stored, not multiplied by alpha: decoding sRGB comes first.
+  OIIO::ImageSpec config;
+  config.attribute("oiio:UnassociatedAlpha", 1);
+  std::unique_ptr<OIIO::ImageInput> input = OIIO::ImageInput::open(path, &config);
   if (!input) throw std::runtime_error(fmt::format("{}: {}", path, OIIO::geterror()));
   const OIIO::ImageSpec& spec = input->spec();
   if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0) {
@@ -144,14 +179,30 @@ Image read_image(const std::string& path) {
     throw std::runtime_error(fmt::format("{}: {}", path, input->geterror()));
   }
   const bool srgb_encoded = !spec.format.is_floating_point();
+  const int alpha_channel = spec.alpha_channel >= 0 && spec.alpha_channel < channels ? spec.alpha_channel : -1;
+  const bool straight = alpha_channel >= 0 && spec.get_int_attribute("oiio:UnassociatedAlpha", 0) != 0;
+  // Colour channels: the first three that are not alpha; grey is replicated.
+  std::vector<std::size_t> colour;
+  for (int c = 0; c < channels && colour.size() < 3; ++c)
+    if (c != alpha_channel) colour.push_back(static_cast<std::size_t>(c));
+  if (colour.empty()) colour.push_back(0);
+  while (colour.size() < 3) colour.push_back(colour.back());
+
   Image image = make_image(spec.width, spec.height);
+  image.background = background_of(spec);
   const std::size_t pixels = static_cast<std::size_t>(spec.width) * static_cast<std::size_t>(spec.height);
   for (std::size_t p = 0; p < pixels; ++p) {
-    for (std::size_t c = 0; c < 3; ++c) {
-      const std::size_t source = std::min(c, static_cast<std::size_t>(channels) - 1);  // grey -> RGB
-      const float value = all[p * static_cast<std::size_t>(channels) + source];
-      image.rgb[3 * p + c] = srgb_encoded ? decode_srgb(value) : value;
+    const float* source = &all[p * static_cast<std::size_t>(channels)];
+    const float alpha = alpha_channel >= 0 ? source[alpha_channel] : 1.0f;
+    glm::vec3 rgb;
+    for (int c = 0; c < 3; ++c) {
+      const float value = source[colour[static_cast<std::size_t>(c)]];
+      rgb[c] = srgb_encoded ? decode_srgb(value) : value;
     }
+    // Straight alpha back to what the frame showed: the foreground over the background.
+    if (straight) rgb = alpha * rgb + (1.0f - alpha) * image.background;
+    image.set_pixel(static_cast<int>(p % static_cast<std::size_t>(spec.width)),
+                    static_cast<int>(p / static_cast<std::size_t>(spec.width)), rgb, alpha);
   }
   return image;
 }

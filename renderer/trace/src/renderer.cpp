@@ -169,6 +169,7 @@ Image Renderer::render(const FrameDescription& frame, FrameStats* stats) {
   }
 
   Image image = make_image(settings.width, settings.height);
+  image.background = context.background;
   const int tiles_x = (settings.width + tile_side - 1) / tile_side;
   const int tiles_y = (settings.height + tile_side - 1) / tile_side;
   std::atomic<std::uint64_t> primary_rays{0};

@@ -159,6 +159,7 @@ RayCounts trace_tile(const FrameContext& frame, TileRect tile, Image& image) noe
   for (int block_y = tile.y0; block_y < tile.y1; block_y += packet_side) {
     for (int block_x = tile.x0; block_x < tile.x1; block_x += packet_side) {
       std::array<glm::vec3, packet_size> sum{};
+      std::array<int, packet_size> covered{};  // samples that hit geometry, per lane
       alignas(64) int valid[packet_size];
       for (int lane = 0; lane < packet_size; ++lane) {
         const int x = block_x + lane % packet_side;
@@ -210,18 +211,17 @@ RayCounts trace_tile(const FrameContext& frame, TileRect tile, Image& image) noe
         for (const ShadowLight& light : frame.shadow_lights) {
           counts.shadow += add_light(frame, light, hit, points, radiance);
         }
-        for (int lane = 0; lane < packet_size; ++lane) sum[lane] += radiance[lane];
+        for (int lane = 0; lane < packet_size; ++lane) {
+          sum[lane] += radiance[lane];
+          covered[lane] += hit[lane] ? 1 : 0;
+        }
       }
       for (int lane = 0; lane < packet_size; ++lane) {
         if (valid[lane] != lane_on) continue;
         const int x = block_x + lane % packet_side;
         const int y = block_y + lane / packet_side;
-        const glm::vec3 value = sum[lane] * inverse_samples;
-        const std::size_t at =
-            3 * (static_cast<std::size_t>(y) * static_cast<std::size_t>(image.width) + static_cast<std::size_t>(x));
-        image.rgb[at] = value.r;
-        image.rgb[at + 1] = value.g;
-        image.rgb[at + 2] = value.b;
+        image.set_pixel(x, y, sum[lane] * inverse_samples,
+                        static_cast<float>(covered[lane]) / static_cast<float>(frame.samples));
       }
     }
   }

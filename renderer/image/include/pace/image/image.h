@@ -1,5 +1,11 @@
 #pragma once
-// A rendered frame in memory: linear RGB floats, row-major, top row first.
+// A rendered frame in memory: linear RGBA floats, row-major, top row first.
+//
+// RGB is the frame as seen: what every sample saw, averaged, so uncovered samples contribute the
+// scene's background colour. A is the coverage: the fraction of the pixel's samples that hit
+// geometry. Read that way the pixel is associated (premultiplied) alpha in which the background
+// is a layer of light with zero alpha; with a black background it is exactly the premultiplied
+// foreground. docs/images.md says how the files carry it.
 
 #include <cstddef>
 #include <vector>
@@ -9,19 +15,33 @@
 namespace pace::render {
 
 struct Image {
+  static constexpr std::size_t channels = 4;  // R, G, B, A
+
   int width = 0;
   int height = 0;
-  std::vector<float> rgb;  // 3 * width * height, linear (scene-referred) RGB
+  std::vector<float> rgba;     // channels * width * height
+  glm::vec3 background{0.0f};  // linear RGB that uncovered samples saw (already inside RGB)
 
+  [[nodiscard]] std::size_t offset(int x, int y) const noexcept {
+    return channels * (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x));
+  }
   // Pixel (x, y) with x right and y down from the top-left corner; no bounds check.
   [[nodiscard]] glm::vec3 pixel(int x, int y) const noexcept {
-    const std::size_t at =
-        3 * (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x));
-    return {rgb[at], rgb[at + 1], rgb[at + 2]};
+    const std::size_t at = offset(x, y);
+    return {rgba[at], rgba[at + 1], rgba[at + 2]};
+  }
+  [[nodiscard]] float alpha(int x, int y) const noexcept { return rgba[offset(x, y) + 3]; }
+  void set_pixel(int x, int y, glm::vec3 rgb, float coverage = 1.0f) noexcept {
+    const std::size_t at = offset(x, y);
+    rgba[at] = rgb.r;
+    rgba[at + 1] = rgb.g;
+    rgba[at + 2] = rgb.b;
+    rgba[at + 3] = coverage;
   }
 };
 
-// A black image of the given size; throws std::invalid_argument unless both sides are positive.
+// An opaque black image (RGB 0, A 1) of the given size; throws std::invalid_argument unless both
+// sides are positive.
 Image make_image(int width, int height);
 
 }  // namespace pace::render

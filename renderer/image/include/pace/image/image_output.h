@@ -16,21 +16,28 @@ struct OutputMetadata {
 };
 
 // Writes `image` to `path`, the format chosen by the extension (case-insensitive):
-//   .exr: RGB half float, linear, `compression`; attributes "FramesPerSecond" (rational, e.g.
-//         24/1 or 24000/1001), "pace:frame" (int), "pace:scene_file" (string) and a fixed
-//         "DateTime", so identical images give byte-identical files;
-//   .png: RGB 8-bit, sRGB-encoded (values clamped to [0, 1]), same attributes as text
-//         ("FramesPerSecond" "24" or "24000/1001").
-// Missing directories are created. The file is written under a temporary name in the target
-// directory and renamed into place, so `path` is either the old file or the complete new one.
-// Throws std::invalid_argument for an image whose buffer does not match its size or an
-// unsupported extension, std::runtime_error with OpenImageIO's message if writing fails.
+//   .exr: RGBA half float, linear, `compression`; RGB as in memory with A the coverage: associated
+//         (premultiplied) alpha, OpenEXR's convention. Attributes "FramesPerSecond" (rational,
+//         e.g. 24/1 or 24000/1001), "pace:frame" (int), "pace:scene_file" (string),
+//         "pace:background" (colour) and a fixed "DateTime", so identical images give
+//         byte-identical files;
+//   .png: RGBA 8-bit with straight (unassociated) alpha, as PNG defines it: colour is the
+//         foreground where anything covers the pixel, sRGB-encoded (clamped to [0, 1]); alpha is
+//         linear. Same attributes as text ("FramesPerSecond" "24" or "24000/1001",
+//         "pace:background" "r g b").
+// See docs/images.md. Missing directories are created. The file is written under a temporary
+// name in the target directory and renamed into place, so `path` is either the old file or the
+// complete new one. Throws std::invalid_argument for an image whose buffer does not match its
+// size or an unsupported extension, std::runtime_error with OpenImageIO's message if writing
+// fails.
 void write_image(const Image& image, const std::string& path, const OutputMetadata& metadata,
                  ExrCompression compression = ExrCompression::zip);
 
-// Reads any image OpenImageIO can read as linear RGB: 8/16-bit integer files are taken to be
-// sRGB-encoded and decoded, float files are used as they are; grey is replicated, alpha and
-// further channels dropped. Throws std::runtime_error "<path>: <OpenImageIO's message>".
+// Reads any image OpenImageIO can read back to what write_image was given: 8/16-bit integer files
+// are taken to be sRGB-encoded and decoded, float files are used as they are; grey is replicated,
+// channels past RGB and alpha are dropped, a file without alpha is opaque (A = 1). Straight alpha
+// (PNG) is put back over "pace:background" (black when absent), so RGB is always the frame as
+// seen. Throws std::runtime_error "<path>: <OpenImageIO's message>".
 Image read_image(const std::string& path);
 
 }  // namespace pace::render
