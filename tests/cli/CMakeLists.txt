@@ -3,6 +3,7 @@
 # quadrature and rendered frames. The shell tests below run the `pace` executable end to end.
 find_program(PACE_IDIFF_EXECUTABLE idiff REQUIRED)
 add_executable(cli_tests
+  test_command_line.cpp
   test_compare_command.cpp
   test_compare_images.cpp
   test_compare_sequence.cpp

@@ -1,14 +1,15 @@
-// `pace compare` through its CLI11 registration, in process (the same code the `pace` binary runs).
+// `pace compare` through the whole command line, in process (run_command_line: the code the `pace`
+// binary runs), so usage errors and exit codes are the binary's own.
 #include <catch2/catch.hpp>
 
 #include <filesystem>
 #include <string>
 #include <vector>
 
-#include <CLI/CLI.hpp>
-
 #include "compare_test_support.h"
-#include "pace/cli/compare_command.h"
+#include "pace/cli/app.h"
+#include "pace/cli/command.h"
+#include "pace/cli/compare.h"
 
 using namespace pace::cli;
 using pace::cli::test::gradient;
@@ -18,17 +19,10 @@ using pace::test::ScratchDirectory;
 
 namespace {
 
-// Parses `pace compare ARGUMENTS...` and runs the chosen action; CLI11 usage errors propagate.
+// The exit code of `pace compare ARGUMENTS...`.
 int run_pace_compare(std::vector<std::string> arguments) {
-  CLI::App app{"pace"};
-  CommandAction action;
-  add_compare_command(app, action);
-  arguments.insert(arguments.begin(), {"pace", "compare"});
-  std::vector<const char*> argv;
-  for (const std::string& argument : arguments) argv.push_back(argument.c_str());
-  app.parse(int(argv.size()), argv.data());
-  REQUIRE(action);
-  return action();
+  arguments.insert(arguments.begin(), "compare");
+  return run_command_line(arguments);
 }
 
 // A 32x32 pair whose B has three red values off by 3/255 (as in test_compare_images.cpp).
@@ -86,14 +80,21 @@ TEST_CASE("pace compare runs sequences with --frames and --diff", "[compare][com
   CHECK_FALSE(std::filesystem::exists(scratch.file("d.0001.exr")));
   CHECK(run_pace_compare({a, b, "--frames", "1-3x2"}) == int(CompareResult::failure));  // frames 1 and 3
   CHECK(run_pace_compare({a, b, "--frames", "2-4"}) == int(CompareResult::file_error));
-  CHECK(run_pace_compare({a, b, "--diff", scratch.file("d.exr")}) == exit_bad_input);
+  // A plain --diff for a sequence is bad input: 5, not idiff's 2 ("failure"), which the same
+  // sequence earns with a frame pattern as --diff (above).
+  CHECK(run_pace_compare({a, b, "--diff", scratch.file("d.exr")}) == exit_compare_bad_input);
+  CHECK_FALSE(std::filesystem::exists(scratch.file("d.exr")));
 }
 
-TEST_CASE("pace compare rejects a malformed frame list or failure count while parsing", "[compare][command]") {
+TEST_CASE("pace compare's usage errors and bad input exit 5, apart from idiff's verdicts 0-4", "[compare][command]") {
   ThreePixelsOff images;
-  CHECK_THROWS_AS(run_pace_compare({images.a, images.b, "--frames", "5-1"}), CLI::ValidationError);
-  CHECK_THROWS_AS(run_pace_compare({images.a}), CLI::RequiredError);
-  CHECK_THROWS_AS(run_pace_compare({images.a, images.b, "--allowfailures", "-1"}), CLI::ValidationError);
+  static_assert(exit_compare_bad_input > static_cast<int>(CompareResult::file_error));
+  CHECK(run_pace_compare({images.a, images.b, "--frames", "5-1"}) == exit_compare_bad_input);
+  CHECK(run_pace_compare({images.a}) == exit_compare_bad_input);
+  CHECK(run_pace_compare({images.a, images.b, "--allowfailures", "-1"}) == exit_compare_bad_input);
+  CHECK(run_pace_compare({images.a, images.b, "--no-such-option"}) == exit_compare_bad_input);
+  CHECK(run_pace_compare({images.a, images.b, "--frames", "1-3"}) == exit_compare_bad_input);  // two plain files
+  CHECK(run_pace_compare({images.a, images.b, "--help"}) == exit_ok);
 }
 
 TEST_CASE("pace compare reports size mismatch and unreadable files with idiff's codes 3 and 4", "[compare][command]") {

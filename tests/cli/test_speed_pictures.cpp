@@ -14,8 +14,8 @@
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imageio.h>
 #include <fmt/core.h>
-#include <CLI/CLI.hpp>
 
+#include "pace/cli/app.h"
 #include "pace/cli/command.h"
 #include "pace/cli/plot_speed.h"
 #include "pace/cli/speed_samples.h"
@@ -36,19 +36,10 @@ const std::string scenes_dir = PACE_SOURCE_DIR "/scenes/";
 
 using test::ScratchDirectory;
 
-using Register = void (*)(CLI::App&, CommandAction&);
-
-// Parses `pace SUBCOMMAND ARGUMENTS...` with the subcommand's own registration and runs it.
-int run_pace(Register add, const std::string& subcommand, std::vector<std::string> arguments) {
-  CLI::App app{"pace"};
-  CommandAction action;
-  add(app, action);
-  arguments.insert(arguments.begin(), {"pace", subcommand});
-  std::vector<const char*> argv;
-  for (const std::string& argument : arguments) argv.push_back(argument.c_str());
-  app.parse(static_cast<int>(argv.size()), argv.data());
-  REQUIRE(action);
-  return action();
+// The exit code of `pace SUBCOMMAND ARGUMENTS...`, through the whole command line in process.
+int run_pace(const std::string& subcommand, std::vector<std::string> arguments) {
+  arguments.insert(arguments.begin(), subcommand);
+  return run_command_line(arguments);
 }
 
 // An image file read back as 8-bit-derived floats, with its size.
@@ -219,25 +210,22 @@ TEST_CASE("tick colours: the ramp's middle at the mean speed, its ends at ±50%"
 
 TEST_CASE("pace speed --check-uniform: 1 on the parametric side, 0 on the constant-speed one", "[speed][command]") {
   const std::string side_by_side = scenes_dir + "side_by_side.json";
-  CHECK(run_pace(add_speed_command, "speed",
-                 {side_by_side, "--check-uniform", "0.01", "--object", "parametric", "--csv"}) == exit_failure);
-  CHECK(run_pace(add_speed_command, "speed",
-                 {side_by_side, "--check-uniform", "0.01", "--object", "constant_speed", "--csv"}) == exit_ok);
-  CHECK(run_pace(add_speed_command, "speed", {side_by_side, "--check-uniform", "0.01", "--csv"}) == exit_failure);
-  CHECK(run_pace(add_speed_command, "speed",
-                 {scenes_dir + "ball_constant_speed.json", "--check-uniform", "1e-5", "--csv"}) == exit_ok);
-  CHECK(run_pace(add_speed_command, "speed", {side_by_side, "--object", "nobody"}) == exit_bad_input);
-  CHECK(run_pace(add_speed_command, "speed", {side_by_side, "--frames", "9-3"}) == exit_bad_input);
-  CHECK(run_pace(add_speed_command, "speed", {side_by_side, "--compare-timing", "sine"}) == exit_bad_input);
+  CHECK(run_pace("speed", {side_by_side, "--check-uniform", "0.01", "--object", "parametric", "--csv"}) ==
+        exit_failure);
+  CHECK(run_pace("speed", {side_by_side, "--check-uniform", "0.01", "--object", "constant_speed", "--csv"}) == exit_ok);
+  CHECK(run_pace("speed", {side_by_side, "--check-uniform", "0.01", "--csv"}) == exit_failure);
+  CHECK(run_pace("speed", {scenes_dir + "ball_constant_speed.json", "--check-uniform", "1e-5", "--csv"}) == exit_ok);
+  CHECK(run_pace("speed", {side_by_side, "--object", "nobody"}) == exit_bad_input);
+  CHECK(run_pace("speed", {side_by_side, "--frames", "9-3"}) == exit_bad_input);
+  CHECK(run_pace("speed", {side_by_side, "--compare-timing", "sine"}) == exit_bad_input);
 }
 
 TEST_CASE("pace speed --plot and --strobe write pictures of the expected sizes", "[speed][command][render]") {
   ScratchDirectory scratch;
   const std::string plot = scratch.file("graphs/plot.png"), strobe = scratch.file("strobe.png");
-  REQUIRE(run_pace(add_speed_command, "speed",
-                   {scenes_dir + "ease_in_out.json", "--csv", "--plot", plot, "--compare-timing", "parametric",
-                    "--plot-width", "640", "--plot-height", "360", "--strobe", strobe, "--strobe-every", "8"}) ==
-          exit_ok);
+  REQUIRE(run_pace("speed", {scenes_dir + "ease_in_out.json", "--csv", "--plot", plot, "--compare-timing", "parametric",
+                             "--plot-width", "640", "--plot-height", "360", "--strobe", strobe, "--strobe-every",
+                             "8"}) == exit_ok);
   const Picture graph(plot), image(strobe);
   CHECK(graph.width == 640);
   CHECK(graph.height == 360);
@@ -254,8 +242,7 @@ TEST_CASE("pace speed --plot titles the graph with the scene's file name, inside
   std::filesystem::create_directories(deep);
   std::filesystem::copy_file(scenes_dir + "side_by_side.json", deep / "side_by_side.json");
   const std::string plot = scratch.file("plot.png");
-  REQUIRE(run_pace(add_speed_command, "speed", {(deep / "side_by_side.json").string(), "--csv", "--plot", plot}) ==
-          exit_ok);
+  REQUIRE(run_pace("speed", {(deep / "side_by_side.json").string(), "--csv", "--plot", plot}) == exit_ok);
   const Picture graph(plot);
   REQUIRE(graph.width == 900);
   // The title's glyphs (16 px, baseline at y = 22) fill rows 8-20 and nothing else does. Its
@@ -294,7 +281,7 @@ TEST_CASE("pace sheet: a grid of every frame on disk, each cell showing its fram
   ScratchDirectory scratch;
   write_sequence(scratch.file("f.{:04d}.exr"), 7, 40, 30);
   const std::string sheet = scratch.file("sheet.png");
-  REQUIRE(run_pace(add_sheet_command, "sheet", {scratch.file("f.####.exr"), "-o", sheet, "--columns", "3"}) == exit_ok);
+  REQUIRE(run_pace("sheet", {scratch.file("f.####.exr"), "-o", sheet, "--columns", "3"}) == exit_ok);
   const Picture picture(sheet);
   constexpr int gap = 4;
   CHECK(picture.width == gap + 3 * (40 + gap));
@@ -306,22 +293,21 @@ TEST_CASE("pace sheet: a grid of every frame on disk, each cell showing its fram
     CHECK(close_to(picture.at(x + 36, y + 26), render::encode_srgb(frame_colour(f)), 1.5f / 255));
   }
   // --frames picks some; --cell-width scales them.
-  REQUIRE(run_pace(add_sheet_command, "sheet",
-                   {scratch.file("f.####.exr"), "-o", sheet, "--frames", "2-6x2", "--cell-width", "80"}) == exit_ok);
+  REQUIRE(run_pace("sheet", {scratch.file("f.####.exr"), "-o", sheet, "--frames", "2-6x2", "--cell-width", "80"}) ==
+          exit_ok);
   const Picture picked(sheet);
   CHECK(picked.width == gap + 2 * (80 + gap));
   CHECK(picked.height == gap + 2 * (60 + gap));
   CHECK(close_to(picked.at(gap + 80 + gap + 70, gap + 50), render::encode_srgb(frame_colour(4)), 1.5f / 255));
-  CHECK(run_pace(add_sheet_command, "sheet", {scratch.file("g.####.exr"), "-o", sheet}) == exit_bad_input);
-  CHECK(run_pace(add_sheet_command, "sheet", {scratch.file("f.####.exr"), "-o", sheet, "--frames", "1-9"}) ==
-        exit_bad_input);
+  CHECK(run_pace("sheet", {scratch.file("g.####.exr"), "-o", sheet}) == exit_bad_input);
+  CHECK(run_pace("sheet", {scratch.file("f.####.exr"), "-o", sheet, "--frames", "1-9"}) == exit_bad_input);
 }
 
 TEST_CASE("pace gif: one subimage per frame, the frames' size and colours, the rate asked for", "[gif][command]") {
   ScratchDirectory scratch;
   write_sequence(scratch.file("f.{:04d}.png"), 5, 48, 32);
   const std::string gif = scratch.file("preview.gif");
-  REQUIRE(run_pace(add_gif_command, "gif", {scratch.file("f.####.png"), "-o", gif, "--fps", "10"}) == exit_ok);
+  REQUIRE(run_pace("gif", {scratch.file("f.####.png"), "-o", gif, "--fps", "10"}) == exit_ok);
   auto in = OIIO::ImageInput::open(gif);
   REQUIRE(in);
   int subimages = 0;
@@ -337,11 +323,11 @@ TEST_CASE("pace gif: one subimage per frame, the frames' size and colours, the r
     // GIF's palette is 8-bit per channel; a flat frame keeps its colour up to quantisation.
     CHECK(close_to(frame.at(24, 16), render::encode_srgb(frame_colour(f)), 6.0f / 255));
   }
-  CHECK(run_pace(add_gif_command, "gif", {scratch.file("f.####.png"), "-o", gif, "--fps", "0"}) == exit_bad_input);
+  CHECK(run_pace("gif", {scratch.file("f.####.png"), "-o", gif, "--fps", "0"}) == exit_bad_input);
   // A frame of another size is bad input, found while writing: no partial GIF is left.
   render::write_image(render::make_image(20, 20), scratch.file("f.0006.png"), render::OutputMetadata{});
   const std::string partial = scratch.file("partial.gif");
-  CHECK(run_pace(add_gif_command, "gif", {scratch.file("f.####.png"), "-o", partial}) == exit_bad_input);
+  CHECK(run_pace("gif", {scratch.file("f.####.png"), "-o", partial}) == exit_bad_input);
   CHECK_FALSE(std::filesystem::exists(partial));
   CHECK(std::distance(std::filesystem::directory_iterator(scratch.file("")), {}) == 7);  // 6 frames, preview.gif
 }

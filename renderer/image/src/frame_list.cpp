@@ -10,6 +10,8 @@
 
 #include <fmt/core.h>
 
+#include "pace/image/input_error.h"
+
 namespace pace::render {
 namespace {
 
@@ -32,7 +34,7 @@ std::optional<int> take_int(std::string_view& text) noexcept {
 }
 
 [[noreturn]] void fail(const std::string& spec, std::string_view item, std::string_view why) {
-  throw std::invalid_argument(fmt::format("frame list \"{}\": item \"{}\": {}", spec, item, why));
+  throw InputError(fmt::format("frame list \"{}\": item \"{}\": {}", spec, item, why));
 }
 
 void append_item(const std::string& spec, std::string_view item, std::vector<int>& frames) {
@@ -67,7 +69,7 @@ void append_item(const std::string& spec, std::string_view item, std::vector<int
 }  // namespace
 
 std::vector<int> parse_frame_list(const std::string& spec) {
-  if (trimmed(spec).empty()) throw std::invalid_argument("frame list is empty");
+  if (trimmed(spec).empty()) throw InputError("frame list is empty");
   std::vector<int> frames;
   std::string_view remaining = spec;
   while (true) {

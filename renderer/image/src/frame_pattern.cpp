@@ -5,6 +5,8 @@
 
 #include <fmt/core.h>
 
+#include "pace/image/input_error.h"
+
 namespace pace::render {
 namespace {
 
@@ -35,7 +37,7 @@ PrintfConversion parse_printf(const std::string& pattern, std::size_t at) {
       cursor < pattern.size() && pattern[cursor] == 'd' && (zero_padded ? width > 0 : width == 0) && width <= 32;
   if (!well_formed) {
     const std::size_t shown_end = std::min(pattern.size(), cursor + 1);
-    throw std::invalid_argument(
+    throw InputError(
         fmt::format("frame pattern \"{}\": unsupported '%' sequence \"{}\" at position {} (use %d, %0Nd or %%)",
                     pattern, pattern.substr(at, shown_end - at), at));
   }

@@ -10,6 +10,7 @@
 #include <fmt/core.h>
 
 #include "pace/image/frame_pattern.h"
+#include "pace/image/input_error.h"
 
 namespace pace::render {
 namespace {
@@ -39,11 +40,10 @@ std::vector<int> numbers_in(std::string_view name) {
 
 SequencePattern::SequencePattern(std::string pattern) : pattern_(std::move(pattern)) {
   if (!render::has_frame_placeholder(pattern_))
-    throw std::invalid_argument(
-        fmt::format("frame pattern \"{}\" has no frame placeholder ('#', '@', %d or %0Nd)", pattern_));
+    throw InputError(fmt::format("frame pattern \"{}\" has no frame placeholder ('#', '@', %d or %0Nd)", pattern_));
   namespace fs = std::filesystem;
   if (fs::path(path_for(0)).parent_path() != fs::path(path_for(1)).parent_path())
-    throw std::invalid_argument(
+    throw InputError(
         fmt::format("frame pattern \"{}\": the frame placeholder must be in the file name, not a directory", pattern_));
 }
 

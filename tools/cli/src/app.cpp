@@ -23,19 +23,33 @@ constexpr void (*subcommands[])(CLI::App&, CommandAction&) = {
 };
 // clang-format on
 
-int run_action(const CommandAction& action) {
-  try {
-    return action();
-  } catch (const render::InputError& e) {
-    fmt::print(stderr, "pace: {}\n", e.what());
-    return exit_bad_input;
-  } catch (const std::exception& e) {
-    fmt::print(stderr, "pace: {}\n", e.what());
-    return exit_failure;
-  }
+// The subcommand given (or being parsed when a usage error stopped the parse); empty for none.
+std::string chosen_subcommand(const CLI::App& app) {
+  const std::vector<CLI::App*> chosen = app.get_subcommands();
+  return chosen.empty() ? std::string() : chosen.front()->get_name();
+}
+
+// Prints "pace COMMAND: what" on stderr and returns `code`.
+int report(const std::string& command, const std::exception& error, int code) {
+  fmt::print(stderr, "{}: {}\n", command.empty() ? "pace" : "pace " + command, error.what());
+  return code;
 }
 
 }  // namespace
+
+int bad_input_exit_code(const std::string& command) noexcept {
+  return command == "compare" ? exit_compare_bad_input : exit_bad_input;
+}
+
+int run_action(const std::string& command, const CommandAction& action) {
+  try {
+    return action();
+  } catch (const render::InputError& e) {
+    return report(command, e, bad_input_exit_code(command));
+  } catch (const std::exception& e) {
+    return report(command, e, exit_failure);
+  }
+}
 
 std::string version_text() { return std::string("pace ") + PACE_VERSION; }
 
@@ -49,16 +63,16 @@ int run_command_line(const std::vector<std::string>& arguments) {
   try {
     // CLI11 wants the arguments in reverse order when given as a vector.
     app.parse(std::vector<std::string>(arguments.rbegin(), arguments.rend()));
+    // No subcommand: `pace` alone renders the default preview, as the README promises.
+    if (!action) app.parse(std::vector<std::string>{"render"});
   } catch (const CLI::ParseError& e) {
     // CLI11 reports --help and --version as "errors" with exit code 0; real usage errors are bad input.
-    const int code = app.exit(e);
-    return code == 0 ? exit_ok : exit_bad_input;
+    return app.exit(e) == 0 ? exit_ok : bad_input_exit_code(chosen_subcommand(app));
+  } catch (const render::InputError& e) {
+    // A subcommand's callback rejected what it was given.
+    return report(chosen_subcommand(app), e, bad_input_exit_code(chosen_subcommand(app)));
   }
-  if (!action) {
-    // No subcommand: `pace` alone renders the default preview, as the README promises.
-    app.parse(std::vector<std::string>{"render"});
-  }
-  return run_action(action);
+  return run_action(chosen_subcommand(app), action);
 }
 
 int run_command_line(int argc, const char* const* argv) {

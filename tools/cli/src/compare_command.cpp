@@ -9,6 +9,7 @@
 
 #include "pace/cli/compare_report.h"
 #include "pace/image/frame_list.h"
+#include "pace/image/input_error.h"
 
 namespace pace::cli {
 namespace {
@@ -28,7 +29,7 @@ std::string frame_list_problem(std::string& text) {
   try {
     render::parse_frame_list(text);
     return {};
-  } catch (const std::invalid_argument& e) {
+  } catch (const render::InputError& e) {
     return e.what();
   }
 }
@@ -45,9 +46,9 @@ int run_compare(const SequenceRequest& request, bool quiet) {
     if (!sequence.error.empty()) fmt::print(stderr, "pace compare: {}\n", sequence.error);
     fmt::print("{}\n", format_summary(sequence));
     return static_cast<int>(sequence.worst);
-  } catch (const std::invalid_argument& e) {
+  } catch (const render::InputError& e) {
     fmt::print(stderr, "pace compare: {}\n", e.what());
-    return exit_bad_input;
+    return exit_compare_bad_input;
   } catch (const std::exception& e) {
     // e.g. a directory that cannot be listed: a file problem, idiff's code 4.
     fmt::print(stderr, "pace compare: {}\n", e.what());
@@ -61,7 +62,8 @@ void add_compare_command(CLI::App& app, CommandAction& action) {
   CLI::App* compare = app.add_subcommand(
       "compare",
       "Compare two images or frame sequences as OpenImageIO's idiff does. Exit code: 0 pass, "
-      "1 warning, 2 failure, 3 size mismatch, 4 missing or unreadable file (a sequence: its worst frame)");
+      "1 warning, 2 failure, 3 size mismatch, 4 missing or unreadable file (a sequence: its worst frame), "
+      "5 bad input or usage error");
 
   compare
       ->add_option("A", arguments->request.a,

@@ -8,6 +8,7 @@
 
 #include <fmt/core.h>
 
+#include "pace/image/input_error.h"
 #include "pace/image/sequence_pattern.h"
 
 namespace pace::cli {
@@ -64,7 +65,7 @@ SequenceReport compare_sequences(const SequenceRequest& request,
   const Side a(request.a), b(request.b);
   if (!a.pattern && !b.pattern) {
     if (request.frames)
-      throw std::invalid_argument(
+      throw render::InputError(
           fmt::format("--frames needs a frame pattern, but \"{}\" and \"{}\" are single files", request.a, request.b));
     record(FrameComparison{std::nullopt, request.a, request.b, compare_images(request.a, request.b, request.options)});
     return sequence;
@@ -74,7 +75,7 @@ SequenceReport compare_sequences(const SequenceRequest& request,
   std::optional<render::SequencePattern> difference;
   if (!difference_pattern.empty()) {
     if (!render::SequencePattern::has_frame_token(difference_pattern))
-      throw std::invalid_argument(fmt::format(
+      throw render::InputError(fmt::format(
           "--diff \"{}\" needs a frame token ('#', '@' or %0Nd) when comparing sequences", difference_pattern));
     difference.emplace(difference_pattern);
   }

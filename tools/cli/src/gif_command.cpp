@@ -18,6 +18,7 @@
 #include "pace/cli/plot_canvas.h"
 #include "pace/cli/plot_sequence.h"
 #include "pace/image/atomic_file.h"
+#include "pace/image/input_error.h"
 #include "pace/image/srgb.h"
 
 namespace pace::cli {
@@ -43,12 +44,12 @@ std::vector<unsigned char> display_pixels(const render::Image& image) {
 }
 
 // Frames are read one at a time while the GIF is written to a temporary name, renamed into place
-// when complete: a bad frame (std::invalid_argument) leaves no partial GIF behind.
+// when complete: a bad frame (render::InputError) leaves no partial GIF behind.
 void write_gif(const std::vector<SequenceFrame>& frames, const std::string& path, double fps) {
   auto out = OIIO::ImageOutput::create(path);
   if (!out) throw std::runtime_error(fmt::format("{}: {}", path, OIIO::geterror()));
   if (!out->supports("multiimage") || !out->supports("appendsubimage"))
-    throw std::invalid_argument(fmt::format("{}: this format cannot hold an animation; use .gif", path));
+    throw render::InputError(fmt::format("{}: this format cannot hold an animation; use .gif", path));
   render::Image image = read_sequence_frame(frames.front());
   const int width = image.width, height = image.height;
   render::AtomicFile file(path);
@@ -77,24 +78,10 @@ void write_gif(const std::vector<SequenceFrame>& frames, const std::string& path
 }
 
 int run_gif(const GifOptions& options) {
-  std::vector<SequenceFrame> frames;
-  try {
-    if (!(options.fps > 0 && options.fps <= 100))
-      throw std::invalid_argument(fmt::format("--fps {}: expected more than 0 and at most 100", options.fps));
-    frames = list_sequence(options.pattern, options.frames);
-  } catch (const std::invalid_argument& e) {
-    fmt::print(stderr, "pace gif: {}\n", e.what());
-    return exit_bad_input;
-  }
-  try {
-    write_gif(frames, options.output, options.fps);
-  } catch (const std::invalid_argument& e) {
-    fmt::print(stderr, "pace gif: {}\n", e.what());
-    return exit_bad_input;
-  } catch (const std::exception& e) {
-    fmt::print(stderr, "pace gif: {}\n", e.what());
-    return exit_failure;
-  }
+  // Bad input throws render::InputError (exit 2, run_action), failing to write anything else (exit 1).
+  if (!(options.fps > 0 && options.fps <= 100))
+    throw render::InputError(fmt::format("--fps {}: expected more than 0 and at most 100", options.fps));
+  write_gif(list_sequence(options.pattern, options.frames), options.output, options.fps);
   return exit_ok;
 }
 

@@ -12,7 +12,6 @@
 #include "pace/cli/command.h"
 #include "pace/cli/progress.h"
 #include "pace/cli/render_options.h"
-#include "pace/image/input_error.h"
 #include "pace/sequence/sequence_render.h"
 
 namespace pace::cli {
@@ -26,13 +25,8 @@ struct RenderCommandOptions {
 
 int run_render(const RenderCommandOptions& options) {
   const auto started = std::chrono::steady_clock::now();
-  PreparedRender prepared;
-  try {
-    prepared = prepare_render(options.render);
-  } catch (const render::InputError& e) {
-    fmt::print(stderr, "pace render: {}\n", e.what());
-    return exit_bad_input;
-  }
+  // Bad input throws render::InputError: run_action() reports it, exit 2, before any frame exists.
+  PreparedRender prepared = prepare_render(options.render);
 
   std::unique_ptr<Progress> progress;
   render::SequenceHooks hooks;

@@ -77,7 +77,7 @@ std::vector<int> frames_option(const std::string& spec, const render::Scene& sce
   if (spec.empty()) return scene_frame_range(scene);
   try {
     return render::parse_frame_list(spec);
-  } catch (const std::invalid_argument& e) {
+  } catch (const InputError& e) {
     throw InputError(fmt::format("--frames \"{}\": {}", spec, e.what()));
   }
 }

@@ -19,6 +19,7 @@
 #include "pace/cli/speed_samples.h"
 #include "pace/cli/strobe_image.h"
 #include "pace/image/frame_list.h"
+#include "pace/image/input_error.h"
 #include "pace/scene/scene_error.h"
 #include "pace/scene/scene_loader.h"
 
@@ -46,16 +47,16 @@ struct Measured {
   std::vector<ObjectSpeed> compared;  // the same objects under --compare-timing
 };
 
-// Everything that depends only on the input; throws SceneError / std::invalid_argument for bad input.
+// Everything that depends only on the input; throws render::InputError (SceneError included) for bad input.
 Measured measure(const SpeedOptions& options, const std::string& scene_file) {
   Measured result;
   result.scene = render::load_scene(scene_file);
   const render::Scene& scene = result.scene;
   const std::vector<int> frames = frames_option(options.frames, scene);
   if (options.strobe_every < 1)
-    throw std::invalid_argument(fmt::format("--strobe-every {}: expected 1 or more", options.strobe_every));
+    throw render::InputError(fmt::format("--strobe-every {}: expected 1 or more", options.strobe_every));
   if (!options.compare_timing.empty() && options.plot.empty())
-    throw std::invalid_argument("--compare-timing draws on the speed graph: give --plot FILE.png too");
+    throw render::InputError("--compare-timing draws on the speed graph: give --plot FILE.png too");
   std::optional<anim::DistanceTiming> other_timing;
   if (!options.compare_timing.empty()) other_timing = timing_for_mode(options.compare_timing, scene);
   result.objects = measure_speeds(scene, frames, options.objects);
@@ -68,13 +69,9 @@ Measured measure(const SpeedOptions& options, const std::string& scene_file) {
 
 int run_speed(const SpeedOptions& options) {
   const std::string scene_file = resolve_scene_path(options.scene).file;
-  Measured measured;
-  try {
-    measured = measure(options, scene_file);
-  } catch (const std::invalid_argument& e) {  // render::SceneError included
-    fmt::print(stderr, "pace speed: {}\n", e.what());
-    return exit_bad_input;
-  }
+  // Bad input throws before anything is printed; run_action() reports it (exit 2). A picture
+  // that cannot be drawn or written throws later, after the numbers: exit 1.
+  const Measured measured = measure(options, scene_file);
 
   if (options.json) {
     fmt::print("{}\n", speed_json(scene_file, measured.objects).dump(2));
@@ -85,21 +82,16 @@ int run_speed(const SpeedOptions& options) {
   }
   std::fflush(stdout);
 
-  try {
-    if (!options.plot.empty()) {
-      const std::vector<PlotSeries> series = speed_series(measured.objects, measured.compared);
-      const PlotLayout layout = plot_layout(series, options.plot_width, options.plot_height);
-      // The file name, not the path: a long directory would run off the graph.
-      const std::string title =
-          fmt::format("speed along the path: {}", std::filesystem::path(scene_file).filename().string());
-      draw_speed_plot(series, layout, title).write(options.plot);
-    }
-    if (!options.strobe.empty())
-      render_strobe(measured.scene, measured.objects, options.strobe_every).write(options.strobe);
-  } catch (const std::exception& e) {
-    fmt::print(stderr, "pace speed: {}\n", e.what());
-    return exit_failure;
+  if (!options.plot.empty()) {
+    const std::vector<PlotSeries> series = speed_series(measured.objects, measured.compared);
+    const PlotLayout layout = plot_layout(series, options.plot_width, options.plot_height);
+    // The file name, not the path: a long directory would run off the graph.
+    const std::string title =
+        fmt::format("speed along the path: {}", std::filesystem::path(scene_file).filename().string());
+    draw_speed_plot(series, layout, title).write(options.plot);
   }
+  if (!options.strobe.empty())
+    render_strobe(measured.scene, measured.objects, options.strobe_every).write(options.strobe);
 
   int code = exit_ok;
   if (options.check_uniform) {

@@ -7,6 +7,7 @@
 
 #include <fmt/core.h>
 
+#include "pace/image/input_error.h"
 #include "pace/scene/scene_evaluator.h"
 #include "pace/trace/camera.h"
 
@@ -40,7 +41,7 @@ anim::DistanceTiming timing_for_mode(const std::string& mode, const render::Scen
   if (mode == "constant-speed") return anim::DistanceTiming::constant_speed(frames);
   if (mode == "sine") return anim::DistanceTiming::sine_ease(frames);
   if (mode == "acceleration") return anim::DistanceTiming::acceleration_ease(frames, 0.25, 0.75);
-  throw std::invalid_argument(fmt::format(
+  throw render::InputError(fmt::format(
       "--compare-timing \"{}\": unknown timing (expected parametric, constant-speed, sine or acceleration)", mode));
 }
 
@@ -49,16 +50,16 @@ std::vector<std::size_t> path_objects(const render::Scene& scene, const std::vec
   if (names.empty()) {
     for (std::size_t i = 0; i < scene.objects.size(); ++i)
       if (path_motion(scene.objects[i])) result.push_back(i);
-    if (result.empty()) throw std::invalid_argument(fmt::format("{}: no object follows a path", scene.file));
+    if (result.empty()) throw render::InputError(fmt::format("{}: no object follows a path", scene.file));
     return result;
   }
   for (const std::string& name : names) {
     const auto found = std::find_if(scene.objects.begin(), scene.objects.end(),
                                     [&](const render::SceneObject& object) { return object.name == name; });
     if (found == scene.objects.end())
-      throw std::invalid_argument(fmt::format("{}: --object \"{}\": no object of that name", scene.file, name));
+      throw render::InputError(fmt::format("{}: --object \"{}\": no object of that name", scene.file, name));
     if (!path_motion(*found))
-      throw std::invalid_argument(
+      throw render::InputError(
           fmt::format("{}: --object \"{}\": its position does not follow a path", scene.file, name));
     const auto index = static_cast<std::size_t>(found - scene.objects.begin());
     if (std::find(result.begin(), result.end(), index) == result.end()) result.push_back(index);

@@ -9,7 +9,7 @@ namespace pace::render {
 // Parses a comma-separated list of items, each "N" (one frame), "A-B" (A to B inclusive) or
 // "A-BxS" (every S-th frame from A, not past B). Frames may be negative ("-5--1"); spaces around
 // items are ignored. The result is sorted and without duplicates.
-// Throws std::invalid_argument naming the offending item for an empty list or item, a reversed
+// Throws InputError naming the offending item for an empty list or item, a reversed
 // range (A > B), a step below 1, a number that does not fit an int, or any other text.
 std::vector<int> parse_frame_list(const std::string& spec);
 

@@ -10,11 +10,11 @@ namespace pace::render {
 //   "@@@"  -> one digit per '@' ("042");
 //   "%04d" -> printf zero padding, "%d" -> unpadded; "%%" -> a literal '%'.
 // Negative frames keep their sign inside the width, as printf does ("####", -7 -> "-007").
-// Throws std::invalid_argument for any other '%' sequence, naming it and its position.
+// Throws InputError for any other '%' sequence, naming it and its position.
 std::string expand_frame_pattern(const std::string& pattern, int frame);
 
 // True if expand_frame_pattern would put the frame number somewhere (a '#', '@', "%d" or "%0Nd").
-// Throws std::invalid_argument for a malformed '%' sequence, like expand_frame_pattern.
+// Throws InputError for a malformed '%' sequence, like expand_frame_pattern.
 bool has_frame_placeholder(const std::string& pattern);
 
 }  // namespace pace::render

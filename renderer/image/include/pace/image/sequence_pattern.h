@@ -10,12 +10,12 @@ namespace pace::render {
 
 class SequencePattern {
  public:
-  // Throws std::invalid_argument when the pattern has no frame placeholder, a malformed '%'
+  // Throws InputError when the pattern has no frame placeholder, a malformed '%'
   // sequence, or a placeholder in a directory name (frames are found by listing one directory).
   explicit SequencePattern(std::string pattern);
 
   // True when `text` holds a frame placeholder, i.e. names a sequence rather than one file.
-  // Throws std::invalid_argument for a malformed '%' sequence, as the renderer does.
+  // Throws InputError for a malformed '%' sequence, as the renderer does.
   static bool has_frame_token(const std::string& text);
 
   const std::string& pattern() const noexcept { return pattern_; }

@@ -9,7 +9,8 @@ namespace pace::cli {
 
 // Parses `arguments` (without the program name) and runs the chosen subcommand; `pace` alone
 // renders the default preview. Returns the process exit code (command.h): usage errors and
-// bad input 2, failures 1; `pace compare` returns idiff's codes. Never throws.
+// bad input 2, failures 1; `pace compare` returns idiff's verdicts 0-4 and 5 for bad input.
+// Never throws.
 int run_command_line(const std::vector<std::string>& arguments);
 
 // The same from main()'s arguments.

@@ -52,11 +52,11 @@ std::string timing_kind_name(anim::DistanceTimingKind kind);
 
 // A path object's timing replaced by `mode` over the scene's frame range: "parametric",
 // "constant-speed", "sine" or "acceleration" (ease in and out a quarter of the range each).
-// Throws std::invalid_argument naming the mode when it is unknown.
+// Throws render::InputError naming the mode when it is unknown.
 anim::DistanceTiming timing_for_mode(const std::string& mode, const render::Scene& scene);
 
 // Indices of the objects whose position follows a path, in scene order; `names` (when not empty)
-// picks among them. Throws std::invalid_argument naming an object that does not exist or does
+// picks among them. Throws render::InputError naming an object that does not exist or does
 // not follow a path, or when the scene has no path object at all.
 std::vector<std::size_t> path_objects(const render::Scene& scene, const std::vector<std::string>& names);
 
