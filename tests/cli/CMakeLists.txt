@@ -3,6 +3,7 @@
 # quadrature and rendered frames. The shell tests below run the `pace` executable end to end.
 find_program(PACE_IDIFF_EXECUTABLE idiff REQUIRED)
 add_executable(cli_tests
+  test_asset_speed.cpp
   test_command_line.cpp
   test_compare_command.cpp
   test_compare_images.cpp
@@ -12,7 +13,7 @@ add_executable(cli_tests
 )
 target_compile_definitions(cli_tests PRIVATE PACE_IDIFF="${PACE_IDIFF_EXECUTABLE}"
   PACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(cli_tests PRIVATE pace_cli pace_test_support fmt::fmt)
+target_link_libraries(cli_tests PRIVATE pace_cli pace_gltf pace_test_support fmt::fmt)
 catch_discover_tests(cli_tests TEST_SPEC "[compare]" TEST_PREFIX "compare:")
 catch_discover_tests(cli_tests TEST_SPEC "~[compare]" TEST_PREFIX "speed:")
 

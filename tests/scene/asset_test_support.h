@@ -27,7 +27,8 @@ inline int add_node(GltfBuilder& b, const nlohmann::json& node, int parent = -1)
   if (parent >= 0) {
     b.document["nodes"][parent]["children"].push_back(index);
   } else {
-    if (!b.document.contains("scenes")) b.document["scenes"] = nlohmann::json::array({{{"nodes", nlohmann::json::array()}}});
+    if (!b.document.contains("scenes"))
+      b.document["scenes"] = nlohmann::json::array({{{"nodes", nlohmann::json::array()}}});
     b.document["scenes"][0]["nodes"].push_back(index);
   }
   return index;

@@ -35,7 +35,8 @@ void add_triangle_node(GltfBuilder& b, const std::string& name) {
 
 }  // namespace
 
-TEST_CASE("a camera node places the camera: its -Z is the view, +Y up; glTF's lens in pace's units", "[asset][camera]") {
+TEST_CASE("a camera node places the camera: its -Z is the view, +Y up; glTF's lens in pace's units",
+          "[asset][camera]") {
   // Turned 90° about y, the node's -Z is world -X.
   GltfBuilder b;
   add_triangle_node(b, "shape");
@@ -82,8 +83,9 @@ TEST_CASE("the first camera node depth first, or the one --camera names", "[asse
   CHECK(camera_pose(asset_scene(b, by_camera), 0).fov_y_degrees == Approx(0.7 * 180 / pi));
   AssetOptions unknown;
   unknown.camera = "C";
-  CHECK_THROWS_WITH(asset_scene(b, unknown), "test.gltf: --camera: no camera node or camera named \"C\" (its camera nodes: \"inner\", "
-                                             "\"outer\")");
+  CHECK_THROWS_WITH(asset_scene(b, unknown),
+                    "test.gltf: --camera: no camera node or camera named \"C\" (its camera nodes: \"inner\", "
+                    "\"outer\")");
 }
 
 TEST_CASE("an animated camera follows its node; a degenerate one is refused naming the frame", "[asset][camera]") {
@@ -119,7 +121,8 @@ TEST_CASE("KHR lights are placed and aimed by their nodes each frame", "[asset][
   CHECK(frame.lights[0].outer_cone_degrees == Approx(30));
 }
 
-TEST_CASE("without camera or lights: a camera framing the animated bounds, a key light and ambient", "[asset][camera]") {
+TEST_CASE("without camera or lights: a camera framing the animated bounds, a key light and ambient",
+          "[asset][camera]") {
   // A triangle moving from x = 0 to x = 10 over 1 s: both ends must be in the picture.
   GltfBuilder b;
   add_triangle_node(b, "shape");
@@ -128,7 +131,8 @@ TEST_CASE("without camera or lights: a camera framing the animated bounds, a key
   CHECK(scene.image.width == 640);
   CHECK(scene.image.height == 360);
   const Camera camera(camera_pose(scene, 0), scene.image.width, scene.image.height);
-  for (const glm::dvec3 corner : {glm::dvec3(0, 0, 0), glm::dvec3(1, 1, 0), glm::dvec3(10, 0, 0), glm::dvec3(11, 1, 0)}) {
+  for (const glm::dvec3 corner :
+       {glm::dvec3(0, 0, 0), glm::dvec3(1, 1, 0), glm::dvec3(10, 0, 0), glm::dvec3(11, 1, 0)}) {
     const auto p = camera.project(corner);
     REQUIRE(p);
     CHECK(p->x > 0);

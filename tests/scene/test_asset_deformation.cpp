@@ -31,15 +31,15 @@ GltfBuilder skinned_triangle() {
   const int normals = b.floats({0, 0, 1, 0, 0, 1, 0, 0, 1}, "VEC3");
   const int joints = b.accessor(b.view(std::vector<std::uint8_t>{0, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0}), u8, 3, "VEC4");
   const int weights = b.floats({0.5f, 0.5f, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0}, "VEC4");
-  const int mesh = b.add("meshes", {{"primitives", {{{"attributes", {{"POSITION", positions},
-                                                                     {"NORMAL", normals},
-                                                                     {"JOINTS_0", joints},
-                                                                     {"WEIGHTS_0", weights}}}}}}});
+  const int mesh = b.add(
+      "meshes", {{"primitives",
+                  {{{"attributes",
+                     {{"POSITION", positions}, {"NORMAL", normals}, {"JOINTS_0", joints}, {"WEIGHTS_0", weights}}}}}}});
   const int a = add_node(b, {{"name", "a"}});
   const int joint_b = add_node(b, {{"name", "b"}, {"translation", {0, 2, 0}}}, a);
   // The mesh node's own transform must be ignored: it is far away.
   add_node(b, {{"name", "skin"}, {"mesh", mesh}, {"skin", 0}, {"translation", {100, 0, 0}}});
-  const int ibm = b.floats({1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1,  //
+  const int ibm = b.floats({1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0,  0, 1,  //
                             1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, -2, 0, 1},
                            "MAT4");
   b.add("skins", {{"joints", {a, joint_b}}, {"inverseBindMatrices", ibm}});
@@ -97,10 +97,11 @@ TEST_CASE("morph targets: rest + Σ w·Δ, fixed weights baked, keyed weights pe
   const int up = b.floats({0, 0, 0, 0, 4, 0, 0, 0, 0}, "VEC3");
   const int up_normals = b.floats({0, 0, 0, 1, 0, -1, 0, 0, 0}, "VEC3");
   const int right = b.floats({0, 0, 0, 0, 0, 0, 3, 0, 0}, "VEC3");
-  const int mesh = b.add("meshes", {{"primitives", {{{"attributes", {{"POSITION", positions}, {"NORMAL", normals}}},
-                                                     {"targets", {{{"POSITION", up}, {"NORMAL", up_normals}},
-                                                                  {{"POSITION", right}}}}}}},
-                                    {"weights", {0.25, 0}}});
+  const int mesh =
+      b.add("meshes", {{"primitives",
+                        {{{"attributes", {{"POSITION", positions}, {"NORMAL", normals}}},
+                          {"targets", {{{"POSITION", up}, {"NORMAL", up_normals}}, {{"POSITION", right}}}}}}},
+                       {"weights", {0.25, 0}}});
   add_node(b, {{"name", "fixed"}, {"mesh", mesh}});
   const int keyed = add_node(b, {{"name", "keyed"}, {"mesh", mesh}});
   // Weights over 1 s: (0, 0) to (1, 2) — one scalar per target per key.

@@ -36,7 +36,8 @@ TEST_CASE("a 3-level hierarchy with rotation and scale: world transforms by hand
   // mid's origin: (1,0,0) + Rz·2·(1,0,0) = (1,2,0). leaf's origin: (1,2,0) + Rz·2·(0,1,0) = (-1,2,0).
   // leaf's (0,0,1): S → (0,0,1), Rx → (0,-1,0), ·2 → (0,-2,0), Rz → (2,0,0), + (-1,2,0) = (1,2,0).
   GltfBuilder b;
-  const int root = add_node(b, {{"name", "root"}, {"translation", {1, 0, 0}}, {"rotation", {0, 0, h, h}}, {"scale", {2, 2, 2}}});
+  const int root =
+      add_node(b, {{"name", "root"}, {"translation", {1, 0, 0}}, {"rotation", {0, 0, h, h}}, {"scale", {2, 2, 2}}});
   const int mid = add_node(b, {{"name", "mid"}, {"translation", {1, 0, 0}}}, root);
   add_node(b, {{"name", "leaf"}, {"translation", {0, 1, 0}}, {"rotation", {h, 0, 0, h}}, {"scale", {1, 3, 1}}}, mid);
   const Scene scene = asset_scene(b);
@@ -108,8 +109,8 @@ TEST_CASE("the frame range rounds t_min·fps and t_max·fps of the animations pl
   animate(b, a, "translation", {0.26f, 1.0f}, {0, 0, 0, 1, 0, 0}, "LINEAR", "VEC3", "Walk");
   animate(b, a, "scale", {0.5f, 3.01f}, {1, 1, 1, 2, 2, 2}, "LINEAR", "VEC3", "Grow");
   const Scene all = asset_scene(b);
-  CHECK(all.frame_start == 6);   // round(0.26 · 24 = 6.24)
-  CHECK(all.frame_end == 72);    // round(3.01 · 24 = 72.24)
+  CHECK(all.frame_start == 6);  // round(0.26 · 24 = 6.24)
+  CHECK(all.frame_end == 72);   // round(3.01 · 24 = 72.24)
   AssetOptions walk;
   walk.animation = "Walk";
   CHECK(asset_scene(b, walk).frame_end == 24);
@@ -131,6 +132,6 @@ TEST_CASE("the frame range rounds t_min·fps and t_max·fps of the animations pl
   const Scene single = asset_scene(still);
   CHECK(single.frame_start == 0);
   CHECK(single.frame_end == 0);
-  CHECK(single.time_from_frame_zero);
+  CHECK(single.from_asset);
   CHECK(seconds_at(all, 48) == 2.0);
 }

@@ -7,6 +7,7 @@ add_library(pace_cli STATIC
   src/compare_report.cpp
   src/compare_sequence.cpp
   src/gif_command.cpp
+  src/node_speed.cpp
   src/plot_canvas.cpp
   src/plot_sequence.cpp
   src/plot_speed.cpp
@@ -19,6 +20,7 @@ add_library(pace_cli STATIC
   src/speed_report.cpp
   src/speed_samples.cpp
   src/strobe_image.cpp
+  src/trajectory_length.cpp
 )
 target_include_directories(pace_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_definitions(pace_cli PRIVATE PACE_VERSION="${PROJECT_VERSION}")

@@ -28,7 +28,8 @@ struct NodeChannels {
   const gltf::Channel* weights = nullptr;
 };
 
-std::map<std::size_t, NodeChannels> played_channels(const gltf::Asset& asset, const std::vector<std::size_t>& animations,
+std::map<std::size_t, NodeChannels> played_channels(const gltf::Asset& asset,
+                                                    const std::vector<std::size_t>& animations,
                                                     std::vector<std::string>& warnings) {
   std::map<std::size_t, NodeChannels> channels;
   for (const std::size_t a : animations) {
@@ -78,8 +79,8 @@ SceneObject node_object(const gltf::Asset& asset, std::size_t node_index, const 
     object.shape.asset_mesh = mesh_offset + *node.mesh;
   }
   object.matrix = node.matrix;
-  object.position = channels && channels->translation ? PointMotion(*channels->translation->vector)
-                                                      : PointMotion(node.translation);
+  object.position =
+      channels && channels->translation ? PointMotion(*channels->translation->vector) : PointMotion(node.translation);
   object.rotation = channels && channels->rotation ? anim::QuaternionRotation(*channels->rotation->rotation)
                                                    : anim::QuaternionRotation(node.rotation);
   object.scale = channels && channels->scale ? *channels->scale->vector : anim::Vec3Channel(node.scale);
@@ -88,7 +89,8 @@ SceneObject node_object(const gltf::Asset& asset, std::size_t node_index, const 
     if (channels && channels->weights) {
       deformer.weights = channels->weights->weights;
     } else {
-      for (const double w : node.weights.empty() ? mesh->default_weights : node.weights) deformer.weights.emplace_back(w);
+      for (const double w : node.weights.empty() ? mesh->default_weights : node.weights)
+        deformer.weights.emplace_back(w);
     }
     object.deformer = std::move(deformer);
   }
@@ -171,9 +173,9 @@ std::vector<std::size_t> played_animations(const gltf::Asset& asset, const std::
   std::vector<std::string> names;
   for (std::size_t a = 0; a < asset.animations.size(); ++a)
     names.push_back(fmt::format("{} \"{}\"", a, asset.animations[a].name));
-  throw std::invalid_argument(fmt::format(
-      "no animation named \"{}\"{} ({})", selection, whole ? " nor of that index" : "",
-      names.empty() ? "the asset has none" : fmt::format("the asset has {}", fmt::join(names, ", "))));
+  throw std::invalid_argument(
+      fmt::format("no animation named \"{}\"{} ({})", selection, whole ? " nor of that index" : "",
+                  names.empty() ? "the asset has none" : fmt::format("the asset has {}", fmt::join(names, ", "))));
 }
 
 PlacedAsset place_asset(Scene& scene, const gltf::Asset& asset, const std::vector<std::size_t>& animations,
@@ -194,9 +196,11 @@ PlacedAsset place_asset(Scene& scene, const gltf::Asset& asset, const std::vecto
   for (std::size_t node = 0; node < asset.nodes.size(); ++node) {
     if (!in_scene[node]) continue;
     const auto found = channels.find(node);
-    SceneObject object = node_object(asset, node, found == channels.end() ? nullptr : &found->second, prefix, mesh_offset);
+    SceneObject object =
+        node_object(asset, node, found == channels.end() ? nullptr : &found->second, prefix, mesh_offset);
     if (taken.contains(object.name)) {
-      throw std::invalid_argument(fmt::format("node {} would be object \"{}\", a name already taken", node, object.name));
+      throw std::invalid_argument(
+          fmt::format("node {} would be object \"{}\", a name already taken", node, object.name));
     }
     taken[object.name] = scene.objects.size();
     placed.node_objects[node] = scene.objects.size();
@@ -211,7 +215,8 @@ PlacedAsset place_asset(Scene& scene, const gltf::Asset& asset, const std::vecto
     scene.objects[object].animated = own || (node_parent && scene.objects[*placed.node_objects[*node_parent]].animated);
     scene.evaluation_order.push_back(object);
     if (asset.nodes[node].camera) placed.camera_objects.push_back(object);
-    if (with_lights && asset.nodes[node].light) scene.node_lights.push_back({asset.lights[*asset.nodes[node].light].light, object});
+    if (with_lights && asset.nodes[node].light)
+      scene.node_lights.push_back({asset.lights[*asset.nodes[node].light].light, object});
   }
   // Skins: their joints as objects.
   std::map<std::size_t, std::size_t> skin_index;
@@ -226,8 +231,8 @@ PlacedAsset place_asset(Scene& scene, const gltf::Asset& asset, const std::vecto
       result.inverse_bind_matrices = skin.inverse_bind_matrices;
       for (std::size_t k = 0; k < skin.joints.size(); ++k) {
         if (!placed.node_objects[skin.joints[k]]) {
-          throw std::invalid_argument(fmt::format("/skins/{}/joints/{}: node {} is not in the scene shown", *source.skin,
-                                                  k, skin.joints[k]));
+          throw std::invalid_argument(
+              fmt::format("/skins/{}/joints/{}: node {} is not in the scene shown", *source.skin, k, skin.joints[k]));
         }
         result.joints.push_back(*placed.node_objects[skin.joints[k]]);
       }
@@ -242,7 +247,7 @@ Scene scene_from_asset(const gltf::Asset& asset, const AssetOptions& options) {
   Scene scene;
   scene.file = asset.file;
   scene.fps = asset.fps;
-  scene.time_from_frame_zero = true;
+  scene.from_asset = true;
   std::vector<std::size_t> animations;
   try {
     animations = played_animations(asset, options.animation);

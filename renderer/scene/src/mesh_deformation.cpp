@@ -55,7 +55,8 @@ void skin_vertices(const gltf::SkinWeights& skin, std::span<const glm::mat4> joi
   }
 }
 
-std::vector<glm::mat4> joint_matrices(std::span<const glm::dmat4> joint_world, std::span<const glm::dmat4> inverse_bind) {
+std::vector<glm::mat4> joint_matrices(std::span<const glm::dmat4> joint_world,
+                                      std::span<const glm::dmat4> inverse_bind) {
   std::vector<glm::mat4> matrices(joint_world.size());
   for (std::size_t j = 0; j < joint_world.size(); ++j) matrices[j] = glm::mat4(joint_world[j] * inverse_bind[j]);
   return matrices;

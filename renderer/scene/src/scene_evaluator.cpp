@@ -234,7 +234,7 @@ std::vector<double> motion_breakpoints(const Scene& scene, std::size_t object) {
 }
 
 double seconds_at(const Scene& scene, double frame) noexcept {
-  return (scene.time_from_frame_zero ? frame : frame - scene.frame_start) / scene.fps;
+  return (scene.from_asset ? frame : frame - scene.frame_start) / scene.fps;
 }
 
 MeshVertices deformed_vertices(const Scene& scene, std::size_t object_index, const std::vector<glm::dmat4>& world,
@@ -274,7 +274,9 @@ CameraPose camera_pose(const Scene& scene, double t) noexcept {
   return pose;
 }
 
-FrameDescription describe_frame(const Scene& scene, const ScenePrototypes& prototypes, double frame, double shutter) {
+FrameDescription describe_frame(const Scene& scene, const ScenePrototypes& prototypes, double frame, double shutter,
+                                std::vector<std::size_t>* instance_objects) {
+  if (instance_objects != nullptr) instance_objects->clear();
   FrameDescription description;
   description.camera = camera_pose(scene, frame);
   description.lights = scene.lights;
@@ -303,6 +305,7 @@ FrameDescription describe_frame(const Scene& scene, const ScenePrototypes& proto
     if (!is_renderable(instance.transform_open) || !is_renderable(instance.transform_close)) continue;
     instance.color = object.color.evaluate(timing_parameter(scene, object.color.timing, frame));
     description.instances.push_back(instance);
+    if (instance_objects != nullptr) instance_objects->push_back(i);
   }
   return description;
 }

@@ -27,6 +27,7 @@ int run_render(const RenderCommandOptions& options) {
   const auto started = std::chrono::steady_clock::now();
   // Bad input throws render::InputError: run_action() reports it, exit 2, before any frame exists.
   PreparedRender prepared = prepare_render(options.render);
+  if (!options.quiet) print_warnings("render", prepared.scene);
 
   std::unique_ptr<Progress> progress;
   render::SequenceHooks hooks;

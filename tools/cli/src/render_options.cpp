@@ -16,8 +16,21 @@ namespace pace::cli {
 
 using render::InputError;
 
+void add_asset_options(CLI::App& command, render::AssetOptions& options) {
+  command.add_option("--camera", options.camera,
+                     "glTF assets: the camera node (or camera) to look through; default: the scene's first");
+  command.add_option("--animation", options.animation,
+                     "glTF assets: play this animation (a name or an index); default: all at once");
+  command.add_option("--fps", options.fps, "glTF assets: frames per second; frame n shows t = n / fps (default 24)");
+}
+
+void print_warnings(const std::string& command, const render::Scene& scene) {
+  for (const std::string& warning : scene.warnings) fmt::print(stderr, "pace {}: warning: {}\n", command, warning);
+}
+
 void add_render_options(CLI::App& command, RenderOptions& options) {
-  command.add_option("scene", options.scene, "Scene file (JSON); default: the preview scene, scenes/preview.json");
+  command.add_option("scene", options.scene,
+                     "Scene file (JSON) or glTF asset (.gltf, .glb); default: the preview scene, scenes/preview.json");
   command.add_option("--frames", options.frames, "Frames to render, e.g. 1-48x2,60 (default: the scene's range)");
   command.add_option("-o,--output", options.output,
                      "Output pattern: #### or # (4 digits), @@@ (a digit each) or %04d; format from the extension "
@@ -30,6 +43,7 @@ void add_render_options(CLI::App& command, RenderOptions& options) {
   command.add_option("--shutter", options.shutter, "Motion blur shutter interval in frames (0: none)");
   command.add_option("--exr-compression", options.exr_compression, "EXR compression: zip, piz, rle, none, ...")
       ->capture_default_str();
+  add_asset_options(command, options.asset);
 }
 
 std::vector<std::string> render_arguments(const RenderOptions& options, const std::string& frames) {
@@ -47,6 +61,9 @@ std::vector<std::string> render_arguments(const RenderOptions& options, const st
   if (options.threads != 0) add("--threads", std::to_string(options.threads));
   if (options.shutter) add("--shutter", fmt::format("{}", *options.shutter));
   add("--exr-compression", options.exr_compression);
+  if (!options.asset.camera.empty()) add("--camera", options.asset.camera);
+  if (!options.asset.animation.empty()) add("--animation", options.asset.animation);
+  if (options.asset.fps) add("--fps", fmt::format("{}", *options.asset.fps));
   if (options.skip_existing) arguments.push_back("--skip-existing");
   return arguments;
 }
@@ -86,8 +103,16 @@ PreparedRender prepare_render(const RenderOptions& options) {
   const ScenePath path = resolve_scene_path(options.scene);
   PreparedRender prepared;
   prepared.scene_file = path.file;
-  prepared.scene = render::load_scene(path.file);
+  prepared.scene = render::load_scene(path.file, options.asset);
   render::Scene& scene = prepared.scene;
+  // An asset's image has its camera's aspect ratio: one side given, the other follows.
+  const double aspect = static_cast<double>(scene.image.width) / scene.image.height;
+  if (scene.from_asset && options.width && !options.height) {
+    scene.image.height = std::max(1, static_cast<int>(std::lround(*options.width / aspect)));
+  }
+  if (scene.from_asset && options.height && !options.width) {
+    scene.image.width = std::max(1, static_cast<int>(std::lround(*options.height * aspect)));
+  }
   if (options.width) scene.image.width = *options.width;
   if (options.height) scene.image.height = *options.height;
   if (options.samples) scene.image.samples = *options.samples;

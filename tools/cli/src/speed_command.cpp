@@ -39,6 +39,7 @@ struct SpeedOptions {
   int plot_height = 500;
   std::string strobe;
   int strobe_every = 4;
+  render::AssetOptions asset;  // glTF assets: --camera, --animation, --fps
 };
 
 struct Measured {
@@ -50,7 +51,7 @@ struct Measured {
 // Everything that depends only on the input; throws render::InputError (SceneError included) for bad input.
 Measured measure(const SpeedOptions& options, const std::string& scene_file) {
   Measured result;
-  result.scene = render::load_scene(scene_file);
+  result.scene = render::load_scene(scene_file, options.asset);
   const render::Scene& scene = result.scene;
   const std::vector<int> frames = frames_option(options.frames, scene);
   if (options.strobe_every < 1)
@@ -72,6 +73,7 @@ int run_speed(const SpeedOptions& options) {
   // Bad input throws before anything is printed; run_action() reports it (exit 2). A picture
   // that cannot be drawn or written throws later, after the numbers: exit 1.
   const Measured measured = measure(options, scene_file);
+  print_warnings("speed", measured.scene);
 
   if (options.json) {
     fmt::print("{}\n", speed_json(scene_file, measured.objects).dump(2));
@@ -115,7 +117,9 @@ void add_speed_command(CLI::App& app, CommandAction& action) {
   auto options = std::make_shared<SpeedOptions>();
   CLI::App* speed = app.add_subcommand(
       "speed", "Measure how evenly path objects travel: per-frame arc length, speed and screen position");
-  speed->add_option("scene", options->scene, "Scene file (JSON); default: the preview scene in scenes/");
+  speed->add_option("scene", options->scene,
+                    "Scene file (JSON) or glTF asset (.gltf, .glb); default: the preview scene in scenes/");
+  add_asset_options(*speed, options->asset);
   speed->add_option("--object", options->objects, "Only this path object (repeat for more); default: every one");
   speed->add_option("--frames", options->frames, "Frames to measure, e.g. 1-48x2,60 (default: the scene's range)");
   auto* json = speed->add_flag("--json", options->json, "Print JSON instead of a table");

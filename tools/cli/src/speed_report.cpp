@@ -17,15 +17,18 @@ nlohmann::json speed_json(const std::string& scene_file, const std::vector<Objec
   for (const ObjectSpeed& object : objects) {
     nlohmann::json frames = nlohmann::json::array();
     for (const SpeedSample& sample : object.samples) {
-      frames.push_back({{"frame", sample.frame},
-                        {"time", sample.time},
-                        {"u", sample.u},
-                        {"s", sample.s},
-                        {"position", {sample.position.x, sample.position.y, sample.position.z}},
-                        {"speed", sample.speed},
-                        {"step", sample.step},
-                        {"screen", screen_json(sample)},
-                        {"screen_step", sample.screen_step}});
+      nlohmann::json frame = {{"frame", sample.frame},
+                              {"time", sample.time},
+                              {"u", sample.u},
+                              {"s", sample.s},
+                              {"position", {sample.position.x, sample.position.y, sample.position.z}},
+                              {"speed", sample.speed},
+                              {"step", sample.step},
+                              {"screen", screen_json(sample)},
+                              {"screen_step", sample.screen_step}};
+      if (sample.rotation)
+        frame["rotation"] = {sample.rotation->x, sample.rotation->y, sample.rotation->z, sample.rotation->w};
+      frames.push_back(std::move(frame));
     }
     const SpeedSummary& summary = object.summary;
     result["objects"].push_back({{"name", object.name},
@@ -60,7 +63,9 @@ std::string speed_table(const std::string& scene_file, const std::vector<ObjectS
   std::string text = fmt::format("scene {}\n", scene_file);
   for (const ObjectSpeed& object : objects) {
     text += fmt::format("\n{} ({} timing, path length {:.6g}{})\n", object.name, object.timing, object.length,
-                        object.has_parent ? ", steps are world distances: it has a parent" : "");
+                        !object.has_parent         ? ""
+                        : object.timing == "asset" ? ", steps are world distances"
+                                                   : ", steps are world distances: it has a parent");
     text += fmt::format("{:>6} {:>8} {:>9} {:>10} {:>26} {:>10} {:>18} {:>8}\n", "frame", "time/s", "u", "s",
                         "position", "speed", "screen/px", "step/px");
     for (const SpeedSample& sample : object.samples) {

@@ -7,6 +7,7 @@
 
 #include <fmt/core.h>
 
+#include "pace/cli/node_speed.h"
 #include "pace/image/input_error.h"
 #include "pace/scene/scene_evaluator.h"
 #include "pace/trace/camera.h"
@@ -67,8 +68,40 @@ std::vector<std::size_t> path_objects(const render::Scene& scene, const std::vec
   return result;
 }
 
+std::vector<std::size_t> measured_objects(const render::Scene& scene, const std::vector<std::string>& names) {
+  const auto moves = [&](std::size_t i) { return path_motion(scene.objects[i]) || scene.objects[i].animated; };
+  std::vector<std::size_t> result;
+  for (std::size_t i = 0; i < scene.objects.size(); ++i)
+    if (moves(i)) result.push_back(i);
+  if (result.empty()) {
+    throw render::InputError(fmt::format("{}: no object follows a path or is animated", scene.file));
+  }
+  if (names.empty()) return result;
+  std::vector<std::size_t> picked;
+  for (const std::string& name : names) {
+    const auto found = std::find_if(scene.objects.begin(), scene.objects.end(),
+                                    [&](const render::SceneObject& object) { return object.name == name; });
+    if (found == scene.objects.end())
+      throw render::InputError(fmt::format("{}: --object \"{}\": no object of that name", scene.file, name));
+    const auto index = static_cast<std::size_t>(found - scene.objects.begin());
+    if (!moves(index)) {
+      throw render::InputError(
+          fmt::format("{}: --object \"{}\": it neither follows a path nor is animated", scene.file, name));
+    }
+    if (std::find(picked.begin(), picked.end(), index) == picked.end()) picked.push_back(index);
+  }
+  return picked;
+}
+
 ObjectSpeed measure_object_speed(const render::Scene& scene, std::size_t index, const std::vector<int>& frames,
                                  const std::optional<anim::DistanceTiming>& timing) {
+  if (index < scene.objects.size() && !path_motion(scene.objects[index]) && scene.objects[index].animated) {
+    if (timing) {
+      throw render::InputError(
+          fmt::format("--compare-timing: \"{}\" is moved by its animation, not by a path", scene.objects[index].name));
+    }
+    return measure_node_speed(scene, index, frames);
+  }
   if (index >= scene.objects.size() || !path_motion(scene.objects[index]))
     throw std::invalid_argument(fmt::format("object {} does not follow a path", index));
   if (frames.empty()) throw std::invalid_argument("no frames to measure");
@@ -124,7 +157,7 @@ ObjectSpeed measure_object_speed(const render::Scene& scene, std::size_t index, 
 std::vector<ObjectSpeed> measure_speeds(const render::Scene& scene, const std::vector<int>& frames,
                                         const std::vector<std::string>& names) {
   std::vector<ObjectSpeed> measured;
-  for (const std::size_t index : path_objects(scene, names))
+  for (const std::size_t index : measured_objects(scene, names))
     measured.push_back(measure_object_speed(scene, index, frames));
   return measured;
 }

@@ -54,20 +54,23 @@ Canvas render_strobe(const render::Scene& scene, const std::vector<ObjectSpeed>&
 
   render::ScenePrototypes prototypes = render::build_prototypes(scene);
   const double first = frames.front();
-  render::FrameDescription description = render::describe_frame(scene, prototypes, first, 0);
+  std::vector<std::size_t> instance_objects;
+  render::FrameDescription description = render::describe_frame(scene, prototypes, first, 0, &instance_objects);
   // Strobed objects, and whatever hangs from them, leave the base frame and come back once per
   // exposure (parents come before children in the evaluation order).
   std::vector<bool> strobed(scene.objects.size(), false);
   for (const ObjectSpeed& object : objects) strobed[object.object] = true;
   for (const std::size_t i : scene.evaluation_order)
     if (const auto parent = scene.objects[i].parent) strobed[i] = strobed[i] || strobed[*parent];
+  // Deforming meshes (skins, morphs) stay as they are at the first frame.
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) strobed[i] = strobed[i] && !render::deforms(scene.objects[i]);
   std::vector<render::Instance> instances;
   for (std::size_t i = 0; i < description.instances.size(); ++i)
-    if (!strobed[i]) instances.push_back(description.instances[i]);
+    if (!strobed[instance_objects[i]]) instances.push_back(description.instances[i]);
   for (const int frame : exposures) {
     const std::vector<glm::dmat4> world = render::world_transforms(scene, frame);
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
-      if (!strobed[i]) continue;
+      if (!strobed[i] || prototypes.object_prototype[i] == render::ScenePrototypes::no_prototype) continue;
       const render::SceneObject& scene_object = scene.objects[i];
       render::Instance instance;
       instance.prototype = prototypes.object_prototype[i];

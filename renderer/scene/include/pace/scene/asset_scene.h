@@ -30,7 +30,7 @@ std::vector<std::size_t> played_animations(const gltf::Asset& asset, const std::
 
 struct PlacedAsset {
   std::vector<std::optional<std::size_t>> node_objects;  // per node: its object, if in the asset's scene
-  std::vector<std::size_t> camera_objects;                // objects of camera nodes, depth first in scene order
+  std::vector<std::size_t> camera_objects;               // objects of camera nodes, depth first in scene order
 };
 
 // Adds the nodes of the asset's scene to `scene` as objects named `prefix` + their object name

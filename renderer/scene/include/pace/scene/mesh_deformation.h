@@ -26,6 +26,7 @@ MeshVertices morphed(const gltf::Mesh& mesh, std::span<const double> weights);
 void skin_vertices(const gltf::SkinWeights& skin, std::span<const glm::mat4> joint_matrices, MeshVertices& vertices);
 
 // The joint matrices of a skin: world transform of joint i times its inverse bind matrix.
-std::vector<glm::mat4> joint_matrices(std::span<const glm::dmat4> joint_world, std::span<const glm::dmat4> inverse_bind);
+std::vector<glm::mat4> joint_matrices(std::span<const glm::dmat4> joint_world,
+                                      std::span<const glm::dmat4> inverse_bind);
 
 }  // namespace pace::render

@@ -115,8 +115,9 @@ struct Scene {
   std::vector<NodeLight> node_lights;                     // besides `lights`
   std::vector<std::shared_ptr<const gltf::Mesh>> meshes;  // asset meshes (ShapeSpec::asset_mesh)
   std::vector<SceneSkin> skins;
-  // A glTF asset: frame n shows t = n / fps seconds. A scene file: t = 0 at frame_start.
-  bool time_from_frame_zero = false;
+  // A glTF asset read as a scene: frame n shows t = n / fps seconds (a scene file: t = 0 at
+  // frame_start), and the image's aspect ratio is its camera's.
+  bool from_asset = false;
   std::vector<std::string> warnings;  // each once, for the command to print
 };
 

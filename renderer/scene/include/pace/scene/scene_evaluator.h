@@ -44,7 +44,7 @@ glm::dmat4 world_transform(const Scene& scene, std::size_t object, double t) noe
 // parents' channels that follow the global timing, sorted, without repeats.
 std::vector<double> motion_breakpoints(const Scene& scene, std::size_t object);
 
-// Seconds at a frame: frame / fps for an asset (Scene::time_from_frame_zero), else
+// Seconds at a frame: frame / fps for an asset (Scene::from_asset), else
 // (frame − frame_start) / fps.
 double seconds_at(const Scene& scene, double frame) noexcept;
 
@@ -56,7 +56,9 @@ MeshVertices deformed_vertices(const Scene& scene, std::size_t object, const std
 CameraPose camera_pose(const Scene& scene, double t) noexcept;
 
 // Everything the renderer needs for `frame`; with shutter > 0, instances also carry their
-// transforms at frame + shutter for motion blur.
-FrameDescription describe_frame(const Scene& scene, const ScenePrototypes& prototypes, double frame, double shutter);
+// transforms at frame + shutter for motion blur. Objects with nothing to draw (or nothing drawable
+// this frame) have no instance; `instance_objects`, when given, receives each instance's object.
+FrameDescription describe_frame(const Scene& scene, const ScenePrototypes& prototypes, double frame, double shutter,
+                                std::vector<std::size_t>* instance_objects = nullptr);
 
 }  // namespace pace::render

@@ -8,6 +8,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "pace/scene/asset_scene.h"
 #include "pace/scene/scene.h"
 #include "pace/scene/scene_evaluator.h"
 #include "pace/sequence/sequence_render.h"
@@ -23,10 +24,17 @@ struct RenderOptions {
   bool skip_existing = false;
   std::optional<double> shutter;  // frames
   std::string exr_compression = "zip";
+  render::AssetOptions asset;  // glTF assets: --camera, --animation, --fps (docs/gltf.md)
 };
 
 // Adds the scene argument and every option above to `command`.
 void add_render_options(CLI::App& command, RenderOptions& options);
+
+// Adds --camera NAME, --animation NAME|INDEX and --fps F (glTF assets only) to `command`.
+void add_asset_options(CLI::App& command, render::AssetOptions& options);
+
+// Prints the scene's warnings on stderr, one line each: "pace COMMAND: warning: ...".
+void print_warnings(const std::string& command, const render::Scene& scene);
 
 // The options as `pace render` arguments (scene first, then each option that was set), so another
 // process — a farm task — renders exactly the same frames. `frames` replaces the frame list.

@@ -17,15 +17,16 @@ namespace pace::cli {
 
 struct SpeedSample {
   int frame = 0;
-  double time = 0;                   // seconds since the scene's first frame (frame_start)
-  double u = 0;                      // path parameter
-  double s = 0;                      // arc length from the path's start, scene units
-  glm::dvec3 position{0};            // world position of the object's pivot
-  double step = 0;                   // distance travelled to the next listed frame, scene units (0 on the last)
-  double speed = 0;                  // step / frames to the next listed frame: scene units per frame; on the
-                                     // last frame that of the step into it (0 for a single frame)
-  std::optional<glm::dvec2> screen;  // pixels through the scene camera; none when behind it
-  double screen_step = 0;            // pixels moved on screen to the next listed frame (0 on the last or unknown)
+  double time = 0;                     // seconds since the scene's first frame (frame_start)
+  double u = 0;                        // path parameter
+  double s = 0;                        // arc length from the path's start, scene units
+  glm::dvec3 position{0};              // world position of the object's pivot
+  double step = 0;                     // distance travelled to the next listed frame, scene units (0 on the last)
+  double speed = 0;                    // step / frames to the next listed frame: scene units per frame; on the
+                                       // last frame that of the step into it (0 for a single frame)
+  std::optional<glm::dvec2> screen;    // pixels through the scene camera; none when behind it
+  double screen_step = 0;              // pixels moved on screen to the next listed frame (0 on the last or unknown)
+  std::optional<glm::dvec4> rotation;  // glTF nodes: world rotation, unit quaternion [x, y, z, w], w >= 0
 };
 
 struct SpeedSummary {
@@ -60,7 +61,14 @@ anim::DistanceTiming timing_for_mode(const std::string& mode, const render::Scen
 // not follow a path, or when the scene has no path object at all.
 std::vector<std::size_t> path_objects(const render::Scene& scene, const std::vector<std::string>& names);
 
-// Measures object `index` (which must follow a path) at `frames` (ascending, at least one).
+// The objects pace speed measures, in scene order: those whose position follows a path and the
+// glTF nodes an animation moves (SceneObject::animated); `names` (when not empty) picks among them.
+// Throws render::InputError naming an object that does not exist or does not move so, or when
+// the scene has no such object at all.
+std::vector<std::size_t> measured_objects(const render::Scene& scene, const std::vector<std::string>& names);
+
+// Measures object `index` (which must follow a path, or be an animated glTF node: then see
+// node_speed.h) at `frames` (ascending, at least one).
 // With `timing` set, the object's path is measured under that timing instead of its own.
 // Objects without a parent step by differences of s; children by world distance between
 // successive positions, as their parents move them too.
@@ -68,7 +76,7 @@ ObjectSpeed measure_object_speed(const render::Scene& scene, std::size_t index, 
                                  const std::optional<anim::DistanceTiming>& timing = std::nullopt);
 
 // What `pace speed` measures, and `pace review` graphs: every moving object of the scene that it
-// measures (those named in `names`, when not empty) at `frames`. Throws like path_objects().
+// measures (those named in `names`, when not empty) at `frames`. Throws like measured_objects().
 std::vector<ObjectSpeed> measure_speeds(const render::Scene& scene, const std::vector<int>& frames,
                                         const std::vector<std::string>& names = {});
 
