@@ -32,3 +32,6 @@ add_test(NAME "cli: render"
 # `pace speed`, `sheet` and `gif` end to end: JSON shape, exit codes, pictures, sheet and GIF.
 add_test(NAME "speed: cli" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/speed_cli_test.sh $<TARGET_FILE:pace>
   ${PROJECT_SOURCE_DIR})
+
+# glTF assets through `pace render` and `pace speed` end to end (tests/gltf/assets/).
+add_test(NAME "cli: gltf" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gltf_cli_test.sh $<TARGET_FILE:pace> ${PROJECT_SOURCE_DIR})

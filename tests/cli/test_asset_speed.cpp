@@ -31,7 +31,8 @@ render::Scene asset_scene(const GltfBuilder& b) {
   gltf::LoadOptions options;
   options.read_external_files = false;
   return render::scene_from_asset(
-      gltf::parse_gltf(std::span(reinterpret_cast<const std::uint8_t*>(text.data()), text.size()), "asset.gltf", options),
+      gltf::parse_gltf(std::span(reinterpret_cast<const std::uint8_t*>(text.data()), text.size()), "asset.gltf",
+                       options),
       {});
 }
 
@@ -155,5 +156,22 @@ TEST_CASE("--object picks animated nodes by name; a still one is refused", "[spe
   const render::Scene scene = asset_scene(b);
   CHECK(measure_speeds(scene, {0, 12}, {"mover"}).size() == 1);
   CHECK_THROWS_AS(measure_speeds(scene, {0, 12}, {"still"}), render::InputError);
-  CHECK_THROWS_WITH(measure_speeds(scene, {0, 12}, {"still"}), Catch::Contains("neither follows a path nor is animated"));
+  CHECK_THROWS_WITH(measure_speeds(scene, {0, 12}, {"still"}),
+                    Catch::Contains("neither follows a path nor is animated"));
+}
+
+TEST_CASE("morph weights are reported per frame for nodes with morph targets", "[speed][asset]") {
+  // Two targets, weights keyed (0, 1) → (1, 0) over 1 s (LINEAR): at frame 6, (0.25, 0.75).
+  GltfBuilder b = with_scene();
+  const int positions = b.floats({0, 0, 0, 1, 0, 0, 0, 1, 0}, "VEC3");
+  const int delta = b.floats({0, 0, 1, 0, 0, 1, 0, 0, 1}, "VEC3");
+  const int mesh = b.add(
+      "meshes",
+      {{"primitives",
+        {{{"attributes", {{"POSITION", positions}}}, {"targets", {{{"POSITION", delta}}, {{"POSITION", delta}}}}}}}});
+  const int node = add_node(b, {{"name", "face"}, {"mesh", mesh}});
+  animate(b, node, "weights", {0, 1}, {0, 1, 1, 0}, "LINEAR", "SCALAR");
+  const ObjectSpeed face = measure_speeds(asset_scene(b), frames_between(0, 24))[0];
+  CHECK(face.samples[6].weights == std::vector<double>{0.25, 0.75});
+  CHECK(speed_json("a.gltf", {face})["objects"][0]["frames"][6]["weights"].size() == 2);
 }

@@ -4,6 +4,7 @@ add_executable(scene_tests
   test_asset_cameras_lights.cpp
   test_asset_deformation.cpp
   test_asset_evaluation.cpp
+  test_asset_render.cpp
   test_mesh_loader.cpp
   test_scene_evaluation.cpp
   test_scene_loader.cpp

@@ -28,6 +28,7 @@ nlohmann::json speed_json(const std::string& scene_file, const std::vector<Objec
                               {"screen_step", sample.screen_step}};
       if (sample.rotation)
         frame["rotation"] = {sample.rotation->x, sample.rotation->y, sample.rotation->z, sample.rotation->w};
+      if (!sample.weights.empty()) frame["weights"] = sample.weights;
       frames.push_back(std::move(frame));
     }
     const SpeedSummary& summary = object.summary;

@@ -27,6 +27,7 @@ struct SpeedSample {
   std::optional<glm::dvec2> screen;    // pixels through the scene camera; none when behind it
   double screen_step = 0;              // pixels moved on screen to the next listed frame (0 on the last or unknown)
   std::optional<glm::dvec4> rotation;  // glTF nodes: world rotation, unit quaternion [x, y, z, w], w >= 0
+  std::vector<double> weights;         // glTF nodes with morph targets: the weights at this frame
 };
 
 struct SpeedSummary {

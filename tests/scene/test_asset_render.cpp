@@ -1,0 +1,105 @@
+// glTF assets rendered end to end through the file's camera: coverage (alpha) and where pixels
+// land, worked out by hand; a skinned mesh's pixels follow its joint from frame to frame.
+#include <catch2/catch.hpp>
+
+#include "asset_test_support.h"
+#include "pace/scene/scene_evaluator.h"
+#include "pace/trace/renderer.h"
+
+using namespace pace::render;
+using namespace pace::render::test;
+using pace::test::u8;
+
+namespace {
+
+// Pixels with any coverage: their count and centroid.
+struct Coverage {
+  double area = 0;
+  glm::dvec2 centroid{0};
+};
+
+Coverage coverage_of(const Image& image) {
+  Coverage c;
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x) {
+      const double a = image.alpha(x, y);
+      c.area += a;
+      c.centroid += a * glm::dvec2(x + 0.5, y + 0.5);
+    }
+  }
+  if (c.area > 0) c.centroid /= c.area;
+  return c;
+}
+
+Image render_frame(const Scene& scene, double frame, int side) {
+  ScenePrototypes prototypes = build_prototypes(scene);
+  RenderSettings settings;
+  settings.width = settings.height = side;
+  settings.samples = 4;
+  Renderer renderer(std::move(prototypes.prototypes), settings);
+  // describe_frame reads the object-to-prototype map; the renderer took the prototypes themselves.
+  return renderer.render(describe_frame(scene, build_prototypes(scene), frame, 0));
+}
+
+// A unit square in z = 0 centred on its node, facing +Z; an orthographic camera 5 units up +Z
+// seeing 4 x 4 units: 16 pixels per unit on a 64 x 64 image, the origin at pixel (32, 32).
+GltfBuilder square_and_camera(bool skinned) {
+  GltfBuilder b;
+  const int positions = b.floats({-0.5f, -0.5f, 0, 0.5f, -0.5f, 0, 0.5f, 0.5f, 0, -0.5f, 0.5f, 0}, "VEC3");
+  const int indices = b.accessor(b.view(std::vector<std::uint8_t>{0, 1, 2, 0, 2, 3}), u8, 6, "SCALAR");
+  nlohmann::json primitive = {{"attributes", {{"POSITION", positions}}}, {"indices", indices}};
+  if (skinned) {
+    primitive["attributes"]["JOINTS_0"] =
+        b.accessor(b.view(std::vector<std::uint8_t>(16, 0)), u8, 4, "VEC4");
+    primitive["attributes"]["WEIGHTS_0"] = b.floats({1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0}, "VEC4");
+  }
+  const int mesh = b.add("meshes", {{"primitives", {primitive}}});
+  b.add("cameras", {{"type", "orthographic"}, {"orthographic", {{"xmag", 2}, {"ymag", 2}, {"znear", 0.1}, {"zfar", 10}}}});
+  add_node(b, {{"name", "camera"}, {"camera", 0}, {"translation", {0, 0, 5}}});
+  if (!skinned) {
+    add_node(b, {{"name", "square"}, {"mesh", mesh}, {"translation", {1, 0, 0}}});
+    return b;
+  }
+  const int joint = add_node(b, {{"name", "joint"}, {"translation", {1, 0, 0}}});
+  add_node(b, {{"name", "square"}, {"mesh", mesh}, {"skin", 0}});
+  // Bind pose at (1, 0, 0): the inverse bind matrix undoes it.
+  const int ibm = b.floats({1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, -1, 0, 0, 1}, "MAT4");
+  b.add("skins", {{"joints", {joint}}, {"inverseBindMatrices", ibm}});
+  animate(b, joint, "translation", {0, 1}, {1, 0, 0, 1, 1, 0});
+  return b;
+}
+
+}  // namespace
+
+TEST_CASE("an asset renders through its camera: the square covers 16² pixels where it stands", "[asset][render]") {
+  const Scene scene = asset_scene(square_and_camera(false));
+  REQUIRE(scene.image.width == 640);  // the camera's 1:1 aspect
+  REQUIRE(scene.image.height == 640);
+  const Coverage square = coverage_of(render_frame(scene, 0, 64));
+  CHECK(square.area == Approx(256).margin(1));
+  CHECK(square.centroid.x == Approx(48).margin(0.05));  // x = 1: 32 + 16
+  CHECK(square.centroid.y == Approx(32).margin(0.05));
+}
+
+TEST_CASE("a skinned square follows its joint from frame to frame", "[asset][render][skin]") {
+  // At frame 0 the joint is in its bind pose: joint (1, 0, 0) times its inverse bind matrix is the
+  // identity, so the square stays as built, around the origin: pixel (32, 32). At t = 1 s the joint
+  // has risen by 1: pixel (32, 16). And back again at frame 0 (the refitted BVH refits back).
+  const Scene scene = asset_scene(square_and_camera(true));
+  ScenePrototypes prototypes = build_prototypes(scene);
+  RenderSettings settings;
+  settings.width = settings.height = 64;
+  settings.samples = 4;
+  Renderer renderer(std::move(prototypes.prototypes), settings);
+  const ScenePrototypes frames = build_prototypes(scene);
+  const Coverage first = coverage_of(renderer.render(describe_frame(scene, frames, 0, 0)));
+  const Coverage last = coverage_of(renderer.render(describe_frame(scene, frames, 24, 0)));
+  const Coverage back = coverage_of(renderer.render(describe_frame(scene, frames, 0, 0)));
+  CHECK(first.area == Approx(256).margin(1));
+  CHECK(first.centroid.x == Approx(32).margin(0.05));
+  CHECK(first.centroid.y == Approx(32).margin(0.05));
+  CHECK(last.area == Approx(256).margin(1));
+  CHECK(last.centroid.x == Approx(32).margin(0.05));
+  CHECK(last.centroid.y == Approx(16).margin(0.05));
+  CHECK(back.centroid.y == Approx(32).margin(0.05));
+}
