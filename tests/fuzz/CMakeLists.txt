@@ -13,3 +13,8 @@ target_link_options(fuzz_curves PRIVATE -fsanitize=fuzzer)
 add_executable(fuzz_scene_loader fuzz_scene_loader.cpp)
 target_link_libraries(fuzz_scene_loader PRIVATE pace_scene glm::glm nlohmann_json::nlohmann_json pace_warnings)
 target_link_options(fuzz_scene_loader PRIVATE -fsanitize=fuzzer)
+
+# parse_gltf on arbitrary bytes (GLB or JSON), the asset made a scene and its frames described.
+add_executable(fuzz_gltf_loader fuzz_gltf_loader.cpp)
+target_link_libraries(fuzz_gltf_loader PRIVATE pace_scene glm::glm pace_warnings)
+target_link_options(fuzz_gltf_loader PRIVATE -fsanitize=fuzzer)

@@ -8,7 +8,7 @@
 #   PACE_FUZZ_BUILD_DIR   build directory (default <repo>/build-fuzz)
 #   PACE_FUZZ_WORK_DIR    corpora and crash files (default <build dir>/fuzz-work; kept between runs,
 #                         so that coverage accumulates)
-#   PACE_FUZZ_TARGETS     which fuzzers (default "fuzz_curves fuzz_scene_loader")
+#   PACE_FUZZ_TARGETS     which fuzzers (default "fuzz_curves fuzz_scene_loader fuzz_gltf_loader")
 #   PACE_FUZZ_JOBS        build parallelism (default: nproc)
 # A failing input is left as <work dir>/<fuzzer>/crash-* (or timeout-*, leak-*, oom-*); replay it
 # with `<build dir>/tests/fuzz/<fuzzer> <file>` (PACE_FUZZ_DUMP=1 prints what fuzz_curves decoded).
@@ -18,7 +18,7 @@ repo=$(cd "$here/../.." && pwd)
 seconds=${1:-60}
 build=${PACE_FUZZ_BUILD_DIR:-$repo/build-fuzz}
 work=${PACE_FUZZ_WORK_DIR:-$build/fuzz-work}
-targets=${PACE_FUZZ_TARGETS:-fuzz_curves fuzz_scene_loader}
+targets=${PACE_FUZZ_TARGETS:-fuzz_curves fuzz_scene_loader fuzz_gltf_loader}
 jobs=${PACE_FUZZ_JOBS:-$(nproc 2>/dev/null || echo 2)}
 
 echo "== fuzz: build ($targets) with clang++ in $build"
@@ -45,6 +45,23 @@ seed_scene_corpus() {
   } >"$dict"
 }
 
+# Seeds: the glTF test assets, the catalogue's glTF cases and tests/fuzz/seeds/gltf/ (small valid
+# files, one feature each); a dictionary of glTF's keys and enum words from the same files.
+seed_gltf_corpus() {
+  local corpus=$1 dict=$2
+  mkdir -p "$corpus"
+  cp "$repo"/tests/gltf/assets/*.gl* "$repo"/tests/bad_input/scenes/gltf/*.gl* "$here"/seeds/gltf/*.gl* "$corpus"/ 2>/dev/null || true
+  {
+    for token in '{' '}' '[' ']' ',' ':' 'glTF' 'JSON' 'BIN' 'data:application/octet-stream;base64,' \
+      'CUBICSPLINE' 'STEP' 'LINEAR' 'MASK' 'BLEND' '5120' '5121' '5122' '5123' '5125' '5126' '-1' '0' '1' '4294967295'; do
+      printf '"%s"\n' "$token"
+    done
+    cat "$repo"/tests/gltf/assets/*.gltf "$here"/seeds/gltf/*.gltf 2>/dev/null |
+      grep -oE '"[A-Za-z_][A-Za-z0-9_]{0,40}"' | sort -u |
+      sed -e 's/\\/\\\\/g' -e 's/"/\\"/g' -e 's/^/"/' -e 's/$/"/'
+  } >"$dict"
+}
+
 status=0
 for target in $targets; do
   dir="$work/$target"
@@ -55,6 +72,10 @@ for target in $targets; do
     fuzz_scene_loader)
       seed_scene_corpus "$corpus" "$dir/scene.dict"
       args+=(-dict="$dir/scene.dict" -max_len=16384)
+      ;;
+    fuzz_gltf_loader)
+      seed_gltf_corpus "$corpus" "$dir/gltf.dict"
+      args+=(-dict="$dir/gltf.dict" -max_len=65536)
       ;;
     fuzz_curves) ;;  # raw bytes decoded by fuzz_input.h: it grows its own corpus from nothing
   esac
