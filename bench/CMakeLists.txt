@@ -16,3 +16,11 @@ if(PACE_BUILD_RENDERER)
   add_executable(primary_rays_benchmark primary_rays.cpp)
   target_link_libraries(primary_rays_benchmark PRIVATE pace_trace pace_scene benchmark::benchmark pace_warnings)
 endif()
+
+if(PACE_BUILD_RENDERER)
+  # skinned_mesh_benchmark: a generated 100k-triangle skinned asset, 240 frames at 640x360 1 spp:
+  # skinning + BVH refit as a share of frame time (target <= 25%), and the asset's load time.
+  add_executable(skinned_mesh_benchmark skinned_mesh_benchmark.cpp)
+  target_include_directories(skinned_mesh_benchmark PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+  target_link_libraries(skinned_mesh_benchmark PRIVATE pace_scene pace_trace nlohmann_json::nlohmann_json pace_warnings)
+endif()
