@@ -244,3 +244,15 @@ TEST_CASE("images that do not decode name the image", "[gltf][bad]") {
   b.document["images"][0]["uri"] = "data:image/png;base64,not base64!";
   CHECK(error_of([&] { load(b); }) == "memory.gltf: /images/0/uri: the data: URI is not well-formed base64");
 }
+
+TEST_CASE("numbers beyond a double and deep nesting are refused at their place", "[gltf][bad]") {
+  // Found by fuzz_gltf_loader: nlohmann throws out_of_range, not parse_error, for 1e2022.
+  CHECK(error_of([] { load_text("{\"asset\": {\"version\": \"2.0\"},\n \"x\": 222222e2022}"); }) ==
+        "memory.gltf: 2:7: invalid JSON: number overflow parsing '222222e2022'; expected a finite number");
+  const std::string deep = "{\"asset\": {\"version\": \"2.0\"}, \"extras\": " + std::string(100, '[') +
+                           std::string(100, ']') + "}";
+  CHECK(error_of([&] { load_text(deep); }) == "memory.gltf: 1:104: invalid JSON: nesting deeper than 64 levels");
+  // Brackets in strings do not nest.
+  CHECK_THAT(error_of([] { load_text("{\"asset\": {\"version\": \"2.0\", \"generator\": \"" + std::string(100, '[') + "\"}}"); }),
+             Catch::Equals(""));
+}

@@ -49,12 +49,12 @@ GltfBuilder square_and_camera(bool skinned) {
   const int indices = b.accessor(b.view(std::vector<std::uint8_t>{0, 1, 2, 0, 2, 3}), u8, 6, "SCALAR");
   nlohmann::json primitive = {{"attributes", {{"POSITION", positions}}}, {"indices", indices}};
   if (skinned) {
-    primitive["attributes"]["JOINTS_0"] =
-        b.accessor(b.view(std::vector<std::uint8_t>(16, 0)), u8, 4, "VEC4");
+    primitive["attributes"]["JOINTS_0"] = b.accessor(b.view(std::vector<std::uint8_t>(16, 0)), u8, 4, "VEC4");
     primitive["attributes"]["WEIGHTS_0"] = b.floats({1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0}, "VEC4");
   }
   const int mesh = b.add("meshes", {{"primitives", {primitive}}});
-  b.add("cameras", {{"type", "orthographic"}, {"orthographic", {{"xmag", 2}, {"ymag", 2}, {"znear", 0.1}, {"zfar", 10}}}});
+  b.add("cameras",
+        {{"type", "orthographic"}, {"orthographic", {{"xmag", 2}, {"ymag", 2}, {"znear", 0.1}, {"zfar", 10}}}});
   add_node(b, {{"name", "camera"}, {"camera", 0}, {"translation", {0, 0, 5}}});
   if (!skinned) {
     add_node(b, {{"name", "square"}, {"mesh", mesh}, {"translation", {1, 0, 0}}});

@@ -198,13 +198,9 @@ std::string tinygltf_decoded_uri(const std::string& uri) {
 }
 
 nlohmann::json parse_json(std::span<const std::uint8_t> text, const LoadContext& context) {
-  try {
-    return json::parse(text.begin(), text.end());
-  } catch (const json::parse_error& e) {
-    // byte is 1-based, one past the offending character; line:column of that character.
-    const std::size_t offset = e.byte == 0 ? 0 : std::min<std::size_t>(e.byte - 1, text.size());
+  const auto place = [&](std::size_t offset) {
     int line = 1, column = 1;
-    for (std::size_t i = 0; i < offset; ++i) {
+    for (std::size_t i = 0; i < offset && i < text.size(); ++i) {
       if (text[i] == '\n') {
         ++line;
         column = 1;
@@ -212,10 +208,48 @@ nlohmann::json parse_json(std::span<const std::uint8_t> text, const LoadContext&
         ++column;
       }
     }
+    return fmt::format("{}:{}", line, column);
+  };
+  // Deeply nested arrays cost stack when they are taken apart (here and in tinygltf): refuse them
+  // before parsing. Brackets inside strings do not count.
+  int depth = 0;
+  bool in_string = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const std::uint8_t c = text[i];
+    if (in_string) {
+      if (c == '\\') ++i;
+      else if (c == '"') in_string = false;
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > max_json_depth) {
+        context.fail(place(i), fmt::format("invalid JSON: nesting deeper than {} levels", max_json_depth));
+      }
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
+  try {
+    return json::parse(text.begin(), text.end());
+  } catch (const json::parse_error& e) {
+    // byte is 1-based, one past the offending character: the place of that character.
     std::string message = e.what();
     const std::size_t colon = message.rfind(": ");
     if (colon != std::string::npos) message = message.substr(colon + 2);
-    context.fail(fmt::format("{}:{}", line, column), "invalid JSON: " + message);
+    context.fail(place(e.byte == 0 ? 0 : e.byte - 1), "invalid JSON: " + message);
+  } catch (const json::exception& e) {
+    // A number too large for a double ("1e400"): nlohmann names the literal but not its place.
+    std::string message = e.what();
+    const std::size_t bracket = message.find("] ");
+    if (bracket != std::string::npos) message = message.substr(bracket + 2);
+    const std::size_t quote = message.find('\'');
+    std::string where = "";
+    if (quote != std::string::npos) {
+      const std::string literal = message.substr(quote + 1, message.find('\'', quote + 1) - quote - 1);
+      const auto found = std::search(text.begin(), text.end(), literal.begin(), literal.end());
+      if (!literal.empty() && found != text.end()) where = place(static_cast<std::size_t>(found - text.begin()));
+    }
+    context.fail(where, "invalid JSON: " + message + "; expected a finite number");
   }
 }
 

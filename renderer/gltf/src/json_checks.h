@@ -36,7 +36,11 @@ struct ExternalFile {
 // directory it is given (pace gives it none) and under ".".
 using ExternalFiles = std::map<std::string, ExternalFile>;
 
-// Parses the JSON text; a syntax error is an AssetError at "line:column".
+// Arrays and objects nest at most this deep (an asset needs a handful; extras may need more).
+inline constexpr int max_json_depth = 64;
+
+// Parses the JSON text; a syntax error, a number beyond a double or nesting deeper than
+// max_json_depth is an AssetError at "line:column".
 nlohmann::json parse_json(std::span<const std::uint8_t> text, const LoadContext& context);
 
 // Checks `root` (see above); `bin_bytes` is the size of a GLB's BIN chunk, when there is one.
