@@ -10,6 +10,7 @@ set(pace_anim_curve_sources
   src/path.cpp
   src/channels.cpp
   src/rotation.cpp
+  src/rotation_rate.cpp
 )
 
 # Arc length, timing curves, distance timing, position motion.
@@ -19,6 +20,7 @@ set(pace_anim_timing_sources
   src/timing.cpp
   src/distance_timing.cpp
   src/position_motion.cpp
+  src/time_warp.cpp
 )
 
 target_sources(pace_anim PRIVATE ${pace_anim_curve_sources} ${pace_anim_timing_sources})

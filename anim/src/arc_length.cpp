@@ -364,6 +364,30 @@ double ArcLengthTable::parameter_at_length(double s) const noexcept {
   return std::clamp(inverse.value((s - start.length) / h), start.parameter, end.parameter);
 }
 
+double ArcLengthTable::parameter_slope_at_length(double s, Side side) const noexcept {
+  const double length = nodes_.back().length;
+  const bool left = side == Side::left;
+  if (std::isnan(s) || s < 0.0 || (s == 0.0 && left) || s > length || (s == length && !left) || !(length > 0.0))
+    return 0.0;
+  std::size_t k = s >= length ? nodes_.size() - 1 : interval_at_length(s);  // s_k <= s < s_{k+1}
+  double x = 0.0;
+  if (left && s == nodes_[k].length) {
+    // The left limit belongs to the last interval ending at s that has a length (a held segment
+    // makes zero-length intervals, where u jumps).
+    while (k > 0 && !(nodes_[k - 1].length < s)) --k;
+    if (k == 0) return 0.0;
+    --k;
+    x = 1.0;
+  }
+  const Node& start = nodes_[k];
+  const Node& end = nodes_[k + 1];
+  const double h = end.length - start.length;
+  if (!(h > 0.0)) return 0.0;
+  if (x == 0.0) x = (s - start.length) / h;
+  const HermiteInterval inverse(start.parameter, end.parameter, h, start.start_slope, start.end_slope);
+  return inverse.derivative_in_x(x) / h;
+}
+
 double ArcLengthTable::length_at_parameter(double u) const noexcept {
   if (!(u > nodes_.front().parameter)) return 0.0;
   if (u >= nodes_.back().parameter) return nodes_.back().length;

@@ -149,6 +149,24 @@ CurveSample Curve::evaluate_moving_cursor(double t, CurveCursor& cursor) const n
 
 double Curve::value(double t) const noexcept { return evaluate(t).value; }
 
+CurveSample Curve::evaluate(double t, Side side) const noexcept {
+  if (std::isnan(t)) t = start_time();
+  const bool left = side == Side::left;
+  // Outside, and at the ends from outside, the extrapolation decides.
+  if (t < start_time() || (t == start_time() && left)) return extrapolate_before(t);
+  if (t > end_time() || (t == end_time() && !left)) return extrapolate_after(t);
+  if (knots_.size() == 1) return {knots_.front().value, 0.0};
+  std::size_t segment = segment_at(t);
+  // segment_at gives the segment starting at a knot; its left limit belongs to the one before.
+  if (left && segment > 0 && t == times_[segment]) --segment;
+  CurveSample sample = evaluate_segment(segment, t);
+  // A step segment's formula jumps to the next value at its end; its limit there from the left is
+  // still its start value.
+  if (knots_[segment].interpolation == Interpolation::step && left && t == times_[segment + 1])
+    sample.value = knots_[segment].value;
+  return sample;
+}
+
 double Curve::second_derivative(double t) const noexcept {
   if (std::isnan(t) || knots_.size() == 1 || t < start_time() || t > end_time()) return 0.0;
   return segment_second_derivative(segment_at(t), t);

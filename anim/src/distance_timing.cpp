@@ -118,6 +118,44 @@ double DistanceTiming::normalised_time(double t) const noexcept {
   return clamp_unit((t - frames_.start) * inverse_duration_);
 }
 
+double DistanceTiming::progress_rate(double t, double path_length, Side side) const noexcept {
+  if (std::isnan(t)) return 0.0;
+  if (kind_ == DistanceTimingKind::distance_curve) {
+    const CurveSample distance = curve_->evaluate(t, side);
+    const double scale = unit_ == DistanceUnit::fraction_of_length ? 1.0 : path_length;
+    if (!(scale > 0.0)) return 0.0;
+    // progress is clamped to [0, 1]: where the clamp holds it (or takes over on this side), no rate.
+    const double progress = distance.value / scale;
+    const bool clamped_above = progress > 1.0 || (progress == 1.0 && (side == Side::right) == (distance.slope > 0.0));
+    return clamped_above ? 0.0 : distance.slope / scale;
+  }
+  // The one-sided neighbourhood of t must lie inside (start, end); progress is held outside.
+  const bool inside =
+      side == Side::right ? (t >= frames_.start && t < frames_.end) : (t > frames_.start && t <= frames_.end);
+  if (!inside || inverse_duration_ == 0.0) return 0.0;
+  const double x = clamp_unit((t - frames_.start) * inverse_duration_);
+  double rate_in_x = 1.0;  // d progress / dx, x the normalised time
+  switch (kind_) {
+    case DistanceTimingKind::constant_speed:
+    case DistanceTimingKind::parametric:
+    case DistanceTimingKind::distance_curve: break;
+    case DistanceTimingKind::sine_ease: rate_in_x = 0.5 * std::numbers::pi * std::sin(std::numbers::pi * x); break;
+    case DistanceTimingKind::acceleration_ease: {
+      // Speed rises linearly to v0 over [0, k1], holds, falls linearly to 0 over [k2, 1]: continuous.
+      const double k1 = ease_in_end_, k2 = ease_out_start_;
+      const double top_speed = 2.0 / (1.0 + k2 - k1);
+      if (x < k1)
+        rate_in_x = top_speed * x / k1;
+      else if (x <= k2)
+        rate_in_x = top_speed;
+      else
+        rate_in_x = top_speed * (1.0 - x) / (1.0 - k2);
+      break;
+    }
+  }
+  return rate_in_x * inverse_duration_;
+}
+
 double DistanceTiming::progress(double t, double path_length) const noexcept {
   switch (kind_) {
     case DistanceTimingKind::constant_speed:

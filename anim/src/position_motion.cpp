@@ -15,6 +15,17 @@ double PositionMotion::u_at_time(double t) const noexcept {
   return table_.options().newton_polish ? polish_parameter(table_, path_, s, u) : u;
 }
 
+glm::dvec3 PositionMotion::velocity(double t, Side side) const noexcept {
+  const double length = table_.length();
+  const double progress_rate = timing_.progress_rate(t, length, side);  // per frame
+  if (progress_rate == 0.0) return glm::dvec3(0.0);
+  const glm::dvec3 tangent = path_.derivative(u_at_time(t));  // dx/du
+  if (timing_.is_parametric()) return tangent * (progress_rate * (table_.u_end() - table_.u_begin()));
+  // s never decreases with t, so the same side in s.
+  const double s = timing_.progress(t, length) * length;
+  return tangent * (table_.parameter_slope_at_length(s, side) * progress_rate * length);
+}
+
 double PositionMotion::s_at_time(double t) const noexcept {
   const double progress = timing_.progress(t, table_.length());
   if (timing_.is_parametric())

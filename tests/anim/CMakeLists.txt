@@ -8,9 +8,12 @@ add_executable(anim_tests
   test_distance_timing.cpp
   test_editing.cpp
   test_hermite.cpp
+  test_one_sided_rates.cpp
   test_path.cpp
   test_position_motion.cpp
+  test_rotation_rate.cpp
   test_slopes.cpp
+  test_time_warp.cpp
   test_timing.cpp
 )
 target_link_libraries(anim_tests PRIVATE pace_anim pace_test_support)

@@ -22,6 +22,8 @@
 
 #include <glm/vec3.hpp>
 
+#include "pace/anim/side.h"
+
 namespace pace::anim {
 
 enum class ArcLengthMethod { chords, adaptive };
@@ -72,6 +74,10 @@ class ArcLengthTable {
 
   // u(s): s clamped to [0, length()]. Never NaN (a NaN s gives u_begin).
   [[nodiscard]] double parameter_at_length(double s) const noexcept;
+  // du/ds of the table's u(s) at s: the exact derivative of the function parameter_at_length()
+  // evaluates (for the adaptive method, 1/|x'(u)| at the nodes, limited where the speed is near 0),
+  // with the one-sided limit from `side` at a node; 0 where u(s) is clamped (outside [0, length]).
+  [[nodiscard]] double parameter_slope_at_length(double s, Side side) const noexcept;
   // s(u): u clamped to [u_begin, u_end]; the inverse of the table's u(s).
   [[nodiscard]] double length_at_parameter(double u) const noexcept;
 

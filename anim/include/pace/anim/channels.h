@@ -9,6 +9,7 @@
 #include <glm/vec3.hpp>
 
 #include "pace/anim/curve.h"
+#include "pace/anim/side.h"
 
 namespace pace::anim {
 
@@ -20,6 +21,8 @@ class ScalarChannel {
   explicit ScalarChannel(Curve curve, std::string timing = {});
 
   double evaluate(double u) const noexcept;
+  // The value and d value / du at u, the slope's one-sided limit from `side` at a kink (a constant: 0).
+  CurveSample evaluate(double u, Side side) const noexcept;
   bool is_constant() const noexcept { return std::holds_alternative<double>(source_); }
   const Curve* curve() const noexcept { return std::get_if<Curve>(&source_); }
 
@@ -27,6 +30,11 @@ class ScalarChannel {
 
  private:
   std::variant<double, Curve> source_;
+};
+
+struct Vec3Sample {
+  glm::dvec3 value;
+  glm::dvec3 slope;  // d value / du
 };
 
 // Three scalar channels evaluated at the same u: a scale per axis, an RGB colour. The components'
@@ -37,6 +45,10 @@ class Vec3Channel {
   Vec3Channel(ScalarChannel x, ScalarChannel y, ScalarChannel z, std::string timing = {});
 
   glm::dvec3 evaluate(double u) const noexcept;
+  // Value and d value / du, one-sided from `side` at a kink of any component.
+  Vec3Sample evaluate(double u, Side side) const noexcept;
+  // Whether every component is a constant.
+  bool is_constant() const noexcept;
   const ScalarChannel& component(int axis) const noexcept { return components_[axis]; }
 
   std::string timing;

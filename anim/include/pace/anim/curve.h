@@ -8,6 +8,7 @@
 #include "pace/anim/hermite.h"
 #include "pace/anim/knot.h"
 #include "pace/anim/segment_range.h"
+#include "pace/anim/side.h"
 
 namespace pace::anim {
 
@@ -44,6 +45,10 @@ class Curve {
   CurveSample evaluate(double t) const noexcept;                       // O(log n)
   CurveSample evaluate(double t, CurveCursor& cursor) const noexcept;  // O(1) when t increases
   double second_derivative(double t) const noexcept;                   // d^2 value / d time^2
+  // The value at t with the one-sided slope from `side`: at a knot, the limit of the segment
+  // before it (left) or after it (right); at the first and last knot, the extrapolation outside.
+  // Away from knots it equals evaluate(t). A step segment's value is its left or right limit too.
+  CurveSample evaluate(double t, Side side) const noexcept;
 
   // Segment `segment`'s own polynomial (or line, or step) at t, even outside its time interval; the
   // left and right limits at a knot are evaluate_segment(i - 1, t_i) and evaluate_segment(i, t_i).

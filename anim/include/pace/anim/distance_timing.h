@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "pace/anim/curve.h"
+#include "pace/anim/side.h"
 
 namespace pace::anim {
 
@@ -70,6 +71,10 @@ class DistanceTiming {
   // parametric() the fraction of the parameter range. path_length (scene units) is used only by
   // absolute distance curves; a zero length gives progress 0 there.
   [[nodiscard]] double progress(double t, double path_length) const noexcept;
+  // d progress / dt at t (per frame), exact: the derivative of progress(), with the one-sided limit
+  // from `side` at the interval's ends (outside it progress is held, so the rate there is 0). A
+  // zero-length interval (a jump) has no finite rate and gives 0.
+  [[nodiscard]] double progress_rate(double t, double path_length, Side side) const noexcept;
 
   [[nodiscard]] DistanceTimingKind kind() const noexcept { return kind_; }
   [[nodiscard]] bool is_parametric() const noexcept { return kind_ == DistanceTimingKind::parametric; }

@@ -21,6 +21,12 @@ class PositionMotion {
 
   // x(u(s(t))), t in frames.
   [[nodiscard]] glm::dvec3 position(double t) const noexcept { return path_.position(u_at_time(t)); }
+  // dx/dt at t (scene units per frame) by the chain rule, x'(u) · du/ds · ds/dt, each factor exact:
+  // the path's own derivative, the slope of the arc-length table's u(s) (the function u_at_time()
+  // inverts with; within its tolerance of 1/|x'(u)|) and the timing's rate, with the one-sided
+  // limit from `side` where the timing has a kink (its interval's ends). For a parametric timing,
+  // x'(u) · du/dt. With newton_polish the polished u differs from the table's within its tolerance.
+  [[nodiscard]] glm::dvec3 velocity(double t, Side side) const noexcept;
   // u(s(t)); for a parametric timing, u linear in t from u_begin to u_end.
   [[nodiscard]] double u_at_time(double t) const noexcept;
   // s(t) in scene units, in [0, length()]; for a parametric timing, s(u(t)).

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "pace/anim/curve.h"
+#include "pace/anim/side.h"
 
 namespace pace::anim {
 
@@ -30,6 +31,12 @@ class ParameterTiming {
   [[nodiscard]] double parameter_at(double t) const noexcept {
     if (!curve_) return std::isnan(t) ? 0.0 : t;
     return curve_->value(t);
+  }
+
+  // du/dt at t (u per frame), the one-sided limit from `side` where the timing curve has a kink.
+  [[nodiscard]] double parameter_rate(double t, Side side) const noexcept {
+    if (!curve_) return 1.0;
+    return curve_->evaluate(t, side).slope;
   }
 
   [[nodiscard]] bool is_identity() const noexcept { return !curve_.has_value(); }
