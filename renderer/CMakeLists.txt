@@ -4,8 +4,10 @@
 #   pace_trace     the Embree 3 ray tracer (TBB): prototypes, instances, camera, tiles, shading
 #   pace_scene     scene files (JSON) and OBJ meshes to anim motions and geometry; a scene at a frame
 #   pace_sequence  the one sequence pipeline: evaluate, trace, encode on a writer thread, atomic write
+#   pace_export    a scene written as glTF 2.0 (tinygltf): meshes, materials, camera, lights, baked keys
 # anim knows nothing of any of them; each uses only the ones listed before it.
 add_subdirectory(image)
 add_subdirectory(trace)
 add_subdirectory(scene)
 add_subdirectory(sequence)
+add_subdirectory(export)

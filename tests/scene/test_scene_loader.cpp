@@ -107,3 +107,12 @@ TEST_CASE("objects are ordered parents first whatever their order in the file", 
   const std::vector<std::size_t> expected{2, 1, 0};
   CHECK(scene.evaluation_order == expected);
 }
+
+TEST_CASE("a scale may mix constant and curve components; constant ones must be positive", "[scene]") {
+  const Scene scene =
+      parse_scene(scene_with_objects(R"({"name": "b", "shape": "box", "scale": [2, {"knots": [[1, 1], [24, 0]]}, 3]})"),
+                  "test.json");
+  CHECK(scene.objects[0].scale.evaluate(24.0) == glm::dvec3(2, 0, 3));
+  CHECK_THAT(error_of(scene_with_objects(R"({"name": "b", "shape": "box", "scale": [{"knots": [[1, 1]]}, 0, 1]})")),
+             Contains("/objects/0/scale/1: expected a positive scale"));
+}

@@ -6,6 +6,7 @@ add_library(pace_cli STATIC
   src/compare_command.cpp
   src/compare_report.cpp
   src/compare_sequence.cpp
+  src/export_command.cpp
   src/gif_command.cpp
   src/plot_canvas.cpp
   src/plot_sequence.cpp
@@ -25,6 +26,6 @@ target_compile_definitions(pace_cli PRIVATE PACE_VERSION="${PROJECT_VERSION}")
 # Public: the headers expose CLI11 (command.h), nlohmann_json (speed_report.h), OpenImageIO's
 # ImageBuf (plot_canvas.h) and the renderer's types.
 target_link_libraries(pace_cli
-  PUBLIC pace_sequence pace_scene pace_trace pace_image pace_anim CLI11::CLI11 nlohmann_json::nlohmann_json
+  PUBLIC pace_export pace_sequence pace_scene pace_trace pace_image pace_anim CLI11::CLI11 nlohmann_json::nlohmann_json
          OpenImageIO::OpenImageIO
   PRIVATE fmt::fmt pace_warnings)

@@ -230,11 +230,12 @@ void read_objects(JsonObject& root, Scene& scene, const MotionContext& context, 
         result.scale = anim::Vec3Channel(glm::dvec3(s));
       } else {
         result.scale = read_vec3_channel(*scale, context.timings, false);
-        if (scale->is_array() && scale->json()[0].is_number()) {
-          for (int i = 0; i < 3; ++i) {
-            if (!(scale->json()[static_cast<std::size_t>(i)].get<double>() > 0)) {
-              scale->element(static_cast<std::size_t>(i)).fail("expected a positive scale");
-            }
+        if (scale->is_array()) {
+          // Constant components must be positive; curve components may pass through 0.
+          for (std::size_t i = 0; i < 3; ++i) {
+            const auto& component = scale->json()[i];
+            if (component.is_number() && !(component.get<double>() > 0))
+              scale->element(i).fail("expected a positive scale");
           }
         }
       }

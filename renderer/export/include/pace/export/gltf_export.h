@@ -1,0 +1,46 @@
+#pragma once
+// A pace scene as a glTF 2.0 asset (docs/gltf-export.md):
+//  - objects as nodes in the scene's hierarchy (a pivot becomes a child node "<name>/pivot"
+//    holding the mesh and the children), shapes as meshes (spheres and cylinders tessellated so
+//    their silhouettes stay within half a pixel at the scene's resolution), colours as materials;
+//  - the camera as a camera node, lights as KHR_lights_punctual nodes (intensity × π);
+//  - every motion baked as CUBICSPLINE keys at each frame n, time n / fps seconds, with in- and
+//    out-tangents from anim's exact one-sided derivatives by the chain rule (a channel whose
+//    curves only step becomes STEP keys).
+// What glTF (or tinygltf 2.7's writer) cannot hold is listed in GltfExport::notes.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "pace/scene/scene.h"
+
+namespace pace::render {
+
+enum class GltfContainer {
+  text,    // .gltf: JSON with the buffer inside as a data: URI (one self-contained file)
+  binary,  // .glb
+};
+
+// The container an output name asks for, by its extension (.gltf or .glb, any case). Throws
+// InputError "<name>: expected a .gltf or .glb file name" otherwise.
+GltfContainer gltf_container_for(const std::filesystem::path& output);
+
+struct GltfExport {
+  std::vector<unsigned char> bytes;  // the whole file
+  std::vector<std::string> notes;    // what was left out or approximated, one line each
+  int nodes = 0;
+  int triangles = 0;
+  int animated_channels = 0;
+  int keys_per_channel = 0;
+};
+
+// The tolerance the tessellation of spheres and cylinders keeps: their silhouettes stay within
+// this many pixels of the true shape's at the scene's resolution, on every frame.
+inline constexpr double silhouette_tolerance_pixels = 0.5;
+
+// The scene as glTF. Loads its OBJ meshes (SceneError naming the object's file if one cannot be
+// loaded). Throws InputError for a frame where the camera looks at its own position.
+GltfExport export_gltf(const Scene& scene, GltfContainer container);
+
+}  // namespace pace::render

@@ -1,0 +1,263 @@
+#include "motion_keys.h"
+
+#include <cmath>
+#include <string>
+#include <variant>
+
+#include <fmt/core.h>
+
+#include "pace/anim/rotation_rate.h"
+#include "pace/anim/side.h"
+#include "pace/image/input_error.h"
+#include "pace/scene/scene_evaluator.h"
+
+namespace pace::render {
+namespace {
+
+using anim::Side;
+
+Side opposite(Side side) noexcept { return side == Side::left ? Side::right : Side::left; }
+
+const anim::ParameterTiming& timing_named(const Scene& scene, const std::string& name) {
+  // Names were checked against the registry when the scene was read.
+  if (name.empty() || !scene.timings.contains(name)) return scene.timings.global();
+  return scene.timings.find(name);
+}
+
+// The parameter u a channel following `name` sees at t, du/dt from `side`, and the side of u that
+// side of t reaches (the other one where the timing runs backwards).
+struct TimingAt {
+  double u;
+  double rate;  // du/dt, per frame
+  Side side_in_u;
+};
+
+TimingAt timing_at(const Scene& scene, const std::string& name, double t, Side side) {
+  const anim::ParameterTiming& timing = timing_named(scene, name);
+  const double rate = timing.parameter_rate(t, side);
+  return {timing.parameter_at(t), rate, rate < 0.0 ? opposite(side) : side};
+}
+
+// A curve that only holds values between knots (or no curve: a constant).
+bool only_steps(const anim::Curve* curve) noexcept {
+  if (curve == nullptr) return true;
+  const auto knots = curve->knots();
+  for (std::size_t i = 0; i + 1 < knots.size(); ++i)
+    if (knots[i].interpolation != anim::Interpolation::step) return false;
+  return true;
+}
+
+// A timing u(t) that only steps makes every channel following it step too.
+bool timing_steps(const Scene& scene, const std::string& name) {
+  const anim::Curve* curve = timing_named(scene, name).curve();
+  return curve != nullptr && only_steps(curve);
+}
+
+bool channel_steps(const Scene& scene, const anim::Vec3Channel& channel) {
+  if (timing_steps(scene, channel.timing)) return true;
+  for (int axis = 0; axis < 3; ++axis)
+    if (!only_steps(channel.component(axis).curve())) return false;
+  return true;
+}
+
+const std::vector<anim::ScalarChannel>& angle_channels(const anim::RotationChannel& rotation,
+                                                       std::vector<anim::ScalarChannel>& hinge_storage) {
+  if (const auto* hinge = std::get_if<anim::HingeRotation>(&rotation)) {
+    hinge_storage = {hinge->angle_degrees()};
+    return hinge_storage;
+  }
+  return std::get<anim::EulerRotation>(rotation).angles_degrees();
+}
+
+bool rotation_moves(const anim::RotationChannel& rotation) {
+  std::vector<anim::ScalarChannel> storage;
+  for (const anim::ScalarChannel& angle : angle_channels(rotation, storage))
+    if (!angle.is_constant()) return true;
+  return false;
+}
+
+bool rotation_steps(const Scene& scene, const anim::RotationChannel& rotation) {
+  if (timing_steps(scene, anim::timing_of(rotation))) return true;
+  std::vector<anim::ScalarChannel> storage;
+  for (const anim::ScalarChannel& angle : angle_channels(rotation, storage))
+    if (!only_steps(angle.curve())) return false;
+  return true;
+}
+
+bool point_moves(const PointMotion& motion) {
+  if (const auto* keyed = std::get_if<anim::Vec3Channel>(&motion)) return !keyed->is_constant();
+  return std::holds_alternative<anim::PositionMotion>(motion);
+}
+
+bool point_steps(const Scene& scene, const PointMotion& motion) {
+  const auto* keyed = std::get_if<anim::Vec3Channel>(&motion);
+  return keyed != nullptr && channel_steps(scene, *keyed);
+}
+
+// A value at t and its one-sided derivatives there, per frame.
+struct Sampled {
+  glm::dvec4 value{0.0};
+  glm::dvec4 left{0.0};
+  glm::dvec4 right{0.0};
+};
+
+glm::dvec4 as4(glm::dvec3 v) noexcept { return {v, 0.0}; }
+glm::dvec4 as4(glm::dquat q) noexcept { return {q.x, q.y, q.z, q.w}; }  // glTF order x, y, z, w
+
+// c(u(t)) and c'(u) · u'(t) from each side.
+Sampled keyed_sample(const Scene& scene, const anim::Vec3Channel& channel, double t) {
+  Sampled sample;
+  sample.value = as4(channel.evaluate(timing_at(scene, channel.timing, t, Side::right).u));
+  for (const Side side : {Side::left, Side::right}) {
+    const TimingAt timing = timing_at(scene, channel.timing, t, side);
+    const glm::dvec4 rate = as4(channel.evaluate(timing.u, timing.side_in_u).slope * timing.rate);
+    (side == Side::left ? sample.left : sample.right) = rate;
+  }
+  return sample;
+}
+
+Sampled point_sample(const Scene& scene, const PointMotion& motion, double t) {
+  if (const auto* keyed = std::get_if<anim::Vec3Channel>(&motion)) return keyed_sample(scene, *keyed, t);
+  Sampled sample;
+  sample.value = as4(evaluate_point(scene, motion, t));
+  if (const auto* path = std::get_if<anim::PositionMotion>(&motion)) {
+    sample.left = as4(path->velocity(t, Side::left));
+    sample.right = as4(path->velocity(t, Side::right));
+  }
+  return sample;
+}
+
+// q(u(t)) and dq/du · u'(t) from each side.
+Sampled rotation_sample(const Scene& scene, const anim::RotationChannel& rotation, double t) {
+  const std::string& timing_name = anim::timing_of(rotation);
+  Sampled sample;
+  // A knot's own value is the right limit (Curve::value), so the key's value is too.
+  sample.value = as4(anim::evaluate_quaternion(rotation, timing_at(scene, timing_name, t, Side::right).u, Side::right)
+                         .rotation);
+  for (const Side side : {Side::left, Side::right}) {
+    const TimingAt timing = timing_at(scene, timing_name, t, side);
+    const glm::dquat rate = anim::evaluate_quaternion(rotation, timing.u, timing.side_in_u).rate * timing.rate;
+    (side == Side::left ? sample.left : sample.right) = as4(rate);
+  }
+  return sample;
+}
+
+// The keys of one property at every frame; derivatives per frame become tangents per second.
+template <class Sample>
+KeyTrack bake(std::span<const double> frames, double fps, int width, bool step, Sample&& sample) {
+  KeyTrack track;
+  track.width = width;
+  track.step = step;
+  for (const double t : frames) {
+    const Sampled s = sample(t);
+    track.values.push_back(s.value);
+    if (step) continue;
+    track.in_tangents.push_back(s.left * fps);
+    track.out_tangents.push_back(s.right * fps);
+  }
+  return track;
+}
+
+// q and −q are one rotation, but the spline between keys must not cross to the other sign.
+void keep_one_hemisphere(KeyTrack& track) noexcept {
+  for (std::size_t k = 1; k < track.values.size(); ++k) {
+    if (glm::dot(track.values[k], track.values[k - 1]) >= 0.0) continue;
+    track.values[k] = -track.values[k];
+    if (track.step) continue;
+    track.in_tangents[k] = -track.in_tangents[k];
+    track.out_tangents[k] = -track.out_tangents[k];
+  }
+}
+
+glm::dquat quaternion_of(glm::dvec4 xyzw) noexcept { return glm::dquat(xyzw.w, xyzw.x, xyzw.y, xyzw.z); }
+
+}  // namespace
+
+glm::dmat3 look_at_rotation(glm::dvec3 position, glm::dvec3 look_at, glm::dvec3 up) noexcept {
+  const glm::dvec3 forward = glm::normalize(look_at - position);
+  const glm::dvec3 right = glm::normalize(glm::cross(forward, up));
+  return glm::dmat3(right, glm::cross(right, forward), -forward);
+}
+
+NodeMotion object_motion(const Scene& scene, const SceneObject& object, std::span<const double> frames) {
+  NodeMotion motion;
+  const double fps = scene.fps;
+  const double first = frames.front();
+  motion.translation = evaluate_point(scene, object.position, first);
+  if (point_moves(object.position)) {
+    motion.translation_keys = bake(frames, fps, 3, point_steps(scene, object.position),
+                                   [&](double t) { return point_sample(scene, object.position, t); });
+  }
+  if (object.rotation) {
+    const anim::RotationChannel& rotation = *object.rotation;
+    motion.rotation = quaternion_of(rotation_sample(scene, rotation, first).value);
+    if (rotation_moves(rotation)) {
+      motion.rotation_keys = bake(frames, fps, 4, rotation_steps(scene, rotation),
+                                  [&](double t) { return rotation_sample(scene, rotation, t); });
+      keep_one_hemisphere(*motion.rotation_keys);
+    }
+  }
+  motion.scale = object.scale.evaluate(timing_at(scene, object.scale.timing, first, Side::right).u);
+  if (!object.scale.is_constant()) {
+    motion.scale_keys = bake(frames, fps, 3, channel_steps(scene, object.scale),
+                             [&](double t) { return keyed_sample(scene, object.scale, t); });
+  }
+  return motion;
+}
+
+NodeMotion camera_motion(const Scene& scene, std::span<const double> frames) {
+  const SceneCamera& camera = scene.camera;
+  const glm::dvec3 up = camera.up;
+  // R = [r, u, −f] with f = d/|d|, d = L − P; r = c/|c|, c = f × up; u = r × f, and their rates:
+  // f' = (d' − f (f·d')) / |d|, r' = (c' − r (r·c')) / |c| with c' = f' × up, u' = r' × f + r × f'.
+  const auto sample = [&](double t) {
+    const Sampled position = point_sample(scene, camera.position, t);
+    const Sampled target = point_sample(scene, camera.look_at, t);
+    const glm::dvec3 d = glm::dvec3(target.value - position.value);
+    const double distance = glm::length(d);
+    const glm::dvec3 f = d / distance;
+    const glm::dvec3 c = glm::cross(f, up);
+    const double c_length = glm::length(c);
+    if (!(distance > 0.0) || !(c_length > 1e-9 * glm::length(up)))
+      throw InputError(fmt::format("{}: /camera: at frame {} the camera looks at its own position or along its up "
+                                   "vector, so it has no orientation to export",
+                                   scene.file, t));
+    const glm::dvec3 r = c / c_length;
+    const glm::dmat3 rotation(r, glm::cross(r, f), -f);
+    const glm::dquat q = glm::quat_cast(rotation);
+    Sampled out;
+    out.value = as4(glm::dvec3(position.value));
+    Sampled turn;
+    turn.value = as4(q);
+    for (const Side side : {Side::left, Side::right}) {
+      const glm::dvec3 d_rate = glm::dvec3((side == Side::left ? target.left : target.right) -
+                                           (side == Side::left ? position.left : position.right));
+      const glm::dvec3 f_rate = (d_rate - f * glm::dot(f, d_rate)) / distance;
+      const glm::dvec3 c_rate = glm::cross(f_rate, up);
+      const glm::dvec3 r_rate = (c_rate - r * glm::dot(r, c_rate)) / c_length;
+      const glm::dvec3 u_rate = glm::cross(r_rate, f) + glm::cross(r, f_rate);
+      const glm::dvec3 omega = anim::angular_velocity(rotation, glm::dmat3(r_rate, u_rate, -f_rate));
+      (side == Side::left ? turn.left : turn.right) = as4(anim::quaternion_rate(q, omega));
+      (side == Side::left ? out.left : out.right) = side == Side::left ? position.left : position.right;
+    }
+    return std::pair{out, turn};
+  };
+  NodeMotion motion;
+  const auto [first_position, first_turn] = sample(frames.front());
+  motion.translation = glm::dvec3(first_position.value);
+  motion.rotation = quaternion_of(first_turn.value);
+  const bool moves = point_moves(camera.position) || point_moves(camera.look_at);
+  if (point_moves(camera.position)) {
+    motion.translation_keys = bake(frames, scene.fps, 3, point_steps(scene, camera.position),
+                                   [&](double t) { return sample(t).first; });
+  }
+  if (moves) {
+    const bool steps = (!point_moves(camera.position) || point_steps(scene, camera.position)) &&
+                       (!point_moves(camera.look_at) || point_steps(scene, camera.look_at));
+    motion.rotation_keys = bake(frames, scene.fps, 4, steps, [&](double t) { return sample(t).second; });
+    keep_one_hemisphere(*motion.rotation_keys);
+  }
+  return motion;
+}
+
+}  // namespace pace::render

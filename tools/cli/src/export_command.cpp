@@ -1,0 +1,60 @@
+// `pace export`: a scene as a glTF 2.0 asset (.gltf or .glb) that Blender, three.js and game
+// engines play as it is — meshes, materials, the camera, lights and every motion baked to keys at
+// each frame (docs/gltf-export.md).
+
+#include <cstdio>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include <fmt/core.h>
+
+#include "pace/cli/command.h"
+#include "pace/export/gltf_export.h"
+#include "pace/image/atomic_file.h"
+#include "pace/image/input_error.h"
+#include "pace/scene/scene_loader.h"
+
+namespace pace::cli {
+namespace {
+
+struct ExportOptions {
+  std::string scene;
+  std::string output;
+  bool quiet = false;
+};
+
+int run_export(const ExportOptions& options) {
+  // Everything that can be wrong with the input is found before anything is written.
+  const render::GltfContainer container = render::gltf_container_for(options.output);
+  const render::Scene scene = render::load_scene(options.scene);
+  const render::GltfExport exported = render::export_gltf(scene, container);
+  try {
+    render::write_file_atomically(options.output, exported.bytes);
+  } catch (const std::runtime_error& e) {
+    throw render::InputError(fmt::format("cannot write the output: {}", e.what()));
+  }
+  for (const std::string& note : exported.notes) fmt::print(stderr, "pace export: note: {}\n", note);
+  if (!options.quiet) {
+    fmt::print("{}: {} nodes, {} triangles, {} animated channels x {} keys ({} bytes)\n", options.output,
+               exported.nodes, exported.triangles, exported.animated_channels, exported.keys_per_channel,
+               exported.bytes.size());
+  }
+  return exit_ok;
+}
+
+}  // namespace
+
+void add_export_command(CLI::App& app, CommandAction& action) {
+  auto options = std::make_shared<ExportOptions>();
+  CLI::App* command =
+      app.add_subcommand("export", "Write a scene as glTF 2.0 (.gltf or .glb): meshes, materials, camera, lights, "
+                                   "every motion baked to keys at each frame");
+  command->add_option("scene", options->scene, "Scene file (JSON)")->required();
+  command->add_option("-o,--output", options->output, "Output file: .gltf (one file, buffer inside) or .glb")
+      ->required();
+  command->add_flag("--quiet", options->quiet, "Print nothing but notes about what glTF cannot hold");
+  command->callback([options, &action] { action = [options] { return run_export(*options); }; });
+}
+
+}  // namespace pace::cli
