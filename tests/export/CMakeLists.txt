@@ -9,8 +9,26 @@ target_compile_definitions(export_tests PRIVATE PACE_SOURCE_DIR="${PROJECT_SOURC
 target_link_libraries(export_tests PRIVATE pace_export pace_scene TinyGLTF::TinyGLTF fmt::fmt pace_test_support)
 catch_discover_tests(export_tests TEST_PREFIX "export: ")
 
+# `pace export` end to end: output, --quiet, and bad input (exit 2, one line, no partial file).
+add_test(NAME "export: cli" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/export_cli_test.sh $<TARGET_FILE:pace> ${PROJECT_SOURCE_DIR})
+
 # Every shipped scene exported (.glb, and the preview as .gltf too) passes the Khronos glTF
 # Validator with no errors.
 add_test(NAME "export: glTF validator over scenes/"
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/validate_exports.sh $<TARGET_FILE:pace> ${PROJECT_SOURCE_DIR})
 set_tests_properties("export: glTF validator over scenes/" PROPERTIES FIXTURES_REQUIRED js)
+
+# Export round trip: Blender 3.4 imports scenes/crane.json's export and renders coverage masks
+# through its camera (Cycles); IoU with pace's own coverage ≥ 0.97. Skipped without Blender.
+add_test(NAME "export: Blender round trip"
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/blender_round_trip.sh $<TARGET_FILE:pace> ${PROJECT_SOURCE_DIR})
+set_tests_properties("export: Blender round trip" PROPERTIES SKIP_RETURN_CODE 77)
+
+# three.js plays exported scenes as pace moves them (world positions and rotations of every node at
+# every frame); pace's side comes from pace_world_motion, which evaluates the scene with pace_scene.
+add_executable(pace_world_motion pace_world_motion.cpp)
+target_link_libraries(pace_world_motion PRIVATE pace_scene nlohmann_json::nlohmann_json pace_warnings)
+add_test(NAME "export: three.js playback"
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/three_playback.sh $<TARGET_FILE:pace> $<TARGET_FILE:pace_world_motion>
+          ${PROJECT_SOURCE_DIR})
+set_tests_properties("export: three.js playback" PROPERTIES FIXTURES_REQUIRED js SKIP_RETURN_CODE 77)

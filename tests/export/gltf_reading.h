@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
+#include <tiny_gltf.h>
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
-#include <tiny_gltf.h>
 
 namespace pace::test {
 
@@ -21,11 +21,10 @@ inline tinygltf::Model read_gltf(const std::vector<unsigned char>& bytes) {
   tinygltf::Model model;
   std::string error, warning;
   const bool binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
-  const bool ok = binary ? loader.LoadBinaryFromMemory(&model, &error, &warning, bytes.data(),
-                                                       static_cast<unsigned>(bytes.size()))
-                         : loader.LoadASCIIFromString(&model, &error, &warning,
-                                                      reinterpret_cast<const char*>(bytes.data()),
-                                                      static_cast<unsigned>(bytes.size()), "");
+  const bool ok =
+      binary ? loader.LoadBinaryFromMemory(&model, &error, &warning, bytes.data(), static_cast<unsigned>(bytes.size()))
+             : loader.LoadASCIIFromString(&model, &error, &warning, reinterpret_cast<const char*>(bytes.data()),
+                                          static_cast<unsigned>(bytes.size()), "");
   if (!ok) throw std::runtime_error("tinygltf could not read the export: " + error);
   return model;
 }

@@ -38,7 +38,9 @@ double largest_difference(const glm::dmat4& a, const glm::dmat4& b) {
   return worst;
 }
 
-double largest_component(glm::dvec4 v) { return std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z), std::abs(v.w)}); }
+double largest_component(glm::dvec4 v) {
+  return std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z), std::abs(v.w)});
+}
 
 // pace's own value of what a channel animates, at t in frames.
 using Channel = std::function<glm::dvec4(double t)>;
@@ -50,7 +52,8 @@ glm::dvec4 quaternion4(const glm::dmat3& r) {
 
 Channel pace_channel(const render::Scene& scene, const std::string& node, const std::string& path) {
   if (node == "camera") {
-    if (path == "translation") return [&scene](double t) { return glm::dvec4(render::camera_pose(scene, t).position, 0); };
+    if (path == "translation")
+      return [&scene](double t) { return glm::dvec4(render::camera_pose(scene, t).position, 0); };
     return [&scene](double t) { return quaternion4(camera_basis(render::camera_pose(scene, t))); };
   }
   for (const render::SceneObject& object : scene.objects) {
@@ -102,7 +105,8 @@ void check_world_matrices_at_frames(const Exported& e) {
   for (int frame = scene.frame_start; frame <= scene.frame_end; ++frame) {
     const std::vector<glm::dmat4> world = render::world_transforms(scene, frame);
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
-      const glm::dmat4 file = test::node_world(e.model, test::mesh_node(e.model, scene.objects[i].name), frame / scene.fps);
+      const glm::dmat4 file =
+          test::node_world(e.model, test::mesh_node(e.model, scene.objects[i].name), frame / scene.fps);
       const double scale = 1.0 + largest_difference(world[i], glm::dmat4(0.0));
       INFO(scene.objects[i].name << " at frame " << frame);
       CHECK(largest_difference(file, world[i]) <= 2e-6 * scale);
@@ -139,7 +143,8 @@ void check_channels_between_frames(const Exported& e) {
           const glm::dvec4 file = test::sample_channel(keys, (t + fraction) / fps);
           const glm::dvec4 expected = aligned(pace_value(t + fraction), file, keys.width);
           // STEP holds exactly; a cubic within M h²/4 (h = 1 frame), twice that once normalised.
-          const double allowed = keys.interpolation == "STEP" ? floor : (keys.width == 4 ? 2.0 : 1.0) * bound / 4.0 + floor;
+          const double allowed =
+              keys.interpolation == "STEP" ? floor : (keys.width == 4 ? 2.0 : 1.0) * bound / 4.0 + floor;
           INFO("at +" << fraction << ": second-derivative bound " << bound);
           CHECK(largest_component(file - expected) <= allowed);
         }
@@ -149,7 +154,8 @@ void check_channels_between_frames(const Exported& e) {
         const glm::dvec4 here = aligned(pace_value(t), keys.value[k], keys.width);
         const glm::dvec4 ahead = aligned(pace_value(t + delta), keys.value[k], keys.width);
         const double slack = fps * (delta * bound + 1e-9 * (1.0 + largest_component(here)) / delta);
-        CHECK(largest_component(keys.out[k] - (ahead - here) / delta * fps) <= slack + 1e-6 * largest_component(keys.out[k]));
+        CHECK(largest_component(keys.out[k] - (ahead - here) / delta * fps) <=
+              slack + 1e-6 * largest_component(keys.out[k]));
         if (k == 0) continue;
         const glm::dvec4 behind = aligned(pace_value(t - delta), keys.value[k], keys.width);
         const double bound_before = second_derivative_bound(pace_value, t - 1.0, t, keys.value[k], keys.width);
@@ -171,13 +177,15 @@ TEST_CASE("every kind of motion, baked, reproduces pace's world matrices at ever
 }
 
 TEST_CASE("every kind of motion, baked, stays with pace's motion between frames", "[export]") {
-  const Exported e = export_scene(render::parse_scene(test::feature_scene, "features.json"), render::GltfContainer::binary);
+  const Exported e =
+      export_scene(render::parse_scene(test::feature_scene, "features.json"), render::GltfContainer::binary);
   // Every animated property has its channel, and the step channel is STEP.
   CHECK(e.model.animations.size() == 1);
   CHECK(e.model.animations[0].channels.size() == 9);
   for (const tinygltf::AnimationChannel& channel : e.model.animations[0].channels) {
     const std::string& node = e.model.nodes[static_cast<std::size_t>(channel.target_node)].name;
-    const std::string& interpolation = e.model.animations[0].samplers[static_cast<std::size_t>(channel.sampler)].interpolation;
+    const std::string& interpolation =
+        e.model.animations[0].samplers[static_cast<std::size_t>(channel.sampler)].interpolation;
     CHECK(interpolation == (node == "blinker" ? "STEP" : "CUBICSPLINE"));
   }
   check_channels_between_frames(e);

@@ -81,9 +81,8 @@ double pixels_per_unit(const render::Scene& scene, std::size_t object, double bo
     return stretch * scene.image.height / pose.view_height;
   const double half = std::tan(pose.fov_y_degrees * std::numbers::pi / 360.0);
   const double aspect = static_cast<double>(scene.image.width) / scene.image.height;
-  const double depth =
-      glm::dot(glm::dvec3(world[3]) - pose.position, glm::normalize(pose.look_at - pose.position)) -
-      stretch * bounding_radius;
+  const double depth = glm::dot(glm::dvec3(world[3]) - pose.position, glm::normalize(pose.look_at - pose.position)) -
+                       stretch * bounding_radius;
   const double widest_secant = std::sqrt(1.0 + half * half * (1.0 + aspect * aspect));
   return stretch * (0.5 * scene.image.height / half) * widest_secant / depth;
 }
@@ -95,8 +94,8 @@ void check_silhouettes(const render::Scene& scene) {
     const render::ShapeSpec& shape = scene.objects[i].shape;
     if (shape.kind != render::ShapeSpec::Kind::sphere && shape.kind != render::ShapeSpec::Kind::cylinder) continue;
     const double depth = mesh_depth(model, scene.objects[i].name, shape);
-    const double bounding = shape.kind == render::ShapeSpec::Kind::sphere ? shape.radius
-                                                                           : std::hypot(shape.radius, 0.5 * shape.height);
+    const double bounding =
+        shape.kind == render::ShapeSpec::Kind::sphere ? shape.radius : std::hypot(shape.radius, 0.5 * shape.height);
     double worst = 0.0;
     for (int frame = scene.frame_start; frame <= scene.frame_end; ++frame)
       worst = std::max(worst, depth * pixels_per_unit(scene, i, bounding, frame));
@@ -143,7 +142,8 @@ TEST_CASE("hierarchy, pivots, camera, lights and materials are written as glTF h
   const tinygltf::Node& pivot = named(model, "arm/pivot");
   CHECK(pivot.translation == std::vector<double>{0, 1, 0});
   CHECK(pivot.mesh >= 0);
-  CHECK(std::find(pivot.children.begin(), pivot.children.end(), test::node_named(model, "hand")) != pivot.children.end());
+  CHECK(std::find(pivot.children.begin(), pivot.children.end(), test::node_named(model, "hand")) !=
+        pivot.children.end());
   CHECK(std::find(named(model, "base").children.begin(), named(model, "base").children.end(), arm) !=
         named(model, "base").children.end());
   CHECK(model.scenes.at(static_cast<std::size_t>(model.defaultScene)).nodes.size() == 6);  // 3 roots, camera, 2 lights
@@ -173,8 +173,8 @@ TEST_CASE("hierarchy, pivots, camera, lights and materials are written as glTF h
   CHECK(bulb.translation == std::vector<double>{2, 4, 2});
 
   // Materials: the object's colour at the first frame, Lambert-like, two-sided.
-  const tinygltf::Material& arm_material = model.materials.at(static_cast<std::size_t>(
-      model.meshes[static_cast<std::size_t>(pivot.mesh)].primitives[0].material));
+  const tinygltf::Material& arm_material = model.materials.at(
+      static_cast<std::size_t>(model.meshes[static_cast<std::size_t>(pivot.mesh)].primitives[0].material));
   CHECK(arm_material.pbrMetallicRoughness.baseColorFactor == std::vector<double>{1, 0, 0, 1});
   CHECK(arm_material.pbrMetallicRoughness.metallicFactor == 0.0);
   CHECK(arm_material.doubleSided);

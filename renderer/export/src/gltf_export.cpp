@@ -125,14 +125,15 @@ class Exporter {
     const double depth_pixels =
         radius_pixels * (sphere ? sphere_mesh_depth(segments) : 1.0 - std::cos(std::numbers::pi / segments));
     if (!(depth_pixels <= silhouette_tolerance_pixels))
-      note(fmt::format("/objects/{} ({}): comes so close to the camera that {} segments (the most written) leave its "
-                       "silhouette more than {} px from the true shape",
-                       i, object.name, segments, silhouette_tolerance_pixels));
-    const std::string key = fmt::format("{} {} {} {}", sphere ? "sphere" : "cylinder", shape.radius, shape.height,
-                                        segments);
+      note(
+          fmt::format("/objects/{} ({}): comes so close to the camera that {} segments (the most written) leave its "
+                      "silhouette more than {} px from the true shape",
+                      i, object.name, segments, silhouette_tolerance_pixels));
+    const std::string key =
+        fmt::format("{} {} {} {}", sphere ? "sphere" : "cylinder", shape.radius, shape.height, segments);
     if (const auto found = geometry_.find(key); found != geometry_.end()) return found->second;
-    return geometry_for(key, sphere ? make_sphere_mesh(shape.radius, segments)
-                                    : make_cylinder(shape.radius, shape.height, segments));
+    return geometry_for(
+        key, sphere ? make_sphere_mesh(shape.radius, segments) : make_cylinder(shape.radius, shape.height, segments));
   }
 
   int add_material(std::size_t i) {
@@ -140,9 +141,10 @@ class Exporter {
     const double first = frames_.front();
     const glm::dvec3 colour = object.color.evaluate(timing_parameter(scene_, object.color.timing, first));
     if (!object.color.is_constant())
-      note(fmt::format("/objects/{} ({}): its colour is animated; written as its colour at frame {} (tinygltf 2.7 "
-                       "cannot write KHR_animation_pointer channels)",
-                       i, object.name, scene_.frame_start));
+      note(
+          fmt::format("/objects/{} ({}): its colour is animated; written as its colour at frame {} (tinygltf 2.7 "
+                      "cannot write KHR_animation_pointer channels)",
+                      i, object.name, scene_.frame_start));
     tinygltf::Material material;
     material.name = object.name;
     const glm::dvec3 albedo = glm::clamp(colour, 0.0, 1.0);
@@ -258,9 +260,10 @@ class Exporter {
       const Light& light = scene_.lights[i];
       if (light.type == Light::Type::ambient) {
         ambient_ += light.color * light.intensity;
-        note(fmt::format("/lights/{}: an ambient light has no glTF counterpart; kept only in the scene's extras "
-                         "(pace.ambient)",
-                         i));
+        note(
+            fmt::format("/lights/{}: an ambient light has no glTF counterpart; kept only in the scene's extras "
+                        "(pace.ambient)",
+                        i));
         continue;
       }
       // pace adds albedo × colour × intensity × cos θ (/ d²); a glTF renderer's Lambert BRDF is
@@ -324,7 +327,9 @@ class Exporter {
     int input = -1;
     for (const auto& [node, motion] : node_motion_) {
       const std::pair<const std::optional<KeyTrack>*, const char*> tracks[] = {
-          {&motion.translation_keys, "translation"}, {&motion.rotation_keys, "rotation"}, {&motion.scale_keys, "scale"}};
+          {&motion.translation_keys, "translation"},
+          {&motion.rotation_keys, "rotation"},
+          {&motion.scale_keys, "scale"}};
       for (const auto& [track, path] : tracks) {
         if (!*track) continue;
         if (input < 0) input = buffer_.add_times(seconds);

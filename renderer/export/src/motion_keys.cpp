@@ -132,8 +132,8 @@ Sampled rotation_sample(const Scene& scene, const anim::RotationChannel& rotatio
   const std::string& timing_name = anim::timing_of(rotation);
   Sampled sample;
   // A knot's own value is the right limit (Curve::value), so the key's value is too.
-  sample.value = as4(anim::evaluate_quaternion(rotation, timing_at(scene, timing_name, t, Side::right).u, Side::right)
-                         .rotation);
+  sample.value =
+      as4(anim::evaluate_quaternion(rotation, timing_at(scene, timing_name, t, Side::right).u, Side::right).rotation);
   for (const Side side : {Side::left, Side::right}) {
     const TimingAt timing = timing_at(scene, timing_name, t, side);
     const glm::dquat rate = anim::evaluate_quaternion(rotation, timing.u, timing.side_in_u).rate * timing.rate;
@@ -219,9 +219,10 @@ NodeMotion camera_motion(const Scene& scene, std::span<const double> frames) {
     const glm::dvec3 c = glm::cross(f, up);
     const double c_length = glm::length(c);
     if (!(distance > 0.0) || !(c_length > 1e-9 * glm::length(up)))
-      throw InputError(fmt::format("{}: /camera: at frame {} the camera looks at its own position or along its up "
-                                   "vector, so it has no orientation to export",
-                                   scene.file, t));
+      throw InputError(
+          fmt::format("{}: /camera: at frame {} the camera looks at its own position or along its up "
+                      "vector, so it has no orientation to export",
+                      scene.file, t));
     const glm::dvec3 r = c / c_length;
     const glm::dmat3 rotation(r, glm::cross(r, f), -f);
     const glm::dquat q = glm::quat_cast(rotation);
@@ -248,8 +249,8 @@ NodeMotion camera_motion(const Scene& scene, std::span<const double> frames) {
   motion.rotation = quaternion_of(first_turn.value);
   const bool moves = point_moves(camera.position) || point_moves(camera.look_at);
   if (point_moves(camera.position)) {
-    motion.translation_keys = bake(frames, scene.fps, 3, point_steps(scene, camera.position),
-                                   [&](double t) { return sample(t).first; });
+    motion.translation_keys =
+        bake(frames, scene.fps, 3, point_steps(scene, camera.position), [&](double t) { return sample(t).first; });
   }
   if (moves) {
     const bool steps = (!point_moves(camera.position) || point_steps(scene, camera.position)) &&

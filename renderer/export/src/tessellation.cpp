@@ -88,8 +88,8 @@ std::vector<double> object_pixel_scales(const Scene& scene, std::span<const doub
       } else {
         const glm::dvec3 centre(world[i][3]);
         const double nearest = glm::dot(centre - camera.position, forward) - bounding_radius[i] * stretch;
-        pixels_per_unit = nearest > 0.0 ? 0.5 * height / half_tan * widest_secant / nearest
-                                        : std::numeric_limits<double>::infinity();
+        pixels_per_unit =
+            nearest > 0.0 ? 0.5 * height / half_tan * widest_secant / nearest : std::numeric_limits<double>::infinity();
       }
       scale[i] = std::max(scale[i], stretch * pixels_per_unit);
     }

@@ -48,8 +48,9 @@ int run_export(const ExportOptions& options) {
 void add_export_command(CLI::App& app, CommandAction& action) {
   auto options = std::make_shared<ExportOptions>();
   CLI::App* command =
-      app.add_subcommand("export", "Write a scene as glTF 2.0 (.gltf or .glb): meshes, materials, camera, lights, "
-                                   "every motion baked to keys at each frame");
+      app.add_subcommand("export",
+                         "Write a scene as glTF 2.0 (.gltf or .glb): meshes, materials, camera, lights, "
+                         "every motion baked to keys at each frame");
   command->add_option("scene", options->scene, "Scene file (JSON)")->required();
   command->add_option("-o,--output", options->output, "Output file: .gltf (one file, buffer inside) or .glb")
       ->required();

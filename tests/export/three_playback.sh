@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# three.js (GLTFLoader + AnimationMixer, tests/js/gltf_sample.mjs) plays an exported scene: the
+# world position and rotation of every node at every frame is pace's own (pace_world_motion), to
+# 1e-5 of the extent and 1e-5 rad. Scenes: the crane (hierarchy, pivots, moving camera) and the
+# preview. Exit 77 (skipped) while the tree has no tests/js/gltf_sample.mjs.
+#   three_playback.sh PACE PACE_WORLD_MOTION SOURCE_DIR
+set -euo pipefail
+pace=$1
+world_motion=$2
+source_dir=$3
+sampler=$source_dir/tests/js/gltf_sample.mjs
+[ -f "$sampler" ] || { echo "tests/js/gltf_sample.mjs not in this tree: skipped"; exit 77; }
+source "$source_dir/tests/cli/cli_test_lib.sh"
+for name in crane preview; do
+  scene=$source_dir/scenes/$name.json
+  check "export $name" "$pace" export "$scene" -o "$work/$name.glb" --quiet
+  "$world_motion" "$scene" > "$work/$name.pace.json"
+  node "$sampler" "$work/$name.glb" --fps 24 > "$work/$name.three.json"
+  check "three.js plays $name as pace moves it" node "$source_dir/tests/export/compare_three_export.mjs" \
+    "$work/$name.three.json" "$work/$name.pace.json" 1e-5
+done
+finish
