@@ -29,12 +29,7 @@ QuaternionSample hinge_quaternion(glm::dvec3 a, const ScalarChannel& angle_degre
           glm::dquat(-s * half_rate, c * half_rate * a.x, c * half_rate * a.y, c * half_rate * a.z)};
 }
 
-}  // namespace
-
-QuaternionSample evaluate_quaternion(const RotationChannel& rotation, double u, Side side) noexcept {
-  if (const auto* hinge = std::get_if<HingeRotation>(&rotation))
-    return hinge_quaternion(hinge->axis(), hinge->angle_degrees(), u, side);
-  const auto& euler = std::get<EulerRotation>(rotation);
+QuaternionSample euler_quaternion(const EulerRotation& euler, double u, Side side) noexcept {
   // Each later rotation is about a fixed parent axis, so it multiplies from the left:
   // q = q_n ⋯ q_1 and (q_k P)' = q_k' P + q_k P'.
   QuaternionSample product{glm::dquat(1.0, 0.0, 0.0, 0.0), glm::dquat(0.0, 0.0, 0.0, 0.0)};
@@ -44,6 +39,22 @@ QuaternionSample evaluate_quaternion(const RotationChannel& rotation, double u, 
     product = {factor.rotation * product.rotation, factor.rate * product.rotation + factor.rotation * product.rate};
   }
   return product;
+}
+
+// One overload per kind of rotation channel: a new kind fails to compile here until it has one.
+struct QuaternionOf {
+  double u;
+  Side side;
+  QuaternionSample operator()(const HingeRotation& hinge) const noexcept {
+    return hinge_quaternion(hinge.axis(), hinge.angle_degrees(), u, side);
+  }
+  QuaternionSample operator()(const EulerRotation& euler) const noexcept { return euler_quaternion(euler, u, side); }
+};
+
+}  // namespace
+
+QuaternionSample evaluate_quaternion(const RotationChannel& rotation, double u, Side side) noexcept {
+  return std::visit(QuaternionOf{u, side}, rotation);
 }
 
 glm::dquat quaternion_rate(glm::dquat rotation, glm::dvec3 omega) noexcept {

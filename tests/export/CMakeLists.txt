@@ -12,8 +12,8 @@ catch_discover_tests(export_tests TEST_PREFIX "export: ")
 # `pace export` end to end: output, --quiet, and bad input (exit 2, one line, no partial file).
 add_test(NAME "export: cli" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/export_cli_test.sh $<TARGET_FILE:pace> ${PROJECT_SOURCE_DIR})
 
-# Every shipped scene exported (.glb, and the preview as .gltf too) passes the Khronos glTF
-# Validator with no errors.
+# Every shipped scene and every export test scene exported (.glb, and the preview as .gltf too)
+# passes the Khronos glTF Validator with no errors.
 add_test(NAME "export: glTF validator over scenes/"
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/validate_exports.sh $<TARGET_FILE:pace> ${PROJECT_SOURCE_DIR})
 set_tests_properties("export: glTF validator over scenes/" PROPERTIES FIXTURES_REQUIRED js)

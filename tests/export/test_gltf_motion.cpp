@@ -171,14 +171,13 @@ void check_channels_between_frames(const Exported& e) {
 
 TEST_CASE("every kind of motion, baked, reproduces pace's world matrices at every frame", "[export]") {
   for (const auto container : {render::GltfContainer::binary, render::GltfContainer::text}) {
-    const Exported e = export_scene(render::parse_scene(test::feature_scene, "features.json"), container);
+    const Exported e = export_scene(test::export_test_scene("features.json"), container);
     check_world_matrices_at_frames(e);
   }
 }
 
 TEST_CASE("every kind of motion, baked, stays with pace's motion between frames", "[export]") {
-  const Exported e =
-      export_scene(render::parse_scene(test::feature_scene, "features.json"), render::GltfContainer::binary);
+  const Exported e = export_scene(test::export_test_scene("features.json"), render::GltfContainer::binary);
   // Every animated property has its channel, and the step channel is STEP.
   CHECK(e.model.animations.size() == 1);
   CHECK(e.model.animations[0].channels.size() == 9);

@@ -116,7 +116,7 @@ const tinygltf::Node& named(const tinygltf::Model& model, const std::string& nam
 }  // namespace
 
 TEST_CASE("spheres and cylinders keep their silhouettes within half a pixel on every frame", "[export][tessellation]") {
-  check_silhouettes(render::parse_scene(test::feature_scene, "features.json"));
+  check_silhouettes(test::export_test_scene("features.json"));
   check_silhouettes(render::load_scene(fmt::format("{}/scenes/preview.json", PACE_SOURCE_DIR)));
   check_silhouettes(render::load_scene(fmt::format("{}/scenes/ball_parametric_top.json", PACE_SOURCE_DIR)));
 }
@@ -134,7 +134,7 @@ TEST_CASE("a sphere seen larger is tessellated finer", "[export][tessellation]")
 }
 
 TEST_CASE("hierarchy, pivots, camera, lights and materials are written as glTF has them", "[export]") {
-  const render::Scene scene = render::parse_scene(test::feature_scene, "features.json");
+  const render::Scene scene = test::export_test_scene("features.json");
   const render::GltfExport exported = render::export_gltf(scene, render::GltfContainer::text);
   const tinygltf::Model model = test::read_gltf(exported.bytes);
   // arm: a TRS node under base's, its pivot a child translated by −pivot holding mesh and children.
@@ -186,6 +186,15 @@ TEST_CASE("hierarchy, pivots, camera, lights and materials are written as glTF h
   const tinygltf::Value& extras = model.scenes[0].extras.Get("pace");
   CHECK(extras.Get("fps").GetNumberAsDouble() == 24.0);
   CHECK(extras.Get("ambient").Get(0).GetNumberAsDouble() == Approx(0.1));
+}
+
+TEST_CASE("a one-frame scene is its pose at that frame, without keys", "[export]") {
+  const render::Scene scene = test::export_test_scene("one_frame.json");
+  const tinygltf::Model model = test::read_gltf(render::export_gltf(scene, render::GltfContainer::binary).bytes);
+  CHECK(model.animations.empty());
+  const glm::dvec3 expected = render::evaluate_point(scene, scene.objects[0].position, 5.0);
+  REQUIRE(named(model, "b").translation.size() == 3);
+  CHECK(named(model, "b").translation[0] == Approx(expected.x));
 }
 
 TEST_CASE("output names and cameras that cannot be exported are refused", "[export]") {

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Every scene in scenes/ exported by `pace export` (as .glb; the preview also as .gltf) passes the
-# Khronos glTF Validator (tests/js/validate_gltf.mjs) with 0 errors.
+# Every scene in scenes/ and tests/export/scenes/ exported by `pace export` (as .glb; the preview
+# also as .gltf) passes the Khronos glTF Validator (tests/js/gltf_validate.mjs) with 0 errors.
 #   validate_exports.sh PACE SOURCE_DIR
 set -euo pipefail
 pace=$1
@@ -12,7 +12,12 @@ for scene in "$source_dir"/scenes/*.json; do
   check "export $name" "$pace" export "$scene" -o "$work/$name.glb" --quiet
   files+=("$work/$name.glb")
 done
+for scene in "$source_dir"/tests/export/scenes/*.json; do
+  name=test_$(basename "$scene" .json)
+  check "export $name" "$pace" export "$scene" -o "$work/$name.glb" --quiet
+  files+=("$work/$name.glb")
+done
 check "export preview as .gltf" "$pace" export "$source_dir/scenes/preview.json" -o "$work/preview.gltf" --quiet
 files+=("$work/preview.gltf")
-check "validator: 0 errors in ${#files[@]} files" node "$source_dir/tests/js/validate_gltf.mjs" "${files[@]}"
+check "validator: 0 errors in ${#files[@]} files" node "$source_dir/tests/js/gltf_validate.mjs" "${files[@]}"
 finish

@@ -60,27 +60,29 @@ bool channel_steps(const Scene& scene, const anim::Vec3Channel& channel) {
   return true;
 }
 
-const std::vector<anim::ScalarChannel>& angle_channels(const anim::RotationChannel& rotation,
-                                                       std::vector<anim::ScalarChannel>& hinge_storage) {
-  if (const auto* hinge = std::get_if<anim::HingeRotation>(&rotation)) {
-    hinge_storage = {hinge->angle_degrees()};
-    return hinge_storage;
+// The angle curves of a rotation channel; one overload per kind, so a new kind fails to compile
+// here until it has one.
+struct AngleCurves {
+  std::vector<const anim::ScalarChannel*> operator()(const anim::HingeRotation& hinge) const {
+    return {&hinge.angle_degrees()};
   }
-  return std::get<anim::EulerRotation>(rotation).angles_degrees();
-}
+  std::vector<const anim::ScalarChannel*> operator()(const anim::EulerRotation& euler) const {
+    std::vector<const anim::ScalarChannel*> angles;
+    for (const anim::ScalarChannel& angle : euler.angles_degrees()) angles.push_back(&angle);
+    return angles;
+  }
+};
 
 bool rotation_moves(const anim::RotationChannel& rotation) {
-  std::vector<anim::ScalarChannel> storage;
-  for (const anim::ScalarChannel& angle : angle_channels(rotation, storage))
-    if (!angle.is_constant()) return true;
+  for (const anim::ScalarChannel* angle : std::visit(AngleCurves{}, rotation))
+    if (!angle->is_constant()) return true;
   return false;
 }
 
 bool rotation_steps(const Scene& scene, const anim::RotationChannel& rotation) {
   if (timing_steps(scene, anim::timing_of(rotation))) return true;
-  std::vector<anim::ScalarChannel> storage;
-  for (const anim::ScalarChannel& angle : angle_channels(rotation, storage))
-    if (!only_steps(angle.curve())) return false;
+  for (const anim::ScalarChannel* angle : std::visit(AngleCurves{}, rotation))
+    if (!only_steps(angle->curve())) return false;
   return true;
 }
 
@@ -183,22 +185,23 @@ NodeMotion object_motion(const Scene& scene, const SceneObject& object, std::spa
   NodeMotion motion;
   const double fps = scene.fps;
   const double first = frames.front();
+  const bool animated = frames.size() >= 2;  // one frame is a pose: glTF keys need two
   motion.translation = evaluate_point(scene, object.position, first);
-  if (point_moves(object.position)) {
+  if (animated && point_moves(object.position)) {
     motion.translation_keys = bake(frames, fps, 3, point_steps(scene, object.position),
                                    [&](double t) { return point_sample(scene, object.position, t); });
   }
   if (object.rotation) {
     const anim::RotationChannel& rotation = *object.rotation;
     motion.rotation = quaternion_of(rotation_sample(scene, rotation, first).value);
-    if (rotation_moves(rotation)) {
+    if (animated && rotation_moves(rotation)) {
       motion.rotation_keys = bake(frames, fps, 4, rotation_steps(scene, rotation),
                                   [&](double t) { return rotation_sample(scene, rotation, t); });
       keep_one_hemisphere(*motion.rotation_keys);
     }
   }
   motion.scale = object.scale.evaluate(timing_at(scene, object.scale.timing, first, Side::right).u);
-  if (!object.scale.is_constant()) {
+  if (animated && !object.scale.is_constant()) {
     motion.scale_keys = bake(frames, fps, 3, channel_steps(scene, object.scale),
                              [&](double t) { return keyed_sample(scene, object.scale, t); });
   }
@@ -247,8 +250,9 @@ NodeMotion camera_motion(const Scene& scene, std::span<const double> frames) {
   const auto [first_position, first_turn] = sample(frames.front());
   motion.translation = glm::dvec3(first_position.value);
   motion.rotation = quaternion_of(first_turn.value);
-  const bool moves = point_moves(camera.position) || point_moves(camera.look_at);
-  if (point_moves(camera.position)) {
+  const bool animated = frames.size() >= 2;  // one frame is a pose: glTF keys need two
+  const bool moves = animated && (point_moves(camera.position) || point_moves(camera.look_at));
+  if (animated && point_moves(camera.position)) {
     motion.translation_keys =
         bake(frames, scene.fps, 3, point_steps(scene, camera.position), [&](double t) { return sample(t).first; });
   }

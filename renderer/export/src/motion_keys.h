@@ -40,7 +40,7 @@ struct NodeMotion {
 };
 
 // The object's own TRS, translate(position) · rotate · scale (its pivot is a child node), at
-// `frames` (t in frames, increasing).
+// `frames` (t in frames, increasing). A single frame gives the pose there and no keys.
 NodeMotion object_motion(const Scene& scene, const SceneObject& object, std::span<const double> frames);
 
 // The camera as a node: translation at its position, rotation looking at look_at with `up`
