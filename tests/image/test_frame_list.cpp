@@ -1,3 +1,4 @@
+#include <climits>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -6,6 +7,7 @@
 
 #include "pace/image/frame_list.h"
 
+using pace::render::format_frame_list;
 using pace::render::parse_frame_list;
 
 TEST_CASE("frame lists expand single frames, ranges and stepped ranges", "[frame_list]") {
@@ -64,5 +66,33 @@ TEST_CASE("malformed frame lists are rejected naming the bad item", "[frame_list
     INFO(row.spec);
     CHECK_THROWS_AS(parse_frame_list(row.spec), std::invalid_argument);
     CHECK_THROWS_WITH(parse_frame_list(row.spec), Catch::Contains(row.named));
+  }
+}
+
+TEST_CASE("frame lists are written back in their shortest form", "[frame_list]") {
+  struct Row {
+    std::vector<int> frames;
+    const char* expected;
+  };
+  const Row table[] = {
+      {{}, ""},
+      {{7}, "7"},
+      {{1, 2}, "1-2"},
+      {{1, 2, 3}, "1-3"},
+      {{1, 3}, "1,3"},  // two frames a step apart are no shorter as a stepped range
+      {{1, 3, 5}, "1-5x2"},
+      {{1, 4, 7, 10, 11, 12}, "1-10x3,11-12"},  // the first run takes 10; 11-12 follow
+      {{1, 3, 4, 5}, "1,3-5"},
+      {{1, 2, 3, 10, 20, 30, 31}, "1-3,10-30x10,31"},
+      {{-3, -2, -1, 0}, "-3-0"},
+      {{-5, -3}, "-5,-3"},
+      {{19, 20}, "19-20"},
+      {{INT_MIN, 0, INT_MAX}, "-2147483648,0,2147483647"},  // steps differ by one: no run
+      {{-2000000000, 0, 2000000000}, "-2000000000-2000000000x2000000000"},
+  };
+  for (const Row& row : table) {
+    INFO(row.expected);
+    CHECK(format_frame_list(row.frames) == row.expected);
+    if (!row.frames.empty()) CHECK(parse_frame_list(row.expected) == row.frames);
   }
 }

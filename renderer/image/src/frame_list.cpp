@@ -81,4 +81,27 @@ std::vector<int> parse_frame_list(const std::string& spec) {
   return frames;
 }
 
+std::string format_frame_list(const std::vector<int>& frames) {
+  std::string list;
+  std::size_t i = 0;
+  while (i < frames.size()) {
+    // The longest run from frames[i] with one step; a step in 64 bits, as frames may span all ints.
+    std::size_t end = i + 1;
+    const long long step = end < frames.size() ? static_cast<long long>(frames[end]) - frames[i] : 0;
+    while (end < frames.size() && static_cast<long long>(frames[end]) - frames[end - 1] == step) ++end;
+    const std::size_t length = end - i;
+    if (!list.empty()) list += ',';
+    if (length >= 2 && step == 1) {
+      list += fmt::format("{}-{}", frames[i], frames[end - 1]);
+    } else if (length >= 3) {
+      list += fmt::format("{}-{}x{}", frames[i], frames[end - 1], step);
+    } else {
+      list += fmt::format("{}", frames[i]);
+      end = i + 1;
+    }
+    i = end;
+  }
+  return list;
+}
+
 }  // namespace pace::render

@@ -13,4 +13,9 @@ namespace pace::render {
 // range (A > B), a step below 1, a number that does not fit an int, or any other text.
 std::vector<int> parse_frame_list(const std::string& spec);
 
+// The shortest such list for ascending, distinct `frames` that parse_frame_list reads back as
+// them: runs of consecutive frames as "A-B", runs of three or more with an even step as "A-BxS",
+// everything else as single frames ("1-3,5-11x3,20"). Empty for no frames.
+std::string format_frame_list(const std::vector<int>& frames);
+
 }  // namespace pace::render
