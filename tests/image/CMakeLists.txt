@@ -1,5 +1,6 @@
 # image_tests: pace_image — frame lists and patterns, sequences on disk, image files.
 add_executable(image_tests
+  test_atomic_file.cpp
   test_frame_list.cpp
   test_frame_pattern.cpp
   test_image_output.cpp

@@ -1,6 +1,7 @@
 #include "pace/image/atomic_file.h"
 
 #include <atomic>
+#include <cctype>
 #include <cerrno>
 #include <csignal>
 #include <cstdlib>
@@ -70,12 +71,43 @@ void rename_into_place(const fs::path& temporary, const fs::path& target) {
   }
 }
 
+// This machine's name up to its first dot, as temporary names carry it.
+const std::string& short_host_name() {
+  static const std::string name = [] {
+    char buffer[256] = {};
+    std::string host = ::gethostname(buffer, sizeof buffer - 1) == 0 ? buffer : "";
+    host = host.substr(0, host.find('.'));
+    for (char& c : host) {
+      if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-') c = '_';
+    }
+    return host.empty() ? std::string("localhost") : host;
+  }();
+  return name;
+}
+
+// True if the temporary file `name` (marker at `at`) was made by a process of this machine that no
+// longer runs. Names without a host (written before hosts were recorded) count as this machine's.
+bool stale_here(const std::string& name, std::size_t at) {
+  const char* rest = name.c_str() + at + temporary_marker.size();
+  char* end = nullptr;
+  const long pid = std::strtol(rest, &end, 10);
+  if (pid <= 0) return true;
+  if (*end == '-') std::strtol(end + 1, &end, 10);  // the counter
+  if (*end == '-') {
+    const std::string_view host(end + 1);
+    const std::string& here = short_host_name();
+    const bool ours = host.substr(0, here.size()) == here && (host.size() == here.size() || host[here.size()] == '.');
+    if (!ours) return false;
+  }
+  return !(::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM);
+}
+
 }  // namespace
 
 fs::path temporary_path_for(const fs::path& target) {
   static std::atomic<unsigned> counter{0};
-  const fs::path name = fmt::format(".{}{}{}-{}{}", target.stem().string(), temporary_marker, ::getpid(),
-                                    counter.fetch_add(1), target.extension().string());
+  const fs::path name = fmt::format(".{}{}{}-{}-{}{}", target.stem().string(), temporary_marker, ::getpid(),
+                                    counter.fetch_add(1), short_host_name(), target.extension().string());
   return target.parent_path() / name;
 }
 
@@ -116,9 +148,7 @@ int remove_stale_temporaries(const fs::path& directory) {
     const std::string name = entry.path().filename().string();
     const auto at = name.find(temporary_marker);
     if (name.empty() || name[0] != '.' || at == std::string::npos) continue;
-    const long pid = std::strtol(name.c_str() + at + temporary_marker.size(), nullptr, 10);
-    const bool running = pid > 0 && (::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM);
-    if (running) continue;
+    if (!stale_here(name, at)) continue;
     std::error_code ignored;
     if (fs::remove(entry.path(), ignored)) ++removed;
   }

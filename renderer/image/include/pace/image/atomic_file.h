@@ -1,8 +1,9 @@
 #pragma once
 // Files that appear whole or not at all. Each is written under a temporary name beside its target
-// (".<stem>.pace-tmp-<pid>-<n><extension>"), flushed to the disk and renamed into place, so a
-// reader (or a render resumed with --skip-existing) sees the old file or the complete new one.
-// Frames, GIFs and every other file pace writes go through here.
+// (".<stem>.pace-tmp-<pid>-<n>-<host><extension>"), flushed to the disk and renamed into place, so
+// a reader (or a render resumed with --skip-existing) sees the old file or the complete new one.
+// Frames, GIFs and every other file pace writes go through here. The host (the short host name)
+// matters on a shared filesystem, where farm tasks on several machines write into one folder.
 
 #include <filesystem>
 #include <span>
@@ -44,7 +45,8 @@ class AtomicFile {
   bool committed_ = false;
 };
 
-// Removes, in `directory`, the temporary files of processes that no longer run (a killed render).
+// Removes, in `directory`, the temporary files of processes of this machine that no longer run (a
+// killed render). Another machine's temporaries are left alone: its process ids mean nothing here.
 // Returns how many it removed.
 int remove_stale_temporaries(const std::filesystem::path& directory);
 
