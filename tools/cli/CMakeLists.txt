@@ -1,11 +1,13 @@
 # pace_cli: every `pace` subcommand, one file each, as a library that the `pace` executable and the
 # command-line tests link (each source compiled once).
 add_library(pace_cli STATIC
+  src/animated_gif.cpp
   src/app.cpp
   src/compare.cpp
   src/compare_command.cpp
   src/compare_report.cpp
   src/compare_sequence.cpp
+  src/contact_sheet.cpp
   src/gif_command.cpp
   src/plot_canvas.cpp
   src/plot_sequence.cpp

@@ -1,24 +1,15 @@
-// `pace gif`: a frame sequence as one animated GIF (through OpenImageIO's GIF writer, one
-// subimage per frame), for a preview that plays anywhere — in a browser, a chat, a review page.
+// `pace gif`: a frame sequence as one animated GIF (pace/cli/animated_gif.h), for a preview that
+// plays anywhere — in a browser, a chat, a review page.
 
-#include <array>
-#include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <memory>
 #include <stdexcept>
 #include <string>
-#include <system_error>
-#include <vector>
 
-#include <OpenImageIO/imageio.h>
 #include <fmt/core.h>
 
+#include "pace/cli/animated_gif.h"
 #include "pace/cli/command.h"
-#include "pace/cli/plot_canvas.h"
-#include "pace/cli/plot_sequence.h"
-#include "pace/image/atomic_file.h"
-#include "pace/image/srgb.h"
 
 namespace pace::cli {
 namespace {
@@ -30,64 +21,17 @@ struct GifOptions {
   double fps = 24;
 };
 
-// 8-bit sRGB pixels of a linear frame, row by row.
-std::vector<unsigned char> display_pixels(const render::Image& image) {
-  std::vector<unsigned char> pixels;
-  pixels.reserve(static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 3);
-  for (int y = 0; y < image.height; ++y)
-    for (int x = 0; x < image.width; ++x) {
-      const glm::vec3 linear = image.pixel(x, y);
-      for (int c = 0; c < 3; ++c) pixels.push_back(render::encode_srgb8(linear[c]));
-    }
-  return pixels;
-}
-
-// Frames are read one at a time while the GIF is written to a temporary name, renamed into place
-// when complete: a bad frame (std::invalid_argument) leaves no partial GIF behind.
-void write_gif(const std::vector<SequenceFrame>& frames, const std::string& path, double fps) {
-  auto out = OIIO::ImageOutput::create(path);
-  if (!out) throw std::runtime_error(fmt::format("{}: {}", path, OIIO::geterror()));
-  if (!out->supports("multiimage") || !out->supports("appendsubimage"))
-    throw std::invalid_argument(fmt::format("{}: this format cannot hold an animation; use .gif", path));
-  render::Image image = read_sequence_frame(frames.front());
-  const int width = image.width, height = image.height;
-  render::AtomicFile file(path);
-  const std::string temporary = file.temporary().string();
-  OIIO::ImageSpec spec(width, height, 3, OIIO::TypeDesc::UINT8);
-  // GIF delays are in hundredths of a second; the writer derives them from this rational rate.
-  const std::array<int, 2> rate = {static_cast<int>(std::lround(fps * 1000)), 1000};
-  spec.attribute("FramesPerSecond", OIIO::TypeRational, rate.data());
-  spec.attribute("oiio:LoopCount", 0);  // loop for ever
-  const std::vector<OIIO::ImageSpec> specs(frames.size(), spec);
-  if (!out->open(temporary, static_cast<int>(specs.size()), specs.data()))
-    throw std::runtime_error(fmt::format("{}: {}", path, out->geterror()));
-  for (std::size_t i = 0; i < frames.size(); ++i) {
-    if (i > 0) {
-      image = read_sequence_frame(frames[i], width, height);
-      if (!out->open(temporary, spec, OIIO::ImageOutput::AppendSubimage))
-        throw std::runtime_error(fmt::format("{}: {}", path, out->geterror()));
-    }
-    const std::vector<unsigned char> pixels = display_pixels(image);
-    if (!out->write_image(OIIO::TypeDesc::UINT8, pixels.data()))
-      throw std::runtime_error(fmt::format("{}: frame {}: {}", path, frames[i].frame, out->geterror()));
-  }
-  if (!out->close()) throw std::runtime_error(fmt::format("{}: {}", path, out->geterror()));
-  out.reset();
-  file.commit();
-}
-
 int run_gif(const GifOptions& options) {
   std::vector<SequenceFrame> frames;
   try {
-    if (!(options.fps > 0 && options.fps <= 100))
-      throw std::invalid_argument(fmt::format("--fps {}: expected more than 0 and at most 100", options.fps));
+    check_gif_fps(options.fps);
     frames = list_sequence(options.pattern, options.frames);
   } catch (const std::invalid_argument& e) {
     fmt::print(stderr, "pace gif: {}\n", e.what());
     return exit_bad_input;
   }
   try {
-    write_gif(frames, options.output, options.fps);
+    write_animated_gif(frames, options.output, options.fps);
   } catch (const std::invalid_argument& e) {
     fmt::print(stderr, "pace gif: {}\n", e.what());
     return exit_bad_input;
