@@ -8,15 +8,23 @@ add_library(pace_cli STATIC
   src/compare_report.cpp
   src/compare_sequence.cpp
   src/contact_sheet.cpp
+  src/farm_chunks.cpp
+  src/farm_command.cpp
+  src/farm_job.cpp
+  src/farm_queue.cpp
+  src/farm_status.cpp
+  src/farm_submit.cpp
   src/gif_command.cpp
   src/plot_canvas.cpp
   src/plot_sequence.cpp
   src/plot_speed.cpp
+  src/process.cpp
   src/progress.cpp
   src/render_command.cpp
   src/render_options.cpp
   src/scene_path.cpp
   src/sheet_command.cpp
+  src/slurm_queue.cpp
   src/speed_command.cpp
   src/speed_report.cpp
   src/speed_samples.cpp

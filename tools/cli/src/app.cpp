@@ -20,6 +20,7 @@ constexpr void (*subcommands[])(CLI::App&, CommandAction&) = {
     add_speed_command,
     add_sheet_command,
     add_gif_command,
+    add_farm_command,
 };
 // clang-format on
 

@@ -23,5 +23,6 @@ void add_compare_command(CLI::App& app, CommandAction& action);
 void add_speed_command(CLI::App& app, CommandAction& action);
 void add_sheet_command(CLI::App& app, CommandAction& action);
 void add_gif_command(CLI::App& app, CommandAction& action);
+void add_farm_command(CLI::App& app, CommandAction& action);
 
 }  // namespace pace::cli
