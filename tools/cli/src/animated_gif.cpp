@@ -8,6 +8,7 @@
 #include <fmt/core.h>
 
 #include "pace/image/atomic_file.h"
+#include "pace/image/input_error.h"
 #include "pace/image/srgb.h"
 
 namespace pace::cli {
@@ -31,7 +32,7 @@ void write_animated_gif(const std::vector<SequenceFrame>& frames, const std::str
   auto out = OIIO::ImageOutput::create(path);
   if (!out) throw std::runtime_error(fmt::format("{}: {}", path, OIIO::geterror()));
   if (!out->supports("multiimage") || !out->supports("appendsubimage"))
-    throw std::invalid_argument(fmt::format("{}: this format cannot hold an animation; use .gif", path));
+    throw render::InputError(fmt::format("{}: this format cannot hold an animation; use .gif", path));
   render::Image image = read_sequence_frame(frames.front());
   const int width = image.width, height = image.height;
   render::AtomicFile file(path);
@@ -61,7 +62,7 @@ void write_animated_gif(const std::vector<SequenceFrame>& frames, const std::str
 
 void check_gif_fps(double fps) {
   if (!(fps > 0 && fps <= 100))
-    throw std::invalid_argument(fmt::format("--fps {}: expected more than 0 and at most 100", fps));
+    throw render::InputError(fmt::format("--fps {}: expected more than 0 and at most 100", fps));
 }
 
 }  // namespace pace::cli

@@ -7,6 +7,8 @@
 
 #include <fmt/core.h>
 
+#include "pace/image/input_error.h"
+
 namespace pace::cli {
 namespace {
 
@@ -23,7 +25,7 @@ Canvas cell_picture(const render::Image& image, int cell_width, int cell_height)
 }  // namespace
 
 Canvas make_contact_sheet(const std::vector<SequenceFrame>& frames, int columns, int cell_width) {
-  if (frames.empty()) throw std::invalid_argument("a contact sheet needs at least one frame");
+  if (frames.empty()) throw render::InputError("a contact sheet needs at least one frame");
   render::Image first = read_sequence_frame(frames.front());
   const int count = static_cast<int>(frames.size());
   if (columns <= 0) columns = static_cast<int>(std::ceil(std::sqrt(count)));

@@ -1,12 +1,8 @@
 // `pace gif`: a frame sequence as one animated GIF (pace/cli/animated_gif.h), for a preview that
 // plays anywhere — in a browser, a chat, a review page.
 
-#include <cstdio>
 #include <memory>
-#include <stdexcept>
 #include <string>
-
-#include <fmt/core.h>
 
 #include "pace/cli/animated_gif.h"
 #include "pace/cli/command.h"
@@ -22,23 +18,9 @@ struct GifOptions {
 };
 
 int run_gif(const GifOptions& options) {
-  std::vector<SequenceFrame> frames;
-  try {
-    check_gif_fps(options.fps);
-    frames = list_sequence(options.pattern, options.frames);
-  } catch (const std::invalid_argument& e) {
-    fmt::print(stderr, "pace gif: {}\n", e.what());
-    return exit_bad_input;
-  }
-  try {
-    write_animated_gif(frames, options.output, options.fps);
-  } catch (const std::invalid_argument& e) {
-    fmt::print(stderr, "pace gif: {}\n", e.what());
-    return exit_bad_input;
-  } catch (const std::exception& e) {
-    fmt::print(stderr, "pace gif: {}\n", e.what());
-    return exit_failure;
-  }
+  // Bad input throws render::InputError (exit 2, run_action), failing to write anything else (exit 1).
+  check_gif_fps(options.fps);
+  write_animated_gif(list_sequence(options.pattern, options.frames), options.output, options.fps);
   return exit_ok;
 }
 

@@ -1,13 +1,8 @@
 // `pace sheet`: a contact sheet — the frames of a sequence in a grid, each labelled with its
-// number, so spacing and poses can be read across a whole shot at once.
+// number, so spacing and poses can be read across a whole shot at once (pace/cli/contact_sheet.h).
 
-#include <cstdio>
 #include <memory>
-#include <optional>
-#include <stdexcept>
 #include <string>
-
-#include <fmt/core.h>
 
 #include "pace/cli/command.h"
 #include "pace/cli/contact_sheet.h"
@@ -24,19 +19,11 @@ struct SheetOptions {
 };
 
 int run_sheet(const SheetOptions& options) {
-  std::optional<Canvas> sheet;
-  try {
-    sheet = make_contact_sheet(list_sequence(options.pattern, options.frames), options.columns, options.cell_width);
-  } catch (const std::invalid_argument& e) {
-    fmt::print(stderr, "pace sheet: {}\n", e.what());
-    return exit_bad_input;
-  }
-  try {
-    sheet->write(options.output);
-  } catch (const std::exception& e) {
-    fmt::print(stderr, "pace sheet: {}\n", e.what());
-    return exit_failure;
-  }
+  // A malformed pattern or frame list, a missing or unreadable frame: render::InputError, exit 2
+  // (run_action). The sheet is written only once every frame is on it; a failed write throws
+  // std::runtime_error: exit 1.
+  make_contact_sheet(list_sequence(options.pattern, options.frames), options.columns, options.cell_width)
+      .write(options.output);
   return exit_ok;
 }
 
