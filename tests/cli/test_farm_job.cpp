@@ -2,8 +2,8 @@
 // named with the key at fault.
 #include <catch2/catch.hpp>
 
+#include <cctype>
 #include <filesystem>
-#include <regex>
 #include <string>
 
 #include "pace/cli/farm_job.h"
@@ -105,8 +105,15 @@ TEST_CASE("a damaged job.json is named with the key at fault", "[farm]") {
 TEST_CASE("the default job folder is <output folder>/.pace-farm/<scene>-<time>", "[farm]") {
   ScratchDirectory scratch;
   const fs::path first = default_job_directory(scratch.file("out/ball.####.png"), "scenes/ball_top.json");
-  const std::regex shape(".*/out/\\.pace-farm/ball_top-20[0-9]{6}-[0-9]{6}");
-  CHECK(std::regex_match(first.string(), shape));
+  CHECK(first.parent_path() == scratch.path() / "out" / ".pace-farm");
+  // ball_top-YYYYmmdd-HHMMSS
+  const std::string name = first.filename().string();
+  REQUIRE(name.size() == std::string("ball_top-20250301-140211").size());
+  CHECK(name.substr(0, 11) == "ball_top-20");
+  CHECK(name[17] == '-');
+  for (const std::size_t digit : {11, 12, 13, 14, 15, 16, 18, 19, 20, 21, 22, 23}) {
+    CHECK(std::isdigit(static_cast<unsigned char>(name[digit])));
+  }
   // Two jobs in the same second get folders of their own (tried again if the clock ticked between).
   for (int attempt = 0; attempt < 5; ++attempt) {
     const fs::path taken = default_job_directory(scratch.file("out/ball.####.png"), "scenes/ball_top.json");

@@ -13,6 +13,7 @@
 #include <exception>
 #include <functional>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -98,7 +99,10 @@ int run_status(const FarmCommandOptions& options) {
 int run_resubmit(const FarmCommandOptions& options) {
   FarmJob job = read_farm_job(options.job_dir);
   const auto queue = make_farm_queue(job.scheduler);
+  queue->check_reachable();
   const FarmStatus status = farm_status(job, *queue);
+  // Without the queue's word a running chunk would look missing and be rendered twice.
+  if (!status.queue_error.empty()) throw std::runtime_error("cannot ask the queue: " + status.queue_error);
   std::vector<int> again;
   std::vector<int> live;  // chunks with missing frames whose task is still queued or running
   for (const ChunkStatus& chunk : status.chunks) {
@@ -118,7 +122,6 @@ int run_resubmit(const FarmCommandOptions& options) {
     }
     return exit_ok;
   }
-  queue->check_reachable();
   write_job_scripts(job, *queue);  // in case someone removed them
   return submit_and_report(job, *queue, again, options);
 }
