@@ -73,6 +73,12 @@ check "Slurm ran the assemble job after the array" bash -c \
 check "the assemble job checked the frames and made the contact sheet" bash -c \
   "grep -q 'all 20 frames' '$job_dir'/logs/assemble-job$assemble_job.log && oiiotool --info farm/sheet.png >/dev/null"
 check "status of a complete job exits 0" test "$(exit_code "$pace" farm status "$job_dir")" -eq 0
+check "each task runs this pace by absolute path, with --skip-existing" \
+  grep -qE "^exec $pace render .*--frames \"\\\$frames\".* --skip-existing" "$job_dir/render.sbatch"
+# The script a person can submit by hand: chunk 0 again, after its first frame is removed.
+rm farm/ball.0001.png
+sbatch --wait --quiet --array=0 "$job_dir/render.sbatch" >/dev/null
+check "render.sbatch submitted by hand renders its chunk" cmp -s reference/ball.0001.png farm/ball.0001.png
 
 section "status and resubmit"
 # 2. Delete one frame and truncate another: status finds both, resubmit re-runs exactly their chunks.
