@@ -89,4 +89,47 @@ glm::dquat QuaternionCurve::value(double t) const noexcept {
   return cubic / length;
 }
 
+QuaternionSample QuaternionCurve::sample(double t, Side side) const noexcept {
+  constexpr glm::dquat still(0.0, 0.0, 0.0, 0.0);
+  if (std::isnan(t)) t = start_time();
+  if (t < start_time() || (t == start_time() && side == Side::left)) return {keys_.front().value, still};
+  if (t > end_time() || (t == end_time() && side == Side::right)) return {keys_.back().value, still};
+  if (keys_.size() == 1) return {keys_.front().value, still};
+  // The key interval holding t: [t_i, t_i+1) from the right, (t_i, t_i+1] from the left.
+  const std::size_t i =
+      side == Side::right ? segment_at(t)
+                          : static_cast<std::size_t>(std::lower_bound(times_.begin(), times_.end(), t) - times_.begin()) - 1;
+  const QuaternionKey& a = keys_[i];
+  const QuaternionKey& b = keys_[i + 1];
+  if (interpolation_ == Interpolation::step) return {a.value, still};
+  const double h = b.time - a.time;
+  const double s = (t - a.time) / h;
+  // q = p / |p| on the unit sphere: q' = (p' − q (q · p')) / |p|, per unit of s.
+  const auto normalised = [&](const glm::dquat& p, const glm::dquat& p_rate) -> QuaternionSample {
+    const double length = glm::length(p);
+    const glm::dquat q = p / length;
+    return {q, (p_rate - q * glm::dot(q, p_rate)) * (1.0 / (length * h))};
+  };
+  const auto slerp_sample = [&]() -> QuaternionSample {
+    const glm::dquat near_b = glm::dot(a.value, b.value) < 0.0 ? -b.value : b.value;
+    const double angle = 2.0 * std::atan2(glm::length(a.value - near_b), glm::length(a.value + near_b));
+    if (angle < linear_below_angle) return normalised(a.value * (1.0 - s) + near_b * s, near_b - a.value);
+    const double inverse_sine = 1.0 / std::sin(angle);
+    // d/ds of a sin((1−s)Ω)/sin Ω + b sin(sΩ)/sin Ω, per unit of t.
+    const glm::dquat rate = (a.value * (-std::cos((1.0 - s) * angle)) + near_b * std::cos(s * angle)) *
+                            (angle * inverse_sine / h);
+    return {slerp_shortest(a.value, b.value, s), rate};
+  };
+  if (interpolation_ == Interpolation::linear) return slerp_sample();
+  const double s2 = s * s;
+  const double s3 = s2 * s;
+  const glm::dquat cubic = a.value * (2 * s3 - 3 * s2 + 1) + a.out_tangent * (h * (s3 - 2 * s2 + s)) +
+                           b.value * (3 * s2 - 2 * s3) + b.in_tangent * (h * (s3 - s2));
+  const glm::dquat cubic_rate = a.value * (6 * s2 - 6 * s) + a.out_tangent * (h * (3 * s2 - 4 * s + 1)) +
+                                b.value * (6 * s - 6 * s2) + b.in_tangent * (h * (3 * s2 - 2 * s));
+  const double length = glm::length(cubic);
+  if (!(length > 1e-12) || !std::isfinite(length)) return slerp_sample();
+  return normalised(cubic, cubic_rate);
+}
+
 }  // namespace pace::anim

@@ -83,6 +83,11 @@ glm::dquat QuaternionRotation::quaternion(double u) const noexcept {
   return std::get<glm::dquat>(source_);
 }
 
+QuaternionSample QuaternionRotation::sample(double u, Side side) const noexcept {
+  if (const QuaternionCurve* keyed = curve()) return keyed->sample(u, side);
+  return {std::get<glm::dquat>(source_), glm::dquat(0.0, 0.0, 0.0, 0.0)};
+}
+
 glm::dmat3 QuaternionRotation::evaluate(double u) const noexcept { return glm::mat3_cast(quaternion(u)); }
 
 glm::dmat3 evaluate(const RotationChannel& rotation, double u) noexcept {

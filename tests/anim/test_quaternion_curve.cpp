@@ -197,3 +197,48 @@ TEST_CASE("a Hermite curve's last knot gives its value exactly", "[curve]") {
     CHECK(curve.value(knots[1].time) == knots[1].value);
   }
 }
+
+// Derivatives (QuaternionCurve::sample), for writers of exact tangents (pace retime, pace export).
+TEST_CASE("slerp's derivative is the constant angular rate about the axis", "[quaternion][derivative]") {
+  // From identity to 90° about z over 4 time units: q(t) = (0, 0, sin(θ/2), cos(θ/2)), θ = (π/2) t/4,
+  // so q'(t) = (π/16) (0, 0, cos(θ/2), −sin(θ/2)).
+  const QuaternionCurve curve({{0.0, about({0, 0, 1}, 0)}, {4.0, about({0, 0, 1}, 90)}}, Interpolation::linear);
+  for (const double t : {0.0, 1.0, 2.5, 4.0}) {
+    const double half = 0.5 * (pi / 2) * t / 4;
+    const QuaternionSample sample = curve.sample(t, t == 4.0 ? Side::left : Side::right);
+    check_same_rotation(sample.rotation, about({0, 0, 1}, 90 * t / 4));
+    check_same_rotation(sample.rate, quaternion_xyzw(0, 0, pi / 16 * std::cos(half), -pi / 16 * std::sin(half)), 1e-13);
+  }
+  // Outside the keys and from the outer side of the end keys the curve is still.
+  CHECK(curve.sample(4.0, Side::right).rate == glm::dquat(0, 0, 0, 0));
+  CHECK(curve.sample(0.0, Side::left).rate == glm::dquat(0, 0, 0, 0));
+  CHECK(curve.sample(-1.0, Side::right).rate == glm::dquat(0, 0, 0, 0));
+}
+
+TEST_CASE("the normalised cubic's derivative, worked out by hand", "[quaternion][derivative]") {
+  // Identity at t = 0 to 180° about z at t = 1, zero tangents: p(s) = (0, 0, h(s), 1 − h(s)) with
+  // h = 3s² − 2s³. At s = ½: p = (0, 0, ½, ½), |p| = 1/√2, p' = (0, 0, 3/2, −3/2) ⊥ p, so
+  // q' = p' / |p| = (0, 0, 3/√2, −3/√2).
+  const QuaternionCurve curve({{0.0, quaternion_xyzw(0, 0, 0, 1)}, {1.0, quaternion_xyzw(0, 0, 1, 0)}},
+                              Interpolation::hermite);
+  const QuaternionSample sample = curve.sample(0.5, Side::right);
+  check_same_rotation(sample.rotation, quaternion_xyzw(0, 0, std::sqrt(0.5), std::sqrt(0.5)));
+  check_same_rotation(sample.rate, quaternion_xyzw(0, 0, 3 / std::sqrt(2.0), -3 / std::sqrt(2.0)), 1e-13);
+  // Over an interval of 2 the same shape takes twice as long: half the rate.
+  const QuaternionCurve slower({{0.0, quaternion_xyzw(0, 0, 0, 1)}, {2.0, quaternion_xyzw(0, 0, 1, 0)}},
+                               Interpolation::hermite);
+  check_same_rotation(slower.sample(1.0, Side::left).rate, quaternion_xyzw(0, 0, 1.5 / std::sqrt(2.0), -1.5 / std::sqrt(2.0)),
+                      1e-13);
+}
+
+TEST_CASE("STEP is still, and from the left of a key holds the key before", "[quaternion][derivative]") {
+  const glm::dquat a = about({1, 0, 0}, 30), b = about({1, 0, 0}, 60), c = about({1, 0, 0}, 90);
+  const QuaternionCurve curve({{0.0, a}, {1.0, b}, {2.0, c}}, Interpolation::step);
+  check_same_rotation(curve.sample(1.0, Side::left).rotation, a);
+  check_same_rotation(curve.sample(1.0, Side::right).rotation, b);
+  check_same_rotation(curve.sample(2.0, Side::left).rotation, b);
+  CHECK(curve.sample(1.5, Side::right).rate == glm::dquat(0, 0, 0, 0));
+  // Through the rotation channel, as export and retime read it.
+  const QuaternionRotation channel(curve);
+  check_same_rotation(channel.sample(1.0, Side::left).rotation, a);
+}

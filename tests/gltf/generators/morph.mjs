@@ -4,7 +4,8 @@
 // morph_step (weights STEP, normalized UNSIGNED_BYTE output), morph_linear (LINEAR, and a LINEAR
 // translation), morph_cubic (CUBICSPLINE, overshooting [0, 1]), morph_node_weights (static
 // node.weights [0.8, 0.5] override the mesh's) and morph_default (static, the mesh's defaults).
-// Seen through an orthographic camera (xmag/ymag = 16/9), the file's only camera.
+// Seen through an orthographic camera (xmag/ymag = 16/9), and a second one, `close_up`, on the
+// three animated nodes.
 import { Builder } from './lib/build.mjs';
 import { writeAsset } from './lib/emit.mjs';
 import { lookAt, sphere } from './lib/shapes.mjs';
@@ -14,6 +15,8 @@ const out = process.argv[2];
 const b = new Builder();
 
 b.node('camera', { camera: b.orthographicCamera('ortho', 3.8), translation: [0, 0.3, 10] });
+// a close-up of the three animated nodes (`--camera close_up`): coverage there is mostly what moves
+b.node('close_up', { camera: b.orthographicCamera('close', 2.2), translation: [-2.4, 0.5, 10] });
 
 const shape = sphere({ radius: 0.9, segments: 16, rings: 10 });
 const n = shape.position.length / 3;
@@ -46,10 +49,11 @@ b.channel(anim, nodes.morph_step, 'weights', 'STEP', [0, 0.5, 1.0],
   b.accessor('SCALAR', new Uint8Array([0, 0, 255, 0, 0, 255]), { normalized: true }));
 b.channel(anim, nodes.morph_linear, 'weights', 'LINEAR', [0, 0.5, 1.0], [0, 0, 1, 0.5, 0, 1]);
 b.channel(anim, nodes.morph_linear, 'translation', 'LINEAR', [0, 0.5, 1.0], [-2.4, 0, 0, -2.4, 0.8, 0, -2.4, 0, 0]);
+// overshoots: the first weight rises past 1 after 0.5 s, the second dips below 0 before it
 b.channel(anim, nodes.morph_cubic, 'weights', 'CUBICSPLINE', [0, 0.5, 1.0], [
-  [0, 0], [0, 0], [4, 1],
-  [0, 0], [0.7, 0.3], [-3, 2],
-  [0, 0], [0.2, 0.9], [0, 0],
+  [0, 0], [0, 0], [2, -3],
+  [2, 2], [0.9, 0.3], [5, 2],
+  [0, 4], [0.2, 0.9], [0, 0],
 ].flat());
 
 const lights = b.doc.createExtension(KHRLightsPunctual);

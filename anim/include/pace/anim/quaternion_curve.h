@@ -13,11 +13,18 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include "pace/anim/knot.h"
+#include "pace/anim/side.h"
 
 namespace pace::anim {
 
 // glm's quaternion constructor takes (w, x, y, z); this one takes (x, y, z, w), glTF's order.
 constexpr glm::dquat quaternion_xyzw(double x, double y, double z, double w) noexcept { return {w, x, y, z}; }
+
+// A rotation and its derivative.
+struct QuaternionSample {
+  glm::dquat rotation;  // unit length
+  glm::dquat rate;      // d rotation / d parameter (the curve's time, or a channel's u)
+};
 
 struct QuaternionKey {
   double time = 0;                     // in the curve's time unit (frames for channels)
@@ -43,6 +50,13 @@ class QuaternionCurve {
   // The unit quaternion at t. Never throws, never NaN: a NaN t reads as start_time(), and a
   // cubic that passes through zero (possible only with wild tangents) falls back to slerp.
   [[nodiscard]] glm::dquat value(double t) const noexcept;
+
+  // value(t) and its exact derivative d/dt, one-sided from `side` at a key's time (where keys
+  // meet with different tangents, or STEP jumps: the left side is the limit from before, its
+  // value the previous key's for STEP). Zero rate before the first key, after the last and on
+  // STEP. LINEAR: the derivative of slerp along the great arc; CUBICSPLINE: of the normalised
+  // cubic p/|p|, (p' − q (q·p')) / |p|.
+  [[nodiscard]] QuaternionSample sample(double t, Side side) const noexcept;
 
   [[nodiscard]] std::span<const QuaternionKey> keys() const noexcept { return keys_; }
   [[nodiscard]] Interpolation interpolation() const noexcept { return interpolation_; }

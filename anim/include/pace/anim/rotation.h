@@ -60,6 +60,7 @@ class QuaternionRotation {
   explicit QuaternionRotation(QuaternionCurve curve, std::string timing = {});
 
   glm::dquat quaternion(double u) const noexcept;  // unit
+  QuaternionSample sample(double u, Side side) const noexcept;  // and d/du (zero when fixed)
   glm::dmat3 evaluate(double u) const noexcept;
   const QuaternionCurve* curve() const noexcept { return std::get_if<QuaternionCurve>(&source_); }
 
