@@ -1,12 +1,14 @@
 #!/usr/bin/env bash
-# Regenerates every glTF test asset in tests/gltf/assets/ from its generator in generators/ and
-# checks each with the Khronos glTF Validator (0 errors). Needs Node (tests/js installed by
-# tools/js_setup.sh, which this runs) and Blender 3.4 (blender_rig.glb). Output is deterministic:
-# run it, then `git status tests/gltf/assets` shows what a generator change did.
+# Regenerates every glTF test asset from its generator in generators/ and checks each with the
+# Khronos glTF Validator (0 errors): generate_assets.sh [OUT_DIR] (default: tests/gltf/assets/).
+# Needs Node (tests/js installed by tools/js_setup.sh, which this runs) and Blender 3.4
+# (blender_rig.glb). Output is deterministic: after a generator change, `git status tests/gltf/assets`
+# shows what it did; check_assets_current.sh (a ctest) fails when the committed files differ.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
-assets=$here/assets
+assets=${1:-$here/assets}
 generators=$here/generators
+mkdir -p "$assets"
 bash "$here/../../tools/js_setup.sh" >/dev/null
 
 node "$generators/samplers.mjs" "$assets/samplers.glb"
@@ -14,7 +16,7 @@ node "$generators/hierarchy.mjs" "$assets/hierarchy.glb"
 node "$generators/skin.mjs" "$assets/skin.glb"
 node "$generators/morph.mjs" "$assets/morph.gltf"        # writes morph.bin beside it
 node "$generators/textured.mjs" "$assets/textured.gltf"  # data: URIs only
-blender -b --factory-startup --python "$generators/blender_rig.py" -- "$assets/blender_rig.glb" >/dev/null
+bash "$here/../blender/blender.sh" --python "$generators/blender_rig.py" -- "$assets/blender_rig.glb" >/dev/null
 
 node "$here/../js/gltf_validate.mjs" "$assets"/*.glb "$assets"/*.gltf
 du -cb "$assets"/*.glb "$assets"/*.gltf "$assets"/*.bin | tail -1 | awk '{print "assets: " $1 " bytes"}'

@@ -1,0 +1,55 @@
+# glTF assets (tests/gltf/assets/README.md) checked against independent implementations:
+# the Khronos glTF Validator, three.js (world motion of every animated node) and Blender (coverage
+# masks). The comparisons run the pace executable by docs/gltf.md's conventions. Each reference is
+# itself checked first (closed forms, an own rasterizer, a fake pace that must be caught).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+set(gltf_dir ${CMAKE_CURRENT_SOURCE_DIR})
+set(gltf_assets ${gltf_dir}/assets)
+set(js_dir ${PROJECT_SOURCE_DIR}/tests/js)
+set(blender_dir ${PROJECT_SOURCE_DIR}/tests/blender)
+
+# ---- the assets and the references themselves ----
+add_test(NAME "gltf: assets valid (Khronos validator)"
+  COMMAND node ${js_dir}/gltf_validate.mjs ${gltf_assets}/samplers.glb ${gltf_assets}/hierarchy.glb
+    ${gltf_assets}/skin.glb ${gltf_assets}/blender_rig.glb ${gltf_assets}/morph.gltf ${gltf_assets}/textured.gltf)
+add_test(NAME "gltf: assets match their generators" COMMAND bash ${gltf_dir}/check_assets_current.sh)
+add_test(NAME "gltf: three.js sampler against closed forms" COMMAND node ${js_dir}/gltf_sample_test.mjs)
+add_test(NAME "gltf: compare_three catches differences"
+  COMMAND ${Python3_EXECUTABLE} ${gltf_dir}/selftest/compare_three_selftest.py)
+add_test(NAME "gltf: Blender coverage masks against a rasterizer"
+  COMMAND ${Python3_EXECUTABLE} ${blender_dir}/coverage_mask_selftest.py)
+set_tests_properties("gltf: assets valid (Khronos validator)" "gltf: assets match their generators"
+  "gltf: three.js sampler against closed forms" "gltf: compare_three catches differences"
+  PROPERTIES FIXTURES_REQUIRED js)
+set_tests_properties("gltf: assets match their generators" "gltf: Blender coverage masks against a rasterizer"
+  PROPERTIES SKIP_RETURN_CODE 77)
+
+# ---- pace against three.js: one test per asset; each --case runs pace speed and the sampler ----
+function(pace_gltf_three asset)
+  get_filename_component(name ${asset} NAME_WE)
+  set(cases)
+  foreach(case IN LISTS ARGN)
+    list(APPEND cases "--case=${case}")  # one argument, so an empty case survives
+  endforeach()
+  add_test(NAME "gltf three.js: ${name}"
+    COMMAND ${Python3_EXECUTABLE} ${gltf_dir}/compare_three.py $<TARGET_FILE:pace> ${gltf_assets}/${asset} ${cases})
+  set_tests_properties("gltf three.js: ${name}" PROPERTIES FIXTURES_REQUIRED js SKIP_RETURN_CODE 77)
+endfunction()
+# "" is the default frame range (compared too); negative frames and frames past the end clamp.
+pace_gltf_three(samplers.glb "" "--frames -6-54" "--fps 30" "--fps 48 --frames 0-100x3")
+pace_gltf_three(hierarchy.glb "" "--animation limb" "--animation 0 --fps 30 --frames -3-70")
+pace_gltf_three(skin.glb "" "--fps 60")
+pace_gltf_three(morph.gltf "" "--fps 30")
+pace_gltf_three(textured.gltf "" "--frames 0-80x4")
+pace_gltf_three(blender_rig.glb "" "--animation Breathe" "--animation 2")
+
+# ---- pace's alpha against Blender's coverage masks (skinned and morphed assets) ----
+function(pace_gltf_blender asset frames)
+  get_filename_component(name ${asset} NAME_WE)
+  add_test(NAME "gltf blender: ${name}"
+    COMMAND bash ${gltf_dir}/check_coverage.sh $<TARGET_FILE:pace> ${gltf_assets}/${asset} ${frames})
+  set_tests_properties("gltf blender: ${name}" PROPERTIES SKIP_RETURN_CODE 77)
+endfunction()
+pace_gltf_blender(skin.glb 4,10,15,21)
+pace_gltf_blender(morph.gltf 3,9,14,20)
+pace_gltf_blender(blender_rig.glb 0,7,13,24)
