@@ -186,13 +186,17 @@ async function main() {
   const names = nodeNames(json);
 
   // glTF node index → three.js object: the parser's node dependency (cached: the same object that
-  // is in gltf.scene), checked to be below gltf.scene.
+  // is in gltf.scene), checked to be below gltf.scene and against parser.associations where that
+  // knows the object. (associations alone will not do: three.js reduces it to the scene it loaded
+  // last, which need not be the default one — hierarchy.glb's is not.)
   const objects = new Map();
   for (const i of listed) {
     const object = await gltf.parser.getDependency('node', i);
     let root = object;
     while (root.parent) root = root.parent;
     if (root !== gltf.scene) fail(`node ${i} is not in the default scene three.js loaded`);
+    const associated = gltf.parser.associations.get(object)?.nodes;
+    if (associated !== undefined && associated !== i) fail(`node ${i}: three.js associates its object with node ${associated}`);
     objects.set(i, object);
   }
 
