@@ -4,7 +4,8 @@
 // morph_step (weights STEP, normalized UNSIGNED_BYTE output), morph_linear (LINEAR, and a LINEAR
 // translation), morph_cubic (CUBICSPLINE, overshooting [0, 1]), morph_node_weights (static
 // node.weights [0.8, 0.5] override the mesh's) and morph_default (static, the mesh's defaults).
-// Seen through an orthographic camera (xmag/ymag = 16/9), the file's only camera.
+// Seen through an orthographic camera (xmag/ymag = 16/9), and a second one, `close_up`, on the
+// three animated nodes.
 import { Builder } from './lib/build.mjs';
 import { writeAsset } from './lib/emit.mjs';
 import { lookAt, sphere } from './lib/shapes.mjs';
@@ -14,6 +15,8 @@ const out = process.argv[2];
 const b = new Builder();
 
 b.node('camera', { camera: b.orthographicCamera('ortho', 3.8), translation: [0, 0.3, 10] });
+// a close-up of the three animated nodes (`--camera close_up`): coverage there is mostly what moves
+b.node('close_up', { camera: b.orthographicCamera('close', 2.2), translation: [-2.4, 0.5, 10] });
 
 const shape = sphere({ radius: 0.9, segments: 16, rings: 10 });
 const n = shape.position.length / 3;
