@@ -44,12 +44,19 @@ pace_gltf_three(textured.gltf "" "--frames 0-80x4")
 pace_gltf_three(blender_rig.glb "" "--animation Breathe" "--animation 2")
 
 # ---- pace's alpha against Blender's coverage masks (skinned and morphed assets) ----
+# Frames between keys. Optional: a camera (the test is then named after it too).
 function(pace_gltf_blender asset frames)
   get_filename_component(name ${asset} NAME_WE)
+  set(options)
+  if(ARGN)
+    set(options --camera ${ARGN})
+    set(name "${name} (${ARGN})")
+  endif()
   add_test(NAME "gltf blender: ${name}"
-    COMMAND bash ${gltf_dir}/check_coverage.sh $<TARGET_FILE:pace> ${gltf_assets}/${asset} ${frames})
+    COMMAND bash ${gltf_dir}/check_coverage.sh $<TARGET_FILE:pace> ${gltf_assets}/${asset} ${frames} ${options})
   set_tests_properties("gltf blender: ${name}" PROPERTIES SKIP_RETURN_CODE 77)
 endfunction()
 pace_gltf_blender(skin.glb 4,10,15,21)
 pace_gltf_blender(morph.gltf 3,9,14,20)
+pace_gltf_blender(morph.gltf 3,9,14,20 close_up)  # the animated weights fill this one
 pace_gltf_blender(blender_rig.glb 0,7,13,24)

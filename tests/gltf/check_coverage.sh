@@ -1,12 +1,16 @@
 #!/usr/bin/env bash
-# pace's alpha against Blender's coverage: check_coverage.sh PACE ASSET FRAMES [MIN_IOU]
+# pace's alpha against Blender's coverage: check_coverage.sh PACE ASSET FRAMES [OPTION...]
 # Renders FRAMES (a comma-separated list of frame numbers) of ASSET at 96×54 with
-#   PACE render ASSET -o pace.####.png --width 96 --height 54 --frames FRAMES --samples 64
-# and with Blender (tests/blender/coverage_mask.py: Cycles, the asset's camera, alpha = coverage),
-# then requires IoU ≥ MIN_IOU (default 0.97) of the two alpha masks (threshold 0.5) at every frame
-# (tests/tools/iou.py). Exit 0 pass, 1 a frame below MIN_IOU or pace failing, 77 Blender missing.
+#   PACE render ASSET -o pace.####.png --width 96 --height 54 --frames FRAMES --samples 64 OPTION...
+# and with Blender (tests/blender/coverage_mask.py: Cycles, the asset's camera, alpha = coverage,
+# the same OPTIONs: --camera NAME, --animation NAME|INDEX, --fps F), then requires IoU ≥ 0.97
+# (MIN_IOU in the environment changes it) of the two alpha masks (threshold 0.5) at every frame
+# (tests/tools/iou.py). Exit 0 pass, 1 a frame below it or pace failing, 77 Blender missing.
 set -euo pipefail
-pace=$1 asset=$2 frames=$3 min_iou=${4:-0.97}
+pace=$1 asset=$2 frames=$3
+shift 3
+options=("$@")
+min_iou=${MIN_IOU:-0.97}
 here=$(cd "$(dirname "$0")" && pwd)
 width=96 height=54 samples=64
 tmp=$(mktemp -d)
@@ -14,14 +18,15 @@ trap 'rm -rf "$tmp"' EXIT
 
 start=$SECONDS
 if ! "$pace" render "$asset" -o "$tmp/pace.####.png" --width $width --height $height --frames "$frames" \
-    --samples $samples --quiet; then
+    --samples $samples --quiet "${options[@]}"; then
   echo "check_coverage: FAIL: pace render $asset failed" >&2
   exit 1
 fi
 pace_seconds=$((SECONDS - start))
 status=0
 bash "$here/../blender/blender.sh" --python "$here/../blender/coverage_mask.py" -- "$asset" "$tmp/blender.####.png" \
-  --frames "$frames" --width $width --height $height --samples $samples >"$tmp/blender.log" 2>&1 || status=$?
+  --frames "$frames" --width $width --height $height --samples $samples "${options[@]}" >"$tmp/blender.log" 2>&1 ||
+  status=$?
 if [ $status -eq 77 ]; then
   cat "$tmp/blender.log" >&2
   exit 77
