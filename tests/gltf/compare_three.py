@@ -83,6 +83,10 @@ def compare_case(pace, asset, options, position_tolerance, rotation_tolerance):
             where = f"object {name!r} frame {want['frame']} (t = {want['time']:.6g} s)"
             if abs(got.get("time", math.nan) - want["time"]) > 1e-9:
                 differences.append(f"{where}: time pace {got.get('time')} s, three.js {want['time']} s")
+            missing = [k for k, n in (("position", 3), ("rotation", 4)) if len(got.get(k) or []) != n]
+            if missing:
+                differences.append(f"{where}: pace gives no {' or '.join(missing)} of the right size")
+                continue
             error = math.dist(got["position"], want["position"])
             worst_position = max(worst_position, error)
             if not error <= position_limit:
