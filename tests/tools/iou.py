@@ -50,7 +50,7 @@ def _unfilter(raw, width, height, bpp, row_bytes):
 
 
 def read_alpha(path):
-    """(width, height, [alpha in 0..1 per pixel, row by row])"""
+    """(width, height, [alpha in 0..1 per pixel, row by row]); see has_alpha for files without"""
     try:
         with open(path, "rb") as f:
             data = f.read()
@@ -86,7 +86,11 @@ def read_alpha(path):
         alpha = [(palette_alpha[p] if p < len(palette_alpha) else 255) / 255 for p in pixels]
     else:
         alpha = [1.0] * (width * height)
+        NO_ALPHA.add(path)
     return width, height, alpha
+
+
+NO_ALPHA = set()  # files read without an alpha channel (everything counts as covered)
 
 
 def iou(a, b, threshold):
@@ -125,6 +129,9 @@ def main():
         if min(area_a, area_b) < args.min_area:
             verdict, failed = f"  FAIL: a mask covers fewer than {args.min_area} pixels", True
         worst = min(worst, value)
+        for path in (a_path, b_path):
+            if path in NO_ALPHA:
+                verdict += f"  ({path} has no alpha channel: all of it counts as covered)"
         print(f"IoU {value:.4f}  {a_path} ({area_a} px) / {b_path} ({area_b} px){verdict}")
     if len(args.images) > 2:
         print(f"lowest IoU {worst:.4f} over {len(args.images) // 2} pairs")
