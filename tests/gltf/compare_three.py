@@ -122,14 +122,19 @@ def compare_case(pace, asset, options, position_tolerance, rotation_tolerance):
 
 
 def compact(frames):
-    """[0, 1, 2, 3, 7] → '0-3,7' (for messages)."""
-    parts, start = [], None
-    for i, f in enumerate(frames):
-        if start is None:
-            start = f
-        if i + 1 == len(frames) or frames[i + 1] != f + 1:
-            parts.append(str(start) if start == f else f"{start}-{f}")
-            start = None
+    """[0, 1, 2, 3, 7] → '0-3,7'; [0, 3, 6, 9] → '0-9x3' (for messages, in pace's --frames syntax)."""
+    parts, i = [], 0
+    while i < len(frames):
+        j = i
+        step = frames[i + 1] - frames[i] if i + 1 < len(frames) else 1
+        while j + 1 < len(frames) and frames[j + 1] - frames[j] == step:
+            j += 1
+        if j - i >= 2 or (j > i and step == 1):
+            parts.append(f"{frames[i]}-{frames[j]}" + (f"x{step}" if step != 1 else ""))
+            i = j + 1
+        else:
+            parts.append(str(frames[i]))
+            i += 1
     return ",".join(parts) if parts else "none"
 
 
