@@ -49,10 +49,11 @@ b.channel(anim, nodes.morph_step, 'weights', 'STEP', [0, 0.5, 1.0],
   b.accessor('SCALAR', new Uint8Array([0, 0, 255, 0, 0, 255]), { normalized: true }));
 b.channel(anim, nodes.morph_linear, 'weights', 'LINEAR', [0, 0.5, 1.0], [0, 0, 1, 0.5, 0, 1]);
 b.channel(anim, nodes.morph_linear, 'translation', 'LINEAR', [0, 0.5, 1.0], [-2.4, 0, 0, -2.4, 0.8, 0, -2.4, 0, 0]);
+// overshoots: the first weight rises past 1 after 0.5 s, the second dips below 0 before it
 b.channel(anim, nodes.morph_cubic, 'weights', 'CUBICSPLINE', [0, 0.5, 1.0], [
-  [0, 0], [0, 0], [4, 1],
-  [0, 0], [0.7, 0.3], [-3, 2],
-  [0, 0], [0.2, 0.9], [0, 0],
+  [0, 0], [0, 0], [2, -3],
+  [2, 2], [0.9, 0.3], [5, 2],
+  [0, 4], [0.2, 0.9], [0, 0],
 ].flat());
 
 const lights = b.doc.createExtension(KHRLightsPunctual);
