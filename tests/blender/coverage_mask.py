@@ -17,6 +17,7 @@ Conventions (those of pace's docs/gltf.md, so the masks compare with `pace rende
 - the camera is the first camera node met depth first in the default scene, or --camera NAME (a
   node name, `name#index` where names repeat or are empty, else a camera's own name); its yfov
   (perspective) or 2·ymag (orthographic) spans the image height whatever the aspect ratio;
+- morph weights are not clamped (shape key slider ranges are opened to Blender's limit, ±10);
 - samplers the importer gets wrong (CUBICSPLINE: it drops the tangents; LINEAR rotation: it
   interpolates components instead of a slerp) are resampled exactly at the rendered frames first
   (gltf_prepare.py); --no-resample leaves them to the importer.
@@ -214,6 +215,11 @@ def main():
         if "FINISHED" not in bpy.ops.import_scene.gltf(filepath=prepared):
             print(f"coverage_mask: {args.asset}: Blender's glTF importer failed", file=sys.stderr)
             return 2
+    # glTF does not clamp morph weights; Blender clamps a shape key's value to its slider range,
+    # which the importer widens from the first key only: open every range as far as Blender allows
+    for key in bpy.data.shape_keys:
+        for block in key.key_blocks:
+            block.slider_min, block.slider_max = -10.0, 10.0
     try:
         play(played)
         setup_camera(gltf, camera_node)

@@ -6,8 +6,8 @@ overrides, sparse targets) must give the masks Blender renders, IoU ≥ 0.98.
 
     coverage_mask_selftest.py [--keep DIR]
 
-Cases: morph.gltf at frames 0 and 12 (orthographic camera; one node moved by its animation, five
-sets of weights) and skin.glb at frame 0 (perspective camera; the limb in its bind pose, so skinning
+Cases: morph.gltf at frames 0, 12 and 15 (orthographic camera; one node moved by its animation, five
+sets of weights, one above 1 at frame 15: not clamped) and skin.glb at frame 0 (perspective camera; the limb in its bind pose, so skinning
 is the identity and the rasterizer need not skin). Then animations merged on one Blender datablock:
 skin.glb's animation split in two (two joints each) must render as the original (IoU ≥ 0.999).
 Exit 0 pass, 1 fail, 77 Blender missing.
@@ -175,7 +175,7 @@ def main():
         print("coverage_mask_selftest: SKIP: blender not found (tools/setup.sh installs it)", file=sys.stderr)
         return 77
     # (asset, frames rendered, frames also rasterized here); skin 6 and 18 are for the split below
-    cases = [("morph.gltf", [0, 12], [0, 12]), ("skin.glb", [0, 6, 18], [0])]
+    cases = [("morph.gltf", [0, 12, 15], [0, 12, 15]), ("skin.glb", [0, 6, 18], [0])]  # morph 15: a weight > 1
     failed = False
     with tempfile.TemporaryDirectory() as tmp:
         out = args.keep or tmp

@@ -57,6 +57,6 @@ function(pace_gltf_blender asset frames)
   set_tests_properties("gltf blender: ${name}" PROPERTIES SKIP_RETURN_CODE 77)
 endfunction()
 pace_gltf_blender(skin.glb 4,10,15,21)
-pace_gltf_blender(morph.gltf 3,9,14,20)
-pace_gltf_blender(morph.gltf 3,9,14,20 close_up)  # the animated weights fill this one
+pace_gltf_blender(morph.gltf 3,9,15,20)
+pace_gltf_blender(morph.gltf 3,9,15,20 close_up)  # the animated weights fill this one; 15: a weight > 1
 pace_gltf_blender(blender_rig.glb 0,7,13,24)
