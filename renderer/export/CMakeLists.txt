@@ -1,15 +1,18 @@
 # pace_export: a scene written out as glTF 2.0 through tinygltf's writer — shapes as meshes,
 # colours as materials, the camera and lights as nodes, every motion baked to CUBICSPLINE keys at
-# each frame with exact tangents (docs/gltf-export.md). tinygltf stays private: the public header
+# each frame with exact tangents (docs/gltf-export.md); and `pace retime`: a glTF asset's node retimed by
+# distance, the rest of the file kept as tinygltf read it. tinygltf stays private: the public header
 # speaks of scenes and bytes.
 add_library(pace_export STATIC
   src/gltf_buffer.cpp
   src/gltf_export.cpp
+  src/gltf_retime.cpp
   src/motion_keys.cpp
+  src/retime_keys.cpp
   src/tessellation.cpp
 )
 target_include_directories(pace_export PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_definitions(pace_export PRIVATE PACE_VERSION="${PROJECT_VERSION}")
 target_link_libraries(pace_export
-  PUBLIC pace_scene pace_trace pace_image pace_anim glm::glm
+  PUBLIC pace_scene pace_gltf pace_trace pace_image pace_anim glm::glm
   PRIVATE TinyGLTF::TinyGLTF fmt::fmt pace_warnings)

@@ -24,6 +24,7 @@ add_library(pace_cli STATIC
   src/progress.cpp
   src/render_command.cpp
   src/render_options.cpp
+  src/retime_command.cpp
   src/scene_path.cpp
   src/sheet_command.cpp
   src/slurm_queue.cpp

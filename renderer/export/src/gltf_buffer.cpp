@@ -3,9 +3,15 @@
 #include <algorithm>
 #include <cstring>
 #include <limits>
+#include <sstream>
+#include <stdexcept>
 #include <utility>
 
 namespace pace::render {
+
+GltfBuffer::GltfBuffer(tinygltf::Model& model) : model_(model) {
+  if (!model_.buffers.empty()) bytes_ = std::move(model_.buffers[0].data);
+}
 
 int GltfBuffer::add_view(const void* data, std::size_t bytes, int target) {
   while (bytes_.size() % 4 != 0) bytes_.push_back(0);
@@ -69,15 +75,29 @@ int GltfBuffer::add_times(std::span<const float> seconds) {
 
 int GltfBuffer::add_outputs(std::span<const float> values, int width) {
   const int view = add_view(values.data(), values.size_bytes(), 0);
-  return add_accessor(view, TINYGLTF_COMPONENT_TYPE_FLOAT, width == 4 ? TINYGLTF_TYPE_VEC4 : TINYGLTF_TYPE_VEC3,
-                      values.size() / static_cast<std::size_t>(width), {}, {});
+  const int type = width == 4 ? TINYGLTF_TYPE_VEC4 : width == 1 ? TINYGLTF_TYPE_SCALAR : TINYGLTF_TYPE_VEC3;
+  return add_accessor(view, TINYGLTF_COMPONENT_TYPE_FLOAT, type, values.size() / static_cast<std::size_t>(width), {},
+                      {});
 }
+
+int GltfBuffer::add_bytes(std::span<const unsigned char> bytes) { return add_view(bytes.data(), bytes.size(), 0); }
 
 void GltfBuffer::finish() {
   while (bytes_.size() % 4 != 0) bytes_.push_back(0);
   if (model_.buffers.empty()) model_.buffers.emplace_back();
   model_.buffers[0].data = std::move(bytes_);
   bytes_.clear();
+}
+
+std::vector<unsigned char> serialise_model(tinygltf::Model& model, bool binary) {
+  std::ostringstream stream;
+  tinygltf::TinyGLTF writer;
+  // Images are already in buffer views (or keep their URIs): nothing for tinygltf to encode.
+  writer.SetImageWriter(nullptr, nullptr);
+  if (!writer.WriteGltfSceneToStream(&model, stream, !binary, binary))
+    throw std::runtime_error("tinygltf could not serialise the asset");
+  const std::string text = std::move(stream).str();
+  return {text.begin(), text.end()};
 }
 
 }  // namespace pace::render

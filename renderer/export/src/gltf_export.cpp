@@ -74,13 +74,7 @@ class Exporter {
     add_scene();
     buffer_.finish();
     result_.nodes = static_cast<int>(model_.nodes.size());
-    std::ostringstream stream;
-    tinygltf::TinyGLTF writer;
-    const bool binary = container == GltfContainer::binary;
-    if (!writer.WriteGltfSceneToStream(&model_, stream, !binary, binary))
-      throw std::runtime_error("tinygltf could not serialise the asset");
-    const std::string text = std::move(stream).str();
-    return {text.begin(), text.end()};
+    return serialise_model(model_, container == GltfContainer::binary);
   }
 
  private:

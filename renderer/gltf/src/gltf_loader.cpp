@@ -1,4 +1,5 @@
 #include "pace/gltf/gltf_loader.h"
+#include "pace/gltf/gltf_model.h"
 
 #include <algorithm>
 #include <cctype>
@@ -32,8 +33,12 @@ bool is_gltf_path(const std::string& path) {
   return extension == ".gltf" || extension == ".glb";
 }
 
-Asset parse_gltf(std::span<const std::uint8_t> bytes, const std::string& file, const LoadOptions& options) {
-  Asset asset;
+namespace {
+
+// The asset and the tinygltf document it was built from.
+EditableAsset parse_editable(std::span<const std::uint8_t> bytes, const std::string& file, const LoadOptions& options) {
+  EditableAsset result;
+  Asset& asset = result.asset;
   asset.file = file;
   asset.fps = options.fps;
   LoadContext context{file, fs::path(file).parent_path(), options, &asset.warnings};
@@ -48,7 +53,7 @@ Asset parse_gltf(std::span<const std::uint8_t> bytes, const std::string& file, c
     bin_bytes = chunks.bin ? chunks.bin->size() : 0;
   }
   const ExternalFiles files = check_document(parse_json(json_text, context), bin_bytes, context);
-  const Document document = read_document(json_text, binary ? std::optional(bytes) : std::nullopt, files, context);
+  Document document = read_document(json_text, binary ? std::optional(bytes) : std::nullopt, files, context);
 
   const AccessorReader accessors(document.model, context);
   const MaterialTable materials(document, context);
@@ -56,10 +61,12 @@ Asset parse_gltf(std::span<const std::uint8_t> bytes, const std::string& file, c
     asset.meshes.push_back(build_mesh(document, i, accessors, materials, context));
   build_scene_graph(document, accessors, asset, context);
   asset.animations = build_animations(document, accessors, asset, context);
-  return asset;
+  result.model = std::move(document.model);
+  result.encoded_images = std::move(document.encoded_images);
+  return result;
 }
 
-Asset load_gltf(const std::string& path, const LoadOptions& options) {
+std::vector<std::uint8_t> read_asset_file(const std::string& path) {
   std::error_code error;
   if (!fs::exists(path, error)) throw AssetError(path, "", "no such file; expected a glTF asset (.gltf or .glb)");
   if (!fs::is_regular_file(path, error)) throw AssetError(path, "", "is not a file; expected a glTF asset");
@@ -74,7 +81,21 @@ Asset load_gltf(const std::string& path, const LoadOptions& options) {
   if (!in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(size))) {
     throw AssetError(path, "", "cannot be read");
   }
-  return parse_gltf(bytes, path, options);
+  return bytes;
+}
+
+}  // namespace
+
+Asset parse_gltf(std::span<const std::uint8_t> bytes, const std::string& file, const LoadOptions& options) {
+  return parse_editable(bytes, file, options).asset;
+}
+
+Asset load_gltf(const std::string& path, const LoadOptions& options) {
+  return parse_editable(read_asset_file(path), path, options).asset;
+}
+
+EditableAsset load_editable_gltf(const std::string& path, const LoadOptions& options) {
+  return parse_editable(read_asset_file(path), path, options);
 }
 
 }  // namespace pace::gltf

@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "json_locations.h"
+#include "pace/scene/closest_match.h"
 #include "pace/scene/scene_error.h"
 
 namespace pace::render {
@@ -93,8 +94,5 @@ class JsonObject {
   JsonValue value_;
   std::set<std::string> known_;
 };
-
-// The candidate closest to `word` by edit distance, when it is close enough to be a likely typo.
-std::optional<std::string> closest_match(std::string_view word, const std::vector<std::string>& candidates);
 
 }  // namespace pace::render

@@ -21,6 +21,7 @@ constexpr void (*subcommands[])(CLI::App&, CommandAction&) = {
     add_sheet_command,
     add_gif_command,
     add_export_command,
+    add_retime_command,
     add_farm_command,
 };
 // clang-format on

@@ -37,6 +37,7 @@ void add_speed_command(CLI::App& app, CommandAction& action);
 void add_sheet_command(CLI::App& app, CommandAction& action);
 void add_gif_command(CLI::App& app, CommandAction& action);
 void add_export_command(CLI::App& app, CommandAction& action);
+void add_retime_command(CLI::App& app, CommandAction& action);
 void add_farm_command(CLI::App& app, CommandAction& action);
 
 }  // namespace pace::cli

@@ -1,0 +1,55 @@
+#pragma once
+// `pace retime`: a glTF node's motion retimed by distance (docs/gltf-export.md, "pace retime").
+// The node's trajectory x(τ) (its origin in world space, or in its parent's space when an ancestor
+// is animated) is measured by anim's arc length; the timing gives the distance s(t); the warp
+// w(t) = τ(s(t)) runs over the same frames [A, B]. Every channel of the node (and of its
+// descendants, with_children) becomes c(w(t)), keyed as CUBICSPLINE at every frame with the chain
+// rule's tangents (STEP stays STEP at the warped key times). The rest of the file is kept as
+// tinygltf read it; the output holds everything in one file (.glb, or .gltf with data: URIs).
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "pace/anim/distance_timing.h"
+#include "pace/export/gltf_export.h"
+
+namespace pace::render {
+
+// A timing by distance before its interval is known (the interval is the retimed frames [A, B]).
+struct RetimeTiming {
+  anim::DistanceTimingKind kind = anim::DistanceTimingKind::constant_speed;
+  double ease_in = 0.25;   // acceleration ease: fraction of [A, B] speeding up
+  double ease_out = 0.25;  // acceleration ease: fraction of [A, B] slowing down
+  // distance_curve: (frame, fraction of the length) knots; the first at A, the last at B.
+  std::vector<anim::DistanceKnot> knots;
+};
+
+struct RetimeRequest {
+  std::string input;      // a .gltf or .glb file
+  std::string node;       // a node's object name (docs/gltf.md, "Names")
+  std::string animation;  // as `--animation`: a name, else an index; empty: every animation
+  double fps = 24;        // frame n is t = n / fps seconds
+  std::optional<int> first_frame, last_frame;  // default: the node's animated range
+  RetimeTiming timing;
+  bool with_children = false;
+};
+
+struct RetimeResult {
+  std::vector<unsigned char> bytes;  // the whole output file
+  std::vector<std::string> notes;    // one line each (an animated ancestor, a STEP translation, ...)
+  std::size_t node = 0;              // the node's index in /nodes
+  std::string node_name;             // its object name
+  int first_frame = 0, last_frame = 0;
+  int channels = 0;  // channels retimed
+  int keys = 0;      // keys written over all of them
+  double length = 0; // of the trajectory the warp measured, in the asset's units
+};
+
+// Reads, retimes and serialises. Throws InputError (gltf::AssetError naming the file and the JSON
+// pointer, or the option) for an unknown node (with a "did you mean"), a node no played channel
+// animates, frames outside the allowed range, a timing that does not fit the frames, a trajectory
+// that does not move; and whatever the glTF loader refuses.
+RetimeResult retime_gltf(const RetimeRequest& request, GltfContainer container);
+
+}  // namespace pace::render

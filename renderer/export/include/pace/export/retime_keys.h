@@ -1,0 +1,90 @@
+#pragma once
+// Keys of a channel played through a time warp (pace retime, docs/gltf-export.md "pace retime"):
+// the channel c(τ) becomes c(w(t)), keyed as glTF CUBICSPLINE at every frame time and wherever w or
+// c may kink, with the one-sided tangents of the chain rule c'(w(t)) · w'(t); a STEP channel stays
+// STEP, its key at τ_k moving to the first time t where w(t) reaches τ_k.
+//
+// Times are in frames; tangents here are per frame (glTF's per second is fps times these).
+
+#include <functional>
+#include <span>
+#include <vector>
+
+#include "pace/anim/side.h"
+#include "pace/anim/time_warp.h"
+
+namespace pace::render {
+
+// w(t): the distance warp over its interval [A, B] (anim::TimeWarp, w(A) = A, w(B) = B), the
+// identity outside it, so that keys before A and after B keep their times.
+class RetimeWarp {
+ public:
+  // Throws std::invalid_argument unless the warp's trajectory starts at A and ends at B, the
+  // timing's own interval.
+  explicit RetimeWarp(anim::TimeWarp warp);
+
+  [[nodiscard]] double value(double t) const noexcept;
+  // w'(t), the one-sided limit from `side` at A, B and the timing's kinks.
+  [[nodiscard]] double rate(double t, anim::Side side) const noexcept;
+  // The earliest t with w(t) >= tau (to 1e-12 frames): where a key at original time tau lands.
+  [[nodiscard]] double first_time_reaching(double tau) const noexcept;
+
+  [[nodiscard]] double start() const noexcept { return start_; }
+  [[nodiscard]] double end() const noexcept { return end_; }
+  [[nodiscard]] const anim::TimeWarp& warp() const noexcept { return warp_; }
+
+ private:
+  anim::TimeWarp warp_;
+  double start_, end_;
+};
+
+// A channel as a function of the original time τ (frames): fills `value` and `rate` (d/dτ, the
+// one-sided limit from `side`), `width` numbers each.
+struct ChannelFunction {
+  int width = 3;  // 3 translation / scale, 4 rotation (x, y, z, w), n weights
+  bool rotation = false;
+  std::function<void(double tau, anim::Side side, std::span<double> value, std::span<double> rate)> sample;
+};
+
+struct RetimedKeys {
+  int width = 3;
+  bool step = false;
+  std::vector<double> times;         // frames, increasing, as stored (see stored_frame_time)
+  std::vector<double> values;        // width per key
+  std::vector<double> in_tangents;   // width per key, per frame; empty for STEP
+  std::vector<double> out_tangents;  // width per key, per frame; empty for STEP
+};
+
+// Keys closer than this (frames) are one key: a frame time wins over a warped key time.
+inline constexpr double min_retimed_key_spacing = 1e-3;
+
+// The frame time t as a glTF file stores it: t / fps seconds rounded to a 32-bit float, back in
+// frames. Keys are evaluated there, so that a player reading the file sees exactly the values at
+// the times it reads.
+double stored_frame_time(double t, double fps) noexcept;
+
+// Where a key goes (t) and which original time it shows (tau = w(t); at a warped kink, the kink's own
+// time, so that its one-sided tangents are the limits from either side of it).
+struct KeyTime {
+  double t = 0;    // frames, as stored (stored_frame_time)
+  double tau = 0;  // frames, original time
+};
+
+// Key times of a smooth channel keyed over [first_key, last_key] (frames): every whole frame of
+// that span and of the warp's interval, those two intervals' ends, and the warped times of
+// `kinks` (the channel's key times and the trajectory's, where c or w may kink), each as stored at
+// `fps`, merged where closer than min_retimed_key_spacing.
+std::vector<KeyTime> retimed_key_times(const RetimeWarp& warp, std::span<const double> kinks, double first_key,
+                                       double last_key, double fps);
+
+// c(w(t)) at `times`: values, and tangents c'(w(t)) · w'(t) from each side. Rotations stay in one
+// hemisphere from key to key (each key's sign chosen nearest the previous one; a rotation and its
+// tangent change sign together).
+RetimedKeys retime_smooth(const ChannelFunction& channel, const RetimeWarp& warp, std::span<const KeyTime> times);
+
+// A STEP channel's keys at original times `key_times`, moved to the first time the warp reaches
+// each (as stored at `fps`); values as at the original key.
+RetimedKeys retime_step(const ChannelFunction& channel, const RetimeWarp& warp, std::span<const double> key_times,
+                        double fps);
+
+}  // namespace pace::render

@@ -1,0 +1,383 @@
+#include "pace/export/gltf_retime.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <set>
+#include <stdexcept>
+
+#include <fmt/core.h>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
+
+#include "gltf_buffer.h"
+#include "pace/export/retime_keys.h"
+#include "pace/gltf/gltf_model.h"
+#include "pace/scene/asset_scene.h"
+#include "pace/scene/closest_match.h"
+// MERGE-TODO #include "pace/scene/scene_limits.h"
+
+namespace pace::render {
+namespace {
+
+using gltf::AssetError;
+
+// A played channel of the retimed nodes and where it sits in the file.
+struct RetimedChannel {
+  const gltf::Channel* channel = nullptr;
+  std::size_t animation = 0, index = 0;  // /animations/a/channels/c
+};
+
+std::pair<std::size_t, std::size_t> channel_place(const gltf::Channel& channel) {
+  std::size_t a = 0, c = 0;
+  if (std::sscanf(channel.pointer.c_str(), "/animations/%zu/channels/%zu", &a, &c) != 2)
+    throw std::logic_error("retime: a channel without its place in the file: " + channel.pointer);
+  return {a, c};
+}
+
+std::size_t find_node(const gltf::Asset& asset, const std::string& name) {
+  std::vector<std::string> names;
+  for (std::size_t i = 0; i < asset.nodes.size(); ++i) {
+    if (asset.nodes[i].object_name == name) return i;
+    names.push_back(asset.nodes[i].object_name);
+  }
+  const auto suggestion = closest_match(name, names);
+  throw AssetError(asset.file, "--node",
+                   fmt::format("no node named \"{}\"{}", name,
+                               suggestion            ? fmt::format(" (did you mean \"{}\"?)", *suggestion)
+                               : asset.nodes.empty() ? std::string(" (the asset has no nodes)")
+                                                     : std::string()));
+}
+
+glm::dmat4 local_matrix(const gltf::Node& node) {
+  if (node.matrix) return *node.matrix;
+  return glm::translate(glm::dmat4(1.0), node.translation) * glm::mat4_cast(node.rotation) *
+         glm::scale(glm::dmat4(1.0), node.scale);
+}
+
+std::vector<double> key_times(const gltf::Channel& channel) {
+  std::vector<double> times;
+  if (channel.rotation) {
+    for (const anim::QuaternionKey& key : channel.rotation->keys()) times.push_back(key.time);
+  } else {
+    const anim::Curve* curve = channel.vector ? channel.vector->component(0).curve() : channel.weights.front().curve();
+    for (const anim::Knot& knot : curve->knots()) times.push_back(knot.time);
+  }
+  return times;
+}
+
+ChannelFunction channel_function(const gltf::Channel& channel) {
+  ChannelFunction function;
+  if (channel.rotation) {
+    function.width = 4;
+    function.rotation = true;
+    const anim::QuaternionCurve* curve = &*channel.rotation;
+    function.sample = [curve](double tau, anim::Side side, std::span<double> value, std::span<double> rate) {
+      const anim::QuaternionSample s = curve->sample(tau, side);
+      const double v[] = {s.rotation.x, s.rotation.y, s.rotation.z, s.rotation.w};
+      const double r[] = {s.rate.x, s.rate.y, s.rate.z, s.rate.w};
+      std::copy(v, v + 4, value.begin());
+      std::copy(r, r + 4, rate.begin());
+    };
+  } else if (channel.vector) {
+    const anim::Vec3Channel* vector = &*channel.vector;
+    function.sample = [vector](double tau, anim::Side side, std::span<double> value, std::span<double> rate) {
+      const anim::Vec3Sample s = vector->evaluate(tau, side);
+      for (int c = 0; c < 3; ++c) {
+        value[static_cast<std::size_t>(c)] = s.value[c];
+        rate[static_cast<std::size_t>(c)] = s.slope[c];
+      }
+    };
+  } else {
+    function.width = static_cast<int>(channel.weights.size());
+    const std::vector<anim::ScalarChannel>* weights = &channel.weights;
+    function.sample = [weights](double tau, anim::Side side, std::span<double> value, std::span<double> rate) {
+      for (std::size_t c = 0; c < weights->size(); ++c) {
+        const anim::CurveSample s = (*weights)[c].evaluate(tau, side);
+        value[c] = s.value;
+        rate[c] = s.slope;
+      }
+    };
+  }
+  return function;
+}
+
+class Retimer {
+ public:
+  Retimer(const RetimeRequest& request, RetimeResult& result)
+      : request_(request),
+        result_(result),
+        editable_(gltf::load_editable_gltf(request.input, {.fps = request.fps})),
+        asset_(editable_.asset),
+        model_(editable_.model) {}
+
+  std::vector<unsigned char> run(GltfContainer container) {
+    node_ = find_node(asset_, request_.node);
+    result_.node = node_;
+    result_.node_name = asset_.nodes[node_].object_name;
+    select_channels();
+    choose_frames();
+    const RetimeWarp warp = measure();
+    merge_buffers();
+    GltfBuffer buffer(model_);
+    embed_images(buffer);
+    for (const RetimedChannel& retimed : channels_) key_channel(retimed, warp, buffer);
+    buffer.finish();
+
+    return serialise_model(model_, container == GltfContainer::binary);
+  }
+
+ private:
+  [[noreturn]] void fail(const std::string& place, const std::string& what) const {
+    throw AssetError(asset_.file, place, what);
+  }
+  std::string node_place() const { return fmt::format("/nodes/{}", node_); }
+
+  void select_channels() {
+    std::vector<std::size_t> animations;
+    try {
+      animations = played_animations(asset_, request_.animation);
+    } catch (const std::invalid_argument& e) {
+      fail("--animation", e.what());
+    }
+    std::set<std::size_t> targets{node_};
+    if (request_.with_children) {
+      std::vector<std::size_t> stack{node_};
+      while (!stack.empty()) {
+        const std::size_t n = stack.back();
+        stack.pop_back();
+        for (const std::size_t child : asset_.nodes[n].children) {
+          targets.insert(child);
+          stack.push_back(child);
+        }
+      }
+    }
+    std::set<std::size_t> ancestors;
+    for (auto parent = asset_.nodes[node_].parent; parent; parent = asset_.nodes[*parent].parent)
+      ancestors.insert(*parent);
+    for (const std::size_t a : animations) {
+      for (const gltf::Channel& channel : asset_.animations[a].channels) {
+        const auto [file_animation, index] = channel_place(channel);
+        if (targets.count(channel.node)) channels_.push_back({&channel, file_animation, index});
+        if (channel.node == node_) {
+          own_.push_back(&channel);
+          if (channel.path == gltf::TargetPath::translation) translation_ = &channel;  // the later one plays
+        }
+        if (ancestors.count(channel.node) && !animated_ancestor_) animated_ancestor_ = channel.node;
+      }
+    }
+    if (own_.empty()) {
+      fail(node_place(), fmt::format("node \"{}\" is not animated{}; nothing to retime", result_.node_name,
+                                     request_.animation.empty() ? std::string(" by any animation")
+                                                                : fmt::format(" by animation \"{}\"",
+                                                                              request_.animation)));
+    }
+    if (translation_ == nullptr) {
+      fail(node_place(), fmt::format("node \"{}\" has no animated translation: its origin does not move, so there "
+                                     "is no path to retime by distance",
+                                     result_.node_name));
+    }
+  }
+
+  void choose_frames() {
+    double first = own_.front()->start_frame, last = own_.front()->end_frame;
+    for (const gltf::Channel* channel : own_) {
+      first = std::min(first, channel->start_frame);
+      last = std::max(last, channel->end_frame);
+    }
+    const int max_frame = 1000000;  // MERGE-TODO scene_limits::max_frame_number
+    const auto check = [&](int frame, const char* which) {
+      if (frame < -max_frame || frame > max_frame)
+        fail("--frames", fmt::format("{} frame {} is beyond ±{}", which, frame, max_frame));
+    };
+    const int a = request_.first_frame.value_or(static_cast<int>(std::lround(std::clamp(first, -1e9, 1e9))));
+    const int b = request_.last_frame.value_or(static_cast<int>(std::lround(std::clamp(last, -1e9, 1e9))));
+    check(a, "first");
+    check(b, "last");
+    if (!(b > a)) {
+      fail(request_.first_frame ? "--frames" : node_place(),
+           fmt::format("frames {}-{}: expected a last frame after the first{}", a, b,
+                       request_.first_frame ? "" : " (the node's animated range; --frames chooses another)"));
+    }
+    result_.first_frame = a;
+    result_.last_frame = b;
+  }
+
+  anim::DistanceTiming timing() const {
+    const anim::FrameInterval frames{static_cast<double>(result_.first_frame),
+                                     static_cast<double>(result_.last_frame)};
+    const RetimeTiming& timing = request_.timing;
+    using Kind = anim::DistanceTimingKind;
+    switch (timing.kind) {
+      case Kind::sine_ease:
+        return anim::DistanceTiming::sine_ease(frames);
+      case Kind::acceleration_ease:
+        return anim::DistanceTiming::acceleration_ease(frames, timing.ease_in, 1 - timing.ease_out);
+      case Kind::distance_curve:
+        if (timing.knots.size() < 2 || timing.knots.front().time != frames.start ||
+            timing.knots.back().time != frames.end) {
+          fail("--timing", fmt::format("distance-time: the knots must start at frame {} and end at frame {} (the "
+                                       "frames retimed), got {} knot(s) from {} to {}",
+                                       result_.first_frame, result_.last_frame, timing.knots.size(),
+                                       timing.knots.empty() ? 0.0 : timing.knots.front().time,
+                                       timing.knots.empty() ? 0.0 : timing.knots.back().time));
+        }
+        return anim::DistanceTiming::distance_curve(timing.knots);
+      case Kind::parametric:
+        return anim::DistanceTiming::parametric(frames);
+      case Kind::constant_speed:
+        break;
+    }
+    return anim::DistanceTiming::constant_speed(frames);
+  }
+
+  // The trajectory: the node's origin, P · T(τ), P its parent's world matrix (static), or the
+  // identity when an ancestor moves (the parent's space).
+  RetimeWarp measure() {
+    glm::dmat4 parent(1.0);
+    if (animated_ancestor_) {
+      result_.notes.push_back(fmt::format("node \"{}\" is animated too: the warp is computed in the parent's space "
+                                          "(the path of \"{}\" relative to its parent), not in world space",
+                                          asset_.nodes[*animated_ancestor_].object_name, result_.node_name));
+    } else {
+      for (auto p = asset_.nodes[node_].parent; p; p = asset_.nodes[*p].parent)
+        parent = local_matrix(asset_.nodes[*p]) * parent;
+    }
+    const glm::dmat3 linear(parent);
+    const glm::dvec3 offset(parent[3]);
+    const anim::Vec3Channel* translation = &*translation_->vector;
+    const double a = result_.first_frame, b = result_.last_frame;
+    anim::Trajectory trajectory;
+    trajectory.position = [=](double tau) { return linear * translation->evaluate(tau) + offset; };
+    // The limit from inside [A, B] at its ends (beyond a last key the channel holds still); at a
+    // break inside, the later side (the table's adaptive nodes close in on a kink there).
+    trajectory.velocity = [=](double tau) {
+      return linear * translation->evaluate(tau, tau >= b ? anim::Side::left : anim::Side::right).slope;
+    };
+    trajectory.breaks.push_back(a);
+    for (const double t : key_times(*translation_))
+      if (t > a && t < b) trajectory.breaks.push_back(t);
+    trajectory.breaks.push_back(b);
+    trajectory_breaks_ = trajectory.breaks;
+    try {
+      anim::TimeWarp warp(std::move(trajectory), timing());
+      result_.length = warp.length();
+      return RetimeWarp(std::move(warp));
+    } catch (const std::invalid_argument& e) {
+      const std::string what = e.what();
+      if (what.find("does not move") != std::string::npos) {
+        fail(node_place(), fmt::format("the origin of node \"{}\" does not move in frames {}-{}: no path to retime "
+                                       "by distance",
+                                       result_.node_name, result_.first_frame, result_.last_frame));
+      }
+      fail("--timing", what);
+    }
+  }
+
+  // One buffer, so that a .glb holds everything in its binary chunk.
+  void merge_buffers() {
+    if (model_.buffers.empty()) model_.buffers.emplace_back();
+    std::vector<std::size_t> offsets(model_.buffers.size(), 0);
+    std::vector<unsigned char>& first = model_.buffers[0].data;
+    for (std::size_t i = 1; i < model_.buffers.size(); ++i) {
+      while (first.size() % 4 != 0) first.push_back(0);
+      offsets[i] = first.size();
+      first.insert(first.end(), model_.buffers[i].data.begin(), model_.buffers[i].data.end());
+    }
+    for (tinygltf::BufferView& view : model_.bufferViews) {
+      view.byteOffset += offsets[static_cast<std::size_t>(view.buffer)];
+      view.buffer = 0;
+    }
+    model_.buffers.resize(1);
+    model_.buffers[0].uri.clear();
+  }
+
+  // Images from files or data: URIs move into the buffer: the output is one self-contained file.
+  void embed_images(GltfBuffer& buffer) {
+    for (std::size_t i = 0; i < model_.images.size(); ++i) {
+      tinygltf::Image& image = model_.images[i];
+      if (image.bufferView >= 0) continue;
+      const auto found = editable_.encoded_images.find(static_cast<int>(i));
+      if (found == editable_.encoded_images.end()) continue;
+      const std::vector<std::uint8_t>& bytes = found->second;
+      if (image.mimeType.empty()) {
+        const bool png = bytes.size() > 4 && bytes[0] == 0x89 && bytes[1] == 'P';
+        image.mimeType = png ? "image/png" : "image/jpeg";
+      }
+      image.bufferView = buffer.add_bytes(bytes);
+      image.uri.clear();
+    }
+  }
+
+  void key_channel(const RetimedChannel& retimed, const RetimeWarp& warp, GltfBuffer& buffer) {
+    const gltf::Channel& channel = *retimed.channel;
+    tinygltf::Animation& animation = model_.animations[retimed.animation];
+    tinygltf::AnimationChannel& target = animation.channels[retimed.index];
+    const tinygltf::AnimationSampler& original = animation.samplers[static_cast<std::size_t>(target.sampler)];
+    const ChannelFunction function = channel_function(channel);
+    const std::vector<double> keys_at = key_times(channel);
+    RetimedKeys keys;
+    if (original.interpolation == "STEP") {
+      keys = retime_step(function, warp, keys_at, request_.fps);
+    } else {
+      std::vector<double> kinks = keys_at;
+      kinks.insert(kinks.end(), trajectory_breaks_.begin(), trajectory_breaks_.end());
+      keys = retime_smooth(function, warp,
+                           retimed_key_times(warp, kinks, channel.start_frame, channel.end_frame, request_.fps));
+    }
+    const double fps = request_.fps;
+    std::vector<float> seconds, output;
+    const auto width = static_cast<std::size_t>(keys.width);
+    for (std::size_t k = 0; k < keys.times.size(); ++k) {
+      seconds.push_back(static_cast<float>(keys.times[k] / fps));
+      const auto append = [&](const std::vector<double>& numbers, double scale) {
+        for (std::size_t c = 0; c < width; ++c) output.push_back(static_cast<float>(numbers[k * width + c] * scale));
+      };
+      if (keys.step) {
+        append(keys.values, 1);
+      } else {
+        append(keys.in_tangents, fps);  // per frame → per second
+        append(keys.values, 1);
+        append(keys.out_tangents, fps);
+      }
+    }
+    tinygltf::AnimationSampler sampler = original;
+    sampler.input = buffer.add_times(seconds);
+    sampler.output = buffer.add_outputs(output, channel.path == gltf::TargetPath::weights ? 1 : keys.width);
+    sampler.interpolation = keys.step ? "STEP" : "CUBICSPLINE";
+    const auto shared = std::count_if(animation.channels.begin(), animation.channels.end(),
+                                      [&](const tinygltf::AnimationChannel& c) { return c.sampler == target.sampler; });
+    if (shared == 1) {
+      animation.samplers[static_cast<std::size_t>(target.sampler)] = std::move(sampler);
+    } else {
+      animation.samplers.push_back(std::move(sampler));
+      target.sampler = static_cast<int>(animation.samplers.size() - 1);
+    }
+    result_.channels += 1;
+    result_.keys += static_cast<int>(keys.times.size());
+  }
+
+  const RetimeRequest& request_;
+  RetimeResult& result_;
+  gltf::EditableAsset editable_;
+  const gltf::Asset& asset_;
+  tinygltf::Model& model_;
+  std::size_t node_ = 0;
+  std::vector<RetimedChannel> channels_;
+  std::vector<const gltf::Channel*> own_;
+  const gltf::Channel* translation_ = nullptr;
+  std::optional<std::size_t> animated_ancestor_;
+  std::vector<double> trajectory_breaks_;
+};
+
+}  // namespace
+
+RetimeResult retime_gltf(const RetimeRequest& request, GltfContainer container) {
+  RetimeResult result;
+  Retimer retimer(request, result);
+  result.bytes = retimer.run(container);
+  return result;
+}
+
+}  // namespace pace::render

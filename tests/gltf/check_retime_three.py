@@ -1,0 +1,274 @@
+#!/usr/bin/env python3
+"""`pace retime` played by three.js: the retimed motion against the original, both sampled by
+three.js (tests/js/gltf_sample.mjs, GLTFLoader + AnimationMixer) — pace's own evaluation is not used.
+
+    check_retime_three.py PACE ASSET --node NAME [--retime "OPTIONS"] [--child NAME] [--child-moves]
+                          [--untouched NAME]... [--straight]
+
+Runs `PACE retime ASSET --node NAME -o OUT.glb OPTIONS`, reads the frames A-B it retimed from its
+output, then samples the ORIGINAL file at 32 samples per frame (the reference path and rotations) and
+OUT at 8 samples per frame (three.js sampling frame n·8+k of fps·8). L is the original path's length.
+Checks, for the node:
+  - ends: the first and last positions are the original's (1e-5·L);
+  - path: every retimed sample lies within 1e-4·L of the original path (the dense polyline);
+  - distance: the arc length along the original path at each sample follows the timing's closed
+    form s(t) = L·progress(t) for constant-speed and ease-in-out sine (1e-4·L); steps in that
+    arc length have cv ≤ 1e-3 (constant speed);
+  - length: the retimed path's length is the original's (1e-5 relative; both polylines' lengths
+    Richardson-extrapolated from spacings h and 2h, so chords' shortfall does not count);
+  - rotation: at each sample, the node's world rotation is the original's at the same point of the
+    path (2e-3 rad);
+  - --straight (a straight path: chords are arcs): the world steps have cv ≤ 1e-3 at 8 samples per
+    frame and ≤ 1e-6 between frames (constant speed);
+  - --child NAME: the child's pose relative to the node (position and rotation) is the original's
+    at the same point of the path (1e-4·L, 2e-3 rad); with --child-moves the opposite must hold
+    (the child was not retimed with its parent: its relative pose must differ — the check can fail);
+  - --untouched NAME: that node moves at frame times exactly as in the original (1e-6).
+Exit codes: 0 pass, 1 a check failed (each is printed), 77 Node.js missing (ctest SKIP_RETURN_CODE).
+"""
+import argparse
+import json
+import math
+import os
+import re
+import shlex
+import shutil
+import subprocess
+import sys
+import tempfile
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+SAMPLER = os.path.join(HERE, "..", "js", "gltf_sample.mjs")
+DENSE = 32  # samples per frame of the original
+SPARSE = 8  # samples per frame of the retimed file
+SKIP = 77
+
+
+def run(command):
+    result = subprocess.run(command, capture_output=True, text=True)
+    if result.returncode != 0:
+        sys.exit(f"check_retime_three: failed (exit {result.returncode}): {shlex.join(command)}\n{result.stderr}")
+    return result.stdout
+
+
+def sample(asset, fps, first, last, per_frame):
+    out = run(["node", SAMPLER, asset, "--fps", repr(fps * per_frame), "--frames",
+               f"{first * per_frame}-{last * per_frame}"])
+    return {o["name"]: o["frames"] for o in json.loads(out)["objects"]}
+
+
+def sub(a, b):
+    return [x - y for x, y in zip(a, b)]
+
+
+def dot(a, b):
+    return sum(x * y for x, y in zip(a, b))
+
+
+def norm(a):
+    return math.sqrt(dot(a, a))
+
+
+def qmul(a, b):
+    ax, ay, az, aw = a
+    bx, by, bz, bw = b
+    return [aw * bx + ax * bw + ay * bz - az * by, aw * by - ax * bz + ay * bw + az * bx,
+            aw * bz + ax * by - ay * bx + az * bw, aw * bw - ax * bx - ay * by - az * bz]
+
+
+def qconj(q):
+    return [-q[0], -q[1], -q[2], q[3]]
+
+
+def qrotate(q, v):
+    return qmul(qmul(q, v + [0.0]), qconj(q))[:3]
+
+
+def qangle(p, q):
+    """The angle (radians) of the rotation between unit quaternions p and q, up to sign."""
+    return 2 * math.acos(min(1.0, abs(dot(p, q))))
+
+
+def qnlerp(p, q, s):
+    if dot(p, q) < 0:
+        q = [-c for c in q]
+    r = [a + (b - a) * s for a, b in zip(p, q)]
+    n = norm(r)
+    return [c / n for c in r]
+
+
+def polyline_length(points, every=1):
+    picked = points[::every]
+    if (len(points) - 1) % every:
+        picked.append(points[-1])
+    return sum(norm(sub(b, a)) for a, b in zip(picked, picked[1:]))
+
+
+def extrapolated_length(points):
+    """Richardson: chords fall short by O(h²), so L ≈ L_h + (L_h − L_2h) / 3."""
+    fine, coarse = polyline_length(points), polyline_length(points, 2)
+    return fine + (fine - coarse) / 3
+
+
+class Path:
+    """The original dense polyline: the nearest point to a position, as a fractional sample index."""
+
+    def __init__(self, points):
+        self.points = points
+        self.s = [0.0]
+        for a, b in zip(points, points[1:]):
+            self.s.append(self.s[-1] + norm(sub(b, a)))
+        self.scale = extrapolated_length(points) / self.s[-1]  # polyline arc length → path arc length
+
+    def nearest(self, p, hint):
+        """(distance, fractional index) of the nearest point, searching near `hint` first."""
+        best = (math.inf, 0.0)
+        window = range(max(0, hint - 4 * DENSE), min(len(self.points) - 1, hint + 4 * DENSE))
+        for candidates in (window, range(len(self.points) - 1)):
+            for i in candidates:
+                a, b = self.points[i], self.points[i + 1]
+                ab = sub(b, a)
+                length2 = dot(ab, ab)
+                s = 0.0 if length2 == 0 else min(1.0, max(0.0, dot(sub(p, a), ab) / length2))
+                d = norm(sub(p, [x + s * y for x, y in zip(a, ab)]))
+                if d < best[0]:
+                    best = (d, i + s)
+            if best[0] < 1e-3 * self.s[-1]:
+                break
+        return best
+
+    def arc_length(self, index):
+        i = min(int(index), len(self.s) - 2)
+        return self.scale * (self.s[i] + (index - i) * (self.s[i + 1] - self.s[i]))
+
+
+def at_index(frames, index, key):
+    i = min(int(index), len(frames) - 2)
+    s = index - i
+    a, b = frames[i][key], frames[i + 1][key]
+    if key == "rotation":
+        return qnlerp(a, b, s)
+    return [x + s * (y - x) for x, y in zip(a, b)]
+
+
+def relative_pose(parent, child):
+    """The child's position and rotation in its parent's frame (parents without scale)."""
+    inverse = qconj(parent["rotation"])
+    return qrotate(inverse, sub(child["position"], parent["position"])), qmul(inverse, child["rotation"])
+
+
+def timing_word(words):
+    return words[words.index("--timing") + 1] if "--timing" in words else "constant-speed"
+
+
+def expected_progress(words, x):
+    if timing_word(words) == "constant-speed":
+        return x
+    if timing_word(words) == "ease-in-out" and ("--ease" not in words or words[words.index("--ease") + 1] == "sine"):
+        return (1 - math.cos(math.pi * x)) / 2
+    return None  # no closed form checked here
+
+
+def cv(values):
+    mean = sum(values) / len(values)
+    return math.sqrt(sum((v - mean) ** 2 for v in values) / len(values)) / mean
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("pace")
+    parser.add_argument("asset")
+    parser.add_argument("--node", required=True)
+    parser.add_argument("--retime", default="", help="options for pace retime, in one argument")
+    parser.add_argument("--fps", type=float, default=24)
+    parser.add_argument("--child")
+    parser.add_argument("--child-moves", action="store_true")
+    parser.add_argument("--untouched", action="append", default=[])
+    parser.add_argument("--straight", action="store_true")
+    args = parser.parse_args()
+    if shutil.which("node") is None:
+        print("check_retime_three: SKIP: node not found", file=sys.stderr)
+        return SKIP
+
+    words = shlex.split(args.retime)
+    with tempfile.TemporaryDirectory() as work:
+        out = os.path.join(work, "retimed.glb")
+        printed = run([args.pace, "retime", args.asset, "--node", args.node, "-o", out, "--fps", repr(args.fps),
+                       *words])
+        match = re.search(r"frames (-?\d+)-(-?\d+):", printed)
+        if not match:
+            sys.exit(f"check_retime_three: pace retime did not say which frames it retimed:\n{printed}")
+        first, last = int(match.group(1)), int(match.group(2))
+        original = sample(args.asset, args.fps, first, last, DENSE)
+        retimed = sample(out, args.fps, first, last, SPARSE)
+
+    failures = []
+    report = []
+
+    def check(what, value, limit, fail_above=True):
+        ok = value <= limit if fail_above else value > limit
+        report.append(f"{'ok  ' if ok else 'FAIL'} {what}: {value:.3g} ({'≤' if fail_above else '>'} {limit:.3g})")
+        if not ok:
+            failures.append(what)
+
+    node_original, node_retimed = original[args.node], retimed[args.node]
+    path = Path([f["position"] for f in node_original])
+    length = extrapolated_length(path.points)
+    positions = [f["position"] for f in node_retimed]
+    check("ends: first position", norm(sub(positions[0], path.points[0])) / length, 1e-5)
+    check("ends: last position", norm(sub(positions[-1], path.points[-1])) / length, 1e-5)
+    check("length (relative)", abs(extrapolated_length(positions) - length) / length, 1e-5)
+
+    hint, worst_path, worst_rotation, worst_distance, along = 0, 0.0, 0.0, 0.0, []
+    worst_child_position = worst_child_rotation = 0.0
+    progress_known = expected_progress(words, 0.5) is not None
+    for k, frame in enumerate(node_retimed):
+        distance, index = path.nearest(frame["position"], hint)
+        hint = int(index)
+        worst_path = max(worst_path, distance)
+        along.append(path.arc_length(index))
+        want = at_index(node_original, index, "rotation")
+        worst_rotation = max(worst_rotation, qangle(want, frame["rotation"]))
+        if progress_known:
+            x = k / (len(node_retimed) - 1)
+            worst_distance = max(worst_distance, abs(along[-1] - length * expected_progress(words, x)))
+        if args.child:
+            got_position, got_rotation = relative_pose(frame, retimed[args.child][k])
+            parent_then = {"position": at_index(node_original, index, "position"), "rotation": want}
+            child_then = {"position": at_index(original[args.child], index, "position"),
+                          "rotation": at_index(original[args.child], index, "rotation")}
+            want_position, want_rotation = relative_pose(parent_then, child_then)
+            worst_child_position = max(worst_child_position, norm(sub(got_position, want_position)) / length)
+            worst_child_rotation = max(worst_child_rotation, qangle(want_rotation, got_rotation))
+    check("path: farthest sample from the original path (·L)", worst_path / length, 1e-4)
+    check("rotation at the same point of the path (rad)", worst_rotation, 2e-3)
+    if progress_known:
+        check("distance along the path against the timing's closed form (·L)", worst_distance / length, 1e-4)
+        if timing_word(words) == "constant-speed":
+            check("cv of arc-length steps, 8 per frame", cv([b - a for a, b in zip(along, along[1:])]), 1e-3)
+    if args.straight:
+        steps = [norm(sub(b, a)) for a, b in zip(positions, positions[1:])]
+        frames = positions[::SPARSE]
+        check("cv of world steps, 8 per frame", cv(steps), 1e-3)
+        check("cv of world steps between frames", cv([norm(sub(b, a)) for a, b in zip(frames, frames[1:])]), 1e-6)
+    if args.child:
+        if args.child_moves:
+            check(f"{args.child} NOT retimed: its relative rotation differs (rad)", worst_child_rotation, 2e-3,
+                  fail_above=False)
+        else:
+            check(f"{args.child}: relative position at the same point of the path (·L)", worst_child_position, 1e-4)
+            check(f"{args.child}: relative rotation at the same point of the path (rad)", worst_child_rotation, 2e-3)
+    for name in args.untouched:
+        worst = 0.0
+        for a, b in zip(original[name][::DENSE], retimed[name][::SPARSE]):
+            worst = max(worst, norm(sub(a["position"], b["position"])), qangle(a["rotation"], b["rotation"]))
+        check(f"{name} untouched at frame times", worst, 1e-6)
+
+    print(f"check_retime_three: {args.asset} --node {args.node} {args.retime}: frames {first}-{last}, "
+          f"length {length:.6g}, {len(node_retimed)} retimed samples")
+    print("\n".join(report))
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

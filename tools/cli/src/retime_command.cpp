@@ -1,0 +1,219 @@
+// `pace retime`: a glTF node's motion retimed by distance — constant speed, an ease, or
+// distance-time knots — with the rest of the file kept (docs/gltf-export.md, "pace retime").
+// It prints the node's length, mean speed, cv of its per-frame steps and worst frame before and
+// after, both measured as `pace speed` measures them (the after from the written file).
+
+#include <cstdio>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <fmt/core.h>
+
+#include "pace/cli/command.h"
+#include "pace/cli/speed_samples.h"
+#include "pace/export/gltf_retime.h"
+#include "pace/image/atomic_file.h"
+#include "pace/image/input_error.h"
+#include "pace/scene/asset_scene.h"
+#include "pace/scene/closest_match.h"
+#include "pace/scene/scene_loader.h"
+
+namespace pace::cli {
+namespace {
+
+struct RetimeOptions {
+  std::string asset;
+  std::string node;
+  std::string output;
+  std::vector<std::string> timing{"constant-speed"};  // a timing word, and distance-time's knots
+  std::string ease = "sine";
+  std::optional<double> ease_in, ease_out;
+  std::string frames;  // "A-B"; empty: the node's animated range
+  std::optional<double> fps;
+  bool with_children = false;
+  std::string animation;
+  bool quiet = false;
+};
+
+// MERGE-TODO: the words come from anim::distance_timing_kind_names and the scene format's ease-in-out.
+const std::vector<std::string> timing_types{"constant-speed", "ease-in-out", "distance-time", "parametric"};
+const std::vector<std::string> ease_types{"sine", "constant-acceleration"};
+
+[[noreturn]] void bad_option(const std::string& option, const std::string& what) {
+  throw render::InputError(fmt::format("{}: {}", option, what));
+}
+
+std::string one_of(const std::string& option, const std::string& word, const std::vector<std::string>& choices) {
+  for (const std::string& choice : choices)
+    if (word == choice) return word;
+  const auto suggestion = render::closest_match(word, choices);
+  std::string list;
+  for (const std::string& choice : choices) list += (list.empty() ? "" : ", ") + choice;
+  bad_option(option, fmt::format("unknown value \"{}\"{}; expected one of {}", word,
+                                 suggestion ? fmt::format(" (did you mean \"{}\"?)", *suggestion) : "", list));
+}
+
+double number_in(const std::string& option, const std::string& text, double low, double high) {
+  std::size_t used = 0;
+  double value = 0;
+  try {
+    value = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size() || !(value >= low && value <= high))
+    bad_option(option, fmt::format("\"{}\": expected a number from {} to {}", text, low, high));
+  return value;
+}
+
+// "0:0,12:0.3,48:1": (frame, fraction of the length) knots.
+std::vector<anim::DistanceKnot> parse_knots(const std::string& text) {
+  const std::string option = "--timing distance-time";
+  std::vector<anim::DistanceKnot> knots;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', start), text.size());
+    const std::string item = text.substr(start, comma - start);
+    const std::size_t colon = item.find(':');
+    if (colon == std::string::npos) {
+      bad_option(option, fmt::format("knot {} \"{}\": expected FRAME:DISTANCE (a fraction of the length), e.g. "
+                                     "0:0,12:0.3,48:1",
+                                     knots.size(), item));
+    }
+    knots.push_back({number_in(option, item.substr(0, colon), -1e6, 1e6), number_in(option, item.substr(colon + 1), 0, 1)});
+    start = comma + 1;
+  }
+  return knots;
+}
+
+render::RetimeTiming parse_timing(const RetimeOptions& options) {
+  render::RetimeTiming timing;
+  using Kind = anim::DistanceTimingKind;
+  if (options.timing.empty() || options.timing.size() > 2) bad_option("--timing", "expected a timing word");
+  const std::string type = one_of("--timing", options.timing[0], timing_types);
+  const bool knots_given = options.timing.size() == 2;
+  if (type == "distance-time") {
+    if (!knots_given) bad_option("--timing distance-time", "expected KNOTS after it, e.g. 0:0,12:0.3,48:1");
+    timing.kind = Kind::distance_curve;
+    timing.knots = parse_knots(options.timing[1]);
+  } else if (knots_given) {
+    bad_option("--timing " + type, fmt::format("unexpected \"{}\": only distance-time takes knots", options.timing[1]));
+  } else if (type == "parametric") {
+    timing.kind = Kind::parametric;
+  } else if (type == "ease-in-out") {
+    const bool acceleration = one_of("--ease", options.ease, ease_types) == "constant-acceleration";
+    timing.kind = acceleration ? Kind::acceleration_ease : Kind::sine_ease;
+  }
+  if ((options.ease_in || options.ease_out) && timing.kind != Kind::acceleration_ease)
+    bad_option("--ease-in/--ease-out", "only for --timing ease-in-out --ease constant-acceleration");
+  timing.ease_in = options.ease_in.value_or(timing.ease_in);
+  timing.ease_out = options.ease_out.value_or(timing.ease_out);
+  for (const auto& [name, value] : {std::pair{"--ease-in", timing.ease_in}, std::pair{"--ease-out", timing.ease_out}}) {
+    if (!(value >= 0 && value <= 1)) bad_option(name, fmt::format("{}: expected a fraction from 0 to 1", value));
+  }
+  if (timing.ease_in + timing.ease_out > 1) {
+    bad_option("--ease-in/--ease-out", fmt::format("expected ease-in + ease-out ≤ 1 (fractions of the frames), got "
+                                                   "{} + {}",
+                                                   timing.ease_in, timing.ease_out));
+  }
+  return timing;
+}
+
+// "A-B": the frames retimed.
+std::pair<int, int> parse_frames(const std::string& text) {
+  const std::size_t dash = text.find('-', 1);
+  if (dash == std::string::npos) bad_option("--frames", fmt::format("\"{}\": expected A-B, e.g. 0-48", text));
+  const double a = number_in("--frames", text.substr(0, dash), -1e6, 1e6);
+  const double b = number_in("--frames", text.substr(dash + 1), -1e6, 1e6);
+  if (a != static_cast<int>(a) || b != static_cast<int>(b) || !(b > a))
+    bad_option("--frames", fmt::format("\"{}\": expected whole frames A-B with B after A", text));
+  return {static_cast<int>(a), static_cast<int>(b)};
+}
+
+// The node as `pace speed` measures it, over the retimed frames.
+ObjectSpeed measure_node(const std::string& file, const RetimeOptions& options, const render::RetimeResult& result) {
+  render::AssetOptions asset;
+  asset.animation = options.animation;
+  asset.fps = options.fps;
+  const render::Scene scene = render::load_scene(file, asset);
+  std::vector<int> frames;
+  for (int f = result.first_frame; f <= result.last_frame; ++f) frames.push_back(f);
+  return measure_speeds(scene, frames, {result.node_name}).front();
+}
+
+void print_measures(const char* when, const ObjectSpeed& speed) {
+  fmt::print("  {:<7}length {:.6g}, mean speed {:.6g} per frame, cv of steps {:.3g}, worst frame {}-{} ({:+.3g}% "
+             "from the mean)\n",
+             when, speed.length, speed.summary.mean_step, speed.summary.cv, speed.summary.max_deviation_from,
+             speed.summary.max_deviation_to, 100 * speed.summary.max_deviation);
+}
+
+int run_retime(const RetimeOptions& options) {
+  // Everything that can be wrong with the input is found before anything is written.
+  render::RetimeRequest request;
+  request.input = options.asset;
+  request.node = options.node;
+  request.animation = options.animation;
+  request.with_children = options.with_children;
+  request.timing = parse_timing(options);
+  if (options.fps) {
+    if (!(*options.fps >= 1e-3 && *options.fps <= 1e4))  // MERGE-TODO scene_limits fps
+      bad_option("--fps", fmt::format("{}: expected a frame rate from 0.001 to 10000", *options.fps));
+    request.fps = *options.fps;
+  }
+  if (!options.frames.empty()) std::tie(request.first_frame, request.last_frame) = parse_frames(options.frames);
+  const render::GltfContainer container = render::gltf_container_for(options.output);
+  const render::RetimeResult result = render::retime_gltf(request, container);
+  const ObjectSpeed before = measure_node(options.asset, options, result);
+  try {
+    render::write_file_atomically(options.output, result.bytes);
+  } catch (const std::runtime_error& e) {
+    throw render::InputError(fmt::format("cannot write the output: {}", e.what()));
+  }
+  for (const std::string& note : result.notes) fmt::print(stderr, "pace retime: note: {}\n", note);
+  if (!options.quiet) {
+    const ObjectSpeed after = measure_node(options.output, options, result);
+    fmt::print("{}: node \"{}\", frames {}-{}: {} channel(s) retimed, {} keys ({} bytes)\n", options.output,
+               result.node_name, result.first_frame, result.last_frame, result.channels, result.keys,
+               result.bytes.size());
+    print_measures("before", before);
+    print_measures("after", after);
+  }
+  return exit_ok;
+}
+
+}  // namespace
+
+void add_retime_command(CLI::App& app, CommandAction& action) {
+  auto options = std::make_shared<RetimeOptions>();
+  CLI::App* command = app.add_subcommand(
+      "retime", "Retime a glTF node's motion by distance (constant speed, an ease, distance-time knots); the rest of "
+                "the file is kept");
+  command->add_option("asset", options->asset, "glTF asset (.gltf, .glb)")->required();
+  command->add_option("--node", options->node, "The node to retime (its name, or name#index; see docs/gltf.md)")
+      ->required();
+  command->add_option("-o,--output", options->output, "Output file: .glb, or .gltf (one file, buffer inside)")
+      ->required();
+  command
+      ->add_option("--timing", options->timing,
+                   "constant-speed (default), ease-in-out, or distance-time KNOTS (FRAME:FRACTION,..., e.g. "
+                   "0:0,12:0.3,48:1)")
+      ->expected(1, 2);
+  command->add_option("--ease", options->ease, "ease-in-out: sine (default) or constant-acceleration");
+  command->add_option("--ease-in", options->ease_in,
+                      "constant-acceleration: fraction of the frames speeding up (default 0.25)");
+  command->add_option("--ease-out", options->ease_out,
+                      "constant-acceleration: fraction of the frames slowing down (default 0.25)");
+  command->add_option("--frames", options->frames, "Frames A-B to retime (default: the node's animated range)");
+  command->add_option("--fps", options->fps, "Frames per second; frame n is t = n / fps (default 24)");
+  command->add_flag("--with-children", options->with_children, "The node's descendants follow the same warp");
+  command->add_option("--animation", options->animation,
+                      "Only this animation (a name or an index); default: all of them, as played together");
+  command->add_flag("--quiet", options->quiet, "Print nothing but notes");
+  command->callback([options, &action] { action = [options] { return run_retime(*options); }; });
+}
+
+}  // namespace pace::cli
