@@ -4,6 +4,7 @@
 add_executable(export_tests
   test_gltf_motion.cpp
   test_gltf_structure.cpp
+  test_retime_keys.cpp
 )
 target_compile_definitions(export_tests PRIVATE PACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(export_tests PRIVATE pace_export pace_scene TinyGLTF::TinyGLTF fmt::fmt pace_test_support)
@@ -11,6 +12,12 @@ catch_discover_tests(export_tests TEST_PREFIX "export: ")
 
 # `pace export` end to end: output, --quiet, and bad input (exit 2, one line, no partial file).
 add_test(NAME "export: cli" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/export_cli_test.sh $<TARGET_FILE:pace> ${PROJECT_SOURCE_DIR})
+
+# `pace retime` end to end: what it prints, the validator on its output (.glb and .gltf from each kind
+# of input), `pace speed --check-uniform 1e-4` on its own output, what it keeps, and bad input.
+add_test(NAME "export: retime cli"
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/retime_cli_test.sh $<TARGET_FILE:pace> ${PROJECT_SOURCE_DIR})
+set_tests_properties("export: retime cli" PROPERTIES FIXTURES_REQUIRED js)
 
 # Every shipped scene and every export test scene exported (.glb, and the preview as .gltf too)
 # passes the Khronos glTF Validator with no errors.

@@ -11,7 +11,8 @@ set(blender_dir ${PROJECT_SOURCE_DIR}/tests/blender)
 # ---- the assets and the references themselves ----
 add_test(NAME "gltf: assets valid (Khronos validator)"
   COMMAND node ${js_dir}/gltf_validate.mjs ${gltf_assets}/samplers.glb ${gltf_assets}/hierarchy.glb
-    ${gltf_assets}/skin.glb ${gltf_assets}/blender_rig.glb ${gltf_assets}/morph.gltf ${gltf_assets}/textured.gltf)
+    ${gltf_assets}/skin.glb ${gltf_assets}/blender_rig.glb ${gltf_assets}/morph.gltf ${gltf_assets}/textured.gltf
+    ${gltf_assets}/retime.glb)
 add_test(NAME "gltf: assets match their generators" COMMAND bash ${gltf_dir}/check_assets_current.sh)
 add_test(NAME "gltf: three.js sampler against closed forms" COMMAND node ${js_dir}/gltf_sample_test.mjs)
 add_test(NAME "gltf: compare_three catches differences"
@@ -60,3 +61,17 @@ pace_gltf_blender(skin.glb 4,10,15,21)
 pace_gltf_blender(morph.gltf 3,9,15,20)
 pace_gltf_blender(morph.gltf 3,9,15,20 close_up)  # the animated weights fill this one; 15: a weight > 1
 pace_gltf_blender(blender_rig.glb 0,7,13,24)
+
+# ---- `pace retime` played by three.js against the original file (both sampled by three.js) ----
+function(pace_retime_three name node)
+  add_test(NAME "gltf three.js: retime ${name}"
+    COMMAND ${Python3_EXECUTABLE} ${gltf_dir}/check_retime_three.py $<TARGET_FILE:pace> ${gltf_assets}/retime.glb
+            --node ${node} ${ARGN})
+  set_tests_properties("gltf three.js: retime ${name}" PROPERTIES FIXTURES_REQUIRED js SKIP_RETURN_CODE 77)
+endfunction()
+# A curved path at constant speed; its child, not retimed, is caught out of pose; the other animation untouched.
+pace_retime_three("curved path" mover --child mover_child --child-moves --untouched bystander --untouched rider)
+pace_retime_three("curved path with children" mover --retime=--with-children --child mover_child)
+# A straight line: chords are arcs, so the world steps themselves are checked (cv ≤ 1e-6 at frames).
+pace_retime_three("straight line" slider --straight)
+pace_retime_three("straight line, sine ease" slider "--retime=--timing ease-in-out")

@@ -168,10 +168,10 @@ class Retimer {
       }
     }
     if (own_.empty()) {
-      fail(node_place(), fmt::format("node \"{}\" is not animated{}; nothing to retime", result_.node_name,
-                                     request_.animation.empty() ? std::string(" by any animation")
-                                                                : fmt::format(" by animation \"{}\"",
-                                                                              request_.animation)));
+      fail(node_place(),
+           fmt::format("node \"{}\" is not animated{}; nothing to retime", result_.node_name,
+                       request_.animation.empty() ? std::string(" by any animation")
+                                                  : fmt::format(" by animation \"{}\"", request_.animation)));
     }
     if (translation_ == nullptr) {
       fail(node_place(), fmt::format("node \"{}\" has no animated translation: its origin does not move, so there "
@@ -205,13 +205,11 @@ class Retimer {
   }
 
   anim::DistanceTiming timing() const {
-    const anim::FrameInterval frames{static_cast<double>(result_.first_frame),
-                                     static_cast<double>(result_.last_frame)};
+    const anim::FrameInterval frames{static_cast<double>(result_.first_frame), static_cast<double>(result_.last_frame)};
     const RetimeTiming& timing = request_.timing;
     using Kind = anim::DistanceTimingKind;
     switch (timing.kind) {
-      case Kind::sine_ease:
-        return anim::DistanceTiming::sine_ease(frames);
+      case Kind::sine_ease: return anim::DistanceTiming::sine_ease(frames);
       case Kind::acceleration_ease:
         return anim::DistanceTiming::acceleration_ease(frames, timing.ease_in, 1 - timing.ease_out);
       case Kind::distance_curve:
@@ -224,10 +222,8 @@ class Retimer {
                                        timing.knots.empty() ? 0.0 : timing.knots.back().time));
         }
         return anim::DistanceTiming::distance_curve(timing.knots);
-      case Kind::parametric:
-        return anim::DistanceTiming::parametric(frames);
-      case Kind::constant_speed:
-        break;
+      case Kind::parametric: return anim::DistanceTiming::parametric(frames);
+      case Kind::constant_speed: break;
     }
     return anim::DistanceTiming::constant_speed(frames);
   }
@@ -237,9 +233,10 @@ class Retimer {
   RetimeWarp measure() {
     glm::dmat4 parent(1.0);
     if (animated_ancestor_) {
-      result_.notes.push_back(fmt::format("node \"{}\" is animated too: the warp is computed in the parent's space "
-                                          "(the path of \"{}\" relative to its parent), not in world space",
-                                          asset_.nodes[*animated_ancestor_].object_name, result_.node_name));
+      result_.notes.push_back(
+          fmt::format("node \"{}\" is animated too: the warp is computed in the parent's space "
+                      "(the path of \"{}\" relative to its parent), not in world space",
+                      asset_.nodes[*animated_ancestor_].object_name, result_.node_name));
     } else {
       for (auto p = asset_.nodes[node_].parent; p; p = asset_.nodes[*p].parent)
         parent = local_matrix(asset_.nodes[*p]) * parent;

@@ -4,8 +4,8 @@
 // (STEP scale at 1 s) and swells (LINEAR morph weight), and carries `mover_child`, which turns on a
 // cubic of its own. `slider` runs a straight line with uneven CUBICSPLINE keys (monotone tangents
 // along the line): there chords are arcs, so its steps can be checked as world distances.
-// `bystander` moves in another animation ("idle") and must come through a retime of `mover`
-// untouched, as must the camera, the point light, the materials and the extras. Range 0–48 at
+// `bystander` moves in another animation ("idle") with `rider` on it (an animated ancestor: retimed,
+// rider's warp is measured in its parent's space) and must come through a retime of `mover` untouched, as must the camera, the point light, the materials and the extras. Range 0–48 at
 // 24 fps; coordinates stay within ±2 so float32 keys resolve steps to ~1e-7.
 import { Builder } from './lib/build.mjs';
 import { writeAsset } from './lib/emit.mjs';
@@ -69,5 +69,9 @@ b.channel(travel, slider, 'translation', 'CUBICSPLINE', sliderTimes, along.flatM
 }));
 const idle = b.animation('idle');
 b.channel(idle, bystander, 'translation', 'LINEAR', [0, 1.0, 2.0], [0, -0.5, 1, 0.4, -0.5, 1, 0, -0.5, 1]);
+// `rider` moves on the moving bystander: retimed, its warp is measured in its parent's space.
+const rider = b.node('rider', { parent: bystander, mesh: tag });
+b.channel(idle, rider, 'translation', 'CUBICSPLINE', [0, 0.5, 2.0],
+  [[0, 0, 0], [0, 0.2, 0], [0, 0, 1], [0, 0.5, 0.5], [0, 0.4, 0.3], [0, 0.5, 0.5], [0, 0, 0], [0, 0.3, 0.9], [0, 0, 0]].flat());
 
 await writeAsset(b.doc, out);

@@ -83,7 +83,8 @@ std::vector<anim::DistanceKnot> parse_knots(const std::string& text) {
                                      "0:0,12:0.3,48:1",
                                      knots.size(), item));
     }
-    knots.push_back({number_in(option, item.substr(0, colon), -1e6, 1e6), number_in(option, item.substr(colon + 1), 0, 1)});
+    knots.push_back(
+        {number_in(option, item.substr(0, colon), -1e6, 1e6), number_in(option, item.substr(colon + 1), 0, 1)});
     start = comma + 1;
   }
   return knots;
@@ -145,10 +146,11 @@ ObjectSpeed measure_node(const std::string& file, const RetimeOptions& options, 
 }
 
 void print_measures(const char* when, const ObjectSpeed& speed) {
-  fmt::print("  {:<7}length {:.6g}, mean speed {:.6g} per frame, cv of steps {:.3g}, worst frame {}-{} ({:+.3g}% "
-             "from the mean)\n",
-             when, speed.length, speed.summary.mean_step, speed.summary.cv, speed.summary.max_deviation_from,
-             speed.summary.max_deviation_to, 100 * speed.summary.max_deviation);
+  fmt::print(
+      "  {:<7}length {:.6g}, mean speed {:.6g} per frame, cv of steps {:.3g}, worst frame {}-{} ({:+.3g}% "
+      "from the mean)\n",
+      when, speed.length, speed.summary.mean_step, speed.summary.cv, speed.summary.max_deviation_from,
+      speed.summary.max_deviation_to, 100 * speed.summary.max_deviation);
 }
 
 int run_retime(const RetimeOptions& options) {
@@ -190,8 +192,9 @@ int run_retime(const RetimeOptions& options) {
 void add_retime_command(CLI::App& app, CommandAction& action) {
   auto options = std::make_shared<RetimeOptions>();
   CLI::App* command = app.add_subcommand(
-      "retime", "Retime a glTF node's motion by distance (constant speed, an ease, distance-time knots); the rest of "
-                "the file is kept");
+      "retime",
+      "Retime a glTF node's motion by distance (constant speed, an ease, distance-time knots); the rest of "
+      "the file is kept");
   command->add_option("asset", options->asset, "glTF asset (.gltf, .glb)")->required();
   command->add_option("--node", options->node, "The node to retime (its name, or name#index; see docs/gltf.md)")
       ->required();

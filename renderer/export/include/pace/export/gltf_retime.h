@@ -26,10 +26,10 @@ struct RetimeTiming {
 };
 
 struct RetimeRequest {
-  std::string input;      // a .gltf or .glb file
-  std::string node;       // a node's object name (docs/gltf.md, "Names")
-  std::string animation;  // as `--animation`: a name, else an index; empty: every animation
-  double fps = 24;        // frame n is t = n / fps seconds
+  std::string input;                           // a .gltf or .glb file
+  std::string node;                            // a node's object name (docs/gltf.md, "Names")
+  std::string animation;                       // as `--animation`: a name, else an index; empty: every animation
+  double fps = 24;                             // frame n is t = n / fps seconds
   std::optional<int> first_frame, last_frame;  // default: the node's animated range
   RetimeTiming timing;
   bool with_children = false;
@@ -41,9 +41,9 @@ struct RetimeResult {
   std::size_t node = 0;              // the node's index in /nodes
   std::string node_name;             // its object name
   int first_frame = 0, last_frame = 0;
-  int channels = 0;  // channels retimed
-  int keys = 0;      // keys written over all of them
-  double length = 0; // of the trajectory the warp measured, in the asset's units
+  int channels = 0;   // channels retimed
+  int keys = 0;       // keys written over all of them
+  double length = 0;  // of the trajectory the warp measured, in the asset's units
 };
 
 // Reads, retimes and serialises. Throws InputError (gltf::AssetError naming the file and the JSON

@@ -1,0 +1,64 @@
+#!/usr/bin/env bash
+# `pace retime` end to end: what it prints (before and after), the Khronos glTF Validator on its
+# output (.glb and .gltf, from .glb, .gltf + .bin and .gltf with data: URIs), `pace speed` on its own
+# output, everything outside the retimed animation kept (the JSON, the images), and bad input —
+# an unknown node (with a "did you mean"), a node without animation, a timing that does not parse,
+# an unwritable output: exit 2, one line naming the file and the place, the input untouched, no
+# output (not even a partial one).
+#   retime_cli_test.sh PACE SOURCE_DIR
+set -euo pipefail
+pace=$1
+source_dir=$2
+source "$source_dir/tests/cli/cli_test_lib.sh"
+assets=$source_dir/tests/gltf/assets
+asset=$assets/retime.glb
+before=$(sha256sum "$asset")
+
+"$pace" retime "$asset" --node slider -o "$work/slider.glb" > "$work/stdout" 2> "$work/stderr"
+check "prints what it did" grep -qE 'slider.glb: node "slider", frames 0-48: 1 channel\(s\) retimed, [0-9]+ keys' "$work/stdout"
+check "prints before: length 3, cv of steps 0.9" grep -qE '^  before length 3, .* cv of steps 0\.9' "$work/stdout"
+check "prints after: cv of steps below 1e-6" grep -qE '^  after  length 3, .* cv of steps [0-9.]+e-0[7-9]' "$work/stdout"
+check "pace speed on the retimed file: cv <= 1e-4" \
+  bash -c "'$pace' speed '$work/slider.glb' --object slider --check-uniform 1e-4 > /dev/null"
+"$pace" retime "$asset" --node mover --with-children -o "$work/mover.gltf" --quiet > "$work/stdout"
+check "--quiet prints nothing" test ! -s "$work/stdout"
+check ".gltf output is one file (data: URIs)" \
+  bash -c "grep -q 'data:application/octet-stream;base64' '$work/mover.gltf' && ! ls '$work'/*.bin > /dev/null 2>&1"
+"$pace" retime "$asset" --node mover --timing ease-in-out --ease constant-acceleration --ease-in 0.2 --ease-out 0.4 \
+  -o "$work/eased.glb" --quiet
+"$pace" retime "$asset" --node slider --timing distance-time 0:0,12:0.5,48:1 -o "$work/knots.glb" --quiet
+"$pace" retime "$asset" --node rider -o "$work/rider.glb" > /dev/null 2> "$work/notes"
+check "an animated ancestor: one line says so" bash -c "[ \$(wc -l < '$work/notes') = 1 ] && grep -q \"the warp is computed in the parent's space\" '$work/notes'"
+"$pace" retime "$assets/morph.gltf" --node morph_linear -o "$work/morph.glb" --quiet
+"$pace" retime "$assets/hierarchy.glb" --node root -o "$work/root.gltf" --quiet
+check "validator: 0 errors" node "$source_dir/tests/js/gltf_validate.mjs" "$work/slider.glb" "$work/mover.gltf" \
+  "$work/eased.glb" "$work/knots.glb" "$work/rider.glb" "$work/morph.glb" "$work/root.gltf"
+check "kept: hierarchy.glb (GLB image, lights, cameras, matrix, two scenes)" \
+  python3 "$source_dir/tests/gltf/check_retime_kept.py" "$assets/hierarchy.glb" "$work/root.gltf"
+check "kept: morph.gltf (external .bin, sparse accessors)" \
+  python3 "$source_dir/tests/gltf/check_retime_kept.py" "$assets/morph.gltf" "$work/morph.glb"
+check "kept: retime.glb (extras, morph targets, other animation)" \
+  python3 "$source_dir/tests/gltf/check_retime_kept.py" "$asset" "$work/mover.gltf"
+
+# bad_case NAME EXPECTED_TEXT ARGS... (the output is $work/bad.glb)
+bad_case() {
+  local name=$1 expected=$2
+  shift 2
+  local code
+  code=$(exit_code "$pace" retime "$@")
+  check "$name: exit 2" test "$code" = 2
+  check "$name: one line: $expected" bash -c "[ \$(wc -l < '$work/stderr') = 1 ] && grep -qF -- '$expected' '$work/stderr'"
+  check "$name: no output" bash -c "! ls '$work'/bad* '$work'/.*pace-tmp* > /dev/null 2>&1"
+}
+bad_case "unknown node" 'retime.glb: --node: no node named "movr" (did you mean "mover"?)' "$asset" --node movr -o "$work/bad.glb"
+bad_case "node without animation" 'retime.glb: /nodes/2: node "stage" is not animated' "$asset" --node stage -o "$work/bad.glb"
+bad_case "timing that does not parse" '--timing: unknown value "constant_speed" (did you mean "constant-speed"?)' \
+  "$asset" --node mover --timing constant_speed -o "$work/bad.glb"
+bad_case "knots that do not parse" '--timing distance-time: knot 1 "12"' "$asset" --node mover --timing distance-time 0:0,12 \
+  -o "$work/bad.glb"
+bad_case "node whose origin does not move" 'textured.gltf: /nodes/2: node "turntable" has no animated translation' \
+  "$assets/textured.gltf" --node turntable -o "$work/bad.glb"
+touch "$work/a_file"
+bad_case "unwritable output" "cannot write the output: $work/a_file/bad.glb" "$asset" --node mover -o "$work/a_file/bad.glb"
+check "the input is untouched" test "$before" = "$(sha256sum "$asset")"
+finish

@@ -1,0 +1,126 @@
+// The retime warp and the keying against closed forms (pace/export/retime_keys.h): a straight line
+// x(τ) = τ² along a unit direction retimed to constant speed has w(t) = √(2t) on [0, 2] (s = τ², so
+// s(t) = 2t over 2 frames of length 4); the chain rule's tangents c'(w(t)) · w'(t) are worked by
+// hand for c(τ) = (3τ, τ², 1).
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "pace/export/retime_keys.h"
+
+namespace {
+
+using Catch::Matchers::WithinAbs;
+using pace::anim::Side;
+using pace::render::ChannelFunction;
+using pace::render::KeyTime;
+using pace::render::RetimeWarp;
+
+const glm::dvec3 direction = glm::normalize(glm::dvec3(1, 2, 2));
+
+RetimeWarp quadratic_line_warp() {
+  pace::anim::Trajectory line;
+  line.position = [](double tau) { return direction * tau * tau; };
+  line.velocity = [](double tau) { return direction * 2.0 * tau; };
+  line.breaks = {0, 2};
+  return RetimeWarp(pace::anim::TimeWarp(line, pace::anim::DistanceTiming::constant_speed({0, 2})));
+}
+
+// c(τ) = (3τ, τ², 1), c'(τ) = (3, 2τ, 0).
+ChannelFunction hand_worked_channel() {
+  ChannelFunction channel;
+  channel.sample = [](double tau, Side, std::span<double> value, std::span<double> rate) {
+    value[0] = 3 * tau, value[1] = tau * tau, value[2] = 1;
+    rate[0] = 3, rate[1] = 2 * tau, rate[2] = 0;
+  };
+  return channel;
+}
+
+}  // namespace
+
+TEST_CASE("retime warp: constant speed on x = τ² is w(t) = √(2t), w'(t) = 1/√(2t)") {
+  const RetimeWarp warp = quadratic_line_warp();
+  CHECK_THAT(warp.warp().length(), WithinAbs(4.0, 1e-9));
+  for (const double t : {0.125, 0.5, 0.8, 1.28, 1.62, 1.9}) {
+    INFO("t = " << t);
+    CHECK_THAT(warp.value(t), WithinAbs(std::sqrt(2 * t), 1e-7));
+    CHECK_THAT(warp.rate(t, Side::right), WithinAbs(1 / std::sqrt(2 * t), 1e-5));
+    CHECK_THAT(warp.first_time_reaching(std::sqrt(2 * t)), WithinAbs(t, 1e-7));
+  }
+  // The ends, and the identity outside [0, 2].
+  CHECK(warp.value(0) == 0);
+  CHECK(warp.value(2) == 2);
+  CHECK(warp.value(-1.5) == -1.5);
+  CHECK(warp.value(3.25) == 3.25);
+  CHECK(warp.rate(2, Side::right) == 1);
+  CHECK(warp.rate(-1, Side::left) == 1);
+  CHECK_THAT(warp.rate(2, Side::left), WithinAbs(0.5, 1e-5));
+}
+
+TEST_CASE("retime keys: values c(w(t)) and tangents c'(w(t)) · w'(t), worked by hand") {
+  const RetimeWarp warp = quadratic_line_warp();
+  // t = 0.5: τ = 1, c = (3, 1, 1), c' = (3, 2, 0), w' = 1; t = 1.28: τ = 1.6, c = (4.8, 2.56, 1),
+  // c' = (3, 3.2, 0), w' = 1/1.6 = 0.625, so the tangent is (1.875, 2, 0).
+  const std::vector<KeyTime> times{{0.5, warp.value(0.5)}, {1.28, warp.value(1.28)}};
+  const pace::render::RetimedKeys keys = pace::render::retime_smooth(hand_worked_channel(), warp, times);
+  const std::vector<double> values{3, 1, 1, 4.8, 2.56, 1}, tangents{3, 2, 0, 1.875, 2, 0};
+  REQUIRE(keys.values.size() == 6);
+  for (std::size_t i = 0; i < 6; ++i) {
+    INFO("number " << i);
+    CHECK_THAT(keys.values[i], WithinAbs(values[i], 1e-6));
+    CHECK_THAT(keys.in_tangents[i], WithinAbs(tangents[i], 1e-5));
+    CHECK_THAT(keys.out_tangents[i], WithinAbs(tangents[i], 1e-5));
+  }
+}
+
+TEST_CASE("retime keys: every whole frame, the ends, and each kink at the time the warp reaches it") {
+  const RetimeWarp warp = quadratic_line_warp();
+  // Keys of the channel at τ = -1, 1 and 3: frames -1 … 3, and the kink at τ = 1 lands at t = 1/2
+  // (√(2t) = 1), shown exactly at τ = 1 so that its tangents are the limits from either side.
+  const std::vector<double> kinks{-1, 1, 3};
+  const std::vector<KeyTime> times = pace::render::retimed_key_times(warp, kinks, -1, 3, 1);
+  REQUIRE(times.size() == 6);
+  const std::vector<double> t{-1, 0, 0.5, 1, 2, 3};
+  for (std::size_t i = 0; i < t.size(); ++i) CHECK_THAT(times[i].t, WithinAbs(t[i], 1e-7));
+  CHECK(times[2].tau == 1);
+  CHECK(times[0].tau == -1);  // outside [0, 2] the warp is the identity
+  CHECK(times[5].tau == 3);
+  CHECK_THAT(times[3].tau, WithinAbs(std::sqrt(2.0), 1e-7));
+  // Stored times are 32-bit seconds: at 24 fps a frame time is what a float of seconds gives back.
+  CHECK(pace::render::stored_frame_time(7, 24) == static_cast<double>(static_cast<float>(7.0 / 24)) * 24);
+}
+
+TEST_CASE("retime keys: STEP keys move to the warped times and keep their values") {
+  const RetimeWarp warp = quadratic_line_warp();
+  const std::vector<double> key_times{0, 1, 1.8};
+  const pace::render::RetimedKeys keys = pace::render::retime_step(hand_worked_channel(), warp, key_times, 1);
+  REQUIRE(keys.step);
+  REQUIRE(keys.times.size() == 3);
+  CHECK(keys.times[0] == 0);
+  CHECK_THAT(keys.times[1], WithinAbs(0.5, 1e-7));   // √(2t) = 1
+  CHECK_THAT(keys.times[2], WithinAbs(1.62, 1e-7));  // √(2t) = 1.8
+  CHECK_THAT(keys.values[6], WithinAbs(5.4, 1e-12));
+  CHECK(keys.in_tangents.empty());
+}
+
+TEST_CASE("retime keys: a rotation stays in one hemisphere, its tangent changing sign with it") {
+  const RetimeWarp warp = quadratic_line_warp();
+  ChannelFunction spin;
+  spin.width = 4;
+  spin.rotation = true;
+  // q(τ) = (0, 0, sin τ/2, cos τ/2), given with the sign flipped for τ > 1 (the same rotation).
+  spin.sample = [](double tau, Side, std::span<double> value, std::span<double> rate) {
+    const double sign = tau > 1 ? -1 : 1;
+    value[0] = value[1] = rate[0] = rate[1] = 0;
+    value[2] = sign * std::sin(tau / 2), value[3] = sign * std::cos(tau / 2);
+    rate[2] = sign * std::cos(tau / 2) / 2, rate[3] = -sign * std::sin(tau / 2) / 2;
+  };
+  const std::vector<KeyTime> times{{0.5, 1.0}, {1.28, 1.6}};
+  const pace::render::RetimedKeys keys = pace::render::retime_smooth(spin, warp, times);
+  CHECK_THAT(keys.values[6], WithinAbs(std::sin(0.8), 1e-12));  // flipped back
+  CHECK_THAT(keys.values[7], WithinAbs(std::cos(0.8), 1e-12));
+  CHECK_THAT(keys.out_tangents[6], WithinAbs(std::cos(0.8) / 2 * 0.625, 1e-5));
+}
