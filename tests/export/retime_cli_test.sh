@@ -20,6 +20,9 @@ check "prints before: length 3, cv of steps 0.9" grep -qE '^  before length 3, .
 check "prints after: cv of steps below 1e-6" grep -qE '^  after  length 3, .* cv of steps [0-9.]+e-0[7-9]' "$work/stdout"
 check "pace speed on the retimed file: cv <= 1e-4" \
   bash -c "'$pace' speed '$work/slider.glb' --object slider --check-uniform 1e-4 > /dev/null"
+"$pace" retime "$assets/blender_rig.glb" --node ball -o "$work/ball.glb" --quiet
+check "a Blender export made even: pace speed cv <= 1e-4" \
+  bash -c "'$pace' speed '$work/ball.glb' --object ball --check-uniform 1e-4 > /dev/null"
 "$pace" retime "$asset" --node mover --with-children -o "$work/mover.gltf" --quiet > "$work/stdout"
 check "--quiet prints nothing" test ! -s "$work/stdout"
 check ".gltf output is one file (data: URIs)" \
@@ -32,7 +35,7 @@ check "an animated ancestor: one line says so" bash -c "[ \$(wc -l < '$work/note
 "$pace" retime "$assets/morph.gltf" --node morph_linear -o "$work/morph.glb" --quiet
 "$pace" retime "$assets/hierarchy.glb" --node root -o "$work/root.gltf" --quiet
 check "validator: 0 errors" node "$source_dir/tests/js/gltf_validate.mjs" "$work/slider.glb" "$work/mover.gltf" \
-  "$work/eased.glb" "$work/knots.glb" "$work/rider.glb" "$work/morph.glb" "$work/root.gltf"
+  "$work/eased.glb" "$work/knots.glb" "$work/rider.glb" "$work/morph.glb" "$work/root.gltf" "$work/ball.glb"
 check "kept: hierarchy.glb (GLB image, lights, cameras, matrix, two scenes)" \
   python3 "$source_dir/tests/gltf/check_retime_kept.py" "$assets/hierarchy.glb" "$work/root.gltf"
 check "kept: morph.gltf (external .bin, sparse accessors)" \

@@ -124,3 +124,19 @@ TEST_CASE("retime keys: a rotation stays in one hemisphere, its tangent changing
   CHECK_THAT(keys.values[7], WithinAbs(std::cos(0.8), 1e-12));
   CHECK_THAT(keys.out_tangents[6], WithinAbs(std::cos(0.8) / 2 * 0.625, 1e-5));
 }
+
+TEST_CASE("retime warp: at a kink of the path, w' = s'(t) / |x'| from each side") {
+  // x(τ) = τ on [0, 1], then 3τ − 2 (speed 1, then 3): length 4, constant speed s(t) = 2t over
+  // [0, 2]; the kink τ = 1 (s = 1) is reached at t = 1/2, where w' is 2 / 1 before and 2 / 3 after.
+  const auto speed = [](double tau, Side side) { return tau < 1 || (tau == 1 && side == Side::left) ? 1.0 : 3.0; };
+  pace::anim::Trajectory path;
+  path.position = [](double tau) { return direction * (tau < 1 ? tau : 3 * tau - 2); };
+  path.velocity = [&](double tau) { return direction * speed(tau, Side::right); };
+  path.breaks = {0, 1, 2};
+  const RetimeWarp warp(pace::anim::TimeWarp(path, pace::anim::DistanceTiming::constant_speed({0, 2})),
+                        [&](double tau, Side side) { return direction * speed(tau, side); });
+  CHECK_THAT(warp.first_time_reaching(1), WithinAbs(0.5, 1e-9));
+  CHECK_THAT(warp.rate(0.5, 1.0, Side::left), WithinAbs(2.0, 1e-12));
+  CHECK_THAT(warp.rate(0.5, 1.0, Side::right), WithinAbs(2.0 / 3, 1e-12));
+  CHECK_THAT(warp.value(1.25), WithinAbs((2.5 + 2) / 3, 1e-8));  // s = 2.5 = 3τ − 2 ... τ = 1.5
+}

@@ -63,15 +63,19 @@ pace_gltf_blender(morph.gltf 3,9,15,20 close_up)  # the animated weights fill th
 pace_gltf_blender(blender_rig.glb 0,7,13,24)
 
 # ---- `pace retime` played by three.js against the original file (both sampled by three.js) ----
-function(pace_retime_three name node)
+function(pace_retime_three name asset node)
   add_test(NAME "gltf three.js: retime ${name}"
-    COMMAND ${Python3_EXECUTABLE} ${gltf_dir}/check_retime_three.py $<TARGET_FILE:pace> ${gltf_assets}/retime.glb
+    COMMAND ${Python3_EXECUTABLE} ${gltf_dir}/check_retime_three.py $<TARGET_FILE:pace> ${gltf_assets}/${asset}
             --node ${node} ${ARGN})
   set_tests_properties("gltf three.js: retime ${name}" PROPERTIES FIXTURES_REQUIRED js SKIP_RETURN_CODE 77)
 endfunction()
 # A curved path at constant speed; its child, not retimed, is caught out of pose; the other animation untouched.
-pace_retime_three("curved path" mover --child mover_child --child-moves --untouched bystander --untouched rider)
-pace_retime_three("curved path with children" mover --retime=--with-children --child mover_child)
+pace_retime_three("curved path" retime.glb mover --child mover_child --child-moves --untouched bystander
+  --untouched rider)
+pace_retime_three("curved path with children" retime.glb mover --retime=--with-children --child mover_child)
 # A straight line: chords are arcs, so the world steps themselves are checked (cv ≤ 1e-6 at frames).
-pace_retime_three("straight line" slider --straight)
-pace_retime_three("straight line, sine ease" slider "--retime=--timing ease-in-out")
+pace_retime_three("straight line" retime.glb slider --straight)
+pace_retime_three("straight line, sine ease" retime.glb slider "--retime=--timing ease-in-out")
+# As Blender writes motion: LINEAR keys at every frame (the velocity jumps at each key). Not --straight:
+# its steps (0.025) against coordinates near 1.5 leave float32 keys a cv floor of ~2e-6 between frames.
+pace_retime_three("Blender export" blender_rig.glb ball)

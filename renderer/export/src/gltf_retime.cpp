@@ -23,6 +23,10 @@ namespace {
 
 using gltf::AssetError;
 
+// A trajectory shorter than this fraction of its distance from the origin (or of one unit) is
+// rounding noise in keys that hold still, not motion to retime.
+constexpr double min_travel = 1e-6;
+
 // A played channel of the retimed nodes and where it sits in the file.
 struct RetimedChannel {
   const gltf::Channel* channel = nullptr;
@@ -257,17 +261,25 @@ class Retimer {
       if (t > a && t < b) trajectory.breaks.push_back(t);
     trajectory.breaks.push_back(b);
     trajectory_breaks_ = trajectory.breaks;
+    const auto velocity = [=](double tau, anim::Side side) { return linear * translation->evaluate(tau, side).slope; };
+    // Float noise in keys that hold still (exporters sample every frame) is no motion either.
+    double extent = 1;
+    for (const double t : trajectory_breaks_) extent = std::max(extent, glm::length(trajectory.position(t)));
+    const auto does_not_move = [&](const std::string& how) {
+      fail(node_place(), fmt::format("the origin of node \"{}\" does not move in frames {}-{}{}{}: no path to "
+                                     "retime by distance",
+                                     result_.node_name, result_.first_frame, result_.last_frame,
+                                     animated_ancestor_ ? " relative to its parent" : "", how));
+    };
     try {
       anim::TimeWarp warp(std::move(trajectory), timing());
       result_.length = warp.length();
-      return RetimeWarp(std::move(warp));
+      if (warp.length() < min_travel * extent)
+        does_not_move(fmt::format(" (it travels {:.3g}, rounding noise)", warp.length()));
+      return RetimeWarp(std::move(warp), velocity);
     } catch (const std::invalid_argument& e) {
       const std::string what = e.what();
-      if (what.find("does not move") != std::string::npos) {
-        fail(node_place(), fmt::format("the origin of node \"{}\" does not move in frames {}-{}: no path to retime "
-                                       "by distance",
-                                       result_.node_name, result_.first_frame, result_.last_frame));
-      }
+      if (what.find("does not move") != std::string::npos) does_not_move("");
       fail("--timing", what);
     }
   }

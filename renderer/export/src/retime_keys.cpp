@@ -5,10 +5,16 @@
 #include <stdexcept>
 #include <utility>
 
+#include <glm/geometric.hpp>
+
 namespace pace::render {
 
-RetimeWarp::RetimeWarp(anim::TimeWarp warp)
-    : warp_(std::move(warp)), start_(warp_.timing().frames().start), end_(warp_.timing().frames().end) {
+RetimeWarp::RetimeWarp(anim::TimeWarp warp, Velocity velocity)
+    : warp_(std::move(warp)),
+      velocity_(std::move(velocity)),
+      start_(warp_.timing().frames().start),
+      end_(warp_.timing().frames().end),
+      slow_speed_(1e-6 * warp_.length() / (end_ - start_)) {
   if (warp_.original_start() != start_ || warp_.original_end() != end_ || !(end_ > start_))
     throw std::invalid_argument("retime warp: the timing must span the trajectory's interval, which must not be empty");
 }
@@ -18,9 +24,17 @@ double RetimeWarp::value(double t) const noexcept {
   return warp_.warp(t);
 }
 
-double RetimeWarp::rate(double t, anim::Side side) const noexcept {
+double RetimeWarp::rate(double t, double tau, anim::Side side) const noexcept {
   const bool left = side == anim::Side::left;
   if (t < start_ || t > end_ || (t == start_ && left) || (t == end_ && !left)) return 1.0;
+  if (velocity_ && !warp_.timing().is_parametric()) {
+    const double speed = glm::length(velocity_(tau, side));
+    if (speed > slow_speed_) {
+      // s'(t): the timing's rate of progress along the whole length.
+      const double length = warp_.length();
+      return warp_.timing().progress_rate(t, length, side) * length / speed;
+    }
+  }
   return warp_.warp_rate(t, side);
 }
 
@@ -76,7 +90,8 @@ RetimedKeys retime_smooth(const ChannelFunction& channel, const RetimeWarp& warp
     keys.times.push_back(key.t);
     channel.sample(key.tau, anim::Side::left, ignored, left_rate);
     channel.sample(key.tau, anim::Side::right, value, right_rate);
-    const double w_left = warp.rate(key.t, anim::Side::left), w_right = warp.rate(key.t, anim::Side::right);
+    const double w_left = warp.rate(key.t, key.tau, anim::Side::left);
+    const double w_right = warp.rate(key.t, key.tau, anim::Side::right);
     double sign = 1.0;
     if (channel.rotation && !keys.values.empty()) {
       double dot = 0;

@@ -10,6 +10,8 @@
 #include <span>
 #include <vector>
 
+#include <glm/vec3.hpp>
+
 #include "pace/anim/side.h"
 #include "pace/anim/time_warp.h"
 
@@ -19,13 +21,21 @@ namespace pace::render {
 // identity outside it, so that keys before A and after B keep their times.
 class RetimeWarp {
  public:
+  // dx/dτ with its one-sided limit from `side` (where the trajectory's velocity jumps, at keys).
+  using Velocity = std::function<glm::dvec3(double tau, anim::Side side)>;
+
   // Throws std::invalid_argument unless the warp's trajectory starts at A and ends at B, the
-  // timing's own interval.
-  explicit RetimeWarp(anim::TimeWarp warp);
+  // timing's own interval. With `velocity`, w'(t) = s'(t) / |x'(w(t))| from the side asked for,
+  // exact on both sides of a kink (the arc-length table's own slope, used without it and where the
+  // trajectory nearly stops, has one slope per node).
+  explicit RetimeWarp(anim::TimeWarp warp, Velocity velocity = {});
 
   [[nodiscard]] double value(double t) const noexcept;
   // w'(t), the one-sided limit from `side` at A, B and the timing's kinks.
-  [[nodiscard]] double rate(double t, anim::Side side) const noexcept;
+  [[nodiscard]] double rate(double t, anim::Side side) const noexcept { return rate(t, value(t), side); }
+  // The same where w(t) is known to be `tau` (a kink's own time, which w(t) meets up to rounding),
+  // so that the velocity's one-sided limit is taken at the kink itself.
+  [[nodiscard]] double rate(double t, double tau, anim::Side side) const noexcept;
   // The earliest t with w(t) >= tau (to 1e-12 frames): where a key at original time tau lands.
   [[nodiscard]] double first_time_reaching(double tau) const noexcept;
 
@@ -35,7 +45,9 @@ class RetimeWarp {
 
  private:
   anim::TimeWarp warp_;
+  Velocity velocity_;
   double start_, end_;
+  double slow_speed_;  // below this |x'| the table's slope is used (1e-6 of the mean speed)
 };
 
 // A channel as a function of the original time τ (frames): fills `value` and `rate` (d/dτ, the
