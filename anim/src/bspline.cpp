@@ -7,6 +7,7 @@
 #include <string>
 
 #include "number_text.h"
+#include "pace/anim/knot.h"
 
 namespace pace::anim {
 namespace {
@@ -39,16 +40,21 @@ double de_boor(std::size_t p, std::size_t shift, std::span<const double> c, std:
   return d[p];
 }
 
+// Finite and within ±max_magnitude (pace/anim/knot.h), as every curve's numbers.
+void require_control_value(std::size_t i, double value) {
+  const std::string label = "control value " + std::to_string(i) + ": " + detail::number_text(value);
+  if (!std::isfinite(value)) throw std::invalid_argument(label + " is not finite");
+  if (std::abs(value) > max_magnitude)
+    throw std::invalid_argument(label + " is beyond ±" + detail::number_text(max_magnitude));
+}
+
 }  // namespace
 
 BSpline::BSpline(std::vector<double> control_values) : control_(std::move(control_values)) {
   if (control_.size() < degree + 1)
     throw std::invalid_argument("a cubic B-spline needs at least 4 control values, got " +
                                 std::to_string(control_.size()));
-  for (std::size_t i = 0; i < control_.size(); ++i)
-    if (!std::isfinite(control_[i]))
-      throw std::invalid_argument("control value " + std::to_string(i) + ": " + detail::number_text(control_[i]) +
-                                  " is not finite");
+  for (std::size_t i = 0; i < control_.size(); ++i) require_control_value(i, control_[i]);
   first_.resize(control_.size() - 1);
   second_.resize(control_.size() - 2);
   update_derivative_controls(0, control_.size() - 1);
@@ -103,9 +109,7 @@ SegmentRange BSpline::set_control_value(std::size_t i, double value) {
   if (i >= control_.size())
     throw std::invalid_argument("control value " + std::to_string(i) + " does not exist: the spline has " +
                                 std::to_string(control_.size()));
-  if (!std::isfinite(value))
-    throw std::invalid_argument("control value " + std::to_string(i) + ": " + detail::number_text(value) +
-                                " is not finite");
+  require_control_value(i, value);
   control_[i] = value;
   update_derivative_controls(i, i);
   return segments_influenced_by(i, control_.size());

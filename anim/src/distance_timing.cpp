@@ -6,24 +6,35 @@
 #include <stdexcept>
 #include <string>
 
+#include "number_text.h"
+
 namespace pace::anim {
 
 namespace {
 
-std::string number(double x) {
-  std::string text = std::to_string(x);
-  return std::isfinite(x) ? text : (std::isnan(x) ? "nan" : (x > 0 ? "inf" : "-inf"));
-}
+using detail::number_text;
 
 double clamp_unit(double x) noexcept { return std::clamp(x, 0.0, 1.0); }
 
 }  // namespace
 
+std::string_view distance_timing_kind_name(DistanceTimingKind kind) noexcept {
+  const auto index = static_cast<std::size_t>(kind);
+  return index < distance_timing_kind_names.size() ? distance_timing_kind_names[index] : "unknown";
+}
+
+std::optional<DistanceTimingKind> distance_timing_kind_from_name(std::string_view name) noexcept {
+  for (std::size_t i = 0; i < distance_timing_kind_names.size(); ++i)
+    if (distance_timing_kind_names[i] == name) return static_cast<DistanceTimingKind>(i);
+  return std::nullopt;
+}
+
 void FrameInterval::validate() const {
   if (!std::isfinite(start) || !std::isfinite(end))
-    throw std::invalid_argument("frame interval [" + number(start) + ", " + number(end) + "] is not finite");
+    throw std::invalid_argument("frame interval [" + number_text(start) + ", " + number_text(end) + "] is not finite");
   if (end < start)
-    throw std::invalid_argument("frame interval [" + number(start) + ", " + number(end) + "]: end is before start");
+    throw std::invalid_argument("frame interval [" + number_text(start) + ", " + number_text(end) +
+                                "]: end is before start");
 }
 
 double sine_ease_progress(double x) noexcept { return 0.5 * (1.0 - std::cos(std::numbers::pi * clamp_unit(x))); }
@@ -59,7 +70,7 @@ DistanceTiming DistanceTiming::acceleration_ease(FrameInterval frames, double ea
   if (!std::isfinite(ease_in_end) || !std::isfinite(ease_out_start) || ease_in_end < 0.0 ||
       ease_in_end > ease_out_start || ease_out_start > 1.0)
     throw std::invalid_argument("acceleration ease: need 0 <= ease_in_end (k1) <= ease_out_start (k2) <= 1, got k1 = " +
-                                number(ease_in_end) + ", k2 = " + number(ease_out_start));
+                                number_text(ease_in_end) + ", k2 = " + number_text(ease_out_start));
   DistanceTiming timing = constant_speed(frames);
   timing.kind_ = DistanceTimingKind::acceleration_ease;
   timing.ease_in_end_ = ease_in_end;
@@ -84,19 +95,20 @@ DistanceTiming DistanceTiming::distance_curve(const std::vector<DistanceKnot>& k
     const DistanceKnot& knot = knots[i];
     const std::string label = "distance-time knot " + std::to_string(i);
     if (!std::isfinite(knot.time))
-      throw std::invalid_argument(label + ": time " + number(knot.time) + " is not finite");
+      throw std::invalid_argument(label + ": time " + number_text(knot.time) + " is not finite");
     if (!std::isfinite(knot.distance))
-      throw std::invalid_argument(label + ": distance " + number(knot.distance) + " is not finite");
+      throw std::invalid_argument(label + ": distance " + number_text(knot.distance) + " is not finite");
     if (knot.distance < 0.0)
-      throw std::invalid_argument(label + ": distance " + number(knot.distance) + " is negative");
+      throw std::invalid_argument(label + ": distance " + number_text(knot.distance) + " is negative");
     if (unit == DistanceUnit::fraction_of_length && knot.distance > 1.0)
-      throw std::invalid_argument(label + ": distance " + number(knot.distance) + " is more than 1 (the whole length)");
+      throw std::invalid_argument(label + ": distance " + number_text(knot.distance) +
+                                  " is more than 1 (the whole length)");
     if (i > 0 && !(knot.time > knots[i - 1].time))
-      throw std::invalid_argument(label + ": time " + number(knot.time) + " is not after knot " +
-                                  std::to_string(i - 1) + "'s time " + number(knots[i - 1].time));
+      throw std::invalid_argument(label + ": time " + number_text(knot.time) + " is not after knot " +
+                                  std::to_string(i - 1) + "'s time " + number_text(knots[i - 1].time));
     if (i > 0 && knot.distance < knots[i - 1].distance)
-      throw std::invalid_argument(label + ": distance " + number(knot.distance) + " is less than knot " +
-                                  std::to_string(i - 1) + "'s distance " + number(knots[i - 1].distance) +
+      throw std::invalid_argument(label + ": distance " + number_text(knot.distance) + " is less than knot " +
+                                  std::to_string(i - 1) + "'s distance " + number_text(knots[i - 1].distance) +
                                   " (distance along a path must not decrease)");
     times.push_back(knot.time);
     distances.push_back(knot.distance);

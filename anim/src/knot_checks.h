@@ -13,23 +13,24 @@ namespace pace::anim::detail {
 
 inline std::string knot_label(std::size_t i) { return "knot " + std::to_string(i); }
 
-// Curve numbers stay within ±1e100 and knot times at least 1e-50 apart, so that no difference,
-// slope (Δv / h) or second derivative (Δv / h²) can overflow a double: evaluation stays finite.
-inline constexpr double max_curve_magnitude = 1e100;
-inline constexpr double min_knot_spacing = 1e-50;
-
-inline void require_representable(std::size_t knot, const char* what, double x) {
-  if (!std::isfinite(x))
-    throw std::invalid_argument(knot_label(knot) + ": " + what + " " + number_text(x) + " is not finite");
-  if (std::abs(x) > max_curve_magnitude)
-    throw std::invalid_argument(knot_label(knot) + ": " + what + " " + number_text(x) + " is beyond ±1e100");
+// Within ±max_magnitude (pace/anim/knot.h): "<label>: <what> <x> is beyond ±1e+100".
+inline void require_magnitude(const std::string& label, const std::string& what, double x) {
+  if (!std::isfinite(x)) throw std::invalid_argument(label + ": " + what + " " + number_text(x) + " is not finite");
+  if (std::abs(x) > max_magnitude)
+    throw std::invalid_argument(label + ": " + what + " " + number_text(x) + " is beyond ±" +
+                                number_text(max_magnitude));
 }
 
-// `later` (the time of knot `knot`) must be at least min_knot_spacing after `earlier`.
+inline void require_representable(std::size_t knot, const char* what, double x) {
+  require_magnitude(knot_label(knot), what, x);
+}
+
+// `later` (the time of knot `knot`) must be at least min_knot_spacing (pace/anim/knot.h) after `earlier`.
 inline void require_spacing(std::size_t knot, double earlier, double later) {
   if (later - earlier < min_knot_spacing)
-    throw std::invalid_argument(knot_label(knot) + ": time " + number_text(later) + " is less than 1e-50 after " +
-                                "the time " + number_text(earlier) + " before it");
+    throw std::invalid_argument(knot_label(knot) + ": time " + number_text(later) + " is less than " +
+                                number_text(min_knot_spacing) + " after the time " + number_text(earlier) +
+                                " before it");
 }
 
 inline void require_known(std::size_t knot, SlopeRule rule) {

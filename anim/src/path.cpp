@@ -15,16 +15,11 @@ using detail::number_text;
 
 std::string label(const char* what, std::size_t i) { return std::string(what) + " " + std::to_string(i); }
 
-// Coordinates and parameters within ±1e100 and parameters at least 1e-50 apart, as for curves
-// (knot_checks.h): differences, slopes and dx/du then cannot overflow.
+// Coordinates and parameters within ±max_magnitude and parameters at least min_knot_spacing apart,
+// as for curves (pace/anim/knot.h): differences, slopes and dx/du then cannot overflow.
 void require_finite(const char* what, std::size_t i, const glm::dvec3& p) {
   for (int axis = 0; axis < 3; ++axis) {
-    if (!std::isfinite(p[axis]))
-      throw std::invalid_argument(label(what, i) + ": coordinate " + "xyz"[axis] + " " + number_text(p[axis]) +
-                                  " is not finite");
-    if (std::abs(p[axis]) > detail::max_curve_magnitude)
-      throw std::invalid_argument(label(what, i) + ": coordinate " + "xyz"[axis] + " " + number_text(p[axis]) +
-                                  " is beyond ±1e100");
+    detail::require_magnitude(label(what, i), std::string("coordinate ") + "xyz"[axis], p[axis]);
   }
 }
 
@@ -45,16 +40,13 @@ std::vector<double> checked_params(std::vector<double> params, std::size_t point
     throw std::invalid_argument(std::to_string(point_count) + " points but " + std::to_string(params.size()) +
                                 " parameters");
   for (std::size_t i = 0; i < params.size(); ++i) {
-    if (!std::isfinite(params[i]))
-      throw std::invalid_argument(label("point", i) + ": parameter " + number_text(params[i]) + " is not finite");
-    if (std::abs(params[i]) > detail::max_curve_magnitude)
-      throw std::invalid_argument(label("point", i) + ": parameter " + number_text(params[i]) + " is beyond ±1e100");
+    detail::require_magnitude(label("point", i), "parameter", params[i]);
     if (i > 0 && !(params[i] > params[i - 1]))
       throw std::invalid_argument(label("point", i) + ": parameter " + number_text(params[i]) + " is not after point " +
                                   std::to_string(i - 1) + "'s parameter " + number_text(params[i - 1]));
-    if (i > 0 && params[i] - params[i - 1] < detail::min_knot_spacing)
-      throw std::invalid_argument(label("point", i) + ": parameter " + number_text(params[i]) +
-                                  " is less than 1e-50 after point " + std::to_string(i - 1) + "'s");
+    if (i > 0 && params[i] - params[i - 1] < min_knot_spacing)
+      throw std::invalid_argument(label("point", i) + ": parameter " + number_text(params[i]) + " is less than " +
+                                  number_text(min_knot_spacing) + " after point " + std::to_string(i - 1) + "'s");
   }
   return params;
 }

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include "pace/anim/distance_timing.h"
@@ -155,4 +157,21 @@ TEST_CASE("distance-time curves from random monotone data never move backwards",
       previous = progress;
     }
   }
+}
+
+TEST_CASE("each timing kind has one name, and the name gives the kind back", "[distance_timing]") {
+  using Kind = DistanceTimingKind;
+  const std::pair<Kind, std::string_view> table[] = {{Kind::constant_speed, "constant-speed"},
+                                                     {Kind::sine_ease, "sine"},
+                                                     {Kind::acceleration_ease, "constant-acceleration"},
+                                                     {Kind::distance_curve, "distance-time"},
+                                                     {Kind::parametric, "parametric"}};
+  for (const auto& [kind, name] : table) {
+    CHECK(distance_timing_kind_name(kind) == name);
+    CHECK(distance_timing_kind_from_name(name) == kind);
+  }
+  CHECK_FALSE(distance_timing_kind_from_name("ease-in-out").has_value());
+  CHECK_FALSE(distance_timing_kind_from_name("sine-ease").has_value());
+  CHECK(DistanceTiming::acceleration_ease({0, 1}).ease_in_end() == default_ease_fraction);
+  CHECK(DistanceTiming::acceleration_ease({0, 1}).ease_out_start() == 1 - default_ease_fraction);
 }

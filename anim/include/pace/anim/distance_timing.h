@@ -15,7 +15,9 @@
 //  - parametric:        the naive mapping, u linear in time from the path's first knot to its last;
 //                       progress is then the fraction of the parameter range, not of the length
 
+#include <array>
 #include <optional>
+#include <string_view>
 #include <vector>
 
 #include "pace/anim/curve.h"
@@ -32,6 +34,19 @@ struct FrameInterval {
 };
 
 enum class DistanceTimingKind { constant_speed, sine_ease, acceleration_ease, distance_curve, parametric };
+
+// The kinds' names, in the enum's order: the one vocabulary of scene files, the command line
+// (`pace speed --compare-timing`) and pace's output. A scene file writes the two eases as
+// {"type": "ease-in-out", "ease": "sine" | "constant-acceleration"}.
+inline constexpr std::array<std::string_view, 5> distance_timing_kind_names{
+    "constant-speed", "sine", "constant-acceleration", "distance-time", "parametric"};
+[[nodiscard]] std::string_view distance_timing_kind_name(DistanceTimingKind kind) noexcept;
+// The kind of one of those names; nullopt for any other text.
+[[nodiscard]] std::optional<DistanceTimingKind> distance_timing_kind_from_name(std::string_view name) noexcept;
+
+// The constant-acceleration ease's default fractions of its interval spent speeding up and
+// slowing down: a quarter each (k1 = 0.25, k2 = 0.75).
+inline constexpr double default_ease_fraction = 0.25;
 
 // How distance-time knots give distance.
 enum class DistanceUnit {
@@ -59,7 +74,8 @@ class DistanceTiming {
   static DistanceTiming constant_speed(FrameInterval frames);
   static DistanceTiming sine_ease(FrameInterval frames);
   // ease_in_end k1 and ease_out_start k2 are fractions of the interval, 0 <= k1 <= k2 <= 1.
-  static DistanceTiming acceleration_ease(FrameInterval frames, double ease_in_end, double ease_out_start);
+  static DistanceTiming acceleration_ease(FrameInterval frames, double ease_in_end = default_ease_fraction,
+                                          double ease_out_start = 1.0 - default_ease_fraction);
   // Knots with strictly increasing times and non-decreasing, non-negative distances (fractions at
   // most 1). Its interval is its first and last knot times; one knot holds still.
   static DistanceTiming distance_curve(const std::vector<DistanceKnot>& knots,

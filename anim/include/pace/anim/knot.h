@@ -3,6 +3,14 @@
 
 namespace pace::anim {
 
+// The numbers anim accepts, checked when curves and paths are built or edited: every knot time,
+// value and slope and every path coordinate and parameter within ±max_magnitude, successive knot
+// times and path parameters at least min_knot_spacing apart. Then no difference, slope (Δv / h)
+// or second derivative (Δv / h²) can overflow a double, and evaluation stays finite. These are
+// the arithmetic's limits; scene files are held to tighter, human ones (pace/scene/scene_limits.h).
+inline constexpr double max_magnitude = 1e100;
+inline constexpr double min_knot_spacing = 1e-50;
+
 // The shape of the segment that starts at a knot and ends at the next one.
 enum class Interpolation { hermite, linear, step };
 
