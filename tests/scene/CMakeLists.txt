@@ -1,11 +1,12 @@
 # scene_tests: pace_scene — scene files read, OBJ meshes, scenes evaluated at frames and rendered
 # end to end.
 add_executable(scene_tests
+  test_documented_limits.cpp
   test_mesh_loader.cpp
   test_scene_evaluation.cpp
   test_scene_loader.cpp
   test_scene_render.cpp
 )
 target_compile_definitions(scene_tests PRIVATE PACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(scene_tests PRIVATE pace_scene pace_test_support)
+target_link_libraries(scene_tests PRIVATE pace_scene pace_test_support fmt::fmt)
 catch_discover_tests(scene_tests TEST_PREFIX "scene: ")

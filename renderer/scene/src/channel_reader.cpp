@@ -6,6 +6,8 @@
 
 #include <fmt/core.h>
 
+#include "pace/scene/scene_limits.h"
+
 namespace pace::render {
 namespace {
 
@@ -95,11 +97,14 @@ anim::Curve make_curve(const JsonValue& knots_value, std::vector<anim::Knot> kno
 }  // namespace
 
 void check_spacing(const JsonValue& value, const std::vector<double>& times, const char* what) {
+  using scene_limits::min_knot_spacing;
   const std::size_t n = times.size();
   // Equal or decreasing times are left to anim, which names both knots.
   if (n < 2 || times[n - 1] - times[n - 2] >= min_knot_spacing || times[n - 1] <= times[n - 2]) return;
-  value.fail(fmt::format("{} {} is {:.6g} after the one before; expected at least {:g} between them", what, n - 1,
-                         times[n - 1] - times[n - 2], min_knot_spacing));
+  // The numbers as written ({} is the shortest text that reads back the same), not their difference
+  // rounded, which could print as the limit itself.
+  value.fail(fmt::format("{} {} at {} is less than {:g} after the one before, at {}", what, n - 1, times[n - 1],
+                         min_knot_spacing, times[n - 2]));
 }
 
 std::string read_timing_name(JsonObject& object, const TimingNames& timings) {

@@ -29,11 +29,8 @@ anim::Vec3Channel read_vec3_channel(const JsonValue& value, const TimingNames& t
 // {"type": "hinge", "axis": [..], "angle": channel} or {"type": "euler", "order": "ZX", "angles": [..]}
 anim::RotationChannel read_rotation(const JsonValue& value, const TimingNames& timings);
 
-// Knot times (and path parameters) closer than this are a mistake: the slopes between them would
-// be astronomically steep. In frames or u.
-inline constexpr double min_knot_spacing = 1e-6;
-
-// Fails at `value` if the last entry of `times` is less than min_knot_spacing after the one before.
+// Fails at `value` if the last entry of `times` is less than scene_limits::min_knot_spacing after
+// the one before.
 void check_spacing(const JsonValue& value, const std::vector<double>& times, const char* what);
 
 // The optional "timing" key of a channel object: the name of one of the scene's timing curves.

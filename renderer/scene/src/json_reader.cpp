@@ -6,15 +6,14 @@
 
 #include <fmt/core.h>
 
+#include "pace/scene/scene_limits.h"
+
 namespace pace::render {
 namespace {
 
-// Deeper nesting than any scene needs; beyond it the text is rejected before parsing, so that
-// hostile inputs cannot exhaust the stack of a recursive consumer.
-constexpr int max_nesting_depth = 64;
-
-constexpr double max_magnitude = 1e9;
-constexpr double min_magnitude = 1e-12;
+using scene_limits::max_nesting_depth;
+using scene_limits::max_number_magnitude;
+using scene_limits::min_number_magnitude;
 
 void check_nesting(const std::string& file, const std::string& text) {
   int depth = 0;
@@ -119,12 +118,10 @@ double JsonValue::number() const {
   if (!value_->is_number()) fail("expected a number, got " + type_name(*value_));
   const double x = value_->get<double>();
   if (!std::isfinite(x)) fail("expected a finite number");
-  // Scenes are measured in scene units, frames and degrees: magnitudes beyond 1e9 or below 1e-12
-  // (other than 0) are mistakes, and would overflow or underflow once multiplied through a
-  // hierarchy of transforms or divided by knot spacings.
-  if (std::abs(x) > max_magnitude || (x != 0 && std::abs(x) < min_magnitude)) {
-    fail(fmt::format("expected a number of magnitude from {:g} to {:g} (or 0), got {:g}", min_magnitude, max_magnitude,
-                     x));
+  // Scenes are measured in scene units, frames and degrees: other magnitudes are mistakes.
+  if (std::abs(x) > max_number_magnitude || (x != 0 && std::abs(x) < min_number_magnitude)) {
+    fail(fmt::format("expected a number of magnitude from {:g} to {:g} (or 0), got {:g}", min_number_magnitude,
+                     max_number_magnitude, x));
   }
   return x;
 }

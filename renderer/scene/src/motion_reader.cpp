@@ -7,6 +7,7 @@
 
 #include "pace/anim/arc_length.h"
 #include "pace/anim/distance_timing.h"
+#include "pace/scene/scene_limits.h"
 
 namespace pace::render {
 namespace {
@@ -21,12 +22,15 @@ anim::ArcLengthOptions read_arc_length(const std::optional<JsonValue>& value) {
   anim::ArcLengthOptions options;
   if (!value) return options;
   JsonObject object(*value);
-  options.method = object.choice_or("method", {"adaptive", "chords"}, "adaptive") == "chords"
-                       ? anim::ArcLengthMethod::chords
-                       : anim::ArcLengthMethod::adaptive;
-  if (const auto tolerance = object.optional("tolerance"))
-    options.relative_tolerance = tolerance->number_in(1e-12, 0.1);
-  if (const auto chords = object.optional("chords")) options.chords_per_segment = chords->integer_in(1, 1000);
+  const std::string adaptive(anim::arc_length_method_name(anim::ArcLengthMethod::adaptive));
+  const std::string chords(anim::arc_length_method_name(anim::ArcLengthMethod::chords));
+  options.method = anim::arc_length_method_from_name(object.choice_or("method", {adaptive, chords}, adaptive));
+  if (const auto tolerance = object.optional("tolerance")) {
+    options.relative_tolerance =
+        tolerance->number_in(scene_limits::min_arc_length_tolerance, scene_limits::max_arc_length_tolerance);
+  }
+  if (const auto count = object.optional("chords"))
+    options.chords_per_segment = count->integer_in(1, scene_limits::max_chords_per_segment);
   object.finish();
   return options;
 }
@@ -49,8 +53,8 @@ anim::FrameInterval read_interval(JsonObject& timing, const MotionContext& conte
 anim::DistanceTiming read_acceleration_ease(JsonObject& timing, anim::FrameInterval frames) {
   const auto ease_in_value = timing.optional("ease_in");
   const auto ease_out_value = timing.optional("ease_out");
-  const double ease_in = ease_in_value ? ease_in_value->number_in(0, 1) : 0.25;
-  const double ease_out = ease_out_value ? ease_out_value->number_in(0, 1) : 0.25;
+  const double ease_in = ease_in_value ? ease_in_value->number_in(0, 1) : anim::default_ease_fraction;
+  const double ease_out = ease_out_value ? ease_out_value->number_in(0, 1) : anim::default_ease_fraction;
   if (ease_in + ease_out > 1) {
     (ease_out_value ? *ease_out_value : timing.value())
         .fail(
@@ -79,20 +83,29 @@ anim::DistanceTiming read_distance_curve(JsonObject& timing) {
   }
 }
 
+// The timing kinds' names (anim::distance_timing_kind_names) are the scene format's words, the two
+// eases grouped under one type: {"type": "ease-in-out", "ease": "sine" | "constant-acceleration"}.
+constexpr const char* ease_in_out_type = "ease-in-out";
+
+std::string kind_name(anim::DistanceTimingKind kind) { return std::string(anim::distance_timing_kind_name(kind)); }
+
 anim::DistanceTiming read_distance_timing(const JsonValue& value, const MotionContext& context) {
+  using Kind = anim::DistanceTimingKind;
   JsonObject timing(value);
   const std::string type =
-      timing.required("type").choice({"constant-speed", "ease-in-out", "distance-time", "parametric"});
+      timing.required("type").choice({kind_name(Kind::constant_speed), ease_in_out_type,
+                                      kind_name(Kind::distance_curve), kind_name(Kind::parametric)});
   anim::DistanceTiming result;
-  if (type == "distance-time") {
+  if (type == kind_name(Kind::distance_curve)) {
     result = read_distance_curve(timing);
   } else {
     const anim::FrameInterval frames = read_interval(timing, context);
-    if (type == "constant-speed") {
+    if (type == kind_name(Kind::constant_speed)) {
       result = anim::DistanceTiming::constant_speed(frames);
-    } else if (type == "parametric") {
+    } else if (type == kind_name(Kind::parametric)) {
       result = anim::DistanceTiming::parametric(frames);
-    } else if (timing.choice_or("ease", {"sine", "constant-acceleration"}, "sine") == "sine") {
+    } else if (timing.choice_or("ease", {kind_name(Kind::sine_ease), kind_name(Kind::acceleration_ease)},
+                                kind_name(Kind::sine_ease)) == kind_name(Kind::sine_ease)) {
       result = anim::DistanceTiming::sine_ease(frames);
     } else {
       result = read_acceleration_ease(timing, frames);

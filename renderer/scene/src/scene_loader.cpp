@@ -12,6 +12,7 @@
 #include "motion_reader.h"
 #include "pace/scene/scene_error.h"
 #include "pace/scene/scene_evaluator.h"
+#include "pace/scene/scene_limits.h"
 #include "pace/trace/camera.h"
 #include "pace/trace/render_limits.h"
 
@@ -19,17 +20,17 @@ namespace pace::render {
 namespace fs = std::filesystem;
 namespace {
 
-// Larger than any hand-written or exported scene; protects against feeding pace a wrong file.
-constexpr std::uintmax_t max_scene_bytes = 64u << 20;
-constexpr int max_hierarchy_depth = 32;
+using scene_limits::max_frame_number;
+using scene_limits::max_hierarchy_depth;
+using scene_limits::max_scene_bytes;
 
 void read_frames(JsonObject& root, Scene& scene) {
-  if (const auto fps = root.optional("fps")) scene.fps = fps->number_in(1e-3, 1e4);
+  if (const auto fps = root.optional("fps")) scene.fps = fps->number_in(scene_limits::min_fps, scene_limits::max_fps);
   if (const auto frames = root.optional("frames")) {
     JsonObject range(*frames);
-    scene.frame_start = range.required("start").integer_in(-1000000, 1000000);
+    scene.frame_start = range.required("start").integer_in(-max_frame_number, max_frame_number);
     const JsonValue end = range.required("end");
-    scene.frame_end = end.integer_in(-1000000, 1000000);
+    scene.frame_end = end.integer_in(-max_frame_number, max_frame_number);
     if (scene.frame_end < scene.frame_start) {
       end.fail(fmt::format("expected an end frame ≥ the start frame {}, got {}", scene.frame_start, scene.frame_end));
     }
@@ -63,8 +64,9 @@ void read_camera(JsonObject& root, Scene& scene, const MotionContext& context) {
     result.projection = CameraPose::Projection::perspective;
     if (const auto fov = camera.optional("fov_y")) {
       result.fov_y_degrees = fov->number();
-      if (!(result.fov_y_degrees > 0 && result.fov_y_degrees < 180)) {
-        fov->fail(fmt::format("expected a field of view between 0 and 180 degrees, got {}", result.fov_y_degrees));
+      if (!(result.fov_y_degrees > 0 && result.fov_y_degrees < scene_limits::max_fov_y_degrees)) {
+        fov->fail(fmt::format("expected a field of view between 0 and {} degrees, got {}",
+                              scene_limits::max_fov_y_degrees, result.fov_y_degrees));
       }
     }
   } else {
@@ -90,7 +92,8 @@ Light read_light(const JsonValue& value) {
     light.type = Light::Type::ambient;
   }
   if (const auto color = object.optional("color")) light.color = color->color();
-  if (const auto intensity = object.optional("intensity")) light.intensity = intensity->number_in(0, 1e9);
+  if (const auto intensity = object.optional("intensity"))
+    light.intensity = intensity->number_in(0, scene_limits::max_number_magnitude);
   object.finish();
   return light;
 }
@@ -194,7 +197,7 @@ void link_parents(const std::vector<std::optional<JsonValue>>& parent_values, Sc
       scene.evaluation_order.push_back(*it);
     }
   }
-  // Every level multiplies transforms; a bound on depth keeps them finite (with magnitudes ≤ 1e9).
+  // Every level multiplies transforms; a bound on depth keeps them finite.
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     int depth = 0;
     for (auto p = scene.objects[i].parent; p; p = scene.objects[*p].parent) {
@@ -255,7 +258,10 @@ void check_camera_poses(const JsonDocument& document, const Scene& scene) {
     } catch (const std::invalid_argument& e) {
       const bool moves = !std::holds_alternative<glm::dvec3>(scene.camera.position) ||
                          !std::holds_alternative<glm::dvec3>(scene.camera.look_at);
-      document.fail("/camera", moves ? fmt::format("at frame {}: {}", frame, e.what()) : e.what());
+      // The pointer already says "/camera": drop the renderer's own "camera: " prefix.
+      std::string why = e.what();
+      if (why.starts_with("camera: ")) why.erase(0, std::string_view("camera: ").size());
+      document.fail("/camera", moves ? fmt::format("at frame {}: {}", frame, why) : why);
     }
   }
 }
