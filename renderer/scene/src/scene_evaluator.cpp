@@ -56,19 +56,6 @@ glm::dmat4 local_transform(const Scene& scene, const SceneObject& object, double
   return glm::translate(m, -object.pivot);
 }
 
-// Whether Embree can place an instance with this transform: finite in single precision, and not
-// collapsed to nothing (a scale channel passing through 0 hides the object for that frame).
-bool is_renderable(const glm::dmat4& m) noexcept {
-  constexpr double float_limit = 1e30;
-  for (int c = 0; c < 4; ++c) {
-    for (int r = 0; r < 4; ++r) {
-      if (!std::isfinite(m[c][r]) || std::abs(m[c][r]) > float_limit) return false;
-    }
-  }
-  const double det = glm::determinant(glm::dmat3(m));
-  return std::isfinite(det) && std::abs(det) > 1e-30;
-}
-
 }  // namespace
 
 ScenePrototypes build_prototypes(const Scene& scene) {
@@ -137,7 +124,8 @@ FrameDescription describe_frame(const Scene& scene, const ScenePrototypes& proto
   description.instances.reserve(scene.objects.size());
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     const SceneObject& object = scene.objects[i];
-    if (!is_renderable(open[i]) || !is_renderable(close[i])) continue;
+    // What the renderer cannot place is left out of this frame (a scale passing through 0).
+    if (!is_renderable_transform(open[i]) || !is_renderable_transform(close[i])) continue;
     Instance instance;
     instance.prototype = prototypes.object_prototype[i];
     instance.transform_open = open[i];

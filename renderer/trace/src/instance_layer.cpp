@@ -6,19 +6,18 @@
 #include <fmt/core.h>
 
 namespace pace::render {
-namespace {
 
-// Below this |determinant| a transform squashes its object flat and normals are undefined.
-constexpr double min_abs_determinant = 1e-300;
-
-bool is_usable(const glm::dmat4& m) noexcept {
+bool is_renderable_transform(const glm::dmat4& m) noexcept {
   for (int c = 0; c < 4; ++c) {
     for (int r = 0; r < 4; ++r) {
-      if (!std::isfinite(m[c][r])) return false;
+      if (!std::isfinite(m[c][r]) || std::abs(m[c][r]) > max_transform_entry) return false;
     }
   }
-  return std::abs(glm::determinant(glm::dmat3(m))) > min_abs_determinant;
+  const double determinant = glm::determinant(glm::dmat3(m));
+  return std::isfinite(determinant) && std::abs(determinant) > min_transform_determinant;
 }
+
+namespace {
 
 // Embree's column-major 3x4 layout: the linear part's columns, then the translation.
 void to_float3x4(const glm::dmat4& m, float out[12]) noexcept {
@@ -40,11 +39,11 @@ void validate_instances(const std::vector<Instance>& instances, std::size_t prot
       throw std::invalid_argument(fmt::format("instance {}: prototype {} does not exist (there are {})", i,
                                               instance.prototype, prototype_count));
     }
-    if (!is_usable(instance.transform_open)) {
-      throw std::invalid_argument(fmt::format("instance {}: transform_open is not finite or is singular", i));
+    if (!is_renderable_transform(instance.transform_open)) {
+      throw std::invalid_argument(fmt::format("instance {}: transform_open is not finite, too large or singular", i));
     }
-    if (!is_usable(instance.transform_close)) {
-      throw std::invalid_argument(fmt::format("instance {}: transform_close is not finite or is singular", i));
+    if (!is_renderable_transform(instance.transform_close)) {
+      throw std::invalid_argument(fmt::format("instance {}: transform_close is not finite, too large or singular", i));
     }
   }
 }

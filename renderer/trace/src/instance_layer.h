@@ -11,7 +11,7 @@
 namespace pace::render {
 
 // Throws std::invalid_argument naming instance i if its prototype index is not below
-// `prototype_count`, or a transform is not finite or has a singular linear part.
+// `prototype_count`, or a transform fails is_renderable_transform() (pace/trace/frame_description.h).
 void validate_instances(const std::vector<Instance>& instances, std::size_t prototype_count);
 
 class InstanceLayer {

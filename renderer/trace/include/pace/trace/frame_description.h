@@ -58,6 +58,15 @@ struct Instance {
   glm::dvec3 color{0.8, 0.8, 0.8};  // linear RGB albedo
 };
 
+// Whether the renderer can place an instance with this transform: every entry finite and within
+// max_transform_entry (Embree takes single precision), and its linear part not collapsed — the
+// absolute determinant above min_transform_determinant, below which normals are undefined. The
+// renderer rejects other instances; the scene layer leaves such an object out of that frame (a
+// scale channel passing through 0 hides it).
+inline constexpr double max_transform_entry = 1e30;
+inline constexpr double min_transform_determinant = 1e-30;
+[[nodiscard]] bool is_renderable_transform(const glm::dmat4& transform) noexcept;
+
 struct FrameDescription {
   CameraPose camera;
   std::vector<Light> lights;
