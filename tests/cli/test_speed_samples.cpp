@@ -258,3 +258,38 @@ TEST_CASE("JSON output has the documented shape", "[speed][json]") {
   CHECK(first["screen"][1].get<double>() == Approx(160));
   for (const char* key : {"mean_step", "cv", "max_deviation"}) CHECK(ball["summary"].contains(key));
 }
+
+TEST_CASE("timing names are one vocabulary: the scene's words come back in the JSON and --compare-timing takes them",
+          "[speed][json]") {
+  // The scene's "type" (or, for "ease-in-out", its "ease") is the word the output names.
+  const struct {
+    const char* timing;
+    const char* name;
+  } rows[] = {
+      {R"({"type": "constant-speed"})", "constant-speed"},
+      {R"({"type": "ease-in-out"})", "sine"},
+      {R"({"type": "ease-in-out", "ease": "sine"})", "sine"},
+      {R"({"type": "ease-in-out", "ease": "constant-acceleration"})", "constant-acceleration"},
+      {R"({"type": "distance-time", "knots": [[1, 0], [25, 1]]})", "distance-time"},
+      {R"({"type": "parametric"})", "parametric"},
+  };
+  for (const auto& row : rows) {
+    INFO(row.timing);
+    const render::Scene scene = render::parse_scene(
+        scene_text(fmt::format(R"({{"name": "ball", "shape": "sphere", "position": {{"path": {{"type": "catmull-rom",
+            "points": [[-6, 0, 0], [0, 0, 2], [6, 0, 0]]}}, "timing": {}}}}})",
+                               row.timing)),
+        "names.json");
+    const ObjectSpeed measured = measure_object_speed(scene, 0, frames_between(1, 3));
+    CHECK(speed_json("names.json", {measured})["objects"][0]["timing"] == row.name);
+    if (std::string(row.name) != "distance-time") {
+      CHECK(measure_object_speed(scene, 0, frames_between(1, 3), timing_for_mode(row.name, scene)).timing == row.name);
+    }
+  }
+  CHECK(comparable_timing_names() == "constant-speed, sine, constant-acceleration, parametric");
+  const render::Scene scene = render::parse_scene(scene_text(R"({"name": "ball", "shape": "sphere",
+      "position": {"path": {"type": "catmull-rom", "points": [[-6, 0, 0], [6, 0, 0]]}}})"),
+                                                  "names.json");
+  for (const char* other : {"distance-time", "acceleration", "sine-ease"})
+    CHECK_THROWS_WITH(timing_for_mode(other, scene), Contains("expected one of constant-speed, sine"));
+}

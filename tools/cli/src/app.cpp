@@ -54,7 +54,7 @@ int run_action(const std::string& command, const CommandAction& action) {
 std::string version_text() { return std::string("pace ") + PACE_VERSION; }
 
 int run_command_line(const std::vector<std::string>& arguments) {
-  CLI::App app{"pace: motion preview renderer — render motion curves, measure and compare them"};
+  CLI::App app{"pace: motion preview renderer — render motion curves, measure and compare them", "pace"};
   app.set_version_flag("--version", version_text());
   app.require_subcommand(0, 1);
   CommandAction action;
@@ -66,8 +66,13 @@ int run_command_line(const std::vector<std::string>& arguments) {
     // No subcommand: `pace` alone renders the default preview, as the README promises.
     if (!action) app.parse(std::vector<std::string>{"render"});
   } catch (const CLI::ParseError& e) {
-    // CLI11 reports --help and --version as "errors" with exit code 0; real usage errors are bad input.
-    return app.exit(e) == 0 ? exit_ok : bad_input_exit_code(chosen_subcommand(app));
+    // CLI11 reports --help and --version as "errors" with exit code 0, and prints them.
+    if (e.get_exit_code() == 0) return app.exit(e);
+    // A usage error is bad input, told in one line as every other.
+    const std::string command = chosen_subcommand(app);
+    const std::string name = command.empty() ? "pace" : "pace " + command;
+    fmt::print(stderr, "{}: {} (see {} --help)\n", name, e.what(), name);
+    return bad_input_exit_code(command);
   } catch (const render::InputError& e) {
     // A subcommand's callback rejected what it was given.
     return report(chosen_subcommand(app), e, bad_input_exit_code(chosen_subcommand(app)));

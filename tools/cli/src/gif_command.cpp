@@ -15,9 +15,11 @@
 #include <fmt/core.h>
 
 #include "pace/cli/command.h"
+#include "pace/cli/picture_limits.h"
 #include "pace/cli/plot_canvas.h"
 #include "pace/cli/plot_sequence.h"
 #include "pace/image/atomic_file.h"
+#include "pace/image/image_output.h"
 #include "pace/image/input_error.h"
 #include "pace/image/srgb.h"
 
@@ -28,7 +30,7 @@ struct GifOptions {
   std::string pattern;
   std::string output;
   std::string frames;
-  double fps = 24;
+  double fps = render::default_fps;
 };
 
 // 8-bit sRGB pixels of a linear frame, row by row.
@@ -79,8 +81,8 @@ void write_gif(const std::vector<SequenceFrame>& frames, const std::string& path
 
 int run_gif(const GifOptions& options) {
   // Bad input throws render::InputError (exit 2, run_action), failing to write anything else (exit 1).
-  if (!(options.fps > 0 && options.fps <= 100))
-    throw render::InputError(fmt::format("--fps {}: expected more than 0 and at most 100", options.fps));
+  if (!(options.fps > 0 && options.fps <= max_gif_fps))
+    throw render::InputError(fmt::format("--fps {}: expected more than 0 and at most {}", options.fps, max_gif_fps));
   write_gif(list_sequence(options.pattern, options.frames), options.output, options.fps);
   return exit_ok;
 }

@@ -11,6 +11,7 @@
 #include <fmt/core.h>
 
 #include "pace/cli/command.h"
+#include "pace/cli/picture_limits.h"
 #include "pace/cli/plot_canvas.h"
 #include "pace/cli/plot_sequence.h"
 
@@ -76,7 +77,7 @@ void add_sheet_command(CLI::App& app, CommandAction& action) {
       ->check(CLI::PositiveNumber);
   sheet->add_option("--frames", options->frames, "Frames to show, e.g. 1-48x4 (default: every frame on disk)");
   sheet->add_option("--cell-width", options->cell_width, "Width of each frame on the sheet (default: its own)")
-      ->check(CLI::Range(8, 8192));
+      ->check(CLI::Range(min_sheet_cell_width, max_sheet_cell_width));
   sheet->callback([options, &action] { action = [options] { return run_sheet(*options); }; });
 }
 

@@ -12,6 +12,7 @@
 #include <fmt/core.h>
 
 #include "pace/cli/command.h"
+#include "pace/cli/picture_limits.h"
 #include "pace/cli/plot_speed.h"
 #include "pace/cli/render_options.h"
 #include "pace/cli/scene_path.h"
@@ -127,13 +128,12 @@ void add_speed_command(CLI::App& app, CommandAction& action) {
       ->check(CLI::NonNegativeNumber);
   speed->add_option("--plot", options->plot, "Write a speed graph (speed against frame) to this PNG");
   speed->add_option("--compare-timing", options->compare_timing,
-                    "Also graph the same paths under this timing, dashed: parametric, constant-speed, sine, "
-                    "acceleration");
+                    "Also graph the same paths under this timing, dashed: " + comparable_timing_names());
   speed->add_option("--plot-width", options->plot_width, "Speed graph width in pixels")
-      ->check(CLI::Range(200, 8192))
+      ->check(CLI::Range(min_plot_width, max_plot_side))
       ->capture_default_str();
   speed->add_option("--plot-height", options->plot_height, "Speed graph height in pixels")
-      ->check(CLI::Range(150, 8192))
+      ->check(CLI::Range(min_plot_height, max_plot_side))
       ->capture_default_str();
   speed->add_option("--strobe", options->strobe,
                     "Write a stroboscopic image (objects at every N-th frame, path ticked every frame) to this PNG");

@@ -24,25 +24,26 @@ anim::FrameInterval scene_interval(const render::Scene& scene) {
 
 }  // namespace
 
-std::string timing_kind_name(anim::DistanceTimingKind kind) {
-  switch (kind) {
-    case anim::DistanceTimingKind::constant_speed: return "constant-speed";
-    case anim::DistanceTimingKind::sine_ease: return "sine-ease";
-    case anim::DistanceTimingKind::acceleration_ease: return "acceleration-ease";
-    case anim::DistanceTimingKind::distance_curve: return "distance-time";
-    case anim::DistanceTimingKind::parametric: return "parametric";
-  }
-  return "unknown";
+std::string comparable_timing_names() {
+  std::string names;
+  for (const std::string_view name : anim::distance_timing_kind_names)
+    if (name != anim::distance_timing_kind_name(anim::DistanceTimingKind::distance_curve))
+      names += (names.empty() ? "" : ", ") + std::string(name);
+  return names;
 }
 
 anim::DistanceTiming timing_for_mode(const std::string& mode, const render::Scene& scene) {
   const anim::FrameInterval frames = scene_interval(scene);
-  if (mode == "parametric") return anim::DistanceTiming::parametric(frames);
-  if (mode == "constant-speed") return anim::DistanceTiming::constant_speed(frames);
-  if (mode == "sine") return anim::DistanceTiming::sine_ease(frames);
-  if (mode == "acceleration") return anim::DistanceTiming::acceleration_ease(frames, 0.25, 0.75);
-  throw render::InputError(fmt::format(
-      "--compare-timing \"{}\": unknown timing (expected parametric, constant-speed, sine or acceleration)", mode));
+  using Kind = anim::DistanceTimingKind;
+  switch (anim::distance_timing_kind_from_name(mode).value_or(Kind::distance_curve)) {
+    case Kind::parametric: return anim::DistanceTiming::parametric(frames);
+    case Kind::constant_speed: return anim::DistanceTiming::constant_speed(frames);
+    case Kind::sine_ease: return anim::DistanceTiming::sine_ease(frames);
+    case Kind::acceleration_ease: return anim::DistanceTiming::acceleration_ease(frames);
+    case Kind::distance_curve: break;  // needs knots: not a mode
+  }
+  throw render::InputError(
+      fmt::format("--compare-timing \"{}\": unknown timing (expected one of {})", mode, comparable_timing_names()));
 }
 
 std::vector<std::size_t> path_objects(const render::Scene& scene, const std::vector<std::string>& names) {
@@ -86,7 +87,7 @@ ObjectSpeed measure_object_speed(const render::Scene& scene, std::size_t index, 
   ObjectSpeed result;
   result.name = object.name;
   result.object = index;
-  result.timing = timing_kind_name(motion.timing().kind());
+  result.timing = anim::distance_timing_kind_name(motion.timing().kind());
   result.has_parent = object.parent.has_value();
   result.length = motion.length();
   const auto color_at = [&](double t) {

@@ -9,10 +9,13 @@ namespace pace::render {
 
 enum class ExrCompression { none, zip, zips, piz, rle, pxr24, b44, dwaa };
 
+// Frames per second when nothing says otherwise: a scene without "fps", `pace gif` without --fps.
+inline constexpr double default_fps = 24;
+
 struct OutputMetadata {
-  double fps = 24;         // frames per second of the sequence
-  int frame = 0;           // the frame number this image shows
-  std::string scene_file;  // the scene it was rendered from
+  double fps = default_fps;  // frames per second of the sequence
+  int frame = 0;             // the frame number this image shows
+  std::string scene_file;    // the scene it was rendered from
 };
 
 // Writes `image` to `path`, the format chosen by the extension (case-insensitive):

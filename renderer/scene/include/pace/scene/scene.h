@@ -17,6 +17,7 @@
 #include "pace/anim/position_motion.h"
 #include "pace/anim/rotation.h"
 #include "pace/anim/timing.h"
+#include "pace/image/image_output.h"
 #include "pace/trace/frame_description.h"
 
 namespace pace::render {
@@ -62,8 +63,8 @@ struct ImageSettings {
 };
 
 struct Scene {
-  std::string file;  // where it was read from, for messages and metadata
-  double fps = 24;
+  std::string file;          // where it was read from, for messages and metadata
+  double fps = default_fps;  // pace/image/image_output.h
   int frame_start = 1;
   int frame_end = 48;
   ImageSettings image;

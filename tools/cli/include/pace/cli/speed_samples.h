@@ -39,7 +39,7 @@ struct SpeedSummary {
 struct ObjectSpeed {
   std::string name;
   std::size_t object = 0;   // index into Scene::objects
-  std::string timing;       // the timing kind measured ("constant-speed", "parametric", ...)
+  std::string timing;       // the timing kind measured: anim::distance_timing_kind_names
   bool has_parent = false;  // steps are then world distances, not arc length differences
   double length = 0;        // path length, scene units
   glm::dvec3 color{0.8};    // linear RGB albedo at the first frame
@@ -47,11 +47,12 @@ struct ObjectSpeed {
   SpeedSummary summary;
 };
 
-// "constant-speed", "sine-ease", "acceleration-ease", "distance-time" or "parametric".
-std::string timing_kind_name(anim::DistanceTimingKind kind);
+// The timing names `pace speed --compare-timing` takes, as one line: every kind of
+// anim::distance_timing_kind_names but "distance-time" (which needs knots).
+std::string comparable_timing_names();
 
 // A path object's timing replaced by `mode` over the scene's frame range: "parametric",
-// "constant-speed", "sine" or "acceleration" (ease in and out a quarter of the range each).
+// "constant-speed", "sine" or "constant-acceleration" (its default fractions: a quarter each way).
 // Throws render::InputError naming the mode when it is unknown.
 anim::DistanceTiming timing_for_mode(const std::string& mode, const render::Scene& scene);
 
