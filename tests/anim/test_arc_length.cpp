@@ -238,22 +238,38 @@ TEST_CASE("chords table undershoots the square-speed cubic by about the chord er
 }
 
 TEST_CASE("a straight line with uneven parameter speed has its exact length", "[arc_length]") {
-  // x(u) = (3, 4, 0)·u³ on [0, 2]: length 5·8 = 40, speed 15u² (zero at u = 0).
+  // x(u) = (3, 4, 0)·u³ on [0, 2]: length 5·8 = 40, speed 15u² (zero at u = 0), s(u) = 5u³.
   const MeasuredCurve line{[](double u) { return glm::dvec3(3.0, 4.0, 0.0) * (u * u * u); },
                            [](double u) { return glm::dvec3(3.0, 4.0, 0.0) * (3.0 * u * u); }};
-  for (ArcLengthMethod method : {ArcLengthMethod::adaptive, ArcLengthMethod::chords}) {
-    ArcLengthOptions options;
-    options.method = method;
-    const ArcLengthTable table(line, {0.0, 0.5, 2.0}, options);
-    CHECK(table.length() == Approx(40.0).epsilon(1e-12));
-    for (int i = 0; i <= 400; ++i) {
-      const double s = 40.0 * i / 400.0;
+  // The worst |s(u(s)) - s| / L over 4001 lengths.
+  const auto worst_inverse_error = [&](const ArcLengthTable& table) {
+    double worst = 0.0;
+    for (int i = 0; i <= 4000; ++i) {
+      const double s = 40.0 * i / 4000.0;
       const double u = table.parameter_at_length(s);
       REQUIRE(std::isfinite(u));
-      const double tolerance = method == ArcLengthMethod::adaptive ? 1e-8 : 2e-2;
-      CHECK(5.0 * u * u * u == Approx(s).margin(tolerance * 40.0));
+      worst = std::max(worst, std::abs(5.0 * u * u * u - s) / 40.0);
     }
-  }
+    return worst;
+  };
+  // Adaptive: within the requested inverse tolerance 1e-9 (the estimate holds within 1.3x; measured 1.0e-9).
+  const ArcLengthTable adaptive(line, {0.0, 0.5, 2.0});
+  CHECK(adaptive.length() == Approx(40.0).epsilon(1e-12));
+  CHECK(worst_inverse_error(adaptive) <= 1.3e-9);
+  // Chords on a straight line measure the length exactly; only the Catmull-Rom inverse errs, and
+  // worst next to the end of the longest segment, where it is of second order in the chord length:
+  // twice the chords, a quarter of the error (measured 9.9e-5·L at 50 chords, 2.5e-5·L at 100).
+  ArcLengthOptions chords;
+  chords.method = ArcLengthMethod::chords;
+  const ArcLengthTable fifty(line, {0.0, 0.5, 2.0}, chords);
+  chords.chords_per_segment = 100;
+  const ArcLengthTable hundred(line, {0.0, 0.5, 2.0}, chords);
+  CHECK(fifty.length() == Approx(40.0).epsilon(1e-12));
+  CHECK(hundred.length() == Approx(40.0).epsilon(1e-12));
+  const double error_50 = worst_inverse_error(fifty), error_100 = worst_inverse_error(hundred);
+  INFO("worst inverse error / L: " << error_50 << " at 50 chords, " << error_100 << " at 100");
+  CHECK(error_50 <= 1.2e-4);
+  CHECK(error_50 / error_100 == Approx(4).epsilon(0.1));
 }
 
 TEST_CASE("adaptive inverse on an unevenly spaced Catmull-Rom is within 1e-7 of the length", "[arc_length]") {

@@ -131,21 +131,34 @@ TEST_CASE("constant speed holds through a cusp and across a held segment", "[pos
   }
 }
 
-TEST_CASE("changing the distance timing never changes the set of positions visited", "[position_motion]") {
-  PositionMotion motion(uneven_path(), DistanceTiming::constant_speed({0.0, 60.0}));
-  PositionMotion retimed = motion;
-  retimed.set_timing(DistanceTiming::distance_curve({{0, 0}, {10, 0.05}, {30, 0.05}, {50, 0.9}, {60, 1.0}}));
-  // Every position of the original is reached by the retimed motion at the frame whose distance
-  // matches (bisection on the retimed s(t), which is monotone).
+TEST_CASE("retiming a path changes when it reaches a point, never which: against its closed-form arc length",
+          "[position_motion]") {
+  // Two straight Hermite segments meeting at a held corner, so arc length is known in closed form:
+  // x = -2u^3 + 6u on the first (tangents 6 and 0, from (0, 0, 0) to (4, 0, 0), 4 units), then
+  // z = -3u^3 + 6u^2 on the second (tangents 0 and 3, to (4, 0, 3), 3 units). The point at arc
+  // length s is (s, 0, 0) up to s = 4, then (4, 0, s - 4).
+  const Path corner = Path::hermite({{0, 0, 0}, {4, 0, 0}, {4, 0, 3}}, {{6, 0, 0}, {0, 0, 0}, {0, 0, 3}});
+  const auto at_length = [](double s) { return s <= 4 ? glm::dvec3(s, 0, 0) : glm::dvec3(4, 0, s - 4); };
+  const auto at_parameter = [](double u) {
+    return u <= 1 ? glm::dvec3(-2 * u * u * u + 6 * u, 0, 0)
+                  : glm::dvec3(4, 0, -3 * std::pow(u - 1, 3) + 6 * (u - 1) * (u - 1));
+  };
+  const PositionMotion even(corner, DistanceTiming::constant_speed({0.0, 60.0}));
+  PositionMotion eased = even;
+  eased.set_timing(DistanceTiming::sine_ease({0.0, 60.0}));
+  PositionMotion naive = even;
+  naive.set_timing(DistanceTiming::parametric({0.0, 60.0}));
+  REQUIRE(even.length() == Approx(7).epsilon(1e-12));
+  const double tolerance = 1e-8 * 7;
   for (int i = 0; i <= 600; ++i) {
-    const double t = 60.0 * i / 600.0;
-    const double s = motion.s_at_time(t);
-    double low = 0.0, high = 60.0;
-    for (int iteration = 0; iteration < 100; ++iteration) {
-      const double middle = 0.5 * (low + high);
-      (retimed.s_at_time(middle) < s ? low : high) = middle;
-    }
-    CHECK(glm::length(motion.position(t) - retimed.position(0.5 * (low + high))) <= 1e-9 * motion.length());
+    const double t = 0.1 * i, x = t / 60;
+    INFO("t = " << t);
+    CHECK(glm::length(even.position(t) - at_length(7 * x)) <= tolerance);
+    CHECK(glm::length(eased.position(t) - at_length(7 * (1 - std::cos(std::numbers::pi * x)) / 2)) <= tolerance);
+    CHECK(glm::length(naive.position(t) - at_parameter(2 * x)) <= 1e-12);
+    // The eased motion reaches the even one's point of time t at t' with (1 - cos(pi t' / 60)) / 2 = t / 60.
+    const double t_eased = 60 / std::numbers::pi * std::acos(1 - 2 * x);
+    CHECK(glm::length(eased.position(t_eased) - even.position(t)) <= tolerance);
   }
 }
 

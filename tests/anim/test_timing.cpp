@@ -1,7 +1,9 @@
 // Timing by parameter u(t) and the timing registry; retiming never changes the positions visited.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <vector>
 
 #include <glm/geometric.hpp>
@@ -68,30 +70,49 @@ TEST_CASE("the registry resolves empty names to the global timing and named ones
   CHECK(registry.global().is_identity());
 }
 
-TEST_CASE("changing a timing curve never changes the set of positions visited", "[timing]") {
-  const Path path = Path::catmull_rom({{0, 0, 0}, {1, 3, 0}, {4, 3, 1}, {5, -1, 2}, {9, 0, 0}});
-  // Two timings over the same frames and the same parameter range, very different in between.
-  const std::vector<ParameterTiming> timings{
-      ParameterTiming(Curve::from_values(std::vector<double>{0, 48}, std::vector<double>{0, 4}, SlopeRule::linear,
-                                         Interpolation::linear)),
-      timing_from({0, 5, 20, 40, 48}, {0, 0.2, 0.3, 3.9, 4})};
-  const ParameterTiming& a = timings[0];
-  const ParameterTiming& b = timings[1];
-  // Every position under timing a is reached under timing b: find the frame t' with
-  // b(t') = a(t) by bisection (b is monotone) and compare the positions.
+namespace {
+
+// A Hermite path through five points at u = 0..4 with the given tangents dx/du, written out here.
+const glm::dvec3 hermite_points[] = {{0, 0, 0}, {1, 3, 0}, {4, 3, 1}, {5, -1, 2}, {9, 0, 0}};
+const glm::dvec3 hermite_tangents[] = {{1, 2, 0}, {2, 1, 0}, {2, -1, 1}, {1, -2, 0}, {3, 1, -1}};
+
+glm::dvec3 hermite_reference(double u) {
+  const int i = std::clamp(static_cast<int>(std::floor(u)), 0, 3);
+  const double x = u - i, x2 = x * x, x3 = x2 * x;
+  return (2 * x3 - 3 * x2 + 1) * hermite_points[i] + (x3 - 2 * x2 + x) * hermite_tangents[i] +
+         (-2 * x3 + 3 * x2) * hermite_points[i + 1] + (x3 - x2) * hermite_tangents[i + 1];
+}
+
+// Piecewise-linear u(t) through (0, 0), (5, 0.2), (20, 0.3), (40, 3.9), (48, 4), by hand, and its inverse.
+const double knot_t[] = {0, 5, 20, 40, 48}, knot_u[] = {0, 0.2, 0.3, 3.9, 4};
+double broken_line(const double* from, const double* to, double value) {
+  int k = 0;
+  while (k < 3 && value > from[k + 1]) ++k;
+  return to[k] + (to[k + 1] - to[k]) * (value - from[k]) / (from[k + 1] - from[k]);
+}
+
+}  // namespace
+
+TEST_CASE("retiming changes when a position is reached, never which: u(t) and x(u) against hand references",
+          "[timing]") {
+  const Path path = Path::hermite({std::begin(hermite_points), std::end(hermite_points)},
+                                  {std::begin(hermite_tangents), std::end(hermite_tangents)});
+  const ParameterTiming even(Curve::from_values(std::vector<double>{0, 48}, std::vector<double>{0, 4},
+                                                SlopeRule::linear, Interpolation::linear));
+  const ParameterTiming uneven(Curve::from_values(std::vector<double>(std::begin(knot_t), std::end(knot_t)),
+                                                  std::vector<double>(std::begin(knot_u), std::end(knot_u)),
+                                                  SlopeRule::linear, Interpolation::linear));
   for (int i = 0; i <= 480; ++i) {
-    const double t = 48.0 * i / 480.0;
-    const double u = a.parameter_at(t);
-    double low = 0.0, high = 48.0;
-    for (int iteration = 0; iteration < 100; ++iteration) {
-      const double middle = 0.5 * (low + high);
-      (b.parameter_at(middle) < u ? low : high) = middle;
-    }
-    const glm::dvec3 under_a = path.position(u);
-    const glm::dvec3 under_b = path.position(b.parameter_at(0.5 * (low + high)));
-    CHECK(glm::length(under_a - under_b) <= 1e-9);
+    const double t = 0.1 * i;
+    INFO("t = " << t);
+    // Each timing shows x(u(t)) with u(t) as drawn by hand.
+    CHECK(even.parameter_at(t) == Approx(t / 12).margin(1e-14));
+    CHECK(uneven.parameter_at(t) == Approx(broken_line(knot_t, knot_u, t)).margin(1e-14));
+    CHECK(glm::length(path.position(uneven.parameter_at(t)) - hermite_reference(broken_line(knot_t, knot_u, t))) <=
+          1e-12);
+    // What the even timing shows at t, the uneven one shows at the frame its own u reaches t / 12.
+    const double later = broken_line(knot_u, knot_t, t / 12);
+    CHECK(glm::length(path.position(uneven.parameter_at(later)) - path.position(even.parameter_at(t))) <= 1e-12);
+    CHECK(glm::length(path.position(even.parameter_at(t)) - hermite_reference(t / 12)) <= 1e-12);
   }
-  // And the ends of the motion are the same points.
-  CHECK(glm::length(path.position(a.parameter_at(0.0)) - path.position(b.parameter_at(0.0))) == 0.0);
-  CHECK(glm::length(path.position(a.parameter_at(48.0)) - path.position(b.parameter_at(48.0))) <= 1e-12);
 }

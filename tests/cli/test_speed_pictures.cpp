@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <map>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -15,16 +16,16 @@
 #include <OpenImageIO/imageio.h>
 #include <fmt/core.h>
 
+#include "documented_limits.h"
 #include "pace/cli/app.h"
 #include "pace/cli/command.h"
+#include "pace/cli/picture_limits.h"
 #include "pace/cli/plot_speed.h"
 #include "pace/cli/speed_samples.h"
 #include "pace/cli/strobe_image.h"
 #include "pace/image/image_output.h"
-#include "pace/image/srgb.h"
 #include "pace/scene/scene_evaluator.h"
 #include "pace/scene/scene_loader.h"
-#include "pace/trace/camera.h"
 #include "scratch_directory.h"
 
 using namespace pace;
@@ -70,6 +71,19 @@ struct Picture {
   }
 };
 
+// The sRGB encoding of IEC 61966-2-1, written out here rather than taken from pace's srgb.h.
+float iec_srgb(float linear) {
+  return linear <= 0.0031308f ? 12.92f * linear : 1.055f * std::pow(linear, 1.0f / 2.4f) - 0.055f;
+}
+glm::vec3 iec_srgb(glm::vec3 linear) { return {iec_srgb(linear.r), iec_srgb(linear.g), iec_srgb(linear.b)}; }
+
+// Where an orthographic camera looking straight down (-y) with up = (0, 0, -1) puts a world point
+// in a width x height image showing view_height units: x to the right, z down the picture.
+glm::dvec2 top_view_pixel(glm::dvec3 world, int width, int height, double view_height) {
+  const double pixels_per_unit = height / view_height;
+  return {width / 2.0 + world.x * pixels_per_unit, height / 2.0 + world.z * pixels_per_unit};
+}
+
 bool close_to(glm::vec3 a, glm::vec3 b, float tolerance) {
   return std::abs(a.r - b.r) <= tolerance && std::abs(a.g - b.g) <= tolerance && std::abs(a.b - b.b) <= tolerance;
 }
@@ -104,37 +118,73 @@ std::vector<ObjectSpeed> measure_scene(const render::Scene& scene) {
 
 }  // namespace
 
-TEST_CASE("speed graph: expected size, not blank, each series' colour at its data points", "[speed][plot]") {
+TEST_CASE("speed graph: each series drawn at hand-computed pixels, speed up and frames right", "[speed][plot]") {
   ScratchDirectory scratch;
+  // An explicit layout: 900 x 500 with margins left 80, right 24, top 48, bottom 60, so the plotting
+  // area spans x 80..876 (796 px) for frames 0..10 and y 440..48 (392 px) for speeds 0..2:
+  // frame f at x = 80 + 79.6 f, speed v at y = 48 + 196 (2 - v).
+  PlotLayout layout;
+  layout.x_min = 0, layout.x_max = 10, layout.y_min = 0, layout.y_max = 2;
+  REQUIRE((layout.width == 900 && layout.height == 500 && layout.left == 80 && layout.right == 24 && layout.top == 48 &&
+           layout.bottom == 60));
+  PlotSeries rising{"rising", {0.8f, 0.1f, 0.1f}, false, {}};
+  for (int k = 0; k <= 10; ++k) rising.points.push_back({k, 0.1 + 0.14 * k});  // 0.1 .. 1.5
+  const PlotSeries flat{"flat", {0.1f, 0.3f, 0.9f}, true, {{0, 0.5}, {10, 0.5}}};
+  const std::string path = scratch.file("plot.png");
+  draw_speed_plot({rising, flat}, layout, "hand-made").write(path);
+
+  const Picture picture(path);
+  REQUIRE(picture.width == 900);
+  REQUIRE(picture.height == 500);
+  for (int k = 0; k <= 10; ++k) {
+    const double speed = 0.1 + 0.14 * k;
+    INFO("frame " << k << ", speed " << speed);
+    const int x = static_cast<int>(80 + 79.6 * k);
+    CHECK(close_to(picture.at(x, static_cast<int>(48 + 196 * (2 - speed))), rising.color, 2.5f / 255));
+    // A flipped axis would have put the point here instead: nothing of the series is there.
+    if (std::abs(speed - 1) > 0.05) {
+      CHECK_FALSE(close_to(picture.at(x, static_cast<int>(48 + 196 * speed)), rising.color, 0.1f));
+    }
+    if (k != 5) {  // the middle frame is its own mirror
+      CHECK_FALSE(close_to(picture.at(static_cast<int>(80 + 79.6 * (10 - k)), static_cast<int>(48 + 196 * (2 - speed))),
+                           rising.color, 0.1f));
+    }
+  }
+  // The dashed series: along its row (speed 0.5, y = 342), dashes and gaps.
+  int dash = 0, gap = 0;
+  for (int x = 90; x < 866; ++x) (close_to(picture.at(x, 342), flat.color, 0.1f) ? dash : gap) += 1;
+  CHECK(dash > 300);
+  CHECK(gap > 150);
+}
+
+TEST_CASE("speed graph layout: frames end to end, speeds from 0 to a round number above the fastest", "[speed][plot]") {
+  PlotSeries rising{"rising", {0.8f, 0.1f, 0.1f}, false, {}};
+  for (int k = 0; k <= 10; ++k) rising.points.push_back({3 + k, 0.1 + 0.14 * k});  // frames 3..13, up to 1.5
+  const PlotLayout layout = plot_layout({rising}, 640, 360);
+  CHECK(layout.width == 640);
+  CHECK(layout.height == 360);
+  CHECK(layout.x_min == 3);
+  CHECK(layout.x_max == 13);
+  CHECK(layout.y_min == 0);
+  // 8 % headroom over 1.5 is 1.62; ticks about a fifth of that apart round to 0.2; the next tick is 1.8.
+  CHECK(layout.y_max == Approx(1.8));
+
+  // Measured series: one per object and per compared object, the compared one dashed, every frame.
   const render::Scene scene = render::load_scene(scenes_dir + "side_by_side.json");
   const std::vector<ObjectSpeed> objects = measure_scene(scene);
   const std::vector<ObjectSpeed> compared = {
       measure_object_speed(scene, objects[0].object, {1, 2, 3, 4, 5}, timing_for_mode("constant-speed", scene))};
   const std::vector<PlotSeries> series = speed_series(objects, compared);
   REQUIRE(series.size() == 3);
+  CHECK_FALSE(series[0].dashed);
   CHECK(series[2].dashed);
-  const PlotLayout layout = plot_layout(series, 900, 500);
-  CHECK(layout.y_min == 0);
-  const std::string path = scratch.file("plot.png");
-  draw_speed_plot(series, layout, "side by side").write(path);
-
-  const Picture picture(path);
-  CHECK(picture.width == 900);
-  CHECK(picture.height == 500);
-  CHECK(picture.colour_count() > 10);
-  for (std::size_t i = 0; i < 2; ++i) {
-    INFO(series[i].label);
-    int matching = 0;
-    for (const glm::dvec2 point : series[i].points) {
-      const glm::dvec2 pixel = layout.to_pixel(point);
-      REQUIRE(pixel.x >= layout.left - 1);
-      REQUIRE(pixel.x <= layout.width - layout.right + 1);
-      if (close_to(picture.at(static_cast<int>(pixel.x), static_cast<int>(pixel.y)), series[i].color, 2.5f / 255))
-        ++matching;
-    }
-    // Where the two curves cross, the later one is on top.
-    CHECK(matching >= static_cast<int>(series[i].points.size()) * 8 / 10);
-  }
+  CHECK(series[0].label == "parametric (parametric)");
+  CHECK(series[2].label == "parametric (constant-speed)");
+  CHECK(series[0].points.size() == 48);
+  CHECK(series[0].points.back() == glm::dvec2(48, objects[0].samples.back().speed));
+  const PlotLayout measured = plot_layout(series, 900, 500);
+  CHECK(measured.x_min == 1);
+  CHECK(measured.x_max == 48);
 }
 
 TEST_CASE("nice ticks are round numbers covering the range", "[speed][plot]") {
@@ -156,21 +206,24 @@ TEST_CASE("strobe image: the scene's size, each strobed frame shows the object a
   REQUIRE(picture.width == scene.image.width);
   REQUIRE(picture.height == scene.image.height);
   CHECK(picture.colour_count() > 10);
-  const render::Camera camera(render::camera_pose(scene, scene.frame_start), scene.image.width, scene.image.height);
-  const double radius_px = 0.3 * scene.image.height / 11.0;  // sphere radius 0.3 in an 11-unit-high view
+  // scenes/side_by_side.json: 640 x 360, orthographic from +y, up (0, 0, -1), 11 units high.
+  REQUIRE((scene.image.width == 640 && scene.image.height == 360));
+  const double radius_px = 0.3 * 360 / 11.0;  // sphere radius 0.3
   std::vector<int> frames;
   for (int f = scene.frame_start; f <= scene.frame_end; ++f) frames.push_back(f);
   const std::vector<int> exposures = strobed_frames(frames, every);
   CHECK(exposures == std::vector<int>{1, 7, 13, 19, 25, 31, 37, 43});
   for (const ObjectSpeed& object : objects) {
     // Flat ambient light: the rendered sphere is exactly its albedo, sRGB-encoded.
-    const glm::vec3 expected = render::encode_srgb(glm::vec3(object.color));
+    const glm::vec3 expected = iec_srgb(glm::vec3(object.color));
     for (const int frame : exposures) {
       INFO(object.name << " frame " << frame);
-      const auto centre = camera.project(object.samples[static_cast<std::size_t>(frame - 1)].position);
-      REQUIRE(centre);
-      CHECK(*centre == glm::dvec2(object.samples[static_cast<std::size_t>(frame - 1)].screen.value()));
-      CHECK(disc_shows(picture, *centre, radius_px, expected));
+      const SpeedSample& sample = object.samples[static_cast<std::size_t>(frame - 1)];
+      const glm::dvec2 centre = top_view_pixel(sample.position, 640, 360, 11);
+      REQUIRE(sample.screen);
+      CHECK(sample.screen->x == Approx(centre.x).margin(1e-9));
+      CHECK(sample.screen->y == Approx(centre.y).margin(1e-9));
+      CHECK(disc_shows(picture, centre, radius_px, expected));
     }
   }
 }
@@ -191,13 +244,13 @@ TEST_CASE("strobe image: children of a strobed object are strobed with it", "[sp
   const std::string path = scratch.file("strobe.png");
   render_strobe(scene, objects, 4).write(path);
   const Picture picture(path);
-  const render::Camera camera(render::camera_pose(scene, 1), scene.image.width, scene.image.height);
-  const double radius_px = 0.3 * scene.image.height / 8.0;
+  const double radius_px = 0.3 * 240 / 8.0;
   for (const int frame : {1, 5, 9, 13}) {
     INFO("frame " << frame);
-    const glm::dvec3 carrier = objects[0].samples[static_cast<std::size_t>(frame - 1)].position;
-    CHECK(disc_shows(picture, camera.project(carrier).value(), radius_px, {1, 0, 0}));
-    CHECK(disc_shows(picture, camera.project(carrier + glm::dvec3(0, 0, 2)).value(), radius_px, {0, 1, 0}));
+    // The carrier runs along x = -4 .. 4 at z = -1 at constant speed over frames 1..13.
+    const glm::dvec3 carrier{-4 + 8 * (frame - 1) / 12.0, 0, -1};
+    CHECK(disc_shows(picture, top_view_pixel(carrier, 320, 240, 8), radius_px, {1, 0, 0}));
+    CHECK(disc_shows(picture, top_view_pixel(carrier + glm::dvec3(0, 0, 2), 320, 240, 8), radius_px, {0, 1, 0}));
   }
 }
 
@@ -290,7 +343,7 @@ TEST_CASE("pace sheet: a grid of every frame on disk, each cell showing its fram
     INFO("frame " << f);
     const int x = gap + ((f - 1) % 3) * (40 + gap), y = gap + ((f - 1) / 3) * (30 + gap);
     // The bottom-right corner of the cell: clear of the frame-number label.
-    CHECK(close_to(picture.at(x + 36, y + 26), render::encode_srgb(frame_colour(f)), 1.5f / 255));
+    CHECK(close_to(picture.at(x + 36, y + 26), iec_srgb(frame_colour(f)), 1.5f / 255));
   }
   // --frames picks some; --cell-width scales them.
   REQUIRE(run_pace("sheet", {scratch.file("f.####.exr"), "-o", sheet, "--frames", "2-6x2", "--cell-width", "80"}) ==
@@ -298,7 +351,7 @@ TEST_CASE("pace sheet: a grid of every frame on disk, each cell showing its fram
   const Picture picked(sheet);
   CHECK(picked.width == gap + 2 * (80 + gap));
   CHECK(picked.height == gap + 2 * (60 + gap));
-  CHECK(close_to(picked.at(gap + 80 + gap + 70, gap + 50), render::encode_srgb(frame_colour(4)), 1.5f / 255));
+  CHECK(close_to(picked.at(gap + 80 + gap + 70, gap + 50), iec_srgb(frame_colour(4)), 1.5f / 255));
   CHECK(run_pace("sheet", {scratch.file("g.####.exr"), "-o", sheet}) == exit_bad_input);
   CHECK(run_pace("sheet", {scratch.file("f.####.exr"), "-o", sheet, "--frames", "1-9"}) == exit_bad_input);
 }
@@ -321,7 +374,7 @@ TEST_CASE("pace gif: one subimage per frame, the frames' size and colours, the r
     INFO("frame " << f);
     const Picture frame(gif, f - 1);
     // GIF's palette is 8-bit per channel; a flat frame keeps its colour up to quantisation.
-    CHECK(close_to(frame.at(24, 16), render::encode_srgb(frame_colour(f)), 6.0f / 255));
+    CHECK(close_to(frame.at(24, 16), iec_srgb(frame_colour(f)), 6.0f / 255));
   }
   CHECK(run_pace("gif", {scratch.file("f.####.png"), "-o", gif, "--fps", "0"}) == exit_bad_input);
   // A frame of another size is bad input, found while writing: no partial GIF is left.
@@ -330,4 +383,26 @@ TEST_CASE("pace gif: one subimage per frame, the frames' size and colours, the r
   CHECK(run_pace("gif", {scratch.file("f.####.png"), "-o", partial}) == exit_bad_input);
   CHECK_FALSE(std::filesystem::exists(partial));
   CHECK(std::distance(std::filesystem::directory_iterator(scratch.file("")), {}) == 7);  // 6 frames, preview.gif
+}
+
+TEST_CASE("docs/speed.md's limits are the code's, and the options obey them", "[speed][limits][docs]") {
+  const std::map<std::string, double> code = {
+      {"min_plot_width", min_plot_width},
+      {"min_plot_height", min_plot_height},
+      {"max_plot_side", max_plot_side},
+      {"min_sheet_cell_width", min_sheet_cell_width},
+      {"max_sheet_cell_width", max_sheet_cell_width},
+      {"max_gif_fps", max_gif_fps},
+  };
+  CHECK(test::documented_limits(PACE_SOURCE_DIR "/docs/speed.md") == code);
+  const std::string scene = scenes_dir + "side_by_side.json";
+  CHECK(run_pace("speed", {scene, "--plot", "p.png", "--plot-width", std::to_string(min_plot_width - 1)}) ==
+        exit_bad_input);
+  CHECK(run_pace("speed", {scene, "--plot", "p.png", "--plot-height", std::to_string(max_plot_side + 1)}) ==
+        exit_bad_input);
+  CHECK(run_pace("sheet", {"f.####.png", "-o", "s.png", "--cell-width", std::to_string(min_sheet_cell_width - 1)}) ==
+        exit_bad_input);
+  CHECK(run_pace("gif", {"f.####.png", "-o", "g.gif", "--fps", fmt::format("{}", max_gif_fps * 1.01)}) ==
+        exit_bad_input);
+  CHECK_FALSE(std::filesystem::exists("p.png"));
 }

@@ -50,11 +50,13 @@ struct Footprint {
   [[nodiscard]] glm::dvec2 extent() const { return max - min + 1.0; }
 };
 
-inline Footprint footprint(const Image& image, glm::vec3 background) {
+// The pixels (x, y) of a width x height image for which `covered(x, y)` holds.
+template <class Covered>
+Footprint footprint_where(int width, int height, Covered covered) {
   Footprint f;
-  for (int y = 0; y < image.height; ++y) {
-    for (int x = 0; x < image.width; ++x) {
-      if (image.pixel(x, y) == background) continue;
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) {
+      if (!covered(x, y)) continue;
       const glm::dvec2 centre{x + 0.5, y + 0.5};
       f.area += 1;
       f.centroid += centre;
@@ -64,6 +66,10 @@ inline Footprint footprint(const Image& image, glm::vec3 background) {
   }
   if (f.area > 0) f.centroid /= f.area;
   return f;
+}
+
+inline Footprint footprint(const Image& image, glm::vec3 background) {
+  return footprint_where(image.width, image.height, [&](int x, int y) { return image.pixel(x, y) != background; });
 }
 
 }  // namespace pace::render::test
