@@ -2,11 +2,13 @@
 # Re-renders the golden frames into tests/golden/ and says which changed.
 #
 # Golden frames: every scene in scenes/, its first, middle and last frame, 160x90, as PNG and EXR,
-# named tests/golden/<scene>.####.<png|exr>. Each new frame is compared with the one it would
-# replace by `pace compare` (idiff's default thresholds: any difference over 1e-6 is a change).
+# named tests/golden/<scene>.####.<png|exr> (tests/golden/golden_frames.sh). Each new frame is
+# compared with the one it would replace by `pace compare` (idiff's default thresholds: any
+# difference over 1e-6 is a change); frames of a scene's old range, and of scenes that no longer
+# exist, are removed.
 #
 # Usage: tools/bless_golden.sh [--check] [PACE_EXECUTABLE]
-#   --check  only report; write nothing, and exit 1 if any golden frame changed or is new.
+#   --check  only report; write nothing, and exit 1 if any golden frame changed, is new or is stale.
 #   PACE_EXECUTABLE defaults to $PACE, then build/tools/pace under the repository.
 set -euo pipefail
 
@@ -20,30 +22,21 @@ golden=$root/tests/golden
 work=$(mktemp -d "${TMPDIR:-/tmp}/pace-golden-XXXXXX")
 trap 'rm -rf "$work"' EXIT
 mkdir -p "$golden"
+source "$golden/golden_frames.sh"
 
-# "frames": {"start": S, "end": E} of a scene file, printed as "S E".
-frame_range() {
-  local frames
-  frames=$(tr -d '\n' < "$1" | grep -o '"frames"[[:space:]]*:[[:space:]]*{[^}]*}' | head -n 1)
-  local start end
-  start=$(grep -o '"start"[[:space:]]*:[[:space:]]*-\?[0-9]\+' <<< "$frames" | grep -o -- '-\?[0-9]\+$')
-  end=$(grep -o '"end"[[:space:]]*:[[:space:]]*-\?[0-9]\+' <<< "$frames" | grep -o -- '-\?[0-9]\+$')
-  [ -n "$start" ] && [ -n "$end" ] || { echo "bless_golden: $1 has no \"frames\": {\"start\", \"end\"}" >&2; return 1; }
-  echo "$start $end"
-}
-
-changed=0 unchanged=0 added=0
+changed=0 unchanged=0 added=0 stale=0
+kept=" "
 for scene in "$root"/scenes/*.json; do
   name=$(basename "$scene" .json)
-  read -r first last <<< "$(frame_range "$scene")"
-  middle=$(( (first + last) / 2 ))
+  read -r first middle last <<< "$(golden_frames "$scene")"
   frames="$first,$middle,$last"
   for extension in png exr; do
     "$pace" render "$scene" --width 160 --height 90 --frames "$frames" --quiet \
       -o "$work/$name.####.$extension" > "$work/render.log" 2>&1 ||
       { echo "bless_golden: pace render $scene failed:" >&2; cat "$work/render.log" >&2; exit 2; }
     for frame in $first $middle $last; do
-      file=$(printf '%s.%04d.%s' "$name" "$frame" "$extension")
+      file=$(golden_file "$name" "$frame" "$extension")
+      kept+="$file "
       if [ ! -e "$golden/$file" ]; then
         echo "new:       tests/golden/$file"
         added=$((added + 1))
@@ -59,7 +52,17 @@ for scene in "$root"/scenes/*.json; do
   done
 done
 
+# Frames of an old range or of a scene that is gone.
+for file in "$golden"/*.png "$golden"/*.exr; do
+  [ -e "$file" ] || continue
+  base=$(basename "$file")
+  [[ "$kept" == *" $base "* ]] && continue
+  echo "stale:     tests/golden/$base"
+  stale=$((stale + 1))
+  [ "$check_only" = 1 ] || rm "$file"
+done
+
 verb=$([ "$check_only" = 1 ] && echo "would be written" || echo "written")
-echo "golden frames: $changed changed, $added new ($verb), $unchanged unchanged"
-[ "$check_only" = 1 ] && [ $((changed + added)) -gt 0 ] && exit 1
+echo "golden frames: $changed changed, $added new ($verb), $stale stale, $unchanged unchanged"
+[ "$check_only" = 1 ] && [ $((changed + added + stale)) -gt 0 ] && exit 1
 exit 0

@@ -9,24 +9,29 @@ add_executable(cli_tests
   test_compare_sequence.cpp
   test_speed_pictures.cpp
   test_speed_samples.cpp
+  # The bad-input catalogue (tests/bad_input/catalogue.txt) through run_command_line(), in process:
+  # every malformed or hostile input fails with exit code 2, one line naming the file and the
+  # place, and no frame written.
+  ${PROJECT_SOURCE_DIR}/tests/bad_input/test_catalogue.cpp
 )
 target_compile_definitions(cli_tests PRIVATE PACE_IDIFF="${PACE_IDIFF_EXECUTABLE}"
   PACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(cli_tests PRIVATE pace_cli pace_test_support fmt::fmt)
-catch_discover_tests(cli_tests TEST_SPEC "[compare]" TEST_PREFIX "compare:")
-catch_discover_tests(cli_tests TEST_SPEC "~[compare]" TEST_PREFIX "speed:")
+catch_discover_tests(cli_tests TEST_SPEC "[compare]" TEST_PREFIX "compare: ")
+catch_discover_tests(cli_tests TEST_SPEC "[bad_input]" TEST_PREFIX "bad input: ")
+catch_discover_tests(cli_tests TEST_SPEC "[command_line]" TEST_PREFIX "cli: ")
+catch_discover_tests(cli_tests TEST_SPEC "~[compare]~[bad_input]~[command_line]" TEST_PREFIX "speed: ")
 
 # The `pace` binary end to end: idiff's exit codes on oiiotool-made pairs, and sequences.
 add_test(NAME "compare: cli" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compare_cli_test.sh $<TARGET_FILE:pace>)
 
-# The bad-input catalogue (tests/bad_input/catalogue.txt): every malformed or hostile input fails
-# with exit code 2, one line naming the file and the place, and no frame written.
-add_test(NAME "cli: bad input catalogue"
-  COMMAND bash ${PROJECT_SOURCE_DIR}/tests/bad_input/run_catalogue.sh $<TARGET_FILE:pace>)
-
 # `pace render` end to end: formats, determinism, --skip-existing, the default scene.
 add_test(NAME "cli: render"
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render_cli_test.sh $<TARGET_FILE:pace> ${PROJECT_SOURCE_DIR})
+# ... onto a full disk (a tmpfs; skipped, and reported so, where it cannot be mounted).
+add_test(NAME "cli: render onto a full disk"
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render_full_disk_test.sh $<TARGET_FILE:pace> ${PROJECT_SOURCE_DIR})
+set_tests_properties("cli: render onto a full disk" PROPERTIES SKIP_RETURN_CODE 77)
 
 # `pace speed`, `sheet` and `gif` end to end: JSON shape, exit codes, pictures, sheet and GIF.
 add_test(NAME "speed: cli" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/speed_cli_test.sh $<TARGET_FILE:pace>

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # `pace render` end to end, through the real executable: formats and metadata, byte-identical
 # reruns, thread counts, --skip-existing, chunked frame ranges, a render killed mid-sequence,
-# the default scene, and the --stats line. Usage: render_cli_test.sh PACE_BINARY SOURCE_DIR
+# the default scene, and the --stats line (a full disk: render_full_disk_test.sh).
+# Usage: render_cli_test.sh PACE_BINARY SOURCE_DIR
 set -euo pipefail
 pace=$1
 source_dir=$2
@@ -33,10 +34,13 @@ check "one thread and all threads are byte-identical" cmp -s "$exr" "$work/one_t
 # --skip-existing renders only what is missing or unreadable.
 rm "$work/png/ball.0002.png"
 head -c 100 "$work/png/ball.0003.png" > "$work/truncated" && mv "$work/truncated" "$work/png/ball.0003.png"
-before=$(stat -c %Y.%N "$work/png/ball.0001.png")
+# Inode and modification time to the nanosecond: a frame written again is a new file renamed into
+# place, so even a rewrite within the same second shows.
+identity() { stat -c '%i %.9Y' "$1"; }
+before=$(identity "$work/png/ball.0001.png")
 stats=$("$pace" render "$scene" --frames 1-3 -o "$work/png/ball.####.png" --skip-existing --stats --quiet)
 check "--skip-existing renders the missing and the truncated frame only" bash -c "echo '$stats' | grep -q 'frames=2 '"
-check "--skip-existing leaves complete frames alone" test "$before" = "$(stat -c %Y.%N "$work/png/ball.0001.png")"
+check "--skip-existing leaves complete frames alone" test "$before" = "$(identity "$work/png/ball.0001.png")"
 "$pace" render "$scene" --frames 1-3 -o "$work/png_fresh/ball.####.png" --quiet
 check "the resumed sequence equals a fresh one" diff -r "$work/png" "$work/png_fresh"
 
@@ -47,14 +51,21 @@ check "the resumed sequence equals a fresh one" diff -r "$work/png" "$work/png_f
 check "chunked frame ranges give identical frames" diff -r "$work/whole" "$work/chunks"
 
 # A render killed with SIGKILL leaves only complete frames; a rerun completes the sequence.
+frame_count=25  # the scene's range, 1-25
 "$pace" render "$scene" -o "$work/killed/b.####.exr" --samples 16 --quiet &
 victim=$!
-for _ in $(seq 1 200); do
+for _ in $(seq 1 400); do
   [ "$(find "$work/killed" -name 'b.*.exr' 2>/dev/null | wc -l)" -ge 2 ] && break
   sleep 0.05
 done
 kill -9 "$victim" 2>/dev/null || true
-wait "$victim" 2>/dev/null || true
+set +e
+wait "$victim" 2>/dev/null
+status=$?
+set -e
+written=$(find "$work/killed" -name 'b.*.exr' | wc -l)
+check "the render was killed mid-sequence (status $status, $written of $frame_count frames)" \
+  test "$status" -eq 137 -a "$written" -ge 2 -a "$written" -lt "$frame_count"
 all_complete=true
 for f in "$work"/killed/b.*.exr; do oiiotool --info "$f" >/dev/null 2>&1 || all_complete=false; done
 check "a killed render leaves only complete frames" $all_complete
@@ -62,24 +73,14 @@ check "a killed render leaves only complete frames" $all_complete
 "$pace" render "$scene" -o "$work/single/b.####.exr" --samples 16 --quiet
 check "a resumed killed render equals a single run" diff -r "$work/killed" "$work/single"
 
-# A full disk: a clear error, exit 1, only complete frames left (a 64 KiB tmpfs holds ~16 frames).
-full=$work/full
-mkdir -p "$full"
-if mount -t tmpfs -o size=64k tmpfs "$full" 2>/dev/null; then
-  set +e
-  "$pace" render "$scene" --frames 1-25 -o "$full/b.####.exr" --quiet 2>"$work/full.err"
-  code=$?
-  set -e
-  check "a full disk exits with code 1" test "$code" -eq 1
-  check "a full disk is reported as such" grep -q "No space left on device" "$work/full.err"
-  complete=true
-  for f in "$full"/*; do [ -e "$f" ] || continue; oiiotool --info "$f" >/dev/null 2>&1 || complete=false; done
-  check "a full disk leaves only complete frames" $complete
-  check "a full disk leaves no temporary files" test -z "$(find "$full" -name '.*' -type f)"
-  umount "$full"
-else
-  echo "skip full-disk checks: cannot mount a tmpfs here (needs root)"
-fi
+# Bad input through the real binary: exit 2, one line, nothing written (the whole catalogue runs in
+# process, tests/bad_input/test_catalogue.cpp; exit 1 is render_full_disk_test.sh's).
+code=$(exit_code "$pace" render "$source_dir/tests/bad_input/scenes/number_negative_radius.json" \
+  -o "$work/bad/f.####.png" --quiet)
+check "a bad scene exits 2" test "$code" -eq 2
+check "  ... with one line naming file:line:column, pointer and what was expected" bash -c \
+  "test \$(wc -l < '$work/stderr') -eq 1 && grep -q 'number_negative_radius.json:3:57: /objects/0/radius: expected a positive number, got -0.4' '$work/stderr'"
+check "  ... and writes nothing" test ! -e "$work/bad"
 
 # The default scene, from outside the source tree; the --stats line.
 (cd "$work" && "$pace" render --frames 1 -o "$work/default/p.####.png" --width 160 --height 90 --stats --quiet) > "$work/stats.txt"

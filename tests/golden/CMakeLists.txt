@@ -6,3 +6,6 @@ foreach(scene IN LISTS golden_scenes)
   add_test(NAME "golden: ${scene_name}"
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_golden.sh $<TARGET_FILE:pace> ${scene})
 endforeach()
+# Golden frames left behind by a scene that was renamed or removed.
+add_test(NAME "golden: every frame belongs to a scene"
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_golden.sh --orphans ${PROJECT_SOURCE_DIR}/scenes)

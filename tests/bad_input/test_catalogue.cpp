@@ -1,0 +1,153 @@
+// The bad-input catalogue (catalogue.txt), in process: every malformed or hostile input given to
+// `pace render` through run_command_line() — the code the `pace` binary runs — must exit 2 with
+// exactly one line on stderr containing the expected text (and, for a scene case, the scene's
+// name), and write no file. One process for all cases; tests/cli/render_cli_test.sh runs one case
+// through the real binary.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <unistd.h>
+
+#include "pace/cli/app.h"
+#include "pace/cli/command.h"
+#include "scratch_directory.h"
+
+namespace fs = std::filesystem;
+using pace::test::ScratchDirectory;
+
+namespace {
+
+const fs::path catalogue_dir = PACE_SOURCE_DIR "/tests/bad_input";
+
+struct Case {
+  int line = 0;                    // in catalogue.txt
+  std::string scene;               // in scenes/
+  std::vector<std::string> extra;  // arguments after the scene; "{tmp}" is the case's output directory
+  std::string expected;            // text the one-line error must contain
+};
+
+std::string trimmed(const std::string& text) {
+  const auto first = text.find_first_not_of(" \t");
+  if (first == std::string::npos) return {};
+  return text.substr(first, text.find_last_not_of(" \t") - first + 1);
+}
+
+std::vector<Case> read_catalogue() {
+  std::ifstream in(catalogue_dir / "catalogue.txt");
+  REQUIRE(in);
+  std::vector<Case> cases;
+  int number = 0;
+  for (std::string line; std::getline(in, line);) {
+    ++number;
+    if (trimmed(line).empty() || trimmed(line).front() == '#') continue;
+    const auto bar = line.find('|'), second = line.find('|', bar + 1);
+    INFO("catalogue.txt:" << number << ": " << line);
+    REQUIRE(second != std::string::npos);
+    Case entry{number, trimmed(line.substr(0, bar)), {}, trimmed(line.substr(second + 1))};
+    std::istringstream words(line.substr(bar + 1, second - bar - 1));
+    for (std::string word; words >> word;) entry.extra.push_back(word);
+    REQUIRE(!entry.expected.empty());
+    cases.push_back(std::move(entry));
+  }
+  return cases;
+}
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  for (auto at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size()))
+    text.replace(at, from.size(), to);
+  return text;
+}
+
+// Runs the command line with stdout and stderr sent to files; returns the exit code.
+int run_captured(const std::vector<std::string>& arguments, const std::string& out, const std::string& err) {
+  std::fflush(stdout);
+  std::fflush(stderr);
+  const int saved_out = ::dup(1), saved_err = ::dup(2);
+  std::FILE* out_file = std::fopen(out.c_str(), "w");
+  std::FILE* err_file = std::fopen(err.c_str(), "w");
+  REQUIRE((out_file && err_file && saved_out >= 0 && saved_err >= 0));
+  ::dup2(::fileno(out_file), 1);
+  ::dup2(::fileno(err_file), 2);
+  const int code = pace::cli::run_command_line(arguments);
+  std::fflush(stdout);
+  std::fflush(stderr);
+  ::dup2(saved_out, 1);
+  ::dup2(saved_err, 2);
+  ::close(saved_out);
+  ::close(saved_err);
+  std::fclose(out_file);
+  std::fclose(err_file);
+  return code;
+}
+
+// The working directory for the duration of a scope.
+class WorkingDirectory {
+ public:
+  explicit WorkingDirectory(const fs::path& path) : previous_(fs::current_path()) { fs::current_path(path); }
+  ~WorkingDirectory() { fs::current_path(previous_); }
+  WorkingDirectory(const WorkingDirectory&) = delete;
+  WorkingDirectory& operator=(const WorkingDirectory&) = delete;
+
+ private:
+  fs::path previous_;
+};
+
+// Checks one case; `scene` is a path relative to scenes/ (or absolute).
+void check_case(const std::string& scene, std::vector<std::string> extra, const std::string& expected,
+                const std::string& where) {
+  ScratchDirectory scratch;
+  const fs::path output = scratch.path() / "out";
+  fs::create_directory(output);
+  bool has_output = false;
+  for (std::string& argument : extra) {
+    argument = replaced(argument, "{tmp}", output.string());
+    has_output = has_output || argument == "-o";
+  }
+  std::vector<std::string> arguments{"render", scene};
+  arguments.insert(arguments.end(), extra.begin(), extra.end());
+  if (!has_output) arguments.insert(arguments.end(), {"-o", (output / "frame.####.png").string()});
+  arguments.push_back("--quiet");
+
+  int code = 0;
+  {
+    const WorkingDirectory in_scenes(catalogue_dir / "scenes");
+    code = run_captured(arguments, scratch.file("stdout"), scratch.file("stderr"));
+  }
+  const std::string err = pace::test::file_bytes(scratch.file("stderr"));
+  INFO(where << ": pace render " << scene << (extra.empty() ? "" : " ...") << "\n  stderr: " << err);
+  CHECK(code == pace::cli::exit_bad_input);
+  CHECK(std::count(err.begin(), err.end(), '\n') == 1);
+  CHECK(err.find(expected) != std::string::npos);
+  if (extra.empty()) CHECK(err.find(scene) != std::string::npos);
+  CHECK(fs::is_empty(output));
+}
+
+}  // namespace
+
+TEST_CASE("every catalogued bad input exits 2 with its one-line message and writes nothing", "[bad_input]") {
+  const std::vector<Case> cases = read_catalogue();
+  CHECK(cases.size() > 60);
+  for (const Case& entry : cases)
+    check_case(entry.scene, entry.extra, entry.expected, "catalogue.txt:" + std::to_string(entry.line));
+}
+
+TEST_CASE("a scene file larger than the limit is refused before it is read", "[bad_input]") {
+  // Made here rather than checked in: a 65 MiB scene file.
+  ScratchDirectory scratch;
+  const std::string huge = scratch.file("huge_file.json");
+  {
+    std::ofstream out(huge, std::ios::binary);
+    out << R"({"objects": [], "pad": ")";
+    const std::string block(1 << 20, 'x');
+    for (int i = 0; i < 65; ++i) out << block;
+    out << "\"}\n";
+  }
+  check_case(huge, {}, "larger than the 64 MiB a scene file may have", "huge_file.json");
+}
