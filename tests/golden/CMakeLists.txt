@@ -9,3 +9,6 @@ endforeach()
 # Golden frames left behind by a scene that was renamed or removed.
 add_test(NAME "golden: every frame belongs to a scene"
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_golden.sh --orphans ${PROJECT_SOURCE_DIR}/scenes)
+# The checker itself fails on incomplete or stale golden frames.
+add_test(NAME "golden: the checker fails on missing or stale frames"
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_golden_selftest.sh ${PROJECT_SOURCE_DIR})
