@@ -71,23 +71,31 @@ bool is_complete_image(const std::string& path) {
   }
 }
 
-ExrCompression parse_exr_compression(const std::string& name) {
-  static const std::array<std::pair<const char*, ExrCompression>, 8> names{{
-      {"none", ExrCompression::none},
-      {"zip", ExrCompression::zip},
-      {"zips", ExrCompression::zips},
-      {"piz", ExrCompression::piz},
-      {"rle", ExrCompression::rle},
-      {"pxr24", ExrCompression::pxr24},
-      {"b44", ExrCompression::b44},
-      {"dwaa", ExrCompression::dwaa},
-  }};
+namespace {
+
+constexpr std::array<std::pair<const char*, ExrCompression>, 8> exr_compressions{{
+    {"none", ExrCompression::none},
+    {"zip", ExrCompression::zip},
+    {"zips", ExrCompression::zips},
+    {"piz", ExrCompression::piz},
+    {"rle", ExrCompression::rle},
+    {"pxr24", ExrCompression::pxr24},
+    {"b44", ExrCompression::b44},
+    {"dwaa", ExrCompression::dwaa},
+}};
+
+}  // namespace
+
+std::string exr_compression_names() {
   std::string list;
-  for (const auto& [text, value] : names) {
+  for (const auto& [text, value] : exr_compressions) list += (list.empty() ? "" : ", ") + std::string(text);
+  return list;
+}
+
+ExrCompression parse_exr_compression(const std::string& name) {
+  for (const auto& [text, value] : exr_compressions)
     if (name == text) return value;
-    list += (list.empty() ? "" : ", ") + std::string(text);
-  }
-  throw InputError(fmt::format("EXR compression \"{}\": expected one of {}", name, list));
+  throw InputError(fmt::format("EXR compression \"{}\": expected one of {}", name, exr_compression_names()));
 }
 
 std::vector<int> frames_missing_on_disk(const std::string& pattern, const std::vector<int>& frames) {

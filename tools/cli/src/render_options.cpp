@@ -28,7 +28,8 @@ void add_render_options(CLI::App& command, RenderOptions& options) {
   command.add_option("--threads", options.threads, "Render threads (0: all cores)")->check(CLI::NonNegativeNumber);
   command.add_flag("--skip-existing", options.skip_existing, "Keep frames already written and readable");
   command.add_option("--shutter", options.shutter, "Motion blur shutter interval in frames (0: none)");
-  command.add_option("--exr-compression", options.exr_compression, "EXR compression: zip, piz, rle, none, ...")
+  command
+      .add_option("--exr-compression", options.exr_compression, "EXR compression: " + render::exr_compression_names())
       ->capture_default_str();
 }
 

@@ -22,6 +22,8 @@ bool is_complete_image(const std::string& path);
 
 // "zip", "piz", … as in OpenEXR; throws InputError listing the choices.
 ExrCompression parse_exr_compression(const std::string& name);
+// The names parse_exr_compression() takes, as one line: "none, zip, zips, ...".
+std::string exr_compression_names();
 
 // The frames of `frames` whose file under `pattern` is not complete on disk, in order.
 std::vector<int> frames_missing_on_disk(const std::string& pattern, const std::vector<int>& frames);
