@@ -13,6 +13,8 @@ option(PACE_WERROR "Treat warnings as errors (on in CI)" OFF)
 option(PACE_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(PACE_BUILD_RENDERER "Build the renderer and the command line (OFF: anim alone, needing only glm)" ON)
 option(PACE_BUILD_TESTS "Build the test suite" ON)
+option(PACE_END_TO_END_TESTS "Also the tests that run the pace executable and other programs (off: in-process tests only)" ON)
+option(PACE_TEST_EACH_CASE "One ctest test per Catch2 test case (off: one per test executable)" ON)
 option(PACE_BUILD_BENCHMARKS "Build the benchmarks" ON)
 option(PACE_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
 

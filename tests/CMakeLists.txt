@@ -1,9 +1,54 @@
+# Test files keep their helpers in anonymous namespaces under short names (width, scene_text, ...):
+# they are compiled one by one even in a unity build (CMAKE_UNITY_BUILD, the sanitizer pass's).
+set(CMAKE_UNITY_BUILD OFF)
+
+# pace_test_cases(TARGET [TEST_SPEC spec] [TEST_PREFIX prefix] [LABELS labels]): TARGET's Catch2
+# test cases (those matching the spec) as ctest tests — one per test case with PACE_TEST_EACH_CASE,
+# or else one running them all, for the sanitizer pass, where starting an instrumented executable
+# costs seconds each time.
+function(pace_test_cases target)
+  cmake_parse_arguments(PARSE_ARGV 1 ARG "" "TEST_SPEC;TEST_PREFIX;LABELS" "")
+  if(PACE_TEST_EACH_CASE)
+    set(options)
+    if(ARG_TEST_SPEC)
+      list(APPEND options TEST_SPEC "${ARG_TEST_SPEC}")
+    endif()
+    if(ARG_TEST_PREFIX)
+      list(APPEND options TEST_PREFIX "${ARG_TEST_PREFIX}")
+    endif()
+    if(ARG_LABELS)
+      list(APPEND options PROPERTIES LABELS "${ARG_LABELS}")
+    endif()
+    catch_discover_tests(${target} ${options})
+  else()
+    set(name "${target}")
+    if(ARG_TEST_SPEC)
+      set(name "${target} ${ARG_TEST_SPEC}")
+    endif()
+    add_test(NAME "${name}" COMMAND ${target} ${ARG_TEST_SPEC})
+    if(ARG_LABELS)
+      set_tests_properties("${name}" PROPERTIES LABELS "${ARG_LABELS}")
+    endif()
+  endif()
+endfunction()
+
 # One Catch2 main for every test executable, and the headers the tests share (tests/support/).
 add_library(pace_catch_main STATIC catch_main.cpp)
 target_link_libraries(pace_catch_main PUBLIC Catch2::Catch2)
 add_library(pace_test_support INTERFACE)
 target_include_directories(pace_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(pace_test_support INTERFACE pace_catch_main pace_warnings)
+
+# pace_add_end_to_end_test(NAME COMMAND ...): a test that runs the `pace` executable (or another
+# program on its output) end to end. Such tests are slow and reach no code of pace's that the
+# in-process tests do not, so the sanitizer pass leaves them out (PACE_END_TO_END_TESTS=OFF, see
+# tools/test.sh). Label end_to_end; exit code 77 tells ctest the test was skipped, and why.
+function(pace_add_end_to_end_test name)
+  if(PACE_END_TO_END_TESTS)
+    add_test(NAME "${name}" ${ARGN})
+    set_tests_properties("${name}" PROPERTIES LABELS end_to_end SKIP_RETURN_CODE 77)
+  endif()
+endfunction()
 
 # npm packages for the JavaScript references (tests/js/: three.js, glTF-Transform, the Khronos glTF
 # Validator, playwright-core). A test that runs Node adds FIXTURES_REQUIRED js.

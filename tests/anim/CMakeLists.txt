@@ -14,4 +14,4 @@ add_executable(anim_tests
   test_timing.cpp
 )
 target_link_libraries(anim_tests PRIVATE pace_anim pace_test_support)
-catch_discover_tests(anim_tests)
+pace_test_cases(anim_tests)

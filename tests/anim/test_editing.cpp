@@ -7,9 +7,11 @@
 #include <string>
 #include <vector>
 
+#include "error_message.h"
 #include "pace/anim/curve.h"
 
 using namespace pace::anim;
+using pace::test::message_of;
 
 namespace {
 
@@ -41,15 +43,6 @@ std::vector<std::size_t> changed_segments(const Curve& before, const Curve& afte
   for (std::size_t s = 0; s < a.size(); ++s)
     if (a[s] != b[s]) changed.push_back(s);
   return changed;
-}
-
-std::string message_of(auto&& edit) {
-  try {
-    edit();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "(no exception)";
 }
 
 void check_range_is_exactly(SegmentRange range, const std::vector<std::size_t>& changed) {
@@ -122,7 +115,7 @@ TEST_CASE("slope edits change only the segments beside the knot", "[editing]") {
   }
 }
 
-TEST_CASE("setting one side's slope breaks the knot; unify restores C1", "[editing]") {
+TEST_CASE("setting one side's slope breaks the knot, unify restores C1", "[editing]") {
   Curve curve = wavy_curve();
   const std::size_t k = 5;
   const double t = curve.knots()[k].time;

@@ -6,22 +6,15 @@
 #include <string>
 #include <vector>
 
+#include "error_message.h"
 #include "pace/anim/path.h"
 
 using namespace pace::anim;
+using pace::test::message_of;
 
 namespace {
 
 double distance(glm::dvec3 a, glm::dvec3 b) { return glm::length(a - b); }
-
-std::string message_of(auto&& make) {
-  try {
-    make();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "(no exception)";
-}
 
 const std::vector<glm::dvec3> square_points{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 1}, {0, 0, 2}};
 
@@ -81,7 +74,7 @@ TEST_CASE("a B-spline path interpolates its ends and is C2", "[path][bspline]") 
   CHECK(distance(path.second_derivative(1.0 - h), path.second_derivative(1.0 + h)) < 1e-5);
 }
 
-TEST_CASE("path evaluation clamps u to the domain; end derivatives are one-sided", "[path]") {
+TEST_CASE("path evaluation clamps u to the domain, end derivatives are one-sided", "[path]") {
   const Path path = Path::catmull_rom(square_points);
   CHECK(path.position(-3.0) == path.position(0.0));
   CHECK(path.position(99.0) == path.position(4.0));

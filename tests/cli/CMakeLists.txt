@@ -17,22 +17,24 @@ add_executable(cli_tests
 target_compile_definitions(cli_tests PRIVATE PACE_IDIFF="${PACE_IDIFF_EXECUTABLE}"
   PACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(cli_tests PRIVATE pace_cli pace_test_support fmt::fmt)
-catch_discover_tests(cli_tests TEST_SPEC "[compare]" TEST_PREFIX "compare: ")
-catch_discover_tests(cli_tests TEST_SPEC "[bad_input]" TEST_PREFIX "bad input: ")
-catch_discover_tests(cli_tests TEST_SPEC "[command_line]" TEST_PREFIX "cli: ")
-catch_discover_tests(cli_tests TEST_SPEC "~[compare]~[bad_input]~[command_line]" TEST_PREFIX "speed: ")
+# [idiff]: the cross-checks that run /usr/bin/idiff beside pace; label "reference", which the
+# sanitizer pass skips (they run the same pace code as the other compare tests, and idiff is slow).
+pace_test_cases(cli_tests TEST_SPEC "[compare]~[idiff]" TEST_PREFIX "compare: ")
+pace_test_cases(cli_tests TEST_SPEC "[idiff]" TEST_PREFIX "compare: " LABELS reference)
+pace_test_cases(cli_tests TEST_SPEC "[bad_input]" TEST_PREFIX "bad input: ")
+pace_test_cases(cli_tests TEST_SPEC "[command_line]" TEST_PREFIX "cli: ")
+pace_test_cases(cli_tests TEST_SPEC "~[compare]~[bad_input]~[command_line]" TEST_PREFIX "speed: ")
 
 # The `pace` binary end to end: idiff's exit codes on oiiotool-made pairs, and sequences.
-add_test(NAME "compare: cli" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compare_cli_test.sh $<TARGET_FILE:pace>)
+pace_add_end_to_end_test("compare: cli" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compare_cli_test.sh $<TARGET_FILE:pace>)
 
 # `pace render` end to end: formats, determinism, --skip-existing, the default scene.
-add_test(NAME "cli: render"
+pace_add_end_to_end_test("cli: render"
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render_cli_test.sh $<TARGET_FILE:pace> ${PROJECT_SOURCE_DIR})
 # ... onto a full disk (a tmpfs; skipped, and reported so, where it cannot be mounted).
-add_test(NAME "cli: render onto a full disk"
+pace_add_end_to_end_test("cli: render onto a full disk"
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render_full_disk_test.sh $<TARGET_FILE:pace> ${PROJECT_SOURCE_DIR})
-set_tests_properties("cli: render onto a full disk" PROPERTIES SKIP_RETURN_CODE 77)
 
 # `pace speed`, `sheet` and `gif` end to end: JSON shape, exit codes, pictures, sheet and GIF.
-add_test(NAME "speed: cli" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/speed_cli_test.sh $<TARGET_FILE:pace>
+pace_add_end_to_end_test("speed: cli" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/speed_cli_test.sh $<TARGET_FILE:pace>
   ${PROJECT_SOURCE_DIR})

@@ -31,7 +31,7 @@ TEST_CASE("run_action: InputError is bad input, every other exception a failure"
   CHECK(run_action("render", throwing(std::runtime_error("No space left on device"))) == exit_failure);
 }
 
-TEST_CASE("usage errors are bad input; --help and --version succeed", "[command_line]") {
+TEST_CASE("usage errors are bad input, --help and --version succeed", "[command_line]") {
   CHECK(run_command_line({"--version"}) == exit_ok);
   CHECK(run_command_line({"render", "--help"}) == exit_ok);
   CHECK(run_command_line({"render", "--no-such-option"}) == exit_bad_input);

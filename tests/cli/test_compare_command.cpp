@@ -42,14 +42,14 @@ struct ThreePixelsOff {
 
 TEST_CASE("pace compare exits with idiff's code for the same thresholds", "[compare][command][idiff]") {
   ThreePixelsOff images;
+  // Every threshold flag at least once, each set giving another verdict (the full table of pairs and
+  // thresholds is test_compare_images.cpp's).
   const std::vector<std::vector<std::string>> threshold_flags = {
-      {},
-      {"fail", "0.004", "failpercent", "0.02", "hardfail", "0.012"},
-      {"fail", "0.004", "failpercent", "0.5", "hardfail", "0.012"},
-      {"fail", "0.004", "failpercent", "0.5", "hardfail", "0.01"},
-      {"fail", "0.004", "failpercent", "0.5", "warnpercent", "1"},
-      {"fail", "0.004", "failpercent", "0.5", "hardwarn", "0.005", "warnpercent", "1"},
-      {"fail", "0.004", "failpercent", "0.5", "allowfailures", "3"},
+      {},                                                                                // 2: three pixels fail
+      {"fail", "0.004", "failpercent", "0.5", "hardfail", "0.01"},                       // 2: over --hardfail
+      {"fail", "0.004", "failpercent", "0.5", "hardwarn", "0.005", "warnpercent", "1"},  // 1
+      {"fail", "0.004", "failpercent", "0.5", "allowfailures", "3"},                     // 0: three allowed
+      {"failrelative", "0.01", "warn", "0.5"},                                           // relative thresholds
   };
   for (const auto& flags : threshold_flags) {
     std::string idiff_arguments;

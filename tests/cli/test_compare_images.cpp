@@ -125,9 +125,11 @@ TEST_CASE("compare_images gives idiff's exit code for every image pair and thres
   const std::vector<ImagePair> pairs = make_image_pairs(scratch);
   std::set<int> idiff_codes_seen;
   for (const ImagePair& pair : pairs) {
-    // Unreadable files give 4 whatever the thresholds: two sets suffice (each idiff run costs ~0.3 s).
-    const bool file_problem = pair.name == "unreadable" || pair.name == "missing";
-    const std::size_t set_count = file_problem ? 2 : threshold_sets().size();
+    // Identical images pass, unreadable ones give 4 and images of different sizes fail whatever the
+    // thresholds: two sets suffice for them (each idiff run costs ~0.3 s).
+    const bool verdict_fixed = pair.name == "unreadable" || pair.name == "missing" || pair.sizes_differ ||
+                               pair.name.rfind("identical", 0) == 0;
+    const std::size_t set_count = verdict_fixed ? 2 : threshold_sets().size();
     for (std::size_t set = 0; set < set_count; ++set) {
       const ThresholdSet& thresholds = threshold_sets()[set];
       const int idiff_code = idiff_exit_code(thresholds.idiff_arguments(), pair.a, pair.b);

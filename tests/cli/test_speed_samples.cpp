@@ -227,7 +227,7 @@ TEST_CASE("screen positions match the pixel centroid of the rendered object with
   }
 }
 
-TEST_CASE("path objects: all of them, or those named; unknown or non-path names are errors", "[speed][errors]") {
+TEST_CASE("path objects: all of them, or those named, unknown or non-path names are errors", "[speed][errors]") {
   const render::Scene scene = render::parse_scene(scene_text(R"({"name": "box", "shape": "box"},
                     {"name": "ball", "shape": "sphere",
                      "position": {"path": {"type": "catmull-rom", "points": [[-6, 0, 0], [6, 0, 0]]}}})"),

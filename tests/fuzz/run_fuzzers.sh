@@ -9,7 +9,7 @@
 #   PACE_FUZZ_WORK_DIR    corpora and crash files (default <build dir>/fuzz-work; kept between runs,
 #                         so that coverage accumulates)
 #   PACE_FUZZ_TARGETS     which fuzzers (default "fuzz_curves fuzz_scene_loader")
-#   PACE_FUZZ_JOBS        build parallelism (default: nproc)
+#   PACE_FUZZ_JOBS        build parallelism, and fuzzers run at once (default: nproc)
 # A failing input is left as <work dir>/<fuzzer>/crash-* (or timeout-*, leak-*, oom-*); replay it
 # with `<build dir>/tests/fuzz/<fuzzer> <file>` (PACE_FUZZ_DUMP=1 prints what fuzz_curves decoded).
 set -euo pipefail
@@ -22,7 +22,8 @@ targets=${PACE_FUZZ_TARGETS:-fuzz_curves fuzz_scene_loader}
 jobs=${PACE_FUZZ_JOBS:-$(nproc 2>/dev/null || echo 2)}
 
 echo "== fuzz: build ($targets) with clang++ in $build"
-cmake -S "$repo" -B "$build" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+# A unity build: the libraries compile several files at a time.
+cmake -S "$repo" -B "$build" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_UNITY_BUILD=ON \
   -DPACE_BUILD_FUZZERS=ON -DPACE_BUILD_TESTS=OFF -DPACE_BUILD_BENCHMARKS=OFF >/dev/null
 # shellcheck disable=SC2086
 cmake --build "$build" -j"$jobs" --target $targets
@@ -45,12 +46,14 @@ seed_scene_corpus() {
   } >"$dict"
 }
 
-status=0
-for target in $targets; do
-  dir="$work/$target"
-  corpus="$dir/corpus"
+# Each fuzzer runs in its own directory; up to PACE_FUZZ_JOBS of them at once (libFuzzer uses one
+# core each), so two fuzzers on two cores take the time of one.
+run_one() {
+  local target=$1
+  local dir="$work/$target"
+  local corpus="$dir/corpus"
   mkdir -p "$corpus"
-  args=()
+  local args=()
   case $target in
     fuzz_scene_loader)
       seed_scene_corpus "$corpus" "$dir/scene.dict"
@@ -62,11 +65,16 @@ for target in $targets; do
   rm -f "$dir"/crash-* "$dir"/timeout-* "$dir"/leak-* "$dir"/oom-*
   # -timeout: a single input taking longer is a hang; -rss_limit_mb: an input needing more is an
   # out-of-memory bug (a scene file must not be able to exhaust the machine). ASan checks leaks.
-  if ! (cd "$dir" && ASAN_OPTIONS=detect_leaks=1 \
-        UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-        "$build/tests/fuzz/$target" "${args[@]}" -max_total_time="$seconds" -timeout=25 \
-        -rss_limit_mb=2560 -print_final_stats=1 "$corpus" >"$dir/log.txt" 2>&1); then
-    status=1
+  (cd "$dir" && ASAN_OPTIONS=detect_leaks=1 \
+    UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+    "$build/tests/fuzz/$target" "${args[@]}" -max_total_time="$seconds" -timeout=25 \
+    -rss_limit_mb=2560 -print_final_stats=1 "$corpus" >"$dir/log.txt" 2>&1)
+}
+
+report() {
+  local target=$1 code=$2
+  local dir="$work/$target"
+  if [ "$code" -ne 0 ]; then
     echo "FAIL $target: see $dir/log.txt; failing input(s):"
     find "$dir" -maxdepth 1 -name 'crash-*' -o -maxdepth 1 -name 'timeout-*' -o -maxdepth 1 -name 'leak-*' \
       -o -maxdepth 1 -name 'oom-*' | sed 's/^/    /'
@@ -74,7 +82,29 @@ for target in $targets; do
       head -n 8 | sed 's/^/    /'
   else
     echo "ok   $target: $(grep -E '^stat::number_of_executed_units' "$dir/log.txt" | awk '{print $2}') runs," \
-      "$(find "$corpus" -type f | wc -l) corpus files"
+      "$(find "$dir/corpus" -type f | wc -l) corpus files"
   fi
+}
+
+status=0
+running=()
+for target in $targets; do
+  run_one "$target" &
+  running+=("$target:$!")
+  # At most `jobs` at once: wait for the oldest before starting another.
+  if [ ${#running[@]} -ge "$jobs" ]; then
+    entry=${running[0]}
+    running=("${running[@]:1}")
+    code=0
+    wait "${entry#*:}" || code=$?
+    report "${entry%%:*}" "$code"
+    [ "$code" -eq 0 ] || status=1
+  fi
+done
+for entry in "${running[@]}"; do
+  code=0
+  wait "${entry#*:}" || code=$?
+  report "${entry%%:*}" "$code"
+  [ "$code" -eq 0 ] || status=1
 done
 exit $status

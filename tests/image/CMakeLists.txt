@@ -6,4 +6,4 @@ add_executable(image_tests
   test_sequence_pattern.cpp
 )
 target_link_libraries(image_tests PRIVATE pace_image pace_test_support OpenImageIO::OpenImageIO)
-catch_discover_tests(image_tests)
+pace_test_cases(image_tests)

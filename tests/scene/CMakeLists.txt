@@ -9,4 +9,4 @@ add_executable(scene_tests
 )
 target_compile_definitions(scene_tests PRIVATE PACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(scene_tests PRIVATE pace_scene pace_test_support fmt::fmt)
-catch_discover_tests(scene_tests TEST_PREFIX "scene: ")
+pace_test_cases(scene_tests TEST_PREFIX "scene: ")

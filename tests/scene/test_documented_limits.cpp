@@ -94,8 +94,8 @@ TEST_CASE("the loader accepts each limit and rejects what lies beyond it", "[sce
   CHECK_FALSE(loads(scene_text(fmt::format(R"("frames": {{"start": {}, "end": {}}})", -frame - 1, 1))));
   CHECK_FALSE(loads(scene_text(fmt::format(R"("frames": {{"start": 1, "end": {}}})", frame + 1))));
 
-  CHECK(loads(scene_text(fmt::format(R"("image": {{"width": {}, "height": 1, "samples": {}}})", max_image_side,
-                                     max_samples))));
+  CHECK(loads(
+      scene_text(fmt::format(R"("image": {{"width": {}, "height": 1, "samples": {}}})", max_image_side, max_samples))));
   CHECK_FALSE(loads(scene_text(fmt::format(R"("image": {{"height": {}}})", max_image_side + 1))));
   CHECK_FALSE(loads(scene_text(fmt::format(R"("image": {{"samples": {}}})", max_samples + 1))));
   CHECK(loads(scene_text(fmt::format(R"("shutter": {})", max_shutter))));
@@ -111,16 +111,18 @@ TEST_CASE("the loader accepts each limit and rejects what lies beyond it", "[sce
 
   // Knot times min_knot_spacing apart load; closer ones do not (0 and 1e-6, 0 and 0.99e-6).
   const auto knots = [](double second) {
-    return fmt::format(R"("rotation": {{"type": "hinge", "axis": [0, 1, 0], "angle": {{"knots": [[0, 0], [{}, 90]]}}}})",
-                       second);
+    return fmt::format(
+        R"("rotation": {{"type": "hinge", "axis": [0, 1, 0], "angle": {{"knots": [[0, 0], [{}, 90]]}}}})", second);
   };
   CHECK(loads(scene_text("", knots(limits::min_knot_spacing))));
   CHECK_FALSE(loads(scene_text("", knots(0.99 * limits::min_knot_spacing))));
 
   CHECK(loads(scene_text("", arc_length(fmt::format(R"("tolerance": {})", limits::min_arc_length_tolerance)))));
   CHECK(loads(scene_text("", arc_length(fmt::format(R"("tolerance": {})", limits::max_arc_length_tolerance)))));
-  CHECK_FALSE(loads(scene_text("", arc_length(fmt::format(R"("tolerance": {})", limits::max_arc_length_tolerance * 1.01)))));
-  CHECK(loads(scene_text("", arc_length(fmt::format(R"("method": "chords", "chords": {})", limits::max_chords_per_segment)))));
+  CHECK_FALSE(
+      loads(scene_text("", arc_length(fmt::format(R"("tolerance": {})", limits::max_arc_length_tolerance * 1.01)))));
+  CHECK(loads(
+      scene_text("", arc_length(fmt::format(R"("method": "chords", "chords": {})", limits::max_chords_per_segment)))));
   CHECK_FALSE(loads(scene_text("", arc_length(fmt::format(R"("chords": {})", limits::max_chords_per_segment + 1)))));
 
   CHECK(loads(parent_chain(limits::max_hierarchy_depth + 1)));
@@ -140,6 +142,6 @@ TEST_CASE("the loader accepts each limit and rejects what lies beyond it", "[sce
     return std::string("no error");
   };
   CHECK_THAT(nesting_error(nested_ok), !Catch::Contains("nesting deeper"));
-  CHECK_THAT(nesting_error(nested_deep), Catch::Contains(fmt::format("nesting deeper than {} levels",
-                                                                     limits::max_nesting_depth)));
+  CHECK_THAT(nesting_error(nested_deep),
+             Catch::Contains(fmt::format("nesting deeper than {} levels", limits::max_nesting_depth)));
 }

@@ -12,4 +12,4 @@ add_executable(trace_tests
 # test_embree_device.cpp tests the library's internal Embree wrapper (trace/src/embree_device.h).
 target_include_directories(trace_tests PRIVATE ${PROJECT_SOURCE_DIR}/renderer/trace/src)
 target_link_libraries(trace_tests PRIVATE pace_trace pace_test_support embree)
-catch_discover_tests(trace_tests)
+pace_test_cases(trace_tests)

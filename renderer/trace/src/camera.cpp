@@ -6,10 +6,10 @@
 #include <fmt/core.h>
 #include <glm/gtc/constants.hpp>
 
+#include "finite.h"
+
 namespace pace::render {
 namespace {
-
-bool is_finite(glm::dvec3 v) noexcept { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
 // Below this |sin(angle between up and view)| the image orientation is numerically meaningless.
 constexpr double min_up_sine = 1e-9;

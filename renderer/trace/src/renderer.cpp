@@ -12,6 +12,7 @@
 #include <tbb/task_arena.h>
 
 #include "embree_device.h"
+#include "finite.h"
 #include "flush_denormals_observer.h"
 #include "frame_context.h"
 #include "instance_layer.h"
@@ -49,8 +50,6 @@ void validate_settings(const RenderSettings& settings) {
     throw std::invalid_argument(fmt::format("render settings: shutter {} must be finite and >= 0", settings.shutter));
   }
 }
-
-bool is_finite(glm::dvec3 v) noexcept { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
 void validate_lights(const std::vector<Light>& lights) {
   for (std::size_t i = 0; i < lights.size(); ++i) {
