@@ -1,10 +1,11 @@
 // Every limit of a scene file is defined once (pace/scene/scene_limits.h, pace/trace/render_limits.h):
 // docs/scene-format.md's "## Limits" table states exactly those values, and the loader accepts a
-// scene at each limit and rejects it just beyond.
+// scene at each limit and rejects it just beyond; what a scene leaves out takes the documented defaults.
 #include <catch2/catch.hpp>
 
 #include <map>
 #include <string>
+#include <variant>
 
 #include <fmt/core.h>
 
@@ -144,4 +145,43 @@ TEST_CASE("the loader accepts each limit and rejects what lies beyond it", "[sce
   CHECK_THAT(nesting_error(nested_ok), !Catch::Contains("nesting deeper"));
   CHECK_THAT(nesting_error(nested_deep),
              Catch::Contains(fmt::format("nesting deeper than {} levels", limits::max_nesting_depth)));
+}
+
+TEST_CASE("what a scene leaves out takes the defaults docs/scene-format.md gives", "[scene][docs]") {
+  // The "default" columns of docs/scene-format.md, typed from there.
+  const Scene scene = parse_scene(R"({"camera": {"projection": "perspective", "position": [0, 2, 6],
+    "look_at": [0, 0, 0]}, "objects": [{"name": "s", "shape": "sphere"}, {"name": "b", "shape": "box"},
+    {"name": "p", "shape": "plane"}, {"name": "c", "shape": "cylinder"},
+    {"name": "m", "shape": "sphere", "position": {"path": {"type": "catmull-rom", "points": [[0, 0, 0], [1, 0, 0]]}}}]})",
+                                  "defaults.json");
+  CHECK(scene.fps == 24);
+  CHECK(scene.frame_start == 1);
+  CHECK(scene.frame_end == 48);
+  CHECK(scene.image.width == 640);
+  CHECK(scene.image.height == 360);
+  CHECK(scene.image.samples == 1);
+  CHECK(scene.shutter == 0);
+  CHECK(scene.background == glm::dvec3(0, 0, 0));
+  CHECK(scene.camera.up == glm::dvec3(0, 1, 0));
+  CHECK(scene.camera.fov_y_degrees == 40);
+  REQUIRE(scene.lights.size() == 1);
+  CHECK(scene.lights[0].type == Light::Type::ambient);
+  CHECK(scene.lights[0].color == glm::dvec3(1, 1, 1));
+  CHECK(scene.lights[0].intensity == 1);
+  REQUIRE(scene.objects.size() == 5);
+  CHECK(scene.objects[0].shape.radius == 0.5);
+  CHECK(scene.objects[1].shape.box_size == glm::dvec3(1, 1, 1));
+  CHECK(scene.objects[2].shape.plane_size == glm::dvec2(10, 10));
+  CHECK(scene.objects[3].shape.radius == 0.5);
+  CHECK(scene.objects[3].shape.height == 1);
+  CHECK(scene.objects[0].color.evaluate(0) == glm::dvec3(0.8, 0.8, 0.8));
+  CHECK(scene.objects[0].scale.evaluate(0) == glm::dvec3(1, 1, 1));
+  CHECK(scene.objects[0].pivot == glm::dvec3(0, 0, 0));
+  const auto& motion = std::get<pace::anim::PositionMotion>(scene.objects[4].position);
+  CHECK(motion.timing().kind() == pace::anim::DistanceTimingKind::constant_speed);
+  CHECK(motion.timing().frames().start == 1);
+  CHECK(motion.timing().frames().end == 48);
+  CHECK(motion.arc_length().options().method == pace::anim::ArcLengthMethod::adaptive);
+  CHECK(motion.arc_length().options().relative_tolerance == 1e-9);
+  CHECK(motion.arc_length().options().chords_per_segment == 50);
 }

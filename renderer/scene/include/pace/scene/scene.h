@@ -19,6 +19,7 @@
 #include "pace/anim/timing.h"
 #include "pace/image/image_output.h"
 #include "pace/trace/frame_description.h"
+#include "pace/trace/renderer.h"
 
 namespace pace::render {
 
@@ -47,19 +48,21 @@ struct SceneObject {
   anim::Vec3Channel color{glm::dvec3{0.8, 0.8, 0.8}};  // linear RGB
 };
 
+// Defaults are the renderer's own (CameraPose, RenderSettings), so a scene file that leaves a key
+// out gets what the renderer would do.
 struct SceneCamera {
-  CameraPose::Projection projection = CameraPose::Projection::perspective;
-  PointMotion position = glm::dvec3{0, 0, 5};
-  PointMotion look_at = glm::dvec3{0, 0, 0};
-  glm::dvec3 up{0, 1, 0};
-  double fov_y_degrees = 40;
-  double view_height = 10;
+  CameraPose::Projection projection = CameraPose{}.projection;
+  PointMotion position = CameraPose{}.position;
+  PointMotion look_at = CameraPose{}.look_at;
+  glm::dvec3 up = CameraPose{}.up;
+  double fov_y_degrees = CameraPose{}.fov_y_degrees;
+  double view_height = CameraPose{}.view_height;
 };
 
 struct ImageSettings {
-  int width = 640;
-  int height = 360;
-  int samples = 1;  // per pixel
+  int width = RenderSettings{}.width;      // pixels
+  int height = RenderSettings{}.height;    // pixels
+  int samples = RenderSettings{}.samples;  // per pixel
 };
 
 struct Scene {
