@@ -7,6 +7,10 @@ add_executable(cli_tests
   test_compare_command.cpp
   test_compare_images.cpp
   test_compare_sequence.cpp
+  test_farm_chunks.cpp
+  test_farm_job.cpp
+  test_farm_status.cpp
+  test_slurm_queue.cpp
   test_speed_pictures.cpp
   test_speed_samples.cpp
   # The bad-input catalogue (tests/bad_input/catalogue.txt) through run_command_line(), in process:
@@ -21,9 +25,10 @@ target_link_libraries(cli_tests PRIVATE pace_cli pace_test_support fmt::fmt)
 # sanitizer pass skips (they run the same pace code as the other compare tests, and idiff is slow).
 pace_test_cases(cli_tests TEST_SPEC "[compare]~[idiff]" TEST_PREFIX "compare: ")
 pace_test_cases(cli_tests TEST_SPEC "[idiff]" TEST_PREFIX "compare: " LABELS reference)
+pace_test_cases(cli_tests TEST_SPEC "[farm]" TEST_PREFIX "farm: ")
 pace_test_cases(cli_tests TEST_SPEC "[bad_input]" TEST_PREFIX "bad input: ")
 pace_test_cases(cli_tests TEST_SPEC "[command_line]" TEST_PREFIX "cli: ")
-pace_test_cases(cli_tests TEST_SPEC "~[compare]~[bad_input]~[command_line]" TEST_PREFIX "speed: ")
+pace_test_cases(cli_tests TEST_SPEC "~[compare]~[farm]~[bad_input]~[command_line]" TEST_PREFIX "speed: ")
 
 # The `pace` binary end to end: idiff's exit codes on oiiotool-made pairs, and sequences.
 pace_add_end_to_end_test("compare: cli" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compare_cli_test.sh $<TARGET_FILE:pace>)
@@ -38,3 +43,22 @@ pace_add_end_to_end_test("cli: render onto a full disk"
 # `pace speed`, `sheet` and `gif` end to end: JSON shape, exit codes, pictures, sheet and GIF.
 pace_add_end_to_end_test("speed: cli" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/speed_cli_test.sh $<TARGET_FILE:pace>
   ${PROJECT_SOURCE_DIR})
+
+# `pace farm` on a real one-node Slurm cluster (tools/slurm_local.sh under a root of this build
+# tree's own, so several build trees and people can run clusters side by side). The fixture starts it
+# unless it runs already and stops only what it started; the tests skip (77) without slurm-wlm.
+if(PACE_END_TO_END_TESTS)
+  string(MD5 build_hash "${PROJECT_BINARY_DIR}")
+  string(SUBSTRING "${build_hash}" 0 10 build_hash)
+  set(PACE_TEST_SLURM_ROOT /tmp/pace-slurm-${build_hash})
+  add_test(NAME "farm: start slurm" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_fixture.sh start
+    ${PROJECT_SOURCE_DIR} ${PACE_TEST_SLURM_ROOT})
+  add_test(NAME "farm: stop slurm" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_fixture.sh stop
+    ${PROJECT_SOURCE_DIR} ${PACE_TEST_SLURM_ROOT})
+  set_tests_properties("farm: start slurm" PROPERTIES FIXTURES_SETUP slurm SKIP_RETURN_CODE 77)
+  set_tests_properties("farm: stop slurm" PROPERTIES FIXTURES_CLEANUP slurm)
+  add_test(NAME "farm: cli" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/farm_cli_test.sh $<TARGET_FILE:pace>
+    ${PROJECT_SOURCE_DIR} ${PACE_TEST_SLURM_ROOT})
+  set_tests_properties("farm: cli" PROPERTIES FIXTURES_REQUIRED slurm SKIP_RETURN_CODE 77 TIMEOUT 900)
+  set_tests_properties("farm: start slurm" "farm: stop slurm" "farm: cli" PROPERTIES LABELS end_to_end)
+endif()
