@@ -4,6 +4,7 @@ add_library(pace_image STATIC
   src/atomic_file.cpp
   src/frame_list.cpp
   src/frame_pattern.cpp
+  src/frame_rate.cpp
   src/image.cpp
   src/image_output.cpp
   src/sequence_pattern.cpp

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
-#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <stdexcept>
@@ -14,6 +13,7 @@
 #include <fmt/core.h>
 
 #include "pace/image/atomic_file.h"
+#include "pace/image/frame_rate.h"
 #include "pace/image/srgb.h"
 
 namespace pace::render {
@@ -33,9 +33,9 @@ std::string lowercase(std::string text) {
 }
 
 FileFormat format_of(const std::string& path) {
-  const std::string extension = lowercase(fs::path(path).extension().string());
-  if (extension == ".exr") return FileFormat::exr;
-  if (extension == ".png") return FileFormat::png;
+  if (has_extension(path, ".exr")) return FileFormat::exr;
+  if (has_extension(path, ".png")) return FileFormat::png;
+  const std::string extension = fs::path(path).extension().string();
   throw std::invalid_argument(
       fmt::format("{}: unsupported image extension \"{}\" (use .exr or .png)", path, extension));
 }
@@ -54,16 +54,6 @@ const char* compression_name(ExrCompression compression) noexcept {
   return "zip";
 }
 
-// Frames per second as a rational: whole rates exactly, NTSC rates as N*1000/1001, anything else
-// to a thousandth.
-std::array<int, 2> fps_rational(double fps) noexcept {
-  const double whole = std::round(fps);
-  if (std::abs(fps - whole) < 1e-6) return {static_cast<int>(whole), 1};
-  const double ntsc = std::round(fps * 1.001);
-  if (std::abs(fps * 1001.0 - ntsc * 1000.0) < 1e-3) return {static_cast<int>(ntsc * 1000), 1001};
-  return {static_cast<int>(std::round(fps * 1000.0)), 1000};
-}
-
 OIIO::ImageSpec make_spec(const Image& image, FileFormat format, const OutputMetadata& metadata,
                           ExrCompression compression) {
   const OIIO::TypeDesc pixel_type = format == FileFormat::exr ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::UINT8;
@@ -71,16 +61,15 @@ OIIO::ImageSpec make_spec(const Image& image, FileFormat format, const OutputMet
   spec.attribute("DateTime", fixed_date_time);
   spec.attribute("pace:scene_file", metadata.scene_file);
   if (format == FileFormat::exr) {
-    const std::array<int, 2> rate = fps_rational(metadata.fps);
-    spec.attribute("FramesPerSecond", OIIO::TypeRational, rate.data());
+    const FrameRate rate = frame_rate_from_fps(metadata.fps);
+    const std::array<int, 2> terms = {rate.numerator, rate.denominator};
+    spec.attribute("FramesPerSecond", OIIO::TypeRational, terms.data());
     spec.attribute("pace:frame", metadata.frame);
     spec.attribute("compression", compression_name(compression));
     spec.attribute("oiio:ColorSpace", "Linear");
   } else {
     // PNG keeps only text chunks: the rate as "24" or "24000/1001".
-    const std::array<int, 2> rate = fps_rational(metadata.fps);
-    spec.attribute("FramesPerSecond",
-                   rate[1] == 1 ? fmt::format("{}", rate[0]) : fmt::format("{}/{}", rate[0], rate[1]));
+    spec.attribute("FramesPerSecond", format_frame_rate(frame_rate_from_fps(metadata.fps)));
     spec.attribute("pace:frame", fmt::format("{}", metadata.frame));
     spec.attribute("oiio:ColorSpace", "sRGB");
   }
@@ -94,6 +83,10 @@ std::vector<std::uint8_t> srgb_bytes(const std::vector<float>& linear) {
 }
 
 }  // namespace
+
+bool has_extension(const std::string& path, std::string_view extension) {
+  return lowercase(fs::path(path).extension().string()) == lowercase(std::string(extension));
+}
 
 void write_image(const Image& image, const std::string& path, const OutputMetadata& metadata,
                  ExrCompression compression) {

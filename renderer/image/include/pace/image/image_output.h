@@ -2,6 +2,7 @@
 // Image files through OpenImageIO: OpenEXR for renders, PNG for quick looks.
 
 #include <string>
+#include <string_view>
 
 #include "pace/image/image.h"
 
@@ -27,6 +28,9 @@ struct OutputMetadata {
 // unsupported extension, std::runtime_error with OpenImageIO's message if writing fails.
 void write_image(const Image& image, const std::string& path, const OutputMetadata& metadata,
                  ExrCompression compression = ExrCompression::zip);
+
+// True if `path`'s extension is `extension` (".exr", ".png", ...), ignoring case.
+bool has_extension(const std::string& path, std::string_view extension);
 
 // Reads any image OpenImageIO can read as linear RGB: 8/16-bit integer files are taken to be
 // sRGB-encoded and decoded, float files are used as they are; grey is replicated, alpha and
