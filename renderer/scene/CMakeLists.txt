@@ -8,6 +8,7 @@ add_library(pace_scene STATIC
   src/motion_reader.cpp
   src/scene_error.cpp
   src/scene_evaluator.cpp
+  src/scene_files.cpp
   src/scene_loader.cpp
 )
 target_include_directories(pace_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

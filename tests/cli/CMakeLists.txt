@@ -6,6 +6,9 @@ add_executable(cli_tests
   test_compare_command.cpp
   test_compare_images.cpp
   test_compare_sequence.cpp
+  test_file_watcher.cpp
+  test_live_session.cpp
+  test_review_page.cpp
   test_speed_pictures.cpp
   test_speed_samples.cpp
 )
@@ -13,7 +16,8 @@ target_compile_definitions(cli_tests PRIVATE PACE_IDIFF="${PACE_IDIFF_EXECUTABLE
   PACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(cli_tests PRIVATE pace_cli pace_test_support fmt::fmt)
 catch_discover_tests(cli_tests TEST_SPEC "[compare]" TEST_PREFIX "compare:")
-catch_discover_tests(cli_tests TEST_SPEC "~[compare]" TEST_PREFIX "speed:")
+catch_discover_tests(cli_tests TEST_SPEC "~[compare]~[review]" TEST_PREFIX "speed:")
+catch_discover_tests(cli_tests TEST_SPEC "[review]" TEST_PREFIX "review:")
 
 # The `pace` binary end to end: idiff's exit codes on oiiotool-made pairs, and sequences.
 add_test(NAME "compare: cli" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compare_cli_test.sh $<TARGET_FILE:pace>)
@@ -30,3 +34,24 @@ add_test(NAME "cli: render"
 # `pace speed`, `sheet` and `gif` end to end: JSON shape, exit codes, pictures, sheet and GIF.
 add_test(NAME "speed: cli" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/speed_cli_test.sh $<TARGET_FILE:pace>
   ${PROJECT_SOURCE_DIR})
+
+# `pace review` and `pace movie` end to end: the folder and page, --from, golden EXR, bad input;
+# the movie checked by ffprobe, ffmpeg's decoding and the script's own PSNR.
+add_test(NAME "review: cli" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/review_cli_test.sh $<TARGET_FILE:pace>
+  ${PROJECT_SOURCE_DIR})
+add_test(NAME "movie: cli" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/movie_cli_test.sh $<TARGET_FILE:pace>
+  ${PROJECT_SOURCE_DIR})
+
+# The review page and the live server in Debian's Chromium, driven by playwright-core (tests/js/).
+# Exit code 77: Chromium is not installed.
+find_program(PACE_NODE_EXECUTABLE node)
+if(PACE_NODE_EXECUTABLE)
+  foreach(browser_test IN ITEMS "review: page in Chromium|review_page_test.mjs" "serve: live page in Chromium|serve_page_test.mjs")
+    string(REPLACE "|" ";" browser_test "${browser_test}")
+    list(GET browser_test 0 name)
+    list(GET browser_test 1 script)
+    add_test(NAME "${name}" COMMAND ${PACE_NODE_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/js/${script}
+      $<TARGET_FILE:pace> ${PROJECT_SOURCE_DIR})
+    set_tests_properties("${name}" PROPERTIES FIXTURES_REQUIRED js SKIP_RETURN_CODE 77 TIMEOUT 300)
+  endforeach()
+endif()

@@ -2,6 +2,7 @@
 # end to end.
 add_executable(scene_tests
   test_mesh_loader.cpp
+  test_scene_files.cpp
   test_scene_evaluation.cpp
   test_scene_loader.cpp
   test_scene_render.cpp

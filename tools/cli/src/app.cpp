@@ -20,6 +20,9 @@ constexpr void (*subcommands[])(CLI::App&, CommandAction&) = {
     add_speed_command,
     add_sheet_command,
     add_gif_command,
+    add_review_command,
+    add_serve_command,
+    add_movie_command,
 };
 // clang-format on
 
@@ -43,6 +46,8 @@ int run_command_line(const std::vector<std::string>& arguments) {
   CLI::App app{"pace: motion preview renderer — render motion curves, measure and compare them"};
   app.set_version_flag("--version", version_text());
   app.require_subcommand(0, 1);
+  // Usage errors are bad input like any other: one line (CLI11 would add "Run with --help ...").
+  app.failure_message([](const CLI::App*, const CLI::Error& e) { return fmt::format("pace: {}\n", e.what()); });
   CommandAction action;
   for (const auto add : subcommands) add(app, action);
 

@@ -128,7 +128,7 @@ CompareReport compare_images(const std::string& path_a, const std::string& path_
                                spec_b.width, spec_b.height);
   }
 
-  if (report.result != CompareResult::pass && !options.difference_path.empty()) {
+  if ((report.result != CompareResult::pass || options.difference_when_passing) && !options.difference_path.empty()) {
     std::string write_error;
     if (write_difference(a, b, options, report.max_error, write_error)) {
       report.difference_written = options.difference_path;
@@ -138,6 +138,14 @@ CompareReport compare_images(const std::string& path_a, const std::string& path_
     }
   }
   return report;
+}
+
+CompareOptions golden_compare_options() noexcept {
+  CompareOptions options;
+  options.fail_threshold = 0.004f;
+  options.fail_percent = 0.02f;
+  options.hard_fail = 0.012f;
+  return options;
 }
 
 }  // namespace pace::cli

@@ -48,6 +48,12 @@ Canvas Canvas::from_linear(const render::Image& image) {
 }
 
 void Canvas::fill_rect(int x0, int y0, int x1, int y1, glm::vec3 color) {
+  // ImageBufAlgo::fill writes wherever the ROI says: keep it on the canvas (a small one, e.g. the
+  // strobe image of a 64x32 render, is smaller than the key drawn on it).
+  x0 = std::max(x0, 0);
+  y0 = std::max(y0, 0);
+  x1 = std::min(x1, width_);
+  y1 = std::min(y1, height_);
   if (x1 <= x0 || y1 <= y0) return;
   OIIO::ImageBufAlgo::fill(buffer_, channels(color), OIIO::ROI(x0, x1, y0, y1, 0, 1, 0, 3));
 }
@@ -110,6 +116,13 @@ void Canvas::text(int x, int y, const std::string& text, int size, glm::vec3 col
   const OIIO::ImageBufAlgo::TextAlignX alignx = align == TextAlign::left     ? OIIO::ImageBufAlgo::TextAlignX::Left
                                                 : align == TextAlign::centre ? OIIO::ImageBufAlgo::TextAlignX::Center
                                                                              : OIIO::ImageBufAlgo::TextAlignX::Right;
+  // OpenImageIO 2.4's render_text aborts on text that reaches past the image's edge (a small
+  // canvas); such text is left out.
+  OIIO::ROI box = OIIO::ImageBufAlgo::text_size(text, size, plot_font);
+  if (!box.defined()) return;
+  const int shift = align == TextAlign::left ? 0 : align == TextAlign::centre ? -box.width() / 2 : -box.width();
+  if (x + shift + box.xbegin < 0 || x + shift + box.xend > width_ || y + box.ybegin < 0 || y + box.yend > height_)
+    return;
   OIIO::ImageBufAlgo::render_text(buffer_, x, y, text, size, plot_font, channels(color), alignx);
 }
 

@@ -16,12 +16,14 @@ namespace pace::cli {
 
 using render::InputError;
 
-void add_render_options(CLI::App& command, RenderOptions& options) {
+void add_render_options(CLI::App& command, RenderOptions& options, OutputOption output) {
   command.add_option("scene", options.scene, "Scene file (JSON); default: the preview scene, scenes/preview.json");
   command.add_option("--frames", options.frames, "Frames to render, e.g. 1-48x2,60 (default: the scene's range)");
-  command.add_option("-o,--output", options.output,
-                     "Output pattern: #### or # (4 digits), @@@ (a digit each) or %04d; format from the extension "
-                     "(.exr, .png). Default: out/<scene>.####.exr");
+  if (output == OutputOption::pattern) {
+    command.add_option("-o,--output", options.output,
+                       "Output pattern: #### or # (4 digits), @@@ (a digit each) or %04d; format from the extension "
+                       "(.exr, .png). Default: out/<scene>.####.exr");
+  }
   command.add_option("--width", options.width, "Image width in pixels (overrides the scene)");
   command.add_option("--height", options.height, "Image height in pixels (overrides the scene)");
   command.add_option("--samples", options.samples, "Samples per pixel (overrides the scene)");

@@ -23,5 +23,8 @@ void add_compare_command(CLI::App& app, CommandAction& action);
 void add_speed_command(CLI::App& app, CommandAction& action);
 void add_sheet_command(CLI::App& app, CommandAction& action);
 void add_gif_command(CLI::App& app, CommandAction& action);
+void add_review_command(CLI::App& app, CommandAction& action);
+void add_serve_command(CLI::App& app, CommandAction& action);
+void add_movie_command(CLI::App& app, CommandAction& action);
 
 }  // namespace pace::cli

@@ -42,7 +42,13 @@ struct CompareOptions {
   std::string difference_path;
   // Factor applied to the difference image; unset means 1 / max error, so the largest error is 1.
   std::optional<float> difference_scale;
+  // Write the difference image for passing comparisons too (a review page shows every frame's).
+  bool difference_when_passing = false;
 };
+
+// The thresholds of pace's golden-image tests (tests/golden/) and of `pace review --golden`:
+// OpenImageIO's own test suite's, --fail 0.004 --failpercent 0.02 --hardfail 0.012.
+CompareOptions golden_compare_options() noexcept;
 
 // The outcome of comparing two images; the statistics are ImageBufAlgo::CompareResults'.
 struct CompareReport {

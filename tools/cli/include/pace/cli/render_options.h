@@ -25,8 +25,12 @@ struct RenderOptions {
   std::string exr_compression = "zip";
 };
 
+// Whether the command takes the output pattern (-o, --output) from the user, or chooses it itself
+// (`pace review` and `pace serve` write their frames where their page finds them).
+enum class OutputOption { pattern, chosen_by_command };
+
 // Adds the scene argument and every option above to `command`.
-void add_render_options(CLI::App& command, RenderOptions& options);
+void add_render_options(CLI::App& command, RenderOptions& options, OutputOption output = OutputOption::pattern);
 
 // The options as `pace render` arguments (scene first, then each option that was set), so another
 // process — a farm task — renders exactly the same frames. `frames` replaces the frame list.

@@ -1,0 +1,49 @@
+#pragma once
+// The folder `pace review -o DIR` writes: DIR/index.html, the frames as the page shows them
+// (DIR/frames/frame.####.png), golden frames and difference images beside them when comparing,
+// and the strobe image. Every name is relative to DIR inside the page, so the folder can move.
+
+#include <filesystem>
+#include <string>
+
+#include "pace/cli/review_page.h"
+
+namespace pace::cli {
+
+class ReviewFolder {
+ public:
+  explicit ReviewFolder(std::filesystem::path directory) : directory_(std::move(directory)) {}
+
+  [[nodiscard]] const std::filesystem::path& directory() const noexcept { return directory_; }
+  [[nodiscard]] std::filesystem::path page() const { return directory_ / "index.html"; }
+  [[nodiscard]] std::filesystem::path strobe() const { return directory_ / "strobe.png"; }
+  // Patterns (pace/image/frame_pattern.h) of the frames the page shows, inside frames/.
+  [[nodiscard]] std::string frame_pattern(const std::string& name = "frame",
+                                          const std::string& extension = "png") const;
+  // The frame files of frame_pattern(name) for `frame`, and its URL relative to the page.
+  [[nodiscard]] std::string frame_path(const std::string& name, int frame) const;
+  [[nodiscard]] std::string url_of(const std::filesystem::path& path) const;
+
+ private:
+  std::filesystem::path directory_;
+};
+
+// Makes `target` (a PNG) show frame `source` the way pace's PNG frames show renders: a PNG is copied
+// byte for byte, anything else (EXR) read as linear light and written through the one view
+// transform (clamp, sRGB: pace/image/srgb.h). Throws std::invalid_argument naming an unreadable
+// source or one whose size is not width × height.
+void write_display_frame(const std::string& source, const std::string& target, int width, int height);
+
+// Frame `frame` (its file `source`) against its golden frame `golden` with `options`' thresholds:
+// the verdict, the golden frame's display copy and |source − golden| × review_difference_scale as
+// PNGs in `folder`. A missing or unreadable golden frame is a file_error verdict, not an exception.
+GoldenComparison compare_with_golden(const ReviewFolder& folder, int frame, const std::string& source,
+                                     const std::string& golden, CompareOptions options);
+
+// Writes review_page_html(page) to the folder's index.html, atomically.
+void write_review_page(const ReviewFolder& folder, const ReviewPage& page);
+
+// "file:///abs/path" with characters outside RFC 3986's unreserved set and '/' percent-encoded.
+std::string file_url(const std::filesystem::path& path);
+
+}  // namespace pace::cli

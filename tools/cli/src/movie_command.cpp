@@ -1,0 +1,77 @@
+// `pace movie`: a frame sequence (PNG or EXR) as an H.264 MP4 to send and play anywhere, at the
+// frames' own rate unless --fps says otherwise.
+
+#include <cstdio>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include <fmt/core.h>
+
+#include "pace/cli/command.h"
+#include "pace/cli/movie_encoder.h"
+#include "pace/image/frame_rate.h"
+#include "pace/image/image_output.h"
+#include "pace/image/input_error.h"
+
+namespace pace::cli {
+namespace {
+
+struct MovieOptions {
+  std::string pattern;
+  std::string output;
+  std::string frames;
+  std::string fps;  // empty: the frames' FramesPerSecond
+  int crf = default_movie_crf;
+};
+
+int run_movie(const MovieOptions& options) {
+  std::vector<SequenceFrame> frames;
+  MovieSettings settings;
+  settings.crf = options.crf;
+  try {
+    if (!render::has_extension(options.output, ".mp4"))
+      throw render::InputError(fmt::format("{}: expected an .mp4 file (H.264 in MP4)", options.output));
+    frames = list_sequence(options.pattern, options.frames);
+    if (!options.fps.empty()) {
+      settings.rate = render::parse_frame_rate(options.fps);
+    } else if (const auto recorded = render::read_frame_rate(frames.front().path)) {
+      settings.rate = *recorded;
+    } else {
+      fmt::print(stderr, "pace movie: {} records no FramesPerSecond: {} fps (give --fps)\n", frames.front().path,
+                 render::format_frame_rate(settings.rate));
+    }
+  } catch (const std::invalid_argument& e) {  // render::InputError included
+    fmt::print(stderr, "pace movie: {}\n", e.what());
+    return exit_bad_input;
+  } catch (const std::runtime_error& e) {  // the first frame could not be read
+    fmt::print(stderr, "pace movie: {}\n", e.what());
+    return exit_bad_input;
+  }
+  try {
+    write_movie(frames, options.output, settings);
+  } catch (const std::invalid_argument& e) {
+    fmt::print(stderr, "pace movie: {}\n", e.what());
+    return exit_bad_input;
+  }
+  fmt::print("{}: {} frames at {} fps\n", options.output, frames.size(), render::format_frame_rate(settings.rate));
+  return exit_ok;
+}
+
+}  // namespace
+
+void add_movie_command(CLI::App& app, CommandAction& action) {
+  auto options = std::make_shared<MovieOptions>();
+  CLI::App* movie = app.add_subcommand("movie", "Make an H.264 MP4 movie of a frame sequence (PNG or EXR)");
+  movie->add_option("pattern", options->pattern, "Frame pattern, e.g. out/ball.####.png")->required();
+  movie->add_option("-o,--output", options->output, "The movie to write (.mp4)")->required();
+  movie->add_option("--frames", options->frames, "Frames to include, e.g. 1-48 (default: every frame on disk)");
+  movie->add_option("--fps", options->fps,
+                    "Frame rate: 24, 24000/1001, 12.5 ... (default: the frames' FramesPerSecond, else 24)");
+  movie->add_option("--crf", options->crf, "Quality: x264's constant rate factor, 0 lossless to 51 worst")
+      ->check(CLI::Range(0, max_movie_crf))
+      ->capture_default_str();
+  movie->callback([options, &action] { action = [options] { return run_movie(*options); }; });
+}
+
+}  // namespace pace::cli

@@ -1,0 +1,230 @@
+// `pace review`: a scene rendered through the sequence pipeline (or frames already rendered,
+// --from) as one self-contained page to watch: a flipbook with a scrubber, the speed graph and
+// table of `pace speed`, the strobe image, an onion skin, and with --golden an A/B against golden
+// frames with `pace compare`'s verdict per frame. Prints the page's file:// URL.
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <fmt/core.h>
+#include <unistd.h>
+
+#include "pace/cli/command.h"
+#include "pace/cli/page_options.h"
+#include "pace/cli/plot_sequence.h"
+#include "pace/cli/progress.h"
+#include "pace/cli/render_options.h"
+#include "pace/cli/review_folder.h"
+#include "pace/cli/review_page.h"
+#include "pace/cli/speed_samples.h"
+#include "pace/cli/strobe_image.h"
+#include "pace/image/frame_pattern.h"
+#include "pace/image/frame_rate.h"
+#include "pace/image/image_output.h"
+#include "pace/image/input_error.h"
+#include "pace/image/sequence_pattern.h"
+#include "pace/sequence/sequence_render.h"
+
+namespace pace::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using render::InputError;
+
+struct ReviewOptions {
+  RenderOptions render;
+  std::string directory;  // -o DIR
+  std::string from;       // frames already rendered, instead of rendering
+  std::string golden;     // golden frame pattern
+  PageOptions page;
+  bool quiet = false;
+};
+
+// One frame of the review: where its picture comes from (rendered here or --from).
+struct SourceFrame {
+  int frame = 0;
+  std::string path;
+};
+
+// Everything checked before any frame is rendered or written.
+struct ReviewPlan {
+  ReviewFolder folder{"."};
+  std::optional<PreparedRender> render;  // the scene, when there is one (always, unless --from alone)
+  std::vector<SourceFrame> frames;
+  bool render_frames = false;  // false: --from
+  std::optional<render::SequencePattern> golden;
+};
+
+bool is_exr(const std::string& path) { return render::has_extension(path, ".exr"); }
+
+render::SequencePattern pattern_option(const char* option, const std::string& pattern) {
+  try {
+    return render::SequencePattern(pattern);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(fmt::format("{} {}: {}", option, pattern, e.what()));
+  }
+}
+
+ReviewPlan plan_review(ReviewOptions options) {
+  ReviewPlan plan;
+  plan.folder = ReviewFolder(options.directory);
+  std::optional<render::SequencePattern> from;
+  if (!options.from.empty()) {
+    from = pattern_option("--from", options.from);
+    try {
+      for (const SequenceFrame& frame : list_sequence(options.from, options.render.frames))
+        plan.frames.push_back({frame.frame, frame.path});
+    } catch (const std::invalid_argument& e) {
+      throw InputError(fmt::format("--from: {}", e.what()));
+    }
+  }
+  if (!options.golden.empty()) plan.golden = pattern_option("--golden", options.golden);
+
+  // Frames are compared like with like: linear EXR with EXR, display-referred PNG with PNG.
+  const bool golden_exr = !options.golden.empty() && is_exr(options.golden);
+  if (from && plan.golden && is_exr(options.from) != golden_exr)
+    throw InputError(fmt::format("--golden {} and --from {}: compare EXR frames with EXR, PNG with PNG", options.golden,
+                                 options.from));
+
+  plan.render_frames = !from;
+  if (plan.render_frames || !options.render.scene.empty()) {
+    options.render.output = plan.folder.frame_pattern(golden_exr ? "render" : "frame", golden_exr ? "exr" : "png");
+    plan.render = prepare_render(options.render);
+  }
+  if (plan.render_frames) {
+    for (const int frame : plan.render->job.frames)
+      plan.frames.push_back({frame, render::expand_frame_pattern(plan.render->job.pattern, frame)});
+  }
+  if (plan.golden) {
+    const bool any = std::any_of(plan.frames.begin(), plan.frames.end(),
+                                 [&](const SourceFrame& f) { return fs::exists(plan.golden->path_for(f.frame)); });
+    if (!any)
+      throw InputError(fmt::format("--golden {}: no golden frame for frames {} to {}", options.golden,
+                                   plan.frames.front().frame, plan.frames.back().frame));
+  }
+  return plan;
+}
+
+// Renders the frames through the one sequence pipeline. Returns the error, if any.
+std::optional<std::string> render_frames(PreparedRender& prepared, bool quiet) {
+  std::unique_ptr<Progress> progress;
+  render::SequenceHooks hooks;
+  hooks.started = [&](int frame_count) {
+    progress = std::make_unique<Progress>(frame_count, quiet, isatty(fileno(stderr)) != 0);
+  };
+  hooks.frame_rendered = [&](int frame, const std::string& path) { progress->frame_done(frame, path); };
+  // The scene and its geometry stay for the speed data and the strobe image.
+  const render::SequenceResult result =
+      render::render_sequence(prepared.scene, prepared.prototypes, prepared.job, hooks);
+  if (progress) progress->finish();
+  return result.error;
+}
+
+// The speed graph and the strobe image of the scene at the review's frames.
+void add_speed(ReviewPage& page, const ReviewPlan& plan, const ReviewOptions& options) {
+  if (!plan.render) {
+    page.speed_note = "no scene given with --from: no speed graph";
+    return;
+  }
+  std::vector<int> frames;
+  for (const SourceFrame& f : plan.frames) frames.push_back(f.frame);
+  std::vector<ObjectSpeed> objects;
+  try {
+    objects = measure_speeds(plan.render->scene, frames);
+  } catch (const std::invalid_argument& e) {
+    page.speed_note = fmt::format("no speed graph: {}", e.what());
+    return;
+  }
+  page.speed = speed_graph_json(plan.render->job.scene_label, objects);
+  render_strobe(plan.render->scene, objects, options.page.strobe_every).write(plan.folder.strobe().string());
+  page.strobe = plan.folder.url_of(plan.folder.strobe());
+  page.strobe_caption = fmt::format(
+      "an exposure every {} frames, the path ticked at every frame, coloured by speed "
+      "against the mean (blue slow, red fast)",
+      options.page.strobe_every);
+}
+
+render::FrameRate playback_rate(const ReviewPlan& plan) {
+  if (plan.render_frames) return render::frame_rate_from_fps(plan.render->scene.fps);
+  if (const auto recorded = render::read_frame_rate(plan.frames.front().path)) return *recorded;
+  return plan.render ? render::frame_rate_from_fps(plan.render->scene.fps) : render::FrameRate{};
+}
+
+int run_review(const ReviewOptions& options) {
+  ReviewPlan plan;
+  try {
+    plan = plan_review(options);
+  } catch (const InputError& e) {
+    fmt::print(stderr, "pace review: {}\n", e.what());
+    return exit_bad_input;
+  }
+  if (plan.render_frames) {
+    if (const auto error = render_frames(*plan.render, options.quiet)) {
+      fmt::print(stderr, "pace review: {}\n", *error);
+      return exit_failure;
+    }
+  }
+
+  ReviewPage page;
+  page.title = plan.render ? plan.render->job.scene_label : options.from;
+  page.rate = playback_rate(plan);
+  page.onion_frames = options.page.onion;
+  try {
+    // The first frame gives the size; every other frame must have it.
+    const render::Image first = read_sequence_frame({plan.frames.front().frame, plan.frames.front().path});
+    page.width = first.width;
+    page.height = first.height;
+    for (const SourceFrame& source : plan.frames) {
+      ReviewFrame frame{source.frame, {}, {}};
+      const std::string shown = plan.folder.frame_path("frame", source.frame);
+      if (source.path != shown) write_display_frame(source.path, shown, page.width, page.height);
+      frame.image = plan.folder.url_of(shown);
+      page.frames.push_back(std::move(frame));
+    }
+  } catch (const std::invalid_argument& e) {
+    fmt::print(stderr, "pace review: {}\n", e.what());
+    return exit_bad_input;
+  }
+
+  add_speed(page, plan, options);
+  if (plan.golden) {
+    page.golden = GoldenSettings{options.golden, golden_compare_options()};
+    int failed = 0;
+    for (std::size_t i = 0; i < plan.frames.size(); ++i) {
+      const SourceFrame& source = plan.frames[i];
+      page.frames[i].golden = compare_with_golden(plan.folder, source.frame, source.path,
+                                                  plan.golden->path_for(source.frame), page.golden->options);
+      if (page.frames[i].golden->report.result >= CompareResult::failure) ++failed;
+    }
+    fmt::print(stderr, "pace review: golden {}: {} of {} frames fail\n", options.golden, failed, plan.frames.size());
+  }
+  write_review_page(plan.folder, page);
+  fmt::print("{}\n", file_url(plan.folder.page()));
+  return exit_ok;
+}
+
+}  // namespace
+
+void add_review_command(CLI::App& app, CommandAction& action) {
+  auto options = std::make_shared<ReviewOptions>();
+  CLI::App* review = app.add_subcommand(
+      "review", "Render a scene (or take rendered frames) into a page to watch: flipbook, speed graph, golden A/B");
+  add_render_options(*review, options->render, OutputOption::chosen_by_command);
+  review->add_option("-o,--output", options->directory, "The folder to write the page into (DIR/index.html)")
+      ->required();
+  review->add_option("--from", options->from,
+                     "Frames already rendered (a pattern, e.g. out/ball.####.exr) instead of rendering; with a "
+                     "scene, its speed graph too");
+  review->add_option("--golden", options->golden,
+                     "Golden frames to compare with (a pattern): G toggles golden / current / difference");
+  add_page_options(*review, options->page);
+  review->add_flag("--quiet", options->quiet, "No progress output");
+  review->callback([options, &action] { action = [options] { return run_review(*options); }; });
+}
+
+}  // namespace pace::cli
