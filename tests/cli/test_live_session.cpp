@@ -98,6 +98,8 @@ TEST_CASE("a live session renders, follows reloads and keeps the last good frame
   CHECK(session.file_of(ready["strobe"].get<std::string>()).has_value());
 
   CHECK_FALSE(session.file_of("frames/../scene.json").has_value());
+  CHECK_FALSE(session.file_of("frames/3/../../scene.json").has_value());
+  CHECK_FALSE(session.file_of("frames/3/frame.0/../../../scene.png").has_value());
   CHECK_FALSE(session.file_of("frames/3/frame.0099.png").has_value());
   CHECK_FALSE(session.file_of("index.html").has_value());
 

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cstdio>
 #include <exception>
-#include <regex>
 #include <set>
+#include <string_view>
 #include <system_error>
 
 #include <fmt/core.h>
@@ -35,11 +35,33 @@ std::string pass_status(int done, int total, const char* label) {
   return fmt::format("rendering {}/{}{}", done, total, label);
 }
 
+// Digits only, at least one.
+bool all_digits(std::string_view text) {
+  return !text.empty() && std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
+}
+
 // The pass a frame URL ("frames/<pass>/frame.0001.png") belongs to, or 0.
-int pass_of(const std::string& url) {
-  static const std::regex pattern(R"(^frames/(\d+)/)");
-  std::smatch match;
-  return std::regex_search(url, match, pattern) ? std::stoi(match[1]) : 0;
+int pass_of(std::string_view url) {
+  const std::string_view prefix = "frames/";
+  if (url.substr(0, prefix.size()) != prefix) return 0;
+  const std::string_view pass = url.substr(prefix.size(), url.find('/', prefix.size()) - prefix.size());
+  return all_digits(pass) && pass.size() < 9 ? std::stoi(std::string(pass)) : 0;
+}
+
+// The URLs the session makes: "frames/<pass>/frame.<frame>.png" and "frames/strobe-<generation>.png".
+bool is_session_url(std::string_view url) {
+  const auto between = [](std::string_view text, std::string_view before, std::string_view after) {
+    if (text.size() < before.size() + after.size() || text.substr(0, before.size()) != before ||
+        text.substr(text.size() - after.size()) != after)
+      return std::string_view();
+    return text.substr(before.size(), text.size() - before.size() - after.size());
+  };
+  if (all_digits(between(url, "frames/strobe-", ".png"))) return true;
+  if (pass_of(url) == 0) return false;
+  const std::string_view name = url.substr(url.find('/', 7) + 1);  // after "frames/<pass>/"
+  std::string_view frame = between(name, "frame.", ".png");
+  if (!frame.empty() && frame.front() == '-') frame.remove_prefix(1);
+  return all_digits(frame);
 }
 
 }  // namespace
@@ -249,8 +271,7 @@ std::optional<std::string> LiveSession::next_events(EventCursor& cursor, std::ch
 }
 
 std::optional<fs::path> LiveSession::file_of(const std::string& url) const {
-  static const std::regex served(R"(^frames/(\d+/frame\.-?\d+\.png|strobe-\d+\.png)$)");
-  if (!std::regex_match(url, served)) return std::nullopt;
+  if (!is_session_url(url)) return std::nullopt;
   fs::path file = work_ / url;
   std::error_code error;
   if (!fs::is_regular_file(file, error)) return std::nullopt;
