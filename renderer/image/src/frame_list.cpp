@@ -10,6 +10,8 @@
 
 #include <fmt/core.h>
 
+#include "pace/image/input_error.h"
+
 namespace pace::render {
 namespace {
 
@@ -32,7 +34,7 @@ std::optional<int> take_int(std::string_view& text) noexcept {
 }
 
 [[noreturn]] void fail(const std::string& spec, std::string_view item, std::string_view why) {
-  throw std::invalid_argument(fmt::format("frame list \"{}\": item \"{}\": {}", spec, item, why));
+  throw InputError(fmt::format("frame list \"{}\": item \"{}\": {}", spec, item, why));
 }
 
 void append_item(const std::string& spec, std::string_view item, std::vector<int>& frames) {
@@ -67,7 +69,7 @@ void append_item(const std::string& spec, std::string_view item, std::vector<int
 }  // namespace
 
 std::vector<int> parse_frame_list(const std::string& spec) {
-  if (trimmed(spec).empty()) throw std::invalid_argument("frame list is empty");
+  if (trimmed(spec).empty()) throw InputError("frame list is empty");
   std::vector<int> frames;
   std::string_view remaining = spec;
   while (true) {
@@ -79,6 +81,29 @@ std::vector<int> parse_frame_list(const std::string& spec) {
   std::sort(frames.begin(), frames.end());
   frames.erase(std::unique(frames.begin(), frames.end()), frames.end());
   return frames;
+}
+
+std::string format_frame_list(const std::vector<int>& frames) {
+  std::string list;
+  std::size_t i = 0;
+  while (i < frames.size()) {
+    // The longest run from frames[i] with one step; a step in 64 bits, as frames may span all ints.
+    std::size_t end = i + 1;
+    const long long step = end < frames.size() ? static_cast<long long>(frames[end]) - frames[i] : 0;
+    while (end < frames.size() && static_cast<long long>(frames[end]) - frames[end - 1] == step) ++end;
+    const std::size_t length = end - i;
+    if (!list.empty()) list += ',';
+    if (length >= 2 && step == 1) {
+      list += fmt::format("{}-{}", frames[i], frames[end - 1]);
+    } else if (length >= 3) {
+      list += fmt::format("{}-{}x{}", frames[i], frames[end - 1], step);
+    } else {
+      list += fmt::format("{}", frames[i]);
+      end = i + 1;
+    }
+    i = end;
+  }
+  return list;
 }
 
 }  // namespace pace::render
