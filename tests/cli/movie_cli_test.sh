@@ -1,10 +1,9 @@
 #!/usr/bin/env bash
 # `pace movie` end to end, checked by ffmpeg's own tools rather than by pace: ffprobe reads the
 # codec, pixel format, padded size, colour tags, frame count and the exact rational rate; ffmpeg
-# decodes every frame, and this script's own PSNR (Python, on ffmpeg's decoding of the PNG frames
-# and of the movie) finds each decoded frame matching its own frame at ≥ 40 dB and no other frame
-# better — so frames are in order, none dropped. EXR frames are checked against oiiotool's sRGB
-# conversion. Usage: movie_cli_test.sh PACE SOURCE_DIR
+# decodes every frame, and this script's own PSNR (Python, on ffmpeg's decoding of the movie and of
+# oiiotool's sRGB conversion of the same frames rendered to EXR) finds each decoded frame matching
+# its own frame at ≥ 40 dB and no other frame better — so frames are in order, none dropped. Usage: movie_cli_test.sh PACE SOURCE_DIR
 set -euo pipefail
 pace=$1
 source_dir=$2
@@ -55,9 +54,14 @@ check "ffprobe: yuv420p" test "$(probe "$work/preview.mp4" pix_fmt)" = yuv420p
 check "ffprobe: 6 frames" test "$(probe "$work/preview.mp4" nb_read_frames)" = 6
 check "ffprobe: the frames' rate, 24/1" test "$(probe "$work/preview.mp4" r_frame_rate)" = 24/1
 check "ffprobe: BT.709, limited range" test "$(probe "$work/preview.mp4" color_space,color_range | tr '\n' ' ')" = "tv bt709 "
-decode_pngs "$work/png/f.%04d.png" "$work/png.rgb"
+# What the frames show: their RGB as seen (a PNG's straight colour over its background), opaque, as
+# oiiotool converts the same frames rendered to EXR.
+as_seen() { oiiotool "$1" --ch R,G,B,A=1.0 --colorconvert linear sRGB -d uint8 -o "$2"; }
+"$pace" render "$source_dir/scenes/preview.json" --frames 1-6 --width 320 --height 180 -o "$work/png/f.####.exr" --quiet
+for f in 1 2 3 4 5 6; do as_seen "$work/png/f.000$f.exr" "$work/png/ref.000$f.png"; done
+decode_pngs "$work/png/ref.%04d.png" "$work/png.rgb"
 decode_movie "$work/preview.mp4" 320 180 "$work/movie.rgb"
-check "every decoded frame matches its PNG at ≥ 40 dB, in order" psnr_in_order "$work/movie.rgb" "$work/png.rgb" 320 180 6
+check "every decoded frame matches its PNG (as seen) at ≥ 40 dB, in order" psnr_in_order "$work/movie.rgb" "$work/png.rgb" 320 180 6
 
 sed 's/"fps": 24,/"fps": 29.97002997002997,/' "$source_dir/scenes/preview.json" > "$work/ntsc.json"
 "$pace" render "$work/ntsc.json" --frames 1-3 --width 64 --height 36 --samples 1 -o "$work/ntsc/f.####.png" --quiet
@@ -76,9 +80,7 @@ check "65x37 frames are padded to 66x38" test "$(probe "$work/odd.mp4" width,hei
 # EXR frames go through the view transform PNG frames go through: compared with oiiotool's.
 "$pace" render "$source_dir/scenes/preview.json" --frames 1-4 --width 320 --height 180 -o "$work/exr/f.####.exr" --quiet
 "$pace" movie "$work/exr/f.####.exr" -o "$work/exr.mp4" > /dev/null
-for f in 1 2 3 4; do
-  oiiotool "$work/exr/f.000$f.exr" --colorconvert linear sRGB -d uint8 -o "$work/exr/ref.000$f.png"
-done
+for f in 1 2 3 4; do as_seen "$work/exr/f.000$f.exr" "$work/exr/ref.000$f.png"; done
 decode_pngs "$work/exr/ref.%04d.png" "$work/exr_ref.rgb"
 decode_movie "$work/exr.mp4" 320 180 "$work/exr_movie.rgb"
 check "EXR frames: decoded frames match oiiotool's sRGB at ≥ 40 dB, in order" psnr_in_order "$work/exr_movie.rgb" "$work/exr_ref.rgb" 320 180 4

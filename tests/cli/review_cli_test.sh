@@ -23,7 +23,7 @@ check "review --help lists --golden and --from" bash -c "'$pace' review --help |
 
 "$pace" review "$scene" --frames 1-12 -o "$work/review" --quiet > "$work/stdout"
 check "it prints one line: the page's file:// URL" test "$(cat "$work/stdout")" = "file://$work/review/index.html"
-check "DIR holds index.html, 12 frames and the strobe image" bash -c "test -f '$work/review/index.html' && test -f '$work/review/strobe.png' && test \$(ls '$work/review/frames' | wc -l) -eq 12"
+check "DIR holds index.html, 12 frames shown and rendered, and the strobe image" bash -c "test -f '$work/review/index.html' && test -f '$work/review/strobe.png' && test \$(ls '$work/review/frames' | grep -c '^frame\.') -eq 12 && test \$(ls '$work/review/frames' | grep -c '^render\.') -eq 12"
 check "the page loads no script, style or anything else from elsewhere" bash -c "! grep -Eiq '<(script|link|img|iframe)[^>]*(src|href)=' '$work/review/index.html'"
 check "  ... and names no http(s) URL but the SVG namespace" bash -c "test \$(grep -Eo 'https?://[^\"'\'' ]*' '$work/review/index.html' | grep -vc '^http://www.w3.org/2000/svg$') -eq 0"
 check "the page has the required elements" bash -c "grep -q '<input type=\"range\" id=\"scrub\"' '$work/review/index.html' && grep -q 'id=\"frame\"' '$work/review/index.html' && grep -q 'id=\"viewer\"' '$work/review/index.html' && grep -q '<svg id=\"speed-graph\"' '$work/review/index.html' && grep -q 'id=\"status\"' '$work/review/index.html'"
@@ -52,13 +52,17 @@ check "tools/preview.sh ends with that review" bash -c "tail -n 1 '$source_dir/t
 sed 's/"fps": 24,/"fps": 29.97002997002997,/' "$scene" > "$work/ntsc.json"
 "$pace" render "$work/ntsc.json" --frames 1-4 -o "$work/exr/ball.####.exr" --quiet
 "$pace" review --from "$work/exr/ball.####.exr" -o "$work/from_exr" --quiet > /dev/null
-oiiotool "$work/exr/ball.0003.exr" --colorconvert linear sRGB -d uint8 -o "$work/exr_ref.png"
+# The frame as seen: RGB (which holds the background where nothing covers a pixel), opaque.
+as_seen() { oiiotool "$1" --ch R,G,B,A=1.0 --colorconvert linear sRGB -d uint8 -o "$2"; }
+as_seen "$work/exr/ball.0003.exr" "$work/exr_ref.png"
 check "--from EXR: frames shown as oiiotool's sRGB conversion" idiff -fail 0.0021 "$work/from_exr/frames/frame.0003.png" "$work/exr_ref.png"
 page_data "$work/from_exr/index.html" > "$work/from_exr.json"
 check "  ... at the rate the frames record, 30000/1001" grep -q '"fps_text": "30000/1001"' "$work/from_exr.json"
 check "  ... and without a scene, no speed graph, saying why" grep -q '"speed_note": "no scene given with --from: no speed graph"' "$work/from_exr.json"
-"$pace" review "$scene" --from "$work/review/frames/frame.####.png" --frames 2-5 -o "$work/from_png" --quiet > /dev/null
-check "--from PNG: frames copied byte for byte" cmp "$work/review/frames/frame.0004.png" "$work/from_png/frames/frame.0004.png"
+"$pace" render "$scene" --frames 4 -o "$work/exr24/ball.####.exr" --quiet
+as_seen "$work/exr24/ball.0004.exr" "$work/png_ref.png"
+"$pace" review "$scene" --from "$work/review/frames/render.####.png" --frames 2-5 -o "$work/from_png" --quiet > /dev/null
+check "--from PNG (straight alpha): shown as seen, over the background, opaque" idiff -fail 0.004 -failpercent 0.2 "$work/from_png/frames/frame.0004.png" "$work/png_ref.png"
 check "  ... with a scene, its speed graph at those frames" bash -c "page_data() { python3 -c 'import json,re,sys; h=open(sys.argv[1]).read(); print(json.loads(re.search(r\"id=.review-data.>(.*?)</script>\", h, re.S).group(1))[\"speed\"][\"objects\"][0][\"frames\"][0][\"frame\"])' \"\$1\"; }; test \"\$(page_data '$work/from_png/index.html')\" = 2"
 
 # Golden EXR frames: the review renders EXR too and compares like with like.

@@ -2,7 +2,7 @@
 // speed graph, the golden A/B, the onion skin. Expected pictures are the PNG files themselves (or
 // made by OpenImageIO's oiiotool), compared with screenshots by OpenImageIO's idiff, never by
 // the page's own code. Usage: node review_page_test.mjs PACE SOURCE_DIR
-import { copyFileSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import { existsSync, mkdirSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { checks, idiff, launchBrowser, run, watchedPage } from './browser.mjs';
@@ -12,23 +12,34 @@ const work = mkdtempSync(join(tmpdir(), 'pace-review-test-'));
 const { check, finish } = checks();
 const frames = 24;
 
-// Golden frames: frames 1-12 of the scene itself, 13-24 of the scene with the ball's colour changed.
+// Golden frames (EXR, so the review renders and compares EXR): frames 1-12 of the scene itself,
+// 13-24 of the scene with the ball's colour changed.
 const scene = join(source, 'tests/js/scenes/review_ball.json');
 const changed = join(work, 'review_ball_green.json');
 writeFileSync(changed, readFileSync(scene, 'utf8').replace('"color": [0.9, 0.3, 0.1]', '"color": [0.1, 0.8, 0.2]'));
-const golden = join(work, 'golden/ball.####.png');
+const golden = join(work, 'golden/ball.####.exr');
 run(pace, ['render', scene, '--frames', '1-12', '-o', golden, '--quiet']);
 run(pace, ['render', changed, '--frames', '13-24', '-o', golden, '--quiet']);
-const goldenFrame = (f) => join(work, `golden/ball.${String(f).padStart(4, '0')}.png`);
 
 const printed = run(pace, ['review', scene, '-o', join(work, 'review'), '--golden', golden, '--quiet']);
 const lines = printed.trim().split('\n');
 check('pace review prints one line: the file:// URL of index.html', lines.length === 1 &&
   lines[0] === `file://${join(work, 'review/index.html')}`, printed);
+
+// What a frame should look like, made by oiiotool from an EXR: its RGB (the frame as seen, the
+// background included), opaque, sRGB-encoded. The review's own render, and the golden frames.
+const numbered = (f) => String(f).padStart(4, '0');
+const asSeen = (exr, name) => {
+  const png = join(work, `expected/${name}.png`);
+  mkdirSync(join(work, 'expected'), { recursive: true });
+  if (!existsSync(png)) run('oiiotool', [exr, '--ch', 'R,G,B', '--colorconvert', 'linear', 'sRGB', '-d', 'uint8', '-o', png]);
+  return png;
+};
+const frame = (f) => asSeen(join(work, `review/frames/render.${numbered(f)}.exr`), `frame.${numbered(f)}`);
+const goldenFrame = (f) => asSeen(join(work, `golden/ball.${numbered(f)}.exr`), `golden.${numbered(f)}`);
 // Per-channel maxima that oiiotool --printstats reports for the image an expression makes.
 const oiiotoolStats = (args) => run('oiiotool', [...args, '--printstats']);
 const maxima = (stats) => stats.match(/Stats Max: ([^(]*)/)[1].trim().split(/\s+/).map(Number);
-const frame = (f) => join(work, `review/frames/frame.${String(f).padStart(4, '0')}.png`);
 
 const browser = await launchBrowser();
 try {

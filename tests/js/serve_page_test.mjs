@@ -1,7 +1,8 @@
 // `pace serve` in Debian's Chromium: the page follows edits of the scene file and of a mesh it
 // names without reloading; a broken edit shows the one-line error and keeps the last frames;
 // Ctrl-C (SIGINT) stops the server cleanly. Colours are checked against closed forms (ambient
-// light 1: a pixel is the sRGB encoding of the albedo) and whole pictures against `pace render`.
+// light 1: a pixel is the sRGB encoding of the albedo) and whole pictures against `pace render`'s
+// EXR converted by oiiotool.
 // Usage: node serve_page_test.mjs PACE SOURCE_DIR
 import { spawn } from 'node:child_process';
 import { mkdirSync, mkdtempSync, readdirSync, readFileSync, renameSync, rmSync, writeFileSync } from 'node:fs';
@@ -88,10 +89,15 @@ try {
   // The page shows `albedo` at `where` once the server says ready.
   const showing = (where, albedo) => async () =>
     (await status()) === 'ready' && near(await pixel(await screenshot(), where), expected(albedo));
+  // Frame 1 of the scene as it is on disk, as `pace render` draws it: its EXR's RGB (the frame as
+  // seen, background included) converted to sRGB by oiiotool.
   const reference = (name) => {
-    const pattern = join(work, `${name}.####.png`);
+    const pattern = join(work, `${name}.####.exr`);
     run(pace, ['render', sceneFile, '--frames', '1', '-o', pattern, '--quiet']);
-    return pattern.replace('####', '0001');
+    const png = join(work, `${name}.png`);
+    run('oiiotool', [pattern.replace('####', '0001'), '--ch', 'R,G,B', '--colorconvert', 'linear', 'sRGB', '-d', 'uint8',
+      '-o', png]);
+    return png;
   };
 
   await page.goto(url);

@@ -128,7 +128,7 @@ CompareReport compare_images(const std::string& path_a, const std::string& path_
                                spec_b.width, spec_b.height);
   }
 
-  if ((report.result != CompareResult::pass || options.difference_when_passing) && !options.difference_path.empty()) {
+  if (report.result != CompareResult::pass && !options.difference_path.empty()) {
     std::string write_error;
     if (write_difference(a, b, options, report.max_error, write_error)) {
       report.difference_written = options.difference_path;

@@ -9,8 +9,10 @@
 
 #include <fmt/core.h>
 
+#include "pace/cli/review_folder.h"
 #include "pace/cli/speed_samples.h"
 #include "pace/cli/strobe_image.h"
+#include "pace/image/frame_pattern.h"
 #include "pace/image/frame_rate.h"
 #include "pace/scene/scene_files.h"
 #include "pace/sequence/sequence_render.h"
@@ -190,7 +192,9 @@ bool LiveSession::render_pass(long generation, const PreparedRender& prepared, c
   const fs::path directory = work_ / frames_folder / std::to_string(pass_number);
   fs::create_directories(directory);
   render::SequenceJob job = prepared.job;
-  job.pattern = (directory / "frame.####.png").string();
+  // Rendered as EXR, uncompressed (quick to write and read back), then shown as display frames.
+  job.pattern = (directory / "render.####.exr").string();
+  job.compression = render::ExrCompression::none;
   job.skip_existing = false;
   if (pass.divisor > 1) {
     job.settings.width = std::max(1, job.settings.width / pass.divisor);
@@ -202,11 +206,18 @@ bool LiveSession::render_pass(long generation, const PreparedRender& prepared, c
   int done = 0;  // guarded by mutex_ (frames are written on the pipeline's writer thread)
   render::SequenceHooks hooks;
   hooks.frame_written = [&](int frame, const std::string& path) {
+    const std::string shown = render::expand_frame_pattern((directory / "frame.####.png").string(), frame);
+    try {
+      write_display_frame(path, shown, 0, 0);
+    } catch (const std::exception& e) {
+      publish_error(e.what());
+      return;
+    }
     const std::lock_guard lock(mutex_);
     const auto at = std::lower_bound(page_.frames.begin(), page_.frames.end(), frame,
                                      [](const ReviewFrame& f, int wanted) { return f.frame < wanted; });
     if (at != page_.frames.end() && at->frame == frame)
-      at->image = fmt::format("{}/{}/{}", frames_folder, pass_number, fs::path(path).filename().string());
+      at->image = fmt::format("{}/{}/{}", frames_folder, pass_number, fs::path(shown).filename().string());
     page_.status = pass_status(++done, total, pass.label);
     ++state_version_;
     wake_clients_.notify_all();

@@ -93,7 +93,8 @@ ReviewPlan plan_review(ReviewOptions options) {
 
   plan.render_frames = !from;
   if (plan.render_frames || !options.render.scene.empty()) {
-    options.render.output = plan.folder.frame_pattern(golden_exr ? "render" : "frame", golden_exr ? "exr" : "png");
+    // The render itself (with its alpha, what golden frames are compared with), beside the frames shown.
+    options.render.output = plan.folder.frame_pattern("render", golden_exr ? "exr" : "png");
     plan.render = prepare_render(options.render);
   }
   if (plan.render_frames) {
@@ -182,7 +183,7 @@ int run_review(const ReviewOptions& options) {
     for (const SourceFrame& source : plan.frames) {
       ReviewFrame frame{source.frame, {}, {}};
       const std::string shown = plan.folder.frame_path("frame", source.frame);
-      if (source.path != shown) write_display_frame(source.path, shown, page.width, page.height);
+      write_display_frame(source.path, shown, page.width, page.height);
       frame.image = plan.folder.url_of(shown);
       page.frames.push_back(std::move(frame));
     }

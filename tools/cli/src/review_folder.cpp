@@ -3,8 +3,9 @@
 #include <cctype>
 #include <span>
 #include <stdexcept>
-#include <system_error>
 
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
 #include <fmt/core.h>
 
 #include "pace/cli/plot_sequence.h"
@@ -13,23 +14,8 @@
 #include "pace/image/image_output.h"
 
 namespace pace::cli {
-namespace {
 
 namespace fs = std::filesystem;
-
-void copy_atomically(const std::string& source, const std::string& target) {
-  std::error_code error;
-  const auto size = fs::file_size(source, error);
-  if (error) throw std::invalid_argument(fmt::format("{}: {}", source, error.message()));
-  std::vector<unsigned char> bytes(size);
-  std::FILE* file = std::fopen(source.c_str(), "rb");
-  const bool read = file != nullptr && std::fread(bytes.data(), 1, bytes.size(), file) == bytes.size();
-  if (file != nullptr) std::fclose(file);
-  if (!read) throw std::invalid_argument(fmt::format("{}: cannot be read", source));
-  render::write_file_atomically(target, bytes);
-}
-
-}  // namespace
 
 std::string ReviewFolder::frame_pattern(const std::string& name, const std::string& extension) const {
   return (directory_ / "frames" / (name + ".####." + extension)).string();
@@ -44,33 +30,47 @@ std::string ReviewFolder::url_of(const fs::path& path) const {
 }
 
 void write_display_frame(const std::string& source, const std::string& target, int width, int height) {
-  // Read in any case: an unreadable or mis-sized frame is bad input, whatever its format.
-  const render::Image image = read_sequence_frame({0, source}, width, height);
-  if (render::has_extension(source, ".png")) {
-    copy_atomically(source, target);
-  } else {
-    render::write_image(image, target, {});
-  }
+  // RGB is the frame as seen (a PNG's straight colour is put back over its background); shown
+  // opaque, as `pace sheet` and `pace gif` show frames.
+  render::Image image = read_sequence_frame({0, source}, width, height);
+  for (std::size_t at = render::Image::channels - 1; at < image.rgba.size(); at += render::Image::channels)
+    image.rgba[at] = 1.0f;
+  render::write_image(image, target, {});
+}
+
+bool write_display_difference(const std::string& a, const std::string& b, const std::string& target) {
+  OIIO::ImageBuf first(a), second(b);
+  if (!first.read() || !second.read() || first.spec().width != second.spec().width ||
+      first.spec().height != second.spec().height)
+    return false;
+  // RGB only: a PNG with an alpha of 0 (no difference in coverage) would hide the colours.
+  const int rgb[] = {0, 1, 2};
+  const OIIO::ImageBuf difference = OIIO::ImageBufAlgo::mul(
+      OIIO::ImageBufAlgo::absdiff(OIIO::ImageBufAlgo::channels(first, 3, rgb),
+                                  OIIO::ImageBufAlgo::channels(second, 3, rgb)),
+      review_difference_scale);
+  render::AtomicFile file(target);
+  if (!difference.write(file.temporary().string(), OIIO::TypeDesc::UINT8, "png")) return false;
+  file.commit();
+  return true;
 }
 
 GoldenComparison compare_with_golden(const ReviewFolder& folder, int frame, const std::string& source,
-                                     const std::string& golden, CompareOptions options) {
+                                     const std::string& golden, const CompareOptions& options) {
   GoldenComparison comparison;
-  options.difference_path = folder.frame_path("difference", frame);
-  options.difference_scale = review_difference_scale;
-  options.difference_when_passing = true;
   comparison.report = compare_images(source, golden, options);
-  if (!comparison.report.difference_written.empty()) comparison.difference = folder.url_of(options.difference_path);
-  if (comparison.report.result != CompareResult::file_error || comparison.report.compared) {
-    // The golden frame read: show it too (a frame of another size is shown scaled, and fails).
-    const std::string shown = folder.frame_path("golden", frame);
-    try {
-      write_display_frame(golden, shown, 0, 0);
-      comparison.image = folder.url_of(shown);
-    } catch (const std::invalid_argument&) {
-      // compare_images() already says why this golden frame cannot be used.
-    }
+  if (comparison.report.result == CompareResult::file_error && !comparison.report.compared) return comparison;
+  // The golden frame read: show it too (a frame of another size is shown scaled, and fails).
+  const std::string shown = folder.frame_path("golden", frame);
+  try {
+    write_display_frame(golden, shown, 0, 0);
+  } catch (const std::invalid_argument&) {
+    return comparison;  // compare_images() already says why this golden frame cannot be used
   }
+  comparison.image = folder.url_of(shown);
+  const std::string difference = folder.frame_path("difference", frame);
+  if (write_display_difference(folder.frame_path("frame", frame), shown, difference))
+    comparison.difference = folder.url_of(difference);
   return comparison;
 }
 

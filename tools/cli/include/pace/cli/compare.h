@@ -42,8 +42,6 @@ struct CompareOptions {
   std::string difference_path;
   // Factor applied to the difference image; unset means 1 / max error, so the largest error is 1.
   std::optional<float> difference_scale;
-  // Write the difference image for passing comparisons too (a review page shows every frame's).
-  bool difference_when_passing = false;
 };
 
 // The thresholds of pace's golden-image tests (tests/golden/) and of `pace review --golden`:

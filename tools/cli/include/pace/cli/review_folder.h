@@ -28,17 +28,23 @@ class ReviewFolder {
   std::filesystem::path directory_;
 };
 
-// Makes `target` (a PNG) show frame `source` the way pace's PNG frames show renders: a PNG is copied
-// byte for byte, anything else (EXR) read as linear light and written through the one view
-// transform (clamp, sRGB: pace/image/srgb.h). Throws std::invalid_argument naming an unreadable
-// source or one whose size is not width × height.
+// Makes `target` (a PNG) show frame `source` (any format read_image reads) as pace shows frames
+// everywhere: RGB as seen (a PNG's straight colour put back over its background), through the one
+// view transform (linear → clamp → sRGB, pace/image/srgb.h), opaque — as `pace sheet` and `pace gif`
+// show them. Throws std::invalid_argument naming an unreadable source or one whose size is not
+// width × height (when they are positive).
 void write_display_frame(const std::string& source, const std::string& target, int width, int height);
 
+// |a − b| × review_difference_scale of two display frames (8-bit sRGB PNGs), as the reviewer sees
+// them, written to `target` as an RGB PNG. False when either cannot be read or their sizes differ.
+bool write_display_difference(const std::string& a, const std::string& b, const std::string& target);
+
 // Frame `frame` (its file `source`) against its golden frame `golden` with `options`' thresholds:
-// the verdict, the golden frame's display copy and |source − golden| × review_difference_scale as
-// PNGs in `folder`. A missing or unreadable golden frame is a file_error verdict, not an exception.
+// the verdict (pace compare's: every channel, alpha included), and in `folder` the golden frame's
+// display copy and the difference of the two display frames (the folder's frame_path("frame") must
+// exist). A missing or unreadable golden frame is a file_error verdict, not an exception.
 GoldenComparison compare_with_golden(const ReviewFolder& folder, int frame, const std::string& source,
-                                     const std::string& golden, CompareOptions options);
+                                     const std::string& golden, const CompareOptions& options);
 
 // Writes review_page_html(page) to the folder's index.html, atomically.
 void write_review_page(const ReviewFolder& folder, const ReviewPage& page);
