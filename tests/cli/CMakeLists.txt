@@ -7,6 +7,9 @@ add_executable(cli_tests
   test_compare_command.cpp
   test_compare_images.cpp
   test_compare_sequence.cpp
+  test_file_watcher.cpp
+  test_live_session.cpp
+  test_review_page.cpp
   test_farm_chunks.cpp
   test_farm_job.cpp
   test_farm_status.cpp
@@ -26,9 +29,10 @@ target_link_libraries(cli_tests PRIVATE pace_cli pace_test_support fmt::fmt)
 pace_test_cases(cli_tests TEST_SPEC "[compare]~[idiff]" TEST_PREFIX "compare: ")
 pace_test_cases(cli_tests TEST_SPEC "[idiff]" TEST_PREFIX "compare: " LABELS reference)
 pace_test_cases(cli_tests TEST_SPEC "[farm]" TEST_PREFIX "farm: ")
+pace_test_cases(cli_tests TEST_SPEC "[review]" TEST_PREFIX "review: ")
 pace_test_cases(cli_tests TEST_SPEC "[bad_input]" TEST_PREFIX "bad input: ")
 pace_test_cases(cli_tests TEST_SPEC "[command_line]" TEST_PREFIX "cli: ")
-pace_test_cases(cli_tests TEST_SPEC "~[compare]~[farm]~[bad_input]~[command_line]" TEST_PREFIX "speed: ")
+pace_test_cases(cli_tests TEST_SPEC "~[compare]~[farm]~[review]~[bad_input]~[command_line]" TEST_PREFIX "speed: ")
 
 # The `pace` binary end to end: idiff's exit codes on oiiotool-made pairs, and sequences.
 pace_add_end_to_end_test("compare: cli" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compare_cli_test.sh $<TARGET_FILE:pace>)
@@ -61,4 +65,27 @@ if(PACE_END_TO_END_TESTS)
     ${PROJECT_SOURCE_DIR} ${PACE_TEST_SLURM_ROOT})
   set_tests_properties("farm: cli" PROPERTIES FIXTURES_REQUIRED slurm SKIP_RETURN_CODE 77 TIMEOUT 900)
   set_tests_properties("farm: start slurm" "farm: stop slurm" "farm: cli" PROPERTIES LABELS end_to_end)
+endif()
+
+# `pace review` and `pace movie` end to end: the folder and page, --from, golden EXR, bad input;
+# the movie checked by ffprobe, ffmpeg's decoding and the script's own PSNR.
+pace_add_end_to_end_test("review: cli" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/review_cli_test.sh $<TARGET_FILE:pace>
+  ${PROJECT_SOURCE_DIR})
+pace_add_end_to_end_test("movie: cli" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/movie_cli_test.sh $<TARGET_FILE:pace>
+  ${PROJECT_SOURCE_DIR})
+
+# The review page and the live server in Debian's Chromium, driven by playwright-core (tests/js/).
+# Exit code 77: Chromium is not installed.
+find_program(PACE_NODE_EXECUTABLE node)
+if(PACE_NODE_EXECUTABLE)
+  foreach(browser_test IN ITEMS "review: page in Chromium|review_page_test.mjs" "serve: live page in Chromium|serve_page_test.mjs")
+    string(REPLACE "|" ";" browser_test "${browser_test}")
+    list(GET browser_test 0 name)
+    list(GET browser_test 1 script)
+    pace_add_end_to_end_test("${name}" COMMAND ${PACE_NODE_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/js/${script}
+      $<TARGET_FILE:pace> ${PROJECT_SOURCE_DIR})
+    if(PACE_END_TO_END_TESTS)
+      set_tests_properties("${name}" PROPERTIES FIXTURES_REQUIRED js TIMEOUT 300)
+    endif()
+  endforeach()
 endif()

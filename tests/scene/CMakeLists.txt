@@ -3,6 +3,7 @@
 add_executable(scene_tests
   test_documented_limits.cpp
   test_mesh_loader.cpp
+  test_scene_files.cpp
   test_scene_evaluation.cpp
   test_scene_loader.cpp
   test_scene_render.cpp

@@ -44,6 +44,10 @@ struct CompareOptions {
   std::optional<float> difference_scale;
 };
 
+// The thresholds of pace's golden-image tests (tests/golden/) and of `pace review --golden`:
+// OpenImageIO's own test suite's, --fail 0.004 --failpercent 0.02 --hardfail 0.012.
+CompareOptions golden_compare_options() noexcept;
+
 // The outcome of comparing two images; the statistics are ImageBufAlgo::CompareResults'.
 struct CompareReport {
   CompareResult result = CompareResult::pass;
