@@ -3,14 +3,24 @@
 # only glm and pace_image.
 add_library(pace_trace STATIC
   src/camera.cpp
+  src/camera_packet.cpp
   src/embree_device.cpp
   src/instance_layer.cpp
   src/prototype_scene.cpp
   src/renderer.cpp
+  src/shading.cpp
   src/shapes.cpp
+  src/surface.cpp
   src/tile_tracer.cpp
 )
 target_include_directories(pace_trace PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+# The tracer's lane loops (ray generation, surfaces, shading) are written for the compiler to run
+# in SIMD: sqrt must not set errno, and floating-point operations need not keep their trap flags.
+target_compile_options(pace_trace PRIVATE -fno-math-errno -fno-trapping-math)
 target_link_libraries(pace_trace
   PUBLIC pace_image glm::glm
   PRIVATE embree TBB::tbb fmt::fmt pace_warnings)
+# The sanitizer build checks every ray packet before Embree traces it (ray_packet.h).
+if(PACE_SANITIZE)
+  target_compile_definitions(pace_trace PRIVATE PACE_CHECK_PACKETS)
+endif()

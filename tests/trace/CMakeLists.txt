@@ -1,16 +1,19 @@
-# trace_tests: pace_trace — the camera, the Embree device, and rendered pixels (geometry, lighting,
-# alpha, motion blur, determinism, frames).
+# trace_tests: pace_trace — the camera, the Embree device, ray packets, sample patterns, and rendered
+# pixels (geometry, lighting, alpha, motion blur, determinism, frames).
 add_executable(trace_tests
-  test_render_alpha.cpp
   test_camera.cpp
   test_embree_device.cpp
+  test_ray_packets.cpp
+  test_render_alpha.cpp
   test_render_determinism.cpp
   test_render_frames.cpp
   test_render_geometry.cpp
   test_render_lighting.cpp
   test_render_motion_blur.cpp
+  test_sample_pattern.cpp
 )
-# test_embree_device.cpp tests the library's internal Embree wrapper (trace/src/embree_device.h).
+# test_embree_device.cpp, test_ray_packets.cpp, test_sample_pattern.cpp and the normals case of
+# test_render_geometry.cpp test the library's internals (trace/src/).
 target_include_directories(trace_tests PRIVATE ${PROJECT_SOURCE_DIR}/renderer/trace/src)
 target_link_libraries(trace_tests PRIVATE pace_trace pace_test_support embree)
 catch_discover_tests(trace_tests)

@@ -19,6 +19,14 @@ CameraPose perspective_pose() {
   return pose;
 }
 
+// The same pose, orthographic, 7 units high.
+CameraPose orthographic_pose() {
+  CameraPose pose = perspective_pose();
+  pose.projection = CameraPose::Projection::orthographic;
+  pose.view_height = 7;
+  return pose;
+}
+
 }  // namespace
 
 TEST_CASE("the image centre ray of a perspective camera points at look_at", "[camera]") {
@@ -47,10 +55,7 @@ TEST_CASE("the top edge of a perspective image is half the field of view above t
 }
 
 TEST_CASE("project inverts ray for both projections", "[camera]") {
-  CameraPose ortho = perspective_pose();
-  ortho.projection = CameraPose::Projection::orthographic;
-  ortho.view_height = 7;
-  for (const CameraPose& pose : {perspective_pose(), ortho}) {
+  for (const CameraPose& pose : {perspective_pose(), orthographic_pose()}) {
     const Camera camera(pose, 640, 360);
     for (const glm::dvec2 pixel : {glm::dvec2{0.5, 0.5}, glm::dvec2{320, 180}, glm::dvec2{600.25, 17.75}}) {
       const auto ray = camera.ray(pixel.x, pixel.y);
@@ -60,6 +65,30 @@ TEST_CASE("project inverts ray for both projections", "[camera]") {
       CHECK(projected->y == Approx(pixel.y).margin(1e-9));
     }
   }
+}
+
+TEST_CASE("the ray basis gives rays that land on their pixels, for both projections", "[camera]") {
+  for (const CameraPose& pose : {perspective_pose(), orthographic_pose()}) {
+    const Camera camera(pose, 640, 360);
+    const pace::render::RayBasis basis = camera.ray_basis();
+    for (const glm::dvec2 pixel : {glm::dvec2{0, 0}, glm::dvec2{320, 180}, glm::dvec2{600.25, 17.75}}) {
+      const glm::dvec3 origin = basis.origin + pixel.x * basis.origin_dx + pixel.y * basis.origin_dy;
+      const glm::dvec3 direction = basis.direction + pixel.x * basis.direction_dx + pixel.y * basis.direction_dy;
+      const auto projected = camera.project(origin + 2.9 * direction);
+      REQUIRE(projected.has_value());
+      CHECK(projected->x == Approx(pixel.x).margin(1e-9));
+      CHECK(projected->y == Approx(pixel.y).margin(1e-9));
+    }
+  }
+  // Perspective, 60 degrees: the top-centre direction is 30 degrees above the axis (closed form).
+  CameraPose level;
+  level.position = {0, 0, 0};
+  level.look_at = {0, 0, -1};
+  level.fov_y_degrees = 60;
+  const pace::render::RayBasis basis = Camera(level, 400, 300).ray_basis();
+  const glm::dvec3 top = basis.direction + 200.0 * basis.direction_dx;
+  CHECK(std::atan2(top.y, -top.z) == Approx(M_PI / 6).margin(1e-12));
+  CHECK(basis.origin_dx == glm::dvec3(0));
 }
 
 TEST_CASE("an orthographic camera maps world units to pixels by view_height", "[camera]") {

@@ -139,13 +139,11 @@ TEST_CASE("alpha of a motion-blurred streak is the fraction of the shutter the s
     const int i = pixel[0], j = pixel[1];
     INFO("pixel " << i << ", " << j);
     const PixelSquare square = pixel_square(i, j, width, height, view_height);
-    const double expected = integrate(
-                                [&](double x) {
-                                  return integrate([&](double z) { return shutter_fraction(x, z); }, square.z0,
-                                                   square.z1, 64);
-                                },
-                                square.x0, square.x1, 64) /
-                            ((square.x1 - square.x0) * (square.z1 - square.z0));
+    const auto along_z = [&](double x) {
+      return integrate([&](double z) { return shutter_fraction(x, z); }, square.z0, square.z1, 64);
+    };
+    const double area = (square.x1 - square.x0) * (square.z1 - square.z0);
+    const double expected = integrate(along_z, square.x0, square.x1, 64) / area;
     CHECK(expected > 0.05);
     CHECK(image.alpha(i, j) == Approx(expected).margin(0.02));
   }

@@ -8,6 +8,7 @@
 #include "pace/trace/camera.h"
 #include "pace/trace/renderer.h"
 #include "pace/trace/shapes.h"
+#include "prototype_scene.h"
 #include "render_test_support.h"
 
 using namespace pace::render;
@@ -121,4 +122,20 @@ TEST_CASE("shape constructors reject non-positive sizes", "[shapes]") {
   CHECK_THROWS_WITH(make_box({1, -1, 1}), Catch::Contains("size.y"));
   CHECK_THROWS_WITH(make_plane({1, NAN}), Catch::Contains("size.y"));
   CHECK_THROWS_WITH(make_cylinder(1, 0), Catch::Contains("height"));
+}
+
+TEST_CASE("flat meshes shade with their face normals; smooth ones interpolate", "[render][normals]") {
+  CHECK_FALSE(needs_normal_interpolation(make_plane({2, 3})));
+  CHECK_FALSE(needs_normal_interpolation(make_box({1, 2, 3})));
+  CHECK_FALSE(needs_normal_interpolation(make_sphere(1)));     // Embree's own sphere
+  CHECK(needs_normal_interpolation(make_cylinder(0.5, 1.2)));  // smooth sides
+  Prototype flipped = make_plane({1, 1});
+  for (glm::vec3& n : flipped.mesh.normals) n = -n;  // the other side: still the face normal
+  CHECK_FALSE(needs_normal_interpolation(flipped));
+  Prototype bent = make_plane({1, 1});
+  bent.mesh.normals[0] = glm::normalize(glm::vec3(0.1f, 1.0f, 0.0f));
+  CHECK(needs_normal_interpolation(bent));
+  Prototype bare = make_plane({1, 1});
+  bare.mesh.normals.clear();
+  CHECK_FALSE(needs_normal_interpolation(bare));
 }

@@ -60,6 +60,17 @@ Ray Camera::ray(double px, double py) const noexcept {
   return {position_ + offset, forward_};
 }
 
+RayBasis Camera::ray_basis() const noexcept {
+  // ray(px, py) with sx = 2 px / width - 1 and sy = 1 - 2 py / height, written as linear functions.
+  const glm::dvec3 corner = -half_width_ * right_ + half_height_ * up_;  // offset at (px, py) = (0, 0)
+  const glm::dvec3 per_px = (2.0 * half_width_ / width_) * right_;
+  const glm::dvec3 per_py = (-2.0 * half_height_ / height_) * up_;
+  if (projection_ == CameraPose::Projection::perspective) {
+    return {position_, glm::dvec3(0.0), glm::dvec3(0.0), forward_ + corner, per_px, per_py};
+  }
+  return {position_ + corner, per_px, per_py, forward_, glm::dvec3(0.0), glm::dvec3(0.0)};
+}
+
 std::optional<glm::dvec2> Camera::project(glm::dvec3 world) const noexcept {
   const glm::dvec3 d = world - position_;
   const double depth = glm::dot(d, forward_);

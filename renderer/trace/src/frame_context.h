@@ -9,11 +9,13 @@
 
 #include "pace/trace/camera.h"
 #include "pace/trace/frame_description.h"
+#include "sample_pattern.h"
 
 namespace pace::render {
 
 struct InstanceShading {
-  const TriangleMesh* mesh = nullptr;  // null for spheres; normals empty = geometric normals
+  const TriangleMesh* mesh = nullptr;  // null for spheres
+  bool interpolate_normals = false;    // mesh has vertex normals that are not just its face normals
   glm::vec3 albedo{0.8f};
   glm::mat3 normal_matrix{1.0f};  // inverse transpose of transform_open's linear part
   glm::mat3 linear_open{1.0f};    // linear parts, for interpolating a moving instance
@@ -31,13 +33,13 @@ struct ShadowLight {
 
 struct FrameContext {
   RTCScene scene = nullptr;
-  const Camera* camera = nullptr;
+  RayBasis camera_rays;  // this frame's camera (Camera::ray_basis)
+  bool perspective = true;
+  const SamplePattern* samples = nullptr;
   std::vector<InstanceShading> instances;  // by instance geometry ID
   std::vector<ShadowLight> shadow_lights;
   glm::vec3 ambient{0.0f};  // sum of ambient colour x intensity
   glm::vec3 background{0.0f};
-  int samples = 1;
-  int strata_columns = 1;
   bool motion_blur = false;
 };
 

@@ -72,6 +72,28 @@ void validate_prototype(const Prototype& prototype, std::size_t index) {
   }
 }
 
+bool needs_normal_interpolation(const Prototype& prototype) noexcept {
+  const TriangleMesh& mesh = prototype.mesh;
+  if (prototype.kind != Prototype::Kind::mesh || mesh.normals.empty()) return false;
+  constexpr float tolerance = 1e-6f;
+  for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+    const glm::vec3 a = mesh.positions[mesh.indices[t]], b = mesh.positions[mesh.indices[t + 1]],
+                    c = mesh.positions[mesh.indices[t + 2]];
+    const glm::vec3 cross = glm::cross(b - a, c - a);
+    const float length = glm::length(cross);
+    if (!(length > 0.0f)) return true;  // a degenerate triangle: keep its vertex normals
+    const glm::vec3 face = cross / length;
+    for (int k = 0; k < 3; ++k) {
+      const glm::vec3 n = mesh.normals[mesh.indices[t + static_cast<std::size_t>(k)]];
+      const float n_length = glm::length(n);
+      if (!(n_length > 0.0f)) return true;
+      const glm::vec3 unit = n / n_length;
+      if (glm::length(unit - face) > tolerance && glm::length(unit + face) > tolerance) return true;
+    }
+  }
+  return false;
+}
+
 EmbreeScene build_prototype_scene(const EmbreeDevice& device, const Prototype& prototype) {
   EmbreeScene scene = device.new_scene();
   rtcSetSceneFlags(scene.get(), RTC_SCENE_FLAG_ROBUST);

@@ -17,4 +17,9 @@ void validate_prototype(const Prototype& prototype, std::size_t index);
 // built once). Throws std::runtime_error with Embree's message.
 EmbreeScene build_prototype_scene(const EmbreeDevice& device, const Prototype& prototype);
 
+// True if shading `prototype` needs its vertex normals interpolated: a mesh with normals of which
+// at least one differs (beyond 1e-6, either sign) from its triangle's face normal. Flat meshes
+// (planes, boxes) then shade with the geometric normal, which is the same.
+bool needs_normal_interpolation(const Prototype& prototype) noexcept;
+
 }  // namespace pace::render

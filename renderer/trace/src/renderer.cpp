@@ -25,7 +25,7 @@ namespace pace::render {
 namespace {
 
 // Tiles are the unit of parallel work: small enough to balance, large enough that a 4x4 packet
-// walk stays in cache.
+// walk stays in cache. 16 measured as good as 32 and 64 and better than 8 (bench/README.md).
 constexpr int tile_side = 16;
 
 using Clock = std::chrono::steady_clock;
@@ -68,9 +68,11 @@ void validate_lights(const std::vector<Light>& lights) {
   }
 }
 
-InstanceShading shading_of(const Instance& instance, const Prototype& prototype, bool motion_blur) noexcept {
+InstanceShading shading_of(const Instance& instance, const Prototype& prototype, bool interpolate_normals,
+                           bool motion_blur) noexcept {
   InstanceShading shading;
   shading.mesh = prototype.kind == Prototype::Kind::mesh ? &prototype.mesh : nullptr;
+  shading.interpolate_normals = interpolate_normals;
   shading.albedo = glm::vec3(instance.color);
   shading.linear_open = glm::mat3(glm::dmat3(instance.transform_open));
   shading.linear_close = glm::mat3(glm::dmat3(instance.transform_close));
@@ -86,6 +88,7 @@ struct Renderer::Impl {
       : settings(settings_in),
         prototypes(std::move(prototypes_in)),
         instances(device, settings.shutter > 0.0),
+        samples(settings.samples),
         arena(settings.threads == 0 ? tbb::task_arena::automatic : settings.threads),
         observer(arena) {
     // Inside the arena so that Embree's own TBB build tasks respect settings.threads too.
@@ -93,8 +96,10 @@ struct Renderer::Impl {
     const FloatingPointModeGuard keep_callers_mode;
     arena.execute([&] {
       flush_denormals_on_this_thread();
-      for (const Prototype& prototype : prototypes)
+      for (const Prototype& prototype : prototypes) {
         prototype_scenes.push_back(build_prototype_scene(device, prototype));
+        interpolate_normals.push_back(needs_normal_interpolation(prototype));
+      }
     });
   }
 
@@ -102,7 +107,9 @@ struct Renderer::Impl {
   std::vector<Prototype> prototypes;
   EmbreeDevice device;  // declared before every Embree handle, so released after them
   std::vector<EmbreeScene> prototype_scenes;
+  std::vector<bool> interpolate_normals;  // per prototype: needs_normal_interpolation()
   InstanceLayer instances;
+  SamplePattern samples;
   tbb::task_arena arena;
   FlushDenormalsObserver observer;
 };
@@ -145,14 +152,15 @@ Image Renderer::render(const FrameDescription& frame, FrameStats* stats) {
 
   FrameContext context;
   context.scene = impl.instances.scene();
-  context.camera = &camera;
+  context.camera_rays = camera.ray_basis();
+  context.perspective = frame.camera.projection == CameraPose::Projection::perspective;
+  context.samples = &impl.samples;
   context.background = glm::vec3(frame.background);
-  context.samples = settings.samples;
-  context.strata_columns = strata_columns(settings.samples);
   context.motion_blur = settings.shutter > 0.0;
   context.instances.reserve(frame.instances.size());
   for (const Instance& instance : frame.instances) {
-    context.instances.push_back(shading_of(instance, impl.prototypes[instance.prototype], context.motion_blur));
+    context.instances.push_back(shading_of(instance, impl.prototypes[instance.prototype],
+                                           impl.interpolate_normals[instance.prototype], context.motion_blur));
   }
   for (const Light& light : frame.lights) {
     const glm::vec3 radiance = glm::vec3(light.color * light.intensity);
@@ -168,7 +176,7 @@ Image Renderer::render(const FrameDescription& frame, FrameStats* stats) {
     }
   }
 
-  Image image = make_image(settings.width, settings.height);
+  Image image = make_image_for_overwrite(settings.width, settings.height);  // every pixel is traced
   image.background = context.background;
   const int tiles_x = (settings.width + tile_side - 1) / tile_side;
   const int tiles_y = (settings.height + tile_side - 1) / tile_side;

@@ -2,16 +2,12 @@
 // Where in a pixel, and when in the shutter interval, each sample is taken. Pure functions of
 // the pixel coordinates and the sample index, so images do not depend on thread scheduling.
 
+#include <array>
 #include <cmath>
 #include <cstdint>
+#include <vector>
 
 namespace pace::render {
-
-struct PixelSample {
-  float dx;    // offset from the pixel's left edge, in pixels, [0, 1)
-  float dy;    // offset from the pixel's top edge, in pixels, [0, 1)
-  float time;  // fraction of the shutter interval, [0, 1)
-};
 
 // A well-mixed 64-bit hash (splitmix64 finaliser).
 constexpr std::uint64_t mix_bits(std::uint64_t z) noexcept {
@@ -24,33 +20,67 @@ constexpr std::uint64_t pixel_key(int x, int y) noexcept {
   return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(x)) << 32) | static_cast<std::uint32_t>(y);
 }
 
-// A number in [0, 1) from a hash of the pixel, the sample and which dimension it is for.
-constexpr float hashed_unit(std::uint64_t pixel, std::uint64_t sample, std::uint64_t dimension) noexcept {
-  const std::uint64_t h = mix_bits(pixel * 0x9e3779b97f4a7c15ULL ^ mix_bits(sample * 4 + dimension));
-  return static_cast<float>(h >> 40) * (1.0f / 16777216.0f);  // top 24 bits: exact in float
-}
+// The top 24 bits of a hash as a number in [0, 1): exact in float.
+constexpr float unit_from_bits(std::uint64_t h) noexcept { return static_cast<float>(h >> 40) * (1.0f / 16777216.0f); }
 
-// Columns of the stratification grid for `count` samples: the grid is columns x rows with
-// rows = ceil(count / columns), sample i in column i % columns, row i / columns.
-inline int strata_columns(int count) noexcept {
-  return static_cast<int>(std::ceil(std::sqrt(static_cast<double>(count))));
-}
+// The sample positions and times of a frame with `count` samples per pixel. One sample is the
+// pixel centre; more are jittered within the cells of a stratified grid of columns x rows cells
+// (columns = ceil(sqrt(count)), rows = ceil(count / columns); sample i in column i % columns,
+// row i / columns). Times are stratified too, each pixel visiting the time strata in a rotated
+// order so that position and time are not correlated across pixels. The jitter of sample i of
+// pixel p in dimension d (0: x, 1: y, 2: time) is the top 24 bits of
+// mix(key(p) * golden ^ mix(4 i + d)); the pixel-independent half is computed once here.
+class SamplePattern {
+ public:
+  // What every sample of one pixel shares.
+  struct Pixel {
+    std::uint64_t hash;           // pixel_key(x, y) times the golden ratio constant
+    std::uint32_t time_rotation;  // first time stratum visited
+  };
 
-// Sample `index` of `count` in pixel (x, y): one sample is the pixel centre; more are jittered
-// within the cells of a stratified grid. Times are stratified too, each pixel visiting the time
-// strata in a rotated order so that position and time are not correlated across pixels.
-inline PixelSample pixel_sample(int x, int y, int index, int count, int columns) noexcept {
-  const std::uint64_t pixel = pixel_key(x, y);
-  const auto sample = static_cast<std::uint64_t>(index);
-  const auto n = static_cast<std::uint64_t>(count);
-  const std::uint64_t time_stratum = (sample + mix_bits(pixel) % n) % n;
-  const float time = (static_cast<float>(time_stratum) + hashed_unit(pixel, sample, 2)) / static_cast<float>(count);
-  if (count == 1) return {0.5f, 0.5f, time};
-  const int rows = (count + columns - 1) / columns;
-  const float cell_x = static_cast<float>(index % columns);
-  const float cell_y = static_cast<float>(index / columns);
-  return {(cell_x + hashed_unit(pixel, sample, 0)) / static_cast<float>(columns),
-          (cell_y + hashed_unit(pixel, sample, 1)) / static_cast<float>(rows), time};
-}
+  explicit SamplePattern(int count) : count_(count), columns_(columns_for(count)), rows_(0) {
+    rows_ = (count_ + columns_ - 1) / columns_;
+    sample_hashes_.resize(static_cast<std::size_t>(count_));
+    for (std::size_t i = 0; i < sample_hashes_.size(); ++i)
+      for (std::uint64_t d = 0; d < 3; ++d) sample_hashes_[i][d] = mix_bits(i * 4 + d);
+  }
+
+  [[nodiscard]] int count() const noexcept { return count_; }
+
+  [[nodiscard]] Pixel pixel(int x, int y) const noexcept {
+    const std::uint64_t key = pixel_key(x, y);
+    return {key * 0x9e3779b97f4a7c15ULL,
+            static_cast<std::uint32_t>(mix_bits(key) % static_cast<std::uint64_t>(count_))};
+  }
+
+  // Offset of sample `index` from the pixel's top-left corner, pixels, in [0, 1)^2.
+  [[nodiscard]] float offset_x(const Pixel& pixel, int index) const noexcept {
+    if (count_ == 1) return 0.5f;
+    return (static_cast<float>(index % columns_) + jitter(pixel, index, 0)) / static_cast<float>(columns_);
+  }
+  [[nodiscard]] float offset_y(const Pixel& pixel, int index) const noexcept {
+    if (count_ == 1) return 0.5f;
+    return (static_cast<float>(index / columns_) + jitter(pixel, index, 1)) / static_cast<float>(rows_);
+  }
+  // Fraction of the shutter interval, [0, 1).
+  [[nodiscard]] float time(const Pixel& pixel, int index) const noexcept {
+    const auto stratum = (static_cast<std::uint32_t>(index) + pixel.time_rotation) % static_cast<std::uint32_t>(count_);
+    return (static_cast<float>(stratum) + jitter(pixel, index, 2)) / static_cast<float>(count_);
+  }
+
+ private:
+  static int columns_for(int count) noexcept {
+    return static_cast<int>(std::ceil(std::sqrt(static_cast<double>(count))));
+  }
+  [[nodiscard]] float jitter(const Pixel& pixel, int index, int dimension) const noexcept {
+    return unit_from_bits(
+        mix_bits(pixel.hash ^ sample_hashes_[static_cast<std::size_t>(index)][static_cast<std::size_t>(dimension)]));
+  }
+
+  int count_;
+  int columns_;
+  int rows_;
+  std::vector<std::array<std::uint64_t, 3>> sample_hashes_;
+};
 
 }  // namespace pace::render

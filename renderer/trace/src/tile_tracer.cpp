@@ -1,228 +1,128 @@
 #include "tile_tracer.h"
 
-#include <algorithm>
-#include <array>
-#include <cmath>
-#include <limits>
+#include <cstring>
 
-#include "sample_pattern.h"
+#include "camera_packet.h"
+#include "lane_math.h"
+#include "ray_packet.h"
+#include "shading.h"
+#include "surface.h"
 
 namespace pace::render {
 namespace {
 
-// A packet covers packet_side x packet_side pixels: one coherent bundle for rtcIntersect16.
-constexpr int packet_side = 4;
-constexpr int packet_size = packet_side * packet_side;
-constexpr int lane_on = -1;  // Embree's packet validity mask: -1 active, 0 inactive
-constexpr float infinity = std::numeric_limits<float>::infinity();
-// Shadow rays start this far off the surface, relative to the hit's coordinate magnitude,
-// so that single-precision hits do not shadow themselves.
-constexpr float relative_shadow_offset = 2e-4f;
+// One packet's pixels inside the tile.
+LaneMask active_lanes(int x0, int y0, TileRect tile) noexcept {
+  LaneMask mask = 0;
+  for (int lane = 0; lane < packet_size; ++lane) {
+    if (x0 + lane_offsets.ix[lane] < tile.x1 && y0 + lane_offsets.iy[lane] < tile.y1) mask |= LaneMask{1} << lane;
+  }
+  return mask;
+}
 
-// What shading needs to know about one lane's primary hit.
-struct SurfacePoint {
-  glm::vec3 position;
-  glm::vec3 geometric_normal;  // unit, world, facing the viewer
-  glm::vec3 shading_normal;    // unit, world, same side as geometric_normal
-  glm::vec3 albedo;
-  float offset;  // shadow ray origin offset along geometric_normal, world units
-  float time;
+// Sums over one packet's samples, per pixel: written to the image once, after the last sample.
+struct alignas(64) PacketFilm {
+  PacketRadiance sum;
+  int covered[packet_size];  // samples that hit geometry
+
+  // The first sample starts the sums: no zeroing of the film per packet.
+  void add(const PacketRadiance& radiance, const SurfacePacket& surfaces, bool first) noexcept {
+    for (int i = 0; i < packet_size; ++i) {
+      sum.r[i] = first ? radiance.r[i] : sum.r[i] + radiance.r[i];
+      sum.g[i] = first ? radiance.g[i] : sum.g[i] + radiance.g[i];
+      sum.b[i] = first ? radiance.b[i] : sum.b[i] + radiance.b[i];
+      covered[i] = first ? -surfaces.hit[i] : covered[i] - surfaces.hit[i];
+    }
+  }
+
+  // Mean radiance and coverage of each pixel of the packet, into the image: one write per pixel.
+  void write(Image& image, int x0, int y0, LaneMask active, float inverse_samples, float samples) const noexcept {
+    alignas(64) float pixels[packet_size][Image::channels];
+    for (int i = 0; i < packet_size; ++i) {
+      pixels[i][0] = sum.r[i] * inverse_samples;
+      pixels[i][1] = sum.g[i] * inverse_samples;
+      pixels[i][2] = sum.b[i] * inverse_samples;
+      pixels[i][3] = static_cast<float>(covered[i]) / samples;
+    }
+    for (int row = 0; row < packet_height; ++row) {
+      const int lane0 = row * packet_width;
+      if (((active >> lane0) & 1u) == 0) break;  // rows past the tile are inactive
+      float* target = &image.rgba[image.offset(x0, y0 + row)];
+      if (((active >> (lane0 + packet_width - 1)) & 1u) != 0) {  // the whole row
+        std::memcpy(target, pixels[lane0], sizeof(float) * Image::channels * packet_width);
+      } else {
+        for (int lane = lane0; lane < lane0 + packet_width && ((active >> lane) & 1u); ++lane)
+          std::memcpy(target + Image::channels * (lane - lane0), pixels[lane], sizeof(float) * Image::channels);
+      }
+    }
+  }
 };
 
-glm::vec3 safe_normalize(glm::vec3 v, glm::vec3 fallback) noexcept {
-  const float length = glm::length(v);
-  return (length > 0.0f && std::isfinite(length)) ? v / length : fallback;
-}
-
-// Object-space normals to world space: the inverse transpose of the instance's linear part at
-// the ray's time (Embree interpolates instance matrices linearly between time steps).
-glm::mat3 normal_matrix_at(const InstanceShading& instance, float time) noexcept {
-  if (!instance.moving) return instance.normal_matrix;
-  const glm::mat3 linear = instance.linear_open * (1.0f - time) + instance.linear_close * time;
-  const float determinant = glm::determinant(linear);
-  if (!(std::abs(determinant) > 0.0f) || !std::isfinite(determinant)) return instance.normal_matrix;
-  return glm::transpose(glm::inverse(linear));
-}
-
-SurfacePoint surface_point(const FrameContext& frame, const RTCRayHit16& packet, int lane) noexcept {
-  const RTCRay16& ray = packet.ray;
-  const RTCHit16& hit = packet.hit;
-  const glm::vec3 direction(ray.dir_x[lane], ray.dir_y[lane], ray.dir_z[lane]);
-  const glm::vec3 origin(ray.org_x[lane], ray.org_y[lane], ray.org_z[lane]);
-  const InstanceShading& instance = frame.instances[hit.instID[0][lane]];
-  const glm::mat3 to_world = normal_matrix_at(instance, ray.time[lane]);
-
-  SurfacePoint point;
-  point.position = origin + ray.tfar[lane] * direction;
-  point.time = ray.time[lane];
-  point.albedo = instance.albedo;
-  glm::vec3 geometric =
-      safe_normalize(to_world * glm::vec3(hit.Ng_x[lane], hit.Ng_y[lane], hit.Ng_z[lane]), -direction);
-  if (glm::dot(geometric, direction) > 0.0f) geometric = -geometric;  // two-sided: face the viewer
-  glm::vec3 shading = geometric;
-  if (instance.mesh != nullptr && !instance.mesh->normals.empty()) {
-    const std::uint32_t* corners = &instance.mesh->indices[3 * static_cast<std::size_t>(hit.primID[lane])];
-    const float u = hit.u[lane];
-    const float v = hit.v[lane];
-    const glm::vec3 interpolated = (1.0f - u - v) * instance.mesh->normals[corners[0]] +
-                                   u * instance.mesh->normals[corners[1]] + v * instance.mesh->normals[corners[2]];
-    shading = safe_normalize(to_world * interpolated, geometric);
-    if (glm::dot(shading, geometric) < 0.0f) shading = -shading;
-  }
-  point.geometric_normal = geometric;
-  point.shading_normal = shading;
-  const glm::vec3 magnitude = glm::abs(point.position);
-  point.offset = relative_shadow_offset * (1.0f + std::max({magnitude.x, magnitude.y, magnitude.z}));
-  return point;
-}
-
-// Gives an inactive lane an empty ray segment. Embree's AVX2 kernels trace a 16-wide packet as two
-// 8-wide halves and read tnear/tfar of every lane, masked or not (its debug build asserts
-// tnear >= 0 on them), so an inactive lane must not hold uninitialised floats.
-void disable_lane(RTCRay16& ray, int lane) noexcept {
-  ray.org_x[lane] = ray.org_y[lane] = ray.org_z[lane] = 0.0f;
-  ray.dir_x[lane] = ray.dir_y[lane] = 0.0f;
-  ray.dir_z[lane] = 1.0f;
-  ray.tnear[lane] = 0.0f;
-  ray.tfar[lane] = -infinity;
-  ray.time[lane] = 0.0f;
-  ray.mask[lane] = 0;
-  ray.id[lane] = static_cast<unsigned>(lane);
-  ray.flags[lane] = 0;
-}
-
-// Adds one light's unshadowed Lambert term for every lane in `lit`, tracing one shadow packet.
-std::uint64_t add_light(const FrameContext& frame, const ShadowLight& light, const std::array<bool, packet_size>& lit,
-                        const std::array<SurfacePoint, packet_size>& points,
-                        std::array<glm::vec3, packet_size>& radiance) noexcept {
-  alignas(64) int valid[packet_size];
-  alignas(64) RTCRay16 shadow;
-  std::array<glm::vec3, packet_size> contribution{};
-  std::uint64_t rays = 0;
-  for (int lane = 0; lane < packet_size; ++lane) {
-    valid[lane] = 0;
-    disable_lane(shadow, lane);
-    if (!lit[lane]) continue;
-    const SurfacePoint& p = points[lane];
-    glm::vec3 towards = light.towards_light;
-    float distance = infinity;
-    float falloff = 1.0f;
-    if (light.is_point) {
-      const glm::vec3 to_light = light.position - p.position;
-      const float squared = glm::dot(to_light, to_light);
-      if (!(squared > 0.0f) || !std::isfinite(squared)) continue;
-      distance = std::sqrt(squared);
-      towards = to_light / distance;
-      falloff = 1.0f / squared;
-    }
-    const float cosine = glm::dot(p.shading_normal, towards);
-    // Lights below the geometric surface are blocked by the surface itself.
-    if (!(cosine > 0.0f) || !(glm::dot(p.geometric_normal, towards) > 0.0f)) continue;
-    const glm::vec3 origin = p.position + p.offset * p.geometric_normal;
-    shadow.org_x[lane] = origin.x;
-    shadow.org_y[lane] = origin.y;
-    shadow.org_z[lane] = origin.z;
-    shadow.dir_x[lane] = towards.x;
-    shadow.dir_y[lane] = towards.y;
-    shadow.dir_z[lane] = towards.z;
-    shadow.tnear[lane] = 0.0f;
-    shadow.tfar[lane] = light.is_point ? std::max(0.0f, distance - p.offset) : infinity;
-    shadow.time[lane] = p.time;
-    shadow.mask[lane] = 0xFFFFFFFFu;
-    shadow.id[lane] = static_cast<unsigned>(lane);
-    shadow.flags[lane] = 0;
-    contribution[lane] = p.albedo * light.radiance * (cosine * falloff);
-    valid[lane] = lane_on;
-    ++rays;
-  }
-  if (rays == 0) return 0;
-  RTCIntersectContext context;
-  rtcInitIntersectContext(&context);
-  rtcOccluded16(valid, frame.scene, &context, &shadow);
-  for (int lane = 0; lane < packet_size; ++lane) {
-    // Embree marks an occluded ray by setting tfar to -inf.
-    if (valid[lane] == lane_on && shadow.tfar[lane] >= 0.0f) radiance[lane] += contribution[lane];
-  }
-  return rays;
+// The lanes whose ray hit something.
+LaneMask hit_lanes(const RayHitPacket& packet, LaneMask active) noexcept {
+  LaneMask hits = 0;
+  for (int lane = 0; lane < packet_size; ++lane)
+    hits |= static_cast<LaneMask>(packet.hit.geomID[lane] != RTC_INVALID_GEOMETRY_ID) << lane;
+  return hits & active;
 }
 
 }  // namespace
 
 RayCounts trace_tile(const FrameContext& frame, TileRect tile, Image& image) noexcept {
   RayCounts counts;
-  const Camera& camera = *frame.camera;
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-  const float inverse_samples = 1.0f / static_cast<float>(frame.samples);
+  const SamplePattern& pattern = *frame.samples;
+  const int samples = pattern.count();
+  const float inverse_samples = 1.0f / static_cast<float>(samples);
+  const SurfaceDetail detail = surface_detail_for(frame);
 
-  for (int block_y = tile.y0; block_y < tile.y1; block_y += packet_side) {
-    for (int block_x = tile.x0; block_x < tile.x1; block_x += packet_side) {
-      std::array<glm::vec3, packet_size> sum{};
-      std::array<int, packet_size> covered{};  // samples that hit geometry, per lane
-      alignas(64) int valid[packet_size];
-      for (int lane = 0; lane < packet_size; ++lane) {
-        const int x = block_x + lane % packet_side;
-        const int y = block_y + lane / packet_side;
-        valid[lane] = (x < tile.x1 && y < tile.y1) ? lane_on : 0;
+  alignas(64) RayHitPacket packet;
+  prepare_camera_packet(packet);
+  alignas(64) RayPacket shadow;
+  prepare_shadow_packet(shadow);
+  SurfacePacket surfaces;
+  PacketRadiance radiance;
+  PacketFilm film;
+  for (int y0 = tile.y0; y0 < tile.y1; y0 += packet_height) {
+    for (int x0 = tile.x0; x0 < tile.x1; x0 += packet_width) {
+      const LaneMask active = active_lanes(x0, y0, tile);
+      LaneBits active_bits[packet_size];
+      for (int lane = 0; lane < packet_size; ++lane) active_bits[lane] = lane_bits((active >> lane) & 1u);
+      const PacketBasis basis = packet_basis(frame.camera_rays, x0, y0);
+      SamplePattern::Pixel pixels[packet_size];
+      if (samples > 1 || frame.motion_blur) {
+        for (int lane = 0; lane < packet_size; ++lane)
+          pixels[lane] = pattern.pixel(x0 + lane_offsets.ix[lane], y0 + lane_offsets.iy[lane]);
       }
-      for (int sample = 0; sample < frame.samples; ++sample) {
-        alignas(64) RTCRayHit16 packet;
-        for (int lane = 0; lane < packet_size; ++lane) {
-          if (valid[lane] != lane_on) {
-            disable_lane(packet.ray, lane);
-            continue;
+      for (int sample = 0; sample < samples; ++sample) {
+        float u[packet_size], v[packet_size];
+        if (samples == 1) {  // the pixel centre
+          for (int lane = 0; lane < packet_size; ++lane) {
+            u[lane] = lane_offsets.x[lane] + 0.5f;
+            v[lane] = lane_offsets.y[lane] + 0.5f;
           }
-          const int x = block_x + lane % packet_side;
-          const int y = block_y + lane / packet_side;
-          const PixelSample where = pixel_sample(x, y, sample, frame.samples, frame.strata_columns);
-          const Ray ray = camera.ray(x + static_cast<double>(where.dx), y + static_cast<double>(where.dy));
-          packet.ray.org_x[lane] = static_cast<float>(ray.origin.x);
-          packet.ray.org_y[lane] = static_cast<float>(ray.origin.y);
-          packet.ray.org_z[lane] = static_cast<float>(ray.origin.z);
-          packet.ray.dir_x[lane] = static_cast<float>(ray.direction.x);
-          packet.ray.dir_y[lane] = static_cast<float>(ray.direction.y);
-          packet.ray.dir_z[lane] = static_cast<float>(ray.direction.z);
-          packet.ray.tnear[lane] = 0.0f;
-          packet.ray.tfar[lane] = infinity;
-          packet.ray.time[lane] = frame.motion_blur ? where.time : 0.0f;
-          packet.ray.mask[lane] = 0xFFFFFFFFu;
-          packet.ray.id[lane] = static_cast<unsigned>(lane);
-          packet.ray.flags[lane] = 0;
-          packet.hit.geomID[lane] = RTC_INVALID_GEOMETRY_ID;
-          packet.hit.instID[0][lane] = RTC_INVALID_GEOMETRY_ID;
-          ++counts.primary;
+        } else {
+          for (int lane = 0; lane < packet_size; ++lane) {
+            u[lane] = lane_offsets.x[lane] + pattern.offset_x(pixels[lane], sample);
+            v[lane] = lane_offsets.y[lane] + pattern.offset_y(pixels[lane], sample);
+          }
         }
-        rtcIntersect16(valid, frame.scene, &context, &packet);
+        generate_camera_rays(basis, frame.perspective, u, v, active_bits, packet);
+        if (frame.motion_blur) {
+          for (int lane = 0; lane < packet_size; ++lane) packet.ray.time[lane] = pattern.time(pixels[lane], sample);
+        }
+        check_packet(packet.ray, "camera");
+        intersect(ValidLanes(active), frame.scene, context, packet);
+        counts.primary += static_cast<std::uint64_t>(lane_count(active));
 
-        std::array<glm::vec3, packet_size> radiance{};
-        std::array<bool, packet_size> hit{};
-        std::array<SurfacePoint, packet_size> points;
-        for (int lane = 0; lane < packet_size; ++lane) {
-          if (valid[lane] != lane_on) continue;
-          if (packet.hit.geomID[lane] == RTC_INVALID_GEOMETRY_ID) {
-            radiance[lane] = frame.background;
-            continue;
-          }
-          hit[lane] = true;
-          points[lane] = surface_point(frame, packet, lane);
-          radiance[lane] = points[lane].albedo * frame.ambient;
-        }
-        for (const ShadowLight& light : frame.shadow_lights) {
-          counts.shadow += add_light(frame, light, hit, points, radiance);
-        }
-        for (int lane = 0; lane < packet_size; ++lane) {
-          sum[lane] += radiance[lane];
-          covered[lane] += hit[lane] ? 1 : 0;
-        }
+        const LaneMask hits = hit_lanes(packet, active);
+        read_surfaces(frame, packet, hits, detail, surfaces);
+        counts.shadow += shade_packet(frame, surfaces, shadow, radiance);
+        film.add(radiance, surfaces, sample == 0);
       }
-      for (int lane = 0; lane < packet_size; ++lane) {
-        if (valid[lane] != lane_on) continue;
-        const int x = block_x + lane % packet_side;
-        const int y = block_y + lane / packet_side;
-        image.set_pixel(x, y, sum[lane] * inverse_samples,
-                        static_cast<float>(covered[lane]) / static_cast<float>(frame.samples));
-      }
+      film.write(image, x0, y0, active, inverse_samples, static_cast<float>(samples));
     }
   }
   return counts;

@@ -8,18 +8,43 @@
 // foreground. docs/images.md says how the files carry it.
 
 #include <cstddef>
+#include <memory>
+#include <utility>
 #include <vector>
 
 #include <glm/glm.hpp>
 
 namespace pace::render {
 
+// An allocator whose vectors grow without zeroing: make_image_for_overwrite() uses it for images
+// that are written whole (a render), which then skip a pass over memory.
+template <typename T>
+struct DefaultInitAllocator : std::allocator<T> {
+  template <typename U>
+  struct rebind {
+    using other = DefaultInitAllocator<U>;
+  };
+  DefaultInitAllocator() noexcept = default;
+  template <typename U>
+  DefaultInitAllocator(const DefaultInitAllocator<U>&) noexcept {}  // NOLINT(google-explicit-constructor)
+  template <typename U>
+  void construct(U* p) noexcept {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <typename U, typename... Args>
+  void construct(U* p, Args&&... args) {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+};
+
+using PixelBuffer = std::vector<float, DefaultInitAllocator<float>>;
+
 struct Image {
   static constexpr std::size_t channels = 4;  // R, G, B, A
 
   int width = 0;
   int height = 0;
-  std::vector<float> rgba;     // channels * width * height
+  PixelBuffer rgba;            // channels * width * height
   glm::vec3 background{0.0f};  // linear RGB that uncovered samples saw (already inside RGB)
 
   [[nodiscard]] std::size_t offset(int x, int y) const noexcept {
@@ -43,5 +68,8 @@ struct Image {
 // An opaque black image (RGB 0, A 1) of the given size; throws std::invalid_argument unless both
 // sides are positive.
 Image make_image(int width, int height);
+
+// The same size checks, but the pixels are left unset: for a writer that sets every one of them.
+Image make_image_for_overwrite(int width, int height);
 
 }  // namespace pace::render

@@ -16,6 +16,19 @@ struct Ray {
   glm::dvec3 direction;  // unit length
 };
 
+// The camera's rays as linear functions of the continuous pixel position (px, py), for generating
+// many rays at once: origin + px * origin_dx + py * origin_dy and, not normalised,
+// direction + px * direction_dx + py * direction_dy. Perspective rays share the origin;
+// orthographic rays share the direction.
+struct RayBasis {
+  glm::dvec3 origin;
+  glm::dvec3 origin_dx;
+  glm::dvec3 origin_dy;
+  glm::dvec3 direction;
+  glm::dvec3 direction_dx;
+  glm::dvec3 direction_dy;
+};
+
 class Camera {
  public:
   // Throws std::invalid_argument for a non-positive image size, a camera looking at its own
@@ -26,6 +39,9 @@ class Camera {
   // The ray through continuous pixel position (px, py). Orthographic rays start on the plane
   // through the camera position, perpendicular to the view.
   [[nodiscard]] Ray ray(double px, double py) const noexcept;
+
+  // The same rays as ray(), as linear functions of the pixel position (directions not normalised).
+  [[nodiscard]] RayBasis ray_basis() const noexcept;
 
   // Where `world` lands in continuous pixel coordinates, or nothing if it is not in front of
   // the camera (behind the pinhole, or behind the orthographic image plane). Points outside

@@ -1,0 +1,58 @@
+// The sample pattern: one sample is the pixel centre; n samples are one per cell of the
+// stratified grid and one per time stratum, in [0, 1); pure functions of pixel and index.
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <vector>
+
+#include <catch2/catch.hpp>
+
+#include "sample_pattern.h"
+
+using pace::render::SamplePattern;
+
+TEST_CASE("one sample is the pixel centre", "[samples]") {
+  const SamplePattern pattern(1);
+  const SamplePattern::Pixel pixel = pattern.pixel(17, 4);
+  CHECK(pattern.offset_x(pixel, 0) == 0.5f);
+  CHECK(pattern.offset_y(pixel, 0) == 0.5f);
+  const float time = pattern.time(pixel, 0);
+  CHECK(time >= 0.0f);
+  CHECK(time < 1.0f);
+}
+
+TEST_CASE("n samples cover each cell of the grid and each time stratum once", "[samples]") {
+  for (const int count : {4, 7, 16, 30}) {
+    INFO(count << " samples");
+    const SamplePattern pattern(count);
+    const int columns = static_cast<int>(std::ceil(std::sqrt(count)));
+    const int rows = (count + columns - 1) / columns;
+    for (const auto& [x, y] : std::vector<std::pair<int, int>>{{0, 0}, {5, 9}, {639, 359}, {-3, 12}}) {
+      const SamplePattern::Pixel pixel = pattern.pixel(x, y);
+      std::set<int> cells, strata;
+      for (int i = 0; i < count; ++i) {
+        const float dx = pattern.offset_x(pixel, i), dy = pattern.offset_y(pixel, i), t = pattern.time(pixel, i);
+        REQUIRE(dx >= 0.0f);
+        REQUIRE(dx < 1.0f);
+        REQUIRE(dy >= 0.0f);
+        REQUIRE(dy < 1.0f);
+        REQUIRE(t >= 0.0f);
+        REQUIRE(t < 1.0f);
+        // Sample i lies in column i % columns, row i / columns.
+        CHECK(static_cast<int>(dx * columns) == i % columns);
+        CHECK(static_cast<int>(dy * rows) == i / columns);
+        cells.insert(static_cast<int>(dx * columns) + columns * static_cast<int>(dy * rows));
+        strata.insert(static_cast<int>(t * count));
+      }
+      CHECK(static_cast<int>(cells.size()) == count);
+      CHECK(static_cast<int>(strata.size()) == count);
+    }
+  }
+}
+
+TEST_CASE("samples are pure functions of pixel and index", "[samples]") {
+  const SamplePattern a(9), b(9);
+  CHECK(a.offset_x(a.pixel(3, 4), 5) == b.offset_x(b.pixel(3, 4), 5));
+  CHECK(a.time(a.pixel(3, 4), 5) == b.time(b.pixel(3, 4), 5));
+  CHECK(a.offset_x(a.pixel(3, 4), 5) != a.offset_x(a.pixel(4, 3), 5));  // pixels differ
+}
