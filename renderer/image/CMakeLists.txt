@@ -7,6 +7,7 @@ add_library(pace_image STATIC
   src/image.cpp
   src/image_output.cpp
   src/sequence_pattern.cpp
+  src/srgb.cpp
 )
 target_include_directories(pace_image PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(pace_image

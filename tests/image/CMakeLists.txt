@@ -1,9 +1,10 @@
-# image_tests: pace_image — frame lists and patterns, sequences on disk, image files.
+# image_tests: pace_image — frame lists and patterns, sequences on disk, image files, the sRGB encoding.
 add_executable(image_tests
   test_frame_list.cpp
   test_frame_pattern.cpp
   test_image_output.cpp
   test_sequence_pattern.cpp
+  test_srgb.cpp
 )
 target_link_libraries(image_tests PRIVATE pace_image pace_test_support OpenImageIO::OpenImageIO)
 catch_discover_tests(image_tests)

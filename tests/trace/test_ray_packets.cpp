@@ -58,8 +58,8 @@ TEST_CASE("camera packets at a tile edge: inactive lanes are empty segments, act
     alignas(64) RayHitPacket packet;
     fill_with_nan(packet);  // what an uninitialised packet may hold
     prepare_camera_packet(packet);
-    generate_camera_rays(packet_basis(camera.ray_basis(), x0, y0),
-                         projection == CameraPose::Projection::perspective, u, v, active, packet);
+    generate_camera_rays(packet_basis(camera.ray_basis(), x0, y0), projection == CameraPose::Projection::perspective, u,
+                         v, active, packet);
     CHECK(malformed_lanes(packet.ray) == 0);
     for (int lane = 1; lane < packet_size; ++lane) {
       INFO("lane " << lane);

@@ -24,6 +24,9 @@ namespace fs = std::filesystem;
 
 // Identical images must give identical files, so the file's date is not the wall clock.
 constexpr const char* fixed_date_time = "2000:01:01 00:00:00";
+// PNG encoding settings (libpng's PNG_FILTER_NONE is 0x08).
+constexpr int png_compression_level = 3;
+constexpr int png_filter_none = 0x08;
 // The scene background, so that a reader can put a straight-alpha PNG back over it.
 constexpr const char* background_attribute = "pace:background";
 
@@ -92,6 +95,10 @@ OIIO::ImageSpec make_spec(const Image& image, FileFormat format, const OutputMet
                    fmt::format("{} {} {}", image.background.r, image.background.g, image.background.b));
     // The bytes are straight alpha already: OpenImageIO must not divide them by alpha again.
     spec.attribute("oiio:UnassociatedAlpha", 1);
+    // zlib level 3 and no row filter: about 5x faster to encode than libpng's defaults (level 6,
+    // adaptive filters) on rendered frames, for files about 1.3x larger (bench/README.md).
+    spec.attribute("png:compressionLevel", png_compression_level);
+    spec.attribute("png:filter", png_filter_none);
   }
   return spec;
 }

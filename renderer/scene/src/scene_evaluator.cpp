@@ -133,7 +133,9 @@ FrameDescription describe_frame(const Scene& scene, const ScenePrototypes& proto
   description.lights = scene.lights;
   description.background = scene.background;
   const std::vector<glm::dmat4> open = world_transforms(scene, frame);
-  const std::vector<glm::dmat4> close = shutter > 0 ? world_transforms(scene, frame + shutter) : open;
+  const std::vector<glm::dmat4> shutter_close =
+      shutter > 0 ? world_transforms(scene, frame + shutter) : std::vector<glm::dmat4>();
+  const std::vector<glm::dmat4>& close = shutter > 0 ? shutter_close : open;  // no copy without blur
   description.instances.reserve(scene.objects.size());
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     const SceneObject& object = scene.objects[i];

@@ -51,7 +51,7 @@ SequenceResult render_sequence(const Scene& scene, ScenePrototypes prototypes, c
       result.totals.primary_rays += stats.primary_rays;
       result.totals.shadow_rays += stats.shadow_rays;
       result.totals.trace_seconds += stats.trace_seconds;
-      result.totals.commit_seconds += stats.commit_seconds;
+      result.totals.setup_seconds += stats.setup_seconds;
       std::string path = expand_frame_pattern(job.pattern, frame);
       writer.push(frame, path, std::move(image));
       result.rendered.push_back(frame);

@@ -52,8 +52,11 @@ void validate_instances(const std::vector<Instance>& instances, std::size_t prot
 InstanceLayer::InstanceLayer(const EmbreeDevice& device, bool motion_blur)
     : device_(&device), motion_blur_(motion_blur), top_(device.new_scene()) {
   rtcSetSceneFlags(top_.get(), RTC_SCENE_FLAG_ROBUST);
-  // Rebuilt whenever an object moves, which is every frame of an animation: build fast.
-  rtcSetSceneBuildQuality(top_.get(), RTC_BUILD_QUALITY_LOW);
+  // Rebuilt whenever an object moves, which is every frame of an animation. Medium quality builds
+  // faster than low here (Embree 3.13's Morton builder is the slower one for instances: 19 against
+  // 37-43 ms a frame for 10,000 moving instances, 0.6-0.8 against 1.7-2.5 ms for 1,000,
+  // bench/frame_benchmark) and traces a little faster.
+  rtcSetSceneBuildQuality(top_.get(), RTC_BUILD_QUALITY_MEDIUM);
   device_->check("configuring the top-level scene");
 }
 

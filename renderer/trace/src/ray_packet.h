@@ -73,8 +73,8 @@ inline LaneMask malformed_lanes(const RayPacket& ray) noexcept {
   LaneMask bad = 0;
   for (int i = 0; i < packet_size; ++i) {
     const float values[] = {ray.org_x[i], ray.org_y[i], ray.org_z[i], ray.dir_x[i], ray.dir_y[i], ray.dir_z[i]};
-    bool ok = ray.tnear[i] >= 0.0f && std::isfinite(ray.tnear[i]) && !std::isnan(ray.tfar[i]) &&
-              ray.time[i] >= 0.0f && ray.time[i] <= 1.0f;
+    bool ok = ray.tnear[i] >= 0.0f && std::isfinite(ray.tnear[i]) && !std::isnan(ray.tfar[i]) && ray.time[i] >= 0.0f &&
+              ray.time[i] <= 1.0f;
     for (const float v : values) ok = ok && std::isfinite(v);
     if (!ok) bad |= LaneMask{1} << i;
   }

@@ -81,6 +81,23 @@ InstanceShading shading_of(const Instance& instance, const Prototype& prototype,
   return shading;
 }
 
+// Ambient lights summed; directional and point lights as the shading stage wants them.
+void add_lights(const std::vector<Light>& lights, FrameContext& context) {
+  for (const Light& light : lights) {
+    const glm::vec3 radiance = glm::vec3(light.color * light.intensity);
+    switch (light.type) {
+      case Light::Type::ambient: context.ambient += radiance; break;
+      case Light::Type::directional:
+        context.shadow_lights.push_back(
+            {false, glm::vec3(-glm::normalize(light.direction)), glm::vec3(0.0f), radiance});
+        break;
+      case Light::Type::point:
+        context.shadow_lights.push_back({true, glm::vec3(0.0f), glm::vec3(light.position), radiance});
+        break;
+    }
+  }
+}
+
 }  // namespace
 
 struct Renderer::Impl {
@@ -137,18 +154,17 @@ const RenderSettings& Renderer::settings() const noexcept { return impl_->settin
 Image Renderer::render(const FrameDescription& frame, FrameStats* stats) {
   Impl& impl = *impl_;
   const RenderSettings& settings = impl.settings;
+  const Clock::time_point setup_start = Clock::now();
   const Camera camera(frame.camera, settings.width, settings.height);
   validate_instances(frame.instances, impl.prototypes.size());
   validate_lights(frame.lights);
   if (!is_finite(frame.background)) throw std::invalid_argument("frame background colour must be finite");
 
   const FloatingPointModeGuard keep_callers_mode;
-  const Clock::time_point commit_start = Clock::now();
   impl.arena.execute([&] {
     flush_denormals_on_this_thread();
     impl.instances.update(frame.instances, impl.prototype_scenes);
   });
-  const double commit_seconds = seconds_since(commit_start);
 
   FrameContext context;
   context.scene = impl.instances.scene();
@@ -162,22 +178,11 @@ Image Renderer::render(const FrameDescription& frame, FrameStats* stats) {
     context.instances.push_back(shading_of(instance, impl.prototypes[instance.prototype],
                                            impl.interpolate_normals[instance.prototype], context.motion_blur));
   }
-  for (const Light& light : frame.lights) {
-    const glm::vec3 radiance = glm::vec3(light.color * light.intensity);
-    switch (light.type) {
-      case Light::Type::ambient: context.ambient += radiance; break;
-      case Light::Type::directional:
-        context.shadow_lights.push_back(
-            {false, glm::vec3(-glm::normalize(light.direction)), glm::vec3(0.0f), radiance});
-        break;
-      case Light::Type::point:
-        context.shadow_lights.push_back({true, glm::vec3(0.0f), glm::vec3(light.position), radiance});
-        break;
-    }
-  }
+  add_lights(frame.lights, context);
 
   Image image = make_image_for_overwrite(settings.width, settings.height);  // every pixel is traced
   image.background = context.background;
+  const double setup_seconds = seconds_since(setup_start);
   const int tiles_x = (settings.width + tile_side - 1) / tile_side;
   const int tiles_y = (settings.height + tile_side - 1) / tile_side;
   std::atomic<std::uint64_t> primary_rays{0};
@@ -208,7 +213,7 @@ Image Renderer::render(const FrameDescription& frame, FrameStats* stats) {
     stats->shadow_rays = shadow_rays.load();
     stats->rays = stats->primary_rays + stats->shadow_rays;
     stats->trace_seconds = trace_seconds;
-    stats->commit_seconds = commit_seconds;
+    stats->setup_seconds = setup_seconds;
   }
   return image;
 }

@@ -57,8 +57,8 @@ int light_lanes(const ShadowLight& light, const SurfacePacket& __restrict s, Ray
 
 // One shadow packet for `light`: adds its Lambert term to every hit lane that faces it and sees
 // it. Returns the shadow rays traced.
-std::uint64_t add_light(const FrameContext& frame, const ShadowLight& light, const SurfacePacket& s,
-                        RayPacket& shadow, PacketRadiance& radiance) noexcept {
+std::uint64_t add_light(const FrameContext& frame, const ShadowLight& light, const SurfacePacket& s, RayPacket& shadow,
+                        PacketRadiance& radiance) noexcept {
   PacketRadiance add;
   ValidLanes valid(0);
   const int traced = light.is_point ? light_lanes<true>(light, s, shadow, valid, add)

@@ -23,7 +23,6 @@ glm::mat3 normal_matrix_at(const InstanceShading& instance, float time) noexcept
   return glm::transpose(glm::inverse(linear));
 }
 
-
 // The object-space normal each lane shades with (the vertex normal, else Embree's geometric one);
 // lanes without a hit get +z.
 struct ObjectNormals {
@@ -32,7 +31,7 @@ struct ObjectNormals {
 
 // The object-space vertex normal interpolated at the hit in `lane`, into `normals`.
 [[gnu::always_inline]] inline void interpolate_vertex_normal(const TriangleMesh& mesh, const RayHitPacket& packet,
-                                                            int lane, ObjectNormals& normals) noexcept {
+                                                             int lane, ObjectNormals& normals) noexcept {
   const std::uint32_t* corners = &mesh.indices[3 * static_cast<std::size_t>(packet.hit.primID[lane])];
   const float u = packet.hit.u[lane];
   const float v = packet.hit.v[lane];
@@ -104,21 +103,21 @@ void geometry_lanes(const RayHitPacket& __restrict packet, const Matrix& __restr
       surfaces.shading_y[i] = gy;
       surfaces.shading_z[i] = gz;
     } else {
-    // Shading normal: the interpolated vertex normal (or the geometric one), on the viewer's side.
-    const float nx = normal.x[i], ny = normal.y[i], nz = normal.z[i];
-    const float vx = m.at(0, i) * nx + m.at(3, i) * ny + m.at(6, i) * nz;
-    const float vy = m.at(1, i) * nx + m.at(4, i) * ny + m.at(7, i) * nz;
-    const float vz = m.at(2, i) * nx + m.at(5, i) * ny + m.at(8, i) * nz;
-    const float v_length = std::sqrt(vx * vx + vy * vy + vz * vz);
-    const LaneBits interpolated = lane_bits(v_length > 0.0f) & lane_bits(v_length < infinity);
-    float sx = select_lane(interpolated, vx / v_length, gx);
-    float sy = select_lane(interpolated, vy / v_length, gy);
-    float sz = select_lane(interpolated, vz / v_length, gz);
-    const float same_side = select_lane(lane_bits(sx * gx + sy * gy + sz * gz < 0.0f), -1.0f, 1.0f);
-    sx *= same_side, sy *= same_side, sz *= same_side;
-    surfaces.shading_x[i] = sx;
-    surfaces.shading_y[i] = sy;
-    surfaces.shading_z[i] = sz;
+      // Shading normal: the interpolated vertex normal (or the geometric one), on the viewer's side.
+      const float nx = normal.x[i], ny = normal.y[i], nz = normal.z[i];
+      const float vx = m.at(0, i) * nx + m.at(3, i) * ny + m.at(6, i) * nz;
+      const float vy = m.at(1, i) * nx + m.at(4, i) * ny + m.at(7, i) * nz;
+      const float vz = m.at(2, i) * nx + m.at(5, i) * ny + m.at(8, i) * nz;
+      const float v_length = std::sqrt(vx * vx + vy * vy + vz * vz);
+      const LaneBits interpolated = lane_bits(v_length > 0.0f) & lane_bits(v_length < infinity);
+      float sx = select_lane(interpolated, vx / v_length, gx);
+      float sy = select_lane(interpolated, vy / v_length, gy);
+      float sz = select_lane(interpolated, vz / v_length, gz);
+      const float same_side = select_lane(lane_bits(sx * gx + sy * gy + sz * gz < 0.0f), -1.0f, 1.0f);
+      sx *= same_side, sy *= same_side, sz *= same_side;
+      surfaces.shading_x[i] = sx;
+      surfaces.shading_y[i] = sy;
+      surfaces.shading_z[i] = sz;
     }
     const float magnitude = std::max(std::max(std::abs(px), std::abs(py)), std::abs(pz));
     surfaces.offset[i] = relative_shadow_offset * (1.0f + magnitude);

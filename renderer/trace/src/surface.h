@@ -41,8 +41,8 @@ struct alignas(64) SurfacePacket {
   LaneFloats position_x, position_y, position_z;
   LaneFloats geometric_x, geometric_y, geometric_z;  // unit, facing the viewer
   LaneFloats shading_x, shading_y, shading_z;        // unit, same side as the geometric normal
-  LaneFloats offset;  // shadow ray origin offset along the geometric normal, world units
-  LaneFloats time;    // the ray's fraction of the shutter interval
+  LaneFloats offset;                                 // shadow ray origin offset along the geometric normal, world units
+  LaneFloats time;                                   // the ray's fraction of the shutter interval
 };
 
 // Fills `surfaces` for the lanes of `packet` in `hits` (the primary rays that hit).

@@ -20,10 +20,11 @@ inline glm::vec3 encode_srgb(glm::vec3 linear) noexcept {
   return {encode_srgb(linear.r), encode_srgb(linear.g), encode_srgb(linear.b)};
 }
 
-// Linear value to an 8-bit sRGB code (rounded to nearest).
-inline std::uint8_t encode_srgb8(float linear) noexcept {
-  return static_cast<std::uint8_t>(std::lround(encode_srgb(linear) * 255.0f));
-}
+// Linear value to an 8-bit sRGB code: the code nearest to 255 * encode(v) with the transfer
+// function evaluated exactly (in double), v clamped to [0, 1], NaN as 0. A table lookup and one
+// comparison (PNG frames encode a million values a frame): srgb.cpp finds, once, the smallest float
+// reaching each code.
+std::uint8_t encode_srgb8(float linear) noexcept;
 
 // An sRGB-encoded value in [0, 1] back to linear.
 inline float decode_srgb(float encoded) noexcept {

@@ -10,7 +10,8 @@ struct FrameStats {
   std::uint64_t primary_rays = 0;  // camera rays, one per pixel sample
   std::uint64_t shadow_rays = 0;   // occlusion rays towards directional and point lights
   double trace_seconds = 0;        // wall time tracing and shading the tiles
-  double commit_seconds = 0;       // wall time updating instance transforms and the top-level BVH
+  double setup_seconds = 0;        // wall time preparing the frame for tracing: checking it, updating
+                                   // instance transforms and the top-level BVH, per-instance shading data
 };
 
 }  // namespace pace::render
