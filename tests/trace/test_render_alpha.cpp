@@ -132,9 +132,12 @@ TEST_CASE("alpha of a motion-blurred streak is the fraction of the shutter the s
     const double t1 = std::clamp((x + half_chord + 1) / 2, 0.0, 1.0);
     return t1 - t0;
   };
-  // Along the path's middle row, where the chord hardly varies across the pixel: half the
-  // shutter at the centre, less towards either end.
-  const int pixels[][2] = {{50, 25}, {30, 25}, {20, 25}, {80, 25}, {70, 24}, {40, 26}, {60, 25}};
+  // Along the path's middle row, where the chord hardly varies across the pixel (half the shutter
+  // at the centre, less towards either end), and near the streak's edges, where it varies across
+  // the pixel as fast as with time: there a time correlated with the position in the pixel would
+  // bias the estimate.
+  const int pixels[][2] = {{50, 25}, {30, 25}, {20, 25}, {80, 25}, {70, 24}, {40, 26},
+                           {60, 25}, {50, 13}, {50, 36}, {35, 14}, {64, 35}};
   for (const auto& pixel : pixels) {
     const int i = pixel[0], j = pixel[1];
     INFO("pixel " << i << ", " << j);
