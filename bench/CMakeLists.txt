@@ -11,8 +11,17 @@ add_executable(arc_length_benchmark arc_length_benchmark.cpp)
 target_link_libraries(arc_length_benchmark PRIVATE benchmark::benchmark pace_anim pace_warnings)
 
 if(PACE_BUILD_RENDERER)
-  # primary_rays_benchmark: pace's primary-ray throughput on an OBJ mesh; primary_rays_benchmark.sh
-  # compares it with Embree's own `viewer --benchmark` on the same mesh, camera and resolution.
-  add_executable(primary_rays_benchmark primary_rays.cpp)
-  target_link_libraries(primary_rays_benchmark PRIVATE pace_trace pace_scene benchmark::benchmark pace_warnings)
+  # primary_rays_benchmark: pace's primary-ray throughput on an OBJ mesh beside the bare-Embree
+  # ceiling on the same rays (target: >= 0.6x); primary_rays_benchmark.sh also compares it with
+  # Embree's own `viewer --benchmark` on the same mesh, camera and resolution (target: >= 2x).
+  add_executable(primary_rays_benchmark primary_rays.cpp embree_ceiling.cpp)
+  target_link_libraries(primary_rays_benchmark PRIVATE pace_trace pace_scene embree TBB::tbb benchmark::benchmark
+    pace_warnings)
+
+  # frame_benchmark: whole frames of the preview with shadows (1 and 4 spp: Mrays/s, frames/s) and the
+  # per-frame cost that is not rays for 10 / 1,000 / 10,000 animated instances (target: <= 10% of a
+  # 640x360 preview frame at 1,000); preview_benchmark.sh adds the share of trace time in Embree.
+  add_executable(frame_benchmark frame_benchmark.cpp)
+  target_compile_definitions(frame_benchmark PRIVATE PACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_link_libraries(frame_benchmark PRIVATE pace_trace pace_scene benchmark::benchmark fmt::fmt pace_warnings)
 endif()

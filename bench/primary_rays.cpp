@@ -1,14 +1,20 @@
-// Primary-ray throughput of pace's Renderer on an OBJ mesh, to compare with Embree's own viewer
-// (see primary_rays_benchmark.sh, which runs both on the same mesh, camera and resolution).
+// Primary-ray throughput of pace's Renderer on an OBJ mesh beside the bare-Embree ceiling on the
+// same rays (embree_ceiling.h), measured in pairs within one run; primary_rays_benchmark.sh also
+// runs Embree's own viewer on the same mesh, camera and resolution.
 //
 //   primary_rays_benchmark --obj mesh.obj [--size W H] [--vp X Y Z] [--vi X Y Z] [--vu X Y Z]
 //                          [--fov DEGREES] [--skip N] [--frames N] [--write image.png]
 //                          [Google Benchmark flags]
 //
-// Camera options mean what they mean to `viewer`. Each frame is one Renderer::render call with
-// one sample per pixel and only an ambient light, so no shadow rays: width x height rays per
-// frame, the count `viewer --benchmark` uses for its Mrays/s. Prints PACE_MRAYS_PER_S_AVG.
+// Camera options mean what they mean to `viewer`. Each timed iteration renders one frame with pace
+// (one Renderer::render call, one sample per pixel, only an ambient light, so no shadow rays:
+// width x height rays, the count `viewer --benchmark` uses for its Mrays/s), one with the ceiling
+// and one with the ceiling through one instance level (as pace traces), in rotating order, each
+// timed on its own. Prints PACE_MRAYS_PER_S_AVG, CEILING_MRAYS_PER_S_AVG,
+// INSTANCED_CEILING_MRAYS_PER_S_AVG, PACE_OVER_CEILING and PACE_OVER_INSTANCED_CEILING (medians of
+// the per-round ratios: robust to load from other processes that hits one frame of a round).
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -18,6 +24,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include "embree_ceiling.h"
 #include "pace/image/image_output.h"
 #include "pace/scene/mesh_loader.h"
 #include "pace/trace/renderer.h"
@@ -92,24 +99,68 @@ pace::render::FrameDescription frame_for(const Options& options) {
   return frame;
 }
 
-double g_average_mrays = 0;
+struct PairedResult {
+  double pace_mrays = 0;
+  double ceiling_mrays = 0;
+  double instanced_ceiling_mrays = 0;
+  double median_ratio = 0;            // pace / ceiling
+  double median_instanced_ratio = 0;  // pace / ceiling through one instance level
+};
+PairedResult g_result;
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+double median(std::vector<double> values) {
+  if (values.empty()) return 0;
+  std::sort(values.begin(), values.end());
+  return values[values.size() / 2];
+}
 
 void primary_rays(benchmark::State& state, const Options& options, const pace::render::Prototype& mesh) {
   pace::render::Renderer renderer({mesh}, {options.width, options.height, 1, 0, 0.0});
+  const pace::bench::EmbreeCeiling ceiling(mesh.mesh);
+  const pace::bench::EmbreeCeiling instanced_ceiling(mesh.mesh, true);
   const pace::render::FrameDescription frame = frame_for(options);
-  for (int i = 0; i < options.skip; ++i) benchmark::DoNotOptimize(renderer.render(frame));
-  double seconds = 0;
-  std::uint64_t rays = 0;
+  const auto rays_per_frame = static_cast<std::uint64_t>(options.width) * static_cast<std::uint64_t>(options.height);
+  // Contender 0 is pace, 1 the ceiling, 2 the ceiling through an instance; seconds for one frame.
+  const auto run = [&](int contender) {
+    const auto start = Clock::now();
+    if (contender == 0) {
+      pace::render::FrameStats stats;
+      pace::render::Image image = renderer.render(frame, &stats);
+      benchmark::DoNotOptimize(image.rgba.data());
+      if (stats.primary_rays != rays_per_frame) state.SkipWithError("pace traced an unexpected number of rays");
+    } else {
+      const pace::bench::EmbreeCeiling& which = contender == 1 ? ceiling : instanced_ceiling;
+      benchmark::DoNotOptimize(which.trace_frame(frame.camera, options.width, options.height));
+    }
+    return seconds_since(start);
+  };
+  for (int i = 0; i < options.skip; ++i)
+    for (int contender = 0; contender < 3; ++contender) run(contender);
+  double total[3] = {0, 0, 0};
+  std::vector<double> ratios, instanced_ratios;
+  int round = 0;
   for (auto _ : state) {
-    pace::render::FrameStats stats;
-    const auto start = std::chrono::steady_clock::now();
-    pace::render::Image image = renderer.render(frame, &stats);
-    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    benchmark::DoNotOptimize(image.rgba.data());
-    rays += stats.primary_rays;
+    double seconds[3];
+    for (int k = 0; k < 3; ++k) {  // rotate the order, so no contender always runs first
+      const int contender = (round + k) % 3;
+      seconds[contender] = run(contender);
+    }
+    ++round;
+    for (int c = 0; c < 3; ++c) total[c] += seconds[c];
+    ratios.push_back(seconds[1] / seconds[0]);  // same rays: the ratio of rates
+    instanced_ratios.push_back(seconds[2] / seconds[0]);
   }
-  g_average_mrays = static_cast<double>(rays) / seconds / 1e6;
-  state.counters["Mrays/s"] = g_average_mrays;
+  const double rays = static_cast<double>(rays_per_frame) * round;
+  g_result = {rays / total[0] / 1e6, rays / total[1] / 1e6, rays / total[2] / 1e6, median(ratios),
+              median(instanced_ratios)};
+  state.counters["pace_Mrays/s"] = g_result.pace_mrays;
+  state.counters["ceiling_Mrays/s"] = g_result.ceiling_mrays;
+  state.counters["pace/ceiling"] = g_result.median_ratio;
+  state.counters["pace/instanced_ceiling"] = g_result.median_instanced_ratio;
 }
 
 }  // namespace
@@ -141,6 +192,10 @@ int main(int argc, char** argv) {
       ->Unit(benchmark::kMillisecond);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
-  std::printf("PACE_MRAYS_PER_S_AVG %.4f\n", g_average_mrays);
+  std::printf("PACE_MRAYS_PER_S_AVG %.4f\n", g_result.pace_mrays);
+  std::printf("CEILING_MRAYS_PER_S_AVG %.4f\n", g_result.ceiling_mrays);
+  std::printf("INSTANCED_CEILING_MRAYS_PER_S_AVG %.4f\n", g_result.instanced_ceiling_mrays);
+  std::printf("PACE_OVER_CEILING %.4f\n", g_result.median_ratio);
+  std::printf("PACE_OVER_INSTANCED_CEILING %.4f\n", g_result.median_instanced_ratio);
   return 0;
 }

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Sequence throughput of `pace render`: 240 frames of the default scene at 640x360, 1 sample, PNG.
-# Prints frames/s, wall time, trace_s and total_s (target: total_s <= 1.5 x trace_s, i.e. encoding
+# Prints frames/s, wall time, trace_s and total_s (target: total_s <= 1.3 x trace_s, i.e. encoding
 # overlaps rendering and nothing is rebuilt per frame), and peak memory for 60 and 240 frames
 # (target: flat with sequence length). Usage: bench/sequence_benchmark.sh [build-dir]
 set -euo pipefail
@@ -30,6 +30,6 @@ total=$(field "$long" total_s)
 rss_short=$(field "$short" peak_rss_kib)
 rss_long=$(field "$long" peak_rss_kib)
 awk -v trace="$trace" -v total="$total" -v a="$rss_short" -v b="$rss_long" 'BEGIN {
-  printf "frames_per_s=%.1f wall_s=%.2f total_over_trace=%.3f (target <= 1.5)\n", 240 / total, total, total / trace
+  printf "frames_per_s=%.1f wall_s=%.2f total_over_trace=%.3f (target <= 1.3)\n", 240 / total, total, total / trace
   printf "peak_rss 60 frames=%.1f MiB, 240 frames=%.1f MiB, ratio=%.3f (target: flat, ~1)\n", a / 1024, b / 1024, b / a
 }'

@@ -14,6 +14,7 @@ packages=(
   # independent references and services the tests start themselves: Blender (glTF import, Cycles),
   # Chromium (review pages, driven by playwright-core), a one-node Slurm cluster with munge
   blender chromium slurm-wlm munge
+  linux-perf  # bench/preview_benchmark.sh: the share of trace time inside Embree
 )
 # Node.js and npm run the JavaScript references (tests/js, tools/js_setup.sh); machines of this kind
 # come with Node 20, elsewhere Debian's own is enough.

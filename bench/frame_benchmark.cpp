@@ -1,0 +1,197 @@
+// Whole frames through pace's Renderer, as the sequence pipeline renders them (evaluate the scene,
+// update the instances, trace), minus the file writing:
+//
+//   frame_benchmark [--scene scenes/preview.json] [--size W H] [--frames N] [--perf-control CTL ACK]
+//                   [Google Benchmark flags]
+//
+// preview/spp:S     the scene (default: the preview) at W x H (default 640 x 360) with its lights
+//                   (shadow rays), S = 1 and 4 samples per pixel, frames in scene order. Counters:
+//                   Mrays/s (all rays over trace time), frames/s (wall time of evaluate + render),
+//                   trace_ms per frame.
+// instances/N       N = 10, 1000, 10000 animated spheres (each on its own Catmull-Rom path at
+//                   constant speed, turning about a hinge), frames in order. Counters: the per-frame
+//                   cost that is not rays: evaluate_ms (describe_frame: every motion evaluated),
+//                   setup_ms (Renderer::render before tracing: checks, instance transforms, the
+//                   top-level BVH, per-instance shading data), trace_ms, and evaluate + setup as a
+//                   share of the preview's 640x360 1 spp frame (its trace time, measured in the same
+//                   run: share_of_preview_frame) and of this scene's own frame (share_of_frame).
+//
+// With --perf-control, `perf record -D -1 --control fifo:CTL,ACK` is told to sample only inside the
+// timed loops (bench/preview_benchmark.sh uses this for the share of time in Embree).
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <benchmark/benchmark.h>
+#include <fmt/core.h>
+
+#include "pace/scene/scene_evaluator.h"
+#include "pace/scene/scene_loader.h"
+#include "pace/trace/renderer.h"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+struct Options {
+  std::string scene = PACE_SOURCE_DIR "/scenes/preview.json";
+  int width = 640;
+  int height = 360;
+  int frames = 48;  // timed frames per benchmark
+  std::string perf_control, perf_ack;
+};
+Options g_options;
+double g_preview_1spp_trace_seconds = 0;  // per frame, from preview/spp:1
+
+// Tells a `perf record --control` listening on the fifos to start or stop sampling.
+void perf_command(const char* command) {
+  if (g_options.perf_control.empty()) return;
+  std::ofstream(g_options.perf_control) << command << '\n' << std::flush;
+  std::string ack;
+  std::ifstream(g_options.perf_ack) >> ack;
+}
+
+struct LoadedScene {
+  pace::render::Scene scene;
+  pace::render::ScenePrototypes prototypes;
+};
+
+LoadedScene load(const std::string& text, const std::string& file) {
+  LoadedScene loaded{text.empty() ? pace::render::load_scene(file) : pace::render::parse_scene(text, file), {}};
+  loaded.prototypes = pace::render::build_prototypes(loaded.scene);
+  return loaded;
+}
+
+void preview(benchmark::State& state) {
+  const LoadedScene loaded = load("", g_options.scene);
+  const int samples = static_cast<int>(state.range(0));
+  pace::render::Renderer renderer(loaded.prototypes.prototypes, {g_options.width, g_options.height, samples, 0, 0.0});
+  const int first = loaded.scene.frame_start, count = loaded.scene.frame_end - first + 1;
+  std::uint64_t rays = 0;
+  double trace = 0, wall = 0;
+  int frame = 0;
+  perf_command("enable");
+  for (auto _ : state) {
+    const auto start = Clock::now();
+    const pace::render::FrameDescription description =
+        pace::render::describe_frame(loaded.scene, loaded.prototypes, first + frame % count, 0.0);
+    pace::render::FrameStats stats;
+    benchmark::DoNotOptimize(renderer.render(description, &stats));
+    wall += seconds_since(start);
+    rays += stats.rays;
+    trace += stats.trace_seconds;
+    ++frame;
+  }
+  perf_command("disable");
+  if (samples == 1) g_preview_1spp_trace_seconds = trace / frame;
+  state.counters["Mrays/s"] = static_cast<double>(rays) / trace / 1e6;
+  state.counters["frames/s"] = frame / wall;
+  state.counters["trace_ms"] = 1e3 * trace / frame;
+}
+
+// N spheres on a grid, each circling on its own four-point closed path and spinning.
+std::string animated_instances_scene(int count) {
+  const int side = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(count))));
+  std::ostringstream json;
+  json << R"({"fps": 24, "frames": {"start": 1, "end": 48}, "image": {"width": 640, "height": 360},
+    "camera": {"projection": "perspective", "position": [0, 30, 30], "look_at": [0, 0, 0], "up": [0, 1, 0], "fov_y": 50},
+    "lights": [{"type": "directional", "direction": [-1, -2, -1]}, {"type": "ambient", "color": [0.1, 0.1, 0.1]}],
+    "objects": [)";
+  for (int i = 0; i < count; ++i) {
+    const double x = -20 + 40.0 * (i % side) / side, z = -20 + 40.0 * (i / side) / side, r = 10.0 / side;
+    json << (i ? "," : "")
+         << fmt::format(
+                R"({{"name": "s{}", "shape": "sphere", "radius": {},
+        "position": {{"path": {{"type": "catmull-rom", "points": [[{},0,{}],[{},0,{}],[{},0,{}],[{},0,{}],[{},0,{}]]}},
+                     "timing": {{"type": "constant-speed"}}}},
+        "rotation": {{"type": "hinge", "axis": [0, 1, 0], "angle": {{"knots": [[1, 0], [48, 360]]}}}}}})",
+                i, 0.4 * r, x, z, x + r, z, x + r, z + r, x, z + r, x, z);
+  }
+  json << "]}";
+  return json.str();
+}
+
+void instances(benchmark::State& state) {
+  const int count = static_cast<int>(state.range(0));
+  const LoadedScene loaded = load(animated_instances_scene(count), "instances.json");
+  pace::render::Renderer renderer(loaded.prototypes.prototypes, {g_options.width, g_options.height, 1, 0, 0.0});
+  double evaluate = 0, setup = 0, trace = 0;
+  int frame = 0;
+  perf_command("enable");
+  for (auto _ : state) {
+    const auto start = Clock::now();
+    const pace::render::FrameDescription description =
+        pace::render::describe_frame(loaded.scene, loaded.prototypes, 1 + frame % 48, 0.0);
+    evaluate += seconds_since(start);
+    pace::render::FrameStats stats;
+    benchmark::DoNotOptimize(renderer.render(description, &stats));
+    setup += stats.setup_seconds;
+    trace += stats.trace_seconds;
+    ++frame;
+  }
+  perf_command("disable");
+  state.counters["evaluate_ms"] = 1e3 * evaluate / frame;
+  state.counters["setup_ms"] = 1e3 * setup / frame;
+  state.counters["trace_ms"] = 1e3 * trace / frame;
+  state.counters["share_of_frame"] = (evaluate + setup) / (evaluate + setup + trace);
+  if (g_preview_1spp_trace_seconds > 0)
+    state.counters["share_of_preview_frame"] = (evaluate + setup) / frame / g_preview_1spp_trace_seconds;
+}
+
+Options take_options(int& argc, char** argv) {
+  Options options;
+  std::vector<char*> rest{argv[0]};
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    const auto value = [&] {
+      if (i + 1 >= argc) throw std::invalid_argument("missing value after " + arg);
+      return std::string(argv[++i]);
+    };
+    if (arg == "--scene") {
+      options.scene = value();
+    } else if (arg == "--size") {
+      options.width = std::stoi(value());
+      options.height = std::stoi(value());
+    } else if (arg == "--frames") {
+      options.frames = std::stoi(value());
+    } else if (arg == "--perf-control") {
+      options.perf_control = value();
+      options.perf_ack = value();
+    } else {
+      rest.push_back(argv[i]);
+    }
+  }
+  argc = static_cast<int>(rest.size());
+  for (int i = 0; i < argc; ++i) argv[i] = rest[static_cast<std::size_t>(i)];
+  return options;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    g_options = take_options(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "frame_benchmark: %s\n", e.what());
+    return 2;
+  }
+  benchmark::Initialize(&argc, argv);
+  // Registered in this order so that instances/N can relate to the preview's 1 spp frame.
+  benchmark::RegisterBenchmark("preview/spp", preview)->Arg(1)->Arg(4)->Iterations(g_options.frames)->UseRealTime();
+  benchmark::RegisterBenchmark("instances", instances)
+      ->Arg(10)
+      ->Arg(1000)
+      ->Arg(10000)
+      ->Iterations(g_options.frames)
+      ->UseRealTime()
+      ->Unit(benchmark::kMillisecond);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
