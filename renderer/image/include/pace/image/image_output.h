@@ -23,8 +23,8 @@ struct OutputMetadata {
 //         byte-identical files;
 //   .png: RGBA 8-bit with straight (unassociated) alpha, as PNG defines it: colour is the
 //         foreground where anything covers the pixel, sRGB-encoded (clamped to [0, 1]); alpha is
-//         linear. Same attributes as text ("FramesPerSecond" "24" or "24000/1001",
-//         "pace:background" "r g b").
+//         linear; zlib level 3, no row filter (fast to write). Same attributes as text
+//         ("FramesPerSecond" "24" or "24000/1001", "pace:background" "r g b").
 // See docs/images.md. Missing directories are created. The file is written under a temporary
 // name in the target directory and renamed into place, so `path` is either the old file or the
 // complete new one. Throws std::invalid_argument for an image whose buffer does not match its
