@@ -1,4 +1,4 @@
-# image_tests: pace_image — frame lists and patterns, sequences on disk, image files.
+# image_tests: pace_image — frame lists and patterns, sequences on disk, image files, the sRGB encoding.
 add_executable(image_tests
   test_atomic_file.cpp
   test_frame_list.cpp
@@ -6,6 +6,7 @@ add_executable(image_tests
   test_frame_rate.cpp
   test_image_output.cpp
   test_sequence_pattern.cpp
+  test_srgb.cpp
 )
 target_link_libraries(image_tests PRIVATE pace_image pace_test_support OpenImageIO::OpenImageIO)
 pace_test_cases(image_tests)
