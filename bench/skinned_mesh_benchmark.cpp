@@ -61,7 +61,8 @@ GltfBuilder skinned_tube(int segments, int rings) {
   const int joint = b.accessor(b.view(joints), pace::test::u8, vertices, "VEC4");
   const int weight = b.floats(weights, "VEC4");
   const int index = b.accessor(b.view(indices), pace::test::u32, indices.size(), "SCALAR");
-  const nlohmann::json attributes = {{"POSITION", position}, {"NORMAL", normal}, {"JOINTS_0", joint}, {"WEIGHTS_0", weight}};
+  const nlohmann::json attributes = {
+      {"POSITION", position}, {"NORMAL", normal}, {"JOINTS_0", joint}, {"WEIGHTS_0", weight}};
   const nlohmann::json primitive = {{"attributes", attributes}, {"indices", index}};
   b.add("meshes", {{"primitives", nlohmann::json::array({primitive})}});
   // Nodes: 0 tube (skinned), 1-3 joints (a chain, 1 unit apart), 4 camera.
@@ -71,8 +72,9 @@ GltfBuilder skinned_tube(int segments, int rings) {
                          {{"name", "tip"}, {"translation", {0, 1, 0}}},
                          {{"name", "camera"}, {"camera", 0}, {"translation", {0, 1.5, 7}}}};
   b.document["scenes"] = {{{"nodes", {0, 1, 4}}}};
-  b.document["cameras"] = {{{"type", "perspective"}, {"perspective", {{"yfov", 0.7}, {"aspectRatio", 16.0 / 9}, {"znear", 0.1}}}}};
-  const int ibm = b.floats({1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1,   //
+  b.document["cameras"] = {
+      {{"type", "perspective"}, {"perspective", {{"yfov", 0.7}, {"aspectRatio", 16.0 / 9}, {"znear", 0.1}}}}};
+  const int ibm = b.floats({1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0,  0, 1,  //
                             1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, -1, 0, 1,  //
                             1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, -2, 0, 1},
                            "MAT4");
@@ -87,8 +89,9 @@ GltfBuilder skinned_tube(int segments, int rings) {
   const int input = b.floats(times, "SCALAR");
   const int output = b.floats(bend, "VEC4");
   b.add("animations", {{"name", "bend"},
-                       {"channels", {{{"sampler", 0}, {"target", {{"node", 2}, {"path", "rotation"}}}},
-                                     {{"sampler", 0}, {"target", {{"node", 3}, {"path", "rotation"}}}}}},
+                       {"channels",
+                        {{{"sampler", 0}, {"target", {{"node", 2}, {"path", "rotation"}}}},
+                         {{"sampler", 0}, {"target", {{"node", 3}, {"path", "rotation"}}}}}},
                        {"samplers", {{{"input", input}, {"output", output}}}}});
   return b;
 }
@@ -101,16 +104,20 @@ int main(int argc, char** argv) {
   std::string keep;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
-    if (arg == "--frames" && i + 1 < argc) frames = std::stoi(argv[++i]);
-    else if (arg == "--threads" && i + 1 < argc) threads = std::stoi(argv[++i]);
-    else if (arg == "--keep" && i + 1 < argc) keep = argv[++i];
+    if (arg == "--frames" && i + 1 < argc)
+      frames = std::stoi(argv[++i]);
+    else if (arg == "--threads" && i + 1 < argc)
+      threads = std::stoi(argv[++i]);
+    else if (arg == "--keep" && i + 1 < argc)
+      keep = argv[++i];
     else {
       std::fprintf(stderr, "usage: skinned_mesh_benchmark [--frames N] [--threads N] [--keep asset.glb]\n");
       return 2;
     }
   }
   const GltfBuilder asset = skinned_tube(128, 392);  // 2 · 128 · 391 = 100,096 triangles
-  const std::string path = keep.empty() ? (std::filesystem::temp_directory_path() / "pace_skinned_100k.glb").string() : keep;
+  const std::string path =
+      keep.empty() ? (std::filesystem::temp_directory_path() / "pace_skinned_100k.glb").string() : keep;
   GltfBuilder::write_bytes(path, asset.glb());
 
   const Clock::time_point load_start = Clock::now();
@@ -127,7 +134,7 @@ int main(int argc, char** argv) {
   pace::render::Renderer renderer(std::move(prototypes.prototypes), settings);
   const double build_seconds = seconds_since(build_start);
 
-  double evaluate = 0, deform = 0, commit = 0, trace = 0, total = 0;
+  double evaluate = 0, deform = 0, setup = 0, trace = 0, total = 0;
   std::size_t triangles = 0;
   for (const auto& prototype : objects.prototypes) triangles += prototype.mesh.indices.size() / 3;
   for (int frame = 0; frame < frames; ++frame) {
@@ -138,7 +145,7 @@ int main(int argc, char** argv) {
     const pace::render::Image image = renderer.render(description, &stats);
     total += seconds_since(start);
     deform += stats.deform_seconds;
-    commit += stats.commit_seconds;
+    setup += stats.setup_seconds - stats.deform_seconds;
     trace += stats.trace_seconds;
     if (image.width != 640) return 1;
   }
@@ -146,8 +153,8 @@ int main(int argc, char** argv) {
   const double share = (evaluate + deform) / total;
   std::printf("asset: %zu triangles skinned on 3 joints, %d frames at 640x360, 1 spp\n", triangles, frames);
   std::printf("load_s=%.3f (read and build the scene)  prototypes_and_bvh_s=%.3f\n", load_seconds, build_seconds);
-  std::printf("per frame, ms: evaluate_and_skin=%.2f bvh_refit=%.2f top_level=%.2f trace=%.2f total=%.2f\n",
-              1e3 * evaluate / frames, 1e3 * deform / frames, 1e3 * commit / frames, 1e3 * trace / frames,
+  std::printf("per frame, ms: evaluate_and_skin=%.2f bvh_refit=%.2f other_setup=%.2f trace=%.2f total=%.2f\n",
+              1e3 * evaluate / frames, 1e3 * deform / frames, 1e3 * setup / frames, 1e3 * trace / frames,
               1e3 * total / frames);
   std::printf("PACE_SKIN_SHARE=%.3f (skinning + BVH refit of frame time; target <= 0.25) %s\n", share,
               share <= 0.25 ? "ok" : "OVER TARGET");

@@ -4,9 +4,11 @@ add_library(pace_image STATIC
   src/atomic_file.cpp
   src/frame_list.cpp
   src/frame_pattern.cpp
+  src/frame_rate.cpp
   src/image.cpp
   src/image_output.cpp
   src/sequence_pattern.cpp
+  src/srgb.cpp
 )
 target_include_directories(pace_image PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(pace_image

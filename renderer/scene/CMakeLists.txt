@@ -11,9 +11,10 @@ add_library(pace_scene STATIC
   src/motion_reader.cpp
   src/scene_error.cpp
   src/scene_evaluator.cpp
+  src/scene_files.cpp
   src/scene_loader.cpp
 )
 target_include_directories(pace_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(pace_scene
-  PUBLIC pace_anim pace_trace pace_gltf glm::glm
+  PUBLIC pace_anim pace_trace pace_gltf pace_image glm::glm
   PRIVATE nlohmann_json::nlohmann_json fmt::fmt tinyobjloader::tinyobjloader pace_warnings)

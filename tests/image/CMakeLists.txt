@@ -1,10 +1,12 @@
-# image_tests: pace_image — frame lists and patterns, sequences on disk, image files.
+# image_tests: pace_image — frame lists and patterns, sequences on disk, image files, the sRGB encoding.
 add_executable(image_tests
   test_atomic_file.cpp
   test_frame_list.cpp
   test_frame_pattern.cpp
+  test_frame_rate.cpp
   test_image_output.cpp
   test_sequence_pattern.cpp
+  test_srgb.cpp
 )
 target_link_libraries(image_tests PRIVATE pace_image pace_test_support OpenImageIO::OpenImageIO)
-catch_discover_tests(image_tests)
+pace_test_cases(image_tests)

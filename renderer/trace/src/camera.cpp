@@ -6,10 +6,10 @@
 #include <fmt/core.h>
 #include <glm/gtc/constants.hpp>
 
+#include "finite.h"
+
 namespace pace::render {
 namespace {
-
-bool is_finite(glm::dvec3 v) noexcept { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
 // Below this |sin(angle between up and view)| the image orientation is numerically meaningless.
 constexpr double min_up_sine = 1e-9;
@@ -64,6 +64,17 @@ Ray Camera::ray(double px, double py) const noexcept {
     return {position_ + direction * (near_clip_ / glm::dot(direction, forward_)), direction};
   }
   return {position_ + offset + forward_ * near_clip_, forward_};
+}
+
+RayBasis Camera::ray_basis() const noexcept {
+  // ray(px, py) with sx = 2 px / width - 1 and sy = 1 - 2 py / height, written as linear functions.
+  const glm::dvec3 corner = -half_width_ * right_ + half_height_ * up_;  // offset at (px, py) = (0, 0)
+  const glm::dvec3 per_px = (2.0 * half_width_ / width_) * right_;
+  const glm::dvec3 per_py = (-2.0 * half_height_ / height_) * up_;
+  if (projection_ == CameraPose::Projection::perspective) {
+    return {position_, glm::dvec3(0.0), glm::dvec3(0.0), forward_ + corner, per_px, per_py, near_clip_};
+  }
+  return {position_ + corner, per_px, per_py, forward_, glm::dvec3(0.0), glm::dvec3(0.0), near_clip_};
 }
 
 std::optional<glm::dvec2> Camera::project(glm::dvec3 world) const noexcept {

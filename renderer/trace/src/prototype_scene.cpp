@@ -6,6 +6,8 @@
 
 #include <fmt/core.h>
 
+#include "finite.h"
+
 namespace pace::render {
 namespace {
 
@@ -37,10 +39,6 @@ EmbreeGeometry mesh_geometry(const EmbreeDevice& device, const TriangleMesh& mes
   }
   std::memcpy(indices, mesh.indices.data(), mesh.indices.size() * sizeof(std::uint32_t));
   return geometry;
-}
-
-bool is_finite(glm::vec4 v) noexcept {
-  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z) && std::isfinite(v.w);
 }
 
 void validate_texture(const Prototype& prototype, std::size_t index, const Texture* texture, const Material& material) {
@@ -115,6 +113,29 @@ void validate_prototype(const Prototype& prototype, std::size_t index) {
   check_per_vertex(mesh.texcoords.size(), "texture coordinates");
   check_per_vertex(mesh.colors.size(), "colours");
   validate_materials(prototype, index);
+}
+
+bool needs_normal_interpolation(const Prototype& prototype) noexcept {
+  const TriangleMesh& mesh = prototype.mesh;
+  if (prototype.kind != Prototype::Kind::mesh || mesh.normals.empty()) return false;
+  if (prototype.deforming) return true;  // its normals change every frame
+  constexpr float tolerance = 1e-6f;
+  for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+    const glm::vec3 a = mesh.positions[mesh.indices[t]], b = mesh.positions[mesh.indices[t + 1]],
+                    c = mesh.positions[mesh.indices[t + 2]];
+    const glm::vec3 cross = glm::cross(b - a, c - a);
+    const float length = glm::length(cross);
+    if (!(length > 0.0f)) return true;  // a degenerate triangle: keep its vertex normals
+    const glm::vec3 face = cross / length;
+    for (int k = 0; k < 3; ++k) {
+      const glm::vec3 n = mesh.normals[mesh.indices[t + static_cast<std::size_t>(k)]];
+      const float n_length = glm::length(n);
+      if (!(n_length > 0.0f)) return true;
+      const glm::vec3 unit = n / n_length;
+      if (glm::length(unit - face) > tolerance && glm::length(unit + face) > tolerance) return true;
+    }
+  }
+  return false;
 }
 
 EmbreeScene build_prototype_scene(const EmbreeDevice& device, const Prototype& prototype) {

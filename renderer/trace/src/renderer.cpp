@@ -14,6 +14,7 @@
 
 #include "deforming_meshes.h"
 #include "embree_device.h"
+#include "finite.h"
 #include "flush_denormals_observer.h"
 #include "frame_context.h"
 #include "instance_layer.h"
@@ -27,7 +28,7 @@ namespace pace::render {
 namespace {
 
 // Tiles are the unit of parallel work: small enough to balance, large enough that a 4x4 packet
-// walk stays in cache.
+// walk stays in cache. 16 measured as good as 32 and 64 and better than 8 (bench/README.md).
 constexpr int tile_side = 16;
 
 using Clock = std::chrono::steady_clock;
@@ -51,8 +52,6 @@ void validate_settings(const RenderSettings& settings) {
     throw std::invalid_argument(fmt::format("render settings: shutter {} must be finite and >= 0", settings.shutter));
   }
 }
-
-bool is_finite(glm::dvec3 v) noexcept { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
 void validate_lights(const std::vector<Light>& lights) {
   for (std::size_t i = 0; i < lights.size(); ++i) {
@@ -99,15 +98,33 @@ ShadowLight placed_light(const Light& light, glm::vec3 radiance) noexcept {
   return placed;
 }
 
-InstanceShading shading_of(const Instance& instance, const Prototype& prototype, bool motion_blur) noexcept {
+InstanceShading shading_of(const Instance& instance, const Prototype& prototype, bool interpolate_normals,
+                           bool motion_blur) noexcept {
   InstanceShading shading;
   shading.mesh = prototype.kind == Prototype::Kind::mesh ? &prototype.mesh : nullptr;
+  shading.interpolate_normals = interpolate_normals;
   shading.albedo = glm::vec3(instance.color);
   shading.linear_open = glm::mat3(glm::dmat3(instance.transform_open));
   shading.linear_close = glm::mat3(glm::dmat3(instance.transform_close));
   shading.normal_matrix = glm::mat3(glm::transpose(glm::inverse(glm::dmat3(instance.transform_open))));
   shading.moving = motion_blur && instance.transform_open != instance.transform_close;
   return shading;
+}
+
+// Ambient lights summed; directional, point and spot lights as the shading stage wants them.
+void add_lights(const std::vector<Light>& lights, FrameContext& context) {
+  for (const Light& light : lights) {
+    const glm::vec3 radiance = glm::vec3(light.color * light.intensity);
+    switch (light.type) {
+      case Light::Type::ambient: context.ambient += radiance; break;
+      case Light::Type::directional:
+        context.shadow_lights.push_back(
+            {false, glm::vec3(-glm::normalize(light.direction)), glm::vec3(0.0f), radiance});
+        break;
+      case Light::Type::point:
+      case Light::Type::spot: context.shadow_lights.push_back(placed_light(light, radiance)); break;
+    }
+  }
 }
 
 }  // namespace
@@ -117,6 +134,7 @@ struct Renderer::Impl {
       : settings(settings_in),
         prototypes(std::move(prototypes_in)),
         instances(device, settings.shutter > 0.0),
+        samples(settings.samples),
         arena(settings.threads == 0 ? tbb::task_arena::automatic : settings.threads),
         observer(arena) {
     // Inside the arena so that Embree's own TBB build tasks respect settings.threads too.
@@ -124,8 +142,10 @@ struct Renderer::Impl {
     const FloatingPointModeGuard keep_callers_mode;
     arena.execute([&] {
       flush_denormals_on_this_thread();
-      for (const Prototype& prototype : prototypes)
+      for (const Prototype& prototype : prototypes) {
         prototype_scenes.push_back(build_prototype_scene(device, prototype));
+        interpolate_normals.push_back(needs_normal_interpolation(prototype));
+      }
     });
   }
 
@@ -133,7 +153,9 @@ struct Renderer::Impl {
   std::vector<Prototype> prototypes;
   EmbreeDevice device;  // declared before every Embree handle, so released after them
   std::vector<EmbreeScene> prototype_scenes;
+  std::vector<bool> interpolate_normals;  // per prototype: needs_normal_interpolation()
   InstanceLayer instances;
+  SamplePattern samples;
   tbb::task_arena arena;
   FlushDenormalsObserver observer;
 };
@@ -161,6 +183,7 @@ const RenderSettings& Renderer::settings() const noexcept { return impl_->settin
 Image Renderer::render(const FrameDescription& frame, FrameStats* stats) {
   Impl& impl = *impl_;
   const RenderSettings& settings = impl.settings;
+  const Clock::time_point setup_start = Clock::now();
   const Camera camera(frame.camera, settings.width, settings.height);
   validate_instances(frame.instances, impl.prototypes.size());
   validate_lights(frame.lights);
@@ -176,39 +199,28 @@ Image Renderer::render(const FrameDescription& frame, FrameStats* stats) {
     refitted = apply_deformed(frame.deformed, impl.prototypes, impl.prototype_scenes, impl.device);
   });
   const double deform_seconds = seconds_since(deform_start);
-  const Clock::time_point commit_start = Clock::now();
   impl.arena.execute([&] {
     flush_denormals_on_this_thread();
     impl.instances.update(frame.instances, impl.prototype_scenes, refitted);
   });
-  const double commit_seconds = seconds_since(commit_start);
 
   FrameContext context;
   context.scene = impl.instances.scene();
-  context.camera = &camera;
+  context.camera_rays = camera.ray_basis();
+  context.perspective = frame.camera.projection == CameraPose::Projection::perspective;
+  context.samples = &impl.samples;
   context.background = glm::vec3(frame.background);
-  context.samples = settings.samples;
-  context.strata_columns = strata_columns(settings.samples);
   context.motion_blur = settings.shutter > 0.0;
   context.instances.reserve(frame.instances.size());
   for (const Instance& instance : frame.instances) {
-    context.instances.push_back(shading_of(instance, impl.prototypes[instance.prototype], context.motion_blur));
+    context.instances.push_back(shading_of(instance, impl.prototypes[instance.prototype],
+                                           impl.interpolate_normals[instance.prototype], context.motion_blur));
   }
-  for (const Light& light : frame.lights) {
-    const glm::vec3 radiance = glm::vec3(light.color * light.intensity);
-    switch (light.type) {
-      case Light::Type::ambient: context.ambient += radiance; break;
-      case Light::Type::directional:
-        context.shadow_lights.push_back(
-            {false, glm::vec3(-glm::normalize(light.direction)), glm::vec3(0.0f), radiance});
-        break;
-      case Light::Type::point:
-      case Light::Type::spot: context.shadow_lights.push_back(placed_light(light, radiance)); break;
-    }
-  }
+  add_lights(frame.lights, context);
 
-  Image image = make_image(settings.width, settings.height);
+  Image image = make_image_for_overwrite(settings.width, settings.height);  // every pixel is traced
   image.background = context.background;
+  const double setup_seconds = seconds_since(setup_start);
   const int tiles_x = (settings.width + tile_side - 1) / tile_side;
   const int tiles_y = (settings.height + tile_side - 1) / tile_side;
   std::atomic<std::uint64_t> primary_rays{0};
@@ -239,7 +251,7 @@ Image Renderer::render(const FrameDescription& frame, FrameStats* stats) {
     stats->shadow_rays = shadow_rays.load();
     stats->rays = stats->primary_rays + stats->shadow_rays;
     stats->trace_seconds = trace_seconds;
-    stats->commit_seconds = commit_seconds;
+    stats->setup_seconds = setup_seconds;
     stats->deform_seconds = deform_seconds;
   }
   return image;

@@ -7,6 +7,7 @@
 #include <OpenImageIO/imageio.h>
 #include <fmt/core.h>
 
+#include "pace/cli/picture_limits.h"
 #include "pace/image/atomic_file.h"
 #include "pace/image/input_error.h"
 #include "pace/image/srgb.h"
@@ -61,8 +62,8 @@ void write_animated_gif(const std::vector<SequenceFrame>& frames, const std::str
 }
 
 void check_gif_fps(double fps) {
-  if (!(fps > 0 && fps <= 100))
-    throw render::InputError(fmt::format("--fps {}: expected more than 0 and at most 100", fps));
+  if (!(fps > 0 && fps <= max_gif_fps))
+    throw render::InputError(fmt::format("--fps {}: expected more than 0 and at most {}", fps, max_gif_fps));
 }
 
 }  // namespace pace::cli

@@ -6,6 +6,7 @@
 
 #include "pace/cli/command.h"
 #include "pace/cli/contact_sheet.h"
+#include "pace/cli/picture_limits.h"
 
 namespace pace::cli {
 namespace {
@@ -38,7 +39,7 @@ void add_sheet_command(CLI::App& app, CommandAction& action) {
       ->check(CLI::PositiveNumber);
   sheet->add_option("--frames", options->frames, "Frames to show, e.g. 1-48x4 (default: every frame on disk)");
   sheet->add_option("--cell-width", options->cell_width, "Width of each frame on the sheet (default: its own)")
-      ->check(CLI::Range(8, 8192));
+      ->check(CLI::Range(min_sheet_cell_width, max_sheet_cell_width));
   sheet->callback([options, &action] { action = [options] { return run_sheet(*options); }; });
 }
 

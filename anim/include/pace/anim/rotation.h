@@ -59,7 +59,7 @@ class QuaternionRotation {
   explicit QuaternionRotation(glm::dquat fixed = glm::dquat(1, 0, 0, 0), std::string timing = {});
   explicit QuaternionRotation(QuaternionCurve curve, std::string timing = {});
 
-  glm::dquat quaternion(double u) const noexcept;  // unit
+  glm::dquat quaternion(double u) const noexcept;               // unit
   QuaternionSample sample(double u, Side side) const noexcept;  // and d/du (zero when fixed)
   glm::dmat3 evaluate(double u) const noexcept;
   const QuaternionCurve* curve() const noexcept { return std::get_if<QuaternionCurve>(&source_); }

@@ -2,6 +2,7 @@
 // Image files through OpenImageIO: OpenEXR for renders, PNG for quick looks.
 
 #include <string>
+#include <string_view>
 
 #include "pace/image/image.h"
 
@@ -9,10 +10,13 @@ namespace pace::render {
 
 enum class ExrCompression { none, zip, zips, piz, rle, pxr24, b44, dwaa };
 
+// Frames per second when nothing says otherwise: a scene without "fps", `pace gif` without --fps.
+inline constexpr double default_fps = 24;
+
 struct OutputMetadata {
-  double fps = 24;         // frames per second of the sequence
-  int frame = 0;           // the frame number this image shows
-  std::string scene_file;  // the scene it was rendered from
+  double fps = default_fps;  // frames per second of the sequence
+  int frame = 0;             // the frame number this image shows
+  std::string scene_file;    // the scene it was rendered from
 };
 
 // Writes `image` to `path`, the format chosen by the extension (case-insensitive):
@@ -23,8 +27,8 @@ struct OutputMetadata {
 //         byte-identical files;
 //   .png: RGBA 8-bit with straight (unassociated) alpha, as PNG defines it: colour is the
 //         foreground where anything covers the pixel, sRGB-encoded (clamped to [0, 1]); alpha is
-//         linear. Same attributes as text ("FramesPerSecond" "24" or "24000/1001",
-//         "pace:background" "r g b").
+//         linear; zlib level 3, no row filter (fast to write). Same attributes as text
+//         ("FramesPerSecond" "24" or "24000/1001", "pace:background" "r g b").
 // See docs/images.md. Missing directories are created. The file is written under a temporary
 // name in the target directory and renamed into place, so `path` is either the old file or the
 // complete new one. Throws std::invalid_argument for an image whose buffer does not match its
@@ -32,6 +36,9 @@ struct OutputMetadata {
 // fails.
 void write_image(const Image& image, const std::string& path, const OutputMetadata& metadata,
                  ExrCompression compression = ExrCompression::zip);
+
+// True if `path`'s extension is `extension` (".exr", ".png", ...), ignoring case.
+bool has_extension(const std::string& path, std::string_view extension);
 
 // Reads any image OpenImageIO can read back to what write_image was given: 8/16-bit integer files
 // are taken to be sRGB-encoded and decoded, float files are used as they are; grey is replicated,

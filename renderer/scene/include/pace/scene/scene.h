@@ -19,7 +19,9 @@
 #include "pace/anim/rotation.h"
 #include "pace/anim/timing.h"
 #include "pace/gltf/gltf_asset.h"
+#include "pace/image/image_output.h"
 #include "pace/trace/frame_description.h"
+#include "pace/trace/renderer.h"
 
 namespace pace::render {
 
@@ -76,29 +78,31 @@ struct NodeLight {
   std::size_t object = 0;
 };
 
+// Defaults are the renderer's own (CameraPose, RenderSettings), so a scene file that leaves a key
+// out gets what the renderer would do.
 struct SceneCamera {
-  CameraPose::Projection projection = CameraPose::Projection::perspective;
-  PointMotion position = glm::dvec3{0, 0, 5};
-  PointMotion look_at = glm::dvec3{0, 0, 0};
-  glm::dvec3 up{0, 1, 0};
-  double fov_y_degrees = 40;
-  double view_height = 10;
+  CameraPose::Projection projection = CameraPose{}.projection;
+  PointMotion position = CameraPose{}.position;
+  PointMotion look_at = CameraPose{}.look_at;
+  glm::dvec3 up = CameraPose{}.up;
+  double fov_y_degrees = CameraPose{}.fov_y_degrees;
+  double view_height = CameraPose{}.view_height;
   // An object whose world transform places the camera instead of position and look_at: it looks
   // down the object's −Z with +Y up (a glTF camera node).
   std::optional<std::size_t> node;
-  double near_clip = 0;                // world units along the view
-  std::optional<double> aspect_ratio;  // width / height the camera was made for (glTF)
+  double near_clip = CameraPose{}.near_clip;  // world units along the view
+  std::optional<double> aspect_ratio;         // width / height the camera was made for (glTF)
 };
 
 struct ImageSettings {
-  int width = 640;
-  int height = 360;
-  int samples = 1;  // per pixel
+  int width = RenderSettings{}.width;      // pixels
+  int height = RenderSettings{}.height;    // pixels
+  int samples = RenderSettings{}.samples;  // per pixel
 };
 
 struct Scene {
-  std::string file;  // where it was read from, for messages and metadata
-  double fps = 24;
+  std::string file;          // where it was read from, for messages and metadata
+  double fps = default_fps;  // pace/image/image_output.h
   int frame_start = 1;
   int frame_end = 48;
   ImageSettings image;

@@ -112,6 +112,15 @@ struct DeformedMesh {
   std::vector<glm::vec3> normals;    // as many as the prototype's mesh has (none or one per vertex)
 };
 
+// Whether the renderer can place an instance with this transform: every entry finite and within
+// max_transform_entry (Embree takes single precision), and its linear part not collapsed — the
+// absolute determinant above min_transform_determinant, below which normals are undefined. The
+// renderer rejects other instances; the scene layer leaves such an object out of that frame (a
+// scale channel passing through 0 hides it).
+inline constexpr double max_transform_entry = 1e30;
+inline constexpr double min_transform_determinant = 1e-30;
+[[nodiscard]] bool is_renderable_transform(const glm::dmat4& transform) noexcept;
+
 struct FrameDescription {
   CameraPose camera;
   std::vector<Light> lights;

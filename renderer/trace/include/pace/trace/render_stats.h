@@ -10,8 +10,9 @@ struct FrameStats {
   std::uint64_t primary_rays = 0;  // camera rays, one per pixel sample
   std::uint64_t shadow_rays = 0;   // occlusion rays towards directional and point lights
   double trace_seconds = 0;        // wall time tracing and shading the tiles
-  double commit_seconds = 0;       // wall time updating instance transforms and the top-level BVH
-  double deform_seconds = 0;       // wall time writing deformed vertices and refitting their BVHs
+  double setup_seconds = 0;        // wall time preparing the frame for tracing: checking it, updating
+                                   // instance transforms and the top-level BVH, per-instance shading data
+  double deform_seconds = 0;       // of setup_seconds: writing deformed vertices and refitting their BVHs
 };
 
 }  // namespace pace::render

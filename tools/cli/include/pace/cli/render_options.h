@@ -27,8 +27,12 @@ struct RenderOptions {
   render::AssetOptions asset;  // glTF assets: --camera, --animation, --fps (docs/gltf.md)
 };
 
+// Whether the command takes the output pattern (-o, --output) from the user, or chooses it itself
+// (`pace review` and `pace serve` write their frames where their page finds them).
+enum class OutputOption { pattern, chosen_by_command };
+
 // Adds the scene argument and every option above to `command`.
-void add_render_options(CLI::App& command, RenderOptions& options);
+void add_render_options(CLI::App& command, RenderOptions& options, OutputOption output = OutputOption::pattern);
 
 // Adds --camera NAME, --animation NAME|INDEX and --fps F (glTF assets only) to `command`.
 void add_asset_options(CLI::App& command, render::AssetOptions& options);
