@@ -97,7 +97,7 @@ bad "no frames" "no frames found" "$work/none.####.png" -o "$work/bad.mp4"
 bad "not .mp4" "expected an .mp4 file" "$work/png/f.####.png" -o "$work/bad.mov"
 bad "--fps 0" 'frame rate "0"' "$work/png/f.####.png" -o "$work/bad.mp4" --fps 0
 bad "--fps 24/0" 'frame rate "24/0"' "$work/png/f.####.png" -o "$work/bad.mp4" --fps 24/0
-bad "--crf 60" "pace: --crf: Value 60 not in range 0 to 51" "$work/png/f.####.png" -o "$work/bad.mp4" --crf 60
+bad "--crf 60" "pace movie: --crf: Value 60 not in range 0 to 51" "$work/png/f.####.png" -o "$work/bad.mp4" --crf 60
 bad "a missing listed frame" "f.0007.png: frame 7 does not exist" "$work/png/f.####.png" -o "$work/bad.mp4" --frames 1-9
 cp "$work/png/f.0001.png" "$work/mixed.0001.png"
 cp "$work/odd/f.0002.png" "$work/mixed.0002.png"

@@ -87,7 +87,7 @@ bad "--golden without a placeholder" "--golden $work/g.png" "$scene" --golden "$
 bad "--from without frames" "--from: $work/none.####.png: no frames found" --from "$work/none.####.png"
 bad "--from EXR against golden PNG" "compare EXR frames with EXR" --from "$work/exr/ball.####.exr" --golden "$work/review/frames/frame.####.png"
 bad "--onion 99" "--onion" "$scene" --onion 99
-bad "--strobe-every 0" "pace: --strobe-every: Value 0 not in range 1 to 2147483647" "$scene" --strobe-every 0
+bad "--strobe-every 0" "pace review: --strobe-every: Value 0 not in range 1 to 2147483647" "$scene" --strobe-every 0
 bad "--width 0" "image width 0" "$scene" --width 0
 
 finish
