@@ -97,8 +97,9 @@ QuaternionSample QuaternionCurve::sample(double t, Side side) const noexcept {
   if (keys_.size() == 1) return {keys_.front().value, still};
   // The key interval holding t: [t_i, t_i+1) from the right, (t_i, t_i+1] from the left.
   const std::size_t i =
-      side == Side::right ? segment_at(t)
-                          : static_cast<std::size_t>(std::lower_bound(times_.begin(), times_.end(), t) - times_.begin()) - 1;
+      side == Side::right
+          ? segment_at(t)
+          : static_cast<std::size_t>(std::lower_bound(times_.begin(), times_.end(), t) - times_.begin()) - 1;
   const QuaternionKey& a = keys_[i];
   const QuaternionKey& b = keys_[i + 1];
   if (interpolation_ == Interpolation::step) return {a.value, still};
@@ -116,8 +117,8 @@ QuaternionSample QuaternionCurve::sample(double t, Side side) const noexcept {
     if (angle < linear_below_angle) return normalised(a.value * (1.0 - s) + near_b * s, near_b - a.value);
     const double inverse_sine = 1.0 / std::sin(angle);
     // d/ds of a sin((1−s)Ω)/sin Ω + b sin(sΩ)/sin Ω, per unit of t.
-    const glm::dquat rate = (a.value * (-std::cos((1.0 - s) * angle)) + near_b * std::cos(s * angle)) *
-                            (angle * inverse_sine / h);
+    const glm::dquat rate =
+        (a.value * (-std::cos((1.0 - s) * angle)) + near_b * std::cos(s * angle)) * (angle * inverse_sine / h);
     return {slerp_shortest(a.value, b.value, s), rate};
   };
   if (interpolation_ == Interpolation::linear) return slerp_sample();

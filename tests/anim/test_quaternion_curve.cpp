@@ -227,8 +227,8 @@ TEST_CASE("the normalised cubic's derivative, worked out by hand", "[quaternion]
   // Over an interval of 2 the same shape takes twice as long: half the rate.
   const QuaternionCurve slower({{0.0, quaternion_xyzw(0, 0, 0, 1)}, {2.0, quaternion_xyzw(0, 0, 1, 0)}},
                                Interpolation::hermite);
-  check_same_rotation(slower.sample(1.0, Side::left).rate, quaternion_xyzw(0, 0, 1.5 / std::sqrt(2.0), -1.5 / std::sqrt(2.0)),
-                      1e-13);
+  check_same_rotation(slower.sample(1.0, Side::left).rate,
+                      quaternion_xyzw(0, 0, 1.5 / std::sqrt(2.0), -1.5 / std::sqrt(2.0)), 1e-13);
 }
 
 TEST_CASE("STEP is still, and from the left of a key holds the key before", "[quaternion][derivative]") {

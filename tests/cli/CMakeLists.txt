@@ -8,51 +8,88 @@ add_executable(cli_tests
   test_compare_command.cpp
   test_compare_images.cpp
   test_compare_sequence.cpp
+  test_file_watcher.cpp
+  test_live_session.cpp
+  test_review_page.cpp
   test_farm_chunks.cpp
   test_farm_job.cpp
   test_farm_status.cpp
   test_slurm_queue.cpp
   test_speed_pictures.cpp
   test_speed_samples.cpp
+  # The bad-input catalogue (tests/bad_input/catalogue.txt) through run_command_line(), in process:
+  # every malformed or hostile input fails with exit code 2, one line naming the file and the
+  # place, and no frame written.
+  ${PROJECT_SOURCE_DIR}/tests/bad_input/test_catalogue.cpp
 )
 target_compile_definitions(cli_tests PRIVATE PACE_IDIFF="${PACE_IDIFF_EXECUTABLE}"
   PACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(cli_tests PRIVATE pace_cli pace_gltf pace_test_support fmt::fmt)
-catch_discover_tests(cli_tests TEST_SPEC "[compare]" TEST_PREFIX "compare:")
-catch_discover_tests(cli_tests TEST_SPEC "[farm]" TEST_PREFIX "farm:")
-catch_discover_tests(cli_tests TEST_SPEC "~[compare]~[farm]" TEST_PREFIX "speed:")
+# [idiff]: the cross-checks that run /usr/bin/idiff beside pace; label "reference", which the
+# sanitizer pass skips (they run the same pace code as the other compare tests, and idiff is slow).
+pace_test_cases(cli_tests TEST_SPEC "[compare]~[idiff]" TEST_PREFIX "compare: ")
+pace_test_cases(cli_tests TEST_SPEC "[idiff]" TEST_PREFIX "compare: " LABELS reference)
+pace_test_cases(cli_tests TEST_SPEC "[farm]" TEST_PREFIX "farm: ")
+pace_test_cases(cli_tests TEST_SPEC "[review]" TEST_PREFIX "review: ")
+pace_test_cases(cli_tests TEST_SPEC "[bad_input]" TEST_PREFIX "bad input: ")
+pace_test_cases(cli_tests TEST_SPEC "[command_line]" TEST_PREFIX "cli: ")
+pace_test_cases(cli_tests TEST_SPEC "~[compare]~[farm]~[review]~[bad_input]~[command_line]" TEST_PREFIX "speed: ")
 
 # The `pace` binary end to end: idiff's exit codes on oiiotool-made pairs, and sequences.
-add_test(NAME "compare: cli" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compare_cli_test.sh $<TARGET_FILE:pace>)
-
-# The bad-input catalogue (tests/bad_input/catalogue.txt): every malformed or hostile input fails
-# with exit code 2, one line naming the file and the place, and no frame written.
-add_test(NAME "cli: bad input catalogue"
-  COMMAND bash ${PROJECT_SOURCE_DIR}/tests/bad_input/run_catalogue.sh $<TARGET_FILE:pace>)
+pace_add_end_to_end_test("compare: cli" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compare_cli_test.sh $<TARGET_FILE:pace>)
 
 # `pace render` end to end: formats, determinism, --skip-existing, the default scene.
-add_test(NAME "cli: render"
+pace_add_end_to_end_test("cli: render"
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render_cli_test.sh $<TARGET_FILE:pace> ${PROJECT_SOURCE_DIR})
+# ... onto a full disk (a tmpfs; skipped, and reported so, where it cannot be mounted).
+pace_add_end_to_end_test("cli: render onto a full disk"
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render_full_disk_test.sh $<TARGET_FILE:pace> ${PROJECT_SOURCE_DIR})
 
 # `pace speed`, `sheet` and `gif` end to end: JSON shape, exit codes, pictures, sheet and GIF.
-add_test(NAME "speed: cli" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/speed_cli_test.sh $<TARGET_FILE:pace>
+pace_add_end_to_end_test("speed: cli" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/speed_cli_test.sh $<TARGET_FILE:pace>
   ${PROJECT_SOURCE_DIR})
 
 # glTF assets through `pace render` and `pace speed` end to end (tests/gltf/assets/).
-add_test(NAME "cli: gltf" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gltf_cli_test.sh $<TARGET_FILE:pace> ${PROJECT_SOURCE_DIR})
+pace_add_end_to_end_test("cli: gltf" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gltf_cli_test.sh $<TARGET_FILE:pace> ${PROJECT_SOURCE_DIR})
 
 # `pace farm` on a real one-node Slurm cluster (tools/slurm_local.sh under a root of this build
 # tree's own, so several build trees and people can run clusters side by side). The fixture starts it
 # unless it runs already and stops only what it started; the tests skip (77) without slurm-wlm.
-string(MD5 build_hash "${PROJECT_BINARY_DIR}")
-string(SUBSTRING "${build_hash}" 0 10 build_hash)
-set(PACE_TEST_SLURM_ROOT /tmp/pace-slurm-${build_hash})
-add_test(NAME "farm: start slurm" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_fixture.sh start
-  ${PROJECT_SOURCE_DIR} ${PACE_TEST_SLURM_ROOT})
-add_test(NAME "farm: stop slurm" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_fixture.sh stop
-  ${PROJECT_SOURCE_DIR} ${PACE_TEST_SLURM_ROOT})
-set_tests_properties("farm: start slurm" PROPERTIES FIXTURES_SETUP slurm SKIP_RETURN_CODE 77)
-set_tests_properties("farm: stop slurm" PROPERTIES FIXTURES_CLEANUP slurm)
-add_test(NAME "farm: cli" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/farm_cli_test.sh $<TARGET_FILE:pace>
-  ${PROJECT_SOURCE_DIR} ${PACE_TEST_SLURM_ROOT})
-set_tests_properties("farm: cli" PROPERTIES FIXTURES_REQUIRED slurm SKIP_RETURN_CODE 77 TIMEOUT 900)
+if(PACE_END_TO_END_TESTS)
+  string(MD5 build_hash "${PROJECT_BINARY_DIR}")
+  string(SUBSTRING "${build_hash}" 0 10 build_hash)
+  set(PACE_TEST_SLURM_ROOT /tmp/pace-slurm-${build_hash})
+  add_test(NAME "farm: start slurm" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_fixture.sh start
+    ${PROJECT_SOURCE_DIR} ${PACE_TEST_SLURM_ROOT})
+  add_test(NAME "farm: stop slurm" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_fixture.sh stop
+    ${PROJECT_SOURCE_DIR} ${PACE_TEST_SLURM_ROOT})
+  set_tests_properties("farm: start slurm" PROPERTIES FIXTURES_SETUP slurm SKIP_RETURN_CODE 77)
+  set_tests_properties("farm: stop slurm" PROPERTIES FIXTURES_CLEANUP slurm)
+  add_test(NAME "farm: cli" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/farm_cli_test.sh $<TARGET_FILE:pace>
+    ${PROJECT_SOURCE_DIR} ${PACE_TEST_SLURM_ROOT})
+  set_tests_properties("farm: cli" PROPERTIES FIXTURES_REQUIRED slurm SKIP_RETURN_CODE 77 TIMEOUT 900)
+  set_tests_properties("farm: start slurm" "farm: stop slurm" "farm: cli" PROPERTIES LABELS end_to_end)
+endif()
+
+# `pace review` and `pace movie` end to end: the folder and page, --from, golden EXR, bad input;
+# the movie checked by ffprobe, ffmpeg's decoding and the script's own PSNR.
+pace_add_end_to_end_test("review: cli" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/review_cli_test.sh $<TARGET_FILE:pace>
+  ${PROJECT_SOURCE_DIR})
+pace_add_end_to_end_test("movie: cli" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/movie_cli_test.sh $<TARGET_FILE:pace>
+  ${PROJECT_SOURCE_DIR})
+
+# The review page and the live server in Debian's Chromium, driven by playwright-core (tests/js/).
+# Exit code 77: Chromium is not installed.
+find_program(PACE_NODE_EXECUTABLE node)
+if(PACE_NODE_EXECUTABLE)
+  foreach(browser_test IN ITEMS "review: page in Chromium|review_page_test.mjs" "serve: live page in Chromium|serve_page_test.mjs")
+    string(REPLACE "|" ";" browser_test "${browser_test}")
+    list(GET browser_test 0 name)
+    list(GET browser_test 1 script)
+    pace_add_end_to_end_test("${name}" COMMAND ${PACE_NODE_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/js/${script}
+      $<TARGET_FILE:pace> ${PROJECT_SOURCE_DIR})
+    if(PACE_END_TO_END_TESTS)
+      set_tests_properties("${name}" PROPERTIES FIXTURES_REQUIRED js TIMEOUT 300)
+    endif()
+  endforeach()
+endif()

@@ -7,4 +7,4 @@ add_executable(gltf_tests
 )
 target_include_directories(gltf_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gltf_tests PRIVATE pace_gltf pace_test_support nlohmann_json::nlohmann_json)
-catch_discover_tests(gltf_tests TEST_PREFIX "gltf: ")
+pace_test_cases(gltf_tests TEST_PREFIX "gltf: ")

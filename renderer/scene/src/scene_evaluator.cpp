@@ -104,19 +104,6 @@ bool is_finite(const glm::dmat4& m) noexcept {
   return true;
 }
 
-// Whether Embree can place an instance with this transform: finite in single precision, and not
-// collapsed to nothing (a scale channel passing through 0 hides the object for that frame).
-bool is_renderable(const glm::dmat4& m) noexcept {
-  constexpr double float_limit = 1e30;
-  for (int c = 0; c < 4; ++c) {
-    for (int r = 0; r < 4; ++r) {
-      if (!std::isfinite(m[c][r]) || std::abs(m[c][r]) > float_limit) return false;
-    }
-  }
-  const double det = glm::determinant(glm::dmat3(m));
-  return std::isfinite(det) && std::abs(det) > 1e-30;
-}
-
 bool is_finite(const MeshVertices& vertices) noexcept {
   constexpr float limit = 1e30f;
   return std::all_of(vertices.positions.begin(), vertices.positions.end(), [&](glm::vec3 p) {
@@ -282,7 +269,9 @@ FrameDescription describe_frame(const Scene& scene, const ScenePrototypes& proto
   description.lights = scene.lights;
   description.background = scene.background;
   const std::vector<glm::dmat4> open = world_transforms(scene, frame);
-  const std::vector<glm::dmat4> close = shutter > 0 ? world_transforms(scene, frame + shutter) : open;
+  const std::vector<glm::dmat4> shutter_close =
+      shutter > 0 ? world_transforms(scene, frame + shutter) : std::vector<glm::dmat4>();
+  const std::vector<glm::dmat4>& close = shutter > 0 ? shutter_close : open;  // no copy without blur
   for (const NodeLight& node_light : scene.node_lights) {
     if (const auto light = placed_light(node_light, open[node_light.object])) description.lights.push_back(*light);
   }
@@ -302,7 +291,10 @@ FrameDescription describe_frame(const Scene& scene, const ScenePrototypes& proto
       if (object.deformer->skin) instance.transform_open = instance.transform_close = glm::dmat4(1.0);
       description.deformed.push_back({prototype, std::move(vertices.positions), std::move(vertices.normals)});
     }
-    if (!is_renderable(instance.transform_open) || !is_renderable(instance.transform_close)) continue;
+    // What the renderer cannot place is left out of this frame (a scale passing through 0); a
+    // skinned mesh is placed by its joints, its own node's transform does not matter.
+    if (!is_renderable_transform(instance.transform_open) || !is_renderable_transform(instance.transform_close))
+      continue;
     instance.color = object.color.evaluate(timing_parameter(scene, object.color.timing, frame));
     description.instances.push_back(instance);
     if (instance_objects != nullptr) instance_objects->push_back(i);

@@ -6,19 +6,18 @@
 #include <fmt/core.h>
 
 namespace pace::render {
-namespace {
 
-// Below this |determinant| a transform squashes its object flat and normals are undefined.
-constexpr double min_abs_determinant = 1e-300;
-
-bool is_usable(const glm::dmat4& m) noexcept {
+bool is_renderable_transform(const glm::dmat4& m) noexcept {
   for (int c = 0; c < 4; ++c) {
     for (int r = 0; r < 4; ++r) {
-      if (!std::isfinite(m[c][r])) return false;
+      if (!std::isfinite(m[c][r]) || std::abs(m[c][r]) > max_transform_entry) return false;
     }
   }
-  return std::abs(glm::determinant(glm::dmat3(m))) > min_abs_determinant;
+  const double determinant = glm::determinant(glm::dmat3(m));
+  return std::isfinite(determinant) && std::abs(determinant) > min_transform_determinant;
 }
+
+namespace {
 
 // Embree's column-major 3x4 layout: the linear part's columns, then the translation.
 void to_float3x4(const glm::dmat4& m, float out[12]) noexcept {
@@ -40,11 +39,11 @@ void validate_instances(const std::vector<Instance>& instances, std::size_t prot
       throw std::invalid_argument(fmt::format("instance {}: prototype {} does not exist (there are {})", i,
                                               instance.prototype, prototype_count));
     }
-    if (!is_usable(instance.transform_open)) {
-      throw std::invalid_argument(fmt::format("instance {}: transform_open is not finite or is singular", i));
+    if (!is_renderable_transform(instance.transform_open)) {
+      throw std::invalid_argument(fmt::format("instance {}: transform_open is not finite, too large or singular", i));
     }
-    if (!is_usable(instance.transform_close)) {
-      throw std::invalid_argument(fmt::format("instance {}: transform_close is not finite or is singular", i));
+    if (!is_renderable_transform(instance.transform_close)) {
+      throw std::invalid_argument(fmt::format("instance {}: transform_close is not finite, too large or singular", i));
     }
   }
 }
@@ -52,8 +51,11 @@ void validate_instances(const std::vector<Instance>& instances, std::size_t prot
 InstanceLayer::InstanceLayer(const EmbreeDevice& device, bool motion_blur)
     : device_(&device), motion_blur_(motion_blur), top_(device.new_scene()) {
   rtcSetSceneFlags(top_.get(), RTC_SCENE_FLAG_ROBUST);
-  // Rebuilt whenever an object moves, which is every frame of an animation: build fast.
-  rtcSetSceneBuildQuality(top_.get(), RTC_BUILD_QUALITY_LOW);
+  // Rebuilt whenever an object moves, which is every frame of an animation. Medium quality builds
+  // faster than low here (Embree 3.13's Morton builder is the slower one for instances: 19 against
+  // 37-43 ms a frame for 10,000 moving instances, 0.6-0.8 against 1.7-2.5 ms for 1,000,
+  // bench/frame_benchmark) and traces a little faster.
+  rtcSetSceneBuildQuality(top_.get(), RTC_BUILD_QUALITY_MEDIUM);
   device_->check("configuring the top-level scene");
 }
 

@@ -140,4 +140,12 @@ CompareReport compare_images(const std::string& path_a, const std::string& path_
   return report;
 }
 
+CompareOptions golden_compare_options() noexcept {
+  CompareOptions options;
+  options.fail_threshold = 0.004f;
+  options.fail_percent = 0.02f;
+  options.hard_fail = 0.012f;
+  return options;
+}
+
 }  // namespace pace::cli

@@ -58,7 +58,7 @@ class JobReader {
     const auto text = get<std::string>(object, pointer, key);
     try {
       return render::parse_frame_list(text);
-    } catch (const std::invalid_argument& e) {
+    } catch (const render::InputError& e) {
       fail(pointer + "/" + key, e.what());
     }
   }

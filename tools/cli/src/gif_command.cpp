@@ -6,6 +6,7 @@
 
 #include "pace/cli/animated_gif.h"
 #include "pace/cli/command.h"
+#include "pace/image/image_output.h"
 
 namespace pace::cli {
 namespace {
@@ -14,7 +15,7 @@ struct GifOptions {
   std::string pattern;
   std::string output;
   std::string frames;
-  double fps = 24;
+  double fps = render::default_fps;
 };
 
 int run_gif(const GifOptions& options) {

@@ -16,6 +16,21 @@ struct Ray {
   glm::dvec3 direction;  // unit length
 };
 
+// The camera's rays as linear functions of the continuous pixel position (px, py), for generating
+// many rays at once: origin + px * origin_dx + py * origin_dy and, not normalised,
+// direction + px * direction_dx + py * direction_dy. Perspective rays share the origin;
+// orthographic rays share the direction. Every direction has unit length along the view axis, so
+// the near plane is at the same ray parameter near_t (= near_clip) for every ray.
+struct RayBasis {
+  glm::dvec3 origin;
+  glm::dvec3 origin_dx;
+  glm::dvec3 origin_dy;
+  glm::dvec3 direction;
+  glm::dvec3 direction_dx;
+  glm::dvec3 direction_dy;
+  double near_t = 0;  // rays start at origin + near_t * direction: on the near plane
+};
+
 class Camera {
  public:
   // Throws std::invalid_argument for a non-positive image size, a camera looking at its own
@@ -26,6 +41,11 @@ class Camera {
   // The ray through continuous pixel position (px, py). Rays start on the near plane (the plane
   // through the camera position, perpendicular to the view, when near_clip is 0).
   [[nodiscard]] Ray ray(double px, double py) const noexcept;
+
+  // The same rays as ray(), as linear functions of the pixel position (directions not normalised),
+  // starting at the camera position (perspective) or on the image plane (orthographic), with the
+  // near plane at near_t.
+  [[nodiscard]] RayBasis ray_basis() const noexcept;
 
   // Where `world` lands in continuous pixel coordinates, or nothing if it is not in front of
   // the camera (behind the pinhole, or behind the orthographic image plane). Points outside

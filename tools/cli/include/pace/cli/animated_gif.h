@@ -9,7 +9,7 @@
 
 namespace pace::cli {
 
-// Playback rates a GIF can hold (it stores delays in 1/100 s): more than 0, at most 100 frames per
+// Playback rates a GIF can hold (it stores delays in 1/100 s): more than 0, at most max_gif_fps (100) frames per
 // second. Throws render::InputError naming the rate otherwise.
 void check_gif_fps(double fps);
 
