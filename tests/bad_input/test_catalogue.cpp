@@ -1,6 +1,6 @@
 // The bad-input catalogue (catalogue.txt), in process: every malformed or hostile input given to
-// `pace render` through run_command_line() — the code the `pace` binary runs — must exit 2 with
-// exactly one line on stderr containing the expected text (and, for a scene case, the scene's
+// `pace render` (or the command a case names: `pace retime`) through run_command_line() — the code the `pace` binary
+// runs — must exit 2 with exactly one line on stderr containing the expected text (and, for a scene case, the scene's
 // name), and write no file. One process for all cases; tests/cli/render_cli_test.sh runs one case
 // through the real binary.
 #include <catch2/catch.hpp>
@@ -28,6 +28,7 @@ const fs::path catalogue_dir = PACE_SOURCE_DIR "/tests/bad_input";
 
 struct Case {
   int line = 0;                    // in catalogue.txt
+  std::string command = "render";  // the subcommand: "render", or the first word of the first column
   std::string scene;               // in scenes/
   std::vector<std::string> extra;  // arguments after the scene; "{tmp}" is the case's output directory
   std::string expected;            // text the one-line error must contain
@@ -50,7 +51,11 @@ std::vector<Case> read_catalogue() {
     const auto bar = line.find('|'), second = line.find('|', bar + 1);
     INFO("catalogue.txt:" << number << ": " << line);
     REQUIRE(second != std::string::npos);
-    Case entry{number, trimmed(line.substr(0, bar)), {}, trimmed(line.substr(second + 1))};
+    Case entry{number, "render", trimmed(line.substr(0, bar)), {}, trimmed(line.substr(second + 1))};
+    if (const auto space = entry.scene.find(' '); space != std::string::npos) {
+      entry.command = entry.scene.substr(0, space);
+      entry.scene = trimmed(entry.scene.substr(space + 1));
+    }
     std::istringstream words(line.substr(bar + 1, second - bar - 1));
     for (std::string word; words >> word;) entry.extra.push_back(word);
     REQUIRE(!entry.expected.empty());
@@ -99,9 +104,10 @@ class WorkingDirectory {
   fs::path previous_;
 };
 
-// Checks one case; `scene` is a path relative to scenes/ (or absolute).
-void check_case(const std::string& scene, std::vector<std::string> extra, const std::string& expected,
-                const std::string& where) {
+// Checks one case of `pace COMMAND`; `scene` is a path relative to scenes/ (or absolute). A command
+// other than render writes only where its arguments say (-o {tmp}/...).
+void check_case(const std::string& command, const std::string& scene, std::vector<std::string> extra,
+                const std::string& expected, const std::string& where) {
   ScratchDirectory scratch;
   const fs::path output = scratch.path() / "out";
   fs::create_directory(output);
@@ -110,18 +116,23 @@ void check_case(const std::string& scene, std::vector<std::string> extra, const 
     argument = replaced(argument, "{tmp}", output.string());
     has_output = has_output || argument == "-o";
   }
-  std::vector<std::string> arguments{"render", scene};
+  std::vector<std::string> arguments{command, scene};
   arguments.insert(arguments.end(), extra.begin(), extra.end());
-  if (!has_output) arguments.insert(arguments.end(), {"-o", (output / "frame.####.png").string()});
+  if (!has_output && command == "render")
+    arguments.insert(arguments.end(), {"-o", (output / "frame.####.png").string()});
   arguments.push_back("--quiet");
 
   int code = 0;
+  std::string input_before, input_after;  // the input file is never written
   {
     const WorkingDirectory in_scenes(catalogue_dir / "scenes");
+    if (fs::is_regular_file(scene)) input_before = pace::test::file_bytes(scene);
     code = run_captured(arguments, scratch.file("stdout"), scratch.file("stderr"));
+    if (fs::is_regular_file(scene)) input_after = pace::test::file_bytes(scene);
   }
   const std::string err = pace::test::file_bytes(scratch.file("stderr"));
-  INFO(where << ": pace render " << scene << (extra.empty() ? "" : " ...") << "\n  stderr: " << err);
+  INFO(where << ": pace " << command << " " << scene << (extra.empty() ? "" : " ...") << "\n  stderr: " << err);
+  CHECK(input_before == input_after);
   CHECK(code == pace::cli::exit_bad_input);
   CHECK(std::count(err.begin(), err.end(), '\n') == 1);
   CHECK(err.find(expected) != std::string::npos);
@@ -135,7 +146,7 @@ TEST_CASE("every catalogued bad input exits 2 with its one-line message and writ
   const std::vector<Case> cases = read_catalogue();
   CHECK(cases.size() > 60);
   for (const Case& entry : cases)
-    check_case(entry.scene, entry.extra, entry.expected, "catalogue.txt:" + std::to_string(entry.line));
+    check_case(entry.command, entry.scene, entry.extra, entry.expected, "catalogue.txt:" + std::to_string(entry.line));
 }
 
 TEST_CASE("a scene file larger than the limit is refused before it is read", "[bad_input]") {
@@ -149,5 +160,5 @@ TEST_CASE("a scene file larger than the limit is refused before it is read", "[b
     for (int i = 0; i < 65; ++i) out << block;
     out << "\"}\n";
   }
-  check_case(huge, {}, "larger than the 64 MiB a scene file may have", "huge_file.json");
+  check_case("render", huge, {}, "larger than the 64 MiB a scene file may have", "huge_file.json");
 }

@@ -15,9 +15,8 @@ pace_add_end_to_end_test("export: cli" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/
 
 # `pace retime` end to end: what it prints, the validator on its output (.glb and .gltf from each kind
 # of input), `pace speed --check-uniform 1e-4` on its own output, what it keeps, and bad input.
-add_test(NAME "export: retime cli"
+pace_add_end_to_end_test("export: retime cli"
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/retime_cli_test.sh $<TARGET_FILE:pace> ${PROJECT_SOURCE_DIR})
-set_tests_properties("export: retime cli" PROPERTIES FIXTURES_REQUIRED js)
 
 # Every shipped scene and every export test scene exported (.glb, and the preview as .gltf too)
 # passes the Khronos glTF Validator with no errors.
@@ -37,5 +36,6 @@ pace_add_end_to_end_test("export: three.js playback"
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/three_playback.sh $<TARGET_FILE:pace> $<TARGET_FILE:pace_world_motion>
           ${PROJECT_SOURCE_DIR})
 if(PACE_END_TO_END_TESTS)
-  set_tests_properties("export: glTF validator over scenes/" "export: three.js playback" PROPERTIES FIXTURES_REQUIRED js)
+  set_tests_properties("export: glTF validator over scenes/" "export: three.js playback" "export: retime cli"
+    PROPERTIES FIXTURES_REQUIRED js)
 endif()

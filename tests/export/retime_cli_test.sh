@@ -40,6 +40,8 @@ check "kept: hierarchy.glb (GLB image, lights, cameras, matrix, two scenes)" \
   python3 "$source_dir/tests/gltf/check_retime_kept.py" "$assets/hierarchy.glb" "$work/root.gltf"
 check "kept: morph.gltf (external .bin, sparse accessors)" \
   python3 "$source_dir/tests/gltf/check_retime_kept.py" "$assets/morph.gltf" "$work/morph.glb"
+check "kept: blender_rig.glb (skin, armature, other actions)" \
+  python3 "$source_dir/tests/gltf/check_retime_kept.py" "$assets/blender_rig.glb" "$work/ball.glb"
 check "kept: retime.glb (extras, morph targets, other animation)" \
   python3 "$source_dir/tests/gltf/check_retime_kept.py" "$asset" "$work/mover.gltf"
 

@@ -64,10 +64,12 @@ pace_gltf_blender(blender_rig.glb 0,7,13,24)
 
 # ---- `pace retime` played by three.js against the original file (both sampled by three.js) ----
 function(pace_retime_three name asset node)
-  add_test(NAME "gltf three.js: retime ${name}"
+  pace_add_end_to_end_test("gltf three.js: retime ${name}"
     COMMAND ${Python3_EXECUTABLE} ${gltf_dir}/check_retime_three.py $<TARGET_FILE:pace> ${gltf_assets}/${asset}
             --node ${node} ${ARGN})
-  set_tests_properties("gltf three.js: retime ${name}" PROPERTIES FIXTURES_REQUIRED js SKIP_RETURN_CODE 77)
+  if(PACE_END_TO_END_TESTS)
+    set_tests_properties("gltf three.js: retime ${name}" PROPERTIES FIXTURES_REQUIRED js)
+  endif()
 endfunction()
 # A curved path at constant speed; its child, not retimed, is caught out of pose; the other animation untouched.
 pace_retime_three("curved path" retime.glb mover --child mover_child --child-moves --untouched bystander

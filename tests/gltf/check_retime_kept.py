@@ -84,10 +84,20 @@ def used_accessors(document):
     return used
 
 
+def with_defaults(document):
+    """Writers may spell out a default (tinygltf writes a primitive's mode 4, TRIANGLES): the same file."""
+    for mesh in document.get("meshes", []):
+        for primitive in mesh["primitives"]:
+            primitive.setdefault("mode", 4)
+    return document
+
+
 def main():
     original_path, retimed_path = sys.argv[1:3]
     original, original_buffers = load(original_path)
     retimed, retimed_buffers = load(retimed_path)
+    with_defaults(original)
+    with_defaults(retimed)
     differences = []
     # Images move into buffer views (the output is one file): their JSON is compared without where.
     where = ("uri", "bufferView", "mimeType")

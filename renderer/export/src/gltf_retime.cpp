@@ -14,9 +14,10 @@
 #include "gltf_buffer.h"
 #include "pace/export/retime_keys.h"
 #include "pace/gltf/gltf_model.h"
+#include "pace/image/input_error.h"
 #include "pace/scene/asset_scene.h"
 #include "pace/scene/closest_match.h"
-// MERGE-TODO #include "pace/scene/scene_limits.h"
+#include "pace/scene/scene_limits.h"
 
 namespace pace::render {
 namespace {
@@ -190,7 +191,7 @@ class Retimer {
       first = std::min(first, channel->start_frame);
       last = std::max(last, channel->end_frame);
     }
-    const int max_frame = 1000000;  // MERGE-TODO scene_limits::max_frame_number
+    const int max_frame = scene_limits::max_frame_number;
     const auto check = [&](int frame, const char* which) {
       if (frame < -max_frame || frame > max_frame)
         fail("--frames", fmt::format("{} frame {} is beyond ±{}", which, frame, max_frame));
@@ -383,6 +384,10 @@ class Retimer {
 }  // namespace
 
 RetimeResult retime_gltf(const RetimeRequest& request, GltfContainer container) {
+  if (!(request.fps >= scene_limits::min_fps && request.fps <= scene_limits::max_fps)) {
+    throw InputError(fmt::format("--fps {}: expected a frame rate from {} to {}", request.fps, scene_limits::min_fps,
+                                 scene_limits::max_fps));
+  }
   RetimeResult result;
   Retimer retimer(request, result);
   result.bytes = retimer.run(container);

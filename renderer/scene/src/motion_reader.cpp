@@ -85,7 +85,7 @@ anim::DistanceTiming read_distance_curve(JsonObject& timing) {
 
 // The timing kinds' names (anim::distance_timing_kind_names) are the scene format's words, the two
 // eases grouped under one type: {"type": "ease-in-out", "ease": "sine" | "constant-acceleration"}.
-constexpr const char* ease_in_out_type = "ease-in-out";
+const std::string ease_in_out_type(anim::ease_in_out_name);
 
 std::string kind_name(anim::DistanceTimingKind kind) { return std::string(anim::distance_timing_kind_name(kind)); }
 

@@ -28,8 +28,10 @@ struct RetimeOptions {
   std::string asset;
   std::string node;
   std::string output;
-  std::vector<std::string> timing{"constant-speed"};  // a timing word, and distance-time's knots
-  std::string ease = "sine";
+  // A timing word, and distance-time's knots.
+  std::vector<std::string> timing{
+      std::string(anim::distance_timing_kind_name(anim::DistanceTimingKind::constant_speed))};
+  std::string ease{anim::distance_timing_kind_name(anim::DistanceTimingKind::sine_ease)};
   std::optional<double> ease_in, ease_out;
   std::string frames;  // "A-B"; empty: the node's animated range
   std::optional<double> fps;
@@ -38,9 +40,14 @@ struct RetimeOptions {
   bool quiet = false;
 };
 
-// MERGE-TODO: the words come from anim::distance_timing_kind_names and the scene format's ease-in-out.
-const std::vector<std::string> timing_types{"constant-speed", "ease-in-out", "distance-time", "parametric"};
-const std::vector<std::string> ease_types{"sine", "constant-acceleration"};
+using Kind = anim::DistanceTimingKind;
+
+std::string word(Kind kind) { return std::string(anim::distance_timing_kind_name(kind)); }
+
+// The scene format's words (docs/scene-format.md, "timing"): the two eases under ease-in-out.
+const std::vector<std::string> timing_types{word(Kind::constant_speed), std::string(anim::ease_in_out_name),
+                                            word(Kind::distance_curve), word(Kind::parametric)};
+const std::vector<std::string> ease_types{word(Kind::sine_ease), word(Kind::acceleration_ease)};
 
 [[noreturn]] void bad_option(const std::string& option, const std::string& what) {
   throw render::InputError(fmt::format("{}: {}", option, what));
@@ -92,20 +99,19 @@ std::vector<anim::DistanceKnot> parse_knots(const std::string& text) {
 
 render::RetimeTiming parse_timing(const RetimeOptions& options) {
   render::RetimeTiming timing;
-  using Kind = anim::DistanceTimingKind;
   if (options.timing.empty() || options.timing.size() > 2) bad_option("--timing", "expected a timing word");
   const std::string type = one_of("--timing", options.timing[0], timing_types);
   const bool knots_given = options.timing.size() == 2;
-  if (type == "distance-time") {
+  if (type == word(Kind::distance_curve)) {
     if (!knots_given) bad_option("--timing distance-time", "expected KNOTS after it, e.g. 0:0,12:0.3,48:1");
     timing.kind = Kind::distance_curve;
     timing.knots = parse_knots(options.timing[1]);
   } else if (knots_given) {
     bad_option("--timing " + type, fmt::format("unexpected \"{}\": only distance-time takes knots", options.timing[1]));
-  } else if (type == "parametric") {
+  } else if (type == word(Kind::parametric)) {
     timing.kind = Kind::parametric;
-  } else if (type == "ease-in-out") {
-    const bool acceleration = one_of("--ease", options.ease, ease_types) == "constant-acceleration";
+  } else if (type == anim::ease_in_out_name) {
+    const bool acceleration = one_of("--ease", options.ease, ease_types) == word(Kind::acceleration_ease);
     timing.kind = acceleration ? Kind::acceleration_ease : Kind::sine_ease;
   }
   if ((options.ease_in || options.ease_out) && timing.kind != Kind::acceleration_ease)
@@ -160,13 +166,13 @@ int run_retime(const RetimeOptions& options) {
   request.node = options.node;
   request.animation = options.animation;
   request.with_children = options.with_children;
-  request.timing = parse_timing(options);
-  if (options.fps) {
-    if (!(*options.fps >= 1e-3 && *options.fps <= 1e4))  // MERGE-TODO scene_limits fps
-      bad_option("--fps", fmt::format("{}: expected a frame rate from 0.001 to 10000", *options.fps));
-    request.fps = *options.fps;
+  try {
+    request.timing = parse_timing(options);
+    if (!options.frames.empty()) std::tie(request.first_frame, request.last_frame) = parse_frames(options.frames);
+  } catch (const render::InputError& e) {
+    throw render::InputError(fmt::format("{}: {}", options.asset, e.what()));  // the options for this file
   }
-  if (!options.frames.empty()) std::tie(request.first_frame, request.last_frame) = parse_frames(options.frames);
+  request.fps = options.fps.value_or(render::default_asset_fps);
   const render::GltfContainer container = render::gltf_container_for(options.output);
   const render::RetimeResult result = render::retime_gltf(request, container);
   const ObjectSpeed before = measure_node(options.asset, options, result);
@@ -207,9 +213,11 @@ void add_retime_command(CLI::App& app, CommandAction& action) {
       ->expected(1, 2);
   command->add_option("--ease", options->ease, "ease-in-out: sine (default) or constant-acceleration");
   command->add_option("--ease-in", options->ease_in,
-                      "constant-acceleration: fraction of the frames speeding up (default 0.25)");
+                      fmt::format("constant-acceleration: fraction of the frames speeding up (default {})",
+                                  anim::default_ease_fraction));
   command->add_option("--ease-out", options->ease_out,
-                      "constant-acceleration: fraction of the frames slowing down (default 0.25)");
+                      fmt::format("constant-acceleration: fraction of the frames slowing down (default {})",
+                                  anim::default_ease_fraction));
   command->add_option("--frames", options->frames, "Frames A-B to retime (default: the node's animated range)");
   command->add_option("--fps", options->fps, "Frames per second; frame n is t = n / fps (default 24)");
   command->add_flag("--with-children", options->with_children, "The node's descendants follow the same warp");

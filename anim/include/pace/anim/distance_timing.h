@@ -41,6 +41,8 @@ enum class DistanceTimingKind { constant_speed, sine_ease, acceleration_ease, di
 // {"type": "ease-in-out", "ease": "sine" | "constant-acceleration"}.
 inline constexpr std::array<std::string_view, 5> distance_timing_kind_names{
     "constant-speed", "sine", "constant-acceleration", "distance-time", "parametric"};
+// The word that groups the two eases (scene files' "type", `pace retime --timing`).
+inline constexpr std::string_view ease_in_out_name = "ease-in-out";
 [[nodiscard]] std::string_view distance_timing_kind_name(DistanceTimingKind kind) noexcept;
 // The kind of one of those names; nullopt for any other text.
 [[nodiscard]] std::optional<DistanceTimingKind> distance_timing_kind_from_name(std::string_view name) noexcept;

@@ -13,14 +13,15 @@
 
 #include "pace/anim/distance_timing.h"
 #include "pace/export/gltf_export.h"
+#include "pace/scene/asset_scene.h"
 
 namespace pace::render {
 
 // A timing by distance before its interval is known (the interval is the retimed frames [A, B]).
 struct RetimeTiming {
   anim::DistanceTimingKind kind = anim::DistanceTimingKind::constant_speed;
-  double ease_in = 0.25;   // acceleration ease: fraction of [A, B] speeding up
-  double ease_out = 0.25;  // acceleration ease: fraction of [A, B] slowing down
+  double ease_in = anim::default_ease_fraction;   // acceleration ease: fraction of [A, B] speeding up
+  double ease_out = anim::default_ease_fraction;  // acceleration ease: fraction of [A, B] slowing down
   // distance_curve: (frame, fraction of the length) knots; the first at A, the last at B.
   std::vector<anim::DistanceKnot> knots;
 };
@@ -29,7 +30,7 @@ struct RetimeRequest {
   std::string input;                           // a .gltf or .glb file
   std::string node;                            // a node's object name (docs/gltf.md, "Names")
   std::string animation;                       // as `--animation`: a name, else an index; empty: every animation
-  double fps = 24;                             // frame n is t = n / fps seconds
+  double fps = default_asset_fps;              // frame n is t = n / fps seconds
   std::optional<int> first_frame, last_frame;  // default: the node's animated range
   RetimeTiming timing;
   bool with_children = false;
