@@ -34,10 +34,16 @@ check ".gltf output is one file (data: URIs)" \
 check "an animated ancestor: one line says so" bash -c "[ \$(wc -l < '$work/notes') = 1 ] && grep -q \"the warp is computed in the parent's space\" '$work/notes'"
 "$pace" retime "$assets/morph.gltf" --node morph_linear -o "$work/morph.glb" --quiet
 "$pace" retime "$assets/hierarchy.glb" --node root -o "$work/root.gltf" --quiet
+mkdir "$work/unpacked"
+python3 "$source_dir/tests/gltf/unpack_glb.py" "$assets/hierarchy.glb" "$work/unpacked/hierarchy.gltf"
+"$pace" retime "$work/unpacked/hierarchy.gltf" --node root -o "$work/unpacked_root.glb" --quiet
 check "validator: 0 errors" node "$source_dir/tests/js/gltf_validate.mjs" "$work/slider.glb" "$work/mover.gltf" \
-  "$work/eased.glb" "$work/knots.glb" "$work/rider.glb" "$work/morph.glb" "$work/root.gltf" "$work/ball.glb"
+  "$work/eased.glb" "$work/knots.glb" "$work/rider.glb" "$work/morph.glb" "$work/root.gltf" "$work/ball.glb" \
+  "$work/unpacked_root.glb"
 check "kept: hierarchy.glb (GLB image, lights, cameras, matrix, two scenes)" \
   python3 "$source_dir/tests/gltf/check_retime_kept.py" "$assets/hierarchy.glb" "$work/root.gltf"
+check "kept: hierarchy as .gltf + .bin with a data: URI image, written as .glb" \
+  python3 "$source_dir/tests/gltf/check_retime_kept.py" "$work/unpacked/hierarchy.gltf" "$work/unpacked_root.glb"
 check "kept: morph.gltf (external .bin, sparse accessors)" \
   python3 "$source_dir/tests/gltf/check_retime_kept.py" "$assets/morph.gltf" "$work/morph.glb"
 check "kept: blender_rig.glb (skin, armature, other actions)" \

@@ -17,7 +17,8 @@ Checks, for the node:
   - length: the retimed path's length is the original's (1e-5 relative; both polylines' lengths
     Richardson-extrapolated from spacings h and 2h, so chords' shortfall does not count);
   - rotation: at each sample, the node's world rotation is the original's at the same point of the
-    path (2e-3 rad);
+    path (2e-3 rad), and so are its morph weights, if it has any (1e-3: the point of the path is
+    found from positions, which lie up to 1e-4·L off it between frames);
   - --straight (a straight path: chords are arcs): the world steps have cv ≤ 1e-3 at 8 samples per
     frame and ≤ 1e-6 between frames (constant speed);
   - --child NAME: the child's pose relative to the node (position and rotation) is the original's
@@ -219,7 +220,7 @@ def main():
     check("ends: last position", norm(sub(positions[-1], path.points[-1])) / length, 1e-5)
     check("length (relative)", abs(extrapolated_length(positions) - length) / length, 1e-5)
 
-    hint, worst_path, worst_rotation, worst_distance, along = 0, 0.0, 0.0, 0.0, []
+    hint, worst_path, worst_rotation, worst_distance, worst_weights, along = 0, 0.0, 0.0, 0.0, None, []
     worst_child_position = worst_child_rotation = 0.0
     progress_known = expected_progress(words, 0.5) is not None
     for k, frame in enumerate(node_retimed):
@@ -229,6 +230,9 @@ def main():
         along.append(path.arc_length(index))
         want = at_index(node_original, index, "rotation")
         worst_rotation = max(worst_rotation, qangle(want, frame["rotation"]))
+        if "weights" in frame:
+            difference = max(abs(a - b) for a, b in zip(at_index(node_original, index, "weights"), frame["weights"]))
+            worst_weights = max(worst_weights or 0.0, difference)
         if progress_known:
             x = k / (len(node_retimed) - 1)
             worst_distance = max(worst_distance, abs(along[-1] - length * expected_progress(words, x)))
@@ -242,6 +246,8 @@ def main():
             worst_child_rotation = max(worst_child_rotation, qangle(want_rotation, got_rotation))
     check("path: farthest sample from the original path (·L)", worst_path / length, 1e-4)
     check("rotation at the same point of the path (rad)", worst_rotation, 2e-3)
+    if worst_weights is not None:
+        check("morph weights at the same point of the path", worst_weights, 1e-3)
     if progress_known:
         check("distance along the path against the timing's closed form (·L)", worst_distance / length, 1e-4)
         if timing_word(words) == "constant-speed":

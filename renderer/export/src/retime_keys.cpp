@@ -60,7 +60,7 @@ std::vector<KeyTime> retimed_key_times(const RetimeWarp& warp, std::span<const d
   std::vector<KeyTime> times;
   const auto add = [&](double t, bool kink, double tau) {
     const double stored = stored_frame_time(t, fps);
-    times.push_back({stored, kink ? tau : warp.value(stored)});
+    times.push_back({stored, kink ? tau : warp.value(stored), kink});
   };
   for (double n = std::ceil(from); n <= to; n += 1) add(n, false, 0);
   add(from, false, 0);
@@ -69,11 +69,12 @@ std::vector<KeyTime> retimed_key_times(const RetimeWarp& warp, std::span<const d
     if (tau >= from && tau <= to) add(warp.first_time_reaching(tau), true, tau);
   }
   std::stable_sort(times.begin(), times.end(), [](const KeyTime& a, const KeyTime& b) { return a.t < b.t; });
-  // Merge keys closer than the spacing, keeping whole frames (as stored) over the others.
+  // One key per stored time (a file's key times must increase): a kink's, when one lands there.
+  // Keys an ulp apart stay apart; a player's cubic over so short a segment is as well defined.
   std::vector<KeyTime> merged;
   for (const KeyTime& key : times) {
-    if (!merged.empty() && key.t - merged.back().t < min_retimed_key_spacing) {
-      if (stored_frame_time(std::round(key.t), fps) == key.t) merged.back() = key;
+    if (!merged.empty() && !(key.t > merged.back().t)) {
+      if (key.kink && !merged.back().kink) merged.back() = key;
       continue;
     }
     merged.push_back(key);

@@ -67,9 +67,6 @@ struct RetimedKeys {
   std::vector<double> out_tangents;  // width per key, per frame; empty for STEP
 };
 
-// Keys closer than this (frames) are one key: a frame time wins over a warped key time.
-inline constexpr double min_retimed_key_spacing = 1e-3;
-
 // The frame time t as a glTF file stores it: t / fps seconds rounded to a 32-bit float, back in
 // frames. Keys are evaluated there, so that a player reading the file sees exactly the values at
 // the times it reads.
@@ -78,14 +75,15 @@ double stored_frame_time(double t, double fps) noexcept;
 // Where a key goes (t) and which original time it shows (tau = w(t); at a warped kink, the kink's own
 // time, so that its one-sided tangents are the limits from either side of it).
 struct KeyTime {
-  double t = 0;    // frames, as stored (stored_frame_time)
-  double tau = 0;  // frames, original time
+  double t = 0;       // frames, as stored (stored_frame_time)
+  double tau = 0;     // frames, original time
+  bool kink = false;  // a warped kink (tau is then exactly the kink's time)
 };
 
 // Key times of a smooth channel keyed over [first_key, last_key] (frames): every whole frame of
 // that span and of the warp's interval, those two intervals' ends, and the warped times of
 // `kinks` (the channel's key times and the trajectory's, where c or w may kink), each as stored at
-// `fps`, merged where closer than min_retimed_key_spacing.
+// `fps`; keys stored at the same time are one (a kink's, so that its tangents keep their sides).
 std::vector<KeyTime> retimed_key_times(const RetimeWarp& warp, std::span<const double> kinks, double first_key,
                                        double last_key, double fps);
 
