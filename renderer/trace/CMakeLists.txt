@@ -7,6 +7,7 @@ add_library(pace_trace STATIC
   src/deforming_meshes.cpp
   src/embree_device.cpp
   src/instance_layer.cpp
+  src/material_shading.cpp
   src/prototype_scene.cpp
   src/renderer.cpp
   src/shading.cpp

@@ -1,10 +1,14 @@
 // glTF assets rendered end to end through the file's camera: coverage (alpha) and where pixels
 // land, worked out by hand; a skinned mesh's pixels follow its joint from frame to frame.
+#include <cmath>
+
 #include <catch2/catch.hpp>
 
 #include "asset_test_support.h"
 #include "pace/scene/scene_evaluator.h"
+#include "pace/scene/scene_loader.h"
 #include "pace/trace/renderer.h"
+#include "scratch_directory.h"
 
 using namespace pace::render;
 using namespace pace::render::test;
@@ -102,4 +106,63 @@ TEST_CASE("a skinned square follows its joint from frame to frame", "[asset][ren
   CHECK(last.centroid.x == Approx(32).margin(0.05));
   CHECK(last.centroid.y == Approx(16).margin(0.05));
   CHECK(back.centroid.y == Approx(32).margin(0.05));
+}
+
+TEST_CASE("a textured MASK square from a glTF file, placed by a scene file under ambient light 1",
+          "[asset][render][material]") {
+  // A 2 x 2 PNG (red, green at alpha 128, blue, grey at alpha 0), nearest sampling, on the square
+  // [-1, 1]² facing +z with TEXCOORD_0 (0, 0) at its top-left corner; baseColorFactor
+  // (0.5, 1, 1, 1), alphaMode MASK with cutoff 0.6, single-sided. Seen by an orthographic camera
+  // on +z, 4 x 4 pixels: each texel covers 2 x 2 pixels. Red and blue are there (linear 1 x the
+  // factor: the IEC formula gives 1 for code 255 and 0 for 0); green (alpha 0.502) and grey
+  // (alpha 0) are masked out and show the background. From behind, the square is not there.
+  const pace::test::ScratchDirectory scratch;
+  GltfBuilder b;
+  const int positions = b.floats({-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0}, "VEC3");
+  const int texcoords = b.floats({0, 1, 1, 1, 1, 0, 0, 0}, "VEC2");
+  const int indices = b.accessor(b.view(std::vector<std::uint8_t>{0, 1, 2, 0, 2, 3}), u8, 6, "SCALAR");
+  b.document["images"] = {
+      {{"uri",
+        "data:image/png;base64,iVBORw0KGgoAAAANSUhEUgAAAAIAAAACCAYAAABytg0kAAAAGElEQVR4nGP4z8DwHwgbGID0"
+        "/z179jAAAEF4B7Cj4GXBAAAAAElFTkSuQmCC"}}};
+  b.document["samplers"] = {{{"magFilter", 9728}, {"minFilter", 9728}}};
+  b.document["textures"] = {{{"source", 0}, {"sampler", 0}}};
+  b.document["materials"] = {
+      {{"pbrMetallicRoughness", {{"baseColorFactor", {0.5, 1, 1, 1}}, {"baseColorTexture", {{"index", 0}}}}},
+       {"alphaMode", "MASK"},
+       {"alphaCutoff", 0.6}}};
+  const int mesh = b.add("meshes", {{"primitives",
+                                     {{{"attributes", {{"POSITION", positions}, {"TEXCOORD_0", texcoords}}},
+                                       {"indices", indices},
+                                       {"material", 0}}}}});
+  add_node(b, {{"name", "square"}, {"mesh", mesh}});
+  b.write_gltf(scratch.file("hero.gltf"), "hero.bin");
+  const auto render_from = [&](double z) {
+    pace::test::write_text(scratch.file("scene.json"),
+                           R"({"image": {"width": 4, "height": 4}, "background": [0, 0, 0.25],
+      "camera": {"projection": "orthographic", "position": [0, 0, )" +
+                               std::to_string(z) +
+                               R"(], "look_at": [0, 0, 0], "height": 2},
+      "lights": [{"type": "ambient", "intensity": 1}],
+      "objects": [{"name": "hero", "shape": "gltf", "file": "hero.gltf"}]})");
+    const Scene scene = load_scene(scratch.file("scene.json"));
+    ScenePrototypes prototypes = build_prototypes(scene);
+    Renderer renderer(std::move(prototypes.prototypes), {4, 4, 1, 1, 0});
+    return renderer.render(describe_frame(scene, build_prototypes(scene), 1, 0));
+  };
+  const Image front = render_from(5);
+  const glm::vec3 red{0.5f, 0, 0}, blue{0, 0, 1}, background{0, 0, 0.25f};
+  for (int j = 0; j < 4; ++j) {
+    for (int i = 0; i < 4; ++i) {
+      INFO("pixel " << i << ", " << j);
+      const bool top = j < 2, left = i < 2;
+      const glm::vec3 expected = top ? (left ? red : background) : (left ? blue : background);
+      const glm::vec3 got = front.pixel(i, j);
+      CHECK(glm::length(got - expected) < 1e-6f);
+      CHECK(front.alpha(i, j) == (expected == background ? 0.0f : 1.0f));
+    }
+  }
+  const Image behind = render_from(-5);
+  for (int j = 0; j < 4; ++j)
+    for (int i = 0; i < 4; ++i) CHECK(behind.alpha(i, j) == 0.0f);
 }

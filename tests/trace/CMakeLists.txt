@@ -10,6 +10,7 @@ add_executable(trace_tests
   test_render_frames.cpp
   test_render_geometry.cpp
   test_render_lighting.cpp
+  test_render_materials.cpp
   test_render_motion_blur.cpp
   test_render_punctual_lights.cpp
   test_sample_pattern.cpp

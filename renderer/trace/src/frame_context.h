@@ -7,6 +7,7 @@
 #include <embree3/rtcore.h>
 #include <glm/glm.hpp>
 
+#include "material_shading.h"
 #include "pace/trace/camera.h"
 #include "pace/trace/frame_description.h"
 #include "sample_pattern.h"
@@ -16,7 +17,10 @@ namespace pace::render {
 struct InstanceShading {
   const TriangleMesh* mesh = nullptr;  // null for spheres
   bool interpolate_normals = false;    // mesh has vertex normals that are not just its face normals
+  // The instance colour, times the prototype's constant material colour when it has no
+  // PrototypeMaterials; else the instance colour alone, which multiplies what `materials` give.
   glm::vec3 albedo{0.8f};
+  const PrototypeMaterials* materials = nullptr;
   glm::mat3 normal_matrix{1.0f};  // inverse transpose of transform_open's linear part
   glm::mat3 linear_open{1.0f};    // linear parts, for interpolating a moving instance
   glm::mat3 linear_close{1.0f};
@@ -46,6 +50,7 @@ struct FrameContext {
   glm::vec3 ambient{0.0f};  // sum of ambient colour x intensity
   glm::vec3 background{0.0f};
   bool motion_blur = false;
+  bool emission = false;  // some instance's materials emit: shading adds SurfacePacket's emissive
 };
 
 }  // namespace pace::render

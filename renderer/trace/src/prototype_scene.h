@@ -4,6 +4,7 @@
 #include <cstddef>
 
 #include "embree_device.h"
+#include "material_shading.h"
 #include "pace/trace/frame_description.h"
 
 namespace pace::render {
@@ -16,8 +17,11 @@ namespace pace::render {
 void validate_prototype(const Prototype& prototype, std::size_t index);
 
 // The committed BVH of a validated prototype (robust traversal, high build quality since it is
-// built once). Throws std::runtime_error with Embree's message.
-EmbreeScene build_prototype_scene(const EmbreeDevice& device, const Prototype& prototype);
+// built once). With `materials` that filter hits, Embree asks them about every hit — camera rays
+// (intersection): MASK and single-sided faces; shadow rays (occlusion): MASK — and a hit that is
+// not there lets the ray go on; `materials` must outlive the scene. Throws std::runtime_error with Embree's message.
+EmbreeScene build_prototype_scene(const EmbreeDevice& device, const Prototype& prototype,
+                                  const PrototypeMaterials* materials = nullptr);
 
 // True if shading `prototype` needs its vertex normals interpolated: a deforming mesh with normals,
 // or a mesh with normals of which at least one differs (beyond 1e-6, either sign) from its

@@ -18,6 +18,7 @@
 #include "flush_denormals_observer.h"
 #include "frame_context.h"
 #include "instance_layer.h"
+#include "material_shading.h"
 #include "pace/trace/camera.h"
 #include "pace/trace/render_limits.h"
 #include "prototype_scene.h"
@@ -99,11 +100,13 @@ ShadowLight placed_light(const Light& light, glm::vec3 radiance) noexcept {
 }
 
 InstanceShading shading_of(const Instance& instance, const Prototype& prototype, bool interpolate_normals,
-                           bool motion_blur) noexcept {
+                           const PrototypeMaterials* materials, bool motion_blur) noexcept {
   InstanceShading shading;
   shading.mesh = prototype.kind == Prototype::Kind::mesh ? &prototype.mesh : nullptr;
   shading.interpolate_normals = interpolate_normals;
+  shading.materials = materials;
   shading.albedo = glm::vec3(instance.color);
+  if (materials == nullptr) shading.albedo *= PrototypeMaterials::constant_albedo(prototype);
   shading.linear_open = glm::mat3(glm::dmat3(instance.transform_open));
   shading.linear_close = glm::mat3(glm::dmat3(instance.transform_close));
   shading.normal_matrix = glm::mat3(glm::transpose(glm::inverse(glm::dmat3(instance.transform_open))));
@@ -143,7 +146,8 @@ struct Renderer::Impl {
     arena.execute([&] {
       flush_denormals_on_this_thread();
       for (const Prototype& prototype : prototypes) {
-        prototype_scenes.push_back(build_prototype_scene(device, prototype));
+        materials.push_back(PrototypeMaterials::prepare(prototype));
+        prototype_scenes.push_back(build_prototype_scene(device, prototype, materials.back().get()));
         interpolate_normals.push_back(needs_normal_interpolation(prototype));
       }
     });
@@ -151,6 +155,8 @@ struct Renderer::Impl {
 
   RenderSettings settings;
   std::vector<Prototype> prototypes;
+  // Per prototype, null where a constant albedo shades it; before the scenes, whose filters use them.
+  std::vector<std::unique_ptr<PrototypeMaterials>> materials;
   EmbreeDevice device;  // declared before every Embree handle, so released after them
   std::vector<EmbreeScene> prototype_scenes;
   std::vector<bool> interpolate_normals;  // per prototype: needs_normal_interpolation()
@@ -213,8 +219,11 @@ Image Renderer::render(const FrameDescription& frame, FrameStats* stats) {
   context.motion_blur = settings.shutter > 0.0;
   context.instances.reserve(frame.instances.size());
   for (const Instance& instance : frame.instances) {
+    const PrototypeMaterials* materials = impl.materials[instance.prototype].get();
     context.instances.push_back(shading_of(instance, impl.prototypes[instance.prototype],
-                                           impl.interpolate_normals[instance.prototype], context.motion_blur));
+                                           impl.interpolate_normals[instance.prototype], materials,
+                                           context.motion_blur));
+    context.emission = context.emission || (materials != nullptr && materials->emits());
   }
   add_lights(frame.lights, context);
 

@@ -115,6 +115,13 @@ std::uint64_t shade_packet(const FrameContext& frame, const SurfacePacket& s, Ra
     radiance.g[i] = select_lane(s.hit[i], s.albedo_g[i] * ambient.g, background.g);
     radiance.b[i] = select_lane(s.hit[i], s.albedo_b[i] * ambient.b, background.b);
   }
+  if (frame.emission) {  // emitted light adds to what is reflected; missed lanes hold 0
+    for (int i = 0; i < packet_size; ++i) {
+      radiance.r[i] += s.emissive_r[i];
+      radiance.g[i] += s.emissive_g[i];
+      radiance.b[i] += s.emissive_b[i];
+    }
+  }
   if (s.hits == 0) return 0;
   std::uint64_t shadow_rays = 0;
   for (const ShadowLight& light : frame.shadow_lights) shadow_rays += add_light(frame, light, s, shadow, radiance);

@@ -1,6 +1,7 @@
 #pragma once
 // Shading of one packet's primary hits: Lambert reflection of the ambient light and of every
-// directional and point light, each light's visibility traced as one shadow packet. It works on
+// directional, point and spot light, each light's visibility traced as one shadow packet, plus the
+// materials' emission. It works on
 // the SurfacePacket only (surface.h), lane-parallel, so materials extend the surface, not this.
 
 #include <cstdint>

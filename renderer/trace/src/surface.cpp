@@ -153,11 +153,17 @@ void read_surfaces(const FrameContext& frame, const RayHitPacket& __restrict pac
   surfaces.hits = hits;
   for (int lane = 0; lane < packet_size; ++lane) {
     const bool is_hit = (hits >> lane) & 1u;
-    const glm::vec3 albedo = is_hit ? surface_material(frame, packet, lane).albedo : glm::vec3(0.0f);
+    const MaterialSample material =
+        is_hit ? surface_material(frame, packet, lane) : MaterialSample{glm::vec3(0.0f), glm::vec3(0.0f)};
     surfaces.hit[lane] = lane_bits(is_hit);
-    surfaces.albedo_r[lane] = albedo.r;
-    surfaces.albedo_g[lane] = albedo.g;
-    surfaces.albedo_b[lane] = albedo.b;
+    surfaces.albedo_r[lane] = material.albedo.r;
+    surfaces.albedo_g[lane] = material.albedo.g;
+    surfaces.albedo_b[lane] = material.albedo.b;
+    if (frame.emission) {
+      surfaces.emissive_r[lane] = material.emissive.r;
+      surfaces.emissive_g[lane] = material.emissive.g;
+      surfaces.emissive_b[lane] = material.emissive.b;
+    }
   }
   if (detail == SurfaceDetail::material || hits == 0) return;
 

@@ -19,14 +19,14 @@ namespace pace::render {
 using LaneFloats = float[packet_size];
 using LaneInts = std::int32_t[packet_size];
 
-// The material of one hit.
-struct SurfaceMaterial {
-  glm::vec3 albedo;  // linear RGB diffuse reflectance
-};
-
-// The material of the hit in `lane` of `packet` (which hit).
-inline SurfaceMaterial surface_material(const FrameContext& frame, const RayHitPacket& packet, int lane) noexcept {
-  return {frame.instances[packet.hit.instID[0][lane]].albedo};
+// The material of the hit in `lane` of `packet` (which hit): the instance's constant albedo, or
+// its prototype's materials at the hit (textures, vertex colours, emission) times its colour.
+inline MaterialSample surface_material(const FrameContext& frame, const RayHitPacket& packet, int lane) noexcept {
+  const InstanceShading& instance = frame.instances[packet.hit.instID[0][lane]];
+  if (instance.materials == nullptr) return {instance.albedo, glm::vec3(0.0f)};
+  const MaterialSample sample =
+      instance.materials->sample(packet.hit.primID[lane], packet.hit.u[lane], packet.hit.v[lane]);
+  return {instance.albedo * sample.albedo, sample.emissive};
 }
 
 // How much of the surfaces shading needs: without lights only the materials.
@@ -37,6 +37,7 @@ struct alignas(64) SurfacePacket {
   LaneInts hit;       // the same, per lane: -1 hit, 0 not (lane_math.h)
   // Materials.
   LaneFloats albedo_r, albedo_g, albedo_b;
+  LaneFloats emissive_r, emissive_g, emissive_b;  // linear radiance; set only when the frame has emission
   // Geometry (SurfaceDetail::full), world space.
   LaneFloats position_x, position_y, position_z;
   LaneFloats geometric_x, geometric_y, geometric_z;  // unit, facing the viewer
