@@ -8,21 +8,25 @@ set(gltf_assets ${gltf_dir}/assets)
 set(js_dir ${PROJECT_SOURCE_DIR}/tests/js)
 set(blender_dir ${PROJECT_SOURCE_DIR}/tests/blender)
 
+# Every test here runs programs end to end (Node, Python, Blender, the pace executable):
+# pace_add_end_to_end_test (label end_to_end, exit 77 = skipped), left out of the sanitizer pass.
+# Those that run Node need the npm packages (FIXTURES_REQUIRED js).
+
 # ---- the assets and the references themselves ----
-add_test(NAME "gltf: assets valid (Khronos validator)"
+pace_add_end_to_end_test("gltf: assets valid (Khronos validator)"
   COMMAND node ${js_dir}/gltf_validate.mjs ${gltf_assets}/samplers.glb ${gltf_assets}/hierarchy.glb
     ${gltf_assets}/skin.glb ${gltf_assets}/blender_rig.glb ${gltf_assets}/morph.gltf ${gltf_assets}/textured.gltf)
-add_test(NAME "gltf: assets match their generators" COMMAND bash ${gltf_dir}/check_assets_current.sh)
-add_test(NAME "gltf: three.js sampler against closed forms" COMMAND node ${js_dir}/gltf_sample_test.mjs)
-add_test(NAME "gltf: compare_three catches differences"
+pace_add_end_to_end_test("gltf: assets match their generators" COMMAND bash ${gltf_dir}/check_assets_current.sh)
+pace_add_end_to_end_test("gltf: three.js sampler against closed forms" COMMAND node ${js_dir}/gltf_sample_test.mjs)
+pace_add_end_to_end_test("gltf: compare_three catches differences"
   COMMAND ${Python3_EXECUTABLE} ${gltf_dir}/selftest/compare_three_selftest.py)
-add_test(NAME "gltf: Blender coverage masks against a rasterizer"
+pace_add_end_to_end_test("gltf: Blender coverage masks against a rasterizer"
   COMMAND ${Python3_EXECUTABLE} ${blender_dir}/coverage_mask_selftest.py)
-set_tests_properties("gltf: assets valid (Khronos validator)" "gltf: assets match their generators"
-  "gltf: three.js sampler against closed forms" "gltf: compare_three catches differences"
-  PROPERTIES FIXTURES_REQUIRED js)
-set_tests_properties("gltf: assets match their generators" "gltf: Blender coverage masks against a rasterizer"
-  PROPERTIES SKIP_RETURN_CODE 77)
+if(PACE_END_TO_END_TESTS)
+  set_tests_properties("gltf: assets valid (Khronos validator)" "gltf: assets match their generators"
+    "gltf: three.js sampler against closed forms" "gltf: compare_three catches differences"
+    PROPERTIES FIXTURES_REQUIRED js)
+endif()
 
 # ---- pace against three.js: one test per asset; each --case runs pace speed and the sampler ----
 function(pace_gltf_three asset)
@@ -31,9 +35,11 @@ function(pace_gltf_three asset)
   foreach(case IN LISTS ARGN)
     list(APPEND cases "--case=${case}")  # one argument, so an empty case survives
   endforeach()
-  add_test(NAME "gltf three.js: ${name}"
+  pace_add_end_to_end_test("gltf three.js: ${name}"
     COMMAND ${Python3_EXECUTABLE} ${gltf_dir}/compare_three.py $<TARGET_FILE:pace> ${gltf_assets}/${asset} ${cases})
-  set_tests_properties("gltf three.js: ${name}" PROPERTIES FIXTURES_REQUIRED js SKIP_RETURN_CODE 77)
+  if(PACE_END_TO_END_TESTS)
+    set_tests_properties("gltf three.js: ${name}" PROPERTIES FIXTURES_REQUIRED js)
+  endif()
 endfunction()
 # "" is the default frame range (compared too); negative frames and frames past the end clamp.
 pace_gltf_three(samplers.glb "" "--frames -6-54" "--fps 30" "--fps 48 --frames 0-100x3")
@@ -52,9 +58,8 @@ function(pace_gltf_blender asset frames)
     set(options --camera ${ARGN})
     set(name "${name} (${ARGN})")
   endif()
-  add_test(NAME "gltf blender: ${name}"
+  pace_add_end_to_end_test("gltf blender: ${name}"
     COMMAND bash ${gltf_dir}/check_coverage.sh $<TARGET_FILE:pace> ${gltf_assets}/${asset} ${frames} ${options})
-  set_tests_properties("gltf blender: ${name}" PROPERTIES SKIP_RETURN_CODE 77)
 endfunction()
 pace_gltf_blender(skin.glb 4,10,15,21)
 pace_gltf_blender(morph.gltf 3,9,15,20)

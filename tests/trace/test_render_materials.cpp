@@ -57,7 +57,7 @@ std::shared_ptr<Texture> test_texture() {
   for (int j = 0; j < 4; ++j) {
     for (int i = 0; i < 4; ++i) {
       const int k = 4 * j + i;
-      texture->rgba.push_back(static_cast<std::uint8_t>(k * 17));       // 0 .. 255
+      texture->rgba.push_back(static_cast<std::uint8_t>(k * 17));        // 0 .. 255
       texture->rgba.push_back(static_cast<std::uint8_t>(255 - k * 13));  // 255 .. 60
       texture->rgba.push_back(static_cast<std::uint8_t>((k * 37) % 256));
       texture->rgba.push_back(255);
@@ -70,8 +70,8 @@ std::uint8_t code(const Texture& texture, int i, int j, int channel) {
   return texture.rgba[static_cast<std::size_t>(4 * (4 * j + i) + channel)];
 }
 
-Image render_square(const Prototype& prototype, int side, const std::vector<Light>& lights, glm::dvec3 color = {1, 1, 1},
-                    double camera_z = 10) {
+Image render_square(const Prototype& prototype, int side, const std::vector<Light>& lights,
+                    glm::dvec3 color = {1, 1, 1}, double camera_z = 10) {
   Renderer renderer({prototype}, {side, side, 1, 1, 0});
   FrameDescription frame;
   frame.camera = square_view(camera_z);
@@ -88,7 +88,8 @@ void check_rgb(glm::vec3 actual, glm::dvec3 expected, double tolerance = 2e-6) {
 
 }  // namespace
 
-TEST_CASE("a textured square under ambient light 1: pixel = sRGB texel x factor x vertex colour", "[render][material]") {
+TEST_CASE("a textured square under ambient light 1: pixel = sRGB texel x factor x vertex colour",
+          "[render][material]") {
   Material material;
   material.base_color = {0.5f, 0.8f, 1.0f, 1.0f};
   material.base_color_texture = test_texture();
@@ -100,8 +101,9 @@ TEST_CASE("a textured square under ambient light 1: pixel = sRGB texel x factor 
     for (int j = 0; j < 4; ++j) {
       for (int i = 0; i < 4; ++i) {
         INFO("pixel " << i << ", " << j);
-        check_rgb(image.pixel(i, j), {srgb_to_linear(code(texture, i, j, 0)) * 0.5,
-                                      srgb_to_linear(code(texture, i, j, 1)) * 0.8, srgb_to_linear(code(texture, i, j, 2))});
+        check_rgb(image.pixel(i, j),
+                  {srgb_to_linear(code(texture, i, j, 0)) * 0.5, srgb_to_linear(code(texture, i, j, 1)) * 0.8,
+                   srgb_to_linear(code(texture, i, j, 2))});
         CHECK(image.alpha(i, j) == 1.0f);
       }
     }
@@ -118,9 +120,11 @@ TEST_CASE("a textured square under ambient light 1: pixel = sRGB texel x factor 
       return (1 - wy) * ((1 - wx) * linear(i, j, c) + wx * linear(i + 1, j, c)) +
              wy * ((1 - wx) * linear(i, j + 1, c) + wx * linear(i + 1, j + 1, c));
     };
-    for (const glm::ivec2 p : {glm::ivec2{0, 0}, glm::ivec2{1, 0}, glm::ivec2{7, 3}, glm::ivec2{4, 7}, glm::ivec2{3, 5}}) {
+    for (const glm::ivec2 p :
+         {glm::ivec2{0, 0}, glm::ivec2{1, 0}, glm::ivec2{7, 3}, glm::ivec2{4, 7}, glm::ivec2{3, 5}}) {
       INFO("pixel " << p.x << ", " << p.y);
-      check_rgb(image.pixel(p.x, p.y), {expected(p.x, p.y, 0) * 0.5, expected(p.x, p.y, 1) * 0.8, expected(p.x, p.y, 2)});
+      check_rgb(image.pixel(p.x, p.y),
+                {expected(p.x, p.y, 0) * 0.5, expected(p.x, p.y, 1) * 0.8, expected(p.x, p.y, 2)});
     }
     // Pixel (0, 0) by hand: 9/16 texel (0,0) + 3/16 (3,0) + 3/16 (0,3) + 1/16 (3,3).
     const double red = (9 * linear(0, 0, 0) + 3 * linear(3, 0, 0) + 3 * linear(0, 3, 0) + linear(3, 3, 0)) / 16;
@@ -129,8 +133,9 @@ TEST_CASE("a textured square under ambient light 1: pixel = sRGB texel x factor 
   SECTION("vertex colours and the instance colour multiply") {
     square.mesh.colors.assign(4, glm::vec4(0.25f, 0.5f, 1.0f, 1.0f));
     const Image image = render_square(square, 4, {ambient_light(1)}, {0.5, 1, 1});
-    check_rgb(image.pixel(2, 1), {srgb_to_linear(code(texture, 2, 1, 0)) * 0.5 * 0.25 * 0.5,
-                                  srgb_to_linear(code(texture, 2, 1, 1)) * 0.8 * 0.5, srgb_to_linear(code(texture, 2, 1, 2))});
+    check_rgb(image.pixel(2, 1),
+              {srgb_to_linear(code(texture, 2, 1, 0)) * 0.5 * 0.25 * 0.5,
+               srgb_to_linear(code(texture, 2, 1, 1)) * 0.8 * 0.5, srgb_to_linear(code(texture, 2, 1, 2))});
   }
   SECTION("a linear (non-colour) texture is read as stored") {
     auto linear_texture = std::make_shared<Texture>(texture);
@@ -231,10 +236,11 @@ TEST_CASE("alpha MASK: below the cutoff the surface is not there, for camera and
     const Image image = renderer.render(frame);
     const double lit = 0.1 + std::sqrt(0.5);
     // Columns: x = -2 + (i + 0.5) / 10. Row 20 is z = -0.05, inside the square (z in [-1, 1]).
-    CHECK(image.pixel(25, 20).r == Approx(0.1).margin(1e-5));  // x = 0.55: through the mask, in shadow
-    CHECK(image.pixel(35, 20).r == Approx(lit).margin(1e-5));  // x = 1.55: the masked half casts none
+    CHECK(image.pixel(25, 20).r == Approx(0.1).margin(1e-5));                  // x = 0.55: through the mask, in shadow
+    CHECK(image.pixel(35, 20).r == Approx(lit).margin(1e-5));                  // x = 1.55: the masked half casts none
     CHECK(image.pixel(5, 20).r == Approx(0.1 + std::sqrt(0.5)).margin(1e-5));  // x = -1.45: open floor
-    check_rgb(image.pixel(12, 20), {0.1 + std::sqrt(0.5), 0.1 + std::sqrt(0.5), 0.1 + std::sqrt(0.5)}, 1e-5);  // the square
+    check_rgb(image.pixel(12, 20), {0.1 + std::sqrt(0.5), 0.1 + std::sqrt(0.5), 0.1 + std::sqrt(0.5)},
+              1e-5);  // the square
   }
   SECTION("the same image on 1 and 2 threads, byte for byte") {
     Prototype square = textured_square(half_masked());
@@ -295,8 +301,8 @@ TEST_CASE("single-sided faces: the back is not there; double-sided ones show bot
     sun.direction = {0, -1, 0};
     frame.lights = {sun};
     const Image image = renderer.render(frame);
-    CHECK(image.alpha(20, 20) == 1.0f);               // the floor
-    CHECK(image.pixel(20, 20) == glm::vec3(0.0f));    // in the shadow
+    CHECK(image.alpha(20, 20) == 1.0f);                        // the floor
+    CHECK(image.pixel(20, 20) == glm::vec3(0.0f));             // in the shadow
     CHECK(image.pixel(35, 20).r == Approx(1.0).margin(1e-5));  // x = 1.55: the floor beyond it, lit
   }
 }
