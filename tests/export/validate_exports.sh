@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Every scene in scenes/ and tests/export/scenes/ exported by `pace export` (as .glb; the preview
-# also as .gltf) passes the Khronos glTF Validator (tests/js/gltf_validate.mjs) with 0 errors.
+# Every scene in scenes/ (but those placing glTF assets) and tests/export/scenes/ exported by
+# `pace export` (as .glb; the preview also as .gltf) passes the Khronos glTF Validator
+# (tests/js/gltf_validate.mjs) with 0 errors.
 #   validate_exports.sh PACE SOURCE_DIR
 set -euo pipefail
 pace=$1
@@ -9,6 +10,8 @@ source "$source_dir/tests/cli/cli_test_lib.sh"
 files=()
 for scene in "$source_dir"/scenes/*.json; do
   name=$(basename "$scene" .json)
+  # Scenes placing glTF assets are refused by pace export (export_tests checks that).
+  grep -q '"shape": "gltf"' "$scene" && continue
   check "export $name" "$pace" export "$scene" -o "$work/$name.glb" --quiet
   files+=("$work/$name.glb")
 done

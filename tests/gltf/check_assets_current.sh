@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# The committed glTF test assets are what their generators make: regenerates them all in a
-# temporary folder (generate_assets.sh) and compares byte for byte. Exit 0 same, 1 different
+# The committed glTF test assets, and their copies under scenes/assets/, are what their generators
+# make: regenerates them all in a temporary folder (generate_assets.sh) and compares byte for byte. Exit 0 same, 1 different
 # (run bash tests/gltf/generate_assets.sh and commit), 77 Blender missing.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -13,6 +13,14 @@ for file in "$here"/assets/*.glb "$here"/assets/*.gltf "$here"/assets/*.bin; do
   name=$(basename "$file")
   if ! cmp -s "$file" "$tmp/$name"; then
     echo "check_assets_current: tests/gltf/assets/$name differs from what its generator makes" >&2
+    status=1
+  fi
+done
+# The default scenes' copies (scenes/assets/, installed with the scenes) are the same files.
+for copy in "scenes/assets/turntable.gltf textured.gltf" "scenes/assets/limb.glb skin.glb"; do
+  read -r scene_file generated <<<"$copy"
+  if ! cmp -s "$here/../../$scene_file" "$tmp/$generated"; then
+    echo "check_assets_current: $scene_file differs from $generated (copy it from tests/gltf/assets/)" >&2
     status=1
   fi
 done

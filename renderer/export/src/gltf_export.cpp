@@ -397,6 +397,16 @@ GltfContainer gltf_container_for(const std::filesystem::path& output) {
 }
 
 GltfExport export_gltf(const Scene& scene, GltfContainer container) {
+  // glTF assets (a scene that is one, or places one) are glTF already: their skins, morph targets,
+  // materials and quaternion channels are not what this writer knows how to write.
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    const SceneObject& object = scene.objects[i];
+    if (!object.from_asset) continue;
+    throw InputError(
+        fmt::format("{}: {} comes from a glTF asset; pace export writes scene-file shapes only "
+                    "(the asset is glTF already)",
+                    scene.file, scene.from_asset ? "the scene" : "object \"" + object.name + "\""));
+  }
   GltfExport result;
   Exporter exporter(scene, result);
   result.bytes = exporter.run(container);

@@ -40,7 +40,8 @@ struct GltfExport {
 inline constexpr double silhouette_tolerance_pixels = 0.5;
 
 // The scene as glTF. Loads its OBJ meshes (SceneError naming the object's file if one cannot be
-// loaded). Throws InputError for a frame where the camera looks at its own position.
+// loaded). Throws InputError for a frame where the camera looks at its own position, and for a
+// scene that is, or places, a glTF asset (docs/gltf-export.md).
 GltfExport export_gltf(const Scene& scene, GltfContainer container);
 
 }  // namespace pace::render
