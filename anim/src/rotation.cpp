@@ -8,17 +8,14 @@
 #include <glm/geometric.hpp>
 
 namespace pace::anim {
-namespace {
 
-glm::dvec3 unit_axis_of(char letter) noexcept {
+glm::dvec3 euler_axis(char letter) noexcept {
   switch (letter) {
     case 'X': return {1.0, 0.0, 0.0};
     case 'Y': return {0.0, 1.0, 0.0};
     default: return {0.0, 0.0, 1.0};
   }
 }
-
-}  // namespace
 
 glm::dmat3 axis_angle_matrix(glm::dvec3 a, double angle_degrees) noexcept {
   const double radians = angle_degrees * (std::numbers::pi / 180.0);
@@ -64,7 +61,7 @@ glm::dmat3 EulerRotation::evaluate(double u) const noexcept {
   glm::dmat3 r(1.0);
   // Each later rotation is about a fixed parent axis, so it multiplies from the left.
   for (std::size_t i = 0; i < order_.size(); ++i)
-    r = axis_angle_matrix(unit_axis_of(order_[i]), angles_[i].evaluate(u)) * r;
+    r = axis_angle_matrix(euler_axis(order_[i]), angles_[i].evaluate(u)) * r;
   return r;
 }
 

@@ -9,14 +9,6 @@ namespace {
 
 constexpr double radians_per_degree = std::numbers::pi / 180.0;
 
-glm::dvec3 unit_axis_of(char letter) noexcept {
-  switch (letter) {
-    case 'X': return {1.0, 0.0, 0.0};
-    case 'Y': return {0.0, 1.0, 0.0};
-    default: return {0.0, 0.0, 1.0};
-  }
-}
-
 // The hinge about unit axis a by the angle channel's value at u (degrees), and its u-derivative.
 QuaternionSample hinge_quaternion(glm::dvec3 a, const ScalarChannel& angle_degrees, double u, Side side) noexcept {
   const CurveSample angle = angle_degrees.evaluate(u, side);
@@ -34,8 +26,7 @@ QuaternionSample euler_quaternion(const EulerRotation& euler, double u, Side sid
   // q = q_n ⋯ q_1 and (q_k P)' = q_k' P + q_k P'.
   QuaternionSample product{glm::dquat(1.0, 0.0, 0.0, 0.0), glm::dquat(0.0, 0.0, 0.0, 0.0)};
   for (std::size_t i = 0; i < euler.order().size(); ++i) {
-    const QuaternionSample factor =
-        hinge_quaternion(unit_axis_of(euler.order()[i]), euler.angles_degrees()[i], u, side);
+    const QuaternionSample factor = hinge_quaternion(euler_axis(euler.order()[i]), euler.angles_degrees()[i], u, side);
     product = {factor.rotation * product.rotation, factor.rate * product.rotation + factor.rotation * product.rate};
   }
   return product;

@@ -12,6 +12,9 @@
 
 namespace pace::anim {
 
+// The unit axis an Euler order letter names: 'X', 'Y', else Z (EulerRotation checks the letters).
+glm::dvec3 euler_axis(char upper_case_letter) noexcept;
+
 // The rotation by angle_degrees about a unit axis (right-handed: counter-clockwise looking down
 // the axis towards the origin).
 glm::dmat3 axis_angle_matrix(glm::dvec3 unit_axis, double angle_degrees) noexcept;
