@@ -1,48 +1,36 @@
-// Shared by the browser tests: Debian's Chromium driven by playwright-core (never a downloaded
-// browser), with what a headless root container needs, a fresh profile each run (playwright makes
-// and removes one), every console error, page error and request recorded, and named checks
-// counted as tests/cli/cli_test_lib.sh counts them.
+// Shared by the browser tests, whichever browser drives the page (chromium.mjs: Debian's Chromium
+// through playwright-core; firefox.mjs: Debian's Firefox ESR through puppeteer-core over WebDriver
+// BiDi; never a downloaded browser): the skip when a browser is not installed, a page's record of
+// console errors, page errors and requests, named checks counted as tests/cli/cli_test_lib.sh
+// counts them, and OpenImageIO's idiff.
 import { execFileSync } from 'node:child_process';
 import { existsSync } from 'node:fs';
-import { chromium } from 'playwright-core';
 
-export const chromiumPath = '/usr/bin/chromium';
 // ctest's SKIP_RETURN_CODE for these tests: the browser is not installed.
 export const skipCode = 77;
 
-const flags = [
-  '--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
-  '--disable-background-networking', '--disable-component-update', '--disable-sync',
-  // Screenshots compare pixels with PNG files: no display colour profile in between.
-  '--force-color-profile=srgb',
-];
-
-export async function launchBrowser() {
-  if (!existsSync(chromiumPath)) {
-    console.log(`SKIP: ${chromiumPath} is not installed (tools/setup.sh installs it)`);
-    process.exit(skipCode);
-  }
-  return chromium.launch({ executablePath: chromiumPath, headless: true, args: flags, timeout: 60000 });
+// Exits with skipCode, saying why on stderr, when the browser at `path` is not installed.
+export function requireBrowser(path) {
+  if (existsSync(path)) return;
+  console.error(`SKIP: ${path} is not installed (tools/setup.sh installs it)`);
+  process.exit(skipCode);
 }
 
-// A page that records what a reviewer would not want: console errors, uncaught exceptions, and
-// any request to a URL `allowed` refuses (those are aborted, so nothing leaves the machine).
-export async function watchedPage(browser, allowed) {
-  const context = await browser.newContext({ viewport: { width: 1280, height: 900 }, deviceScaleFactor: 1 });
-  const page = await context.newPage();
+// The viewport of every test page: wide enough for the picture beside the analysis, one CSS pixel
+// per device pixel so that screenshots are the frames' own pixels.
+export const viewport = { width: 1280, height: 900 };
+
+// Records what a reviewer would not want: console errors, uncaught exceptions, and every request
+// (playwright's and puppeteer's pages name these events and their methods alike). The caller
+// aborts each request `allowed` refuses and lists it with `refuse`, so nothing leaves the machine.
+export function recordPage(page) {
   const record = { consoleErrors: [], pageErrors: [], requests: [], refused: [] };
   page.on('console', (message) => {
     if (message.type() === 'error') record.consoleErrors.push(message.text());
   });
   page.on('pageerror', (error) => record.pageErrors.push(String(error)));
   page.on('request', (request) => record.requests.push(request.url()));
-  await context.route('**/*', (route) => {
-    const url = route.request().url();
-    if (allowed(url)) return route.continue();
-    record.refused.push(url);
-    return route.abort();
-  });
-  return { context, page, record };
+  return record;
 }
 
 // Named checks, counted; `finish()` prints the tally and sets the exit code.

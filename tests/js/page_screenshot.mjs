@@ -1,7 +1,7 @@
 // Saves a screenshot of a review page, as docs/review.png was made:
 //   node tests/js/page_screenshot.mjs file://$PWD/out/preview/index.html docs/review.png [KEY ...]
 // KEYs are pressed first, in order (playwright key names: ArrowRight, End, o, g, ...).
-import { launchBrowser, watchedPage } from './browser.mjs';
+import { launchBrowser, watchedPage } from './chromium.mjs';
 
 const [url, output, ...keys] = process.argv.slice(2);
 const browser = await launchBrowser();

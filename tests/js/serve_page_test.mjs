@@ -8,7 +8,8 @@ import { spawn } from 'node:child_process';
 import { mkdirSync, mkdtempSync, readdirSync, readFileSync, renameSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { checks, idiff, launchBrowser, run, watchedPage } from './browser.mjs';
+import { checks, idiff, run } from './browser.mjs';
+import { launchBrowser, watchedPage } from './chromium.mjs';
 
 const [pace, source] = process.argv.slice(2);
 const work = mkdtempSync(join(tmpdir(), 'pace-serve-test-'));
