@@ -51,7 +51,7 @@ function(pace_add_end_to_end_test name)
 endfunction()
 
 # npm packages for the JavaScript references (tests/js/: three.js, glTF-Transform, the Khronos glTF
-# Validator, playwright-core). A test that runs Node adds FIXTURES_REQUIRED js.
+# Validator, playwright-core, puppeteer-core). A test that runs Node adds FIXTURES_REQUIRED js.
 add_test(NAME "setup: npm ci" COMMAND bash ${PROJECT_SOURCE_DIR}/tools/js_setup.sh)
 set_tests_properties("setup: npm ci" PROPERTIES FIXTURES_SETUP js)
 

@@ -14,6 +14,7 @@ packages=(
   # independent references and services the tests start themselves: Blender (glTF import, Cycles),
   # Chromium (review pages, driven by playwright-core), a one-node Slurm cluster with munge
   blender chromium slurm-wlm munge
+  firefox-esr  # the review page in Firefox too (tests/js/review_firefox_test.mjs, driven by puppeteer-core)
   python3-numpy  # Blender 3.4's glTF importer needs numpy; --no-install-recommends leaves it out
   linux-perf  # bench/preview_benchmark.sh: the share of trace time inside Embree
 )
