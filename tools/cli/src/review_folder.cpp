@@ -45,10 +45,10 @@ bool write_display_difference(const std::string& a, const std::string& b, const 
     return false;
   // RGB only: a PNG with an alpha of 0 (no difference in coverage) would hide the colours.
   const int rgb[] = {0, 1, 2};
-  const OIIO::ImageBuf difference = OIIO::ImageBufAlgo::mul(
-      OIIO::ImageBufAlgo::absdiff(OIIO::ImageBufAlgo::channels(first, 3, rgb),
-                                  OIIO::ImageBufAlgo::channels(second, 3, rgb)),
-      review_difference_scale);
+  const OIIO::ImageBuf difference =
+      OIIO::ImageBufAlgo::mul(OIIO::ImageBufAlgo::absdiff(OIIO::ImageBufAlgo::channels(first, 3, rgb),
+                                                          OIIO::ImageBufAlgo::channels(second, 3, rgb)),
+                              review_difference_scale);
   render::AtomicFile file(target);
   if (!difference.write(file.temporary().string(), OIIO::TypeDesc::UINT8, "png")) return false;
   file.commit();
