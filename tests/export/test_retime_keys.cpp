@@ -140,3 +140,48 @@ TEST_CASE("retime warp: at a kink of the path, w' = s'(t) / |x'| from each side"
   CHECK_THAT(warp.rate(0.5, 1.0, Side::right), WithinAbs(2.0 / 3, 1e-12));
   CHECK_THAT(warp.value(1.25), WithinAbs((2.5 + 2) / 3, 1e-8));  // s = 2.5 = 3τ − 2 ... τ = 1.5
 }
+
+TEST_CASE("retime keys: keys are added where a player's cubic strays from c(w(t)), until it follows") {
+  // c(τ) = sin(5τ) through w(t) = √(2t): c(w(t)) = sin(5√(2t)), which one key per frame on [0, 2]
+  // follows badly. The player's cubic (glTF's CUBICSPLINE, written out here) is checked against
+  // that closed form on a fine grid.
+  const RetimeWarp warp = quadratic_line_warp();
+  ChannelFunction wave;
+  wave.width = 1;
+  wave.sample = [](double tau, Side, std::span<double> value, std::span<double> rate) {
+    value[0] = std::sin(5 * tau);
+    rate[0] = 5 * std::cos(5 * tau);
+  };
+  const std::vector<KeyTime> frames{{0.5, warp.value(0.5)}, {1.0, warp.value(1.0)}, {2.0, warp.value(2.0)}};
+  const auto worst_error = [](const pace::render::RetimedKeys& keys) {
+    double worst = 0;
+    for (std::size_t k = 0; k + 1 < keys.times.size(); ++k) {
+      const double t0 = keys.times[k], h = keys.times[k + 1] - t0;
+      for (int i = 0; i <= 64; ++i) {
+        const double s = i / 64.0, s2 = s * s, s3 = s2 * s;
+        const double cubic = (2 * s3 - 3 * s2 + 1) * keys.values[k] + (s3 - 2 * s2 + s) * h * keys.out_tangents[k] +
+                             (3 * s2 - 2 * s3) * keys.values[k + 1] + (s3 - s2) * h * keys.in_tangents[k + 1];
+        worst = std::max(worst, std::abs(cubic - std::sin(5 * std::sqrt(2 * (t0 + s * h)))));
+      }
+    }
+    return worst;
+  };
+  const pace::render::RetimedKeys asked = pace::render::retime_smooth(wave, warp, frames);
+  CHECK(asked.times.size() == 3);
+  CHECK(worst_error(asked) > 1e-2);
+
+  pace::render::KeyRefinement refinement;
+  refinement.tolerance = 1e-6;
+  refinement.fps = 24;
+  const pace::render::RetimedKeys refined = pace::render::retime_smooth(wave, warp, frames, refinement);
+  CHECK(refined.times.size() > 3);
+  CHECK(worst_error(refined) < 1e-5);
+  for (std::size_t k = 0; k < refined.times.size(); ++k) {
+    INFO("key " << k);
+    if (k > 0) CHECK(refined.times[k] > refined.times[k - 1]);
+    // Every added time is one a file stores exactly (float seconds at 24 fps); the asked-for ones
+    // are kept as they were given.
+    const double t = refined.times[k];
+    if (t != 0.5 && t != 1.0 && t != 2.0) CHECK(static_cast<double>(static_cast<float>(t / 24)) * 24 == t);
+  }
+}

@@ -80,6 +80,8 @@ endfunction()
 pace_retime_three("curved path" retime.glb mover --child mover_child --child-moves --untouched bystander
   --untouched rider)
 pace_retime_three("curved path with children" retime.glb mover --retime=--with-children --child mover_child)
+# ... eased: one key per frame left the length 1.5e-5 off; keys added where the cubic strays hold it.
+pace_retime_three("curved path, sine ease" retime.glb mover "--retime=--timing ease-in-out")
 # A straight line: chords are arcs, so the world steps themselves are checked (cv ≤ 1e-6 at frames).
 pace_retime_three("straight line" retime.glb slider --straight)
 pace_retime_three("straight line, sine ease" retime.glb slider "--retime=--timing ease-in-out")

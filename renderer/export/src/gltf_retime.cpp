@@ -72,6 +72,41 @@ std::vector<double> key_times(const gltf::Channel& channel) {
   return times;
 }
 
+// How closely a player's cubic between keys must follow c(w(t)) before pace retime adds keys: 1e-5
+// of the channel's own range of values (translation, weights; for a node's path, at most 1e-5 of
+// its length through a uniformly scaled parent — a tenth of what the three.js check allows), 1e-5
+// of a scale's size, 2e-5 on a unit quaternion's components (about 4e-5 rad).
+constexpr double relative_key_tolerance = 1e-5;
+constexpr double rotation_key_tolerance = 2e-5;
+
+KeyRefinement refinement_for(const gltf::Channel& channel, const ChannelFunction& function,
+                             std::span<const double> key_times, double fps) {
+  KeyRefinement refinement;
+  refinement.fps = fps;
+  if (function.rotation) {
+    refinement.tolerance = rotation_key_tolerance;
+    return refinement;
+  }
+  const auto width = static_cast<std::size_t>(function.width);
+  std::vector<double> value(width), rate(width), low(width, HUGE_VAL), high(width, -HUGE_VAL);
+  for (const double tau : key_times) {
+    function.sample(tau, anim::Side::right, value, rate);
+    for (std::size_t c = 0; c < width; ++c) {
+      low[c] = std::min(low[c], value[c]);
+      high[c] = std::max(high[c], value[c]);
+    }
+  }
+  double size = 0;
+  for (std::size_t c = 0; c < width; ++c) {
+    const double span = high[c] - low[c];
+    const double magnitude = std::max(std::abs(low[c]), std::abs(high[c]));
+    size = std::max(size, channel.path == gltf::TargetPath::scale ? magnitude : span);
+  }
+  if (channel.path == gltf::TargetPath::weights) size = std::max(size, 1.0);
+  refinement.tolerance = relative_key_tolerance * size;
+  return refinement;
+}
+
 ChannelFunction channel_function(const gltf::Channel& channel) {
   ChannelFunction function;
   if (channel.rotation) {
@@ -334,7 +369,8 @@ class Retimer {
       std::vector<double> kinks = keys_at;
       kinks.insert(kinks.end(), trajectory_breaks_.begin(), trajectory_breaks_.end());
       keys = retime_smooth(function, warp,
-                           retimed_key_times(warp, kinks, channel.start_frame, channel.end_frame, request_.fps));
+                           retimed_key_times(warp, kinks, channel.start_frame, channel.end_frame, request_.fps),
+                           refinement_for(channel, function, keys_at, request_.fps));
     }
     const double fps = request_.fps;
     std::vector<float> seconds, output;

@@ -82,28 +82,109 @@ std::vector<KeyTime> retimed_key_times(const RetimeWarp& warp, std::span<const d
   return merged;
 }
 
-RetimedKeys retime_smooth(const ChannelFunction& channel, const RetimeWarp& warp, std::span<const KeyTime> times) {
-  const auto width = static_cast<std::size_t>(channel.width);
-  RetimedKeys keys;
-  keys.width = channel.width;
-  std::vector<double> value(width), left_rate(width), right_rate(width), ignored(width);
-  for (const KeyTime& key : times) {
-    keys.times.push_back(key.t);
-    channel.sample(key.tau, anim::Side::left, ignored, left_rate);
-    channel.sample(key.tau, anim::Side::right, value, right_rate);
-    const double w_left = warp.rate(key.t, key.tau, anim::Side::left);
-    const double w_right = warp.rate(key.t, key.tau, anim::Side::right);
+double cubic_between_keys(double t0, double value0, double out_tangent0, double t1, double value1, double in_tangent1,
+                          double t) noexcept {
+  const double h = t1 - t0;
+  const double s = (t - t0) / h;
+  const double s2 = s * s, s3 = s2 * s;
+  return (2 * s3 - 3 * s2 + 1) * value0 + (s3 - 2 * s2 + s) * h * out_tangent0 + (3 * s2 - 2 * s3) * value1 +
+         (s3 - s2) * h * in_tangent1;
+}
+
+namespace {
+
+// One key of c(w(t)): its time, value and one-sided tangents, `width` numbers each.
+struct SampledKey {
+  double t = 0;
+  std::vector<double> value, in_tangent, out_tangent;
+};
+
+class SmoothKeyer {
+ public:
+  SmoothKeyer(const ChannelFunction& channel, const RetimeWarp& warp, const KeyRefinement& refinement)
+      : channel_(channel), warp_(warp), refinement_(refinement), width_(static_cast<std::size_t>(channel.width)) {}
+
+  // The key at `key`, its rotation sign chosen nearest `previous` (if any).
+  SampledKey sample(const KeyTime& key, const SampledKey* previous) const {
+    SampledKey sampled{key.t, std::vector<double>(width_), std::vector<double>(width_), std::vector<double>(width_)};
+    std::vector<double> ignored(width_), left_rate(width_), right_rate(width_);
+    channel_.sample(key.tau, anim::Side::left, ignored, left_rate);
+    channel_.sample(key.tau, anim::Side::right, sampled.value, right_rate);
+    const double w_left = warp_.rate(key.t, key.tau, anim::Side::left);
+    const double w_right = warp_.rate(key.t, key.tau, anim::Side::right);
     double sign = 1.0;
-    if (channel.rotation && !keys.values.empty()) {
+    if (channel_.rotation && previous != nullptr) {
       double dot = 0;
-      for (std::size_t c = 0; c < width; ++c) dot += value[c] * keys.values[keys.values.size() - width + c];
+      for (std::size_t c = 0; c < width_; ++c) dot += sampled.value[c] * previous->value[c];
       if (dot < 0) sign = -1.0;
     }
-    for (std::size_t c = 0; c < width; ++c) {
-      keys.values.push_back(sign * value[c]);
-      keys.in_tangents.push_back(sign * left_rate[c] * w_left);
-      keys.out_tangents.push_back(sign * right_rate[c] * w_right);
+    for (std::size_t c = 0; c < width_; ++c) {
+      sampled.value[c] *= sign;
+      sampled.in_tangent[c] = sign * left_rate[c] * w_left;
+      sampled.out_tangent[c] = sign * right_rate[c] * w_right;
     }
+    return sampled;
+  }
+
+  // Appends the keys strictly between a and b that the refinement asks for, in order.
+  void refine(const SampledKey& a, const SampledKey& b, int splits_left, std::vector<SampledKey>& out) const {
+    if (refinement_.tolerance <= 0 || splits_left <= 0 || !strays(a, b)) return;
+    const double middle = stored_frame_time(0.5 * (a.t + b.t), refinement_.fps);
+    if (!(middle > a.t && middle < b.t)) return;
+    const SampledKey mid = sample({middle, warp_.value(middle), false}, &a);
+    refine(a, mid, splits_left - 1, out);
+    out.push_back(mid);
+    refine(mid, b, splits_left - 1, out);
+  }
+
+ private:
+  // Whether the cubic from a to b strays from c(w(t)) by more than the tolerance.
+  bool strays(const SampledKey& a, const SampledKey& b) const {
+    std::vector<double> truth(width_), ignored(width_), cubic(width_);
+    for (const double fraction : {0.25, 0.5, 0.75}) {
+      const double t = a.t + fraction * (b.t - a.t);
+      channel_.sample(warp_.value(t), anim::Side::right, truth, ignored);
+      double length = 0, dot = 0;
+      for (std::size_t c = 0; c < width_; ++c) {
+        cubic[c] = cubic_between_keys(a.t, a.value[c], a.out_tangent[c], b.t, b.value[c], b.in_tangent[c], t);
+        length += cubic[c] * cubic[c];
+        dot += cubic[c] * truth[c];
+      }
+      // A player normalises rotations; q and −q are one rotation.
+      const double scale = channel_.rotation ? (dot < 0 ? -1.0 : 1.0) / std::sqrt(length) : 1.0;
+      for (std::size_t c = 0; c < width_; ++c)
+        if (!(std::abs(cubic[c] * scale - truth[c]) <= refinement_.tolerance)) return true;
+    }
+    return false;
+  }
+
+  const ChannelFunction& channel_;
+  const RetimeWarp& warp_;
+  const KeyRefinement& refinement_;
+  std::size_t width_;
+};
+
+}  // namespace
+
+RetimedKeys retime_smooth(const ChannelFunction& channel, const RetimeWarp& warp, std::span<const KeyTime> times,
+                          const KeyRefinement& refinement) {
+  const SmoothKeyer keyer(channel, warp, refinement);
+  std::vector<SampledKey> sampled;
+  for (const KeyTime& key : times) {
+    SampledKey next = keyer.sample(key, sampled.empty() ? nullptr : &sampled.back());
+    if (!sampled.empty()) {
+      const SampledKey previous = sampled.back();
+      keyer.refine(previous, next, refinement.max_splits, sampled);
+    }
+    sampled.push_back(std::move(next));
+  }
+  RetimedKeys keys;
+  keys.width = channel.width;
+  for (const SampledKey& key : sampled) {
+    keys.times.push_back(key.t);
+    keys.values.insert(keys.values.end(), key.value.begin(), key.value.end());
+    keys.in_tangents.insert(keys.in_tangents.end(), key.in_tangent.begin(), key.in_tangent.end());
+    keys.out_tangents.insert(keys.out_tangents.end(), key.out_tangent.begin(), key.out_tangent.end());
   }
   return keys;
 }

@@ -87,10 +87,25 @@ struct KeyTime {
 std::vector<KeyTime> retimed_key_times(const RetimeWarp& warp, std::span<const double> kinks, double first_key,
                                        double last_key, double fps);
 
+// Keys added between those asked for, where a player's cubic strays from c(w(t)): a segment whose
+// cubic differs from c(w(t)) by more than `tolerance` (in the channel's own units, per component;
+// rotations after normalising) at a quarter, half or three quarters of its span is split at its
+// middle (as stored at `fps`), up to `max_splits` times over. Tolerance 0: no keys added.
+struct KeyRefinement {
+  double tolerance = 0;
+  double fps = 24;
+  int max_splits = 6;  // at most 64 keys in one asked-for segment
+};
+
 // c(w(t)) at `times`: values, and tangents c'(w(t)) · w'(t) from each side. Rotations stay in one
 // hemisphere from key to key (each key's sign chosen nearest the previous one; a rotation and its
-// tangent change sign together).
-RetimedKeys retime_smooth(const ChannelFunction& channel, const RetimeWarp& warp, std::span<const KeyTime> times);
+// tangent change sign together). With `refinement`, keys are added where the cubic strays.
+RetimedKeys retime_smooth(const ChannelFunction& channel, const RetimeWarp& warp, std::span<const KeyTime> times,
+                          const KeyRefinement& refinement = {});
+
+// The glTF CUBICSPLINE cubic (frames; tangents per frame) between keys at t0 and t1 at time t.
+double cubic_between_keys(double t0, double value0, double out_tangent0, double t1, double value1, double in_tangent1,
+                          double t) noexcept;
 
 // A STEP channel's keys at original times `key_times`, moved to the first time the warp reaches
 // each (as stored at `fps`); values as at the original key.
