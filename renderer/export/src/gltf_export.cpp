@@ -15,6 +15,7 @@
 
 #include "gltf_buffer.h"
 #include "motion_keys.h"
+#include "pace/image/atomic_file.h"
 #include "pace/image/input_error.h"
 #include "pace/scene/scene_evaluator.h"
 #include "pace/trace/shapes.h"
@@ -388,6 +389,14 @@ GltfContainer gltf_container_for(const std::filesystem::path& output) {
   if (extension == ".gltf") return GltfContainer::text;
   if (extension == ".glb") return GltfContainer::binary;
   throw InputError(fmt::format("{}: expected a .gltf or .glb file name", output.string()));
+}
+
+void write_gltf_output(const std::filesystem::path& output, std::span<const unsigned char> bytes) {
+  try {
+    write_file_atomically(output, bytes);
+  } catch (const std::runtime_error& e) {
+    throw InputError(fmt::format("cannot write the output: {}", e.what()));
+  }
 }
 
 GltfExport export_gltf(const Scene& scene, GltfContainer container) {

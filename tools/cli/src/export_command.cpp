@@ -4,14 +4,12 @@
 
 #include <cstdio>
 #include <memory>
-#include <stdexcept>
 #include <string>
 
 #include <fmt/core.h>
 
 #include "pace/cli/command.h"
 #include "pace/export/gltf_export.h"
-#include "pace/image/atomic_file.h"
 #include "pace/image/input_error.h"
 #include "pace/scene/scene_loader.h"
 
@@ -29,11 +27,7 @@ int run_export(const ExportOptions& options) {
   const render::GltfContainer container = render::gltf_container_for(options.output);
   const render::Scene scene = render::load_scene(options.scene);
   const render::GltfExport exported = render::export_gltf(scene, container);
-  try {
-    render::write_file_atomically(options.output, exported.bytes);
-  } catch (const std::runtime_error& e) {
-    throw render::InputError(fmt::format("cannot write the output: {}", e.what()));
-  }
+  render::write_gltf_output(options.output, exported.bytes);
   for (const std::string& note : exported.notes) fmt::print(stderr, "pace export: note: {}\n", note);
   if (!options.quiet) {
     fmt::print("{}: {} nodes, {} triangles, {} animated channels x {} keys ({} bytes)\n", options.output,

@@ -15,7 +15,6 @@
 #include "pace/cli/command.h"
 #include "pace/cli/speed_samples.h"
 #include "pace/export/gltf_retime.h"
-#include "pace/image/atomic_file.h"
 #include "pace/image/input_error.h"
 #include "pace/scene/asset_scene.h"
 #include "pace/scene/closest_match.h"
@@ -175,19 +174,17 @@ int run_retime(const RetimeOptions& options) {
   request.fps = options.fps.value_or(render::default_asset_fps);
   const render::GltfContainer container = render::gltf_container_for(options.output);
   const render::RetimeResult result = render::retime_gltf(request, container);
-  const ObjectSpeed before = measure_node(options.asset, options, result);
-  try {
-    render::write_file_atomically(options.output, result.bytes);
-  } catch (const std::runtime_error& e) {
-    throw render::InputError(fmt::format("cannot write the output: {}", e.what()));
-  }
+  // Measured before writing: the output may replace a file of the same name. Only for printing.
+  std::optional<ObjectSpeed> before;
+  if (!options.quiet) before = measure_node(options.asset, options, result);
+  render::write_gltf_output(options.output, result.bytes);
   for (const std::string& note : result.notes) fmt::print(stderr, "pace retime: note: {}\n", note);
-  if (!options.quiet) {
+  if (before) {
     const ObjectSpeed after = measure_node(options.output, options, result);
     fmt::print("{}: node \"{}\", frames {}-{}: {} channel(s) retimed, {} keys ({} bytes)\n", options.output,
                result.node_name, result.first_frame, result.last_frame, result.channels, result.keys,
                result.bytes.size());
-    print_measures("before", before);
+    print_measures("before", *before);
     print_measures("after", after);
   }
   return exit_ok;

@@ -10,6 +10,7 @@
 // What glTF (or tinygltf 2.7's writer) cannot hold is listed in GltfExport::notes.
 
 #include <filesystem>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,10 @@ enum class GltfContainer {
 // The container an output name asks for, by its extension (.gltf or .glb, any case). Throws
 // InputError "<name>: expected a .gltf or .glb file name" otherwise.
 GltfContainer gltf_container_for(const std::filesystem::path& output);
+
+// Writes a whole glTF file (pace export's, pace retime's) atomically: a failure leaves no partial
+// file and is bad input, InputError "cannot write the output: <reason>" (exit 2).
+void write_gltf_output(const std::filesystem::path& output, std::span<const unsigned char> bytes);
 
 struct GltfExport {
   std::vector<unsigned char> bytes;  // the whole file
