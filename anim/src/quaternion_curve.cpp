@@ -37,14 +37,39 @@ void validate_key(std::span<const QuaternionKey> keys, std::size_t i) {
   if (i > 0) detail::require_spacing(i, keys[i - 1].time, k.time);
 }
 
+// The great arc from unit quaternion a to b the short way: b or −b (the same rotation), whichever
+// is nearer a, and the angle between them on the unit 4-sphere — from the chord and its
+// complement, accurate at every angle, where acos(a · b) loses half the digits near 0.
+struct ShortArc {
+  glm::dquat near_b;
+  double angle;
+};
+
+ShortArc short_arc(const glm::dquat& a, const glm::dquat& b) noexcept {
+  const glm::dquat near_b = glm::dot(a, b) < 0.0 ? -b : b;
+  return {near_b, 2.0 * std::atan2(glm::length(a - near_b), glm::length(a + near_b))};
+}
+
+// The Hermite cubic h00 p0 + h10 h m0 + h01 p1 + h11 h m1 on each component between keys a and b,
+// h apart, at s in [0, 1] (glTF's CUBICSPLINE: tangents scaled by the key interval), and its
+// derivative d/ds.
+glm::dquat hermite_cubic(const QuaternionKey& a, const QuaternionKey& b, double h, double s) noexcept {
+  const double s2 = s * s;
+  const double s3 = s2 * s;
+  return a.value * (2 * s3 - 3 * s2 + 1) + a.out_tangent * (h * (s3 - 2 * s2 + s)) + b.value * (3 * s2 - 2 * s3) +
+         b.in_tangent * (h * (s3 - s2));
+}
+
+glm::dquat hermite_cubic_rate(const QuaternionKey& a, const QuaternionKey& b, double h, double s) noexcept {
+  const double s2 = s * s;
+  return a.value * (6 * s2 - 6 * s) + a.out_tangent * (h * (3 * s2 - 4 * s + 1)) + b.value * (6 * s - 6 * s2) +
+         b.in_tangent * (h * (3 * s2 - 2 * s));
+}
+
 }  // namespace
 
 glm::dquat slerp_shortest(const glm::dquat& a, const glm::dquat& b, double s) noexcept {
-  double cosine = glm::dot(a, b);
-  const glm::dquat near_b = cosine < 0.0 ? -b : b;
-  // The angle between a and near_b from the chord and its complement: accurate at every angle,
-  // where acos(a · b) loses half the digits near 0.
-  const double angle = 2.0 * std::atan2(glm::length(a - near_b), glm::length(a + near_b));
+  const auto [near_b, angle] = short_arc(a, b);
   if (angle < linear_below_angle) return glm::normalize(a * (1.0 - s) + near_b * s);
   const double inverse_sine = 1.0 / std::sin(angle);
   return a * (std::sin((1.0 - s) * angle) * inverse_sine) + near_b * (std::sin(s * angle) * inverse_sine);
@@ -78,12 +103,8 @@ glm::dquat QuaternionCurve::value(double t) const noexcept {
   const double h = b.time - a.time;
   const double s = (t - a.time) / h;
   if (interpolation_ == Interpolation::linear) return slerp_shortest(a.value, b.value, s);
-  // The Hermite basis h00 p0 + h10 h m0 + h01 p1 + h11 h m1 on each component (glTF's
-  // CUBICSPLINE: tangents scaled by the key interval), then back onto the unit sphere.
-  const double s2 = s * s;
-  const double s3 = s2 * s;
-  const glm::dquat cubic = a.value * (2 * s3 - 3 * s2 + 1) + a.out_tangent * (h * (s3 - 2 * s2 + s)) +
-                           b.value * (3 * s2 - 2 * s3) + b.in_tangent * (h * (s3 - s2));
+  // The Hermite cubic on the components, then back onto the unit sphere.
+  const glm::dquat cubic = hermite_cubic(a, b, h, s);
   const double length = glm::length(cubic);
   if (!(length > 1e-12) || !std::isfinite(length)) return slerp_shortest(a.value, b.value, s);
   return cubic / length;
@@ -112,8 +133,7 @@ QuaternionSample QuaternionCurve::sample(double t, Side side) const noexcept {
     return {q, (p_rate - q * glm::dot(q, p_rate)) * (1.0 / (length * h))};
   };
   const auto slerp_sample = [&]() -> QuaternionSample {
-    const glm::dquat near_b = glm::dot(a.value, b.value) < 0.0 ? -b.value : b.value;
-    const double angle = 2.0 * std::atan2(glm::length(a.value - near_b), glm::length(a.value + near_b));
+    const auto [near_b, angle] = short_arc(a.value, b.value);
     if (angle < linear_below_angle) return normalised(a.value * (1.0 - s) + near_b * s, near_b - a.value);
     const double inverse_sine = 1.0 / std::sin(angle);
     // d/ds of a sin((1−s)Ω)/sin Ω + b sin(sΩ)/sin Ω, per unit of t.
@@ -122,15 +142,10 @@ QuaternionSample QuaternionCurve::sample(double t, Side side) const noexcept {
     return {slerp_shortest(a.value, b.value, s), rate};
   };
   if (interpolation_ == Interpolation::linear) return slerp_sample();
-  const double s2 = s * s;
-  const double s3 = s2 * s;
-  const glm::dquat cubic = a.value * (2 * s3 - 3 * s2 + 1) + a.out_tangent * (h * (s3 - 2 * s2 + s)) +
-                           b.value * (3 * s2 - 2 * s3) + b.in_tangent * (h * (s3 - s2));
-  const glm::dquat cubic_rate = a.value * (6 * s2 - 6 * s) + a.out_tangent * (h * (3 * s2 - 4 * s + 1)) +
-                                b.value * (6 * s - 6 * s2) + b.in_tangent * (h * (3 * s2 - 2 * s));
+  const glm::dquat cubic = hermite_cubic(a, b, h, s);
   const double length = glm::length(cubic);
   if (!(length > 1e-12) || !std::isfinite(length)) return slerp_sample();
-  return normalised(cubic, cubic_rate);
+  return normalised(cubic, hermite_cubic_rate(a, b, h, s));
 }
 
 }  // namespace pace::anim
