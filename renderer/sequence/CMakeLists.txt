@@ -8,4 +8,4 @@ add_library(pace_sequence STATIC
 target_include_directories(pace_sequence PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(pace_sequence
   PUBLIC pace_scene pace_trace pace_image
-  PRIVATE fmt::fmt Threads::Threads pace_warnings)
+  PRIVATE fmt::fmt Threads::Threads TBB::tbb pace_warnings)

@@ -1,6 +1,8 @@
 // A scene at a frame: channels evaluated, hierarchies flattened, in closed form.
 #include <catch2/catch.hpp>
 
+#include <cmath>
+#include <sstream>
 #include <string>
 
 #include <glm/glm.hpp>
@@ -40,6 +42,42 @@ TEST_CASE("a parent's rotation moves its child", "[scene][hierarchy]") {
   // Half way the hinge is at 45 degrees.
   const double h = 2 / std::sqrt(2.0);
   check_near(apply(world_transforms(scene, 1.5)[1], {0, 0, 0}), {1 + h, h, 0});
+}
+
+TEST_CASE("hundreds of objects listed children first: every chain follows its root", "[scene][hierarchy]") {
+  // 10 chains of 30 objects, each object one unit along its parent's x axis and listed before its
+  // parent (so evaluation order is not file order). Each chain's root stands at (0, 0, c) and turns
+  // about z from 0 to 90 degrees over frames 1..2: the object 29 - m links below it is at
+  // (0, 0, c) + Rz(angle) (29 - m, 0, 0). Enough objects that they are evaluated in parallel tasks.
+  constexpr int chains = 10, links = 30;
+  std::ostringstream objects;
+  for (int c = 0; c < chains; ++c) {
+    for (int m = 0; m < links; ++m) {
+      const int n = c * links + m;
+      objects << (n > 0 ? "," : "") << R"({"name": "o)" << n << R"(", "shape": "sphere", "radius": 0.1, )";
+      if (m + 1 < links) {
+        objects << R"("position": [1, 0, 0], "parent": "o)" << n + 1 << R"("})";
+      } else {
+        objects
+            << R"("position": [0, 0, )" << c
+            << R"(], "rotation": {"type": "hinge", "axis": [0, 0, 1], "angle": {"knots": [[1, 0], [2, 90]], "interpolation": "linear"}}})";
+      }
+    }
+  }
+  const Scene scene = scene_with_objects(objects.str());
+  const double h = 1 / std::sqrt(2.0);
+  for (const double t : {1.0, 1.5, 2.0}) {
+    const auto world = world_transforms(scene, t);
+    REQUIRE(world.size() == static_cast<std::size_t>(chains * links));
+    const glm::dvec3 direction = t == 1.0 ? glm::dvec3(1, 0, 0) : t == 2.0 ? glm::dvec3(0, 1, 0) : glm::dvec3(h, h, 0);
+    for (int c = 0; c < chains; ++c) {
+      for (int m = 0; m < links; ++m) {
+        INFO("t " << t << ", chain " << c << ", link " << m);
+        check_near(apply(world[static_cast<std::size_t>(c * links + m)], {0, 0, 0}),
+                   glm::dvec3(0, 0, c) + static_cast<double>(links - 1 - m) * direction, 1e-11);
+      }
+    }
+  }
 }
 
 TEST_CASE("rotation and scale turn about the pivot, which position places", "[scene][hierarchy]") {

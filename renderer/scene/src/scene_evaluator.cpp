@@ -6,6 +6,8 @@
 #include <string>
 
 #include <fmt/format.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "pace/scene/mesh_loader.h"
@@ -14,6 +16,10 @@
 
 namespace pace::render {
 namespace {
+
+// Objects evaluated per parallel task: one object's transform takes a few hundred ns, so a task
+// of 64 is tens of microseconds, and scenes of fewer objects are evaluated on the calling thread.
+constexpr std::size_t objects_per_task = 64;
 
 // Fixed morph weights (no skin, nothing keyed) are baked into the object's prototype.
 std::vector<double> fixed_weights(const SceneObject& object) {
@@ -184,10 +190,16 @@ glm::dvec3 evaluate_point(const Scene& scene, const PointMotion& motion, double 
 
 std::vector<glm::dmat4> world_transforms(const Scene& scene, double t) {
   std::vector<glm::dmat4> world(scene.objects.size(), glm::dmat4(1.0));
-  for (const std::size_t i : scene.evaluation_order) {
-    const SceneObject& object = scene.objects[i];
-    const glm::dmat4 local = local_transform(scene, object, t);
-    world[i] = object.parent ? world[*object.parent] * local : local;
+  // Every object's own transform depends on nothing else (anim's evaluation is const), so they are
+  // evaluated in parallel; the products with the parents follow in order, parents first.
+  const std::vector<std::size_t>& order = scene.evaluation_order;
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, order.size(), objects_per_task),
+                    [&](const tbb::blocked_range<std::size_t>& range) {
+                      for (std::size_t k = range.begin(); k != range.end(); ++k)
+                        world[order[k]] = local_transform(scene, scene.objects[order[k]], t);
+                    });
+  for (const std::size_t i : order) {
+    if (const auto& parent = scene.objects[i].parent) world[i] = world[*parent] * world[i];
   }
   return world;
 }

@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <utility>
 
+#include <tbb/task_arena.h>
+
 #include "pace/image/atomic_file.h"
 #include "pace/image/frame_pattern.h"
 #include "pace/sequence/frame_writer.h"
@@ -34,6 +36,8 @@ SequenceResult render_sequence(const Scene& scene, ScenePrototypes prototypes, c
 
   try {
     Renderer renderer(std::move(prototypes.prototypes), job.settings);
+    // The scene is evaluated in parallel (world_transforms), on no more threads than it is traced.
+    tbb::task_arena evaluation_arena(job.settings.threads == 0 ? tbb::task_arena::automatic : job.settings.threads);
     FrameWriter writer(OutputMetadata{scene.fps, 0, job.scene_label}, job.compression, hooks.frame_written);
     for (const int frame : todo) {
       if (writer.failed()) break;
@@ -42,8 +46,9 @@ SequenceResult render_sequence(const Scene& scene, ScenePrototypes prototypes, c
         break;
       }
       const auto frame_started = Clock::now();
-      const FrameDescription description =
-          describe_frame(scene, prototypes, static_cast<double>(frame), job.settings.shutter);
+      FrameDescription description;
+      evaluation_arena.execute(
+          [&] { description = describe_frame(scene, prototypes, static_cast<double>(frame), job.settings.shutter); });
       FrameStats stats;
       Image image = renderer.render(description, &stats);
       result.trace_seconds += seconds_since(frame_started);
