@@ -82,7 +82,7 @@ EmbreeCeiling::EmbreeCeiling(const render::TriangleMesh& mesh, bool instanced) :
   if (instanced) {
     impl_->top = rtcNewScene(impl_->device);
     rtcSetSceneFlags(impl_->top, RTC_SCENE_FLAG_ROBUST);  // as pace's top-level scene
-    rtcSetSceneBuildQuality(impl_->top, RTC_BUILD_QUALITY_LOW);
+    rtcSetSceneBuildQuality(impl_->top, RTC_BUILD_QUALITY_MEDIUM);
     RTCGeometry instance = rtcNewGeometry(impl_->device, RTC_GEOMETRY_TYPE_INSTANCE);
     rtcSetGeometryInstancedScene(instance, impl_->scene);
     const float identity[12] = {1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0};

@@ -14,7 +14,11 @@
 //                   setup_ms (Renderer::render before tracing: checks, instance transforms, the
 //                   top-level BVH, per-instance shading data), trace_ms, and evaluate + setup as a
 //                   share of the preview's 640x360 1 spp frame (its trace time, measured in the same
-//                   run: share_of_preview_frame) and of this scene's own frame (share_of_frame).
+//                   run: share_of_preview_frame) and of this scene's own frame (share_of_frame);
+//                   instances_ms is setup's part in Embree (moved instances committed, top-level BVH
+//                   rebuilt), and embree_floor_ms the same work by Embree alone (below).
+// embree_instances/N  Embree alone moving N instances (bench/embree_top_level.h): commit_ms per
+//                   frame and its share of the preview's frame, the floor under instances_ms.
 //
 // With --perf-control, `perf record -D -1 --control fifo:CTL,ACK` is told to sample only inside the
 // timed loops (bench/preview_benchmark.sh uses this for the share of time in Embree).
@@ -22,14 +26,17 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <benchmark/benchmark.h>
 #include <fmt/core.h>
 
+#include "embree_top_level.h"
 #include "pace/scene/scene_evaluator.h"
 #include "pace/scene/scene_loader.h"
 #include "pace/trace/renderer.h"
@@ -47,7 +54,8 @@ struct Options {
   std::string perf_control, perf_ack;
 };
 Options g_options;
-double g_preview_1spp_trace_seconds = 0;  // per frame, from preview/spp:1
+double g_preview_1spp_trace_seconds = 0;           // per frame, from preview/spp:1
+std::map<int, double> g_embree_top_level_seconds;  // per frame, by instance count, from embree_instances/N
 
 // Tells a `perf record --control` listening on the fifos to start or stop sampling.
 void perf_command(const char* command) {
@@ -121,7 +129,7 @@ void instances(benchmark::State& state) {
   const int count = static_cast<int>(state.range(0));
   const LoadedScene loaded = load(animated_instances_scene(count), "instances.json");
   pace::render::Renderer renderer(loaded.prototypes.prototypes, {g_options.width, g_options.height, 1, 0, 0.0});
-  double evaluate = 0, setup = 0, trace = 0;
+  double evaluate = 0, setup = 0, top_level = 0, trace = 0;
   int frame = 0;
   perf_command("enable");
   for (auto _ : state) {
@@ -132,16 +140,36 @@ void instances(benchmark::State& state) {
     pace::render::FrameStats stats;
     benchmark::DoNotOptimize(renderer.render(description, &stats));
     setup += stats.setup_seconds;
+    top_level += stats.instance_seconds;
     trace += stats.trace_seconds;
     ++frame;
   }
   perf_command("disable");
   state.counters["evaluate_ms"] = 1e3 * evaluate / frame;
   state.counters["setup_ms"] = 1e3 * setup / frame;
+  state.counters["instances_ms"] = 1e3 * top_level / frame;
+  if (const auto floor = g_embree_top_level_seconds.find(count); floor != g_embree_top_level_seconds.end())
+    state.counters["embree_floor_ms"] = 1e3 * floor->second;
   state.counters["trace_ms"] = 1e3 * trace / frame;
   state.counters["share_of_frame"] = (evaluate + setup) / (evaluate + setup + trace);
   if (g_preview_1spp_trace_seconds > 0)
     state.counters["share_of_preview_frame"] = (evaluate + setup) / frame / g_preview_1spp_trace_seconds;
+}
+
+void embree_instances(benchmark::State& state) {
+  const int count = static_cast<int>(state.range(0));
+  pace::bench::EmbreeTopLevel top_level(count);
+  double commit = 0;
+  int frame = 0;
+  for (auto _ : state) {
+    const auto start = Clock::now();
+    top_level.move_to(++frame);
+    commit += seconds_since(start);
+  }
+  g_embree_top_level_seconds[count] = commit / frame;
+  state.counters["commit_ms"] = 1e3 * commit / frame;
+  if (g_preview_1spp_trace_seconds > 0)
+    state.counters["share_of_preview_frame"] = commit / frame / g_preview_1spp_trace_seconds;
 }
 
 Options take_options(int& argc, char** argv) {
@@ -182,15 +210,19 @@ int main(int argc, char** argv) {
     return 2;
   }
   benchmark::Initialize(&argc, argv);
-  // Registered in this order so that instances/N can relate to the preview's 1 spp frame.
+  // Registered in this order so that embree_instances/N and instances/N can relate to the preview's
+  // 1 spp frame, and instances/N to embree_instances/N.
   benchmark::RegisterBenchmark("preview/spp", preview)->Arg(1)->Arg(4)->Iterations(g_options.frames)->UseRealTime();
-  benchmark::RegisterBenchmark("instances", instances)
-      ->Arg(10)
-      ->Arg(1000)
-      ->Arg(10000)
-      ->Iterations(g_options.frames)
-      ->UseRealTime()
-      ->Unit(benchmark::kMillisecond);
+  using Function = void (*)(benchmark::State&);
+  for (const auto& [name, function] : {std::pair<const char*, Function>{"embree_instances", embree_instances},
+                                       std::pair<const char*, Function>{"instances", instances}})
+    benchmark::RegisterBenchmark(name, function)
+        ->Arg(10)
+        ->Arg(1000)
+        ->Arg(10000)
+        ->Iterations(g_options.frames)
+        ->UseRealTime()
+        ->Unit(benchmark::kMillisecond);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   return 0;

@@ -205,10 +205,12 @@ Image Renderer::render(const FrameDescription& frame, FrameStats* stats) {
     refitted = apply_deformed(frame.deformed, impl.prototypes, impl.prototype_scenes, impl.device);
   });
   const double deform_seconds = seconds_since(deform_start);
+  const Clock::time_point instance_start = Clock::now();
   impl.arena.execute([&] {
     flush_denormals_on_this_thread();
     impl.instances.update(frame.instances, impl.prototype_scenes, refitted);
   });
+  const double instance_seconds = seconds_since(instance_start);
 
   FrameContext context;
   context.scene = impl.instances.scene();
@@ -262,6 +264,7 @@ Image Renderer::render(const FrameDescription& frame, FrameStats* stats) {
     stats->trace_seconds = trace_seconds;
     stats->setup_seconds = setup_seconds;
     stats->deform_seconds = deform_seconds;
+    stats->instance_seconds = instance_seconds;
   }
   return image;
 }

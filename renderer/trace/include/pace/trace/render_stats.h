@@ -13,6 +13,8 @@ struct FrameStats {
   double setup_seconds = 0;        // wall time preparing the frame for tracing: checking it, updating
                                    // instance transforms and the top-level BVH, per-instance shading data
   double deform_seconds = 0;       // of setup_seconds: writing deformed vertices and refitting their BVHs
+  double instance_seconds = 0;     // of setup_seconds: committing moved instances and rebuilding the
+                                   // top-level BVH over all of them (Embree's part of the non-ray cost)
 };
 
 }  // namespace pace::render
