@@ -51,9 +51,12 @@ function(pace_add_end_to_end_test name)
 endfunction()
 
 # npm packages for the JavaScript references (tests/js/: three.js, glTF-Transform, the Khronos glTF
-# Validator, playwright-core, puppeteer-core). A test that runs Node adds FIXTURES_REQUIRED js.
-add_test(NAME "setup: npm ci" COMMAND bash ${PROJECT_SOURCE_DIR}/tools/js_setup.sh)
-set_tests_properties("setup: npm ci" PROPERTIES FIXTURES_SETUP js)
+# Validator, playwright-core, puppeteer-core). A test that runs Node adds FIXTURES_REQUIRED js; all
+# of them are end-to-end tests, so a build without those (the sanitizer pass's) skips npm ci.
+if(PACE_END_TO_END_TESTS)
+  add_test(NAME "setup: npm ci" COMMAND bash ${PROJECT_SOURCE_DIR}/tools/js_setup.sh)
+  set_tests_properties("setup: npm ci" PROPERTIES FIXTURES_SETUP js)
+endif()
 
 # One test executable per library, in the order the libraries build on each other.
 add_subdirectory(anim)

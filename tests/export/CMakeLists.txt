@@ -29,9 +29,12 @@ pace_add_end_to_end_test("export: Blender round trip"
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/blender_round_trip.sh $<TARGET_FILE:pace> ${PROJECT_SOURCE_DIR})
 
 # three.js plays exported scenes as pace moves them (world positions and rotations of every node at
-# every frame); pace's side comes from pace_world_motion, which evaluates the scene with pace_scene.
-add_executable(pace_world_motion pace_world_motion.cpp)
-target_link_libraries(pace_world_motion PRIVATE pace_scene nlohmann_json::nlohmann_json pace_warnings)
+# every frame); pace's side comes from pace_world_motion, which evaluates the scene with pace_scene
+# (built only for the end-to-end tests, its only users).
+if(PACE_END_TO_END_TESTS)
+  add_executable(pace_world_motion pace_world_motion.cpp)
+  target_link_libraries(pace_world_motion PRIVATE pace_scene nlohmann_json::nlohmann_json pace_warnings)
+endif()
 pace_add_end_to_end_test("export: three.js playback"
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/three_playback.sh $<TARGET_FILE:pace> $<TARGET_FILE:pace_world_motion>
           ${PROJECT_SOURCE_DIR})
