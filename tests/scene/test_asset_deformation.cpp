@@ -69,6 +69,40 @@ TEST_CASE("a vertex weighted 0.5/0.5 between two joints goes half way", "[asset]
   check_near(turning.normals[0], {h, h, 0});  // the normal half way round too, normalised
 }
 
+TEST_CASE("tens of thousands of vertices moved in parallel tasks: each by its own weights", "[asset][skin][morph]") {
+  // Vertex v at (v, 0, 0) with normal (0, 0, 1), weighted w = (v mod 4) / 4 on joint 0, a translation
+  // by (0, 1, 0), and 1 − w on joint 1, a translation by (0, 0, 2): it goes to (v, w, 2 (1 − w)), and
+  // its normal stays. Every number is exact in float, so the check is equality. A morph target
+  // adding (0, 0, v mod 3) at weight 0.5 comes first: (v, 0, (v mod 3) / 2) before skinning.
+  constexpr std::size_t count = 50'000;
+  pace::gltf::Mesh mesh;
+  pace::gltf::MorphTarget target;
+  pace::gltf::SkinWeights skin;
+  skin.influences = 4;
+  for (std::size_t v = 0; v < count; ++v) {
+    mesh.rest.mesh.positions.emplace_back(static_cast<float>(v), 0.0f, 0.0f);
+    mesh.rest.mesh.normals.emplace_back(0.0f, 0.0f, 1.0f);
+    target.positions.emplace_back(0.0f, 0.0f, static_cast<float>(v % 3));
+    const float w = static_cast<float>(v % 4) / 4.0f;
+    skin.joints.insert(skin.joints.end(), {0, 1, 0, 0});
+    skin.weights.insert(skin.weights.end(), {w, 1.0f - w, 0.0f, 0.0f});
+  }
+  mesh.targets.push_back(target);
+  const std::vector<double> weights{0.5};
+  MeshVertices vertices = morphed(mesh, weights);
+  const std::vector<glm::mat4> joints{glm::translate(glm::mat4(1.0f), glm::vec3(0, 1, 0)),
+                                      glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, 2))};
+  skin_vertices(skin, joints, vertices);
+  REQUIRE(vertices.positions.size() == count);
+  std::size_t wrong = 0;
+  for (std::size_t v = 0; v < count; ++v) {
+    const float w = static_cast<float>(v % 4) / 4.0f;
+    const glm::vec3 expected(static_cast<float>(v), w, static_cast<float>(v % 3) / 2.0f + 2.0f * (1.0f - w));
+    if (vertices.positions[v] != expected || vertices.normals[v] != glm::vec3(0, 0, 1)) ++wrong;
+  }
+  CHECK(wrong == 0);
+}
+
 TEST_CASE("a skinned mesh in a scene: world-space vertices per frame, placed by its joints alone", "[asset][skin]") {
   const Scene scene = asset_scene(skinned_triangle());
   const ScenePrototypes prototypes = build_prototypes(scene);
