@@ -7,6 +7,8 @@
 
 #include <glm/geometric.hpp>
 
+#include "pace/anim/hermite.h"
+
 namespace pace::render {
 
 RetimeWarp::RetimeWarp(anim::TimeWarp warp, Velocity velocity)
@@ -82,15 +84,6 @@ std::vector<KeyTime> retimed_key_times(const RetimeWarp& warp, std::span<const d
   return merged;
 }
 
-double cubic_between_keys(double t0, double value0, double out_tangent0, double t1, double value1, double in_tangent1,
-                          double t) noexcept {
-  const double h = t1 - t0;
-  const double s = (t - t0) / h;
-  const double s2 = s * s, s3 = s2 * s;
-  return (2 * s3 - 3 * s2 + 1) * value0 + (s3 - 2 * s2 + s) * h * out_tangent0 + (3 * s2 - 2 * s3) * value1 +
-         (s3 - s2) * h * in_tangent1;
-}
-
 namespace {
 
 // One key of c(w(t)): its time, value and one-sided tangents, `width` numbers each.
@@ -146,7 +139,8 @@ class SmoothKeyer {
       channel_.sample(warp_.value(t), anim::Side::right, truth, ignored);
       double length = 0, dot = 0;
       for (std::size_t c = 0; c < width_; ++c) {
-        cubic[c] = cubic_between_keys(a.t, a.value[c], a.out_tangent[c], b.t, b.value[c], b.in_tangent[c], t);
+        // glTF's CUBICSPLINE between the two keys: a Hermite cubic in t, tangents per frame.
+        cubic[c] = anim::hermite(t, a.t, b.t, a.value[c], a.out_tangent[c], b.value[c], b.in_tangent[c]).value;
         length += cubic[c] * cubic[c];
         dot += cubic[c] * truth[c];
       }

@@ -103,10 +103,6 @@ struct KeyRefinement {
 RetimedKeys retime_smooth(const ChannelFunction& channel, const RetimeWarp& warp, std::span<const KeyTime> times,
                           const KeyRefinement& refinement = {});
 
-// The glTF CUBICSPLINE cubic (frames; tangents per frame) between keys at t0 and t1 at time t.
-double cubic_between_keys(double t0, double value0, double out_tangent0, double t1, double value1, double in_tangent1,
-                          double t) noexcept;
-
 // A STEP channel's keys at original times `key_times`, moved to the first time the warp reaches
 // each (as stored at `fps`); values as at the original key.
 RetimedKeys retime_step(const ChannelFunction& channel, const RetimeWarp& warp, std::span<const double> key_times,
