@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "pace/image/srgb.h"
+#include "vertex_interpolation.h"
 
 namespace pace::render {
 namespace {
@@ -126,22 +127,17 @@ const PreparedMaterial& PrototypeMaterials::material_of(std::uint32_t triangle) 
 
 glm::vec2 PrototypeMaterials::texcoord(std::uint32_t triangle, float u, float v) const noexcept {
   if (mesh_->texcoords.empty()) return glm::vec2(0.0f);
-  const std::uint32_t* corners = &mesh_->indices[3 * static_cast<std::size_t>(triangle)];
-  return (1.0f - u - v) * mesh_->texcoords[corners[0]] + u * mesh_->texcoords[corners[1]] +
-         v * mesh_->texcoords[corners[2]];
+  return at_barycentric(mesh_->texcoords, mesh_->indices, triangle, u, v);
 }
 
-float PrototypeMaterials::alpha(const PreparedMaterial& material, std::uint32_t triangle, float u,
-                                float v) const noexcept {
+bool PrototypeMaterials::passes_mask(const PreparedMaterial& material, std::uint32_t triangle, float u,
+                                     float v) const noexcept {
+  if (!material.mask) return true;
   float alpha = material.base_color.a;
   if (material.base_color_texture != nullptr)
     alpha *= sample_texture(*material.base_color_texture, texcoord(triangle, u, v)).a;
-  if (!mesh_->colors.empty()) {
-    const std::uint32_t* corners = &mesh_->indices[3 * static_cast<std::size_t>(triangle)];
-    alpha *= (1.0f - u - v) * mesh_->colors[corners[0]].a + u * mesh_->colors[corners[1]].a +
-             v * mesh_->colors[corners[2]].a;
-  }
-  return alpha;
+  if (!mesh_->colors.empty()) alpha *= at_barycentric(mesh_->colors, mesh_->indices, triangle, u, v).a;
+  return alpha >= material.alpha_cutoff;
 }
 
 MaterialSample PrototypeMaterials::sample(std::uint32_t triangle, float u, float v) const noexcept {
@@ -153,11 +149,7 @@ MaterialSample PrototypeMaterials::sample(std::uint32_t triangle, float u, float
     if (material.base_color_texture != nullptr) albedo *= glm::vec3(sample_texture(*material.base_color_texture, uv));
     if (material.emissive_texture != nullptr) emissive *= glm::vec3(sample_texture(*material.emissive_texture, uv));
   }
-  if (!mesh_->colors.empty()) {
-    const std::uint32_t* corners = &mesh_->indices[3 * static_cast<std::size_t>(triangle)];
-    albedo *= glm::vec3((1.0f - u - v) * mesh_->colors[corners[0]] + u * mesh_->colors[corners[1]] +
-                        v * mesh_->colors[corners[2]]);
-  }
+  if (!mesh_->colors.empty()) albedo *= glm::vec3(at_barycentric(mesh_->colors, mesh_->indices, triangle, u, v));
   return {albedo, emissive};
 }
 
@@ -172,12 +164,11 @@ bool PrototypeMaterials::is_seen(std::uint32_t triangle, float u, float v, glm::
     const glm::vec3 face = glm::cross(mesh_->positions[corners[1]] - a, mesh_->positions[corners[2]] - a);
     if (glm::dot(face, direction) > 0.0f) return false;
   }
-  return !material.mask || alpha(material, triangle, u, v) >= material.alpha_cutoff;
+  return passes_mask(material, triangle, u, v);
 }
 
 bool PrototypeMaterials::is_opaque(std::uint32_t triangle, float u, float v) const noexcept {
-  const PreparedMaterial& material = material_of(triangle);
-  return !material.mask || alpha(material, triangle, u, v) >= material.alpha_cutoff;
+  return passes_mask(material_of(triangle), triangle, u, v);
 }
 
 }  // namespace pace::render

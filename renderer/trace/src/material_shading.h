@@ -9,7 +9,6 @@
 
 #include <cstdint>
 #include <memory>
-#include <optional>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -83,7 +82,10 @@ class PrototypeMaterials {
   explicit PrototypeMaterials(const Prototype& prototype);
   [[nodiscard]] const PreparedMaterial& material_of(std::uint32_t triangle) const noexcept;
   [[nodiscard]] glm::vec2 texcoord(std::uint32_t triangle, float u, float v) const noexcept;
-  [[nodiscard]] float alpha(const PreparedMaterial& material, std::uint32_t triangle, float u, float v) const noexcept;
+  // Whether a hit at (u, v) is there for `material`'s alpha mode: always, but for MASK where the
+  // alpha (factor x texture x vertex colour) is below the cutoff.
+  [[nodiscard]] bool passes_mask(const PreparedMaterial& material, std::uint32_t triangle, float u,
+                                 float v) const noexcept;
 
   const TriangleMesh* mesh_;  // the prototype's (its vertices may change each frame; the topology does not)
   std::vector<PreparedMaterial> materials_;

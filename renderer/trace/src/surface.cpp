@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "lane_math.h"
+#include "vertex_interpolation.h"
 
 namespace pace::render {
 namespace {
@@ -32,16 +33,11 @@ struct ObjectNormals {
 // The object-space vertex normal interpolated at the hit in `lane`, into `normals`.
 [[gnu::always_inline]] inline void interpolate_vertex_normal(const TriangleMesh& mesh, const RayHitPacket& packet,
                                                              int lane, ObjectNormals& normals) noexcept {
-  const std::uint32_t* corners = &mesh.indices[3 * static_cast<std::size_t>(packet.hit.primID[lane])];
-  const float u = packet.hit.u[lane];
-  const float v = packet.hit.v[lane];
-  const float w = 1.0f - u - v;
-  const glm::vec3& a = mesh.normals[corners[0]];
-  const glm::vec3& b = mesh.normals[corners[1]];
-  const glm::vec3& c = mesh.normals[corners[2]];
-  normals.x[lane] = w * a.x + u * b.x + v * c.x;
-  normals.y[lane] = w * a.y + u * b.y + v * c.y;
-  normals.z[lane] = w * a.z + u * b.z + v * c.z;
+  const glm::vec3 n =
+      at_barycentric(mesh.normals, mesh.indices, packet.hit.primID[lane], packet.hit.u[lane], packet.hit.v[lane]);
+  normals.x[lane] = n.x;
+  normals.y[lane] = n.y;
+  normals.z[lane] = n.z;
 }
 
 // One normal matrix for every lane (all hits on one still instance: the common case of a coherent
