@@ -4,20 +4,17 @@ layouts pace retime must read and keep):  unpack_glb.py IN.glb OUT.gltf"""
 import base64
 import json
 import os
-import struct
 import sys
 
-raw = open(sys.argv[1], "rb").read()
-json_length = struct.unpack("<I", raw[12:16])[0]
-document = json.loads(raw[20:20 + json_length])
-start = 20 + ((json_length + 3) & ~3)
-binary = raw[start + 8:start + 8 + struct.unpack("<I", raw[start:start + 4])[0]]
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from check_retime_kept import load, view_bytes  # noqa: E402  (the GLB reader the checks use)
+
+document, buffers = load(sys.argv[1])
 for image in document.get("images", []):
-    view = document["bufferViews"][image.pop("bufferView")]
-    data = binary[view.get("byteOffset", 0):view.get("byteOffset", 0) + view["byteLength"]]
+    data = view_bytes(document, buffers, image.pop("bufferView"))
     image["uri"] = f"data:{image.pop('mimeType')};base64,{base64.b64encode(data).decode()}"
 out = sys.argv[2]
 name = os.path.splitext(os.path.basename(out))[0] + ".bin"
 document["buffers"][0]["uri"] = name
-open(os.path.join(os.path.dirname(out), name), "wb").write(binary)
+open(os.path.join(os.path.dirname(out), name), "wb").write(buffers[0])
 open(out, "w").write(json.dumps(document))
