@@ -36,13 +36,13 @@ Coverage coverage_of(const Image& image) {
 }
 
 Image render_frame(const Scene& scene, double frame, int side) {
-  ScenePrototypes prototypes = build_prototypes(scene);
+  const ScenePrototypes prototypes = build_prototypes(scene);
   RenderSettings settings;
   settings.width = settings.height = side;
   settings.samples = 4;
-  Renderer renderer(std::move(prototypes.prototypes), settings);
-  // describe_frame reads the object-to-prototype map; the renderer took the prototypes themselves.
-  return renderer.render(describe_frame(scene, build_prototypes(scene), frame, 0));
+  // The renderer takes a copy of the prototypes; describe_frame reads the object-to-prototype map.
+  Renderer renderer(prototypes.prototypes, settings);
+  return renderer.render(describe_frame(scene, prototypes, frame, 0));
 }
 
 // A unit square in z = 0 centred on its node, facing +Z; an orthographic camera 5 units up +Z
@@ -90,15 +90,14 @@ TEST_CASE("a skinned square follows its joint from frame to frame", "[asset][ren
   // identity, so the square stays as built, around the origin: pixel (32, 32). At t = 1 s the joint
   // has risen by 1: pixel (32, 16). And back again at frame 0 (the refitted BVH refits back).
   const Scene scene = asset_scene(square_and_camera(true));
-  ScenePrototypes prototypes = build_prototypes(scene);
+  const ScenePrototypes prototypes = build_prototypes(scene);
   RenderSettings settings;
   settings.width = settings.height = 64;
   settings.samples = 4;
-  Renderer renderer(std::move(prototypes.prototypes), settings);
-  const ScenePrototypes frames = build_prototypes(scene);
-  const Coverage first = coverage_of(renderer.render(describe_frame(scene, frames, 0, 0)));
-  const Coverage last = coverage_of(renderer.render(describe_frame(scene, frames, 24, 0)));
-  const Coverage back = coverage_of(renderer.render(describe_frame(scene, frames, 0, 0)));
+  Renderer renderer(prototypes.prototypes, settings);
+  const Coverage first = coverage_of(renderer.render(describe_frame(scene, prototypes, 0, 0)));
+  const Coverage last = coverage_of(renderer.render(describe_frame(scene, prototypes, 24, 0)));
+  const Coverage back = coverage_of(renderer.render(describe_frame(scene, prototypes, 0, 0)));
   CHECK(first.area == Approx(256).margin(1));
   CHECK(first.centroid.x == Approx(32).margin(0.05));
   CHECK(first.centroid.y == Approx(32).margin(0.05));
@@ -146,9 +145,9 @@ TEST_CASE("a textured MASK square from a glTF file, placed by a scene file under
       "lights": [{"type": "ambient", "intensity": 1}],
       "objects": [{"name": "hero", "shape": "gltf", "file": "hero.gltf"}]})");
     const Scene scene = load_scene(scratch.file("scene.json"));
-    ScenePrototypes prototypes = build_prototypes(scene);
-    Renderer renderer(std::move(prototypes.prototypes), {4, 4, 1, 1, 0});
-    return renderer.render(describe_frame(scene, build_prototypes(scene), 1, 0));
+    const ScenePrototypes prototypes = build_prototypes(scene);
+    Renderer renderer(prototypes.prototypes, {4, 4, 1, 1, 0});
+    return renderer.render(describe_frame(scene, prototypes, 1, 0));
   };
   const Image front = render_from(5);
   const glm::vec3 red{0.5f, 0, 0}, blue{0, 0, 1}, background{0, 0, 0.25f};
