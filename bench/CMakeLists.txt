@@ -25,6 +25,12 @@ if(PACE_BUILD_RENDERER)
   add_executable(frame_benchmark frame_benchmark.cpp embree_top_level.cpp)
   target_compile_definitions(frame_benchmark PRIVATE PACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_link_libraries(frame_benchmark PRIVATE pace_trace pace_scene embree benchmark::benchmark fmt::fmt pace_warnings)
+
+  # top_level_benchmark: bare-Embree frames of N moving spheres with the top level built three ways
+  # (top_level_alternatives.h): rebuilt instances (pace's), a refitted user geometry over the
+  # instances, refitted world-space points; update and trace time, and each frame over pace's way.
+  add_executable(top_level_benchmark top_level_benchmark.cpp top_level_alternatives.cpp)
+  target_link_libraries(top_level_benchmark PRIVATE embree TBB::tbb glm::glm benchmark::benchmark pace_warnings)
 endif()
 
 if(PACE_BUILD_RENDERER)

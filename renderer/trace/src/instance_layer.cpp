@@ -54,7 +54,8 @@ InstanceLayer::InstanceLayer(const EmbreeDevice& device, bool motion_blur)
   // Rebuilt whenever an object moves, which is every frame of an animation. Medium quality builds
   // faster than low here (Embree 3.13's Morton builder is the slower one for instances: 19 against
   // 37-43 ms a frame for 10,000 moving instances, 0.6-0.8 against 1.7-2.5 ms for 1,000,
-  // bench/frame_benchmark) and traces a little faster.
+  // bench/frame_benchmark) and traces a little faster. A top level that refits instead costs more
+  // trace than it saves, at 1,000 moving objects and at 10,000 (bench/top_level_benchmark).
   rtcSetSceneBuildQuality(top_.get(), RTC_BUILD_QUALITY_MEDIUM);
   device_->check("configuring the top-level scene");
 }
