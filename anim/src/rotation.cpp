@@ -2,10 +2,10 @@
 
 #include <cctype>
 #include <cmath>
-#include <numbers>
 #include <stdexcept>
 
 #include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
 
 namespace pace::anim {
 
@@ -18,7 +18,7 @@ glm::dvec3 euler_axis(char letter) noexcept {
 }
 
 glm::dmat3 axis_angle_matrix(glm::dvec3 a, double angle_degrees) noexcept {
-  const double radians = angle_degrees * (std::numbers::pi / 180.0);
+  const double radians = glm::radians(angle_degrees);
   const double c = std::cos(radians);
   const double s = std::sin(radians);
   const double k = 1.0 - c;

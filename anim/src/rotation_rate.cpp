@@ -1,19 +1,18 @@
 #include "pace/anim/rotation_rate.h"
 
 #include <cmath>
-#include <numbers>
 #include <variant>
+
+#include <glm/trigonometric.hpp>
 
 namespace pace::anim {
 namespace {
 
-constexpr double radians_per_degree = std::numbers::pi / 180.0;
-
 // The hinge about unit axis a by the angle channel's value at u (degrees), and its u-derivative.
 QuaternionSample hinge_quaternion(glm::dvec3 a, const ScalarChannel& angle_degrees, double u, Side side) noexcept {
   const CurveSample angle = angle_degrees.evaluate(u, side);
-  const double half = 0.5 * angle.value * radians_per_degree;
-  const double half_rate = 0.5 * angle.slope * radians_per_degree;  // d(θ/2)/du
+  const double half = 0.5 * glm::radians(angle.value);
+  const double half_rate = 0.5 * glm::radians(angle.slope);  // d(θ/2)/du
   const double c = std::cos(half);
   const double s = std::sin(half);
   // glm::dquat(w, x, y, z)

@@ -6,6 +6,8 @@
 #include <limits>
 #include <map>
 #include <numbers>
+
+#include <glm/trigonometric.hpp>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -228,7 +230,7 @@ class Exporter {
     const double aspect = static_cast<double>(scene_.image.width) / scene_.image.height;
     if (scene_.camera.projection == CameraPose::Projection::perspective) {
       camera.type = "perspective";
-      camera.perspective.yfov = scene_.camera.fov_y_degrees * std::numbers::pi / 180.0;
+      camera.perspective.yfov = glm::radians(scene_.camera.fov_y_degrees);
       camera.perspective.aspectRatio = aspect;
       camera.perspective.znear = znear;
       camera.perspective.zfar = zfar;

@@ -5,6 +5,8 @@
 #include <limits>
 #include <numbers>
 
+#include <glm/trigonometric.hpp>
+
 #include "pace/scene/scene_evaluator.h"
 
 namespace pace::render {
@@ -77,7 +79,7 @@ std::vector<double> object_pixel_scales(const Scene& scene, std::span<const doub
     const std::vector<glm::dmat4> world = world_transforms(scene, t);
     const CameraPose camera = camera_pose(scene, t);
     const glm::dvec3 forward = glm::normalize(camera.look_at - camera.position);
-    const double half_tan = std::tan(0.5 * camera.fov_y_degrees * std::numbers::pi / 180.0);
+    const double half_tan = std::tan(0.5 * glm::radians(camera.fov_y_degrees));
     // Off-axis a scene unit across the ray covers sec φ times more than on axis.
     const double widest_secant = std::sqrt(1.0 + half_tan * half_tan * (1.0 + aspect * aspect));
     for (std::size_t i = 0; i < world.size(); ++i) {

@@ -3,7 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numbers>
+
+#include <glm/trigonometric.hpp>
 
 #include "pace/scene/scene_evaluator.h"
 
@@ -62,7 +63,7 @@ SceneCamera framing_camera(const Scene& scene, double aspect) {
   if (bounds.empty()) return camera;
   const glm::dvec3 centre = 0.5 * (bounds.low + bounds.high);
   const double radius = std::max(0.5 * glm::length(bounds.high - bounds.low), 1e-6);
-  const double half_y = 0.5 * fov_y_degrees * std::numbers::pi / 180;
+  const double half_y = 0.5 * glm::radians(fov_y_degrees);
   const double half_x = std::atan(std::tan(half_y) * aspect);
   const double distance = margin * radius / std::sin(std::min(half_y, half_x));
   const glm::dvec3 from_front = glm::normalize(glm::dvec3(0.35, 0.3, 1.0));

@@ -39,7 +39,7 @@ Camera::Camera(const CameraPose& pose, int width, int height)
     if (!(pose.fov_y_degrees > 0.0 && pose.fov_y_degrees < 180.0)) {
       throw std::invalid_argument(fmt::format("camera: fov_y_degrees {} must be in (0, 180)", pose.fov_y_degrees));
     }
-    half_height_ = std::tan(0.5 * pose.fov_y_degrees * glm::pi<double>() / 180.0);
+    half_height_ = std::tan(0.5 * glm::radians(pose.fov_y_degrees));
   } else {
     if (!(pose.view_height > 0.0 && std::isfinite(pose.view_height))) {
       throw std::invalid_argument(fmt::format("camera: view_height {} must be positive", pose.view_height));

@@ -88,9 +88,8 @@ ShadowLight placed_light(const Light& light, glm::vec3 radiance) noexcept {
   placed.radiance = radiance;
   placed.inverse_range = light.range > 0.0 ? static_cast<float>(1.0 / light.range) : 0.0f;
   if (light.type == Light::Type::spot) {
-    const double degrees = glm::pi<double>() / 180.0;
-    const double cos_inner = std::cos(light.inner_cone_degrees * degrees);
-    const double cos_outer = std::cos(light.outer_cone_degrees * degrees);
+    const double cos_inner = std::cos(glm::radians(light.inner_cone_degrees));
+    const double cos_outer = std::cos(glm::radians(light.outer_cone_degrees));
     placed.is_spot = true;
     placed.spot_direction = glm::vec3(glm::normalize(light.direction));
     placed.cone_scale = static_cast<float>(1.0 / std::max(0.001, cos_inner - cos_outer));
