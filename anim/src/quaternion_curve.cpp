@@ -7,6 +7,7 @@
 
 #include "knot_checks.h"
 #include "number_text.h"
+#include "pace/anim/hermite.h"
 
 namespace pace::anim {
 namespace {
@@ -50,20 +51,16 @@ ShortArc short_arc(const glm::dquat& a, const glm::dquat& b) noexcept {
   return {near_b, 2.0 * std::atan2(glm::length(a - near_b), glm::length(a + near_b))};
 }
 
-// The Hermite cubic h00 p0 + h10 h m0 + h01 p1 + h11 h m1 on each component between keys a and b,
-// h apart, at s in [0, 1] (glTF's CUBICSPLINE: tangents scaled by the key interval), and its
-// derivative d/ds.
+// The Hermite cubic on each component between keys a and b, h apart, at s in [0, 1] (glTF's
+// CUBICSPLINE: tangents scaled by the key interval), and its derivative d/ds.
 glm::dquat hermite_cubic(const QuaternionKey& a, const QuaternionKey& b, double h, double s) noexcept {
-  const double s2 = s * s;
-  const double s3 = s2 * s;
-  return a.value * (2 * s3 - 3 * s2 + 1) + a.out_tangent * (h * (s3 - 2 * s2 + s)) + b.value * (3 * s2 - 2 * s3) +
-         b.in_tangent * (h * (s3 - s2));
+  const HermiteBasis w = hermite_basis(s);
+  return a.value * w.h00 + a.out_tangent * (h * w.h10) + b.value * w.h01 + b.in_tangent * (h * w.h11);
 }
 
 glm::dquat hermite_cubic_rate(const QuaternionKey& a, const QuaternionKey& b, double h, double s) noexcept {
-  const double s2 = s * s;
-  return a.value * (6 * s2 - 6 * s) + a.out_tangent * (h * (3 * s2 - 4 * s + 1)) + b.value * (6 * s - 6 * s2) +
-         b.in_tangent * (h * (3 * s2 - 2 * s));
+  const HermiteBasis w = hermite_basis(s);
+  return a.value * w.d00 + a.out_tangent * (h * w.d10) + b.value * w.d01 + b.in_tangent * (h * w.d11);
 }
 
 }  // namespace

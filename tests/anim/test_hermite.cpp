@@ -71,3 +71,24 @@ TEST_CASE("hermite is usable in constant expressions", "[hermite]") {
   constexpr auto mid = hermite_unit(0.5, 0.0, 0.0, 1.0, 0.0);
   STATIC_REQUIRE(mid.value == 0.5);
 }
+
+TEST_CASE("hermite_basis weights reproduce a cubic from its end values and slopes", "[hermite]") {
+  // p(s) = 1 - 2 s + 0.5 s^2 + 3 s^3: p(0) = 1, p'(0) = -2, p(1) = 2.5, p'(1) = -2 + 1 + 9 = 8.
+  const Cubic f{1, -2, 0.5, 3};
+  for (int i = 0; i <= 8; ++i) {
+    const double s = i / 8.0;  // eighths: every product below is exact in double
+    const pace::anim::HermiteBasis w = pace::anim::hermite_basis(s);
+    CHECK(w.h00 * 1 + w.h10 * -2 + w.h01 * 2.5 + w.h11 * 8 == f.value(s));
+    CHECK(w.d00 * 1 + w.d10 * -2 + w.d01 * 2.5 + w.d11 * 8 == f.first(s));
+  }
+  // The weights themselves at the midpoint, by hand: h00 = h01 = 1/2, h10 = -h11 = 1/8.
+  const pace::anim::HermiteBasis mid = pace::anim::hermite_basis(0.5);
+  CHECK(mid.h00 == 0.5);
+  CHECK(mid.h10 == 0.125);
+  CHECK(mid.h01 == 0.5);
+  CHECK(mid.h11 == -0.125);
+  CHECK(mid.d00 == -1.5);
+  CHECK(mid.d10 == -0.25);
+  CHECK(mid.d01 == 1.5);
+  CHECK(mid.d11 == -0.25);
+}
