@@ -17,6 +17,7 @@ packages=(
   firefox-esr  # the review page in Firefox too (tests/js/review_firefox_test.mjs, driven by puppeteer-core)
   python3-numpy  # Blender 3.4's glTF importer needs numpy; --no-install-recommends leaves it out
   linux-perf  # bench/preview_benchmark.sh: the share of trace time inside Embree
+  strace  # tests/export/retime_cli_test.sh: pace retime opens its input once
 )
 # Node.js and npm run the JavaScript references (tests/js, tools/js_setup.sh); machines of this kind
 # come with Node 20, elsewhere Debian's own is enough.

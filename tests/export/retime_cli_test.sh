@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
-# `pace retime` end to end: what it prints (before and after), the Khronos glTF Validator on its
-# output (.glb and .gltf, from .glb, .gltf + .bin and .gltf with data: URIs), `pace speed` on its own
-# output, everything outside the retimed animation kept (the JSON, the images), and bad input —
+# `pace retime` end to end: what it prints (before and after), the input opened once, the Khronos
+# glTF Validator on its output (.glb and .gltf, from .glb, .gltf + .bin and .gltf with data: URIs),
+# `pace speed` on its own output, everything outside the retimed animation kept (the JSON, the images), and bad input —
 # an unknown node (with a "did you mean"), a node without animation, a timing that does not parse,
-# an unwritable output: exit 2, one line naming the file and the place, the input untouched, no
-# output (not even a partial one).
+# an unwritable output, an output that is the input (by any name): exit 2, one line naming the file
+# and the place, the input untouched, no output (not even a partial one).
 #   retime_cli_test.sh PACE SOURCE_DIR
 set -euo pipefail
 pace=$1
@@ -20,6 +20,10 @@ check "prints before: length 3, cv of steps 0.9" grep -qE '^  before length 3, .
 check "prints after: cv of steps below 1e-6" grep -qE '^  after  length 3, .* cv of steps [0-9.]+e-0[7-9]' "$work/stdout"
 check "pace speed on the retimed file: cv <= 1e-4" \
   bash -c "'$pace' speed '$work/slider.glb' --object slider --check-uniform 1e-4 > /dev/null"
+# One read of the input serves the retime and the "before" (strace counts the opens of the file).
+cp "$asset" "$work/read_once.glb"
+strace -f -e trace=openat -o "$work/opens" "$pace" retime "$work/read_once.glb" --node slider -o "$work/read_once_out.glb" > /dev/null
+check "the input is opened once" test "$(grep -c 'read_once\.glb"' "$work/opens")" = 1
 "$pace" retime "$assets/blender_rig.glb" --node ball -o "$work/ball.glb" --quiet
 check "a Blender export made even: pace speed cv <= 1e-4" \
   bash -c "'$pace' speed '$work/ball.glb' --object ball --check-uniform 1e-4 > /dev/null"
@@ -72,4 +76,25 @@ bad_case "node whose origin does not move" 'textured.gltf: /nodes/2: node "turnt
 touch "$work/a_file"
 bad_case "unwritable output" "cannot write the output: $work/a_file/bad.glb" "$asset" --node mover -o "$work/a_file/bad.glb"
 check "the input is untouched" test "$before" = "$(sha256sum "$asset")"
+
+# -o naming the input — by its own name, another spelling of it, a symlink, a hard link — is refused
+# (exit 2, one line): the input's bytes are unchanged and nothing is written beside it.
+cp "$asset" "$work/own.glb"
+ln -s own.glb "$work/own_symlink.glb"
+ln "$work/own.glb" "$work/own_hardlink.glb"
+mkdir "$work/elsewhere"
+own=$(sha256sum < "$work/own.glb")
+for output in "$work/own.glb" "$work/elsewhere/../own.glb" "$work/own_symlink.glb" "$work/own_hardlink.glb"; do
+  code=$(cd "$work" && exit_code "$pace" retime own.glb --node slider -o "$output")
+  name="-o ${output#"$work/"} is the input"
+  check "$name: exit 2" test "$code" = 2
+  check "$name: one line naming both" bash -c "[ \$(wc -l < '$work/stderr') = 1 ] && grep -qF -- 'own.glb: -o $output is this file; pace retime does not write over its input' '$work/stderr'"
+  check "$name: the input's bytes are unchanged" test "$own" = "$(sha256sum < "$work/own.glb")"
+  check "$name: nothing written beside it" bash -c "! ls -a '$work' | grep -q pace-tmp"
+done
+check "the symlink is still a symlink to the input" test "$(readlink "$work/own_symlink.glb")" = own.glb
+cp "$work/own.glb" "$work/copy.glb"
+"$pace" retime "$work/own.glb" --node slider -o "$work/copy.glb" --quiet
+check "-o naming another file with the same bytes is written" bash -c "! cmp -s '$work/own.glb' '$work/copy.glb'"
+check "  ... and the input kept" test "$own" = "$(sha256sum < "$work/own.glb")"
 finish

@@ -145,12 +145,8 @@ ChannelFunction channel_function(const gltf::Channel& channel) {
 
 class Retimer {
  public:
-  Retimer(const RetimeRequest& request, RetimeResult& result)
-      : request_(request),
-        result_(result),
-        editable_(gltf::load_editable_gltf(request.input, {.fps = request.fps})),
-        asset_(editable_.asset),
-        model_(editable_.model) {}
+  Retimer(const RetimeRequest& request, gltf::EditableAsset& editable, RetimeResult& result)
+      : request_(request), result_(result), editable_(editable), asset_(editable.asset), model_(editable.model) {}
 
   std::vector<unsigned char> run(GltfContainer container) {
     node_ = find_node(asset_, request_.node);
@@ -406,7 +402,7 @@ class Retimer {
 
   const RetimeRequest& request_;
   RetimeResult& result_;
-  gltf::EditableAsset editable_;
+  const gltf::EditableAsset& editable_;
   const gltf::Asset& asset_;
   tinygltf::Model& model_;
   std::size_t node_ = 0;
@@ -424,9 +420,10 @@ RetimeResult retime_gltf(const RetimeRequest& request, GltfContainer container) 
     throw InputError(fmt::format("--fps {}: expected a frame rate from {} to {}", request.fps, scene_limits::min_fps,
                                  scene_limits::max_fps));
   }
+  gltf::EditableAsset editable = gltf::load_editable_gltf(request.input, {.fps = request.fps});
   RetimeResult result;
-  Retimer retimer(request, result);
-  result.bytes = retimer.run(container);
+  result.bytes = Retimer(request, editable, result).run(container);
+  result.input = std::move(editable.asset);  // the retime only read it; the model holds what was rewritten
   return result;
 }
 

@@ -1,9 +1,11 @@
 // `pace retime`: a glTF node's motion retimed by distance — constant speed, an ease, or
 // distance-time knots — with the rest of the file kept (docs/gltf-export.md, "pace retime").
 // It prints the node's length, mean speed, cv of its per-frame steps and worst frame before and
-// after, both measured as `pace speed` measures them (the after from the written file).
+// after, both measured as `pace speed` measures them (the before from the one read of the input,
+// the after from the written file). The output may not be the input (see check_output_is_not_input).
 
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -140,14 +142,29 @@ std::pair<int, int> parse_frames(const std::string& text) {
 }
 
 // The node as `pace speed` measures it, over the retimed frames.
-ObjectSpeed measure_node(const std::string& file, const RetimeOptions& options, const render::RetimeResult& result) {
-  render::AssetOptions asset;
-  asset.animation = options.animation;
-  asset.fps = options.fps;
-  const render::Scene scene = render::load_scene(file, asset);
+ObjectSpeed measure_node(const render::Scene& scene, const render::RetimeResult& result) {
   std::vector<int> frames;
   for (int f = result.first_frame; f <= result.last_frame; ++f) frames.push_back(f);
   return measure_speeds(scene, frames, {result.node_name}).front();
+}
+
+render::AssetOptions asset_options(const RetimeOptions& options) {
+  render::AssetOptions asset;
+  asset.animation = options.animation;
+  asset.fps = options.fps;
+  return asset;
+}
+
+// The output may not be the input, by the same name or through another (a symlink, a hard link):
+// the retime replaces the node's keys, and the original ones are what an animator edits and what
+// the "before" compares with. Writing over them is refused rather than done.
+void check_output_is_not_input(const RetimeOptions& options) {
+  std::error_code error;
+  if (!std::filesystem::equivalent(options.asset, options.output, error) || error) return;
+  throw render::InputError(
+      fmt::format("{}: -o {} is this file; pace retime does not write over its input (its "
+                  "original keys would be lost): name another output",
+                  options.asset, options.output));
 }
 
 void print_measures(const char* when, const ObjectSpeed& speed) {
@@ -172,15 +189,16 @@ int run_retime(const RetimeOptions& options) {
     throw render::InputError(fmt::format("{}: {}", options.asset, e.what()));  // the options for this file
   }
   request.fps = options.fps.value_or(render::default_asset_fps);
+  check_output_is_not_input(options);
   const render::GltfContainer container = render::gltf_container_for(options.output);
   const render::RetimeResult result = render::retime_gltf(request, container);
-  // Measured before writing: the output may replace a file of the same name. Only for printing.
+  // Before from the asset the retime read (the input is read once), after from the written file.
   std::optional<ObjectSpeed> before;
-  if (!options.quiet) before = measure_node(options.asset, options, result);
+  if (!options.quiet) before = measure_node(render::scene_from_asset(result.input, asset_options(options)), result);
   render::write_gltf_output(options.output, result.bytes);
   for (const std::string& note : result.notes) fmt::print(stderr, "pace retime: note: {}\n", note);
   if (before) {
-    const ObjectSpeed after = measure_node(options.output, options, result);
+    const ObjectSpeed after = measure_node(render::load_scene(options.output, asset_options(options)), result);
     fmt::print("{}: node \"{}\", frames {}-{}: {} channel(s) retimed, {} keys ({} bytes)\n", options.output,
                result.node_name, result.first_frame, result.last_frame, result.channels, result.keys,
                result.bytes.size());

@@ -13,6 +13,7 @@
 
 #include "pace/anim/distance_timing.h"
 #include "pace/export/gltf_export.h"
+#include "pace/gltf/gltf_asset.h"
 #include "pace/scene/asset_scene.h"
 
 namespace pace::render {
@@ -45,9 +46,12 @@ struct RetimeResult {
   int channels = 0;   // channels retimed
   int keys = 0;       // keys written over all of them
   double length = 0;  // of the trajectory the warp measured, in the asset's units
+  // The input as pace's loader read it (the one read serves the retime and the caller's measures of
+  // it: a Scene through scene_from_asset, as `pace speed` sees the file).
+  gltf::Asset input;
 };
 
-// Reads, retimes and serialises. Throws InputError (gltf::AssetError naming the file and the JSON
+// Reads (once), retimes and serialises. Throws InputError (gltf::AssetError naming the file and the JSON
 // pointer, or the option) for an unknown node (with a "did you mean"), a node no played channel
 // animates, frames outside the allowed range, a timing that does not fit the frames, a trajectory
 // that does not move; and whatever the glTF loader refuses.
