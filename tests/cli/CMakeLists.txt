@@ -78,12 +78,13 @@ pace_add_end_to_end_test("review: cli" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/
 pace_add_end_to_end_test("movie: cli" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/movie_cli_test.sh $<TARGET_FILE:pace>
   ${PROJECT_SOURCE_DIR})
 
-# The review page in Debian's Chromium (playwright-core) and Firefox ESR (puppeteer-core over
-# WebDriver BiDi), the live server in Chromium (tests/js/). Exit code 77: the browser is not installed.
+# The review page and the live server in Debian's Chromium (playwright-core) and Firefox ESR
+# (puppeteer-core over WebDriver BiDi) (tests/js/). Exit code 77: the browser is not installed.
 find_program(PACE_NODE_EXECUTABLE node)
 if(PACE_NODE_EXECUTABLE)
   foreach(browser_test IN ITEMS "review: page in Chromium|review_page_test.mjs" "serve: live page in Chromium|serve_page_test.mjs"
-                                "review: page in Firefox|review_firefox_test.mjs")
+                                "review: page in Firefox|review_firefox_test.mjs"
+                                "serve: live page in Firefox|serve_firefox_test.mjs")
     string(REPLACE "|" ";" browser_test "${browser_test}")
     list(GET browser_test 0 name)
     list(GET browser_test 1 script)

@@ -21,10 +21,16 @@ export function requireBrowser(path) {
 export const viewport = { width: 1280, height: 900 };
 
 // Records what a reviewer would not want: console errors, uncaught exceptions, and every request
-// (playwright's and puppeteer's pages name these events and their methods alike). The caller
-// aborts each request `allowed` refuses and lists it with `refuse`, so nothing leaves the machine.
-export function recordPage(page) {
+// (playwright's and puppeteer's pages name these events and their methods alike). The browser
+// module asks `admits(url)` of each request it intercepts and aborts it when false: a request
+// `allowed` refuses is listed in `refused`, so nothing leaves the machine unseen.
+export function recordPage(page, allowed) {
   const record = { consoleErrors: [], pageErrors: [], requests: [], refused: [] };
+  record.admits = (url) => {
+    if (allowed(url)) return true;
+    record.refused.push(url);
+    return false;
+  };
   page.on('console', (message) => {
     if (message.type() === 'error') record.consoleErrors.push(message.text());
   });

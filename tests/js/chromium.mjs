@@ -22,13 +22,8 @@ export async function launchBrowser() {
 export async function watchedPage(browser, allowed) {
   const context = await browser.newContext({ viewport, deviceScaleFactor: 1 });
   const page = await context.newPage();
-  const record = recordPage(page);
-  await context.route('**/*', (route) => {
-    const url = route.request().url();
-    if (allowed(url)) return route.continue();
-    record.refused.push(url);
-    return route.abort();
-  });
+  const record = recordPage(page, allowed);
+  await context.route('**/*', (route) => (record.admits(route.request().url()) ? route.continue() : route.abort()));
   const shoot = (selector, file) => page.locator(selector).screenshot({ path: file });
-  return { context, page, record, shoot, seesFileRequests: true };
+  return { page, record, shoot, seesFileRequests: true };
 }

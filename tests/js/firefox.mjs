@@ -30,13 +30,9 @@ export async function launchBrowser() {
 export async function watchedPage(browser, allowed) {
   const page = await browser.newPage();
   await page.setViewport({ ...viewport, deviceScaleFactor: 1 });
-  const record = recordPage(page);
+  const record = recordPage(page, allowed);
   await page.setRequestInterception(true);
-  page.on('request', (request) => {
-    if (allowed(request.url())) return request.continue();
-    record.refused.push(request.url());
-    return request.abort();
-  });
+  page.on('request', (request) => (record.admits(request.url()) ? request.continue() : request.abort()));
   const shoot = async (selector, file) => {
     await (await page.$(selector)).screenshot({ path: file });
     // WebDriver BiDi's screenshots carry an alpha channel, all opaque (a page is): keep the RGB,
