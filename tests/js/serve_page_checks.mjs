@@ -49,7 +49,11 @@ export async function testServePage(driver, [pace, source]) {
   server.stderr.on('data', (d) => { serverErr += d; });
   const exited = new Promise((resolve) => server.on('exit', (code, signal) => resolve({ code, signal })));
   const killServer = () => { if (server.exitCode === null && server.signalCode === null) server.kill('SIGKILL'); };
-  process.on('exit', killServer);
+  // Should the test end early (the browser not installed: exit 77), the server and the folder go too.
+  process.on('exit', () => {
+    killServer();
+    rmSync(work, { recursive: true, force: true });
+  });
 
   const waitFor = async (what, condition, timeoutMs) => {
     const start = Date.now();
