@@ -4,6 +4,7 @@
 # distance, the rest of the file kept as tinygltf read it. tinygltf stays private: the public header
 # speaks of scenes and bytes.
 add_library(pace_export STATIC
+  src/asset_export.cpp
   src/gltf_buffer.cpp
   src/gltf_export.cpp
   src/gltf_retime.cpp

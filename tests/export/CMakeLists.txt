@@ -2,6 +2,7 @@
 # against pace's own motion by the glTF specification's own formulas (gltf_reading.h). The
 # command-line tests run the Khronos glTF Validator on every shipped scene's export.
 add_executable(export_tests
+  test_asset_export.cpp
   test_gltf_motion.cpp
   test_gltf_structure.cpp
   test_retime_keys.cpp

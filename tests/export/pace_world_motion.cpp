@@ -1,7 +1,9 @@
 // pace's own motion of a scene, for comparison with players of its glTF export: per frame the world
 // position and rotation of every node pace export writes — each object (its pivot's world
-// position), its "<name>/pivot" node where it has a pivot, and the camera — as JSON:
-//   {"frames": [n...], "nodes": {"name": [{"frame", "position": [x,y,z], "rotation": [x,y,z,w]}]}}
+// position), its "<name>/pivot" node where it has a pivot, and the camera — and the morph weights
+// of asset meshes with morph targets, as JSON:
+//   {"frames": [n...], "nodes": {"name": [{"frame", "position": [x,y,z], "rotation": [x,y,z,w],
+//                                          "weights"?: [w...]}]}}
 // Rotations are the world matrix's columns normalised, as a unit quaternion with w ≥ 0.
 //   pace_world_motion SCENE.json
 #include <cstdio>
@@ -44,7 +46,12 @@ int main(int argc, char** argv) {
         const pace::render::SceneObject& object = scene.objects[i];
         // The object's node sits at its pivot; the pivot node, below it, at world × origin.
         const glm::dvec3 pivot = glm::dvec3(world[i] * glm::dvec4(object.pivot, 1.0));
-        nodes[object.name].push_back(sample(frame, pivot, glm::dmat3(world[i])));
+        nlohmann::json at = sample(frame, pivot, glm::dmat3(world[i]));
+        if (object.deformer && !object.deformer->weights.empty()) {
+          for (const pace::anim::ScalarChannel& w : object.deformer->weights)
+            at["weights"].push_back(w.evaluate(pace::render::timing_parameter(scene, w.timing, frame)));
+        }
+        nodes[object.name].push_back(std::move(at));
         if (object.pivot != glm::dvec3(0.0))
           nodes[object.name + "/pivot"].push_back(sample(frame, glm::dvec3(world[i][3]), glm::dmat3(world[i])));
       }

@@ -216,15 +216,3 @@ TEST_CASE("output names and cameras that cannot be exported are refused", "[expo
   CHECK_THROWS_WITH(render::export_gltf(scene, render::GltfContainer::binary),
                     Catch::Contains("through.json: /camera: at frame 2"));
 }
-
-TEST_CASE("a scene that places a glTF asset, or is one, is refused (the asset is glTF already)", "[export]") {
-  // Not a crash: the asset's nodes have no scene-file shape to tessellate.
-  const render::Scene placed = render::load_scene(PACE_SOURCE_DIR "/scenes/gltf_assets.json");
-  CHECK_THROWS_AS(render::export_gltf(placed, render::GltfContainer::binary), render::InputError);
-  CHECK_THROWS_WITH(render::export_gltf(placed, render::GltfContainer::binary),
-                    Catch::Contains("gltf_assets.json: object \"turntable/") &&
-                        Catch::Contains("comes from a glTF asset; pace export writes scene-file shapes only"));
-  const render::Scene asset = render::load_scene(PACE_SOURCE_DIR "/tests/gltf/assets/skin.glb");
-  CHECK_THROWS_WITH(render::export_gltf(asset, render::GltfContainer::binary),
-                    Catch::Contains("skin.glb: the scene comes from a glTF asset"));
-}

@@ -13,13 +13,14 @@ GltfBuffer::GltfBuffer(tinygltf::Model& model) : model_(model) {
   if (!model_.buffers.empty()) bytes_ = std::move(model_.buffers[0].data);
 }
 
-int GltfBuffer::add_view(const void* data, std::size_t bytes, int target) {
+int GltfBuffer::add_view(const void* data, std::size_t bytes, int target, int byte_stride) {
   while (bytes_.size() % 4 != 0) bytes_.push_back(0);
   tinygltf::BufferView view;
   view.buffer = 0;
   view.byteOffset = bytes_.size();
   view.byteLength = bytes;
   view.target = target;
+  view.byteStride = static_cast<std::size_t>(byte_stride);
   const auto* first = static_cast<const unsigned char*>(data);
   bytes_.insert(bytes_.end(), first, first + bytes);
   model_.bufferViews.push_back(std::move(view));
@@ -81,6 +82,10 @@ int GltfBuffer::add_outputs(std::span<const float> values, int width) {
 }
 
 int GltfBuffer::add_bytes(std::span<const unsigned char> bytes) { return add_view(bytes.data(), bytes.size(), 0); }
+
+int GltfBuffer::add_elements(std::span<const unsigned char> bytes, int byte_stride, int target) {
+  return add_view(bytes.data(), bytes.size(), target, byte_stride);
+}
 
 void GltfBuffer::finish() {
   while (bytes_.size() % 4 != 0) bytes_.push_back(0);

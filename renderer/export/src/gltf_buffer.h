@@ -27,12 +27,15 @@ class GltfBuffer {
   int add_outputs(std::span<const float> values, int width);
   // Bytes of their own buffer view (an image's), no target; returns the view's index.
   int add_bytes(std::span<const unsigned char> bytes);
+  // Bytes of an accessor copied from another file, elements `byte_stride` apart (0: packed), for
+  // `target` (0, ARRAY_BUFFER or ELEMENT_ARRAY_BUFFER); returns the view's index.
+  int add_elements(std::span<const unsigned char> bytes, int byte_stride, int target);
 
   // Moves the bytes into the model's buffer 0 (padded to a multiple of 4).
   void finish();
 
  private:
-  int add_view(const void* data, std::size_t bytes, int target);
+  int add_view(const void* data, std::size_t bytes, int target, int byte_stride = 0);
   int add_accessor(int view, int component_type, int type, std::size_t count, std::vector<double> min,
                    std::vector<double> max);
 

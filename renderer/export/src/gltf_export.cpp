@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <map>
 #include <numbers>
@@ -13,6 +14,7 @@
 #include <fmt/core.h>
 #include <tiny_gltf.h>
 
+#include "asset_export.h"
 #include "gltf_buffer.h"
 #include "motion_keys.h"
 #include "pace/image/atomic_file.h"
@@ -40,8 +42,11 @@ Value number_array(std::initializer_list<double> numbers) {
 
 Value vec3_value(glm::dvec3 v) { return number_array({v.x, v.y, v.z}); }
 
-// The radius of a sphere about the object-space origin that holds the shape.
-double bounding_radius(const ShapeSpec& shape, const Prototype& prototype) {
+// The radius of a sphere about the object-space origin that holds the shape (0: nothing to draw).
+double bounding_radius(const ShapeSpec& shape, const ScenePrototypes& prototypes, std::size_t object) {
+  const std::uint32_t index = prototypes.object_prototype[object];
+  if (index == ScenePrototypes::no_prototype) return 0.0;
+  const Prototype& prototype = prototypes.prototypes[index];
   switch (shape.kind) {
     case ShapeSpec::Kind::sphere: return shape.radius;
     case ShapeSpec::Kind::cylinder: return std::hypot(shape.radius, 0.5 * shape.height);
@@ -63,7 +68,11 @@ struct Geometry {
 class Exporter {
  public:
   Exporter(const Scene& scene, GltfExport& result)
-      : scene_(scene), result_(result), frames_(frame_times(scene)), buffer_(model_) {}
+      : scene_(scene),
+        result_(result),
+        frames_(frame_times(scene)),
+        buffer_(model_),
+        assets_(scene, model_, buffer_, result.notes) {}
 
   std::vector<unsigned char> run(GltfContainer container) {
     model_.asset.version = "2.0";
@@ -73,6 +82,7 @@ class Exporter {
     add_lights();
     add_animation();
     add_scene();
+    assets_.declare_extensions();
     buffer_.finish();
     result_.nodes = static_cast<int>(model_.nodes.size());
     return serialise_model(model_, container == GltfContainer::binary);
@@ -151,34 +161,66 @@ class Exporter {
     return static_cast<int>(model_.materials.size() - 1);
   }
 
+  // The mesh of a scene-file shape, with a material of the object's colour.
+  int shape_mesh(std::size_t i, const ScenePrototypes& prototypes, double pixel_scale) {
+    const Geometry& geometry = object_geometry(i, prototypes, pixel_scale);
+    result_.triangles += geometry.triangles;
+    tinygltf::Primitive primitive;
+    primitive.attributes["POSITION"] = geometry.positions;
+    if (geometry.normals >= 0) primitive.attributes["NORMAL"] = geometry.normals;
+    primitive.indices = geometry.indices;
+    primitive.material = add_material(i);
+    primitive.mode = TINYGLTF_MODE_TRIANGLES;
+    tinygltf::Mesh mesh;
+    mesh.name = scene_.objects[i].name;
+    mesh.primitives.push_back(std::move(primitive));
+    model_.meshes.push_back(std::move(mesh));
+    return static_cast<int>(model_.meshes.size() - 1);
+  }
+
+  // The mesh of an asset node, as its file has it (asset_export.h).
+  int asset_mesh(std::size_t i) {
+    const int mesh = assets_.mesh(i);
+    const ShapeSpec& shape = scene_.objects[i].shape;
+    if (mesh >= 0 && shape.kind == ShapeSpec::Kind::asset_mesh && scene_.meshes[shape.asset_mesh])
+      result_.triangles += static_cast<int>(scene_.meshes[shape.asset_mesh]->rest.mesh.indices.size() / 3);
+    return mesh;
+  }
+
+  // Morph weights as pace plays them: the first frame's on the node, keys when they move.
+  std::optional<WeightTrack> set_weights(tinygltf::Node& node, const Deformer& deformer) {
+    if (deformer.weights.empty()) return std::nullopt;
+    WeightMotion weights = weight_motion(scene_, deformer.weights, frames_);
+    node.weights = weights.first;
+    return std::move(weights.keys);
+  }
+
   void add_objects() {
     const ScenePrototypes prototypes = build_prototypes(scene_);
     std::vector<double> radius;
     for (std::size_t i = 0; i < scene_.objects.size(); ++i)
-      radius.push_back(bounding_radius(scene_.objects[i].shape, prototypes.prototypes[prototypes.object_prototype[i]]));
+      radius.push_back(bounding_radius(scene_.objects[i].shape, prototypes, i));
     object_radius_ = radius;
     const std::vector<double> pixel_scale = object_pixel_scales(scene_, radius, frames_);
     std::vector<int> holder(scene_.objects.size(), -1);  // the node that carries the mesh and children
     for (std::size_t i = 0; i < scene_.objects.size(); ++i) {
       const SceneObject& object = scene_.objects[i];
-      const Geometry& geometry = object_geometry(i, prototypes, pixel_scale[i]);
-      result_.triangles += geometry.triangles;
-      tinygltf::Primitive primitive;
-      primitive.attributes["POSITION"] = geometry.positions;
-      if (geometry.normals >= 0) primitive.attributes["NORMAL"] = geometry.normals;
-      primitive.indices = geometry.indices;
-      primitive.material = add_material(i);
-      primitive.mode = TINYGLTF_MODE_TRIANGLES;
-      tinygltf::Mesh mesh;
-      mesh.name = object.name;
-      mesh.primitives.push_back(std::move(primitive));
-      model_.meshes.push_back(std::move(mesh));
-      const int mesh_index = static_cast<int>(model_.meshes.size() - 1);
-
+      const int mesh_index = assets_.is_asset_node(i) ? asset_mesh(i)
+                             : object.shape.kind == ShapeSpec::Kind::none
+                                 ? -1  // a transform alone: the object that places an asset
+                                 : shape_mesh(i, prototypes, pixel_scale[i]);
       NodeMotion motion = object_motion(scene_, object, frames_);
       tinygltf::Node node;
       node.name = object.name;
-      set_static_trs(node, motion);
+      if (object.matrix) {
+        // A glTF node's fixed `matrix` (nothing animates such a node).
+        for (int c = 0; c < 4; ++c)
+          for (int r = 0; r < 4; ++r) node.matrix.push_back((*object.matrix)[c][r]);
+      } else {
+        set_static_trs(node, motion);
+      }
+      std::optional<WeightTrack> weight_keys;
+      if (object.deformer && mesh_index >= 0) weight_keys = set_weights(node, *object.deformer);
       const int outer = add_node(std::move(node));
       holder[i] = outer;
       if (object.pivot != glm::dvec3(0.0)) {
@@ -190,9 +232,11 @@ class Exporter {
         model_.nodes[outer].children.push_back(holder[i]);
       }
       model_.nodes[holder[i]].mesh = mesh_index;
-      node_motion_.emplace_back(outer, std::move(motion));
+      if (!object.matrix) node_motion_.emplace_back(outer, std::move(motion));
+      if (weight_keys) node_weights_.emplace_back(outer, std::move(*weight_keys));
       object_node_.push_back(outer);
     }
+    assets_.link_skins(object_node_);
     // Parents come before children in evaluation order, but any order links the same way.
     for (std::size_t i = 0; i < scene_.objects.size(); ++i) {
       const auto& parent = scene_.objects[i].parent;
@@ -223,6 +267,7 @@ class Exporter {
 
   void add_camera() {
     const auto [znear, zfar] = clip_planes();
+    const std::optional<std::size_t> camera_object = scene_.camera.node;
     tinygltf::Camera camera;
     camera.name = "camera";
     const double aspect = static_cast<double>(scene_.image.width) / scene_.image.height;
@@ -240,6 +285,11 @@ class Exporter {
       camera.orthographic.zfar = zfar;
     }
     model_.cameras.push_back(std::move(camera));
+    if (camera_object) {
+      // An asset's camera node: its node (written with the asset's nodes) carries the camera.
+      model_.nodes[static_cast<std::size_t>(object_node_[*camera_object])].camera = 0;
+      return;
+    }
     NodeMotion motion = camera_motion(scene_, frames_);
     tinygltf::Node node;
     node.name = "camera";
@@ -287,6 +337,35 @@ class Exporter {
       node.extensions["KHR_lights_punctual"] = Value(std::move(reference));
       roots_.push_back(add_node(std::move(node)));
     }
+    for (const NodeLight& light : scene_.node_lights) {
+      // An asset's KHR light, on the node of its object.
+      Value::Object reference{{"light", Value(assets_.light(light.object))}};
+      model_.nodes[static_cast<std::size_t>(object_node_[light.object])].extensions["KHR_lights_punctual"] =
+          Value(std::move(reference));
+    }
+  }
+
+  int add_sampler(std::vector<float> output, int width, bool step, int input) {
+    tinygltf::AnimationSampler sampler;
+    sampler.input = input;
+    sampler.output = buffer_.add_outputs(output, width);
+    sampler.interpolation = step ? "STEP" : "CUBICSPLINE";
+    animation_.samplers.push_back(std::move(sampler));
+    return static_cast<int>(animation_.samplers.size() - 1);
+  }
+
+  // glTF's weights output: every target's in-tangent, then the values, then the out-tangents, per key.
+  int add_weights_track(const WeightTrack& track, int input) {
+    std::vector<float> output;
+    const auto push = [&](const std::vector<double>& v) {
+      for (const double x : v) output.push_back(static_cast<float>(x));
+    };
+    for (std::size_t k = 0; k < track.values.size(); ++k) {
+      if (!track.step) push(track.in_tangents[k]);
+      push(track.values[k]);
+      if (!track.step) push(track.out_tangents[k]);
+    }
+    return add_sampler(std::move(output), 1, track.step, input);
   }
 
   int add_track(const KeyTrack& track, int input) {
@@ -301,12 +380,7 @@ class Exporter {
       push(track.values[k], rotation);
       if (!track.step) push(track.out_tangents[k], false);
     }
-    tinygltf::AnimationSampler sampler;
-    sampler.input = input;
-    sampler.output = buffer_.add_outputs(output, track.width);
-    sampler.interpolation = track.step ? "STEP" : "CUBICSPLINE";
-    animation_.samplers.push_back(std::move(sampler));
-    return static_cast<int>(animation_.samplers.size() - 1);
+    return add_sampler(std::move(output), track.width, track.step, input);
   }
 
   void add_animation() {
@@ -334,6 +408,14 @@ class Exporter {
         channel.target_path = path;
         animation_.channels.push_back(std::move(channel));
       }
+    }
+    for (const auto& [node, track] : node_weights_) {
+      if (input < 0) input = buffer_.add_times(seconds);
+      tinygltf::AnimationChannel channel;
+      channel.sampler = add_weights_track(track, input);
+      channel.target_node = node;
+      channel.target_path = "weights";
+      animation_.channels.push_back(std::move(channel));
     }
     result_.animated_channels = static_cast<int>(animation_.channels.size());
     result_.keys_per_channel = animation_.channels.empty() ? 0 : static_cast<int>(frames_.size());
@@ -371,11 +453,13 @@ class Exporter {
   std::vector<double> frames_;
   tinygltf::Model model_;
   GltfBuffer buffer_;
+  AssetExport assets_;
   std::map<std::string, Geometry> geometry_;
   std::vector<double> object_radius_;
   std::vector<int> object_node_;
   std::vector<int> roots_;
   std::vector<std::pair<int, NodeMotion>> node_motion_;
+  std::vector<std::pair<int, WeightTrack>> node_weights_;
   tinygltf::Animation animation_;
   glm::dvec3 ambient_{0.0};
 };
@@ -400,16 +484,6 @@ void write_gltf_output(const std::filesystem::path& output, std::span<const unsi
 }
 
 GltfExport export_gltf(const Scene& scene, GltfContainer container) {
-  // glTF assets (a scene that is one, or places one) are glTF already: their skins, morph targets,
-  // materials and quaternion channels are not what this writer knows how to write.
-  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
-    const SceneObject& object = scene.objects[i];
-    if (!object.from_asset) continue;
-    throw InputError(
-        fmt::format("{}: {} comes from a glTF asset; pace export writes scene-file shapes only "
-                    "(the asset is glTF already)",
-                    scene.file, scene.from_asset ? "the scene" : "object \"" + object.name + "\""));
-  }
   GltfExport result;
   Exporter exporter(scene, result);
   result.bytes = exporter.run(container);

@@ -218,6 +218,38 @@ NodeMotion object_motion(const Scene& scene, const SceneObject& object, std::spa
   return motion;
 }
 
+WeightMotion weight_motion(const Scene& scene, std::span<const anim::ScalarChannel> weights,
+                           std::span<const double> frames) {
+  WeightMotion motion;
+  bool moves = false;
+  bool steps = true;
+  for (const anim::ScalarChannel& weight : weights) {
+    motion.first.push_back(weight.evaluate(timing_at(scene, weight.timing, frames.front(), Side::right).u));
+    if (weight.is_constant()) continue;
+    moves = true;
+    steps = steps && (timing_steps(scene, weight.timing) || only_steps(weight.curve()));
+  }
+  if (frames.size() < 2 || !moves) return motion;  // one frame is a pose: glTF keys need two
+  WeightTrack& track = motion.keys.emplace();
+  track.step = steps;
+  for (const double t : frames) {
+    std::vector<double> value, left, right;
+    for (const anim::ScalarChannel& weight : weights) {
+      value.push_back(weight.evaluate(timing_at(scene, weight.timing, t, Side::right).u));
+      for (const Side side : {Side::left, Side::right}) {
+        const TimingAt timing = timing_at(scene, weight.timing, t, side);
+        const double rate = weight.evaluate(timing.u, timing.side_in_u).slope * timing.rate * scene.fps;
+        (side == Side::left ? left : right).push_back(rate);
+      }
+    }
+    track.values.push_back(std::move(value));
+    if (steps) continue;
+    track.in_tangents.push_back(std::move(left));
+    track.out_tangents.push_back(std::move(right));
+  }
+  return motion;
+}
+
 NodeMotion camera_motion(const Scene& scene, std::span<const double> frames) {
   const SceneCamera& camera = scene.camera;
   const glm::dvec3 up = camera.up;

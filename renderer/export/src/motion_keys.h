@@ -43,6 +43,24 @@ struct NodeMotion {
 // `frames` (t in frames, increasing). A single frame gives the pose there and no keys.
 NodeMotion object_motion(const Scene& scene, const SceneObject& object, std::span<const double> frames);
 
+// Morph target weights at every baked frame: as many per key as the mesh has targets.
+struct WeightTrack {
+  bool step = false;                              // STEP interpolation: values only
+  std::vector<std::vector<double>> values;        // per key
+  std::vector<std::vector<double>> in_tangents;   // per key, per second; empty for STEP
+  std::vector<std::vector<double>> out_tangents;  // per key, per second; empty for STEP
+};
+
+// An asset mesh's morph weights at the first frame, and their keys when one of them is keyed.
+struct WeightMotion {
+  std::vector<double> first;
+  std::optional<WeightTrack> keys;
+};
+
+// The weights w_k(u(t)) of a Deformer at `frames` (t in frames, increasing), tangents w_k'(u) · u'(t).
+WeightMotion weight_motion(const Scene& scene, std::span<const anim::ScalarChannel> weights,
+                           std::span<const double> frames);
+
 // The camera as a node: translation at its position, rotation looking at look_at with `up`
 // (glTF cameras look down their local −Z with +Y up). Throws InputError naming the frame where the
 // camera looks at its own position or along `up`.

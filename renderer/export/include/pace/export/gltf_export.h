@@ -7,6 +7,8 @@
 //  - every motion baked as CUBICSPLINE keys at each frame n, time n / fps seconds, with in- and
 //    out-tangents from anim's exact one-sided derivatives by the chain rule (a channel whose
 //    curves only step becomes STEP keys).
+//  - glTF assets the scene places (or is) with their own meshes, materials, textures, skins and
+//    morph targets, their nodes below the placing object, their motion baked as pace plays it.
 // What glTF (or tinygltf 2.7's writer) cannot hold is listed in GltfExport::notes.
 
 #include <filesystem>
@@ -45,8 +47,8 @@ struct GltfExport {
 inline constexpr double silhouette_tolerance_pixels = 0.5;
 
 // The scene as glTF. Loads its OBJ meshes (SceneError naming the object's file if one cannot be
-// loaded). Throws InputError for a frame where the camera looks at its own position, and for a
-// scene that is, or places, a glTF asset (docs/gltf-export.md).
+// loaded) and reads its glTF assets again (gltf::AssetError naming the file). Throws InputError for
+// a frame where the camera looks at its own position (docs/gltf-export.md).
 GltfExport export_gltf(const Scene& scene, GltfContainer container);
 
 }  // namespace pace::render
