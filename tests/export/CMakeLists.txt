@@ -25,7 +25,8 @@ pace_add_end_to_end_test("export: glTF validator over scenes/"
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/validate_exports.sh $<TARGET_FILE:pace> ${PROJECT_SOURCE_DIR})
 
 # Export round trip: Blender 3.4 imports scenes/crane.json's export and renders coverage masks
-# through its camera (Cycles); IoU with pace's own coverage ≥ 0.97. Skipped without Blender.
+# through its camera (Cycles); IoU with pace's own coverage ≥ 0.97; and the exports of skin.glb and
+# morph.gltf against pace's renders of the assets themselves. Skipped without Blender.
 pace_add_end_to_end_test("export: Blender round trip"
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/blender_round_trip.sh $<TARGET_FILE:pace> ${PROJECT_SOURCE_DIR})
 

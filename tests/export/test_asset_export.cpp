@@ -77,7 +77,8 @@ const unsigned char* view_start(const tinygltf::Model& model, int view, std::siz
 // an accessor without a buffer view (zeros) and sparse substitution (glTF 2.0 § 3.6.2.3).
 std::vector<double> accessor_values(const tinygltf::Model& model, int index) {
   const tinygltf::Accessor& accessor = model.accessors.at(static_cast<std::size_t>(index));
-  const auto width = static_cast<std::size_t>(tinygltf::GetNumComponentsInType(static_cast<std::uint32_t>(accessor.type)));
+  const auto width =
+      static_cast<std::size_t>(tinygltf::GetNumComponentsInType(static_cast<std::uint32_t>(accessor.type)));
   const auto size =
       static_cast<std::size_t>(tinygltf::GetComponentSizeInBytes(static_cast<std::uint32_t>(accessor.componentType)));
   std::vector<double> out(accessor.count * width, 0.0);
@@ -91,10 +92,12 @@ std::vector<double> accessor_values(const tinygltf::Model& model, int index) {
   }
   if (accessor.sparse.isSparse) {
     const auto& sparse = accessor.sparse;
-    const auto index_size =
-        static_cast<std::size_t>(tinygltf::GetComponentSizeInBytes(static_cast<std::uint32_t>(sparse.indices.componentType)));
-    const unsigned char* indices = view_start(model, sparse.indices.bufferView, static_cast<std::size_t>(sparse.indices.byteOffset));
-    const unsigned char* values = view_start(model, sparse.values.bufferView, static_cast<std::size_t>(sparse.values.byteOffset));
+    const auto index_size = static_cast<std::size_t>(
+        tinygltf::GetComponentSizeInBytes(static_cast<std::uint32_t>(sparse.indices.componentType)));
+    const unsigned char* indices =
+        view_start(model, sparse.indices.bufferView, static_cast<std::size_t>(sparse.indices.byteOffset));
+    const unsigned char* values =
+        view_start(model, sparse.values.bufferView, static_cast<std::size_t>(sparse.values.byteOffset));
     for (std::size_t k = 0; k < static_cast<std::size_t>(sparse.count); ++k) {
       const auto i = static_cast<std::size_t>(component_at(indices + k * index_size, sparse.indices.componentType));
       for (std::size_t c = 0; c < width; ++c)
@@ -209,8 +212,9 @@ TEST_CASE("an asset's materials keep their textures, samplers and image bytes", 
     const tinygltf::Image& image = out.images[static_cast<std::size_t>(written.source)];
     const tinygltf::BufferView& view = out.bufferViews[static_cast<std::size_t>(image.bufferView)];
     const auto& data = out.buffers[0].data;
-    const std::vector<unsigned char> bytes(data.begin() + static_cast<std::ptrdiff_t>(view.byteOffset),
-                                           data.begin() + static_cast<std::ptrdiff_t>(view.byteOffset + view.byteLength));
+    const std::vector<unsigned char> bytes(
+        data.begin() + static_cast<std::ptrdiff_t>(view.byteOffset),
+        data.begin() + static_cast<std::ptrdiff_t>(view.byteOffset + view.byteLength));
     REQUIRE(encoded.contains(in.source));
     CHECK(bytes == encoded.at(in.source));
     CHECK(image.mimeType == "image/png");

@@ -6,11 +6,14 @@
 # the same OPTIONs: --camera NAME, --animation NAME|INDEX, --fps F), then requires IoU ≥ 0.97
 # (MIN_IOU in the environment changes it) of the two alpha masks (threshold 0.5) at every frame
 # (tests/tools/iou.py). Exit 0 pass, 1 a frame below it or pace failing, 77 Blender missing.
+# BLENDER_ASSET in the environment gives Blender another file to render against pace's ASSET (pace
+# export's output of ASSET: tests/export/blender_round_trip.sh).
 set -euo pipefail
 pace=$1 asset=$2 frames=$3
 shift 3
 options=("$@")
 min_iou=${MIN_IOU:-0.97}
+blender_asset=${BLENDER_ASSET:-$asset}
 here=$(cd "$(dirname "$0")" && pwd)
 width=96 height=54 samples=64
 tmp=$(mktemp -d)
@@ -24,14 +27,14 @@ if ! "$pace" render "$asset" -o "$tmp/pace.####.png" --width $width --height $he
 fi
 pace_seconds=$((SECONDS - start))
 status=0
-bash "$here/../blender/blender.sh" --python "$here/../blender/coverage_mask.py" -- "$asset" "$tmp/blender.####.png" \
+bash "$here/../blender/blender.sh" --python "$here/../blender/coverage_mask.py" -- "$blender_asset" "$tmp/blender.####.png" \
   --frames "$frames" --width $width --height $height --samples $samples "${options[@]}" >"$tmp/blender.log" 2>&1 ||
   status=$?
 if [ $status -eq 77 ]; then
   cat "$tmp/blender.log" >&2
   exit 77
 elif [ $status -ne 0 ]; then
-  echo "check_coverage: FAIL: Blender's coverage_mask.py exit $status on $asset:" >&2
+  echo "check_coverage: FAIL: Blender's coverage_mask.py exit $status on $blender_asset:" >&2
   tail -20 "$tmp/blender.log" >&2
   exit 1
 fi

@@ -94,8 +94,8 @@ void AssetExport::add_source(const std::string& file, const std::string& prefix)
     const gltf::Node& node = asset.nodes[n];
     const bool scene_camera = scene_.camera.node == found->second;
     if (node.camera && !scene_camera) {
-      note_once(fmt::format("{}: camera of node \"{}\" not written: pace renders through the scene's camera only",
-                            file, node.object_name));
+      note_once(fmt::format("{}: camera of node \"{}\" not written: pace renders through the scene's camera only", file,
+                            node.object_name));
     }
     const bool lit = std::any_of(scene_.node_lights.begin(), scene_.node_lights.end(),
                                  [&](const NodeLight& light) { return light.object == found->second; });
@@ -131,7 +131,8 @@ int AssetExport::copy_accessor(Source& source, int index, int target) {
     const auto& sparse = accessor.sparse;
     const unsigned char* indices =
         view_bytes(in, sparse.indices.bufferView, static_cast<std::size_t>(sparse.indices.byteOffset));
-    const unsigned char* values = view_bytes(in, sparse.values.bufferView, static_cast<std::size_t>(sparse.values.byteOffset));
+    const unsigned char* values =
+        view_bytes(in, sparse.values.bufferView, static_cast<std::size_t>(sparse.values.byteOffset));
     for (std::size_t k = 0; k < static_cast<std::size_t>(sparse.count); ++k) {
       const std::size_t i = sparse_index(indices, sparse.indices.componentType, k);
       std::memcpy(&bytes[i * stride], values + k * element, element);
@@ -212,9 +213,10 @@ int AssetExport::copy_material(Source& source, int index) {
   remap(material.occlusionTexture);
   remap(material.emissiveTexture);
   if (texture_extensions)
-    note_once(fmt::format("{}: extensions of a material's textures (KHR_texture_transform, ...) not written: pace "
-                          "does not read them",
-                          file));
+    note_once(
+        fmt::format("{}: extensions of a material's textures (KHR_texture_transform, ...) not written: pace "
+                    "does not read them",
+                    file));
   tinygltf::ExtensionMap kept;
   for (auto& [name, value] : material.extensions) {
     if (name == "KHR_materials_emissive_strength") {
@@ -291,7 +293,8 @@ int AssetExport::copy_skin(Source& source, int index, std::span<const int> node_
     out.joints.push_back(node);
   }
   if (skin.skeleton >= 0) out.skeleton = node_of_source_node[static_cast<std::size_t>(skin.skeleton)];
-  if (skin.inverseBindMatrices >= 0) out.inverseBindMatrices = copy_accessor(source, skin.inverseBindMatrices, no_target);
+  if (skin.inverseBindMatrices >= 0)
+    out.inverseBindMatrices = copy_accessor(source, skin.inverseBindMatrices, no_target);
   model_.skins.push_back(std::move(out));
   return source.skins[index] = static_cast<int>(model_.skins.size() - 1);
 }
