@@ -3,9 +3,10 @@
 # a camera moving on a path while looking at a moving point); Blender 3.4 imports the .glb with its
 # own glTF importer and renders coverage masks through the file's camera with Cycles; each must
 # match pace's own coverage of the frame with IoU ≥ 0.97. Then the exports of two assets, a skinned
-# limb (skin.glb) and morph targets (morph.gltf): Blender's coverage of the exported file against
-# pace's render of the asset itself (tests/gltf/check_coverage.sh), IoU ≥ 0.97 — a skin lost or
-# baked still would fail it (measured 0.15 with the skin removed).
+# limb (skin.glb) and morph targets (morph.gltf), and of a scene placing a skinned asset twice
+# (two_limbs.json): Blender's coverage of the exported file against pace's render of the asset or
+# scene itself (tests/gltf/check_coverage.sh), IoU ≥ 0.97 — a skin lost or baked still would fail
+# it (measured 0.15 with the skin removed).
 #   blender_round_trip.sh PACE SOURCE_DIR      (exit 77: Blender is not installed, skipped)
 # Blender's masks and the IoU come from the shared tools (tests/blender/coverage_mask.py through
 # tests/blender/blender.sh, tests/tools/iou.py); pace's coverage is its render's alpha.
@@ -34,8 +35,9 @@ done
 check "Blender's masks match pace's (IoU >= $min_iou)" python3 "$source_dir/tests/tools/iou.py" "${pairs[@]}" \
   --min $min_iou
 
-for case in skin.glb:4,10,15,21 morph.gltf:3,9,15,20; do
-  asset=$source_dir/tests/gltf/assets/${case%%:*}
+for case in tests/gltf/assets/skin.glb:4,10,15,21 tests/gltf/assets/morph.gltf:3,9,15,20 \
+  tests/export/scenes/two_limbs.json:0,8,16,24; do
+  asset=$source_dir/${case%%:*}
   name=$(basename "${asset%.*}")
   check "export $name" "$pace" export "$asset" -o "$work/$name.glb" --quiet
   check "Blender plays the export of $name as pace renders $name (IoU >= 0.97)" \

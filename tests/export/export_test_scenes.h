@@ -7,6 +7,8 @@
 //    starts late (kinks at frames 4 and 20); a step channel; an ease on the camera path;
 //    directional, point (colour above 1) and ambient lights; a colour that changes.
 //  - one_frame.json: a scene of one frame, whose export is a pose without keys.
+//  - two_limbs.json: scenes/assets/limb.glb (a skinned limb) placed twice, once still and once on a
+//    moving, turning, scaled object with a pivot: one mesh, two skins.
 
 #include <string>
 

@@ -239,3 +239,28 @@ TEST_CASE("a placed asset's nodes hang below the object that places it, named <o
   for (const int root : out.scenes[0].nodes)
     CHECK(out.nodes[static_cast<std::size_t>(root)].name.find('/') == std::string::npos);
 }
+
+TEST_CASE("an asset placed twice shares its mesh, and each placement has its own skin on its own joints",
+          "[export][asset]") {
+  const tinygltf::Model original = read_asset(PACE_SOURCE_DIR "/scenes/assets/limb.glb");
+  const tinygltf::Model out = exported(PACE_SOURCE_DIR "/tests/export/scenes/two_limbs.json");
+  CHECK(out.meshes.size() == original.meshes.size());
+  REQUIRE(out.skins.size() == 2 * original.skins.size());
+  for (std::size_t s = 0; s < out.skins.size(); ++s) {
+    const std::string placement = s == 0 ? "left/" : "right/";
+    INFO("skin " << s);
+    for (const int joint : out.skins[s].joints)
+      CHECK(out.nodes[static_cast<std::size_t>(joint)].name.starts_with(placement));
+  }
+  // The skinned node of each placement names its own skin.
+  int skinned = 0;
+  for (const tinygltf::Node& node : out.nodes) {
+    if (node.skin < 0) continue;
+    ++skinned;
+    const std::string placement = node.name.substr(0, node.name.find('/') + 1);
+    CHECK(
+        out.nodes[static_cast<std::size_t>(out.skins[static_cast<std::size_t>(node.skin)].joints[0])].name.starts_with(
+            placement));
+  }
+  CHECK(skinned == 2);
+}

@@ -3,8 +3,10 @@
 # world position and rotation of every node at every frame is pace's own (pace_world_motion), to
 # 1e-5 of the extent and 1e-5 rad, and morph weights to 1e-5. Scenes: the crane (hierarchy, pivots,
 # moving camera), the preview, scenes/gltf_assets.json (two placed assets: a turntable, a skinned
-# limb under a scaled object) and two assets exported alone: hierarchy.glb (two animations at once,
-# a `matrix` node, scale through the chain) and morph.gltf (STEP, LINEAR and CUBICSPLINE weights).
+# limb under a scaled object), tests/export/scenes/two_limbs.json (limb.glb placed twice, once on
+# a moving, turning, scaled object with a pivot) and two assets exported alone: hierarchy.glb (two
+# animations at once, a `matrix` node, scale through the chain) and morph.gltf (STEP, LINEAR and
+# CUBICSPLINE weights).
 # Exit 77 (skipped) while the tree has no tests/js/gltf_sample.mjs.
 #   three_playback.sh PACE PACE_WORLD_MOTION SOURCE_DIR
 set -euo pipefail
@@ -14,7 +16,8 @@ source_dir=$3
 sampler=$source_dir/tests/js/gltf_sample.mjs
 [ -f "$sampler" ] || { echo "tests/js/gltf_sample.mjs not in this tree: skipped"; exit 77; }
 source "$source_dir/tests/cli/cli_test_lib.sh"
-for scene in "$source_dir"/scenes/{crane,preview,gltf_assets}.json "$source_dir"/tests/gltf/assets/{hierarchy.glb,morph.gltf}; do
+for scene in "$source_dir"/scenes/{crane,preview,gltf_assets}.json "$source_dir"/tests/export/scenes/two_limbs.json \
+  "$source_dir"/tests/gltf/assets/{hierarchy.glb,morph.gltf}; do
   name=$(basename "${scene%.*}")
   check "export $name" "$pace" export "$scene" -o "$work/$name.glb" --quiet
   "$world_motion" "$scene" > "$work/$name.pace.json"

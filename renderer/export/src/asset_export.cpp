@@ -82,15 +82,24 @@ void AssetExport::note_once(std::string line) {
 }
 
 void AssetExport::add_source(const std::string& file, const std::string& prefix) {
-  auto source = std::make_unique<Source>();
-  source->file = gltf::load_editable_gltf(file, {.fps = scene_.fps});
-  const gltf::Asset& asset = source->file.asset;
+  const auto same_file = [&](const std::unique_ptr<Source>& source) { return source->file.asset.file == file; };
+  std::size_t source_index =
+      static_cast<std::size_t>(std::find_if(sources_.begin(), sources_.end(), same_file) - sources_.begin());
+  if (source_index == sources_.size()) {
+    auto source = std::make_unique<Source>();
+    source->file = gltf::load_editable_gltf(file, {.fps = scene_.fps});
+    quantized_ = quantized_ || lists(source->file.model.extensionsUsed, "KHR_mesh_quantization");
+    sources_.push_back(std::move(source));
+  }
+  const std::size_t placement = placement_source_.size();
+  placement_source_.push_back(source_index);
+  const gltf::Asset& asset = sources_[source_index]->file.asset;
   std::map<std::string, std::size_t> object_by_name;
   for (std::size_t i = 0; i < scene_.objects.size(); ++i) object_by_name[scene_.objects[i].name] = i;
   for (std::size_t n = 0; n < asset.nodes.size(); ++n) {
     const auto found = object_by_name.find(prefix + asset.nodes[n].object_name);
     if (found == object_by_name.end() || !scene_.objects[found->second].from_asset) continue;
-    object_node_[found->second] = NodeOf{sources_.size(), n};
+    object_node_[found->second] = NodeOf{source_index, placement, n};
     const gltf::Node& node = asset.nodes[n];
     const bool scene_camera = scene_.camera.node == found->second;
     if (node.camera && !scene_camera) {
@@ -104,9 +113,6 @@ void AssetExport::add_source(const std::string& file, const std::string& prefix)
                             node.object_name));
     }
   }
-  const auto& used = source->file.model.extensionsUsed;
-  quantized_ = quantized_ || lists(used, "KHR_mesh_quantization");
-  sources_.push_back(std::move(source));
 }
 
 int AssetExport::copy_accessor(Source& source, int index, int target) {
@@ -282,7 +288,6 @@ int AssetExport::light(std::size_t object) {
 }
 
 int AssetExport::copy_skin(Source& source, int index, std::span<const int> node_of_source_node) {
-  if (const auto found = source.skins.find(index); found != source.skins.end()) return found->second;
   const tinygltf::Skin& skin = source.file.model.skins[static_cast<std::size_t>(index)];
   tinygltf::Skin out;
   out.name = skin.name;
@@ -296,22 +301,27 @@ int AssetExport::copy_skin(Source& source, int index, std::span<const int> node_
   if (skin.inverseBindMatrices >= 0)
     out.inverseBindMatrices = copy_accessor(source, skin.inverseBindMatrices, no_target);
   model_.skins.push_back(std::move(out));
-  return source.skins[index] = static_cast<int>(model_.skins.size() - 1);
+  return static_cast<int>(model_.skins.size() - 1);
 }
 
 void AssetExport::link_skins(std::span<const int> object_nodes) {
-  std::vector<std::vector<int>> node_of(sources_.size());
-  for (std::size_t s = 0; s < sources_.size(); ++s) node_of[s].assign(sources_[s]->file.asset.nodes.size(), -1);
+  // Per placement: the exported node of each of the file's nodes (-1: not in the scene).
+  std::vector<std::vector<int>> node_of(placement_source_.size());
+  for (std::size_t p = 0; p < placement_source_.size(); ++p)
+    node_of[p].assign(sources_[placement_source_[p]]->file.asset.nodes.size(), -1);
   for (std::size_t i = 0; i < object_node_.size(); ++i)
-    if (object_node_[i]) node_of[object_node_[i]->source][object_node_[i]->node] = object_nodes[i];
+    if (object_node_[i]) node_of[object_node_[i]->placement][object_node_[i]->node] = object_nodes[i];
+  std::map<std::pair<std::size_t, std::size_t>, int> skins;  // (placement, file's skin) → exported
   for (std::size_t i = 0; i < object_node_.size(); ++i) {
     const SceneObject& object = scene_.objects[i];
     if (!object_node_[i] || !object.deformer || !object.deformer->skin) continue;
-    Source& source = *sources_[object_node_[i]->source];
-    const std::optional<std::size_t> skin = source.file.asset.nodes[object_node_[i]->node].skin;
+    const NodeOf at = *object_node_[i];
+    Source& source = *sources_[at.source];
+    const std::optional<std::size_t> skin = source.file.asset.nodes[at.node].skin;
     if (!skin) continue;
-    model_.nodes[static_cast<std::size_t>(object_nodes[i])].skin =
-        copy_skin(source, static_cast<int>(*skin), node_of[object_node_[i]->source]);
+    auto [slot, is_new] = skins.try_emplace({at.placement, *skin}, -1);
+    if (is_new) slot->second = copy_skin(source, static_cast<int>(*skin), node_of[at.placement]);
+    model_.nodes[static_cast<std::size_t>(object_nodes[i])].skin = slot->second;
   }
 }
 

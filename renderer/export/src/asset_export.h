@@ -50,10 +50,13 @@ class AssetExport {
   struct Source {
     gltf::EditableAsset file;
     std::map<std::pair<int, int>, int> accessors;  // (source accessor, target) → exported
-    std::map<int, int> meshes, materials, textures, images, samplers, skins, lights;
+    std::map<int, int> meshes, materials, textures, images, samplers, lights;
   };
+  // An asset node placed in the scene: the file's node, in one placement of that file (an asset
+  // placed twice shares its meshes, but each placement has its own joints).
   struct NodeOf {
     std::size_t source = 0;
+    std::size_t placement = 0;
     std::size_t node = 0;
   };
 
@@ -69,7 +72,8 @@ class AssetExport {
   tinygltf::Model& model_;
   GltfBuffer& buffer_;
   std::vector<std::string>& notes_;
-  std::vector<std::unique_ptr<Source>> sources_;
+  std::vector<std::unique_ptr<Source>> sources_;    // one per file
+  std::vector<std::size_t> placement_source_;       // per placement
   std::vector<std::optional<NodeOf>> object_node_;  // per scene object
   bool quantized_ = false;
   bool emissive_strength_ = false;
