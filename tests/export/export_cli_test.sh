@@ -41,6 +41,10 @@ printf '{"camera": {"projection": "perspective", "position": [0, 1, 5], "look_at
   "objects": [{"name": "rig", "shape": "gltf", "file": "broken.glb"}]}' > "$work/places_broken.json"
 bad_case "scene placing a broken asset" "places_broken.json: /objects/0/file: " "$work/out.glb" \
   "$work/places_broken.json" -o "$work/out.glb"
+bad_case "asset options on a scene file" "--camera, --animation and --fps are for glTF assets" "$work/out.glb" \
+  "$scene" --fps 30 -o "$work/out.glb"
+bad_case "an animation the asset lacks" "--animation: no animation named \"walk\"" "$work/out.glb" \
+  "$source_dir/tests/gltf/assets/skin.glb" --animation walk -o "$work/out.glb"
 touch "$work/a_file"
 bad_case "unwritable output" "cannot write the output" "$work/a_file/out.glb" "$scene" -o "$work/a_file/out.glb"
 code=$(exit_code "$pace" export "$work/missing.json" -o "$work/missing.glb")

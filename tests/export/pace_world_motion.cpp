@@ -5,7 +5,7 @@
 //   {"frames": [n...], "nodes": {"name": [{"frame", "position": [x,y,z], "rotation": [x,y,z,w],
 //                                          "weights"?: [w...]}]}}
 // Rotations are the world matrix's columns normalised, as a unit quaternion with w ≥ 0.
-//   pace_world_motion SCENE.json
+//   pace_world_motion SCENE.json|ASSET.glb [--fps F] [--animation NAME|INDEX]   (as pace export's)
 #include <cstdio>
 #include <exception>
 #include <map>
@@ -31,12 +31,22 @@ nlohmann::json sample(int frame, glm::dvec3 position, glm::dmat3 basis) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 2) {
-    std::fprintf(stderr, "usage: pace_world_motion SCENE.json\n");
+  pace::render::AssetOptions asset;
+  for (int i = 2; i + 1 < argc; i += 2) {
+    const std::string option = argv[i];
+    if (option == "--fps")
+      asset.fps = std::stod(argv[i + 1]);
+    else if (option == "--animation")
+      asset.animation = argv[i + 1];
+    else
+      argc = 0;  // usage below
+  }
+  if (argc < 2 || argc % 2 != 0) {
+    std::fprintf(stderr, "usage: pace_world_motion SCENE.json|ASSET [--fps F] [--animation NAME|INDEX]\n");
     return 2;
   }
   try {
-    const pace::render::Scene scene = pace::render::load_scene(argv[1]);
+    const pace::render::Scene scene = pace::render::load_scene(argv[1], asset);
     nlohmann::json nodes = nlohmann::json::object();
     nlohmann::json frames = nlohmann::json::array();
     for (int frame = scene.frame_start; frame <= scene.frame_end; ++frame) {

@@ -25,4 +25,12 @@ for scene in "$source_dir"/scenes/{crane,preview,gltf_assets}.json "$source_dir"
   check "three.js plays $name as pace moves it" node "$source_dir/tests/export/compare_three_export.mjs" \
     "$work/$name.three.json" "$work/$name.pace.json" 1e-5
 done
+# An asset's timing as pace export is told it: one animation of two, at 30 fps (frame n is t = n / 30).
+asset=$source_dir/tests/gltf/assets/hierarchy.glb
+options=(--animation limb --fps 30)
+check "export hierarchy ${options[*]}" "$pace" export "$asset" "${options[@]}" -o "$work/limb30.glb" --quiet
+"$world_motion" "$asset" "${options[@]}" > "$work/limb30.pace.json"
+node "$sampler" "$work/limb30.glb" --fps 30 > "$work/limb30.three.json"
+check "three.js plays hierarchy ${options[*]} as pace moves it" \
+  node "$source_dir/tests/export/compare_three_export.mjs" "$work/limb30.three.json" "$work/limb30.pace.json" 1e-5
 finish

@@ -9,6 +9,7 @@
 #include <fmt/core.h>
 
 #include "pace/cli/command.h"
+#include "pace/cli/render_options.h"
 #include "pace/export/gltf_export.h"
 #include "pace/image/input_error.h"
 #include "pace/scene/scene_loader.h"
@@ -20,12 +21,13 @@ struct ExportOptions {
   std::string scene;
   std::string output;
   bool quiet = false;
+  render::AssetOptions asset;  // a glTF asset as the scene: --camera, --animation, --fps
 };
 
 int run_export(const ExportOptions& options) {
   // Everything that can be wrong with the input is found before anything is written.
   const render::GltfContainer container = render::gltf_container_for(options.output);
-  const render::Scene scene = render::load_scene(options.scene);
+  const render::Scene scene = render::load_scene(options.scene, options.asset);
   const render::GltfExport exported = render::export_gltf(scene, container);
   render::write_gltf_output(options.output, exported.bytes);
   for (const std::string& note : exported.notes) fmt::print(stderr, "pace export: note: {}\n", note);
@@ -45,9 +47,10 @@ void add_export_command(CLI::App& app, CommandAction& action) {
       app.add_subcommand("export",
                          "Write a scene as glTF 2.0 (.gltf or .glb): meshes, materials, camera, lights, "
                          "every motion baked to keys at each frame");
-  command->add_option("scene", options->scene, "Scene file (JSON)")->required();
+  command->add_option("scene", options->scene, "Scene file (JSON), or a glTF asset (.gltf, .glb)")->required();
   command->add_option("-o,--output", options->output, "Output file: .gltf (one file, buffer inside) or .glb")
       ->required();
+  add_asset_options(*command, options->asset);
   command->add_flag("--quiet", options->quiet, "Print nothing but notes about what glTF cannot hold");
   command->callback([options, &action] { action = [options] { return run_export(*options); }; });
 }
