@@ -1,9 +1,11 @@
 // pace's own motion of a scene, for comparison with players of its glTF export: per frame the world
 // position and rotation of every node pace export writes — each object (its pivot's world
-// position), its "<name>/pivot" node where it has a pivot, and the camera — as JSON:
-//   {"frames": [n...], "nodes": {"name": [{"frame", "position": [x,y,z], "rotation": [x,y,z,w]}]}}
+// position), its "<name>/pivot" node where it has a pivot, and the camera — and the morph weights
+// of asset meshes with morph targets, as JSON:
+//   {"frames": [n...], "nodes": {"name": [{"frame", "position": [x,y,z], "rotation": [x,y,z,w],
+//                                          "weights"?: [w...]}]}}
 // Rotations are the world matrix's columns normalised, as a unit quaternion with w ≥ 0.
-//   pace_world_motion SCENE.json
+//   pace_world_motion SCENE.json|ASSET.glb [--fps F] [--animation NAME|INDEX]   (as pace export's)
 #include <cstdio>
 #include <exception>
 #include <map>
@@ -29,12 +31,22 @@ nlohmann::json sample(int frame, glm::dvec3 position, glm::dmat3 basis) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 2) {
-    std::fprintf(stderr, "usage: pace_world_motion SCENE.json\n");
+  pace::render::AssetOptions asset;
+  for (int i = 2; i + 1 < argc; i += 2) {
+    const std::string option = argv[i];
+    if (option == "--fps")
+      asset.fps = std::stod(argv[i + 1]);
+    else if (option == "--animation")
+      asset.animation = argv[i + 1];
+    else
+      argc = 0;  // usage below
+  }
+  if (argc < 2 || argc % 2 != 0) {
+    std::fprintf(stderr, "usage: pace_world_motion SCENE.json|ASSET [--fps F] [--animation NAME|INDEX]\n");
     return 2;
   }
   try {
-    const pace::render::Scene scene = pace::render::load_scene(argv[1]);
+    const pace::render::Scene scene = pace::render::load_scene(argv[1], asset);
     nlohmann::json nodes = nlohmann::json::object();
     nlohmann::json frames = nlohmann::json::array();
     for (int frame = scene.frame_start; frame <= scene.frame_end; ++frame) {
@@ -44,7 +56,12 @@ int main(int argc, char** argv) {
         const pace::render::SceneObject& object = scene.objects[i];
         // The object's node sits at its pivot; the pivot node, below it, at world × origin.
         const glm::dvec3 pivot = glm::dvec3(world[i] * glm::dvec4(object.pivot, 1.0));
-        nodes[object.name].push_back(sample(frame, pivot, glm::dmat3(world[i])));
+        nlohmann::json at = sample(frame, pivot, glm::dmat3(world[i]));
+        if (object.deformer && !object.deformer->weights.empty()) {
+          for (const pace::anim::ScalarChannel& w : object.deformer->weights)
+            at["weights"].push_back(w.evaluate(pace::render::timing_parameter(scene, w.timing, frame)));
+        }
+        nodes[object.name].push_back(std::move(at));
         if (object.pivot != glm::dvec3(0.0))
           nodes[object.name + "/pivot"].push_back(sample(frame, glm::dvec3(world[i][3]), glm::dmat3(world[i])));
       }
