@@ -50,7 +50,8 @@ RTCRay object_space_ray(RTCRayN* ray, unsigned n, unsigned i, const Placement& p
 }
 
 // Embree hands the callbacks whole packets (8 lanes here, AVX2); each valid lane is traced on its
-// own into the sphere's scene. (Regrouping lanes into an rtcIntersect8 call was measured no faster.)
+// own into the sphere's scene. (Passing the lanes on as one rtcIntersect8 call was measured about 8%
+// faster: not what makes this way 3x slower at 1,000 instances.)
 void intersect_instance(const RTCIntersectFunctionNArguments* args) {
   const auto& user = *static_cast<const UserInstances*>(args->geometryUserPtr);
   const Placement& placement = (*user.placements)[args->primID];
