@@ -15,6 +15,7 @@ option(PACE_BUILD_RENDERER "Build the renderer and the command line (OFF: anim a
 option(PACE_BUILD_TESTS "Build the test suite" ON)
 option(PACE_END_TO_END_TESTS "Also the tests that run the pace executable and other programs (off: in-process tests only)" ON)
 option(PACE_TEST_EACH_CASE "One ctest test per Catch2 test case (off: one per test executable)" ON)
+option(PACE_UNITY_TESTS "Compile the test executables as unity builds too (the sanitizer pass)" OFF)
 option(PACE_BUILD_BENCHMARKS "Build the benchmarks" ON)
 option(PACE_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
 

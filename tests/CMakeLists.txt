@@ -1,6 +1,8 @@
-# Test files keep their helpers in anonymous namespaces under short names (width, scene_text, ...):
-# they are compiled one by one even in a unity build (CMAKE_UNITY_BUILD, the sanitizer pass's).
-set(CMAKE_UNITY_BUILD OFF)
+# The sanitizer pass builds the tests as a unity build too (PACE_UNITY_TESTS): Catch2's header is
+# most of a test file's compile time. The files whose anonymous-namespace helpers share a short name
+# with another file's (width, check_near, pi, ...) are left out of it in their folders
+# (SKIP_UNITY_BUILD_INCLUSION); the Release build compiles every test file alone.
+set(CMAKE_UNITY_BUILD ${PACE_UNITY_TESTS})
 
 # pace_test_cases(TARGET [TEST_SPEC spec] [TEST_PREFIX prefix] [LABELS labels]): TARGET's Catch2
 # test cases (those matching the spec) as ctest tests — one per test case with PACE_TEST_EACH_CASE,

@@ -1,5 +1,7 @@
 # anim_tests: the motion-curve library alone (curves, slopes, editing, B-splines, paths, channels,
 # arc length, timing). Needs nothing but anim, glm and Catch2.
+# Compiled alone in the sanitizer pass's unity build: their helpers' short names are also another file's.
+set_source_files_properties(test_rotation_rate.cpp test_time_warp.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 add_executable(anim_tests
   test_arc_length.cpp
   test_bspline.cpp

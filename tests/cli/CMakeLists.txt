@@ -2,6 +2,8 @@
 # OpenImageIO's idiff), `pace speed`, `pace sheet` and `pace gif` against closed forms, the test's own
 # quadrature and rendered frames. The shell tests below run the `pace` executable end to end.
 find_program(PACE_IDIFF_EXECUTABLE idiff REQUIRED)
+# Compiled alone in the sanitizer pass's unity build: their helpers' short names are also another file's.
+set_source_files_properties(test_compare_images.cpp test_compare_sequence.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 add_executable(cli_tests
   test_asset_speed.cpp
   test_command_line.cpp

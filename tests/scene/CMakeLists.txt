@@ -1,5 +1,7 @@
 # scene_tests: pace_scene — scene files read, OBJ meshes, scenes evaluated at frames and rendered
 # end to end.
+# Compiled alone in the sanitizer pass's unity build: their helpers' short names are also another file's.
+set_source_files_properties(test_asset_deformation.cpp test_asset_evaluation.cpp test_scene_evaluation.cpp test_scene_render.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 add_executable(scene_tests
   test_asset_cameras_lights.cpp
   test_asset_deformation.cpp
