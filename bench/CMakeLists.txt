@@ -21,10 +21,10 @@ if(PACE_BUILD_RENDERER)
   # frame_benchmark: whole frames of the preview with shadows (1 and 4 spp: Mrays/s, frames/s) and the
   # per-frame cost that is not rays for 10 / 1,000 / 10,000 animated instances (target: <= 10% of a
   # 640x360 preview frame at 1,000); preview_benchmark.sh adds the share of trace time in Embree.
-  # embree_top_level.cpp: Embree alone moving as many instances, the floor under that cost.
-  add_executable(frame_benchmark frame_benchmark.cpp embree_top_level.cpp)
+  # top_level_alternatives.cpp: Embree alone moving as many instances, the floor under that cost.
+  add_executable(frame_benchmark frame_benchmark.cpp top_level_alternatives.cpp)
   target_compile_definitions(frame_benchmark PRIVATE PACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  target_link_libraries(frame_benchmark PRIVATE pace_trace pace_scene embree benchmark::benchmark fmt::fmt pace_warnings)
+  target_link_libraries(frame_benchmark PRIVATE pace_trace pace_scene embree TBB::tbb benchmark::benchmark fmt::fmt pace_warnings)
 
   # top_level_benchmark: bare-Embree frames of N moving spheres with the top level built three ways
   # (top_level_alternatives.h): rebuilt instances (pace's), a refitted user geometry over the

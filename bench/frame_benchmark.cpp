@@ -17,7 +17,8 @@
 //                   run: share_of_preview_frame) and of this scene's own frame (share_of_frame);
 //                   instances_ms is setup's part in Embree (moved instances committed, top-level BVH
 //                   rebuilt), and embree_floor_ms the same work by Embree alone (below).
-// embree_instances/N  Embree alone moving N instances (bench/embree_top_level.h): commit_ms per
+// embree_instances/N  Embree alone moving N instances (bench/top_level_alternatives.h, rebuilt_instances): commit_ms
+// per
 //                   frame and its share of the preview's frame, the floor under instances_ms.
 //
 // With --perf-control, `perf record -D -1 --control fifo:CTL,ACK` is told to sample only inside the
@@ -36,10 +37,10 @@
 #include <benchmark/benchmark.h>
 #include <fmt/core.h>
 
-#include "embree_top_level.h"
 #include "pace/scene/scene_evaluator.h"
 #include "pace/scene/scene_loader.h"
 #include "pace/trace/renderer.h"
+#include "top_level_alternatives.h"
 
 namespace {
 
@@ -158,7 +159,7 @@ void instances(benchmark::State& state) {
 
 void embree_instances(benchmark::State& state) {
   const int count = static_cast<int>(state.range(0));
-  pace::bench::EmbreeTopLevel top_level(count);
+  pace::bench::MovingSpheres top_level(pace::bench::TopLevelKind::rebuilt_instances, count);
   double commit = 0;
   int frame = 0;
   for (auto _ : state) {

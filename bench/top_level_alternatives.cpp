@@ -17,8 +17,7 @@ namespace {
 constexpr float infinity = std::numeric_limits<float>::infinity();
 
 struct Placement {
-  glm::mat4 world_from_object;
-  glm::mat4 object_from_world;
+  glm::mat4 object_from_world;  // refitted_user_instances only
   glm::vec3 centre;
 };
 
@@ -194,7 +193,9 @@ void MovingSpheres::move_to(int frame) {
     const glm::vec3 centre(-20 + step * column + 0.25f * step * (1 + std::cos(angle)), 0,
                            -20 + step * row + 0.25f * step * (1 + std::sin(angle)));
     const glm::mat4 world = glm::rotate(glm::translate(glm::mat4(1.0f), centre), angle, glm::vec3(0, 1, 0));
-    s.placements[i] = Placement{world, glm::inverse(world), centre};
+    // Only the callbacks need the inverse: the other kinds' updates stay what Embree alone does.
+    const bool inverted = s.kind == TopLevelKind::refitted_user_instances;
+    s.placements[i] = Placement{inverted ? glm::inverse(world) : glm::mat4(1.0f), centre};
     if (s.kind == TopLevelKind::rebuilt_instances) {
       float columns[12];
       for (int c = 0; c < 4; ++c) {
