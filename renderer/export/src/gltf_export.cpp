@@ -7,14 +7,13 @@
 #include <limits>
 #include <map>
 #include <numbers>
-
-#include <glm/trigonometric.hpp>
 #include <sstream>
 #include <string>
 #include <utility>
 
 #include <fmt/core.h>
 #include <tiny_gltf.h>
+#include <glm/trigonometric.hpp>
 
 #include "asset_export.h"
 #include "gltf_buffer.h"
