@@ -21,6 +21,7 @@ option(PACE_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
 
 include(cmake/Warnings.cmake)
 include(cmake/Dependencies.cmake)
+include(cmake/PaceLibrary.cmake)
 if(PACE_BUILD_FUZZERS)
   # Every pace library instrumented for libFuzzer's coverage, AddressSanitizer and UBSan.
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined

@@ -1,24 +1,10 @@
-# cli_tests: the command-line library pace_cli in process — `pace compare` (cross-checked against
-# OpenImageIO's idiff), `pace speed`, `pace sheet` and `pace gif` against closed forms, the test's own
-# quadrature and rendered frames. The shell tests below run the `pace` executable end to end.
+# cli_tests: the command line (pace_cli) in process — `pace compare`'s exit codes (cross-checked
+# against OpenImageIO's idiff), the command line itself, and the bad-input catalogue. The shell tests
+# below run the `pace` executable end to end.
 find_program(PACE_IDIFF_EXECUTABLE idiff REQUIRED)
-# Compiled alone in the sanitizer pass's unity build: their helpers' short names are also another file's.
-set_source_files_properties(test_compare_images.cpp test_compare_sequence.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 add_executable(cli_tests
-  test_asset_speed.cpp
   test_command_line.cpp
   test_compare_command.cpp
-  test_compare_images.cpp
-  test_compare_sequence.cpp
-  test_file_watcher.cpp
-  test_live_session.cpp
-  test_review_page.cpp
-  test_farm_chunks.cpp
-  test_farm_job.cpp
-  test_farm_status.cpp
-  test_slurm_queue.cpp
-  test_speed_pictures.cpp
-  test_speed_samples.cpp
   # The bad-input catalogue (tests/bad_input/catalogue.txt) through run_command_line(), in process:
   # every malformed or hostile input fails with exit code 2, one line naming the file and the
   # place, and no frame written.
@@ -26,16 +12,11 @@ add_executable(cli_tests
 )
 target_compile_definitions(cli_tests PRIVATE PACE_IDIFF="${PACE_IDIFF_EXECUTABLE}"
   PACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(cli_tests PRIVATE pace_cli pace_gltf pace_test_support fmt::fmt)
-# [idiff]: the cross-checks that run /usr/bin/idiff beside pace; label "reference", which the
-# sanitizer pass skips (they run the same pace code as the other compare tests, and idiff is slow).
+target_link_libraries(cli_tests PRIVATE pace_cli pace_compare pace_gltf pace_test_support fmt::fmt)
 pace_test_cases(cli_tests TEST_SPEC "[compare]~[idiff]" TEST_PREFIX "compare: ")
 pace_test_cases(cli_tests TEST_SPEC "[idiff]" TEST_PREFIX "compare: " LABELS reference)
-pace_test_cases(cli_tests TEST_SPEC "[farm]" TEST_PREFIX "farm: ")
-pace_test_cases(cli_tests TEST_SPEC "[review]" TEST_PREFIX "review: ")
 pace_test_cases(cli_tests TEST_SPEC "[bad_input]" TEST_PREFIX "bad input: ")
 pace_test_cases(cli_tests TEST_SPEC "[command_line]" TEST_PREFIX "cli: ")
-pace_test_cases(cli_tests TEST_SPEC "~[compare]~[farm]~[review]~[bad_input]~[command_line]" TEST_PREFIX "speed: ")
 
 # The `pace` binary end to end: idiff's exit codes on oiiotool-made pairs, and sequences.
 pace_add_end_to_end_test("compare: cli" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compare_cli_test.sh $<TARGET_FILE:pace>)
@@ -54,7 +35,7 @@ pace_add_end_to_end_test("speed: cli" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/s
 # glTF assets through `pace render` and `pace speed` end to end (tests/gltf/assets/).
 pace_add_end_to_end_test("cli: gltf" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gltf_cli_test.sh $<TARGET_FILE:pace> ${PROJECT_SOURCE_DIR})
 
-# `pace farm` on a real one-node Slurm cluster (tools/slurm_local.sh under a root of this build
+# `pace farm` on a real one-node Slurm cluster (scripts/slurm_local.sh under a root of this build
 # tree's own, so several build trees and people can run clusters side by side). The fixture starts it
 # unless it runs already and stops only what it started; the tests skip (77) without slurm-wlm.
 if(PACE_END_TO_END_TESTS)

@@ -9,13 +9,14 @@
 #include "compare_test_support.h"
 #include "pace/cli/app.h"
 #include "pace/cli/command.h"
-#include "pace/cli/compare.h"
+#include "pace/compare/compare.h"
 
 using namespace pace::cli;
-using pace::cli::test::gradient;
-using pace::cli::test::idiff_exit_code;
-using pace::cli::test::write_test_image;
+using namespace pace::compare;
+using pace::test::gradient;
+using pace::test::idiff_exit_code;
 using pace::test::ScratchDirectory;
+using pace::test::write_test_image;
 
 namespace {
 

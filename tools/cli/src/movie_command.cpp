@@ -3,57 +3,55 @@
 
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
 #include <fmt/core.h>
 
 #include "pace/cli/command.h"
-#include "pace/cli/movie_encoder.h"
 #include "pace/image/frame_rate.h"
 #include "pace/image/image_output.h"
 #include "pace/image/input_error.h"
+#include "pace/pictures/movie_encoder.h"
 
 namespace pace::cli {
 namespace {
+
+// The rate the user's first frame records; a frame that cannot be read is the user's bad input.
+std::optional<render::FrameRate> recorded_frame_rate(const std::string& path) {
+  try {
+    return render::read_frame_rate(path);
+  } catch (const std::runtime_error& e) {
+    throw render::InputError(e.what());
+  }
+}
 
 struct MovieOptions {
   std::string pattern;
   std::string output;
   std::string frames;
   std::string fps;  // empty: the frames' FramesPerSecond
-  int crf = default_movie_crf;
+  int crf = pictures::default_movie_crf;
 };
 
+// Bad input throws InputError (exit 2 through run_action); a movie that cannot be encoded or
+// written throws std::runtime_error (exit 1).
 int run_movie(const MovieOptions& options) {
-  std::vector<SequenceFrame> frames;
-  MovieSettings settings;
+  if (!render::has_extension(options.output, ".mp4"))
+    throw render::InputError(fmt::format("{}: expected an .mp4 file (H.264 in MP4)", options.output));
+  const std::vector<pictures::SequenceFrame> frames = pictures::list_sequence(options.pattern, options.frames);
+  pictures::MovieSettings settings;
   settings.crf = options.crf;
-  try {
-    if (!render::has_extension(options.output, ".mp4"))
-      throw render::InputError(fmt::format("{}: expected an .mp4 file (H.264 in MP4)", options.output));
-    frames = list_sequence(options.pattern, options.frames);
-    if (!options.fps.empty()) {
-      settings.rate = render::parse_frame_rate(options.fps);
-    } else if (const auto recorded = render::read_frame_rate(frames.front().path)) {
-      settings.rate = *recorded;
-    } else {
-      fmt::print(stderr, "pace movie: {} records no FramesPerSecond: {} fps (give --fps)\n", frames.front().path,
-                 render::format_frame_rate(settings.rate));
-    }
-  } catch (const std::invalid_argument& e) {  // render::InputError included
-    fmt::print(stderr, "pace movie: {}\n", e.what());
-    return exit_bad_input;
-  } catch (const std::runtime_error& e) {  // the first frame could not be read
-    fmt::print(stderr, "pace movie: {}\n", e.what());
-    return exit_bad_input;
+  if (!options.fps.empty()) {
+    settings.rate = render::parse_frame_rate(options.fps);
+  } else if (const auto recorded = recorded_frame_rate(frames.front().path)) {
+    settings.rate = *recorded;
+  } else {
+    fmt::print(stderr, "pace movie: {} records no FramesPerSecond: {} fps (give --fps)\n", frames.front().path,
+               render::format_frame_rate(settings.rate));
   }
-  try {
-    write_movie(frames, options.output, settings);
-  } catch (const std::invalid_argument& e) {
-    fmt::print(stderr, "pace movie: {}\n", e.what());
-    return exit_bad_input;
-  }
+  pictures::write_movie(frames, options.output, settings);
   fmt::print("{}: {} frames at {} fps\n", options.output, frames.size(), render::format_frame_rate(settings.rate));
   return exit_ok;
 }
@@ -69,7 +67,7 @@ void add_movie_command(CLI::App& app, CommandAction& action) {
   movie->add_option("--fps", options->fps,
                     "Frame rate: 24, 24000/1001, 12.5 ... (default: the frames' FramesPerSecond, else 24)");
   movie->add_option("--crf", options->crf, "Quality: x264's constant rate factor, 0 lossless to 51 worst")
-      ->check(CLI::Range(0, max_movie_crf))
+      ->check(CLI::Range(0, pictures::max_movie_crf))
       ->capture_default_str();
   movie->callback([options, &action] { action = [options] { return run_movie(*options); }; });
 }

@@ -18,7 +18,7 @@ namespace pace::cli {
 namespace {
 
 struct RenderCommandOptions {
-  RenderOptions render;
+  render::RenderRequest render;
   bool stats = false;
   bool quiet = false;
 };
@@ -26,7 +26,7 @@ struct RenderCommandOptions {
 int run_render(const RenderCommandOptions& options) {
   const auto started = std::chrono::steady_clock::now();
   // Bad input throws render::InputError: run_action() reports it, exit 2, before any frame exists.
-  PreparedRender prepared = prepare_render(options.render);
+  render::PreparedRender prepared = render::prepare_render(options.render);
   if (!options.quiet) print_warnings("render", prepared.scene);
 
   std::unique_ptr<Progress> progress;

@@ -15,19 +15,18 @@
 #include <unistd.h>
 
 #include "pace/cli/command.h"
-#include "pace/cli/page_options.h"
-#include "pace/cli/plot_sequence.h"
+#include "pace/cli/page_flags.h"
 #include "pace/cli/progress.h"
 #include "pace/cli/render_options.h"
-#include "pace/cli/review_folder.h"
-#include "pace/cli/review_page.h"
-#include "pace/cli/speed_samples.h"
-#include "pace/cli/strobe_image.h"
 #include "pace/image/frame_pattern.h"
 #include "pace/image/frame_rate.h"
 #include "pace/image/image_output.h"
 #include "pace/image/input_error.h"
 #include "pace/image/sequence_pattern.h"
+#include "pace/pictures/plot_sequence.h"
+#include "pace/review/review_folder.h"
+#include "pace/review/review_page.h"
+#include "pace/review/speed_panel.h"
 #include "pace/sequence/sequence_render.h"
 
 namespace pace::cli {
@@ -37,11 +36,11 @@ namespace fs = std::filesystem;
 using render::InputError;
 
 struct ReviewOptions {
-  RenderOptions render;
+  render::RenderRequest render;
   std::string directory;  // -o DIR
   std::string from;       // frames already rendered, instead of rendering
   std::string golden;     // golden frame pattern
-  PageOptions page;
+  review::PageOptions page;
   bool quiet = false;
 };
 
@@ -53,8 +52,8 @@ struct SourceFrame {
 
 // Everything checked before any frame is rendered or written.
 struct ReviewPlan {
-  ReviewFolder folder{"."};
-  std::optional<PreparedRender> render;  // the scene, when there is one (always, unless --from alone)
+  review::ReviewFolder folder{"."};
+  std::optional<render::PreparedRender> render;  // the scene, when there is one (always, unless --from alone)
   std::vector<SourceFrame> frames;
   bool render_frames = false;  // false: --from
   std::optional<render::SequencePattern> golden;
@@ -72,12 +71,12 @@ render::SequencePattern pattern_option(const char* option, const std::string& pa
 
 ReviewPlan plan_review(ReviewOptions options) {
   ReviewPlan plan;
-  plan.folder = ReviewFolder(options.directory);
+  plan.folder = review::ReviewFolder(options.directory);
   std::optional<render::SequencePattern> from;
   if (!options.from.empty()) {
     from = pattern_option("--from", options.from);
     try {
-      for (const SequenceFrame& frame : list_sequence(options.from, options.render.frames))
+      for (const pictures::SequenceFrame& frame : pictures::list_sequence(options.from, options.render.frames))
         plan.frames.push_back({frame.frame, frame.path});
     } catch (const std::invalid_argument& e) {
       throw InputError(fmt::format("--from: {}", e.what()));
@@ -95,7 +94,7 @@ ReviewPlan plan_review(ReviewOptions options) {
   if (plan.render_frames || !options.render.scene.empty()) {
     // The render itself (with its alpha, what golden frames are compared with), beside the frames shown.
     options.render.output = plan.folder.frame_pattern("render", golden_exr ? "exr" : "png");
-    plan.render = prepare_render(options.render);
+    plan.render = render::prepare_render(options.render);
   }
   if (plan.render_frames) {
     for (const int frame : plan.render->job.frames)
@@ -112,7 +111,7 @@ ReviewPlan plan_review(ReviewOptions options) {
 }
 
 // Renders the frames through the one sequence pipeline. Returns the error, if any.
-std::optional<std::string> render_frames(PreparedRender& prepared, bool quiet) {
+std::optional<std::string> render_frames(render::PreparedRender& prepared, bool quiet) {
   std::unique_ptr<Progress> progress;
   render::SequenceHooks hooks;
   hooks.started = [&](int frame_count) {
@@ -126,28 +125,22 @@ std::optional<std::string> render_frames(PreparedRender& prepared, bool quiet) {
   return result.error;
 }
 
-// The speed graph and the strobe image of the scene at the review's frames.
-void add_speed(ReviewPage& page, const ReviewPlan& plan, const ReviewOptions& options) {
+// The speed panel (graph and strobe image) of the scene at the review's frames.
+void add_speed(review::ReviewPage& page, const ReviewPlan& plan, const ReviewOptions& options) {
   if (!plan.render) {
     page.speed_note = "no scene given with --from: no speed graph";
     return;
   }
   std::vector<int> frames;
   for (const SourceFrame& f : plan.frames) frames.push_back(f.frame);
-  std::vector<ObjectSpeed> objects;
-  try {
-    objects = measure_speeds(plan.render->scene, frames);
-  } catch (const std::invalid_argument& e) {
-    page.speed_note = fmt::format("no speed graph: {}", e.what());
-    return;
+  const review::SpeedPanel panel =
+      review::measure_speed_panel(plan.render->scene, plan.render->job.scene_label, frames);
+  page.speed = panel.graph;
+  page.speed_note = panel.note;
+  if (review::write_strobe(panel, plan.render->scene, options.page.strobe_every, plan.folder.strobe())) {
+    page.strobe = plan.folder.url_of(plan.folder.strobe());
+    page.strobe_caption = review::strobe_caption(options.page.strobe_every);
   }
-  page.speed = speed_graph_json(plan.render->job.scene_label, objects);
-  render_strobe(plan.render->scene, objects, options.page.strobe_every).write(plan.folder.strobe().string());
-  page.strobe = plan.folder.url_of(plan.folder.strobe());
-  page.strobe_caption = fmt::format(
-      "an exposure every {} frames, the path ticked at every frame, coloured by speed "
-      "against the mean (blue slow, red fast)",
-      options.page.strobe_every);
 }
 
 render::FrameRate playback_rate(const ReviewPlan& plan) {
@@ -157,13 +150,7 @@ render::FrameRate playback_rate(const ReviewPlan& plan) {
 }
 
 int run_review(const ReviewOptions& options) {
-  ReviewPlan plan;
-  try {
-    plan = plan_review(options);
-  } catch (const InputError& e) {
-    fmt::print(stderr, "pace review: {}\n", e.what());
-    return exit_bad_input;
-  }
+  ReviewPlan plan = plan_review(options);  // bad input throws before anything is written
   if (plan.render_frames) {
     if (const auto error = render_frames(*plan.render, options.quiet)) {
       fmt::print(stderr, "pace review: {}\n", *error);
@@ -171,41 +158,38 @@ int run_review(const ReviewOptions& options) {
     }
   }
 
-  ReviewPage page;
+  review::ReviewPage page;
   page.title = plan.render ? plan.render->job.scene_label : options.from;
   page.rate = playback_rate(plan);
   page.onion_frames = options.page.onion;
-  try {
-    // The first frame gives the size; every other frame must have it.
-    const render::Image first = read_sequence_frame({plan.frames.front().frame, plan.frames.front().path});
+  {
+    // The first frame gives the size; every other frame must have it (else InputError).
+    const render::Image first = pictures::read_sequence_frame({plan.frames.front().frame, plan.frames.front().path});
     page.width = first.width;
     page.height = first.height;
     for (const SourceFrame& source : plan.frames) {
-      ReviewFrame frame{source.frame, {}, {}};
+      review::ReviewFrame frame{source.frame, {}, {}};
       const std::string shown = plan.folder.frame_path("frame", source.frame);
-      write_display_frame(source.path, shown, page.width, page.height);
+      review::write_display_frame(source.path, shown, page.width, page.height);
       frame.image = plan.folder.url_of(shown);
       page.frames.push_back(std::move(frame));
     }
-  } catch (const std::invalid_argument& e) {
-    fmt::print(stderr, "pace review: {}\n", e.what());
-    return exit_bad_input;
   }
 
   add_speed(page, plan, options);
   if (plan.golden) {
-    page.golden = GoldenSettings{options.golden, golden_compare_options()};
+    page.golden = review::GoldenSettings{options.golden, compare::golden_compare_options()};
     int failed = 0;
     for (std::size_t i = 0; i < plan.frames.size(); ++i) {
       const SourceFrame& source = plan.frames[i];
-      page.frames[i].golden = compare_with_golden(plan.folder, source.frame, source.path,
-                                                  plan.golden->path_for(source.frame), page.golden->options);
-      if (page.frames[i].golden->report.result >= CompareResult::failure) ++failed;
+      page.frames[i].golden = review::compare_with_golden(plan.folder, source.frame, source.path,
+                                                          plan.golden->path_for(source.frame), page.golden->options);
+      if (page.frames[i].golden->report.result >= compare::CompareResult::failure) ++failed;
     }
     fmt::print(stderr, "pace review: golden {}: {} of {} frames fail\n", options.golden, failed, plan.frames.size());
   }
-  write_review_page(plan.folder, page);
-  fmt::print("{}\n", file_url(plan.folder.page()));
+  review::write_review_page(plan.folder, page);
+  fmt::print("{}\n", review::file_url(plan.folder.page()));
   return exit_ok;
 }
 

@@ -28,11 +28,11 @@
 #include <httplib.h>
 
 #include "pace/cli/command.h"
-#include "pace/cli/file_watcher.h"
-#include "pace/cli/live_session.h"
-#include "pace/cli/page_options.h"
+#include "pace/cli/page_flags.h"
 #include "pace/cli/render_options.h"
 #include "pace/image/input_error.h"
+#include "pace/review/file_watcher.h"
+#include "pace/review/live_session.h"
 #include "pace/scene/scene_files.h"
 
 namespace pace::cli {
@@ -47,10 +47,10 @@ constexpr auto settle_time = std::chrono::milliseconds(100);
 constexpr auto keep_alive_interval = std::chrono::seconds(10);
 
 struct ServeOptions {
-  RenderOptions render;
+  render::RenderRequest render;
   std::string host = "127.0.0.1";
   int port = 8080;
-  PageOptions page;
+  review::PageOptions page;
 };
 
 // SIGINT and SIGTERM as a descriptor to poll: blocked in this thread and so in every thread started
@@ -108,7 +108,7 @@ class WorkDirectory {
   fs::path path_;
 };
 
-void add_routes(httplib::Server& server, LiveSession& session) {
+void add_routes(httplib::Server& server, review::LiveSession& session) {
   const auto page = [&session](const httplib::Request&, httplib::Response& response) {
     response.set_header("Cache-Control", "no-store");
     response.set_content(session.page_html(), "text/html; charset=utf-8");
@@ -117,7 +117,7 @@ void add_routes(httplib::Server& server, LiveSession& session) {
   server.Get("/index.html", page);
   server.Get("/events", [&session](const httplib::Request&, httplib::Response& response) {
     response.set_header("Cache-Control", "no-store");
-    auto cursor = std::make_shared<EventCursor>();
+    auto cursor = std::make_shared<review::EventCursor>();
     response.set_chunked_content_provider(
         "text/event-stream", [&session, cursor](std::size_t, httplib::DataSink& sink) {
           const std::optional<std::string> events = session.next_events(*cursor, keep_alive_interval);
@@ -145,18 +145,12 @@ void add_routes(httplib::Server& server, LiveSession& session) {
 int run_serve(const ServeOptions& options) {
   const SignalStream signals;
   const WorkDirectory work;
-  LiveSettings settings{options.render, options.page.onion, options.page.strobe_every};
-  PreparedRender first;
-  try {
-    RenderOptions render = options.render;
-    render.output = (work.path() / "frames" / "pass.####.png").string();  // each pass names its own
-    first = prepare_render(render);
-  } catch (const render::InputError& e) {
-    fmt::print(stderr, "pace serve: {}\n", e.what());
-    return exit_bad_input;
-  }
+  review::LiveSettings settings{options.render, options.page.onion, options.page.strobe_every};
+  render::RenderRequest request = options.render;
+  request.output = (work.path() / "frames" / "pass.####.png").string();  // each pass names its own
+  render::PreparedRender first = render::prepare_render(request);        // bad input throws before serving
   const std::string scene_label = first.job.scene_label;
-  FileWatcher watcher;
+  review::FileWatcher watcher;
   std::vector<fs::path> watched;
   for (const std::string& file : render::scene_input_files(first.scene)) watched.emplace_back(file);
   watcher.watch(watched);
@@ -172,11 +166,11 @@ int run_serve(const ServeOptions& options) {
     return exit_failure;
   }
 
-  LiveSession session(settings, std::move(first), work.path());
+  review::LiveSession session(settings, std::move(first), work.path());
   add_routes(server, session);
   // Stops the session first (which ends every event stream), then the server, however this returns.
   struct Serving {
-    LiveSession& session;
+    review::LiveSession& session;
     httplib::Server& server;
     std::thread thread;
     ~Serving() {

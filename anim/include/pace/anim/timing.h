@@ -57,7 +57,6 @@ class TimingRegistry {
  public:
   // The empty name is the global timing; setting it replaces the global timing.
   void set(std::string name, ParameterTiming timing);
-  void set_global(ParameterTiming timing) { global_ = std::move(timing); }
   // Removes a named timing; returns whether it existed. The global one cannot be removed (an
   // empty name resets it to the identity instead).
   bool remove(std::string_view name);

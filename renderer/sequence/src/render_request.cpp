@@ -1,0 +1,106 @@
+#include "pace/sequence/render_request.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <fmt/core.h>
+
+#include "pace/image/frame_list.h"
+#include "pace/image/input_error.h"
+#include "pace/scene/scene_loader.h"
+#include "pace/sequence/output_files.h"
+#include "pace/sequence/scene_path.h"
+#include "pace/trace/render_limits.h"
+
+namespace pace::render {
+
+std::vector<std::string> render_arguments(const RenderRequest& request, const std::string& frames) {
+  std::vector<std::string> arguments;
+  if (!request.scene.empty()) arguments.push_back(request.scene);
+  const auto add = [&](const char* name, const std::string& value) {
+    arguments.push_back(name);
+    arguments.push_back(value);
+  };
+  if (!frames.empty()) add("--frames", frames);
+  if (!request.output.empty()) add("--output", request.output);
+  if (request.width) add("--width", std::to_string(*request.width));
+  if (request.height) add("--height", std::to_string(*request.height));
+  if (request.samples) add("--samples", std::to_string(*request.samples));
+  if (request.threads != 0) add("--threads", std::to_string(request.threads));
+  if (request.shutter) add("--shutter", fmt::format("{}", *request.shutter));
+  add("--exr-compression", request.exr_compression);
+  if (!request.asset.camera.empty()) add("--camera", request.asset.camera);
+  if (!request.asset.animation.empty()) add("--animation", request.asset.animation);
+  if (request.asset.fps) add("--fps", fmt::format("{}", *request.asset.fps));
+  if (request.skip_existing) arguments.push_back("--skip-existing");
+  return arguments;
+}
+
+void check_image_settings(int width, int height, int samples, double shutter) {
+  if (width < 1 || width > max_image_side) {
+    throw InputError(fmt::format("image width {}: expected 1 to {} pixels", width, max_image_side));
+  }
+  if (height < 1 || height > max_image_side) {
+    throw InputError(fmt::format("image height {}: expected 1 to {} pixels", height, max_image_side));
+  }
+  if (samples < 1 || samples > max_samples) {
+    throw InputError(fmt::format("samples {}: expected 1 to {} per pixel", samples, max_samples));
+  }
+  if (!std::isfinite(shutter) || shutter < 0 || shutter > max_shutter) {
+    throw InputError(fmt::format("shutter {}: expected 0 to {} frames", shutter, max_shutter));
+  }
+}
+
+std::vector<int> scene_frame_range(const Scene& scene) {
+  std::vector<int> frames;
+  for (int f = scene.frame_start; f <= scene.frame_end; ++f) frames.push_back(f);
+  return frames;
+}
+
+std::vector<int> requested_frames(const std::string& spec, const Scene& scene) {
+  if (spec.empty()) return scene_frame_range(scene);
+  try {
+    return parse_frame_list(spec);
+  } catch (const InputError& e) {
+    throw InputError(fmt::format("--frames \"{}\": {}", spec, e.what()));
+  }
+}
+
+PreparedRender prepare_render(const RenderRequest& request) {
+  const ScenePath path = resolve_scene_path(request.scene);
+  PreparedRender prepared;
+  prepared.scene_file = path.file;
+  prepared.scene = load_scene(path.file, request.asset);
+  Scene& scene = prepared.scene;
+  // An asset's image has its camera's aspect ratio: one side given, the other follows.
+  const double aspect = static_cast<double>(scene.image.width) / scene.image.height;
+  if (scene.from_asset && request.width && !request.height) {
+    scene.image.height = std::max(1, static_cast<int>(std::lround(*request.width / aspect)));
+  }
+  if (scene.from_asset && request.height && !request.width) {
+    scene.image.width = std::max(1, static_cast<int>(std::lround(*request.height * aspect)));
+  }
+  if (request.width) scene.image.width = *request.width;
+  if (request.height) scene.image.height = *request.height;
+  if (request.samples) scene.image.samples = *request.samples;
+  if (request.shutter) scene.shutter = *request.shutter;
+  check_image_settings(scene.image.width, scene.image.height, scene.image.samples, scene.shutter);
+
+  SequenceJob& job = prepared.job;
+  job.frames = requested_frames(request.frames, scene);
+  job.pattern = request.output.empty() ? default_output_pattern(path.file) : request.output;
+  job.compression = parse_exr_compression(request.exr_compression);
+  check_output_pattern(job.pattern, job.frames);
+  job.skip_existing = request.skip_existing;
+  job.scene_label = path.label;
+  job.settings.width = scene.image.width;
+  job.settings.height = scene.image.height;
+  job.settings.samples = scene.image.samples;
+  job.settings.threads = request.threads;
+  job.settings.shutter = scene.shutter;
+  prepared.prototypes = build_prototypes(scene);
+  return prepared;
+}
+
+}  // namespace pace::render

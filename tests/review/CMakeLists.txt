@@ -1,0 +1,5 @@
+# review_tests: pace_review in process — the page's data and folder, the file watcher, the live session.
+add_executable(review_tests test_file_watcher.cpp test_live_session.cpp test_review_page.cpp)
+target_compile_definitions(review_tests PRIVATE PACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(review_tests PRIVATE pace_review pace_test_support fmt::fmt)
+pace_test_cases(review_tests TEST_PREFIX "review: ")
