@@ -19,6 +19,7 @@ option(PACE_UNITY_TESTS "Compile the test executables as unity builds too (the s
 option(PACE_BUILD_BENCHMARKS "Build the benchmarks" ON)
 option(PACE_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
 
+include(GNUInstallDirs)
 include(cmake/Warnings.cmake)
 include(cmake/Dependencies.cmake)
 if(PACE_BUILD_FUZZERS)
@@ -29,6 +30,17 @@ if(PACE_BUILD_FUZZERS)
 endif()
 
 add_subdirectory(anim)
+# The pace package: `cmake --install` puts anim (pace::anim, its headers) where another project's
+# find_package(pace) finds it, beside the pace executable and its scenes (tools/CMakeLists.txt).
+# 0.x: a new minor version may change anim's interface, so only the same minor version is taken.
+include(CMakePackageConfigHelpers)
+set(PACE_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/pace)
+install(EXPORT paceTargets NAMESPACE pace:: DESTINATION ${PACE_INSTALL_CMAKEDIR})
+configure_package_config_file(cmake/paceConfig.cmake.in ${PROJECT_BINARY_DIR}/paceConfig.cmake
+                              INSTALL_DESTINATION ${PACE_INSTALL_CMAKEDIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/paceConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/paceConfig.cmake ${PROJECT_BINARY_DIR}/paceConfigVersion.cmake
+        DESTINATION ${PACE_INSTALL_CMAKEDIR})
 if(PACE_BUILD_RENDERER)
   add_subdirectory(renderer)
   add_subdirectory(tools)

@@ -1,5 +1,8 @@
 # anim: the motion-curve library. Pure math: it knows nothing of Embree, OpenImageIO, JSON or files.
 add_library(pace_anim STATIC)
+# pace::anim, as another project's find_package(pace) names it, is also the name inside this build.
+add_library(pace::anim ALIAS pace_anim)
+set_target_properties(pace_anim PROPERTIES EXPORT_NAME anim)
 
 # Curves, slopes, editing, B-splines, paths, channels.
 set(pace_anim_curve_sources
@@ -25,5 +28,15 @@ set(pace_anim_timing_sources
 )
 
 target_sources(pace_anim PRIVATE ${pace_anim_curve_sources} ${pace_anim_timing_sources})
-target_include_directories(pace_anim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(pace_anim PUBLIC glm::glm PRIVATE pace_warnings)
+target_include_directories(pace_anim PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# The headers use C++20 (std::span) and glm: both are part of anim's interface, so a project that
+# links pace::anim gets them without setting a standard of its own. The warning flags are this
+# build's business only.
+target_compile_features(pace_anim PUBLIC cxx_std_20)
+target_link_libraries(pace_anim PUBLIC glm::glm PRIVATE $<BUILD_INTERFACE:pace_warnings>)
+
+# Installed: the library and every public header, in the export set that the root CMakeLists.txt
+# turns into the pace package (cmake/paceConfig.cmake.in).
+install(TARGETS pace_anim EXPORT paceTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")

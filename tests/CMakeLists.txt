@@ -62,6 +62,7 @@ endif()
 
 # One test executable per library, in the order the libraries build on each other.
 add_subdirectory(anim)
+add_subdirectory(install)
 if(PACE_BUILD_RENDERER)
   add_subdirectory(image)
   add_subdirectory(trace)
