@@ -18,19 +18,26 @@ if(PACE_BUILD_RENDERER)
   target_link_libraries(primary_rays_benchmark PRIVATE pace_trace pace_scene embree TBB::tbb benchmark::benchmark
     pace_warnings)
 
+  # top_level_alternatives: bare-Embree frames of N moving spheres with the top level built three
+  # ways (top_level_alternatives.h), compiled once for the two benchmarks below that link it.
+  add_library(top_level_alternatives STATIC top_level_alternatives.cpp)
+  target_include_directories(top_level_alternatives PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(top_level_alternatives PRIVATE embree TBB::tbb glm::glm pace_warnings)
+
   # frame_benchmark: whole frames of the preview with shadows (1 and 4 spp: Mrays/s, frames/s) and the
   # per-frame cost that is not rays for 10 / 1,000 / 10,000 animated instances (target: <= 10% of a
   # 640x360 preview frame at 1,000); preview_benchmark.sh adds the share of trace time in Embree.
-  # top_level_alternatives.cpp: Embree alone moving as many instances, the floor under that cost.
-  add_executable(frame_benchmark frame_benchmark.cpp top_level_alternatives.cpp)
+  # top_level_alternatives: Embree alone moving as many instances, the floor under that cost.
+  add_executable(frame_benchmark frame_benchmark.cpp)
   target_compile_definitions(frame_benchmark PRIVATE PACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  target_link_libraries(frame_benchmark PRIVATE pace_trace pace_scene embree TBB::tbb benchmark::benchmark fmt::fmt pace_warnings)
+  target_link_libraries(frame_benchmark PRIVATE top_level_alternatives pace_trace pace_scene benchmark::benchmark
+    fmt::fmt pace_warnings)
 
-  # top_level_benchmark: bare-Embree frames of N moving spheres with the top level built three ways
-  # (top_level_alternatives.h): rebuilt instances (pace's), a refitted user geometry over the
-  # instances, refitted world-space points; update and trace time, and each frame over pace's way.
-  add_executable(top_level_benchmark top_level_benchmark.cpp top_level_alternatives.cpp)
-  target_link_libraries(top_level_benchmark PRIVATE embree TBB::tbb glm::glm benchmark::benchmark pace_warnings)
+  # top_level_benchmark: those three top levels side by side: rebuilt instances (pace's), a refitted
+  # user geometry over the instances, refitted world-space points; update and trace time, and each
+  # frame over pace's way.
+  add_executable(top_level_benchmark top_level_benchmark.cpp)
+  target_link_libraries(top_level_benchmark PRIVATE top_level_alternatives benchmark::benchmark pace_warnings)
 endif()
 
 if(PACE_BUILD_RENDERER)
