@@ -21,6 +21,10 @@ option(PACE_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
 
 include(GNUInstallDirs)
 include(cmake/Warnings.cmake)
+# PACE_VERSION: the version above as a string ("0.1.0") for whatever prints or records it (`pace
+# --version`, the generator of exported glTF files). Defined here only: link pace_version.
+add_library(pace_version INTERFACE)
+target_compile_definitions(pace_version INTERFACE PACE_VERSION="${PROJECT_VERSION}")
 include(cmake/Dependencies.cmake)
 if(PACE_BUILD_FUZZERS)
   # Every pace library instrumented for libFuzzer's coverage, AddressSanitizer and UBSan.

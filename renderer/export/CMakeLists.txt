@@ -13,7 +13,6 @@ add_library(pace_export STATIC
   src/tessellation.cpp
 )
 target_include_directories(pace_export PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_compile_definitions(pace_export PRIVATE PACE_VERSION="${PROJECT_VERSION}")
 target_link_libraries(pace_export
   PUBLIC pace_scene pace_gltf pace_trace pace_image pace_anim glm::glm
-  PRIVATE TinyGLTF::TinyGLTF fmt::fmt pace_warnings)
+  PRIVATE TinyGLTF::TinyGLTF fmt::fmt pace_version pace_warnings)
