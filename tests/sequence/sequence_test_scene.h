@@ -27,7 +27,7 @@ namespace pace::render::test {
 
 inline constexpr int sequence_first_frame = 1;
 inline constexpr int sequence_last_frame = 8;
-inline constexpr int sequence_image_size = 64;                  // pixels, square
+inline constexpr int sequence_image_size = 64;                             // pixels, square
 inline constexpr glm::vec4 sequence_background{0.25f, 0.5f, 0.75f, 0.0f};  // exact in half float
 inline constexpr glm::vec4 sequence_ball{0.5f, 0.25f, 1.0f, 1.0f};
 
@@ -91,7 +91,8 @@ struct FrameFile {
   int width = 0, height = 0, frame = -1;
   std::vector<float> rgba;
   [[nodiscard]] glm::vec4 pixel(int x, int y) const {
-    const std::size_t at = 4 * (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x));
+    const std::size_t at =
+        4 * (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x));
     return {rgba[at], rgba[at + 1], rgba[at + 2], rgba[at + 3]};
   }
 };

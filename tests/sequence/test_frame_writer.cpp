@@ -36,7 +36,8 @@ void check_constant_file(const std::string& path, int frame, int value) {
   CHECK(file->height == height);
   CHECK(file->frame == frame);
   for (int y = 0; y < height; ++y)
-    for (int x = 0; x < width; ++x) CHECK(file->pixel(x, y) == glm::vec4(0.125f * static_cast<float>(value), 0.25f, 0.5f, 1));
+    for (int x = 0; x < width; ++x)
+      CHECK(file->pixel(x, y) == glm::vec4(0.125f * static_cast<float>(value), 0.25f, 0.5f, 1));
 }
 
 }  // namespace
@@ -50,7 +51,8 @@ TEST_CASE("the frame writer writes each frame pushed, in order, and calls back o
     called.push_back(frame);
     on_disk_when_called.push_back(read_frame_file(path).has_value());
   });
-  for (const int frame : {3, 1, 7, 4, 9}) writer.push(frame, sequence_frame_file(out.path(), frame), constant_image(frame));
+  for (const int frame : {3, 1, 7, 4, 9})
+    writer.push(frame, sequence_frame_file(out.path(), frame), constant_image(frame));
   CHECK_FALSE(writer.finish());
   CHECK_FALSE(writer.failed());
   CHECK(writer.written() == 5);
@@ -106,7 +108,8 @@ TEST_CASE("the frame writer reports the first failed write and drops the frames 
   pace::test::write_text(out.file("not_a_directory"), "");
   const std::string unwritable = out.file("not_a_directory/ball.0002.exr");
   std::vector<int> called;
-  FrameWriter writer(OutputMetadata{}, ExrCompression::zip, [&](int frame, const std::string&) { called.push_back(frame); });
+  FrameWriter writer(OutputMetadata{}, ExrCompression::zip,
+                     [&](int frame, const std::string&) { called.push_back(frame); });
   writer.push(1, sequence_frame_file(out.path(), 1), constant_image(1));
   writer.push(2, unwritable, constant_image(2));
   writer.push(3, sequence_frame_file(out.path(), 3), constant_image(3));

@@ -46,7 +46,8 @@ TEST_CASE("skip_existing keeps complete frames and renders the missing and trunc
   // no render of this scene gives; the other five stay as rendered.
   const std::string truncated = sequence_frame_file(out.path(), 3);
   const std::string bytes = pace::test::file_bytes(truncated);
-  std::ofstream(truncated, std::ios::binary | std::ios::trunc).write(bytes.data(), static_cast<std::streamsize>(bytes.size() / 2));
+  std::ofstream(truncated, std::ios::binary | std::ios::trunc)
+      .write(bytes.data(), static_cast<std::streamsize>(bytes.size() / 2));
   std::filesystem::remove(sequence_frame_file(out.path(), 5));
   write_grey_exr(sequence_frame_file(out.path(), 6), 0.375f);
   std::vector<std::string> before;
@@ -60,7 +61,8 @@ TEST_CASE("skip_existing keeps complete frames and renders the missing and trunc
   CHECK(result.kept == 6);
   for (const int frame : {1, 2, 4, 6, 7, 8}) {
     INFO("kept frame " << frame);
-    CHECK(pace::test::file_bytes(sequence_frame_file(out.path(), frame)) == before.at(static_cast<std::size_t>(frame - 1)));
+    CHECK(pace::test::file_bytes(sequence_frame_file(out.path(), frame)) ==
+          before.at(static_cast<std::size_t>(frame - 1)));
   }
   const auto grey = read_frame_file(sequence_frame_file(out.path(), 6));
   REQUIRE(grey);
