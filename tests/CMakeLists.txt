@@ -62,11 +62,13 @@ endif()
 
 # One test executable per library, in the order the libraries build on each other.
 add_subdirectory(anim)
+add_subdirectory(install)
 if(PACE_BUILD_RENDERER)
   add_subdirectory(image)
   add_subdirectory(trace)
   add_subdirectory(gltf_loader)
   add_subdirectory(scene)
+  add_subdirectory(sequence)
   add_subdirectory(measure)
   add_subdirectory(compare)
   add_subdirectory(pictures)
