@@ -8,6 +8,7 @@ add_library(pace_export STATIC
   src/gltf_buffer.cpp
   src/gltf_export.cpp
   src/gltf_retime.cpp
+  src/key_sampler.cpp
   src/motion_keys.cpp
   src/retime_keys.cpp
   src/tessellation.cpp

@@ -4,7 +4,9 @@
 // CUBICSPLINE Hermite (§ Appendix C), STEP holds, node TRS composition and the hierarchy — and not
 // by the writer's code.
 
+#include <cmath>
 #include <cstring>
+#include <limits>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -57,6 +59,15 @@ inline std::vector<std::uint32_t> accessor_indices(const tinygltf::Model& model,
   if (accessor.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT) throw std::runtime_error("expected uint32");
   std::memcpy(out.data(), &data.at(view.byteOffset + accessor.byteOffset), 4 * accessor.count);
   return out;
+}
+
+// Whether `stored` (a 32-bit float's value) is the largest float at or below `exact` seconds: it is
+// a float, not above `exact`, and the next float up is above it.
+inline bool float_at_or_below(double stored, double exact) {
+  const auto f = static_cast<float>(stored);
+  if (static_cast<double>(f) != stored) return false;  // not a float at all
+  const double above = std::nextafter(f, std::numeric_limits<float>::infinity());
+  return stored <= exact && above > exact;
 }
 
 // One animation channel's keys.

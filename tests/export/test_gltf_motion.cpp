@@ -133,7 +133,8 @@ void check_channels_between_frames(const Exported& e) {
       for (std::size_t k = 0; k < keys.times.size(); ++k) {
         const double t = scene.frame_start + static_cast<double>(k);
         INFO(node << " " << channel.target_path << " " << keys.interpolation << " at frame " << t);
-        CHECK(keys.times[k] == Approx(t / fps).epsilon(1e-7));
+        // Frame n at the largest float at or below n / fps (key_track.h's one rule, export's and retime's).
+        CHECK(test::float_at_or_below(keys.times[k], t / fps));
         const glm::dvec4 value = aligned(pace_value(t), keys.value[k], keys.width);
         const double floor = 2e-6 * (1.0 + largest_component(value));  // float storage
         CHECK(largest_component(keys.value[k] - value) <= floor);

@@ -9,6 +9,7 @@
 
 #include <glm/glm.hpp>
 
+#include "gltf_reading.h"
 #include "pace/export/retime_keys.h"
 
 namespace {
@@ -65,7 +66,7 @@ TEST_CASE("retime keys: values c(w(t)) and tangents c'(w(t)) · w'(t), worked by
   // t = 0.5: τ = 1, c = (3, 1, 1), c' = (3, 2, 0), w' = 1; t = 1.28: τ = 1.6, c = (4.8, 2.56, 1),
   // c' = (3, 3.2, 0), w' = 1/1.6 = 0.625, so the tangent is (1.875, 2, 0).
   const std::vector<KeyTime> times{{0.5, warp.value(0.5)}, {1.28, warp.value(1.28)}};
-  const pace::render::RetimedKeys keys = pace::render::retime_smooth(hand_worked_channel(), warp, times);
+  const pace::render::KeyTrack keys = pace::render::retime_smooth(hand_worked_channel(), warp, times);
   const std::vector<double> values{3, 1, 1, 4.8, 2.56, 1}, tangents{3, 2, 0, 1.875, 2, 0};
   REQUIRE(keys.values.size() == 6);
   for (std::size_t i = 0; i < 6; ++i) {
@@ -89,19 +90,31 @@ TEST_CASE("retime keys: every whole frame, the ends, and each kink at the time t
   CHECK(times[0].tau == -1);  // outside [0, 2] the warp is the identity
   CHECK(times[5].tau == 3);
   CHECK_THAT(times[3].tau, WithinAbs(std::sqrt(2.0), 1e-7));
-  // Stored times are 32-bit seconds: at 24 fps a frame time is what a float of seconds gives back.
-  CHECK(pace::render::stored_frame_time(7, 24) == static_cast<double>(static_cast<float>(7.0 / 24)) * 24);
+}
+
+TEST_CASE("key times: frame n is stored at the largest 32-bit float at or below n / fps") {
+  for (const double fps : {24.0, 30.0, 25.0, 24000.0 / 1001, 60.0}) {
+    for (int n = -48; n <= 4800; ++n) {
+      INFO("frame " << n << " at " << fps << " fps");
+      const double exact = n / fps;
+      const double stored = pace::render::key_seconds(n, fps);
+      REQUIRE(pace::test::float_at_or_below(stored, exact));
+      REQUIRE(pace::render::stored_frame_time(n, fps) == stored * fps);
+    }
+  }
 }
 
 TEST_CASE("retime keys: STEP keys move to the warped times and keep their values") {
   const RetimeWarp warp = quadratic_line_warp();
   const std::vector<double> key_times{0, 1, 1.8};
-  const pace::render::RetimedKeys keys = pace::render::retime_step(hand_worked_channel(), warp, key_times, 1);
+  const pace::render::KeyTrack keys = pace::render::retime_step(hand_worked_channel(), warp, key_times, 1);
   REQUIRE(keys.step);
   REQUIRE(keys.times.size() == 3);
   CHECK(keys.times[0] == 0);
+  // At 1 fps a stored time is a float of frames, rounded down: within one ulp (1.2e-7 at 1.62) below.
   CHECK_THAT(keys.times[1], WithinAbs(0.5, 1e-7));   // √(2t) = 1
-  CHECK_THAT(keys.times[2], WithinAbs(1.62, 1e-7));  // √(2t) = 1.8
+  CHECK_THAT(keys.times[2], WithinAbs(1.62, 2e-7));  // √(2t) = 1.8
+  CHECK(keys.times[2] <= 1.62);
   CHECK_THAT(keys.values[6], WithinAbs(5.4, 1e-12));
   CHECK(keys.in_tangents.empty());
 }
@@ -110,7 +123,7 @@ TEST_CASE("retime keys: a rotation stays in one hemisphere, its tangent changing
   const RetimeWarp warp = quadratic_line_warp();
   ChannelFunction spin;
   spin.width = 4;
-  spin.rotation = true;
+  spin.path = pace::render::KeyedPath::rotation;
   // q(τ) = (0, 0, sin τ/2, cos τ/2), given with the sign flipped for τ > 1 (the same rotation).
   spin.sample = [](double tau, Side, std::span<double> value, std::span<double> rate) {
     const double sign = tau > 1 ? -1 : 1;
@@ -119,7 +132,7 @@ TEST_CASE("retime keys: a rotation stays in one hemisphere, its tangent changing
     rate[2] = sign * std::cos(tau / 2) / 2, rate[3] = -sign * std::sin(tau / 2) / 2;
   };
   const std::vector<KeyTime> times{{0.5, 1.0}, {1.28, 1.6}};
-  const pace::render::RetimedKeys keys = pace::render::retime_smooth(spin, warp, times);
+  const pace::render::KeyTrack keys = pace::render::retime_smooth(spin, warp, times);
   CHECK_THAT(keys.values[6], WithinAbs(std::sin(0.8), 1e-12));  // flipped back
   CHECK_THAT(keys.values[7], WithinAbs(std::cos(0.8), 1e-12));
   CHECK_THAT(keys.out_tangents[6], WithinAbs(std::cos(0.8) / 2 * 0.625, 1e-5));
@@ -153,7 +166,7 @@ TEST_CASE("retime keys: keys are added where a player's cubic strays from c(w(t)
     rate[0] = 5 * std::cos(5 * tau);
   };
   const std::vector<KeyTime> frames{{0.5, warp.value(0.5)}, {1.0, warp.value(1.0)}, {2.0, warp.value(2.0)}};
-  const auto worst_error = [](const pace::render::RetimedKeys& keys) {
+  const auto worst_error = [](const pace::render::KeyTrack& keys) {
     double worst = 0;
     for (std::size_t k = 0; k + 1 < keys.times.size(); ++k) {
       const double t0 = keys.times[k], h = keys.times[k + 1] - t0;
@@ -166,14 +179,14 @@ TEST_CASE("retime keys: keys are added where a player's cubic strays from c(w(t)
     }
     return worst;
   };
-  const pace::render::RetimedKeys asked = pace::render::retime_smooth(wave, warp, frames);
+  const pace::render::KeyTrack asked = pace::render::retime_smooth(wave, warp, frames);
   CHECK(asked.times.size() == 3);
   CHECK(worst_error(asked) > 1e-2);
 
   pace::render::KeyRefinement refinement;
   refinement.tolerance = 1e-6;
   refinement.fps = 24;
-  const pace::render::RetimedKeys refined = pace::render::retime_smooth(wave, warp, frames, refinement);
+  const pace::render::KeyTrack refined = pace::render::retime_smooth(wave, warp, frames, refinement);
   CHECK(refined.times.size() > 3);
   CHECK(worst_error(refined) < 1e-5);
   for (std::size_t k = 0; k < refined.times.size(); ++k) {

@@ -17,6 +17,7 @@
 
 #include "asset_export.h"
 #include "gltf_buffer.h"
+#include "key_sampler.h"
 #include "motion_keys.h"
 #include "pace/image/atomic_file.h"
 #include "pace/image/input_error.h"
@@ -189,7 +190,7 @@ class Exporter {
   }
 
   // Morph weights as pace plays them: the first frame's on the node, keys when they move.
-  std::optional<WeightTrack> set_weights(tinygltf::Node& node, const Deformer& deformer) {
+  std::optional<KeyTrack> set_weights(tinygltf::Node& node, const Deformer& deformer) {
     if (deformer.weights.empty()) return std::nullopt;
     WeightMotion weights = weight_motion(scene_, deformer.weights, frames_);
     node.weights = weights.first;
@@ -220,7 +221,7 @@ class Exporter {
       } else {
         set_static_trs(node, motion);
       }
-      std::optional<WeightTrack> weight_keys;
+      std::optional<KeyTrack> weight_keys;
       if (object.deformer && mesh_index >= 0) weight_keys = set_weights(node, *object.deformer);
       const int outer = add_node(std::move(node));
       holder[i] = outer;
@@ -346,78 +347,26 @@ class Exporter {
     }
   }
 
-  int add_sampler(std::vector<float> output, int width, bool step, int input) {
+  // One sampler per track; every track has the scene's frames as its times, written once.
+  void add_channel(const KeyTrack& track, int node, const char* path) {
     tinygltf::AnimationSampler sampler;
-    sampler.input = input;
-    sampler.output = buffer_.add_outputs(output, width);
-    sampler.interpolation = step ? "STEP" : "CUBICSPLINE";
+    write_key_sampler(track, scene_.fps, buffer_, sampler, times_accessor_);
+    times_accessor_ = sampler.input;
     animation_.samplers.push_back(std::move(sampler));
-    return static_cast<int>(animation_.samplers.size() - 1);
-  }
-
-  // glTF's weights output: every target's in-tangent, then the values, then the out-tangents, per key.
-  int add_weights_track(const WeightTrack& track, int input) {
-    std::vector<float> output;
-    const auto push = [&](const std::vector<double>& v) {
-      for (const double x : v) output.push_back(static_cast<float>(x));
-    };
-    for (std::size_t k = 0; k < track.values.size(); ++k) {
-      if (!track.step) push(track.in_tangents[k]);
-      push(track.values[k]);
-      if (!track.step) push(track.out_tangents[k]);
-    }
-    return add_sampler(std::move(output), 1, track.step, input);
-  }
-
-  int add_track(const KeyTrack& track, int input) {
-    std::vector<float> output;
-    const auto push = [&](glm::dvec4 v, bool unit) {
-      if (unit) v /= glm::length(v);  // written quaternions are unit in float too
-      for (int c = 0; c < track.width; ++c) output.push_back(static_cast<float>(v[c]));
-    };
-    const bool rotation = track.width == 4;
-    for (std::size_t k = 0; k < track.values.size(); ++k) {
-      if (!track.step) push(track.in_tangents[k], false);
-      push(track.values[k], rotation);
-      if (!track.step) push(track.out_tangents[k], false);
-    }
-    return add_sampler(std::move(output), track.width, track.step, input);
+    tinygltf::AnimationChannel channel;
+    channel.sampler = static_cast<int>(animation_.samplers.size() - 1);
+    channel.target_node = node;
+    channel.target_path = path;
+    animation_.channels.push_back(std::move(channel));
   }
 
   void add_animation() {
-    // Frame n is at n / fps seconds, rounded down to a float: a reader sampling at exactly n / fps
-    // (in double) is then at or after the key, so a STEP key already holds there.
-    std::vector<float> seconds;
-    for (const double frame : frames_) {
-      const double exact = frame / scene_.fps;
-      float time = static_cast<float>(exact);
-      if (static_cast<double>(time) > exact) time = std::nextafter(time, -std::numeric_limits<float>::infinity());
-      seconds.push_back(time);
-    }
-    int input = -1;
     for (const auto& [node, motion] : node_motion_) {
-      const std::pair<const std::optional<KeyTrack>*, const char*> tracks[] = {
-          {&motion.translation_keys, "translation"},
-          {&motion.rotation_keys, "rotation"},
-          {&motion.scale_keys, "scale"}};
-      for (const auto& [track, path] : tracks) {
-        if (!*track) continue;
-        if (input < 0) input = buffer_.add_times(seconds);
-        tinygltf::AnimationChannel channel;
-        channel.sampler = add_track(**track, input);
-        channel.target_node = node;
-        channel.target_path = path;
-        animation_.channels.push_back(std::move(channel));
-      }
+      if (motion.translation_keys) add_channel(*motion.translation_keys, node, "translation");
+      if (motion.rotation_keys) add_channel(*motion.rotation_keys, node, "rotation");
+      if (motion.scale_keys) add_channel(*motion.scale_keys, node, "scale");
     }
-    for (const auto& [node, track] : node_weights_) {
-      if (input < 0) input = buffer_.add_times(seconds);
-      tinygltf::AnimationChannel channel;
-      channel.sampler = add_weights_track(track, input);
-      channel.target_node = node;
-      channel.target_path = "weights";
-      animation_.channels.push_back(std::move(channel));
-    }
+    for (const auto& [node, track] : node_weights_) add_channel(track, node, "weights");
     result_.animated_channels = static_cast<int>(animation_.channels.size());
     result_.keys_per_channel = animation_.channels.empty() ? 0 : static_cast<int>(frames_.size());
     if (animation_.channels.empty()) return;
@@ -460,7 +409,8 @@ class Exporter {
   std::vector<int> object_node_;
   std::vector<int> roots_;
   std::vector<std::pair<int, NodeMotion>> node_motion_;
-  std::vector<std::pair<int, WeightTrack>> node_weights_;
+  std::vector<std::pair<int, KeyTrack>> node_weights_;
+  int times_accessor_ = -1;  // the key times every sampler shares, once written
   tinygltf::Animation animation_;
   glm::dvec3 ambient_{0.0};
 };

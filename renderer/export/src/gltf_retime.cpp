@@ -12,6 +12,7 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include "gltf_buffer.h"
+#include "key_sampler.h"
 #include "pace/export/retime_keys.h"
 #include "pace/gltf/gltf_model.h"
 #include "pace/image/input_error.h"
@@ -83,7 +84,7 @@ KeyRefinement refinement_for(const gltf::Channel& channel, const ChannelFunction
                              std::span<const double> key_times, double fps) {
   KeyRefinement refinement;
   refinement.fps = fps;
-  if (function.rotation) {
+  if (function.path == KeyedPath::rotation) {
     refinement.tolerance = rotation_key_tolerance;
     return refinement;
   }
@@ -110,8 +111,8 @@ KeyRefinement refinement_for(const gltf::Channel& channel, const ChannelFunction
 ChannelFunction channel_function(const gltf::Channel& channel) {
   ChannelFunction function;
   if (channel.rotation) {
+    function.path = KeyedPath::rotation;
     function.width = 4;
-    function.rotation = true;
     const anim::QuaternionCurve* curve = &*channel.rotation;
     function.sample = [curve](double tau, anim::Side side, std::span<double> value, std::span<double> rate) {
       const anim::QuaternionSample s = curve->sample(tau, side);
@@ -121,6 +122,7 @@ ChannelFunction channel_function(const gltf::Channel& channel) {
       std::copy(r, r + 4, rate.begin());
     };
   } else if (channel.vector) {
+    function.path = channel.path == gltf::TargetPath::scale ? KeyedPath::scale : KeyedPath::translation;
     const anim::Vec3Channel* vector = &*channel.vector;
     function.sample = [vector](double tau, anim::Side side, std::span<double> value, std::span<double> rate) {
       const anim::Vec3Sample s = vector->evaluate(tau, side);
@@ -130,6 +132,7 @@ ChannelFunction channel_function(const gltf::Channel& channel) {
       }
     };
   } else {
+    function.path = KeyedPath::weights;
     function.width = static_cast<int>(channel.weights.size());
     const std::vector<anim::ScalarChannel>* weights = &channel.weights;
     function.sample = [weights](double tau, anim::Side side, std::span<double> value, std::span<double> rate) {
@@ -358,7 +361,7 @@ class Retimer {
     const tinygltf::AnimationSampler& original = animation.samplers[static_cast<std::size_t>(target.sampler)];
     const ChannelFunction function = channel_function(channel);
     const std::vector<double> keys_at = key_times(channel);
-    RetimedKeys keys;
+    KeyTrack keys;
     if (original.interpolation == "STEP") {
       keys = retime_step(function, warp, keys_at, request_.fps);
     } else {
@@ -368,26 +371,8 @@ class Retimer {
                            retimed_key_times(warp, kinks, channel.start_frame, channel.end_frame, request_.fps),
                            refinement_for(channel, function, keys_at, request_.fps));
     }
-    const double fps = request_.fps;
-    std::vector<float> seconds, output;
-    const auto width = static_cast<std::size_t>(keys.width);
-    for (std::size_t k = 0; k < keys.times.size(); ++k) {
-      seconds.push_back(static_cast<float>(keys.times[k] / fps));
-      const auto append = [&](const std::vector<double>& numbers, double scale) {
-        for (std::size_t c = 0; c < width; ++c) output.push_back(static_cast<float>(numbers[k * width + c] * scale));
-      };
-      if (keys.step) {
-        append(keys.values, 1);
-      } else {
-        append(keys.in_tangents, fps);  // per frame → per second
-        append(keys.values, 1);
-        append(keys.out_tangents, fps);
-      }
-    }
-    tinygltf::AnimationSampler sampler = original;
-    sampler.input = buffer.add_times(seconds);
-    sampler.output = buffer.add_outputs(output, channel.path == gltf::TargetPath::weights ? 1 : keys.width);
-    sampler.interpolation = keys.step ? "STEP" : "CUBICSPLINE";
+    tinygltf::AnimationSampler sampler = original;  // its name and extras kept
+    write_key_sampler(keys, request_.fps, buffer, sampler);
     const auto shared = std::count_if(animation.channels.begin(), animation.channels.end(),
                                       [&](const tinygltf::AnimationChannel& c) { return c.sampler == target.sampler; });
     if (shared == 1) {
@@ -397,7 +382,7 @@ class Retimer {
       target.sampler = static_cast<int>(animation.samplers.size() - 1);
     }
     result_.channels += 1;
-    result_.keys += static_cast<int>(keys.times.size());
+    result_.keys += static_cast<int>(keys.size());
   }
 
   const RetimeRequest& request_;

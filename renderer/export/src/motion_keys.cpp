@@ -154,30 +154,41 @@ Sampled rotation_sample(const Scene& scene, const anim::RotationChannel& rotatio
   return sample;
 }
 
-// The keys of one property at every frame; derivatives per frame become tangents per second.
+// The keys of one property at every frame, tangents per frame.
 template <class Sample>
-KeyTrack bake(std::span<const double> frames, double fps, int width, bool step, Sample&& sample) {
+KeyTrack bake(std::span<const double> frames, KeyedPath path, bool step, Sample&& sample) {
   KeyTrack track;
-  track.width = width;
+  track.path = path;
+  track.width = path == KeyedPath::rotation ? 4 : 3;
   track.step = step;
+  const auto push = [&](std::vector<double>& into, glm::dvec4 v) {
+    for (int c = 0; c < track.width; ++c) into.push_back(v[c]);
+  };
   for (const double t : frames) {
     const Sampled s = sample(t);
-    track.values.push_back(s.value);
+    track.times.push_back(t);
+    push(track.values, s.value);
     if (step) continue;
-    track.in_tangents.push_back(s.left * fps);
-    track.out_tangents.push_back(s.right * fps);
+    push(track.in_tangents, s.left);
+    push(track.out_tangents, s.right);
   }
   return track;
 }
 
 // q and −q are one rotation, but the spline between keys must not cross to the other sign.
 void keep_one_hemisphere(KeyTrack& track) noexcept {
-  for (std::size_t k = 1; k < track.values.size(); ++k) {
-    if (glm::dot(track.values[k], track.values[k - 1]) >= 0.0) continue;
-    track.values[k] = -track.values[k];
+  const auto width = static_cast<std::size_t>(track.width);
+  const auto flip = [&](std::vector<double>& numbers, std::size_t k) {
+    for (std::size_t c = 0; c < width; ++c) numbers[k * width + c] = -numbers[k * width + c];
+  };
+  for (std::size_t k = 1; k < track.size(); ++k) {
+    double dot = 0;
+    for (std::size_t c = 0; c < width; ++c) dot += track.values[k * width + c] * track.values[(k - 1) * width + c];
+    if (dot >= 0.0) continue;
+    flip(track.values, k);
     if (track.step) continue;
-    track.in_tangents[k] = -track.in_tangents[k];
-    track.out_tangents[k] = -track.out_tangents[k];
+    flip(track.in_tangents, k);
+    flip(track.out_tangents, k);
   }
 }
 
@@ -193,26 +204,25 @@ glm::dmat3 look_at_rotation(glm::dvec3 position, glm::dvec3 look_at, glm::dvec3 
 
 NodeMotion object_motion(const Scene& scene, const SceneObject& object, std::span<const double> frames) {
   NodeMotion motion;
-  const double fps = scene.fps;
   const double first = frames.front();
   const bool animated = frames.size() >= 2;  // one frame is a pose: glTF keys need two
   motion.translation = evaluate_point(scene, object.position, first);
   if (animated && point_moves(object.position)) {
-    motion.translation_keys = bake(frames, fps, 3, point_steps(scene, object.position),
+    motion.translation_keys = bake(frames, KeyedPath::translation, point_steps(scene, object.position),
                                    [&](double t) { return point_sample(scene, object.position, t); });
   }
   if (object.rotation) {
     const anim::RotationChannel& rotation = *object.rotation;
     motion.rotation = quaternion_of(rotation_sample(scene, rotation, first).value);
     if (animated && rotation_moves(rotation)) {
-      motion.rotation_keys = bake(frames, fps, 4, rotation_steps(scene, rotation),
+      motion.rotation_keys = bake(frames, KeyedPath::rotation, rotation_steps(scene, rotation),
                                   [&](double t) { return rotation_sample(scene, rotation, t); });
       keep_one_hemisphere(*motion.rotation_keys);
     }
   }
   motion.scale = object.scale.evaluate(timing_at(scene, object.scale.timing, first, Side::right).u);
   if (animated && !object.scale.is_constant()) {
-    motion.scale_keys = bake(frames, fps, 3, channel_steps(scene, object.scale),
+    motion.scale_keys = bake(frames, KeyedPath::scale, channel_steps(scene, object.scale),
                              [&](double t) { return keyed_sample(scene, object.scale, t); });
   }
   return motion;
@@ -230,22 +240,21 @@ WeightMotion weight_motion(const Scene& scene, std::span<const anim::ScalarChann
     steps = steps && (timing_steps(scene, weight.timing) || only_steps(weight.curve()));
   }
   if (frames.size() < 2 || !moves) return motion;  // one frame is a pose: glTF keys need two
-  WeightTrack& track = motion.keys.emplace();
+  KeyTrack& track = motion.keys.emplace();
+  track.path = KeyedPath::weights;
+  track.width = static_cast<int>(weights.size());
   track.step = steps;
   for (const double t : frames) {
-    std::vector<double> value, left, right;
+    track.times.push_back(t);
     for (const anim::ScalarChannel& weight : weights) {
-      value.push_back(weight.evaluate(timing_at(scene, weight.timing, t, Side::right).u));
+      track.values.push_back(weight.evaluate(timing_at(scene, weight.timing, t, Side::right).u));
+      if (steps) continue;
       for (const Side side : {Side::left, Side::right}) {
         const TimingAt timing = timing_at(scene, weight.timing, t, side);
-        const double rate = weight.evaluate(timing.u, timing.side_in_u).slope * timing.rate * scene.fps;
-        (side == Side::left ? left : right).push_back(rate);
+        const double rate = weight.evaluate(timing.u, timing.side_in_u).slope * timing.rate;  // per frame
+        (side == Side::left ? track.in_tangents : track.out_tangents).push_back(rate);
       }
     }
-    track.values.push_back(std::move(value));
-    if (steps) continue;
-    track.in_tangents.push_back(std::move(left));
-    track.out_tangents.push_back(std::move(right));
   }
   return motion;
 }
@@ -295,13 +304,13 @@ NodeMotion camera_motion(const Scene& scene, std::span<const double> frames) {
   const bool animated = frames.size() >= 2;  // one frame is a pose: glTF keys need two
   const bool moves = animated && (point_moves(camera.position) || point_moves(camera.look_at));
   if (animated && point_moves(camera.position)) {
-    motion.translation_keys =
-        bake(frames, scene.fps, 3, point_steps(scene, camera.position), [&](double t) { return sample(t).first; });
+    motion.translation_keys = bake(frames, KeyedPath::translation, point_steps(scene, camera.position),
+                                   [&](double t) { return sample(t).first; });
   }
   if (moves) {
     const bool steps = (!point_moves(camera.position) || point_steps(scene, camera.position)) &&
                        (!point_moves(camera.look_at) || point_steps(scene, camera.look_at));
-    motion.rotation_keys = bake(frames, scene.fps, 4, steps, [&](double t) { return sample(t).second; });
+    motion.rotation_keys = bake(frames, KeyedPath::rotation, steps, [&](double t) { return sample(t).second; });
     keep_one_hemisphere(*motion.rotation_keys);
   }
   return motion;

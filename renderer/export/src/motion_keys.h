@@ -1,8 +1,8 @@
 #pragma once
 // Every motion of a scene baked to keys at its frames, as glTF CUBICSPLINE wants them: at frame n
-// (time n / fps seconds) the value pace evaluates there, and the in- and out-tangents, the one-sided
-// derivatives from the left and the right in units per second, by the chain rule through anim's
-// exact derivatives:
+// (stored at key_seconds(n, fps)) the value pace evaluates there, and the in- and out-tangents, the
+// one-sided derivatives from the left and the right in units per frame (the sampler writer makes
+// them per second), by the chain rule through anim's exact derivatives:
 //   keyed channel      c(u(t)):     c'(u) · u'(t)                 (timing curve slope u')
 //   path position      x(u(s(t))):  x'(u) · du/ds · ds/dt         (PositionMotion::velocity)
 //   rotation channel   q(u(t)):     dq/du · u'(t)                 (hinge / Euler quaternions)
@@ -16,18 +16,10 @@
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
 
+#include "pace/export/key_track.h"
 #include "pace/scene/scene.h"
 
 namespace pace::render {
-
-// Keys of one animated property at every baked frame.
-struct KeyTrack {
-  int width = 3;      // components per key: 3 (translation, scale) or 4 (rotation x, y, z, w)
-  bool step = false;  // STEP interpolation: values only, no tangents
-  std::vector<glm::dvec4> values;
-  std::vector<glm::dvec4> in_tangents;   // per second; empty for STEP
-  std::vector<glm::dvec4> out_tangents;  // per second; empty for STEP
-};
 
 // A node's TRS at the first frame, and the keys of the properties that move.
 struct NodeMotion {
@@ -43,18 +35,10 @@ struct NodeMotion {
 // `frames` (t in frames, increasing). A single frame gives the pose there and no keys.
 NodeMotion object_motion(const Scene& scene, const SceneObject& object, std::span<const double> frames);
 
-// Morph target weights at every baked frame: as many per key as the mesh has targets.
-struct WeightTrack {
-  bool step = false;                              // STEP interpolation: values only
-  std::vector<std::vector<double>> values;        // per key
-  std::vector<std::vector<double>> in_tangents;   // per key, per second; empty for STEP
-  std::vector<std::vector<double>> out_tangents;  // per key, per second; empty for STEP
-};
-
 // An asset mesh's morph weights at the first frame, and their keys when one of them is keyed.
 struct WeightMotion {
   std::vector<double> first;
-  std::optional<WeightTrack> keys;
+  std::optional<KeyTrack> keys;  // as many numbers per key as the mesh has targets
 };
 
 // The weights w_k(u(t)) of a Deformer at `frames` (t in frames, increasing), tangents w_k'(u) · u'(t).

@@ -52,10 +52,6 @@ double RetimeWarp::first_time_reaching(double tau) const noexcept {
   return high;
 }
 
-double stored_frame_time(double t, double fps) noexcept {
-  return static_cast<double>(static_cast<float>(t / fps)) * fps;
-}
-
 std::vector<KeyTime> retimed_key_times(const RetimeWarp& warp, std::span<const double> kinks, double first_key,
                                        double last_key, double fps) {
   const double from = std::min(first_key, warp.start()), to = std::max(last_key, warp.end());
@@ -106,7 +102,7 @@ class SmoothKeyer {
     const double w_left = warp_.rate(key.t, key.tau, anim::Side::left);
     const double w_right = warp_.rate(key.t, key.tau, anim::Side::right);
     double sign = 1.0;
-    if (channel_.rotation && previous != nullptr) {
+    if (channel_.path == KeyedPath::rotation && previous != nullptr) {
       double dot = 0;
       for (std::size_t c = 0; c < width_; ++c) dot += sampled.value[c] * previous->value[c];
       if (dot < 0) sign = -1.0;
@@ -145,7 +141,7 @@ class SmoothKeyer {
         dot += cubic[c] * truth[c];
       }
       // A player normalises rotations; q and −q are one rotation.
-      const double scale = channel_.rotation ? (dot < 0 ? -1.0 : 1.0) / std::sqrt(length) : 1.0;
+      const double scale = channel_.path == KeyedPath::rotation ? (dot < 0 ? -1.0 : 1.0) / std::sqrt(length) : 1.0;
       for (std::size_t c = 0; c < width_; ++c)
         if (!(std::abs(cubic[c] * scale - truth[c]) <= refinement_.tolerance)) return true;
     }
@@ -160,8 +156,8 @@ class SmoothKeyer {
 
 }  // namespace
 
-RetimedKeys retime_smooth(const ChannelFunction& channel, const RetimeWarp& warp, std::span<const KeyTime> times,
-                          const KeyRefinement& refinement) {
+KeyTrack retime_smooth(const ChannelFunction& channel, const RetimeWarp& warp, std::span<const KeyTime> times,
+                       const KeyRefinement& refinement) {
   const SmoothKeyer keyer(channel, warp, refinement);
   std::vector<SampledKey> sampled;
   for (const KeyTime& key : times) {
@@ -172,7 +168,8 @@ RetimedKeys retime_smooth(const ChannelFunction& channel, const RetimeWarp& warp
     }
     sampled.push_back(std::move(next));
   }
-  RetimedKeys keys;
+  KeyTrack keys;
+  keys.path = channel.path;
   keys.width = channel.width;
   for (const SampledKey& key : sampled) {
     keys.times.push_back(key.t);
@@ -183,10 +180,11 @@ RetimedKeys retime_smooth(const ChannelFunction& channel, const RetimeWarp& warp
   return keys;
 }
 
-RetimedKeys retime_step(const ChannelFunction& channel, const RetimeWarp& warp, std::span<const double> key_times,
-                        double fps) {
+KeyTrack retime_step(const ChannelFunction& channel, const RetimeWarp& warp, std::span<const double> key_times,
+                     double fps) {
   const auto width = static_cast<std::size_t>(channel.width);
-  RetimedKeys keys;
+  KeyTrack keys;
+  keys.path = channel.path;
   keys.width = channel.width;
   keys.step = true;
   std::vector<double> value(width), rate(width);

@@ -14,6 +14,7 @@
 
 #include "pace/anim/side.h"
 #include "pace/anim/time_warp.h"
+#include "pace/export/key_track.h"
 
 namespace pace::render {
 
@@ -53,24 +54,10 @@ class RetimeWarp {
 // A channel as a function of the original time τ (frames): fills `value` and `rate` (d/dτ, the
 // one-sided limit from `side`), `width` numbers each.
 struct ChannelFunction {
+  KeyedPath path = KeyedPath::translation;
   int width = 3;  // 3 translation / scale, 4 rotation (x, y, z, w), n weights
-  bool rotation = false;
   std::function<void(double tau, anim::Side side, std::span<double> value, std::span<double> rate)> sample;
 };
-
-struct RetimedKeys {
-  int width = 3;
-  bool step = false;
-  std::vector<double> times;         // frames, increasing, as stored (see stored_frame_time)
-  std::vector<double> values;        // width per key
-  std::vector<double> in_tangents;   // width per key, per frame; empty for STEP
-  std::vector<double> out_tangents;  // width per key, per frame; empty for STEP
-};
-
-// The frame time t as a glTF file stores it: t / fps seconds rounded to a 32-bit float, back in
-// frames. Keys are evaluated there, so that a player reading the file sees exactly the values at
-// the times it reads.
-double stored_frame_time(double t, double fps) noexcept;
 
 // Where a key goes (t) and which original time it shows (tau = w(t); at a warped kink, the kink's own
 // time, so that its one-sided tangents are the limits from either side of it).
@@ -100,12 +87,12 @@ struct KeyRefinement {
 // c(w(t)) at `times`: values, and tangents c'(w(t)) · w'(t) from each side. Rotations stay in one
 // hemisphere from key to key (each key's sign chosen nearest the previous one; a rotation and its
 // tangent change sign together). With `refinement`, keys are added where the cubic strays.
-RetimedKeys retime_smooth(const ChannelFunction& channel, const RetimeWarp& warp, std::span<const KeyTime> times,
-                          const KeyRefinement& refinement = {});
+KeyTrack retime_smooth(const ChannelFunction& channel, const RetimeWarp& warp, std::span<const KeyTime> times,
+                       const KeyRefinement& refinement = {});
 
 // A STEP channel's keys at original times `key_times`, moved to the first time the warp reaches
 // each (as stored at `fps`); values as at the original key.
-RetimedKeys retime_step(const ChannelFunction& channel, const RetimeWarp& warp, std::span<const double> key_times,
-                        double fps);
+KeyTrack retime_step(const ChannelFunction& channel, const RetimeWarp& warp, std::span<const double> key_times,
+                     double fps);
 
 }  // namespace pace::render
