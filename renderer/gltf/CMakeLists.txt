@@ -3,6 +3,7 @@
 # animations as anim curves — every accessor checked before it is read. pace_scene turns an asset
 # into scene objects; this library knows nothing of scenes.
 add_library(pace_gltf STATIC
+  src/accessor_bytes.cpp
   src/accessor_reader.cpp
   src/animation_builder.cpp
   src/asset_error.cpp

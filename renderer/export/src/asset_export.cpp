@@ -18,34 +18,6 @@ bool lists(const std::vector<std::string>& names, const std::string& name) {
 
 std::size_t round_up4(std::size_t n) noexcept { return (n + 3) / 4 * 4; }
 
-// The bytes of `count` elements of `element` bytes read `stride` apart from `first`.
-void gather(const unsigned char* first, std::size_t stride, std::size_t element, std::size_t count,
-            unsigned char* out) noexcept {
-  for (std::size_t i = 0; i < count; ++i) std::memcpy(out + i * element, first + i * stride, element);
-}
-
-const unsigned char* view_bytes(const tinygltf::Model& model, int view, std::size_t offset) {
-  const tinygltf::BufferView& v = model.bufferViews[static_cast<std::size_t>(view)];
-  return model.buffers[static_cast<std::size_t>(v.buffer)].data.data() + v.byteOffset + offset;
-}
-
-// A sparse accessor's index k (pace's loader checked the indices against the count).
-std::size_t sparse_index(const unsigned char* indices, int component_type, std::size_t k) noexcept {
-  switch (component_type) {
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return indices[k];
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
-      std::uint16_t i = 0;
-      std::memcpy(&i, indices + 2 * k, 2);
-      return i;
-    }
-    default: {
-      std::uint32_t i = 0;
-      std::memcpy(&i, indices + 4 * k, 4);
-      return i;
-    }
-  }
-}
-
 // min and max of a float VEC3 (POSITION needs them; a file may leave them out).
 void float_bounds(const std::vector<unsigned char>& bytes, std::size_t stride, std::size_t count,
                   tinygltf::Accessor& accessor) {
@@ -88,6 +60,7 @@ void AssetExport::add_source(const std::string& file, const std::string& prefix)
   if (source_index == sources_.size()) {
     auto source = std::make_unique<Source>();
     source->file = gltf::load_editable_gltf(file, {.fps = scene_.fps});
+    source->bytes.emplace(source->file.model, file);
     quantized_ = quantized_ || lists(source->file.model.extensionsUsed, "KHR_mesh_quantization");
     sources_.push_back(std::move(source));
   }
@@ -117,33 +90,15 @@ void AssetExport::add_source(const std::string& file, const std::string& prefix)
 
 int AssetExport::copy_accessor(Source& source, int index, int target) {
   if (const auto found = source.accessors.find({index, target}); found != source.accessors.end()) return found->second;
-  const tinygltf::Model& in = source.file.model;
-  const tinygltf::Accessor& accessor = in.accessors[static_cast<std::size_t>(index)];
-  const auto component = static_cast<std::size_t>(tinygltf::GetComponentSizeInBytes(accessor.componentType));
-  const auto components = static_cast<std::size_t>(tinygltf::GetNumComponentsInType(accessor.type));
-  const std::size_t element = component * components;
+  const tinygltf::Accessor& accessor = source.file.model.accessors[static_cast<std::size_t>(index)];
+  // Packed elements through pace_gltf's checked reader: views, strides and sparse data resolved.
+  const std::vector<std::uint8_t> packed = source.bytes->elements(index, fmt::format("/accessors/{}", index));
+  const std::size_t count = accessor.count;
+  const std::size_t element = packed.size() / count;
   // Vertex attributes start every element on a 4-byte boundary; other data is packed.
   const std::size_t stride = target == TINYGLTF_TARGET_ARRAY_BUFFER ? round_up4(element) : element;
-  const std::size_t count = accessor.count;
-  std::vector<unsigned char> bytes(count * stride, 0);  // no buffer view: zeros (glTF 3.6.2.3)
-  if (accessor.bufferView >= 0) {
-    const tinygltf::BufferView& view = in.bufferViews[static_cast<std::size_t>(accessor.bufferView)];
-    const std::size_t from = view.byteStride != 0 ? view.byteStride : element;
-    std::vector<unsigned char> packed(count * element);
-    gather(view_bytes(in, accessor.bufferView, accessor.byteOffset), from, element, count, packed.data());
-    for (std::size_t i = 0; i < count; ++i) std::memcpy(&bytes[i * stride], &packed[i * element], element);
-  }
-  if (accessor.sparse.isSparse) {
-    const auto& sparse = accessor.sparse;
-    const unsigned char* indices =
-        view_bytes(in, sparse.indices.bufferView, static_cast<std::size_t>(sparse.indices.byteOffset));
-    const unsigned char* values =
-        view_bytes(in, sparse.values.bufferView, static_cast<std::size_t>(sparse.values.byteOffset));
-    for (std::size_t k = 0; k < static_cast<std::size_t>(sparse.count); ++k) {
-      const std::size_t i = sparse_index(indices, sparse.indices.componentType, k);
-      std::memcpy(&bytes[i * stride], values + k * element, element);
-    }
-  }
+  std::vector<unsigned char> bytes(count * stride, 0);
+  for (std::size_t i = 0; i < count; ++i) std::memcpy(&bytes[i * stride], &packed[i * element], element);
   tinygltf::Accessor out;
   out.name = accessor.name;
   out.componentType = accessor.componentType;
@@ -168,8 +123,7 @@ int AssetExport::copy_image(Source& source, int index) {
   const tinygltf::Image& image = in.images[static_cast<std::size_t>(index)];
   std::span<const unsigned char> bytes;
   if (image.bufferView >= 0) {
-    const tinygltf::BufferView& view = in.bufferViews[static_cast<std::size_t>(image.bufferView)];
-    bytes = {view_bytes(in, image.bufferView, 0), view.byteLength};
+    bytes = source.bytes->view(image.bufferView, fmt::format("/images/{}/bufferView", index));
   } else {
     bytes = source.file.encoded_images.at(index);
   }

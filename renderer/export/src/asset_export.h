@@ -3,9 +3,9 @@
 // exported model, as the files have them: each asset node's mesh (every triangle primitive with its
 // attributes, indices, morph targets and material, the material's textures, samplers and images),
 // its skin (joints as the exported nodes of the joint objects, the file's inverse bind matrices),
-// its KHR light. Accessors are copied element by element into the exporter's one buffer and
-// re-indexed; motion is not copied here: the exporter bakes it from the scene's objects, as pace
-// plays it. docs/gltf-export.md, "Scenes with glTF assets".
+// its KHR light. Accessors are read through pace_gltf's checked reader (AccessorBytes), copied into the
+// exporter's one buffer and re-indexed; motion is not copied here: the exporter bakes it from the scene's objects, as
+// pace plays it. docs/gltf-export.md, "Scenes with glTF assets".
 
 #include <cstddef>
 #include <map>
@@ -19,6 +19,7 @@
 #include <tiny_gltf.h>
 
 #include "gltf_buffer.h"
+#include "pace/gltf/accessor_bytes.h"
 #include "pace/gltf/gltf_model.h"
 #include "pace/scene/scene.h"
 
@@ -49,6 +50,7 @@ class AssetExport {
  private:
   struct Source {
     gltf::EditableAsset file;
+    std::optional<gltf::AccessorBytes> bytes;      // of file.model, which the Source holds in place
     std::map<std::pair<int, int>, int> accessors;  // (source accessor, target) → exported
     std::map<int, int> meshes, materials, textures, images, samplers, lights;
   };

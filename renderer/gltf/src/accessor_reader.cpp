@@ -258,32 +258,17 @@ std::vector<double> AccessorReader::numbers(int accessor_index, const std::strin
   const std::size_t per_element = static_cast<std::size_t>(shape.columns * shape.rows);
   const std::uint64_t size = component_bytes(accessor.componentType);
   const std::uint64_t columns = column_stride(accessor);
+  const std::uint64_t element = element_bytes(accessor);
+  const std::vector<std::uint8_t> packed = packed_elements(accessor_index, used_at);
   std::vector<double> result(accessor.count * per_element, 0.0);
-  const auto read_element = [&](const std::uint8_t* at, std::size_t element) {
+  for (std::size_t e = 0; e < accessor.count; ++e) {
+    const std::uint8_t* at = packed.data() + e * element;
     for (int c = 0; c < shape.columns; ++c) {
       for (int r = 0; r < shape.rows; ++r) {
-        result[element * per_element + static_cast<std::size_t>(c * shape.rows + r)] =
+        result[e * per_element + static_cast<std::size_t>(c * shape.rows + r)] =
             read_component(at + static_cast<std::uint64_t>(c) * columns + static_cast<std::uint64_t>(r) * size,
                            accessor.componentType, accessor.normalized);
       }
-    }
-  };
-  if (accessor.bufferView >= 0) {
-    // check_accessor() saw every element inside the view.
-    const std::span<const std::uint8_t> bytes = view_bytes(*model_, accessor.bufferView, where, *context_);
-    const std::uint64_t declared = model_->bufferViews[static_cast<std::size_t>(accessor.bufferView)].byteStride;
-    const std::uint64_t stride = declared != 0 ? declared : element_bytes(accessor);
-    for (std::size_t e = 0; e < accessor.count; ++e) read_element(bytes.data() + accessor.byteOffset + e * stride, e);
-  }
-  if (accessor.sparse.isSparse) {
-    const auto& sparse = accessor.sparse;
-    const std::span<const std::uint8_t> indices = view_bytes(*model_, sparse.indices.bufferView, where, *context_);
-    const std::span<const std::uint8_t> values = view_bytes(*model_, sparse.values.bufferView, where, *context_);
-    const std::uint64_t index_bytes = component_bytes(sparse.indices.componentType);
-    for (std::uint64_t k = 0; k < static_cast<std::uint64_t>(sparse.count); ++k) {
-      const auto element = static_cast<std::size_t>(read_component(
-          indices.data() + sparse.indices.byteOffset + k * index_bytes, sparse.indices.componentType, false));
-      read_element(values.data() + sparse.values.byteOffset + k * element_bytes(accessor), element);
     }
   }
   if (accessor.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT) {
@@ -294,6 +279,39 @@ std::vector<double> AccessorReader::numbers(int accessor_index, const std::strin
     }
   }
   return result;
+}
+
+std::vector<std::uint8_t> AccessorReader::packed_elements(int accessor_index, const std::string& used_at) const {
+  const std::size_t index = checked_index(accessor_index, used_at);
+  const tinygltf::Accessor& accessor = model_->accessors[index];
+  const std::string where = pointer("accessors", index);
+  const std::uint64_t element = element_bytes(accessor);
+  std::vector<std::uint8_t> packed(accessor.count * element, 0);  // no buffer view: zeros (glTF 3.6.2.3)
+  if (accessor.bufferView >= 0) {
+    // check_accessor() saw every element inside the view.
+    const std::span<const std::uint8_t> bytes = view_bytes(*model_, accessor.bufferView, where, *context_);
+    const std::uint64_t declared = model_->bufferViews[static_cast<std::size_t>(accessor.bufferView)].byteStride;
+    const std::uint64_t stride = declared != 0 ? declared : element;
+    for (std::size_t e = 0; e < accessor.count; ++e)
+      std::memcpy(packed.data() + e * element, bytes.data() + accessor.byteOffset + e * stride, element);
+  }
+  if (accessor.sparse.isSparse) {
+    // check_accessor() saw the indices increasing below the count, and the values inside their view.
+    const auto& sparse = accessor.sparse;
+    const std::span<const std::uint8_t> indices = view_bytes(*model_, sparse.indices.bufferView, where, *context_);
+    const std::span<const std::uint8_t> values = view_bytes(*model_, sparse.values.bufferView, where, *context_);
+    const std::uint64_t index_bytes = component_bytes(sparse.indices.componentType);
+    for (std::uint64_t k = 0; k < static_cast<std::uint64_t>(sparse.count); ++k) {
+      const auto e = static_cast<std::size_t>(read_component(
+          indices.data() + sparse.indices.byteOffset + k * index_bytes, sparse.indices.componentType, false));
+      std::memcpy(packed.data() + e * element, values.data() + sparse.values.byteOffset + k * element, element);
+    }
+  }
+  return packed;
+}
+
+std::span<const std::uint8_t> AccessorReader::view(int view_index, const std::string& used_at) const {
+  return view_bytes(*model_, view_index, used_at, *context_);
 }
 
 std::vector<std::uint32_t> AccessorReader::unsigned_integers(int accessor, const std::string& used_at, int type) const {

@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <initializer_list>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -43,6 +44,16 @@ class AccessorReader {
   // is not finite.
   std::vector<double> numbers(int accessor, const std::string& used_at, int type,
                               std::initializer_list<ComponentFormat> formats = {}) const;
+
+  // The accessor's elements as glTF lays each out (components in its type, matrix columns padded
+  // to 4 bytes), packed one after another: its buffer view's bytes through byteStride, zeros
+  // without a view, sparse substitutions applied. Throws AssetError at `used_at` if the index is
+  // out of range.
+  std::vector<std::uint8_t> packed_elements(int accessor, const std::string& used_at) const;
+
+  // The bytes of buffer view `view` (an image's), checked against its buffer. Throws AssetError at
+  // `used_at` if the view does not exist, at the view if its bytes are past its buffer's end.
+  std::span<const std::uint8_t> view(int view, const std::string& used_at) const;
 
   // Unsigned integers (indices, joints): component type unsigned byte, short or int, not normalised.
   std::vector<std::uint32_t> unsigned_integers(int accessor, const std::string& used_at, int type) const;
