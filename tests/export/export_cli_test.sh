@@ -30,7 +30,7 @@ bad_case() {
   code=$(exit_code "$pace" export "$@")
   check "$name: exit 2" test "$code" = 2
   check "$name: one line naming it" bash -c "[ \$(wc -l < '$work/stderr') = 1 ] && grep -qF -- '$expected' '$work/stderr'"
-  check "$name: no output" bash -c "! ls '$output'* '$(dirname "$output")'/.*pace-tmp* > /dev/null 2>&1"
+  check "$name: no output" none_match "$output*" "$(dirname "$output")/.*pace-tmp*"
 }
 printf '{"fps": 24,}' > "$work/broken.json"
 bad_case "scene that does not parse" "broken.json:1:12: invalid JSON" "$work/out.glb" "$work/broken.json" -o "$work/out.glb"

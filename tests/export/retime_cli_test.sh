@@ -30,7 +30,7 @@ check "a Blender export made even: pace speed cv <= 1e-4" \
 "$pace" retime "$asset" --node mover --with-children -o "$work/mover.gltf" --quiet > "$work/stdout"
 check "--quiet prints nothing" test ! -s "$work/stdout"
 check ".gltf output is one file (data: URIs)" \
-  bash -c "grep -q 'data:application/octet-stream;base64' '$work/mover.gltf' && ! ls '$work'/*.bin > /dev/null 2>&1"
+  bash -c "grep -q 'data:application/octet-stream;base64' '$work/mover.gltf' && ! compgen -G '$work/*.bin' > /dev/null"
 "$pace" retime "$asset" --node mover --timing ease-in-out --ease constant-acceleration --ease-in 0.2 --ease-out 0.4 \
   -o "$work/eased.glb" --quiet
 "$pace" retime "$asset" --node slider --timing distance-time 0:0,12:0.5,48:1 -o "$work/knots.glb" --quiet
@@ -63,7 +63,7 @@ bad_case() {
   code=$(exit_code "$pace" retime "$@")
   check "$name: exit 2" test "$code" = 2
   check "$name: one line: $expected" bash -c "[ \$(wc -l < '$work/stderr') = 1 ] && grep -qF -- '$expected' '$work/stderr'"
-  check "$name: no output" bash -c "! ls '$work'/bad* '$work'/.*pace-tmp* > /dev/null 2>&1"
+  check "$name: no output" none_match "$work/bad*" "$work/.*pace-tmp*"
 }
 bad_case "unknown node" 'retime.glb: --node: no node named "movr" (did you mean "mover"?)' "$asset" --node movr -o "$work/bad.glb"
 bad_case "node without animation" 'retime.glb: /nodes/2: node "stage" is not animated' "$asset" --node stage -o "$work/bad.glb"
