@@ -41,19 +41,22 @@ check "an animated ancestor: one line says so" bash -c "[ \$(wc -l < '$work/note
 mkdir "$work/unpacked"
 python3 "$source_dir/tests/gltf/unpack_glb.py" "$assets/hierarchy.glb" "$work/unpacked/hierarchy.gltf"
 "$pace" retime "$work/unpacked/hierarchy.gltf" --node root -o "$work/unpacked_root.glb" --quiet
+"$pace" retime "$assets/shared_sampler.glb" --node lead -o "$work/lead.glb" --quiet
 check "validator: 0 errors" node "$source_dir/tests/js/gltf_validate.mjs" "$work/slider.glb" "$work/mover.gltf" \
   "$work/eased.glb" "$work/knots.glb" "$work/rider.glb" "$work/morph.glb" "$work/root.gltf" "$work/ball.glb" \
-  "$work/unpacked_root.glb"
+  "$work/unpacked_root.glb" "$work/lead.glb"
 check "kept: hierarchy.glb (GLB image, lights, cameras, matrix, two scenes)" \
-  python3 "$source_dir/tests/gltf/check_retime_kept.py" "$assets/hierarchy.glb" "$work/root.gltf"
+  python3 "$source_dir/tests/gltf/check_retime_kept.py" "$assets/hierarchy.glb" "$work/root.gltf" --node root
 check "kept: hierarchy as .gltf + .bin with a data: URI image, written as .glb" \
-  python3 "$source_dir/tests/gltf/check_retime_kept.py" "$work/unpacked/hierarchy.gltf" "$work/unpacked_root.glb"
+  python3 "$source_dir/tests/gltf/check_retime_kept.py" "$work/unpacked/hierarchy.gltf" "$work/unpacked_root.glb" --node root
 check "kept: morph.gltf (external .bin, sparse accessors)" \
-  python3 "$source_dir/tests/gltf/check_retime_kept.py" "$assets/morph.gltf" "$work/morph.glb"
+  python3 "$source_dir/tests/gltf/check_retime_kept.py" "$assets/morph.gltf" "$work/morph.glb" --node morph_linear
 check "kept: blender_rig.glb (skin, armature, other actions)" \
-  python3 "$source_dir/tests/gltf/check_retime_kept.py" "$assets/blender_rig.glb" "$work/ball.glb"
+  python3 "$source_dir/tests/gltf/check_retime_kept.py" "$assets/blender_rig.glb" "$work/ball.glb" --node ball
 check "kept: retime.glb (extras, morph targets, other animation)" \
-  python3 "$source_dir/tests/gltf/check_retime_kept.py" "$asset" "$work/mover.gltf"
+  python3 "$source_dir/tests/gltf/check_retime_kept.py" "$asset" "$work/mover.gltf" --node mover --with-children
+check "kept: shared_sampler.glb (twin's sampler, shared with lead, and the shared time accessor)" \
+  python3 "$source_dir/tests/gltf/check_retime_kept.py" "$assets/shared_sampler.glb" "$work/lead.glb" --node lead
 
 # bad_case NAME EXPECTED_TEXT ARGS... (the output is $work/bad.glb)
 bad_case() {

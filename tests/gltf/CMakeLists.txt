@@ -16,7 +16,7 @@ set(blender_dir ${PROJECT_SOURCE_DIR}/tests/blender)
 pace_add_end_to_end_test("gltf: assets valid (Khronos validator)"
   COMMAND node ${js_dir}/gltf_validate.mjs ${gltf_assets}/samplers.glb ${gltf_assets}/hierarchy.glb
     ${gltf_assets}/skin.glb ${gltf_assets}/blender_rig.glb ${gltf_assets}/morph.gltf ${gltf_assets}/textured.gltf
-    ${gltf_assets}/retime.glb)
+    ${gltf_assets}/retime.glb ${gltf_assets}/shared_sampler.glb)
 pace_add_end_to_end_test("gltf: assets match their generators" COMMAND bash ${gltf_dir}/check_assets_current.sh)
 pace_add_end_to_end_test("gltf: three.js sampler against closed forms" COMMAND node ${js_dir}/gltf_sample_test.mjs)
 pace_add_end_to_end_test("gltf: compare_three catches differences"

@@ -17,6 +17,7 @@ node "$generators/skin.mjs" "$assets/skin.glb"
 node "$generators/morph.mjs" "$assets/morph.gltf"        # writes morph.bin beside it
 node "$generators/textured.mjs" "$assets/textured.gltf"  # data: URIs only
 node "$generators/retime.mjs" "$assets/retime.glb"
+node "$generators/shared_sampler.mjs" "$assets/shared_sampler.glb"
 bash "$here/../blender/blender.sh" --python "$generators/blender_rig.py" -- "$assets/blender_rig.glb" >/dev/null
 
 node "$here/../js/gltf_validate.mjs" "$assets"/*.glb "$assets"/*.gltf
