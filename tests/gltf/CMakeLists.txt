@@ -82,6 +82,14 @@ pace_retime_three("curved path" retime.glb mover --child mover_child --child-mov
 pace_retime_three("curved path with children" retime.glb mover --retime=--with-children --child mover_child)
 # ... eased: one key per frame left the length 1.5e-5 off; keys added where the cubic strays hold it.
 pace_retime_three("curved path, sine ease" retime.glb mover "--retime=--timing ease-in-out")
+# ... and a constant-acceleration ease (Parent §3.2's closed form, ease-in 0.2, ease-out 0.4).
+pace_retime_three("curved path, constant-acceleration ease" retime.glb mover
+  "--retime=--timing ease-in-out --ease constant-acceleration --ease-in 0.2 --ease-out 0.4")
+# Distance-time knots: half the length by frame 12 of 48, the monotone Hermite through the knots.
+pace_retime_three("straight line, distance-time knots" retime.glb slider "--retime=--timing distance-time 0:0,12:0.5,48:1")
+# One sampler on two nodes and one time accessor on three samplers: the retimed node's channels are
+# split off; twin, sharing them, moves exactly as before.
+pace_retime_three("shared sampler" shared_sampler.glb lead --untouched twin)
 # A straight line: chords are arcs, so the world steps themselves are checked (cv ≤ 1e-6 at frames).
 pace_retime_three("straight line" retime.glb slider --straight)
 pace_retime_three("straight line, sine ease" retime.glb slider "--retime=--timing ease-in-out")

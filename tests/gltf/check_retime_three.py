@@ -5,14 +5,20 @@ three.js (tests/js/gltf_sample.mjs, GLTFLoader + AnimationMixer) — pace's own 
     check_retime_three.py PACE ASSET --node NAME [--retime "OPTIONS"] [--child NAME] [--child-moves]
                           [--untouched NAME]... [--straight]
 
-Runs `PACE retime ASSET --node NAME -o OUT.glb OPTIONS`, reads the frames A-B it retimed from its
-output, then samples the ORIGINAL file at 32 samples per frame (the reference path and rotations) and
+Runs `PACE retime ASSET --node NAME -o OUT.glb OPTIONS`; the frames A-B it must have retimed come
+from ASSET itself (the min and max of the time accessors of the node's channels, times fps,
+rounded; --frames in OPTIONS overrides them) and pace must say it retimed those. Then it samples the ORIGINAL file at 32 samples per frame (the reference path and rotations) and
 OUT at 8 samples per frame (three.js sampling frame n·8+k of fps·8). L is the original path's length.
 Checks, for the node:
   - ends: the first and last positions are the original's (1e-5·L);
   - path: every retimed sample lies within 1e-4·L of the original path (the dense polyline);
   - distance: the arc length along the original path at each sample follows the timing's closed
-    form s(t) = L·progress(t) for constant-speed and ease-in-out sine (1e-4·L); steps in that
+    form s(t) = L·progress(t) (1e-4·L), x = (t − A) / (B − A): constant-speed x; ease-in-out sine
+    (1 − cos πx) / 2; ease-in-out constant-acceleration with k1 = ease-in, k2 = 1 − ease-out
+    (Parent §3.2; v0 = 2 / (1 + k2 − k1)): v0 x² / (2 k1) up to k1, then v0 (k1 / 2 + x − k1) up to
+    k2, then 1 − v0 (1 − x)² / (2 (1 − k2)); distance-time knots (frame, fraction): the cubic
+    Hermite through them with monotone slopes (secants at the ends, 0 beside a flat or turning
+    segment, otherwise the Fritsch–Butland weighted harmonic mean of the two secants); steps in that
     arc length have cv ≤ 1e-3 (constant speed);
   - length: the retimed path's length is the original's (1e-5 relative; both polylines' lengths
     Richardson-extrapolated from spacings h and 2h, so chords' shortfall does not count);
@@ -37,6 +43,8 @@ import shutil
 import subprocess
 import sys
 import tempfile
+
+from check_retime_kept import load
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 SAMPLER = os.path.join(HERE, "..", "js", "gltf_sample.mjs")
@@ -162,12 +170,84 @@ def timing_word(words):
     return words[words.index("--timing") + 1] if "--timing" in words else "constant-speed"
 
 
-def expected_progress(words, x):
-    if timing_word(words) == "constant-speed":
+def option(words, name, default):
+    return float(words[words.index(name) + 1]) if name in words else default
+
+
+def acceleration_ease(x, k1, k2):
+    """Constant acceleration on [0, k1], speed v0 on [k1, k2], constant deceleration on [k2, 1]."""
+    v0 = 2 / (1 + k2 - k1)
+    if x < k1:
+        return v0 * x * x / (2 * k1)
+    if x <= k2:
+        return v0 * (k1 / 2 + x - k1)
+    return 1 - v0 * (1 - x) ** 2 / (2 * (1 - k2))
+
+
+def monotone_hermite(knots, t):
+    """The cubic Hermite through (frame, fraction) knots with monotone slopes: the end slopes the end
+    secants; an inner slope 0 where the secants beside it are not both positive, else the
+    Fritsch–Butland weighted harmonic mean (w1 + w2) / (w1 / d1 + w2 / d2), w1 = 2 h2 + h1,
+    w2 = h2 + 2 h1 (h1, h2 the spans before and after, d1, d2 their secants)."""
+    times, values = [k[0] for k in knots], [k[1] for k in knots]
+    n = len(knots)
+    d = [(values[i + 1] - values[i]) / (times[i + 1] - times[i]) for i in range(n - 1)]
+    h = [times[i + 1] - times[i] for i in range(n - 1)]
+    m = [d[0]] + [0.0] * (n - 2) + [d[-1]]
+    for i in range(1, n - 1):
+        if d[i - 1] * d[i] > 0:
+            w1, w2 = 2 * h[i] + h[i - 1], h[i] + 2 * h[i - 1]
+            m[i] = (w1 + w2) / (w1 / d[i - 1] + w2 / d[i])
+    if t <= times[0]:
+        return values[0]
+    if t >= times[-1]:
+        return values[-1]
+    i = max(k for k in range(n - 1) if times[k] <= t)
+    s = (t - times[i]) / h[i]
+    return ((2 * s ** 3 - 3 * s ** 2 + 1) * values[i] + (s ** 3 - 2 * s ** 2 + s) * h[i] * m[i] +
+            (-2 * s ** 3 + 3 * s ** 2) * values[i + 1] + (s ** 3 - s ** 2) * h[i] * m[i + 1])
+
+
+def expected_progress(words, t, first, last):
+    """The fraction of the length covered at frame t, by the timing's closed form (None: none known)."""
+    x = (t - first) / (last - first)
+    word = timing_word(words)
+    if word == "constant-speed":
         return x
-    if timing_word(words) == "ease-in-out" and ("--ease" not in words or words[words.index("--ease") + 1] == "sine"):
+    ease = words[words.index("--ease") + 1] if "--ease" in words else "sine"
+    if word == "ease-in-out" and ease == "sine":
         return (1 - math.cos(math.pi * x)) / 2
-    return None  # no closed form checked here
+    if word == "ease-in-out" and ease == "constant-acceleration":
+        return acceleration_ease(x, option(words, "--ease-in", 0.25), 1 - option(words, "--ease-out", 0.25))
+    if word == "distance-time":
+        knots = [[float(c) for c in pair.split(":")] for pair in words[words.index("--timing") + 2].split(",")]
+        return monotone_hermite(knots, t)
+    return None
+
+
+def frames_in_file(asset, node_name, words, fps):
+    """The frames pace retime must retime, from ASSET: --frames A-B if given, else the node's
+    channels' time accessors' min and max (seconds) times fps, rounded."""
+    if "--frames" in words:
+        first, last = words[words.index("--frames") + 1].split("-")
+        return int(first), int(last)
+    document, _ = load(asset)
+    nodes = [i for i, node in enumerate(document.get("nodes", [])) if node.get("name") == node_name]
+    if len(nodes) != 1:
+        sys.exit(f"check_retime_three: expected one node named {node_name!r} in {asset}, found {len(nodes)}")
+    chosen = words[words.index("--animation") + 1] if "--animation" in words else None
+    low, high = math.inf, -math.inf
+    for a, animation in enumerate(document.get("animations", [])):
+        if chosen is not None and chosen not in (animation.get("name"), str(a)):
+            continue
+        for channel in animation["channels"]:
+            if channel["target"].get("node") != nodes[0]:
+                continue
+            times = document["accessors"][animation["samplers"][channel["sampler"]]["input"]]
+            low, high = min(low, times["min"][0]), max(high, times["max"][0])
+    if low == math.inf:
+        sys.exit(f"check_retime_three: no channel of {asset} animates {node_name!r}")
+    return round(low * fps), round(high * fps)
 
 
 def cv(values):
@@ -196,10 +276,11 @@ def main():
         out = os.path.join(work, "retimed.glb")
         printed = run([args.pace, "retime", args.asset, "--node", args.node, "-o", out, "--fps", repr(args.fps),
                        *words])
+        first, last = frames_in_file(args.asset, args.node, words, args.fps)
         match = re.search(r"frames (-?\d+)-(-?\d+):", printed)
-        if not match:
-            sys.exit(f"check_retime_three: pace retime did not say which frames it retimed:\n{printed}")
-        first, last = int(match.group(1)), int(match.group(2))
+        if not match or (int(match.group(1)), int(match.group(2))) != (first, last):
+            sys.exit(f"check_retime_three: pace retime should have retimed frames {first}-{last} (the input's "
+                     f"time accessors), but said:\n{printed}")
         original = sample(args.asset, args.fps, first, last, DENSE)
         retimed = sample(out, args.fps, first, last, SPARSE)
 
@@ -222,7 +303,7 @@ def main():
 
     hint, worst_path, worst_rotation, worst_distance, worst_weights, along = 0, 0.0, 0.0, 0.0, None, []
     worst_child_position = worst_child_rotation = 0.0
-    progress_known = expected_progress(words, 0.5) is not None
+    progress_known = expected_progress(words, first, first, last) is not None
     for k, frame in enumerate(node_retimed):
         distance, index = path.nearest(frame["position"], hint)
         hint = int(index)
@@ -234,8 +315,8 @@ def main():
             difference = max(abs(a - b) for a, b in zip(at_index(node_original, index, "weights"), frame["weights"]))
             worst_weights = max(worst_weights or 0.0, difference)
         if progress_known:
-            x = k / (len(node_retimed) - 1)
-            worst_distance = max(worst_distance, abs(along[-1] - length * expected_progress(words, x)))
+            t = first + (last - first) * k / (len(node_retimed) - 1)
+            worst_distance = max(worst_distance, abs(along[-1] - length * expected_progress(words, t, first, last)))
         if args.child:
             got_position, got_rotation = relative_pose(frame, retimed[args.child][k])
             parent_then = {"position": at_index(node_original, index, "position"), "rotation": want}
