@@ -1,7 +1,9 @@
-// Compares three.js's playback of an exported asset (tests/js/gltf_sample.mjs output) with pace's
-// own motion of the scene (pace_world_motion output): every node three.js lists must be one pace
-// wrote, at every frame within `tolerance` × extent in position, `tolerance` radians in
-// rotation (up to sign) and `tolerance` in each morph weight.
+// Compares three.js's playback of an exported asset (tests/js/gltf_sample.mjs --all-nodes output)
+// with pace's own motion of the scene (pace_world_motion output): every node of the source scene
+// (each object, pivot and the camera, animated or not) must be a node three.js plays, and every
+// node an animation of the file moves must be one of pace's; each at every frame within
+// `tolerance` × extent in position, `tolerance` radians in rotation (up to sign) and `tolerance`
+// in each morph weight. (Comparing only the nodes the export animates let a dropped channel pass.)
 //   node compare_three_export.mjs THREE.json PACE.json [TOLERANCE=1e-5]
 import { readFileSync } from 'node:fs';
 
@@ -10,11 +12,21 @@ const three = JSON.parse(readFileSync(threeFile, 'utf8'));
 const pace = JSON.parse(readFileSync(paceFile, 'utf8'));
 const tolerance = Number(toleranceText ?? 1e-5);
 let worstPosition = 0, worstAngle = 0, worstWeight = 0, compared = 0, failures = 0;
+const played = new Map(three.objects.map((o) => [o.name, o]));
+for (const name of Object.keys(pace.nodes)) {
+  if (!played.has(name)) {
+    console.log(`FAIL pace moves node ${name}; the exported file has no node of that name in its scene`);
+    failures++;
+  }
+}
 for (const object of three.objects) {
   const reference = pace.nodes[object.name];
   if (!reference) {
-    console.log(`FAIL three.js plays node ${object.name}, which pace did not write`);
-    failures++;
+    // A node of the export's own (a scene light's): fine while nothing animates it.
+    if (object.animated) {
+      console.log(`FAIL three.js plays node ${object.name}, which pace did not write`);
+      failures++;
+    }
     continue;
   }
   const byFrame = new Map(reference.map((s) => [s.frame, s]));

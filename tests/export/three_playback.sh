@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # three.js (GLTFLoader + AnimationMixer, tests/js/gltf_sample.mjs) plays an exported scene: the
-# world position and rotation of every node at every frame is pace's own (pace_world_motion), to
+# world position and rotation of every node of the source scene (animated or not, so that a dropped
+# channel shows) at every frame is pace's own (pace_world_motion), to
 # 1e-5 of the extent and 1e-5 rad, and morph weights to 1e-5. Scenes: the crane (hierarchy, pivots,
 # moving camera), the preview, scenes/gltf_assets.json (two placed assets: a turntable, a skinned
 # limb under a scaled object), tests/export/scenes/two_limbs.json (limb.glb placed twice, once on
@@ -21,7 +22,7 @@ for scene in "$source_dir"/scenes/{crane,preview,gltf_assets}.json "$source_dir"
   name=$(basename "${scene%.*}")
   check "export $name" "$pace" export "$scene" -o "$work/$name.glb" --quiet
   "$world_motion" "$scene" > "$work/$name.pace.json"
-  node "$sampler" "$work/$name.glb" --fps 24 > "$work/$name.three.json"
+  node "$sampler" "$work/$name.glb" --fps 24 --all-nodes > "$work/$name.three.json"
   check "three.js plays $name as pace moves it" node "$source_dir/tests/export/compare_three_export.mjs" \
     "$work/$name.three.json" "$work/$name.pace.json" 1e-5
 done
@@ -30,7 +31,7 @@ asset=$source_dir/tests/gltf/assets/hierarchy.glb
 options=(--animation limb --fps 30)
 check "export hierarchy ${options[*]}" "$pace" export "$asset" "${options[@]}" -o "$work/limb30.glb" --quiet
 "$world_motion" "$asset" "${options[@]}" > "$work/limb30.pace.json"
-node "$sampler" "$work/limb30.glb" --fps 30 > "$work/limb30.three.json"
+node "$sampler" "$work/limb30.glb" --fps 30 --all-nodes > "$work/limb30.three.json"
 check "three.js plays hierarchy ${options[*]} as pace moves it" \
   node "$source_dir/tests/export/compare_three_export.mjs" "$work/limb30.three.json" "$work/limb30.pace.json" 1e-5
 finish

@@ -2,22 +2,23 @@
 // AnimationMixer and prints the world transform of every animated node (and every node below one)
 // at each frame, as JSON. An implementation independent of pace, for tests/gltf/compare_three.py.
 //
-//   node gltf_sample.mjs ASSET.glb|ASSET.gltf [--frames LIST] [--fps F] [--animation NAME|INDEX]
+//   node gltf_sample.mjs ASSET.glb|ASSET.gltf [--frames LIST] [--fps F] [--animation NAME|INDEX] [--all-nodes]
 //
 // Frame n is sampled at t = n / fps (fps 24 unless --fps). LIST is "1-48x2,60" (as pace's --frames);
 // the default is round(t_min·fps) … round(t_max·fps) over the keys of the animations played. Every
 // animation plays at once unless --animation names one (by name, or by index when no animation
 // has that name). Output:
 //   {"asset", "fps", "animations": [names], "extent", "frames": [n...],
-//    "objects": [{"name", "node", "frames": [{"frame", "time", "position": [x,y,z],
+//    "objects": [{"name", "node", "animated", "frames": [{"frame", "time", "position": [x,y,z],
 //                 "rotation": [x,y,z,w], "weights"?: [...]}]}]}
 // objects: every node of the default scene that a played channel targets, and every node below
-// one, in glTF node order; name = the glTF node name, or `name#index` (index: the glTF node index)
+// one (animated: true), and with --all-nodes every other node of the default scene too (animated:
+// false), in glTF node order; name = the glTF node name, or `name#index` (index: the glTF node index)
 // when the name is empty or used by more than one node of the file. position/rotation: world
 // position of the node's origin and world rotation (three.js getWorldPosition/getWorldQuaternion).
 // weights: the morph weights three.js applies, for nodes whose mesh has morph targets.
-// extent: diagonal of the box holding every listed node's world position and the world bounding
-// box of every mesh at or below a listed node, over all frames (1 if that box is a point).
+// extent: diagonal of the box holding every animated node's world position and the world bounding
+// box of every mesh at or below one, over all frames (1 if that box is a point).
 // Exit codes: 0 done, 2 bad arguments or an asset three.js cannot load.
 import fs from 'node:fs';
 import path from 'node:path';
@@ -30,12 +31,13 @@ function fail(message) {
 }
 
 function parseArguments(argv) {
-  const options = { fps: 24, frames: null, animation: null, asset: null };
+  const options = { fps: 24, frames: null, animation: null, asset: null, allNodes: false };
   for (let i = 0; i < argv.length; i++) {
     const value = () => (i + 1 < argv.length ? argv[++i] : fail(`${argv[i]} needs a value`));
     if (argv[i] === '--frames') options.frames = value();
     else if (argv[i] === '--fps') options.fps = Number(value());
     else if (argv[i] === '--animation') options.animation = value();
+    else if (argv[i] === '--all-nodes') options.allNodes = true;
     else if (argv[i].startsWith('--')) fail(`unknown option ${argv[i]}`);
     else if (options.asset === null) options.asset = argv[i];
     else fail(`unexpected argument ${argv[i]}`);
@@ -182,7 +184,8 @@ async function main() {
     for (let n = i; n !== null && n !== undefined; n = parentOf.get(n)) if (targeted.has(n)) return true;
     return false;
   };
-  const listed = order.filter(isListed).sort((a, b) => a - b);
+  const animated = new Set(order.filter(isListed));
+  const listed = order.filter((i) => options.allNodes || animated.has(i)).sort((a, b) => a - b);
   const names = nodeNames(json);
 
   // glTF node index → three.js object: the parser's node dependency (cached: the same object that
@@ -234,8 +237,10 @@ async function main() {
       const object = objects.get(i);
       object.getWorldPosition(position);
       object.getWorldQuaternion(rotation);
-      bounds.expandByPoint(position);
-      bounds.expandByObject(object);
+      if (animated.has(i)) {
+        bounds.expandByPoint(position);
+        bounds.expandByObject(object);
+      }
       const sample = { frame, time, position: position.toArray(), rotation: rotation.toArray() };
       const morphed = object.morphTargetInfluences ? object : object.children.find((c) => c.morphTargetInfluences);
       if (morphed && json.nodes[i].mesh !== undefined) sample.weights = Array.from(morphed.morphTargetInfluences);
@@ -250,7 +255,7 @@ async function main() {
     animations: played.map((a) => json.animations[a].name ?? `animation_${a}`),
     extent: diagonal > 0 ? diagonal : 1,
     frames,
-    objects: listed.map((i) => ({ name: names[i], node: i, frames: samples.get(i) })),
+    objects: listed.map((i) => ({ name: names[i], node: i, animated: animated.has(i), frames: samples.get(i) })),
   };
   process.stdout.write(JSON.stringify(result) + '\n');
 }
