@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -92,14 +93,25 @@ TEST_CASE("retime keys: every whole frame, the ends, and each kink at the time t
   CHECK_THAT(times[3].tau, WithinAbs(std::sqrt(2.0), 1e-7));
 }
 
-TEST_CASE("key times: frame n is stored at the largest 32-bit float at or below n / fps") {
+TEST_CASE("key times: frame n is stored at the largest 32-bit float at or below n / fps, and stays there") {
   for (const double fps : {24.0, 30.0, 25.0, 24000.0 / 1001, 60.0}) {
     for (int n = -48; n <= 4800; ++n) {
       INFO("frame " << n << " at " << fps << " fps");
       const double exact = n / fps;
       const double stored = pace::render::key_seconds(n, fps);
-      REQUIRE(pace::test::float_at_or_below(stored, exact));
-      REQUIRE(pace::render::stored_frame_time(n, fps) == stored * fps);
+      // At or below n / fps, and at or below frame n once multiplied back (pace's reader); the next
+      // float up is past one of the two. For whole frame rates that is the float at or below n / fps.
+      REQUIRE(stored <= exact);
+      REQUIRE(stored * fps <= n);
+      const double up = std::nextafter(static_cast<float>(stored), std::numeric_limits<float>::infinity());
+      REQUIRE((up > exact || up * fps > n));
+      if (fps == std::round(fps)) REQUIRE(pace::test::float_at_or_below(stored, exact));
+      REQUIRE_THAT(pace::render::stored_frame_time(n, fps), WithinAbs(stored * fps, 1e-12 * (1 + std::abs(n))));
+      REQUIRE(pace::render::key_seconds(pace::render::stored_frame_time(n, fps), fps) == stored);
+      // A time already stored gives back its own float (pace retime stores, then writes).
+      const double between = n + 0.37;
+      REQUIRE(pace::render::key_seconds(pace::render::stored_frame_time(between, fps), fps) ==
+              pace::render::key_seconds(between, fps));
     }
   }
 }

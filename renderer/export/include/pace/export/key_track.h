@@ -26,21 +26,31 @@ struct KeyTrack {
   [[nodiscard]] std::size_t size() const noexcept { return times.size(); }
 };
 
-// Frame n (t in frames) as a key time: n / fps seconds, computed in double and rounded down to a
-// 32-bit float (glTF's only float type): the largest float at or below the exact time. A reader
-// sampling at exactly n / fps (in double, or as t · fps frames) is then at or after the key, never
-// an ulp before it, so a STEP key already holds at its own frame (to nearest, about half of them
-// would land an ulp after n / fps and show the previous key there).
+// Frame n (t in frames) as a key time: n / fps seconds rounded down to a 32-bit float (glTF's only
+// float type): the largest float s with s <= t / fps and s · fps <= t (both in double; for whole
+// frame rates they agree). A reader sampling at exactly n / fps in double (three.js), or at frame
+// n after multiplying the stored seconds by fps (pace's own reader), is then at or after the key,
+// never an ulp before it, so a STEP key already holds at its own frame (to nearest, about half of
+// them would land an ulp after n / fps and show the previous key there).
 [[nodiscard]] inline float key_seconds(double t, double fps) noexcept {
-  const double exact = t / fps;
-  const auto nearest = static_cast<float>(exact);
-  return static_cast<double>(nearest) > exact ? std::nextafter(nearest, -std::numeric_limits<float>::infinity())
-                                              : nearest;
+  auto seconds = static_cast<float>(t / fps);
+  // At most two steps down: the float below the nearest is half an ulp or more below t / fps.
+  for (int step = 0; step < 2 && (static_cast<double>(seconds) > t / fps || static_cast<double>(seconds) * fps > t);
+       ++step)
+    seconds = std::nextafter(seconds, -std::numeric_limits<float>::infinity());
+  return seconds;
 }
 
-// That stored time back in frames: where a player reading the file sees the key.
+// That stored time back in frames: where a player reading the file sees the key (pace retime
+// evaluates keys there). key_seconds gives back the same float for it, so storing a time twice
+// does not move it.
 [[nodiscard]] inline double stored_frame_time(double t, double fps) noexcept {
-  return static_cast<double>(key_seconds(t, fps)) * fps;
+  const float seconds = key_seconds(t, fps);
+  double frames = static_cast<double>(seconds) * fps;
+  // The product may round a hair short of seconds · fps; a few doubles up it gives back `seconds`.
+  for (int step = 0; step < 4 && static_cast<double>(seconds) > frames / fps; ++step)
+    frames = std::nextafter(frames, std::numeric_limits<double>::infinity());
+  return frames;
 }
 
 }  // namespace pace::render
