@@ -30,7 +30,7 @@ check "a Blender export made even: pace speed cv <= 1e-4" \
 "$pace" retime "$asset" --node mover --with-children -o "$work/mover.gltf" --quiet > "$work/stdout"
 check "--quiet prints nothing" test ! -s "$work/stdout"
 check ".gltf output is one file (data: URIs)" \
-  bash -c "grep -q 'data:application/octet-stream;base64' '$work/mover.gltf' && ! ls '$work'/*.bin > /dev/null 2>&1"
+  bash -c "grep -q 'data:application/octet-stream;base64' '$work/mover.gltf' && ! compgen -G '$work/*.bin' > /dev/null"
 "$pace" retime "$asset" --node mover --timing ease-in-out --ease constant-acceleration --ease-in 0.2 --ease-out 0.4 \
   -o "$work/eased.glb" --quiet
 "$pace" retime "$asset" --node slider --timing distance-time 0:0,12:0.5,48:1 -o "$work/knots.glb" --quiet
@@ -41,19 +41,22 @@ check "an animated ancestor: one line says so" bash -c "[ \$(wc -l < '$work/note
 mkdir "$work/unpacked"
 python3 "$source_dir/tests/gltf/unpack_glb.py" "$assets/hierarchy.glb" "$work/unpacked/hierarchy.gltf"
 "$pace" retime "$work/unpacked/hierarchy.gltf" --node root -o "$work/unpacked_root.glb" --quiet
+"$pace" retime "$assets/shared_sampler.glb" --node lead -o "$work/lead.glb" --quiet
 check "validator: 0 errors" node "$source_dir/tests/js/gltf_validate.mjs" "$work/slider.glb" "$work/mover.gltf" \
   "$work/eased.glb" "$work/knots.glb" "$work/rider.glb" "$work/morph.glb" "$work/root.gltf" "$work/ball.glb" \
-  "$work/unpacked_root.glb"
+  "$work/unpacked_root.glb" "$work/lead.glb"
 check "kept: hierarchy.glb (GLB image, lights, cameras, matrix, two scenes)" \
-  python3 "$source_dir/tests/gltf/check_retime_kept.py" "$assets/hierarchy.glb" "$work/root.gltf"
+  python3 "$source_dir/tests/gltf/check_retime_kept.py" "$assets/hierarchy.glb" "$work/root.gltf" --node root
 check "kept: hierarchy as .gltf + .bin with a data: URI image, written as .glb" \
-  python3 "$source_dir/tests/gltf/check_retime_kept.py" "$work/unpacked/hierarchy.gltf" "$work/unpacked_root.glb"
+  python3 "$source_dir/tests/gltf/check_retime_kept.py" "$work/unpacked/hierarchy.gltf" "$work/unpacked_root.glb" --node root
 check "kept: morph.gltf (external .bin, sparse accessors)" \
-  python3 "$source_dir/tests/gltf/check_retime_kept.py" "$assets/morph.gltf" "$work/morph.glb"
+  python3 "$source_dir/tests/gltf/check_retime_kept.py" "$assets/morph.gltf" "$work/morph.glb" --node morph_linear
 check "kept: blender_rig.glb (skin, armature, other actions)" \
-  python3 "$source_dir/tests/gltf/check_retime_kept.py" "$assets/blender_rig.glb" "$work/ball.glb"
+  python3 "$source_dir/tests/gltf/check_retime_kept.py" "$assets/blender_rig.glb" "$work/ball.glb" --node ball
 check "kept: retime.glb (extras, morph targets, other animation)" \
-  python3 "$source_dir/tests/gltf/check_retime_kept.py" "$asset" "$work/mover.gltf"
+  python3 "$source_dir/tests/gltf/check_retime_kept.py" "$asset" "$work/mover.gltf" --node mover --with-children
+check "kept: shared_sampler.glb (twin's sampler, shared with lead, and the shared time accessor)" \
+  python3 "$source_dir/tests/gltf/check_retime_kept.py" "$assets/shared_sampler.glb" "$work/lead.glb" --node lead
 
 # bad_case NAME EXPECTED_TEXT ARGS... (the output is $work/bad.glb)
 bad_case() {
@@ -63,7 +66,7 @@ bad_case() {
   code=$(exit_code "$pace" retime "$@")
   check "$name: exit 2" test "$code" = 2
   check "$name: one line: $expected" bash -c "[ \$(wc -l < '$work/stderr') = 1 ] && grep -qF -- '$expected' '$work/stderr'"
-  check "$name: no output" bash -c "! ls '$work'/bad* '$work'/.*pace-tmp* > /dev/null 2>&1"
+  check "$name: no output" none_match "$work/bad*" "$work/.*pace-tmp*"
 }
 bad_case "unknown node" 'retime.glb: --node: no node named "movr" (did you mean "mover"?)' "$asset" --node movr -o "$work/bad.glb"
 bad_case "node without animation" 'retime.glb: /nodes/2: node "stage" is not animated' "$asset" --node stage -o "$work/bad.glb"
