@@ -7,6 +7,8 @@
 
 #include <fmt/core.h>
 
+#include "pace/gltf/image_format.h"
+
 namespace pace::render {
 namespace {
 
@@ -131,8 +133,8 @@ int AssetExport::copy_image(Source& source, int index) {
   out.name = image.name;
   out.mimeType = image.mimeType;
   if (out.mimeType.empty()) {
-    const bool png = bytes.size() >= 4 && bytes[0] == 0x89 && bytes[1] == 'P' && bytes[2] == 'N' && bytes[3] == 'G';
-    out.mimeType = png ? "image/png" : "image/jpeg";
+    // The loader decoded it, so it is a PNG or (anything else) a JPEG.
+    out.mimeType = gltf::is_png(bytes) ? "image/png" : "image/jpeg";
   }
   out.bufferView = buffer_.add_bytes(bytes);
   model_.images.push_back(std::move(out));

@@ -15,6 +15,7 @@
 #include "key_sampler.h"
 #include "pace/export/retime_keys.h"
 #include "pace/gltf/gltf_model.h"
+#include "pace/gltf/image_format.h"
 #include "pace/image/input_error.h"
 #include "pace/scene/asset_scene.h"
 #include "pace/scene/closest_match.h"
@@ -346,8 +347,8 @@ class Retimer {
       if (found == editable_.encoded_images.end()) continue;
       const std::vector<std::uint8_t>& bytes = found->second;
       if (image.mimeType.empty()) {
-        const bool png = bytes.size() > 4 && bytes[0] == 0x89 && bytes[1] == 'P';
-        image.mimeType = png ? "image/png" : "image/jpeg";
+        // The loader decoded it, so it is a PNG or (anything else) a JPEG.
+        image.mimeType = gltf::is_png(bytes) ? "image/png" : "image/jpeg";
       }
       image.bufferView = buffer.add_bytes(bytes);
       image.uri.clear();

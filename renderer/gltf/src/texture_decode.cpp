@@ -1,11 +1,25 @@
 #include "texture_decode.h"
 
+#include <algorithm>
+#include <iterator>
 #include <optional>
 
 #include <fmt/core.h>
 #include <tiny_gltf.h>
 
+#include "pace/gltf/image_format.h"
+
 namespace pace::gltf {
+
+bool is_png(std::span<const std::uint8_t> bytes) noexcept {
+  static constexpr std::uint8_t signature[] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
+  return bytes.size() >= std::size(signature) && std::equal(std::begin(signature), std::end(signature), bytes.begin());
+}
+
+bool is_jpeg(std::span<const std::uint8_t> bytes) noexcept {
+  return bytes.size() >= 3 && bytes[0] == 0xFF && bytes[1] == 0xD8 && bytes[2] == 0xFF;
+}
+
 namespace {
 
 struct Size {
@@ -21,15 +35,14 @@ std::uint32_t big_endian(std::span<const std::uint8_t> bytes, std::size_t at, in
 
 // PNG: the IHDR chunk follows the 8-byte signature (width and height at bytes 16 and 20).
 std::optional<Size> png_size(std::span<const std::uint8_t> bytes) noexcept {
-  static constexpr std::uint8_t signature[] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
-  if (bytes.size() < 24 || !std::equal(std::begin(signature), std::end(signature), bytes.begin())) return std::nullopt;
+  if (bytes.size() < 24 || !is_png(bytes)) return std::nullopt;
   if (bytes[12] != 'I' || bytes[13] != 'H' || bytes[14] != 'D' || bytes[15] != 'R') return Size{};
   return Size{big_endian(bytes, 16, 4), big_endian(bytes, 20, 4)};
 }
 
 // JPEG: walk the marker segments to the first start-of-frame (SOF0..SOF15 but DHT, JPG and DAC).
 std::optional<Size> jpeg_size(std::span<const std::uint8_t> bytes) noexcept {
-  if (bytes.size() < 3 || bytes[0] != 0xFF || bytes[1] != 0xD8 || bytes[2] != 0xFF) return std::nullopt;
+  if (!is_jpeg(bytes)) return std::nullopt;
   std::size_t at = 2;
   while (at + 4 <= bytes.size() && bytes[at] == 0xFF) {
     const std::uint8_t marker = bytes[at + 1];

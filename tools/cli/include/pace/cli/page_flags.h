@@ -5,13 +5,9 @@
 
 #include <CLI/CLI.hpp>
 
-<<<<<<<< HEAD:tools/cli/include/pace/cli/page_flags.h
 #include "pace/review/page_options.h"
-========
-#include "pace/review/review_page.h"
->>>>>>>> install-seq-scripted:tools/review/include/pace/review/page_options.h
 
-namespace pace::review {
+namespace pace::cli {
 
 inline void add_page_options(CLI::App& command, review::PageOptions& options) {
   command.add_option("--onion", options.onion, "Onion skin: frames before and after the current one (O toggles)")
@@ -22,4 +18,4 @@ inline void add_page_options(CLI::App& command, review::PageOptions& options) {
       ->capture_default_str();
 }
 
-}  // namespace pace::review
+}  // namespace pace::cli
