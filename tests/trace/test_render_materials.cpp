@@ -1,7 +1,8 @@
 // Materials (glTF's, as a Lambert preview sees them): base colour factor × texture (sRGB) × vertex
-// colour, emission, alpha MASK and single-sided faces, against values worked out by hand. The
-// camera is orthographic and placed so that pixel centres fall on chosen texture coordinates;
-// sRGB is decoded by the IEC 61966-2-1 formula written out below, not by pace's own function.
+// colour, emission, texture transforms, alpha MASK and single-sided faces, against values worked
+// out by hand. The camera is orthographic and placed so that pixel centres fall on chosen texture
+// coordinates; sRGB is decoded by the IEC 61966-2-1 formula written out below, not by pace's own
+// function.
 #include <cmath>
 #include <cstdint>
 #include <memory>
@@ -10,6 +11,7 @@
 #include <catch2/catch.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "material_shading.h"
 #include "pace/trace/renderer.h"
 #include "pace/trace/shapes.h"
 #include "render_test_support.h"
@@ -162,6 +164,62 @@ TEST_CASE("emission is added to reflected light: factor x emissive texture", "[r
       check_rgb(image.pixel(p.x, p.y), {0.25 + 0.2 * srgb_to_linear(code(texture, p.x, p.y, 0)),
                                         0.25 + 0.4 * srgb_to_linear(code(texture, p.x, p.y, 1)),
                                         0.25 + 1.0 * srgb_to_linear(code(texture, p.x, p.y, 2))});
+    }
+  }
+}
+
+TEST_CASE("uv_matrix is KHR_texture_transform's T * R * S: hand-worked coordinates", "[render][material]") {
+  const auto at = [](const UvTransform& transform, glm::vec2 uv) { return uv_matrix(transform) * glm::vec3(uv, 1); };
+  const auto check_uv = [](glm::vec2 actual, double u, double v) {
+    CHECK(actual.x == Approx(u).margin(1e-6));
+    CHECK(actual.y == Approx(v).margin(1e-6));
+  };
+  SECTION("the identity by default") { check_uv(at({}, {0.3f, 0.7f}), 0.3, 0.7); }
+  SECTION("rotation pi/2 turns (1, 0) to (0, 1) and (0, 1) to (-1, 0) (the spec's R: cos, sin; -sin, cos)") {
+    const UvTransform quarter{{0, 0}, static_cast<float>(std::acos(-1.0) / 2), {1, 1}};
+    check_uv(at(quarter, {1, 0}), 0, 1);
+    check_uv(at(quarter, {0, 1}), -1, 0);
+  }
+  SECTION("rotation pi/6: (1, 0) to (cos 30°, sin 30°) = (sqrt(3)/2, 1/2)") {
+    check_uv(at({{0, 0}, static_cast<float>(std::acos(-1.0) / 6), {1, 1}}, {1, 0}), std::sqrt(3.0) / 2, 0.5);
+  }
+  SECTION("scale first, then rotate, then offset: (1, 1) scaled (2, 3), turned pi/2, moved (0.5, 0.25)") {
+    // S: (2, 3); R(pi/2): (x, y) -> (-y, x) = (-3, 2); T: (-3 + 0.5, 2 + 0.25).
+    check_uv(at({{0.5f, 0.25f}, static_cast<float>(std::acos(-1.0) / 2), {2, 3}}, {1, 1}), -2.5, 2.25);
+  }
+}
+
+TEST_CASE("a texture transform moves where the base colour and emissive textures are read", "[render][material]") {
+  // Pixel (i, j) of 4 sits at uv ((2i + 1) / 8, (2j + 1) / 8), the centre of texel (i, j).
+  Material material;
+  material.base_color_texture = test_texture();
+  const Texture& texture = *material.base_color_texture;
+  SECTION("rotation pi/2 and offset (1, 0): uv' = (1 - v, u), so pixel (i, j) shows texel (3 - j, i)") {
+    // u' = 1 - (2j + 1) / 8 = (2 (3 - j) + 1) / 8, v' = (2i + 1) / 8.
+    material.base_color_uv = {{1, 0}, static_cast<float>(std::acos(-1.0) / 2), {1, 1}};
+    const Image image = render_square(textured_square(material), 4, {ambient_light(1)});
+    for (int j = 0; j < 4; ++j) {
+      for (int i = 0; i < 4; ++i) {
+        INFO("pixel " << i << ", " << j);
+        check_rgb(image.pixel(i, j),
+                  {srgb_to_linear(code(texture, 3 - j, i, 0)), srgb_to_linear(code(texture, 3 - j, i, 1)),
+                   srgb_to_linear(code(texture, 3 - j, i, 2))},
+                  1e-5);
+      }
+    }
+  }
+  SECTION("the emissive texture has its own: scale (-1, 1), offset (1, 0) mirrors u, in the dark") {
+    // u' = 1 - u = (2 (3 - i) + 1) / 8: pixel (i, j) shows texel (3 - i, j); the base colour is not lit.
+    material.emissive = {1, 0.5f, 0.25f};
+    material.emissive_texture = material.base_color_texture;
+    material.emissive_uv = {{1, 0}, 0, {-1, 1}};
+    const Image image = render_square(textured_square(material), 4, {});
+    for (const glm::ivec2 p : {glm::ivec2{0, 0}, glm::ivec2{1, 2}, glm::ivec2{3, 3}}) {
+      INFO("pixel " << p.x << ", " << p.y);
+      check_rgb(image.pixel(p.x, p.y),
+                {srgb_to_linear(code(texture, 3 - p.x, p.y, 0)), 0.5 * srgb_to_linear(code(texture, 3 - p.x, p.y, 1)),
+                 0.25 * srgb_to_linear(code(texture, 3 - p.x, p.y, 2))},
+                1e-5);
     }
   }
 }

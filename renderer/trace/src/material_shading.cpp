@@ -88,6 +88,15 @@ glm::vec4 sample_texture(const LinearTexture& texture, glm::vec2 uv) noexcept {
   return (1.0f - wy) * top + wy * bottom;
 }
 
+glm::mat3x2 uv_matrix(const UvTransform& transform) noexcept {
+  // Columns: where (1, 0) and (0, 1) go, R · S, and the offset T (KHR_texture_transform's T · R · S).
+  const double c = std::cos(static_cast<double>(transform.rotation));
+  const double s = std::sin(static_cast<double>(transform.rotation));
+  const glm::vec2 u_axis = glm::vec2(glm::dvec2(c, s) * static_cast<double>(transform.scale.x));
+  const glm::vec2 v_axis = glm::vec2(glm::dvec2(-s, c) * static_cast<double>(transform.scale.y));
+  return glm::mat3x2(u_axis, v_axis, transform.offset);
+}
+
 std::unique_ptr<PrototypeMaterials> PrototypeMaterials::prepare(const Prototype& prototype) {
   if (prototype.kind != Prototype::Kind::mesh || is_constant(prototype)) return nullptr;
   return std::unique_ptr<PrototypeMaterials>(new PrototypeMaterials(prototype));
@@ -108,8 +117,10 @@ PrototypeMaterials::PrototypeMaterials(const Prototype& prototype) : mesh_(&prot
     material.base_color = source.base_color;
     // Texture coordinates are needed to sample; without them glTF reads texel (0, 0) everywhere.
     material.base_color_texture = prepared_texture(source.base_color_texture);
+    material.base_color_uv = uv_matrix(source.base_color_uv);
     material.emissive = source.emissive;
     material.emissive_texture = prepared_texture(source.emissive_texture);
+    material.emissive_uv = uv_matrix(source.emissive_uv);
     material.mask = source.alpha_mode == Material::AlphaMode::mask;
     material.alpha_cutoff = source.alpha_cutoff;
     material.double_sided = source.double_sided;
@@ -135,7 +146,9 @@ bool PrototypeMaterials::passes_mask(const PreparedMaterial& material, std::uint
   if (!material.mask) return true;
   float alpha = material.base_color.a;
   if (material.base_color_texture != nullptr)
-    alpha *= sample_texture(*material.base_color_texture, texcoord(triangle, u, v)).a;
+    alpha *=
+        sample_texture(*material.base_color_texture, material.base_color_uv * glm::vec3(texcoord(triangle, u, v), 1.0f))
+            .a;
   if (!mesh_->colors.empty()) alpha *= at_barycentric(mesh_->colors, mesh_->indices, triangle, u, v).a;
   return alpha >= material.alpha_cutoff;
 }
@@ -145,9 +158,11 @@ MaterialSample PrototypeMaterials::sample(std::uint32_t triangle, float u, float
   glm::vec3 albedo(material.base_color);
   glm::vec3 emissive = material.emissive;
   if (material.base_color_texture != nullptr || material.emissive_texture != nullptr) {
-    const glm::vec2 uv = texcoord(triangle, u, v);
-    if (material.base_color_texture != nullptr) albedo *= glm::vec3(sample_texture(*material.base_color_texture, uv));
-    if (material.emissive_texture != nullptr) emissive *= glm::vec3(sample_texture(*material.emissive_texture, uv));
+    const glm::vec3 uv1(texcoord(triangle, u, v), 1.0f);
+    if (material.base_color_texture != nullptr)
+      albedo *= glm::vec3(sample_texture(*material.base_color_texture, material.base_color_uv * uv1));
+    if (material.emissive_texture != nullptr)
+      emissive *= glm::vec3(sample_texture(*material.emissive_texture, material.emissive_uv * uv1));
   }
   if (!mesh_->colors.empty()) albedo *= glm::vec3(at_barycentric(mesh_->colors, mesh_->indices, triangle, u, v));
   return {albedo, emissive};

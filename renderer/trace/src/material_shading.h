@@ -1,7 +1,8 @@
 #pragma once
 // A prototype's materials prepared for tracing (glTF's metallic-roughness material as a Lambert
 // preview sees it): base colour factor × base colour texture × vertex colour, emission factor ×
-// emissive texture, alpha MASK with its cutoff, single-sided faces. Textures are decoded once to
+// emissive texture (each read where its UV transform says), alpha MASK with its cutoff, single-sided
+// faces. Textures are decoded once to
 // linear float RGBA (sRGB by the IEC 61966-2-1 formula) and sampled bilinearly (or nearest) with
 // their wrap modes. Only prototypes that need it get one: a mesh whose materials are all one
 // untextured, opaque, double-sided, non-emitting colour without vertex colours is shaded like any
@@ -35,11 +36,16 @@ struct LinearTexture {
 // coordinates read texel (0, 0).
 [[nodiscard]] glm::vec4 sample_texture(const LinearTexture& texture, glm::vec2 uv) noexcept;
 
+// `transform` as the matrix that takes (u, v, 1) to the coordinates a texture is read at.
+[[nodiscard]] glm::mat3x2 uv_matrix(const UvTransform& transform) noexcept;
+
 struct PreparedMaterial {
   glm::vec4 base_color{1.0f};
   const LinearTexture* base_color_texture = nullptr;  // owned by PrototypeMaterials
+  glm::mat3x2 base_color_uv{1.0f};                    // uv_matrix(Material::base_color_uv)
   glm::vec3 emissive{0.0f};
   const LinearTexture* emissive_texture = nullptr;
+  glm::mat3x2 emissive_uv{1.0f};
   bool mask = false;  // alphaMode MASK: a hit whose alpha is below alpha_cutoff is not there
   float alpha_cutoff = 0.5f;
   bool double_sided = true;

@@ -66,14 +66,25 @@ struct Texture {
   std::string name;                // for messages
 };
 
+// Where a texture is read (KHR_texture_transform): uv' = offset + R(rotation) (scale ⊙ uv), the
+// extension's T · R · S, R turning (1, 0) towards (0, 1) for a positive angle. The identity by default.
+struct UvTransform {
+  glm::vec2 offset{0.0f};
+  float rotation = 0.0f;  // radians
+  glm::vec2 scale{1.0f};
+  bool operator==(const UvTransform&) const = default;
+};
+
 // How a triangle is shaded (glTF's metallic-roughness material, seen by a Lambert renderer: its
 // base colour and emission; metal and roughness do not change a preview).
 struct Material {
   enum class AlphaMode { opaque, mask, blend };
   glm::vec4 base_color{1.0f};                         // linear RGBA factor
   std::shared_ptr<const Texture> base_color_texture;  // may be null; multiplies base_color
+  UvTransform base_color_uv;                          // where base_color_texture is read
   glm::vec3 emissive{0.0f};                           // linear RGB radiance added to the shading
   std::shared_ptr<const Texture> emissive_texture;    // may be null; multiplies emissive
+  UvTransform emissive_uv;                            // where emissive_texture is read
   AlphaMode alpha_mode = AlphaMode::opaque;
   float alpha_cutoff = 0.5f;  // mask: surfaces whose alpha is below it are not there
   bool double_sided = true;   // false: back faces are not there (rays pass through them)
