@@ -13,6 +13,7 @@ add_library(pace_gltf STATIC
   src/material_table.cpp
   src/mesh_builder.cpp
   src/scene_graph.cpp
+  src/schema_types.cpp
   src/texture_decode.cpp
 )
 target_include_directories(pace_gltf PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

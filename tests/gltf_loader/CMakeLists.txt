@@ -4,6 +4,7 @@ add_executable(gltf_tests
   test_gltf_accessors.cpp
   test_gltf_content.cpp
   test_gltf_errors.cpp
+  test_gltf_texture_transform.cpp
 )
 target_include_directories(gltf_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gltf_tests PRIVATE pace_gltf pace_test_support nlohmann_json::nlohmann_json)

@@ -39,6 +39,10 @@ inline int add_triangle(GltfBuilder& b) {
   return add_mesh_node(b, {{"attributes", {{"POSITION", positions}}}});
 }
 
+// A 2x2 RGBA PNG: red, half-transparent green / blue, transparent grey 188.
+inline const std::string tiny_png_base64 =
+    "iVBORw0KGgoAAAANSUhEUgAAAAIAAAACCAYAAABytg0kAAAAGElEQVR4nGP4z8DwHwgbGID0/z179jAAAEF4B7Cj4GXBAAAAAElFTkSuQmCC";
+
 // The message of the AssetError `load` throws ("" when it throws none).
 template <class Load>
 std::string error_of(Load&& load) {

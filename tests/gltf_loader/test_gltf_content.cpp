@@ -16,9 +16,6 @@ namespace render = pace::render;
 namespace {
 
 constexpr double pi = std::numbers::pi;
-// A 2x2 RGBA PNG: red, half-transparent green / blue, transparent grey 188.
-const std::string tiny_png_base64 =
-    "iVBORw0KGgoAAAANSUhEUgAAAAIAAAACCAYAAABytg0kAAAAGElEQVR4nGP4z8DwHwgbGID0/z179jAAAEF4B7Cj4GXBAAAAAElFTkSuQmCC";
 
 }  // namespace
 

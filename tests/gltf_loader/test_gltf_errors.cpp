@@ -258,3 +258,34 @@ TEST_CASE("numbers beyond a double and deep nesting are refused at their place",
              }),
              Catch::Equals(""));
 }
+
+TEST_CASE("a wrong JSON type is refused where pace reads it and warned about where it does not", "[gltf][bad]") {
+  // Pointers as the Khronos validator names them (TYPE_MISMATCH, INVALID_INDEX, UNRESOLVED_REFERENCE).
+  GltfBuilder b = triangle();
+  b.document["nodes"][0]["translation"] = {0, "1", 0};
+  CHECK(error_of([&] { load(b); }) == "memory.gltf: /nodes/0/translation/1: expected a number, got the string \"1\"");
+  b = triangle();
+  b.document["meshes"][0]["primitives"][0]["attributes"]["POSITION"] = -1;
+  CHECK(error_of([&] { load(b); }) ==
+        "memory.gltf: /meshes/0/primitives/0/attributes/POSITION: expected an index (a whole number ≥ 0), got -1");
+  b = triangle();
+  b.document["materials"] = {{{"doubleSided", "yes"}}};
+  CHECK(error_of([&] { load(b); }) ==
+        "memory.gltf: /materials/0/doubleSided: expected true or false, got the string \"yes\"");
+  b = triangle();
+  b.document.erase("scenes");
+  b.document["scene"] = 0;
+  CHECK(error_of([&] { load(b); }) == "memory.gltf: /scene: scene 0 does not exist (the file has no scenes)");
+
+  b = triangle();
+  b.document["materials"] = {{{"pbrMetallicRoughness", {{"metallicFactor", "1"}}}}};
+  b.document["samplers"] = {{{"minFilter", nullptr}}};
+  b.document["asset"]["generator"] = 3;
+  const Asset asset = load(b);
+  CHECK(asset.warnings ==
+        std::vector<std::string>{
+            "/asset/generator: expected a string, got 3; pace does not read it, so it is ignored",
+            "/materials/0/pbrMetallicRoughness/metallicFactor: expected a number, got the string \"1\"; pace does not "
+            "read it, so it is ignored",
+            "/samplers/0/minFilter: expected a whole number, got null; pace does not read it, so it is ignored"});
+}

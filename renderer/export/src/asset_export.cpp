@@ -211,7 +211,7 @@ int AssetExport::copy_material(Source& source, int index) {
   const auto remap = [&](auto& info) {
     if (info.index >= 0) info.index = copy_texture(source, info.index);
     texture_extensions = texture_extensions || !info.extensions.empty();
-    info.extensions.clear();  // KHR_texture_transform and the like: pace does not read them
+    info.extensions.clear();  // KHR_texture_transform and the like: the export does not write them
   };
   remap(material.pbrMetallicRoughness.baseColorTexture);
   remap(material.pbrMetallicRoughness.metallicRoughnessTexture);
@@ -220,8 +220,8 @@ int AssetExport::copy_material(Source& source, int index) {
   remap(material.emissiveTexture);
   if (texture_extensions)
     note_once(
-        fmt::format("{}: extensions of a material's textures (KHR_texture_transform, ...) not written: pace "
-                    "does not read them",
+        fmt::format("{}: extensions of a material's textures (KHR_texture_transform, ...) not written: the "
+                    "export drops them, so its textures are read untransformed",
                     file));
   tinygltf::ExtensionMap kept;
   for (auto& [name, value] : material.extensions) {

@@ -7,6 +7,8 @@
 #include <fmt/format.h>
 #include <tiny_gltf.h>
 
+#include "schema_types.h"
+
 namespace pace::gltf {
 namespace fs = std::filesystem;
 namespace {
@@ -15,17 +17,6 @@ using json = nlohmann::json;
 
 // Larger than any byte count a buffer can hold (JSON whole numbers are exact up to 2^53).
 constexpr std::uint64_t max_byte_count = std::uint64_t{1} << 53;
-
-std::string describe(const json& value) {
-  switch (value.type()) {
-    case json::value_t::null: return "null";
-    case json::value_t::boolean: return value.get<bool>() ? "true" : "false";
-    case json::value_t::string: return "the string " + value.dump();
-    case json::value_t::array: return fmt::format("an array of {}", value.size());
-    case json::value_t::object: return "an object";
-    default: return value.dump();
-  }
-}
 
 const json* member(const json& object, const char* key) {
   if (!object.is_object()) return nullptr;
@@ -177,6 +168,17 @@ void check_required_extensions(const json& root, const LoadContext& context) {
 
 }  // namespace
 
+std::string describe(const json& value) {
+  switch (value.type()) {
+    case json::value_t::null: return "null";
+    case json::value_t::boolean: return value.get<bool>() ? "true" : "false";
+    case json::value_t::string: return "the string " + value.dump();
+    case json::value_t::array: return fmt::format("an array of {}", value.size());
+    case json::value_t::object: return "an object";
+    default: return value.dump();
+  }
+}
+
 std::string tinygltf_decoded_uri(const std::string& uri) {
   std::string result;
   for (std::size_t i = 0; i < uri.size(); ++i) {
@@ -259,6 +261,7 @@ ExternalFiles check_document(const json& root, std::optional<std::uint64_t> bin_
   if (!root.is_object()) context.fail("/", "expected an object, got " + describe(root));
   check_version(root, context);
   check_required_extensions(root, context);
+  check_schema_types(root, context);
   ExternalFiles files;
 
   std::vector<std::uint64_t> buffer_lengths;

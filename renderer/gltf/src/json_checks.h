@@ -18,12 +18,20 @@
 
 namespace pace::gltf {
 
-// The extensions pace reads; a file that requires any other is refused.
+// An offset, rotation and scale of a textureInfo's texture coordinates (material_table.cpp).
+inline constexpr const char* texture_transform_extension = "KHR_texture_transform";
+
+// The extensions pace reads; a file that requires any other is refused, one that only uses another
+// is read with a warning naming it.
 inline constexpr const char* supported_extensions[] = {
     "KHR_lights_punctual",              // lights
     "KHR_materials_emissive_strength",  // a factor on emissive
     "KHR_mesh_quantization",            // integer attributes: pace reads every component type
+    texture_transform_extension,
 };
+
+// A JSON value as messages name it: "an object", "the string \"2\"", "an array of 4", "-1".
+std::string describe(const nlohmann::json& value);
 
 struct ExternalFile {
   std::filesystem::path path;

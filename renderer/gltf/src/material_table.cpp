@@ -5,6 +5,7 @@
 
 #include <fmt/core.h>
 
+#include "json_checks.h"
 #include "texture_decode.h"
 
 namespace pace::gltf {
@@ -29,6 +30,18 @@ std::vector<double> factor(const std::vector<double>& given, std::size_t count, 
   return given;
 }
 
+// The numbers of `value[key]` (an array check_schema_types saw hold numbers), `count` of them.
+std::vector<double> numbers_of(const tinygltf::Value& value, const char* key, std::size_t count,
+                               const std::string& where, const LoadContext& context) {
+  const tinygltf::Value& array = value.Get(key);
+  if (array.ArrayLen() != count) {
+    context.fail(where + "/" + key, fmt::format("expected {} numbers, got {}", count, array.ArrayLen()));
+  }
+  std::vector<double> result;
+  for (std::size_t i = 0; i < count; ++i) result.push_back(array.Get(static_cast<int>(i)).GetNumberAsDouble());
+  return result;
+}
+
 }  // namespace
 
 MaterialTable::MaterialTable(const Document& document, const LoadContext& context)
@@ -44,9 +57,10 @@ MaterialTable::MaterialTable(const Document& document, const LoadContext& contex
     const std::vector<double> base = factor(source.pbrMetallicRoughness.baseColorFactor, 4, {1, 1, 1, 1},
                                             where + "/pbrMetallicRoughness/baseColorFactor", context);
     material.base_color = glm::vec4(base[0], base[1], base[2], base[3]);
-    material.base_color_texture = texture(document, source.pbrMetallicRoughness.baseColorTexture.index,
-                                          source.pbrMetallicRoughness.baseColorTexture.texCoord,
-                                          where + "/pbrMetallicRoughness/baseColorTexture");
+    const std::string base_at = where + "/pbrMetallicRoughness/baseColorTexture";
+    material.base_color_texture = texture(document, source.pbrMetallicRoughness.baseColorTexture.index, base_at);
+    if (material.base_color_texture)
+      material.base_color_uv = uv_transform(source.pbrMetallicRoughness.baseColorTexture, base_at);
     double strength = 1;
     if (const auto found = source.extensions.find("KHR_materials_emissive_strength");
         found != source.extensions.end()) {
@@ -59,8 +73,9 @@ MaterialTable::MaterialTable(const Document& document, const LoadContext& contex
     const std::vector<double> emissive =
         factor(source.emissiveFactor, 3, {0, 0, 0}, where + "/emissiveFactor", context);
     material.emissive = glm::vec3(glm::dvec3(emissive[0], emissive[1], emissive[2]) * strength);
-    material.emissive_texture =
-        texture(document, source.emissiveTexture.index, source.emissiveTexture.texCoord, where + "/emissiveTexture");
+    material.emissive_texture = texture(document, source.emissiveTexture.index, where + "/emissiveTexture");
+    if (material.emissive_texture)
+      material.emissive_uv = uv_transform(source.emissiveTexture, where + "/emissiveTexture");
     if (source.alphaMode == "MASK") {
       material.alpha_mode = render::Material::AlphaMode::mask;
     } else if (source.alphaMode == "BLEND") {
@@ -87,7 +102,38 @@ const render::Material& MaterialTable::material(int index, const std::string& us
   return materials_[static_cast<std::size_t>(index)];
 }
 
-std::shared_ptr<const render::Texture> MaterialTable::texture(const Document& document, int index, int texcoord,
+render::UvTransform MaterialTable::uv_transform(const tinygltf::TextureInfo& info, const std::string& used_at) const {
+  render::UvTransform transform;
+  int texcoord = info.texCoord;
+  std::string texcoord_at = used_at + "/texCoord";
+  if (const auto found = info.extensions.find(texture_transform_extension); found != info.extensions.end()) {
+    // check_schema_types saw the types; the counts are checked here.
+    const tinygltf::Value& value = found->second;
+    const std::string where = used_at + "/extensions/" + texture_transform_extension;
+    if (value.Has("offset")) {
+      const std::vector<double> offset = numbers_of(value, "offset", 2, where, *context_);
+      transform.offset = glm::vec2(glm::dvec2(offset[0], offset[1]));
+    }
+    if (value.Has("rotation")) transform.rotation = static_cast<float>(value.Get("rotation").GetNumberAsDouble());
+    if (value.Has("scale")) {
+      const std::vector<double> scale = numbers_of(value, "scale", 2, where, *context_);
+      transform.scale = glm::vec2(glm::dvec2(scale[0], scale[1]));
+    }
+    if (value.Has("texCoord")) {
+      texcoord = value.Get("texCoord").GetNumberAsInt();  // the extension's set replaces the textureInfo's
+      texcoord_at = where + "/texCoord";
+    }
+  }
+  if (texcoord != 0) {
+    context_->warn(
+        fmt::format("{}: TEXCOORD_{} is not read (pace reads TEXCOORD_0 only); the texture is read at "
+                    "TEXCOORD_0",
+                    texcoord_at, texcoord));
+  }
+  return transform;
+}
+
+std::shared_ptr<const render::Texture> MaterialTable::texture(const Document& document, int index,
                                                               const std::string& used_at) {
   if (index == -1) return nullptr;
   const tinygltf::Model& model = document.model;
@@ -95,7 +141,6 @@ std::shared_ptr<const render::Texture> MaterialTable::texture(const Document& do
     context_->fail(used_at + "/index",
                    fmt::format("texture {} does not exist (there are {})", index, model.textures.size()));
   }
-  if (texcoord != 0) context_->warn(fmt::format("{} uses TEXCOORD_{}; pace reads TEXCOORD_0 only", used_at, texcoord));
   auto& cached = textures_[static_cast<std::size_t>(index)];
   if (cached) return cached;
   const tinygltf::Texture& source = model.textures[static_cast<std::size_t>(index)];

@@ -1,7 +1,8 @@
 #pragma once
 // glTF materials as pace materials: base colour factor and texture, emissive factor and texture
-// (with KHR_materials_emissive_strength), alpha mode and cutoff, double-sidedness. Each texture is
-// decoded once (OpenImageIO, through pace_image) and shared. Internal to pace_gltf.
+// (with KHR_materials_emissive_strength), each texture's KHR_texture_transform, alpha mode and
+// cutoff, double-sidedness. Each texture is decoded once (OpenImageIO, through pace_image) and
+// shared. Internal to pace_gltf.
 
 #include <memory>
 #include <string>
@@ -23,8 +24,10 @@ class MaterialTable {
   const render::Material& material(int index, const std::string& used_at) const;
 
  private:
-  std::shared_ptr<const render::Texture> texture(const Document& document, int index, int texcoord,
-                                                 const std::string& used_at);
+  std::shared_ptr<const render::Texture> texture(const Document& document, int index, const std::string& used_at);
+  // The textureInfo's KHR_texture_transform (the identity without one); warns when the texture
+  // coordinate set it reads is not TEXCOORD_0.
+  render::UvTransform uv_transform(const tinygltf::TextureInfo& info, const std::string& used_at) const;
 
   const LoadContext* context_;
   std::vector<render::Material> materials_;

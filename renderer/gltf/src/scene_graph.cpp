@@ -114,6 +114,9 @@ void link_parents(Asset& asset, const LoadContext& context) {
 
 void choose_scene(const tinygltf::Model& model, Asset& asset, const LoadContext& context) {
   if (model.scenes.empty()) {
+    if (model.defaultScene >= 0) {
+      context.fail("/scene", fmt::format("scene {} does not exist (the file has no scenes)", model.defaultScene));
+    }
     for (std::size_t i = 0; i < asset.nodes.size(); ++i)
       if (!asset.nodes[i].parent) asset.scene_nodes.push_back(i);
     return;
