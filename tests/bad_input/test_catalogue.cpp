@@ -162,3 +162,40 @@ TEST_CASE("a scene file larger than the limit is refused before it is read", "[b
   }
   check_case("render", huge, {}, "larger than the 64 MiB a scene file may have", "huge_file.json");
 }
+
+TEST_CASE("every catalogued warning: drawn (exit 0) with one warning line naming the file and the pointer",
+          "[bad_input]") {
+  std::ifstream in(catalogue_dir / "warnings.txt");
+  REQUIRE(in);
+  int number = 0, cases = 0;
+  for (std::string line; std::getline(in, line);) {
+    ++number;
+    if (trimmed(line).empty() || trimmed(line).front() == '#') continue;
+    const auto bar = line.find('|');
+    INFO("warnings.txt:" << number << ": " << line);
+    REQUIRE(bar != std::string::npos);
+    const std::string scene = trimmed(line.substr(0, bar)), expected = trimmed(line.substr(bar + 1));
+    ScratchDirectory scratch;
+    int code = 0;
+    {
+      const WorkingDirectory in_scenes(catalogue_dir / "scenes");
+      code = run_captured({"render", scene, "-o", scratch.file("frame.####.png"), "--width", "32"},
+                          scratch.file("stdout"), scratch.file("stderr"));
+    }
+    const std::string err = pace::test::file_bytes(scratch.file("stderr"));
+    INFO("stderr: " << err);
+    // stderr: the warning, then the progress lines ("frame 0 (1/1) -> ...").
+    std::vector<std::string> warnings;
+    std::istringstream lines(err);
+    for (std::string text; std::getline(lines, text);) {
+      if (text.rfind("frame ", 0) != 0) warnings.push_back(text);
+    }
+    CHECK(code == 0);
+    REQUIRE(warnings.size() == 1);
+    CHECK(warnings[0].rfind("pace render: warning: ", 0) == 0);
+    CHECK(warnings[0].find(expected) != std::string::npos);
+    CHECK(fs::is_regular_file(scratch.file("frame.0000.png")));
+    ++cases;
+  }
+  CHECK(cases >= 3);
+}

@@ -17,6 +17,8 @@ pace_add_end_to_end_test("gltf: assets valid (Khronos validator)"
   COMMAND node ${js_dir}/gltf_validate.mjs ${gltf_assets}/samplers.glb ${gltf_assets}/hierarchy.glb
     ${gltf_assets}/skin.glb ${gltf_assets}/blender_rig.glb ${gltf_assets}/morph.gltf ${gltf_assets}/textured.gltf
     ${gltf_assets}/retime.glb)
+pace_add_end_to_end_test("gltf: the validator names the pointers pace names for files from the wild"
+  COMMAND node ${js_dir}/validator_pointers_test.mjs ${PROJECT_SOURCE_DIR})
 pace_add_end_to_end_test("gltf: assets match their generators" COMMAND bash ${gltf_dir}/check_assets_current.sh)
 pace_add_end_to_end_test("gltf: three.js sampler against closed forms" COMMAND node ${js_dir}/gltf_sample_test.mjs)
 pace_add_end_to_end_test("gltf: compare_three catches differences"
@@ -25,6 +27,7 @@ pace_add_end_to_end_test("gltf: Blender coverage masks against a rasterizer"
   COMMAND ${Python3_EXECUTABLE} ${blender_dir}/coverage_mask_selftest.py)
 if(PACE_END_TO_END_TESTS)
   set_tests_properties("gltf: assets valid (Khronos validator)" "gltf: assets match their generators"
+    "gltf: the validator names the pointers pace names for files from the wild"
     "gltf: three.js sampler against closed forms" "gltf: compare_three catches differences"
     PROPERTIES FIXTURES_REQUIRED js)
 endif()
