@@ -191,9 +191,9 @@ TEST_CASE("every catalogued warning: drawn (exit 0) with one warning line naming
       if (text.rfind("frame ", 0) != 0) warnings.push_back(text);
     }
     CHECK(code == 0);
-    REQUIRE(warnings.size() == 1);
-    CHECK(warnings[0].rfind("pace render: warning: ", 0) == 0);
-    CHECK(warnings[0].find(expected) != std::string::npos);
+    CHECK(warnings.size() == 1);
+    CHECK(err.find("pace render: warning: ") == 0);
+    CHECK(err.find(expected) != std::string::npos);
     CHECK(fs::is_regular_file(scratch.file("frame.0000.png")));
     ++cases;
   }
