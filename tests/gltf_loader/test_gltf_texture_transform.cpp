@@ -97,21 +97,22 @@ TEST_CASE("KHR_texture_transform: an offset or scale not of 2 numbers is refused
         "the string \"2\"");
 }
 
-TEST_CASE("a rendered texture transform: rotation pi/2 and offset (1, 0) show texel (1 - j, i) at pixel (i, j)",
+TEST_CASE("a rendered texture transform: rotation pi/2 and offset (0, 1) show texel (j, 1 - i) at pixel (i, j)",
           "[gltf][material][render]") {
-  // uv' = (1, 0) + R(pi/2) (u, v) = (1 - v, u): pixel (i, j) at ((2i + 1) / 4, (2j + 1) / 4) reads
-  // u' = (2 (1 - j) + 1) / 4, v' = (2i + 1) / 4, the centre of texel (1 - j, i). The image's texels:
-  // (0, 0) red, (1, 0) green, (0, 1) blue, (1, 1) grey 188 (alpha is not read: OPAQUE).
+  // uv' = (0, 1) + R(pi/2) (u, v) = (v, 1 - u) (R's rows: cos, sin; -sin, cos, as the extension's
+  // example reads): pixel (i, j) at ((2i + 1) / 4, (2j + 1) / 4) reads u' = (2j + 1) / 4,
+  // v' = (2 (1 - i) + 1) / 4, the centre of texel (j, 1 - i). The image's texels: (0, 0) red,
+  // (1, 0) green, (0, 1) blue, (1, 1) grey 188 (alpha is not read: OPAQUE).
   const Asset asset =
       load(textured_square({{"pbrMetallicRoughness",
                              {{"baseColorFactor", {0.5, 1, 1, 1}},
-                              {"baseColorTexture", transformed({{"offset", {1, 0}}, {"rotation", pi / 2}})}}}}));
+                              {"baseColorTexture", transformed({{"offset", {0, 1}}, {"rotation", pi / 2}})}}}}));
   const render::Image image = render_asset(asset, {pace::render::test::ambient_light(1)});
   const double grey = srgb_to_linear(188);
-  check_rgb(image.pixel(0, 0), {0, 1, 0});                 // texel (1, 0): green
-  check_rgb(image.pixel(1, 0), {0.5 * grey, grey, grey});  // texel (1, 1): grey
-  check_rgb(image.pixel(0, 1), {0.5, 0, 0});               // texel (0, 0): red x 0.5
-  check_rgb(image.pixel(1, 1), {0, 0, 1});                 // texel (0, 1): blue
+  check_rgb(image.pixel(0, 0), {0, 0, 1});                 // texel (0, 1): blue
+  check_rgb(image.pixel(1, 0), {0.5, 0, 0});               // texel (0, 0): red x 0.5
+  check_rgb(image.pixel(0, 1), {0.5 * grey, grey, grey});  // texel (1, 1): grey
+  check_rgb(image.pixel(1, 1), {0, 1, 0});                 // texel (1, 0): green
 }
 
 TEST_CASE("KHR_materials_emissive_strength multiplies the emission drawn: factor x strength x texel",

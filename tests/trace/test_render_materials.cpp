@@ -174,18 +174,29 @@ TEST_CASE("uv_matrix is KHR_texture_transform's T * R * S: hand-worked coordinat
     CHECK(actual.x == Approx(u).margin(1e-6));
     CHECK(actual.y == Approx(v).margin(1e-6));
   };
+  const float pi = static_cast<float>(std::acos(-1.0));
   SECTION("the identity by default") { check_uv(at({}, {0.3f, 0.7f}), 0.3, 0.7); }
-  SECTION("rotation pi/2 turns (1, 0) to (0, 1) and (0, 1) to (-1, 0) (the spec's R: cos, sin; -sin, cos)") {
-    const UvTransform quarter{{0, 0}, static_cast<float>(std::acos(-1.0) / 2), {1, 1}};
-    check_uv(at(quarter, {1, 0}), 0, 1);
-    check_uv(at(quarter, {0, 1}), -1, 0);
+  SECTION("the spec's example: offset [0, 1], rotation pi/2, scale [0.5, 0.5] show the lower left quadrant") {
+    // "only the lower left quadrant of the source image, rotated clockwise 90°" ((0, 0) is the
+    // image's top-left corner): the corners of the unit square go to u in [0, 0.5], v in [0.5, 1],
+    // the top-left one to the bottom-left corner and the top-right one to the top-left (clockwise).
+    const UvTransform example{{0, 1}, pi / 2, {0.5f, 0.5f}};
+    check_uv(at(example, {0, 0}), 0, 1);
+    check_uv(at(example, {1, 0}), 0, 0.5);
+    check_uv(at(example, {1, 1}), 0.5, 0.5);
+    check_uv(at(example, {0, 1}), 0.5, 1);
   }
-  SECTION("rotation pi/6: (1, 0) to (cos 30°, sin 30°) = (sqrt(3)/2, 1/2)") {
-    check_uv(at({{0, 0}, static_cast<float>(std::acos(-1.0) / 6), {1, 1}}, {1, 0}), std::sqrt(3.0) / 2, 0.5);
+  SECTION("rotation pi/2 takes (1, 0) to (0, -1) and (0, 1) to (1, 0) (R's rows: cos, sin; -sin, cos)") {
+    const UvTransform quarter{{0, 0}, pi / 2, {1, 1}};
+    check_uv(at(quarter, {1, 0}), 0, -1);
+    check_uv(at(quarter, {0, 1}), 1, 0);
+  }
+  SECTION("rotation pi/6: (1, 0) to (cos 30°, -sin 30°) = (sqrt(3)/2, -1/2)") {
+    check_uv(at({{0, 0}, pi / 6, {1, 1}}, {1, 0}), std::sqrt(3.0) / 2, -0.5);
   }
   SECTION("scale first, then rotate, then offset: (1, 1) scaled (2, 3), turned pi/2, moved (0.5, 0.25)") {
-    // S: (2, 3); R(pi/2): (x, y) -> (-y, x) = (-3, 2); T: (-3 + 0.5, 2 + 0.25).
-    check_uv(at({{0.5f, 0.25f}, static_cast<float>(std::acos(-1.0) / 2), {2, 3}}, {1, 1}), -2.5, 2.25);
+    // S: (2, 3); R(pi/2): (x, y) -> (y, -x) = (3, -2); T: (3 + 0.5, -2 + 0.25).
+    check_uv(at({{0.5f, 0.25f}, pi / 2, {2, 3}}, {1, 1}), 3.5, -1.75);
   }
 }
 
@@ -194,16 +205,16 @@ TEST_CASE("a texture transform moves where the base colour and emissive textures
   Material material;
   material.base_color_texture = test_texture();
   const Texture& texture = *material.base_color_texture;
-  SECTION("rotation pi/2 and offset (1, 0): uv' = (1 - v, u), so pixel (i, j) shows texel (3 - j, i)") {
-    // u' = 1 - (2j + 1) / 8 = (2 (3 - j) + 1) / 8, v' = (2i + 1) / 8.
-    material.base_color_uv = {{1, 0}, static_cast<float>(std::acos(-1.0) / 2), {1, 1}};
+  SECTION("rotation pi/2 and offset (0, 1): uv' = (v, 1 - u), so pixel (i, j) shows texel (j, 3 - i)") {
+    // u' = (2j + 1) / 8, v' = 1 - (2i + 1) / 8 = (2 (3 - i) + 1) / 8.
+    material.base_color_uv = {{0, 1}, static_cast<float>(std::acos(-1.0) / 2), {1, 1}};
     const Image image = render_square(textured_square(material), 4, {ambient_light(1)});
     for (int j = 0; j < 4; ++j) {
       for (int i = 0; i < 4; ++i) {
         INFO("pixel " << i << ", " << j);
         check_rgb(image.pixel(i, j),
-                  {srgb_to_linear(code(texture, 3 - j, i, 0)), srgb_to_linear(code(texture, 3 - j, i, 1)),
-                   srgb_to_linear(code(texture, 3 - j, i, 2))},
+                  {srgb_to_linear(code(texture, j, 3 - i, 0)), srgb_to_linear(code(texture, j, 3 - i, 1)),
+                   srgb_to_linear(code(texture, j, 3 - i, 2))},
                   1e-5);
       }
     }

@@ -90,10 +90,13 @@ glm::vec4 sample_texture(const LinearTexture& texture, glm::vec2 uv) noexcept {
 
 glm::mat3x2 uv_matrix(const UvTransform& transform) noexcept {
   // Columns: where (1, 0) and (0, 1) go, R · S, and the offset T (KHR_texture_transform's T · R · S).
+  // R has rows (cos, sin) and (-sin, cos): the spec's example (offset [0, 1], rotation pi/2, scale
+  // [0.5, 0.5] shows "the lower left quadrant") and three.js read it so; its GLSL mat3, taken as
+  // columns, would turn the other way.
   const double c = std::cos(static_cast<double>(transform.rotation));
   const double s = std::sin(static_cast<double>(transform.rotation));
-  const glm::vec2 u_axis = glm::vec2(glm::dvec2(c, s) * static_cast<double>(transform.scale.x));
-  const glm::vec2 v_axis = glm::vec2(glm::dvec2(-s, c) * static_cast<double>(transform.scale.y));
+  const glm::vec2 u_axis = glm::vec2(glm::dvec2(c, -s) * static_cast<double>(transform.scale.x));
+  const glm::vec2 v_axis = glm::vec2(glm::dvec2(s, c) * static_cast<double>(transform.scale.y));
   return glm::mat3x2(u_axis, v_axis, transform.offset);
 }
 

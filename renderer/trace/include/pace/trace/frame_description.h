@@ -67,7 +67,8 @@ struct Texture {
 };
 
 // Where a texture is read (KHR_texture_transform): uv' = offset + R(rotation) (scale ⊙ uv), the
-// extension's T · R · S, R turning (1, 0) towards (0, 1) for a positive angle. The identity by default.
+// extension's T · R · S, R taking (1, 0) to (cos, -sin): counter-clockwise as the image is seen (v
+// points down), so the image turns clockwise. The identity by default.
 struct UvTransform {
   glm::vec2 offset{0.0f};
   float rotation = 0.0f;  // radians
