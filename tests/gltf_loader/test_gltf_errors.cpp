@@ -273,6 +273,10 @@ TEST_CASE("a wrong JSON type is refused where pace reads it and warned about whe
   CHECK(error_of([&] { load(b); }) ==
         "memory.gltf: /materials/0/doubleSided: expected true or false, got the string \"yes\"");
   b = triangle();
+  b.document["materials"] = {{{"emissiveTexture", {{"index", 0}, {"texCoord", -1}}}}};
+  CHECK(error_of([&] { load(b); }) ==
+        "memory.gltf: /materials/0/emissiveTexture/texCoord: expected an index (a whole number ≥ 0), got -1");
+  b = triangle();
   b.document.erase("scenes");
   b.document["scene"] = 0;
   CHECK(error_of([&] { load(b); }) == "memory.gltf: /scene: scene 0 does not exist (the file has no scenes)");

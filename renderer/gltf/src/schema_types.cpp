@@ -60,18 +60,18 @@ constexpr bool unread = false;
 constexpr Field texture_transform[] = {{"offset", Kind::numbers, read},
                                        {"rotation", Kind::number, read},
                                        {"scale", Kind::numbers, read},
-                                       {"texCoord", Kind::whole, read}};
+                                       {"texCoord", Kind::index, read}};
 constexpr Field texture_info_extensions[] = {
     {texture_transform_extension, Kind::object, read, fields_of(texture_transform)}};
 constexpr Field texture_info[] = {{"index", Kind::index, read},
-                                  {"texCoord", Kind::whole, read},
+                                  {"texCoord", Kind::index, read},
                                   {"extensions", Kind::object, read, fields_of(texture_info_extensions)}};
 constexpr Field normal_texture_info[] = {{"index", Kind::index, read},
-                                         {"texCoord", Kind::whole, read},
+                                         {"texCoord", Kind::index, read},
                                          {"scale", Kind::number, read},
                                          {"extensions", Kind::object, read, fields_of(texture_info_extensions)}};
 constexpr Field occlusion_texture_info[] = {{"index", Kind::index, read},
-                                            {"texCoord", Kind::whole, read},
+                                            {"texCoord", Kind::index, read},
                                             {"strength", Kind::number, read},
                                             {"extensions", Kind::object, read, fields_of(texture_info_extensions)}};
 constexpr Field metallic_roughness[] = {{"baseColorFactor", Kind::numbers, read},
