@@ -13,7 +13,7 @@ let validator;
 try {
   validator = (await import('gltf-validator')).default;
 } catch (error) {
-  console.log(`SKIP: gltf-validator is not installed (bash tools/js_setup.sh): ${error.message}`);
+  console.log(`SKIP: gltf-validator is not installed (bash scripts/js_setup.sh): ${error.message}`);
   process.exit(77);
 }
 

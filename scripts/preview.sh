@@ -1,0 +1,12 @@
+#!/usr/bin/env bash
+# Installs what is missing, builds pace, renders the default preview scene and writes its review
+# page to out/preview/: the README's first command. Its last line is the page's file:// URL, to
+# open in a browser. Extra arguments go to `pace review` (e.g. --width 320 --height 180).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+bash scripts/setup.sh
+jobs=$(nproc 2>/dev/null || echo 2)
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake --build build -j"$jobs" --target pace
+build/tools/pace review scenes/preview.json -o out/preview "$@"
