@@ -13,7 +13,9 @@ with the same OPTIONS (--frames, --fps, --animation) and asserts that both list 
 frame's time agrees, that world positions agree to position-tolerance × extent (extent: the
 diagonal of the animated bounds, as gltf_sample.mjs computes it) and world rotations to
 rotation-tolerance (the distance between unit quaternions, q or −q, whichever is nearer; 1e-5 is
-about 2e-5 rad). Morph weights are compared too (absolute, rotation-tolerance) when pace reports them.
+about 2e-5 rad). Where three.js applies morph weights (a node whose mesh has morph targets), pace must
+report them too, as many, each within rotation-tolerance (absolute): weights missing from pace's
+output are a difference, never a comparison left out.
 
 Exit codes: 0 all agree, 1 a difference (each is listed: object, frame, time, both values), or pace
 or the sampler failed, 77 Node.js is missing (ctest SKIP_RETURN_CODE).
@@ -70,7 +72,7 @@ def compare_case(pace, asset, options, position_tolerance, rotation_tolerance):
         differences.append(f"object {name!r}: listed by pace, not an animated node (or below one) for three.js")
 
     worst_position = worst_rotation = worst_weights = 0.0
-    weights_compared = weights_missing = 0
+    weights_compared = 0
     for name in [o["name"] for o in reference["objects"] if o["name"] in ours]:
         want_frames = theirs[name]["frames"]
         got_frames = ours[name].get("frames", [])
@@ -99,7 +101,8 @@ def compare_case(pace, asset, options, position_tolerance, rotation_tolerance):
                                    f"{error:.3g} apart (up to sign) > {rotation_tolerance:g}")
             if "weights" in want:
                 if "weights" not in got:
-                    weights_missing += 1
+                    differences.append(f"{where}: no morph weights from pace, {len(want['weights'])} from three.js "
+                                       f"{fmt(want['weights'])}")
                     continue
                 weights_compared += 1
                 if len(got["weights"]) != len(want["weights"]):
@@ -116,8 +119,6 @@ def compare_case(pace, asset, options, position_tolerance, rotation_tolerance):
                f"{worst_position:.2g} ({worst_position / extent:.2g} × extent), rotation {worst_rotation:.2g}")
     if weights_compared:
         summary += f", weights {worst_weights:.2g} ({weights_compared} samples)"
-    if weights_missing:
-        summary += f"; morph weights not compared ({weights_missing} samples): pace speed does not report them"
     return differences, summary
 
 

@@ -21,6 +21,8 @@ cases = [  # PACE_FAKE, expected exit code, text the output must contain
     ("turn:rotation_linear:13:1e-4", 1, "object 'rotation_linear' frame 13 (t = 0.541667 s): rotation"),
     ("turn:rotation_linear:13:1e-6", 0, "ok   samplers.glb"),
     ("weights:weights_cubic:11:1e-3", 1, "object 'weights_cubic' frame 11 (t = 0.458333 s): weights"),
+    ("weights:weights_cubic:11:2e-6", 0, "ok   samplers.glb"),
+    ("noweights:weights_linear", 1, "object 'weights_linear' frame 10 (t = 0.416667 s): no morph weights from pace"),
     ("drop:scale_step", 1, "object 'scale_step' (node 6): listed by three.js, missing from pace"),
     ("frames", 1, "frames differ: pace 10-13, three.js 10-14"),
     ("fail", 1, "pace speed failed (exit 2)"),

@@ -5,7 +5,8 @@ difference (and accepts what must pass, such as q for −q). PACE_FAKE:
   ""                      unaltered             negate             every rotation q → −q
   move:NAME:FRAME:DX      x += DX               turn:NAME:FRAME:A  rotation turned by A radians about z
   weights:NAME:FRAME:D    first weight += D     drop:NAME          object missing
-  frames                  last frame missing    fail               exit 2 with a message
+  noweights:NAME          no morph weights      frames             last frame missing
+  fail                    exit 2 with a message
 """
 import json
 import math
@@ -43,7 +44,7 @@ for o in objects:
             f["rotation"] = [x * c + y * s, y * c - x * s, z * c + w * s, w * c - z * s]
         if hit and kind == "weights":
             f["weights"][0] += float(rest[2])
-    if kind != "weights":
+    if kind == "noweights" and o["name"] == rest[0]:
         for f in o["frames"]:
             f.pop("weights", None)
     if kind == "frames":
