@@ -32,7 +32,7 @@ report_timings() {
 }
 trap report_timings EXIT
 
-phase "setup (Debian packages)" bash tools/setup.sh
+phase "setup (Debian packages, with the tests' references)" bash tools/setup.sh --test
 
 if [ "${CI:-}" = "true" ]; then
   phase "format" bash tools/format.sh --check
@@ -52,7 +52,9 @@ anim_alone() {
 }
 phase "anim alone (no Embree, OpenImageIO, TBB, fmt, JSON or CLI11) in build-anim/" anim_alone
 
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DPACE_WERROR=$werror "${launcher[@]}" >/dev/null
+# Tests and benchmarks on (tools/preview.sh configures the same build/ without them).
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DPACE_WERROR=$werror -DPACE_BUILD_TESTS=ON -DPACE_BUILD_BENCHMARKS=ON \
+  "${launcher[@]}" >/dev/null
 phase "build (Release) in build/" cmake --build build -j"$jobs"
 phase "tests (Release): every test" ctest --test-dir build --output-on-failure -j"$jobs"
 
