@@ -52,6 +52,11 @@ function(pace_add_end_to_end_test name)
   endif()
 endfunction()
 
+# tools/test.sh's skip check (tests/check_skips.py against tests/allowed_skips.txt) fails on a skip
+# that is not allowed, on a ctest run of its own.
+add_test(NAME "tests: the CI skip check fails on a skip not allowed"
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_skips_selftest.sh ${PROJECT_SOURCE_DIR})
+
 # npm packages for the JavaScript references (tests/js/: three.js, glTF-Transform, the Khronos glTF
 # Validator, playwright-core, puppeteer-core). A test that runs Node adds FIXTURES_REQUIRED js; all
 # of them are end-to-end tests, so a build without those (the sanitizer pass's) skips npm ci.

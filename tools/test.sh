@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds pace and runs every test: the README's second command, and CI's.
-# In CI (CI=true) warnings are errors. PACE_TEST_SANITIZERS=1 (CI's default) also runs the unit and
+# In CI (CI=true) warnings are errors, and a skipped test fails the run unless tests/allowed_skips.txt
+# names it (the allowed skips are listed at the end, with their reasons). PACE_TEST_SANITIZERS=1 (CI's default) also runs the unit and
 # in-process tests under AddressSanitizer + UndefinedBehaviorSanitizer in build-asan/;
 # PACE_TEST_FUZZ=1 (CI's default) runs the libFuzzer targets (tests/fuzz/run_fuzzers.sh). Each phase
 # prints its wall time, and a table of them ends the run.
@@ -25,12 +26,29 @@ phase() {
   "$@"
   timings+=("$(printf '%6d s  %s' $((SECONDS - started)) "$name")")
 }
+# Each ctest run's skipped tests, as tests/check_skips.py lists them (allowed or not).
+skip_report=$(mktemp)
 report_timings() {
+  echo "== skipped tests (allowed in CI only when tests/allowed_skips.txt names them)"
+  if [ -s "$skip_report" ]; then cat "$skip_report"; else echo "none"; fi
+  rm -f "$skip_report"
   echo "== phases (wall time)"
   printf '%s\n' "${timings[@]}"
   echo "$(printf '%6d s' "$SECONDS")  in all"
 }
 trap report_timings EXIT
+
+# run_ctest DIR [CTEST OPTIONS...]: every test of the build tree DIR (a run that finds none fails),
+# then its skipped tests (exit 77, or not run) checked against tests/allowed_skips.txt through
+# ctest's JUnit report: in CI one that is not allowed fails the run.
+run_ctest() {
+  local dir=$1
+  shift
+  ctest --test-dir "$dir" --output-on-failure --no-tests=error -j"$jobs" --output-junit "$PWD/$dir/ctest-junit.xml" "$@"
+  local strict=()
+  [ "${CI:-}" = "true" ] && strict=(--fail)
+  python3 tests/check_skips.py "$dir/ctest-junit.xml" tests/allowed_skips.txt "${strict[@]}" | tee -a "$skip_report"
+}
 
 phase "setup (Debian packages, with the tests' references)" bash tools/setup.sh --test
 
@@ -48,7 +66,7 @@ anim_alone() {
     -DCMAKE_DISABLE_FIND_PACKAGE_TBB=ON -DCMAKE_DISABLE_FIND_PACKAGE_fmt=ON \
     -DCMAKE_DISABLE_FIND_PACKAGE_nlohmann_json=ON -DCMAKE_DISABLE_FIND_PACKAGE_CLI11=ON >/dev/null
   cmake --build build-anim -j"$jobs"
-  ctest --test-dir build-anim --output-on-failure -j"$jobs"
+  run_ctest build-anim
 }
 phase "anim alone (no Embree, OpenImageIO, TBB, fmt, JSON or CLI11) in build-anim/" anim_alone
 
@@ -56,7 +74,7 @@ phase "anim alone (no Embree, OpenImageIO, TBB, fmt, JSON or CLI11) in build-ani
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DPACE_WERROR=$werror -DPACE_BUILD_TESTS=ON -DPACE_BUILD_BENCHMARKS=ON \
   "${launcher[@]}" >/dev/null
 phase "build (Release) in build/" cmake --build build -j"$jobs"
-phase "tests (Release): every test" ctest --test-dir build --output-on-failure -j"$jobs"
+phase "tests (Release): every test" run_ctest build
 
 if enabled "${PACE_TEST_SANITIZERS:-${CI:-false}}"; then
   # The sanitizers look for memory and undefined-behaviour errors in pace's own code, which the
@@ -74,10 +92,12 @@ if enabled "${PACE_TEST_SANITIZERS:-${CI:-false}}"; then
   phase "build with AddressSanitizer + UndefinedBehaviorSanitizer (unity) in build-asan/" \
     cmake --build build-asan -j"$jobs"
   # Suppressions cover only uninstrumented third-party libraries (tests/sanitizers/*.supp).
-  phase "tests under sanitizers: in-process tests" \
-    env ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-    LSAN_OPTIONS=suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=0 \
-    ctest --test-dir build-asan --output-on-failure -j"$jobs" -LE reference
+  sanitized_tests() {
+    ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+      LSAN_OPTIONS=suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=0 \
+      run_ctest build-asan -LE reference
+  }
+  phase "tests under sanitizers: in-process tests" sanitized_tests
 fi
 
 # libFuzzer (clang) on the scene loader and the curves, 60 s each (PACE_FUZZ_SECONDS), side by side,
