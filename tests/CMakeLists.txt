@@ -7,11 +7,20 @@ set(CMAKE_UNITY_BUILD ${PACE_UNITY_TESTS})
 # pace_test_cases(TARGET [TEST_SPEC spec] [TEST_PREFIX prefix] [LABELS labels]): TARGET's Catch2
 # test cases (those matching the spec) as ctest tests — one per test case with PACE_TEST_EACH_CASE,
 # or else one running them all, for the sanitizer pass, where starting an instrumented executable
-# costs seconds each time.
+# costs seconds each time. Catch2 runs with `-w NoTests`: a filter that matches no test case fails
+# (exit code 2) instead of passing with nothing run. Discovery makes no test at all of a spec that
+# matches nothing, so one test more lists the spec's test cases and fails when there are none
+# (Catch2 2 exits with the number listed, hence the pass expression instead of the exit code).
 function(pace_test_cases target)
   cmake_parse_arguments(PARSE_ARGV 1 ARG "" "TEST_SPEC;TEST_PREFIX;LABELS" "")
   if(PACE_TEST_EACH_CASE)
-    set(options)
+    set(listed "${ARG_TEST_PREFIX}${target} has test cases")
+    if(ARG_TEST_SPEC)
+      set(listed "${ARG_TEST_PREFIX}${target} has test cases matching ${ARG_TEST_SPEC}")
+    endif()
+    add_test(NAME "${listed}" COMMAND ${target} ${ARG_TEST_SPEC} --list-test-names-only)
+    set_tests_properties("${listed}" PROPERTIES PASS_REGULAR_EXPRESSION "[^ \t\r\n]")
+    set(options EXTRA_ARGS -w NoTests)
     if(ARG_TEST_SPEC)
       list(APPEND options TEST_SPEC "${ARG_TEST_SPEC}")
     endif()
@@ -27,7 +36,7 @@ function(pace_test_cases target)
     if(ARG_TEST_SPEC)
       set(name "${target} ${ARG_TEST_SPEC}")
     endif()
-    add_test(NAME "${name}" COMMAND ${target} ${ARG_TEST_SPEC})
+    add_test(NAME "${name}" COMMAND ${target} ${ARG_TEST_SPEC} -w NoTests)
     if(ARG_LABELS)
       set_tests_properties("${name}" PROPERTIES LABELS "${ARG_LABELS}")
     endif()
