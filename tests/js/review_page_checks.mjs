@@ -10,7 +10,6 @@ import { join } from 'node:path';
 import { checks, idiff, run } from './browser.mjs';
 
 const frames = 24;
-const fps = 24;  // the scene's frame rate
 const sleep = (ms) => new Promise((resolve) => setTimeout(resolve, ms));
 
 // Runs every check on `pace review`'s page in the browser of `driver` (chromium.mjs, firefox.mjs:
@@ -22,6 +21,7 @@ export async function testReviewPage(driver, [pace, source]) {
   // Golden frames (EXR, so the review renders and compares EXR): frames 1-12 of the scene itself,
   // 13-24 of the scene with the ball's colour changed.
   const scene = join(source, 'tests/js/scenes/review_ball.json');
+  const fps = JSON.parse(readFileSync(scene, 'utf8')).fps;  // frames per second, the scene's own
   const changed = join(work, 'review_ball_green.json');
   writeFileSync(changed, readFileSync(scene, 'utf8').replace('"color": [0.9, 0.3, 0.1]', '"color": [0.1, 0.8, 0.2]'));
   const golden = join(work, 'golden/ball.####.exr');
@@ -161,13 +161,19 @@ export async function testReviewPage(driver, [pace, source]) {
     compared = await pictureMatches(frame(middle));
     check('  ... whose picture is shown', compared.code === 0, compared.out);
 
-    // Playback at the scene's frame rate, on the page's own clock: for 1.5 s, at every animation
-    // frame, the frame shown and that animation frame's timestamp (the `now` the page's own
-    // requestAnimationFrame callback gets), then the least-squares slope of frame against time.
-    // What a sample may be off a straight line at `fps`: under one frame, as the frame shown is the
-    // last one begun, plus up to one animation frame's worth when the page's callback of that
-    // animation frame has not run yet. With that spread 2E, the slope is off by at most
-    // E·Σ|t − t̄| / Σ(t − t̄)² (≈ 3E/T for even samples over T) — the tolerance, from the samples.
+    // Playback at the scene's frame rate (`fps`, read from the scene file above), on the page's own
+    // clock: for 4 s, at every animation frame, that animation frame's timestamp t (the `now` every
+    // requestAnimationFrame callback of it gets, the page's own included) and the frame shown.
+    // Playing at r frames per second from frame f0 at time s, the page shows frame ⌊f0 + r·(t − s)⌋
+    // (counted on over the loop) — or, should its callback of that animation frame run after ours,
+    // that of the animation frame before. So any two samples i < j, m frames apart, bound r:
+    //   (m − 1) / (t_j − t_{i−1})  <  r  <  (m + 1) / (t_{j−1} − t_i),
+    // whatever the animation frames' spacing. Over 4 s the bounds are about ±0.25 frames per second
+    // apart; they must hold fps and lie within fps ± 1 (so a page at 25 or 23 fails). The first two
+    // samples are left out: until the page's clock starts (performance.now() at the key press) it
+    // holds the first frame.
+    const given = await page.evaluate(() => JSON.parse(document.getElementById('review-data').textContent).fps);
+    check(`the page is given the scene's rate, ${fps} fps`, given === fps, String(given));
     await page.keyboard.press('Home');
     check('loop is on at first', (await attribute('#loop', 'aria-pressed')) === 'true');
     await page.keyboard.press(' ');
@@ -175,7 +181,7 @@ export async function testReviewPage(driver, [pace, source]) {
       const out = [];
       const sample = (now) => {
         out.push([now / 1000, Number(document.getElementById('frame').textContent)]);
-        if (now - out[0][0] * 1000 < 1500) requestAnimationFrame(sample);
+        if (now - out[0][0] * 1000 < 4000) requestAnimationFrame(sample);
         else resolve(out);
       };
       requestAnimationFrame(sample);
@@ -186,16 +192,19 @@ export async function testReviewPage(driver, [pace, source]) {
       if (i > 0 && f < samples[i - 1][1]) wraps += 1;
       return [t, f + frames * wraps];
     });
-    const n = unwrapped.length;
-    const meanT = unwrapped.reduce((s, [t]) => s + t, 0) / n;
-    const meanF = unwrapped.reduce((s, [, f]) => s + f, 0) / n;
-    const spreadT = unwrapped.reduce((s, [t]) => s + (t - meanT) ** 2, 0);
-    const slope = unwrapped.reduce((s, [t, f]) => s + (t - meanT) * (f - meanF), 0) / spreadT;
+    let lowest = -Infinity, highest = Infinity;
+    for (let i = 2; i < unwrapped.length; ++i) {
+      for (let j = i + 1; j < unwrapped.length; ++j) {
+        const apart = unwrapped[j][1] - unwrapped[i][1];
+        lowest = Math.max(lowest, (apart - 1) / (unwrapped[j][0] - unwrapped[i - 1][0]));
+        if (unwrapped[j - 1][0] > unwrapped[i][0])
+          highest = Math.min(highest, (apart + 1) / (unwrapped[j - 1][0] - unwrapped[i][0]));
+      }
+    }
     const longestStep = Math.max(...unwrapped.slice(1).map(([t], i) => t - unwrapped[i][0]));
-    const halfSpread = (1 + longestStep * fps) / 2;
-    const tolerance = (halfSpread * unwrapped.reduce((s, [t]) => s + Math.abs(t - meanT), 0)) / spreadT;
-    check(`Space plays at ${fps} frames per second (± ${tolerance.toFixed(2)}: ${n} samples, at most ` +
-      `${(1000 * longestStep).toFixed(1)} ms apart)`, Math.abs(slope - fps) <= tolerance, `${slope.toFixed(2)} fps`);
+    check(`Space plays at ${fps} frames per second: between ${lowest.toFixed(3)} and ${highest.toFixed(3)} ` +
+      `(${unwrapped.length} animation frames over ${(unwrapped.at(-1)[0] - unwrapped[0][0]).toFixed(2)} s, at most ` +
+      `${(1000 * longestStep).toFixed(1)} ms apart)`, lowest < fps && fps < highest && lowest > fps - 1 && highest < fps + 1);
     check('  ... and loops past the last frame', wraps >= 1);
     const paused = await shown();
     await sleep(300);
