@@ -166,6 +166,10 @@ export async function testServePage(driver, [pace, source]) {
 
     check('no console errors', record.consoleErrors.length === 0, record.consoleErrors.join(' | '));
     check('no page errors', record.pageErrors.length === 0, record.pageErrors.join(' | '));
+    // A page without an icon of its own makes the browser ask the server for /favicon.ico: a 404.
+    const icon = await page.evaluate(() => document.querySelector('link[rel~="icon"]')?.getAttribute('href') ?? '');
+    check('the page brings its own icon, inline, and nothing asks for /favicon.ico', icon.startsWith('data:') &&
+      !record.requests.some((url) => new URL(url).pathname === '/favicon.ico'), icon || 'no icon');
     check(`no request leaves ${origin}`, record.refused.length === 0 && record.requests.every(served),
       record.refused.join(' '));
     await browser.close();
