@@ -57,10 +57,8 @@ int main(int argc, char** argv) {
         // The object's node sits at its pivot; the pivot node, below it, at world × origin.
         const glm::dvec3 pivot = glm::dvec3(world[i] * glm::dvec4(object.pivot, 1.0));
         nlohmann::json at = sample(frame, pivot, glm::dmat3(world[i]));
-        if (object.deformer && !object.deformer->weights.empty()) {
-          for (const pace::anim::ScalarChannel& w : object.deformer->weights)
-            at["weights"].push_back(w.evaluate(pace::render::timing_parameter(scene, w.timing, frame)));
-        }
+        if (const std::vector<double> weights = pace::render::morph_weights(scene, i, frame); !weights.empty())
+          at["weights"] = weights;
         nodes[object.name].push_back(std::move(at));
         if (object.pivot != glm::dvec3(0.0))
           nodes[object.name + "/pivot"].push_back(sample(frame, glm::dvec3(world[i][3]), glm::dmat3(world[i])));

@@ -236,14 +236,20 @@ double seconds_at(const Scene& scene, double frame) noexcept {
   return (scene.from_asset ? frame : frame - scene.frame_start) / scene.fps;
 }
 
+std::vector<double> morph_weights(const Scene& scene, std::size_t object_index, double t) {
+  const SceneObject& object = scene.objects[object_index];
+  std::vector<double> weights;
+  if (!object.deformer) return weights;
+  for (const anim::ScalarChannel& w : object.deformer->weights)
+    weights.push_back(w.evaluate(timing_parameter(scene, w.timing, t)));
+  return weights;
+}
+
 MeshVertices deformed_vertices(const Scene& scene, std::size_t object_index, const std::vector<glm::dmat4>& world,
                                double t) {
   const SceneObject& object = scene.objects[object_index];
   const gltf::Mesh& mesh = *scene.meshes[object.shape.asset_mesh];
-  std::vector<double> weights;
-  for (const anim::ScalarChannel& w : object.deformer->weights)
-    weights.push_back(w.evaluate(timing_parameter(scene, w.timing, t)));
-  MeshVertices vertices = morphed(mesh, weights);
+  MeshVertices vertices = morphed(mesh, morph_weights(scene, object_index, t));
   if (object.deformer->skin) {
     const SceneSkin& skin = scene.skins[*object.deformer->skin];
     std::vector<glm::dmat4> joint_world;

@@ -48,10 +48,7 @@ ObjectSpeed measure_node_speed(const render::Scene& scene, std::size_t index, co
     const glm::dmat4 world = render::world_transform(scene, index, t);
     sample.position = glm::dvec3(world * glm::dvec4(object.pivot, 1.0));
     sample.rotation = world_rotation(world);
-    if (object.deformer) {
-      for (const anim::ScalarChannel& w : object.deformer->weights)
-        sample.weights.push_back(w.evaluate(render::timing_parameter(scene, w.timing, t)));
-    }
+    sample.weights = render::morph_weights(scene, index, t);
     sample.s = k == 0 ? 0.0 : result.samples.back().s + trajectory_length(position, frames[k - 1], t, breakpoints);
     const render::Camera camera(render::camera_pose(scene, t), scene.image.width, scene.image.height);
     sample.screen = camera.project(sample.position);

@@ -48,6 +48,11 @@ std::vector<double> motion_breakpoints(const Scene& scene, std::size_t object);
 // (frame − frame_start) / fps.
 double seconds_at(const Scene& scene, double frame) noexcept;
 
+// An object's morph target weights at t (frames), one per target of its mesh, each channel on its
+// own timing; empty for an object without a deformer. The one evaluation that rendering,
+// `pace speed` and the tests' world-motion dump share.
+std::vector<double> morph_weights(const Scene& scene, std::size_t object, double t);
+
 // The vertices of a deforming object's mesh at t, given every object's world transform at t: morph
 // weights applied, then the skin (in world space: a skinned mesh is placed by its joints alone).
 MeshVertices deformed_vertices(const Scene& scene, std::size_t object, const std::vector<glm::dmat4>& world, double t);
