@@ -65,7 +65,7 @@ TEST_CASE("a step segment's value is its left or right limit at its end", "[one_
   CHECK(curve.evaluate(1.0, Side::left).slope == 0.0);
 }
 
-TEST_CASE("a timing curve's du/dt is its slope; the identity's is 1", "[one_sided]") {
+TEST_CASE("a timing curve's du/dt is its slope, the identity's is 1", "[one_sided]") {
   CHECK(ParameterTiming::identity().parameter_rate(7.0, Side::left) == 1.0);
   const ParameterTiming timing(Curve::from_values(std::vector{1.0, 11.0, 21.0}, std::vector{1.0, 21.0, 26.0},
                                                   SlopeRule::linear, Interpolation::linear));

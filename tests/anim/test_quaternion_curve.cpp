@@ -154,7 +154,7 @@ TEST_CASE("CUBICSPLINE is the Hermite cubic on the components, tangents scaled b
   check_same_rotation(both.value(0.5), quaternion_xyzw(0, 0, 23 / norm, 30 / norm));
 }
 
-TEST_CASE("keys are normalised; bad keys are refused naming the key", "[quaternion]") {
+TEST_CASE("keys are normalised, bad keys are refused naming the key", "[quaternion]") {
   const QuaternionCurve curve({{0, quaternion_xyzw(0, 0, 0, 2)}}, Interpolation::linear);
   check_same_rotation(curve.value(0), quaternion_xyzw(0, 0, 0, 1), 0);
   CHECK_THROWS_WITH(QuaternionCurve({}, Interpolation::linear), Catch::Contains("at least 1"));

@@ -148,7 +148,7 @@ TEST_CASE("world_rotation: scale removed, a mirror's first column negated, w ≥
   CHECK(world_rotation(mirror) == glm::dvec4(0, 0, 0, 1));
 }
 
-TEST_CASE("pace speed --object picks animated nodes by name; a still one is refused", "[speed][asset]") {
+TEST_CASE("pace speed --object picks animated nodes by name, a still one is refused", "[speed][asset]") {
   GltfBuilder b = with_scene();
   const int node = add_node(b, {{"name", "mover"}});
   add_node(b, {{"name", "still"}});

@@ -130,7 +130,7 @@ TEST_CASE("triangle strips and fans become triangles of the same winding", "[glt
   }
 }
 
-TEST_CASE("points and lines are skipped with one warning; a mesh of them draws nothing", "[gltf][mesh]") {
+TEST_CASE("points and lines are skipped with one warning, a mesh of them draws nothing", "[gltf][mesh]") {
   GltfBuilder b;
   const int positions = b.floats({0, 0, 0, 1, 0, 0, 0, 1, 0}, "VEC3");
   add_mesh_node(b, {{"attributes", {{"POSITION", positions}}}, {"mode", 0}});

@@ -193,7 +193,7 @@ TEST_CASE("skins: joints, inverse bind matrices, every JOINTS_n/WEIGHTS_n set, w
   CHECK(asset.skins[0].inverse_bind_matrices[1][3] == glm::dvec4(0, -1, 0, 1));
 }
 
-TEST_CASE("animation keys become frames; tangents are per second", "[gltf][animation]") {
+TEST_CASE("animation keys become frames, tangents are per second", "[gltf][animation]") {
   GltfBuilder b;
   add_triangle(b);
   // Translation x: CUBICSPLINE keys at t = 0 s (value 0, out-tangent 2 per second) and t = 1 s (value

@@ -35,7 +35,7 @@ void add_triangle_node(GltfBuilder& b, const std::string& name) {
 
 }  // namespace
 
-TEST_CASE("a camera node places the camera: its -Z is the view, +Y up; glTF's lens in pace's units",
+TEST_CASE("a camera node places the camera: its -Z is the view, +Y up, glTF's lens in pace's units",
           "[asset][camera]") {
   // Turned 90° about y, the node's -Z is world -X.
   GltfBuilder b;
@@ -88,7 +88,7 @@ TEST_CASE("the first camera node depth first, or the one --camera names", "[asse
                     "\"outer\")");
 }
 
-TEST_CASE("an animated camera follows its node; a degenerate one is refused naming the frame", "[asset][camera]") {
+TEST_CASE("an animated camera follows its node, a degenerate one is refused naming the frame", "[asset][camera]") {
   GltfBuilder b;
   add_triangle_node(b, "shape");
   b.add("cameras", {{"type", "perspective"}, {"perspective", {{"yfov", 0.6}, {"znear", 0.1}}}});

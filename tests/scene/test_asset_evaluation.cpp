@@ -57,7 +57,7 @@ TEST_CASE("a node matrix is its local transform", "[asset][hierarchy]") {
   check_near(origin_at(asset_scene(b), "c", 0), {5, 2, 0});
 }
 
-TEST_CASE("LINEAR, STEP and CUBICSPLINE at and between keys; keys starting after t = 0", "[asset][sampling]") {
+TEST_CASE("LINEAR, STEP and CUBICSPLINE at and between keys, keys starting after t = 0", "[asset][sampling]") {
   // Keys at t = 1 s and 2 s (frames 24 and 48 at 24 fps), x from 2 to 6.
   GltfBuilder b;
   const int linear = add_node(b, {{"name", "linear"}});
@@ -89,7 +89,7 @@ TEST_CASE("LINEAR, STEP and CUBICSPLINE at and between keys; keys starting after
   CHECK(origin_at(scene, "cubic", 100).x == 6.0);
 }
 
-TEST_CASE("rotation channels slerp the short way; the child swings round its parent", "[asset][sampling]") {
+TEST_CASE("rotation channels slerp the short way, the child swings round its parent", "[asset][sampling]") {
   // The parent turns from identity to 90° about z over 1 s (the second key written negated: the
   // short way all the same). The child sits at (2, 0, 0): at t = 0.5 s, 45°: (√2, √2, 0).
   GltfBuilder b;

@@ -108,7 +108,7 @@ TEST_CASE("objects are ordered parents first whatever their order in the file", 
   CHECK(scene.evaluation_order == expected);
 }
 
-TEST_CASE("a scale may mix constant and curve components; constant ones must be positive", "[scene]") {
+TEST_CASE("a scale may mix constant and curve components, constant ones must be positive", "[scene]") {
   const Scene scene =
       parse_scene(scene_with_objects(R"({"name": "b", "shape": "box", "scale": [2, {"knots": [[1, 1], [24, 0]]}, 3]})"),
                   "test.json");

@@ -52,7 +52,7 @@ Footprint footprint_in_rows(const Image& image, int y0, int y1) {
 
 }  // namespace
 
-TEST_CASE("a deforming mesh shows each frame's vertices; a rigid one stays put", "[render][deform]") {
+TEST_CASE("a deforming mesh shows each frame's vertices, a rigid one stays put", "[render][deform]") {
   // Pixel = 32 + 16 · world (x, z). The square starts centred on (-1, 0, -1): pixel (16, 16); the
   // sphere of radius 0.25 sits at (0, 0, 1.2): pixel (32, 51.2), 4 pixels in radius.
   Prototype square = deforming_square();

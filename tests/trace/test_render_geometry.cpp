@@ -177,7 +177,7 @@ TEST_CASE("shape constructors reject non-positive sizes", "[shapes]") {
   CHECK_THROWS_WITH(make_cylinder(1, 0), Catch::Contains("height"));
 }
 
-TEST_CASE("flat meshes shade with their face normals; smooth ones interpolate", "[render][normals]") {
+TEST_CASE("flat meshes shade with their face normals, smooth ones interpolate", "[render][normals]") {
   CHECK_FALSE(needs_normal_interpolation(make_plane({2, 3})));
   CHECK_FALSE(needs_normal_interpolation(make_box({1, 2, 3})));
   CHECK_FALSE(needs_normal_interpolation(make_sphere(1)));     // Embree's own sphere

@@ -255,7 +255,7 @@ TEST_CASE("alpha MASK: below the cutoff the surface is not there, for camera and
   }
 }
 
-TEST_CASE("single-sided faces: the back is not there; double-sided ones show both sides", "[render][material]") {
+TEST_CASE("single-sided faces: the back is not there, double-sided ones show both sides", "[render][material]") {
   Material one_side;
   one_side.base_color = {0.5f, 0.5f, 0.5f, 1.0f};
   one_side.double_sided = false;

@@ -58,7 +58,7 @@ TEST_CASE("samples are pure functions of pixel and index", "[samples]") {
   CHECK(a.offset_x(a.pixel(3, 4), 5) != a.offset_x(a.pixel(4, 3), 5));  // pixels differ
 }
 
-TEST_CASE("permute is a permutation of [0, n) for every seed", "[samples]") {
+TEST_CASE("permute is a permutation of 0 to n - 1 for every seed", "[samples]") {
   for (const std::uint32_t n : {1u, 2u, 3u, 7u, 16u, 100u, 1024u}) {
     for (const std::uint32_t seed : {0u, 1u, 0x9e3779b9u, 0xffffffffu, 12345u}) {
       std::vector<bool> seen(n, false);
