@@ -1,4 +1,4 @@
-# Every dependency comes from a Debian 12 package; tools/setup.sh installs them.
+# Every dependency comes from a Debian 12 package; scripts/setup.sh installs them.
 find_package(glm REQUIRED)
 
 if(PACE_BUILD_RENDERER)

@@ -1,5 +1,5 @@
 # Writes a C++ source that holds files as byte arrays and a function returning each by its name,
-# so that pace carries its own page (tools/cli/review/) and writes it out with nothing to install.
+# so that pace carries its own page (tools/review/page/) and writes it out with nothing to install.
 # Run as a build step:
 #   cmake -DOUTPUT=out.cpp -DHEADER=pace/cli/x.h -DFUNCTION=ns::name -DDIRECTORY=dir -DNAMES=a,b -P EmbedFiles.cmake
 # The generated function is `std::string_view FUNCTION(std::string_view name) noexcept`, empty for

@@ -53,7 +53,7 @@ target_link_libraries(pace_test_support INTERFACE pace_catch_main pace_warnings)
 # pace_add_end_to_end_test(NAME COMMAND ...): a test that runs the `pace` executable (or another
 # program on its output) end to end. Such tests are slow and reach no code of pace's that the
 # in-process tests do not, so the sanitizer pass leaves them out (PACE_END_TO_END_TESTS=OFF, see
-# tools/test.sh). Label end_to_end; exit code 77 tells ctest the test was skipped, and why.
+# scripts/test.sh). Label end_to_end; exit code 77 tells ctest the test was skipped, and why.
 function(pace_add_end_to_end_test name)
   if(PACE_END_TO_END_TESTS)
     add_test(NAME "${name}" ${ARGN})
@@ -61,7 +61,7 @@ function(pace_add_end_to_end_test name)
   endif()
 endfunction()
 
-# tools/test.sh's skip check (tests/check_skips.py against tests/allowed_skips.txt) fails on a skip
+# scripts/test.sh's skip check (tests/check_skips.py against tests/allowed_skips.txt) fails on a skip
 # that is not allowed, on a ctest run of its own.
 add_test(NAME "tests: the CI skip check fails on a skip not allowed"
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_skips_selftest.sh ${PROJECT_SOURCE_DIR})
@@ -70,7 +70,7 @@ add_test(NAME "tests: the CI skip check fails on a skip not allowed"
 # Validator, playwright-core, puppeteer-core). A test that runs Node adds FIXTURES_REQUIRED js; all
 # of them are end-to-end tests, so a build without those (the sanitizer pass's) skips npm ci.
 if(PACE_END_TO_END_TESTS)
-  add_test(NAME "setup: npm ci" COMMAND bash ${PROJECT_SOURCE_DIR}/tools/js_setup.sh)
+  add_test(NAME "setup: npm ci" COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/js_setup.sh)
   set_tests_properties("setup: npm ci" PROPERTIES FIXTURES_SETUP js)
 endif()
 

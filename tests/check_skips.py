@@ -59,7 +59,7 @@ def main(argv):
             print(f"skipped, NOT on {allowed_path}: {name} ({why})")
     if refused and len(argv) == 3:
         print(f"check_skips: {len(refused)} test(s) skipped that {allowed_path} does not allow: a skip in CI is a "
-              "failure (install what they need: tools/setup.sh --test)")
+              "failure (install what they need: scripts/setup.sh --test)")
         return 1
     return 0
 

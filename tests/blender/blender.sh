@@ -7,7 +7,7 @@
 set -euo pipefail
 export PATH=/usr/sbin:/usr/bin:/sbin:/bin
 if ! command -v blender >/dev/null 2>&1; then
-  echo "blender.sh: SKIP: blender not found (tools/setup.sh installs Debian's blender)" >&2
+  echo "blender.sh: SKIP: blender not found (scripts/setup.sh installs Debian's blender)" >&2
   exit 77
 fi
 exec blender -b --factory-startup --python-exit-code 1 "$@"

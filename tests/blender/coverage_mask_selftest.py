@@ -172,7 +172,7 @@ def main():
     args = parser.parse_args()
     blender = os.path.join(HERE, "blender.sh")
     if shutil.which("blender", path="/usr/sbin:/usr/bin:/sbin:/bin") is None:
-        print("coverage_mask_selftest: SKIP: blender not found (tools/setup.sh installs it)", file=sys.stderr)
+        print("coverage_mask_selftest: SKIP: blender not found (scripts/setup.sh installs it)", file=sys.stderr)
         return 77
     # (asset, frames rendered, frames also rasterized here); skin 6 and 18 are for the split below
     cases = [("morph.gltf", [0, 12, 15], [0, 12, 15]), ("skin.glb", [0, 6, 18], [0])]  # morph 15: a weight > 1

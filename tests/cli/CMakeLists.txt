@@ -54,7 +54,7 @@ pace_add_end_to_end_test("speed: cli" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/s
 # glTF assets through `pace render` and `pace speed` end to end (tests/gltf/assets/).
 pace_add_end_to_end_test("cli: gltf" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gltf_cli_test.sh $<TARGET_FILE:pace> ${PROJECT_SOURCE_DIR})
 
-# `pace farm` on a real one-node Slurm cluster (tools/slurm_local.sh under a root of this build
+# `pace farm` on a real one-node Slurm cluster (scripts/slurm_local.sh under a root of this build
 # tree's own, so several build trees and people can run clusters side by side). The fixture starts it
 # unless it runs already and stops only what it started; the tests skip (77) without slurm-wlm.
 if(PACE_END_TO_END_TESTS)

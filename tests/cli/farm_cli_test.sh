@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# `pace farm` on a real one-node Slurm cluster (tools/slurm_local.sh, started by the ctest fixture
+# `pace farm` on a real one-node Slurm cluster (scripts/slurm_local.sh, started by the ctest fixture
 # "farm: start slurm"): a sequence as an array of chunks, byte-identical to a local `pace render`;
 # missing and truncated frames found and exactly their chunks re-run; a failing task; cancel; bad
 # input that never reaches the queue. Expected values come from a local `pace render`, hand-written
@@ -10,15 +10,15 @@ pace=$1
 source_dir=$2
 export PACE_SLURM_ROOT=$3
 command -v sbatch >/dev/null && command -v slurmctld >/dev/null || {
-  echo "skip: slurm-wlm is not installed (bash tools/setup.sh installs it)"
+  echo "skip: slurm-wlm is not installed (bash scripts/setup.sh installs it)"
   exit 77
 }
 source "$(dirname "$0")/cli_test_lib.sh"
-bash "$source_dir/tools/slurm_local.sh" status >/dev/null || {
+bash "$source_dir/scripts/slurm_local.sh" status >/dev/null || {
   echo "FAIL the cluster under $PACE_SLURM_ROOT is not running (the fixture starts it)"
   exit 1
 }
-eval "$(bash "$source_dir/tools/slurm_local.sh" env)"
+eval "$(bash "$source_dir/scripts/slurm_local.sh" env)"
 export SLURM_CONF
 scene=$source_dir/scenes/ball_parametric_top.json
 size=(--width 64 --height 36)

@@ -42,11 +42,11 @@ for key in ("length", "frames", "summary", "timing"):
 assert ours[0]["color"] == "#f39559", ours[0]["color"]  # sRGB of the ball's (0.9, 0.3, 0.1)
 PY
 
-# Without a scene: the default preview (what tools/preview.sh reviews), from the source tree.
+# Without a scene: the default preview (what scripts/preview.sh reviews), from the source tree.
 (cd "$source_dir" && "$pace" review --width 64 --height 36 --frames 1-2 -o "$work/preview" --quiet) > "$work/stdout"
 check "no scene: the default preview's page, one file:// line" test "$(cat "$work/stdout")" = "file://$work/preview/index.html"
 check "  ... titled scenes/preview.json" grep -q '"title":"scenes/preview.json"' "$work/preview/index.html"
-check "tools/preview.sh ends with that review" bash -c "tail -n 1 '$source_dir/tools/preview.sh' | grep -q 'build/tools/pace review scenes/preview.json -o out/preview'"
+check "scripts/preview.sh ends with that review" bash -c "tail -n 1 '$source_dir/scripts/preview.sh' | grep -q 'build/tools/pace review scenes/preview.json -o out/preview'"
 
 # --from EXR: the page shows them through linear → clamp → sRGB, as oiiotool converts them.
 sed 's/"fps": 24,/"fps": 29.97002997002997,/' "$scene" > "$work/ntsc.json"

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The ctest fixture around the farm tests: `start` brings up tools/slurm_local.sh's one-node cluster
+# The ctest fixture around the farm tests: `start` brings up scripts/slurm_local.sh's one-node cluster
 # under ROOT unless it already runs, and remembers whether it did; `stop` stops it only then, so a
 # cluster someone started by hand is left as it was. Skips (77) where slurm-wlm is not installed.
 # Usage: slurm_fixture.sh start|stop SOURCE_DIR ROOT
@@ -11,20 +11,20 @@ marker=$PACE_SLURM_ROOT.started-by-ctest
 case "$action" in
   start)
     command -v slurmctld >/dev/null && command -v munged >/dev/null || {
-      echo "skip: slurm-wlm and munge are not installed (bash tools/setup.sh installs them)"
+      echo "skip: slurm-wlm and munge are not installed (bash scripts/setup.sh installs them)"
       exit 77
     }
-    if bash "$source_dir/tools/slurm_local.sh" status >/dev/null; then
+    if bash "$source_dir/scripts/slurm_local.sh" status >/dev/null; then
       echo "a cluster already runs under $PACE_SLURM_ROOT: using it, leaving it running"
       rm -f "$marker"
     else
-      bash "$source_dir/tools/slurm_local.sh" start
+      bash "$source_dir/scripts/slurm_local.sh" start
       touch "$marker"
     fi
     ;;
   stop)
     if [ -f "$marker" ]; then
-      bash "$source_dir/tools/slurm_local.sh" stop
+      bash "$source_dir/scripts/slurm_local.sh" stop
       rm -f "$marker"
     else
       echo "the cluster under $PACE_SLURM_ROOT was not started by the tests: left running"

@@ -9,7 +9,7 @@
 #include "compare_test_support.h"
 #include "pace/cli/app.h"
 #include "pace/cli/command.h"
-#include "pace/cli/compare.h"
+#include "pace/compare/compare.h"
 
 using namespace pace::cli;
 using pace::cli::test::gradient;

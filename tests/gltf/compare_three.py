@@ -153,7 +153,7 @@ def main():
     parser.add_argument("--rotation-tolerance", type=float, default=1e-5)
     args = parser.parse_args()
     if shutil.which("node") is None:
-        print("compare_three: SKIP: node (Node.js) not found; tools/setup.sh installs it", file=sys.stderr)
+        print("compare_three: SKIP: node (Node.js) not found; scripts/setup.sh installs it", file=sys.stderr)
         return SKIP
     if not os.access(args.pace, os.X_OK):
         print(f"compare_three: {args.pace} is not an executable pace", file=sys.stderr)

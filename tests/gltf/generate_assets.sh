@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Regenerates every glTF test asset from its generator in generators/ and checks each with the
 # Khronos glTF Validator (0 errors): generate_assets.sh [OUT_DIR] (default: tests/gltf/assets/).
-# Needs Node (tests/js installed by tools/js_setup.sh, which this runs) and Blender 3.4
+# Needs Node (tests/js installed by scripts/js_setup.sh, which this runs) and Blender 3.4
 # (blender_rig.glb). Output is deterministic: after a generator change, `git status tests/gltf/assets`
 # shows what it did; check_assets_current.sh (a ctest) fails when the committed files differ.
 set -euo pipefail
@@ -9,7 +9,7 @@ here=$(cd "$(dirname "$0")" && pwd)
 assets=${1:-$here/assets}
 generators=$here/generators
 mkdir -p "$assets"
-bash "$here/../../tools/js_setup.sh" >/dev/null
+bash "$here/../../scripts/js_setup.sh" >/dev/null
 
 node "$generators/samplers.mjs" "$assets/samplers.glb"
 node "$generators/hierarchy.mjs" "$assets/hierarchy.glb"

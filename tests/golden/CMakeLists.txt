@@ -1,5 +1,5 @@
 # Golden-image tests: one per scene in scenes/, its blessed frames rendered again and compared.
-# A scene added without golden frames fails here until tools/bless_golden.sh is run.
+# A scene added without golden frames fails here until scripts/bless_golden.sh is run.
 file(GLOB golden_scenes CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenes/*.json)
 foreach(scene IN LISTS golden_scenes)
   get_filename_component(scene_name ${scene} NAME_WE)

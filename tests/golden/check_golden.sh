@@ -5,11 +5,11 @@
 # tests/golden/ holds other frames of the scene (its range changed), or when a frame differs.
 # Usage: check_golden.sh PACE_BINARY SCENE_FILE
 #        check_golden.sh --orphans SCENES_DIR   (fails on golden files of no scene in SCENES_DIR)
-# After an intended change, re-bless with: bash tools/bless_golden.sh build/tools/pace
+# After an intended change, re-bless with: bash scripts/bless_golden.sh build/tools/pace
 set -euo pipefail
 golden=$(cd "$(dirname "$0")" && pwd)
 source "$golden/golden_frames.sh"
-rebless="re-bless with: bash tools/bless_golden.sh build/tools/pace"
+rebless="re-bless with: bash scripts/bless_golden.sh build/tools/pace"
 
 if [ "${1:-}" = --orphans ]; then
   scenes=$2

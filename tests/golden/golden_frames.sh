@@ -1,6 +1,6 @@
 # Which frames of a scene are golden, shared by tests/golden/check_golden.sh and
-# tools/bless_golden.sh: the first, middle and last frame of the scene's "frames" range, as PNG
-# and EXR, named tests/golden/<scene>.####.<png|exr>. Source it; needs python3 (tools/setup.sh).
+# scripts/bless_golden.sh: the first, middle and last frame of the scene's "frames" range, as PNG
+# and EXR, named tests/golden/<scene>.####.<png|exr>. Source it; needs python3 (scripts/setup.sh).
 
 # golden_frames SCENE_FILE: prints "FIRST MIDDLE LAST". A scene without an explicit "frames" range
 # is an error: its golden frames would silently follow the loader's default.

@@ -12,7 +12,7 @@ export const skipCode = 77;
 // Exits with skipCode, saying why on stderr, when the browser at `path` is not installed.
 export function requireBrowser(path) {
   if (existsSync(path)) return;
-  console.error(`SKIP: ${path} is not installed (tools/setup.sh installs it)`);
+  console.error(`SKIP: ${path} is not installed (scripts/setup.sh installs it)`);
   process.exit(skipCode);
 }
 

@@ -57,11 +57,11 @@ list(TRANSFORM review_page_files PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/review/ OUT
 string(REPLACE ";" "," review_page_names "${review_page_files}")
 add_custom_command(
   OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/review_assets.cpp
-  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/review_assets.cpp -DHEADER=pace/cli/review_assets.h
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/review_assets.cpp -DHEADER=pace/review/review_assets.h
           -DFUNCTION=pace::cli::review_asset -DDIRECTORY=${CMAKE_CURRENT_SOURCE_DIR}/review
           -DNAMES=${review_page_names} -P ${PROJECT_SOURCE_DIR}/cmake/EmbedFiles.cmake
   DEPENDS ${review_page_paths} ${PROJECT_SOURCE_DIR}/cmake/EmbedFiles.cmake
-  COMMENT "Embedding the review page (tools/cli/review/)"
+  COMMENT "Embedding the review page (tools/review/page/)"
   VERBATIM)
 target_sources(pace_cli PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/review_assets.cpp)
 

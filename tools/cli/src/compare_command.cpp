@@ -7,7 +7,7 @@
 
 #include <fmt/core.h>
 
-#include "pace/cli/compare_report.h"
+#include "pace/compare/compare_report.h"
 #include "pace/image/frame_list.h"
 #include "pace/image/input_error.h"
 
@@ -16,7 +16,7 @@ namespace {
 
 // Where CLI11 stores what it parses; shared with the action, which runs after parsing.
 struct CompareArguments {
-  SequenceRequest request;
+  compare::SequenceRequest request;
   std::string frame_list;
   float difference_scale = 1;
   CLI::Option* scale_option = nullptr;
@@ -36,15 +36,15 @@ std::string frame_list_problem(std::string& text) {
 
 }  // namespace
 
-int run_compare(const SequenceRequest& request, bool quiet) {
+int run_compare(const compare::SequenceRequest& request, bool quiet) {
   try {
-    const SequenceReport sequence = compare_sequences(request, [&](const FrameComparison& frame) {
-      if (!quiet || frame.report.result != CompareResult::pass)
-        fmt::print("{}\n", format_frame_line(frame, request.options));
+    const compare::SequenceReport sequence = compare::compare_sequences(request, [&](const compare::FrameComparison& frame) {
+      if (!quiet || frame.report.result != compare::CompareResult::pass)
+        fmt::print("{}\n", compare::format_frame_line(frame, request.options));
       std::fflush(stdout);
     });
     if (!sequence.error.empty()) fmt::print(stderr, "pace compare: {}\n", sequence.error);
-    fmt::print("{}\n", format_summary(sequence));
+    fmt::print("{}\n", compare::format_summary(sequence));
     return static_cast<int>(sequence.worst);
   } catch (const render::InputError& e) {
     fmt::print(stderr, "pace compare: {}\n", e.what());
@@ -52,13 +52,13 @@ int run_compare(const SequenceRequest& request, bool quiet) {
   } catch (const std::exception& e) {
     // e.g. a directory that cannot be listed: a file problem, idiff's code 4.
     fmt::print(stderr, "pace compare: {}\n", e.what());
-    return static_cast<int>(CompareResult::file_error);
+    return static_cast<int>(compare::CompareResult::file_error);
   }
 }
 
 void add_compare_command(CLI::App& app, CommandAction& action) {
   auto arguments = std::make_shared<CompareArguments>();
-  CompareOptions& options = arguments->request.options;
+  compare::CompareOptions& options = arguments->request.options;
   CLI::App* compare = app.add_subcommand(
       "compare",
       "Compare two images or frame sequences as OpenImageIO's idiff does. Exit code: 0 pass, "
@@ -101,7 +101,7 @@ void add_compare_command(CLI::App& app, CommandAction& action) {
   compare->add_flag("-q,--quiet", arguments->quiet, "Print only the frames that do not pass, and the summary");
 
   compare->callback([arguments, &action] {
-    SequenceRequest request = arguments->request;
+    compare::SequenceRequest request = arguments->request;
     if (arguments->frames_option->count() > 0) request.frames = render::parse_frame_list(arguments->frame_list);
     if (arguments->scale_option->count() > 0) request.options.difference_scale = arguments->difference_scale;
     const bool quiet = arguments->quiet;

@@ -1,4 +1,4 @@
-// `pace farm`: a sequence rendered as a scheduler's job array (Slurm; pace/cli/farm_queue.h), then
+// `pace farm`: a sequence rendered as a scheduler's job array (Slurm; pace/farm/farm_queue.h), then
 // checked, and re-run where frames are missing. Every task is this pace binary running `pace render
 // --frames CHUNK --skip-existing`, so a farm renders exactly what one machine would.
 //
@@ -20,11 +20,11 @@
 #include <fmt/core.h>
 #include <fmt/ranges.h>
 
-#include "pace/cli/animated_gif.h"
+#include "pace/pictures/animated_gif.h"
 #include "pace/cli/command.h"
-#include "pace/cli/contact_sheet.h"
-#include "pace/cli/farm_status.h"
-#include "pace/cli/farm_submit.h"
+#include "pace/pictures/contact_sheet.h"
+#include "pace/farm/farm_status.h"
+#include "pace/farm/farm_submit.h"
 #include "pace/image/frame_list.h"
 #include "pace/image/frame_pattern.h"
 #include "pace/image/input_error.h"
@@ -34,7 +34,7 @@ namespace pace::cli {
 namespace {
 
 struct FarmCommandOptions {
-  FarmSubmitOptions submit;
+  farm::FarmSubmitOptions submit;
   std::string job_dir;
   bool wait = false;
   bool json = false;
@@ -55,11 +55,11 @@ int guarded(const char* name, const std::function<int()>& run) {
 }
 
 // Submits the chunks `indices`, says what went where, and waits if asked.
-int submit_and_report(FarmJob& job, FarmQueue& queue, const std::vector<int>& indices,
+int submit_and_report(farm::FarmJob& job, farm::FarmQueue& queue, const std::vector<int>& indices,
                       const FarmCommandOptions& options) {
-  const FarmSubmission& submission = submit_chunks(job, queue, indices);
+  const farm::FarmSubmission& submission = farm::submit_chunks(job, queue, indices);
   if (options.json) {
-    fmt::print("{}\n", submission_json(job, &submission).dump());
+    fmt::print("{}\n", farm::submission_json(job, &submission).dump());
   } else {
     std::vector<int> frames;
     for (const int index : submission.chunks) {
@@ -73,41 +73,41 @@ int submit_and_report(FarmJob& job, FarmQueue& queue, const std::vector<int>& in
                job.directory.string());
   }
   std::fflush(stdout);
-  return options.wait ? wait_for_farm_job(job, queue) : exit_ok;
+  return options.wait ? farm::wait_for_farm_job(job, queue) : exit_ok;
 }
 
 int run_submit(const FarmCommandOptions& options) {
-  const auto queue = make_farm_queue("slurm");
-  FarmJob job = create_farm_job(options.submit, *queue);
+  const auto queue = farm::make_farm_queue("slurm");
+  farm::FarmJob job = farm::create_farm_job(options.submit, *queue);
   std::vector<int> all(job.chunks.size());
   for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
   return submit_and_report(job, *queue, all, options);
 }
 
 int run_status(const FarmCommandOptions& options) {
-  const FarmJob job = read_farm_job(options.job_dir);
-  const auto queue = make_farm_queue(job.scheduler);
-  const FarmStatus status = farm_status(job, *queue);
+  const farm::FarmJob job = farm::read_farm_job(options.job_dir);
+  const auto queue = farm::make_farm_queue(job.scheduler);
+  const farm::FarmStatus status = farm::farm_status(job, *queue);
   if (options.json) {
-    fmt::print("{}\n", status_json(status).dump());
+    fmt::print("{}\n", farm::status_json(status).dump());
   } else {
-    fmt::print("{}", status_text(job, status));
+    fmt::print("{}", farm::status_text(job, status));
   }
   return status.complete() ? exit_ok : exit_failure;
 }
 
 int run_resubmit(const FarmCommandOptions& options) {
-  FarmJob job = read_farm_job(options.job_dir);
-  const auto queue = make_farm_queue(job.scheduler);
+  farm::FarmJob job = farm::read_farm_job(options.job_dir);
+  const auto queue = farm::make_farm_queue(job.scheduler);
   queue->check_reachable();
-  const FarmStatus status = farm_status(job, *queue);
+  const farm::FarmStatus status = farm::farm_status(job, *queue);
   // Without the queue's word a running chunk would look missing and be rendered twice.
   if (!status.queue_error.empty()) throw std::runtime_error("cannot ask the queue: " + status.queue_error);
   std::vector<int> again;
   std::vector<int> live;  // chunks with missing frames whose task is still queued or running
-  for (const ChunkStatus& chunk : status.chunks) {
+  for (const farm::ChunkStatus& chunk : status.chunks) {
     if (chunk.missing.empty()) continue;
-    const bool queued = chunk.state == ChunkState::pending || chunk.state == ChunkState::running;
+    const bool queued = chunk.state == farm::ChunkState::pending || chunk.state == farm::ChunkState::running;
     (queued ? live : again).push_back(chunk.index);
   }
   if (!live.empty()) {
@@ -116,22 +116,22 @@ int run_resubmit(const FarmCommandOptions& options) {
   }
   if (again.empty()) {
     if (options.json) {
-      fmt::print("{}\n", submission_json(job, nullptr).dump());
+      fmt::print("{}\n", farm::submission_json(job, nullptr).dump());
     } else {
       fmt::print("{}\n", status.complete() ? "nothing missing: every frame is complete" : "nothing to resubmit");
     }
     return exit_ok;
   }
-  write_job_scripts(job, *queue);  // in case someone removed them
+  farm::write_job_scripts(job, *queue);  // in case someone removed them
   return submit_and_report(job, *queue, again, options);
 }
 
 int run_cancel(const FarmCommandOptions& options) {
-  const FarmJob job = read_farm_job(options.job_dir);
-  const auto queue = make_farm_queue(job.scheduler);
-  const auto live = [](QueueState state) { return state == QueueState::pending || state == QueueState::running; };
+  const farm::FarmJob job = farm::read_farm_job(options.job_dir);
+  const auto queue = farm::make_farm_queue(job.scheduler);
+  const auto live = [](farm::QueueState state) { return state == farm::QueueState::pending || state == farm::QueueState::running; };
   std::vector<std::string> jobs;
-  for (const FarmSubmission& submission : job.submissions) {
+  for (const farm::FarmSubmission& submission : job.submissions) {
     const auto tasks = queue->query_array(submission.array_job);
     if (std::any_of(tasks.begin(), tasks.end(), [&](const auto& task) { return live(task.second.state); })) {
       jobs.push_back(submission.array_job);
@@ -147,14 +147,14 @@ int run_cancel(const FarmCommandOptions& options) {
   return exit_ok;
 }
 
-std::vector<SequenceFrame> job_frames(const FarmJob& job) {
-  std::vector<SequenceFrame> frames;
+std::vector<pictures::SequenceFrame> job_frames(const farm::FarmJob& job) {
+  std::vector<pictures::SequenceFrame> frames;
   for (const int frame : job.frames()) frames.push_back({frame, render::expand_frame_pattern(job.output, frame)});
   return frames;
 }
 
 int run_check(const FarmCommandOptions& options) {
-  const FarmJob job = read_farm_job(options.job_dir);
+  const farm::FarmJob job = farm::read_farm_job(options.job_dir);
   const std::vector<int> frames = job.frames();
   const std::vector<int> missing = render::frames_missing_on_disk(job.output, frames);
   if (!missing.empty()) {
@@ -164,11 +164,11 @@ int run_check(const FarmCommandOptions& options) {
   }
   fmt::print("pace farm check: all {} frames of {} complete\n", frames.size(), job.output);
   if (!job.sheet.empty()) {
-    make_contact_sheet(job_frames(job)).write(job.sheet);
+    pictures::make_contact_sheet(job_frames(job)).write(job.sheet);
     fmt::print("contact sheet: {}\n", job.sheet);
   }
   if (!job.gif.empty()) {
-    write_animated_gif(job_frames(job), job.gif, job.gif_fps);
+    pictures::write_animated_gif(job_frames(job), job.gif, job.gif_fps);
     fmt::print("GIF: {}\n", job.gif);
   }
   return exit_ok;

@@ -1,10 +1,10 @@
-// `pace gif`: a frame sequence as one animated GIF (pace/cli/animated_gif.h), for a preview that
+// `pace gif`: a frame sequence as one animated GIF (pace/pictures/animated_gif.h), for a preview that
 // plays anywhere — in a browser, a chat, a review page.
 
 #include <memory>
 #include <string>
 
-#include "pace/cli/animated_gif.h"
+#include "pace/pictures/animated_gif.h"
 #include "pace/cli/command.h"
 #include "pace/image/image_output.h"
 
@@ -20,8 +20,8 @@ struct GifOptions {
 
 int run_gif(const GifOptions& options) {
   // Bad input throws render::InputError (exit 2, run_action), failing to write anything else (exit 1).
-  check_gif_fps(options.fps);
-  write_animated_gif(list_sequence(options.pattern, options.frames), options.output, options.fps);
+  pictures::check_gif_fps(options.fps);
+  pictures::write_animated_gif(pictures::list_sequence(options.pattern, options.frames), options.output, options.fps);
   return exit_ok;
 }
 

@@ -9,7 +9,7 @@
 #include <fmt/core.h>
 
 #include "pace/cli/command.h"
-#include "pace/cli/movie_encoder.h"
+#include "pace/pictures/movie_encoder.h"
 #include "pace/image/frame_rate.h"
 #include "pace/image/image_output.h"
 #include "pace/image/input_error.h"
@@ -22,17 +22,17 @@ struct MovieOptions {
   std::string output;
   std::string frames;
   std::string fps;  // empty: the frames' FramesPerSecond
-  int crf = default_movie_crf;
+  int crf = pictures::default_movie_crf;
 };
 
 int run_movie(const MovieOptions& options) {
-  std::vector<SequenceFrame> frames;
-  MovieSettings settings;
+  std::vector<pictures::SequenceFrame> frames;
+  pictures::MovieSettings settings;
   settings.crf = options.crf;
   try {
     if (!render::has_extension(options.output, ".mp4"))
       throw render::InputError(fmt::format("{}: expected an .mp4 file (H.264 in MP4)", options.output));
-    frames = list_sequence(options.pattern, options.frames);
+    frames = pictures::list_sequence(options.pattern, options.frames);
     if (!options.fps.empty()) {
       settings.rate = render::parse_frame_rate(options.fps);
     } else if (const auto recorded = render::read_frame_rate(frames.front().path)) {
@@ -49,7 +49,7 @@ int run_movie(const MovieOptions& options) {
     return exit_bad_input;
   }
   try {
-    write_movie(frames, options.output, settings);
+    pictures::write_movie(frames, options.output, settings);
   } catch (const std::invalid_argument& e) {
     fmt::print(stderr, "pace movie: {}\n", e.what());
     return exit_bad_input;
@@ -69,7 +69,7 @@ void add_movie_command(CLI::App& app, CommandAction& action) {
   movie->add_option("--fps", options->fps,
                     "Frame rate: 24, 24000/1001, 12.5 ... (default: the frames' FramesPerSecond, else 24)");
   movie->add_option("--crf", options->crf, "Quality: x264's constant rate factor, 0 lossless to 51 worst")
-      ->check(CLI::Range(0, max_movie_crf))
+      ->check(CLI::Range(0, pictures::max_movie_crf))
       ->capture_default_str();
   movie->callback([options, &action] { action = [options] { return run_movie(*options); }; });
 }

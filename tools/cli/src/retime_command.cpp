@@ -15,7 +15,7 @@
 #include <fmt/core.h>
 
 #include "pace/cli/command.h"
-#include "pace/cli/speed_samples.h"
+#include "pace/measure/speed_samples.h"
 #include "pace/export/gltf_retime.h"
 #include "pace/image/input_error.h"
 #include "pace/scene/asset_scene.h"
@@ -142,10 +142,10 @@ std::pair<int, int> parse_frames(const std::string& text) {
 }
 
 // The node as `pace speed` measures it, over the retimed frames.
-ObjectSpeed measure_node(const render::Scene& scene, const render::RetimeResult& result) {
+measure::ObjectSpeed measure_node(const render::Scene& scene, const render::RetimeResult& result) {
   std::vector<int> frames;
   for (int f = result.first_frame; f <= result.last_frame; ++f) frames.push_back(f);
-  return measure_speeds(scene, frames, {result.node_name}).front();
+  return measure::measure_speeds(scene, frames, {result.node_name}).front();
 }
 
 render::AssetOptions asset_options(const RetimeOptions& options) {
@@ -167,7 +167,7 @@ void check_output_is_not_input(const RetimeOptions& options) {
                   options.asset, options.output));
 }
 
-void print_measures(const char* when, const ObjectSpeed& speed) {
+void print_measures(const char* when, const measure::ObjectSpeed& speed) {
   fmt::print(
       "  {:<7}length {:.6g}, mean speed {:.6g} per frame, cv of steps {:.3g}, worst frame {}-{} ({:+.3g}% "
       "from the mean)\n",
@@ -193,12 +193,12 @@ int run_retime(const RetimeOptions& options) {
   const render::GltfContainer container = render::gltf_container_for(options.output);
   const render::RetimeResult result = render::retime_gltf(request, container);
   // Before from the asset the retime read (the input is read once), after from the written file.
-  std::optional<ObjectSpeed> before;
+  std::optional<measure::ObjectSpeed> before;
   if (!options.quiet) before = measure_node(render::scene_from_asset(result.input, asset_options(options)), result);
   render::write_gltf_output(options.output, result.bytes);
   for (const std::string& note : result.notes) fmt::print(stderr, "pace retime: note: {}\n", note);
   if (before) {
-    const ObjectSpeed after = measure_node(render::load_scene(options.output, asset_options(options)), result);
+    const measure::ObjectSpeed after = measure_node(render::load_scene(options.output, asset_options(options)), result);
     fmt::print("{}: node \"{}\", frames {}-{}: {} channel(s) retimed, {} keys ({} bytes)\n", options.output,
                result.node_name, result.first_frame, result.last_frame, result.channels, result.keys,
                result.bytes.size());

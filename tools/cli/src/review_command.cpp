@@ -15,14 +15,14 @@
 #include <unistd.h>
 
 #include "pace/cli/command.h"
-#include "pace/cli/page_options.h"
-#include "pace/cli/plot_sequence.h"
+#include "pace/review/page_options.h"
+#include "pace/pictures/plot_sequence.h"
 #include "pace/cli/progress.h"
 #include "pace/cli/render_options.h"
-#include "pace/cli/review_folder.h"
-#include "pace/cli/review_page.h"
-#include "pace/cli/speed_samples.h"
-#include "pace/cli/strobe_image.h"
+#include "pace/review/review_folder.h"
+#include "pace/review/review_page.h"
+#include "pace/measure/speed_samples.h"
+#include "pace/pictures/strobe_image.h"
 #include "pace/image/frame_pattern.h"
 #include "pace/image/frame_rate.h"
 #include "pace/image/image_output.h"
@@ -41,7 +41,7 @@ struct ReviewOptions {
   std::string directory;  // -o DIR
   std::string from;       // frames already rendered, instead of rendering
   std::string golden;     // golden frame pattern
-  PageOptions page;
+  review::PageOptions page;
   bool quiet = false;
 };
 
@@ -53,7 +53,7 @@ struct SourceFrame {
 
 // Everything checked before any frame is rendered or written.
 struct ReviewPlan {
-  ReviewFolder folder{"."};
+  review::ReviewFolder folder{"."};
   std::optional<PreparedRender> render;  // the scene, when there is one (always, unless --from alone)
   std::vector<SourceFrame> frames;
   bool render_frames = false;  // false: --from
@@ -72,12 +72,12 @@ render::SequencePattern pattern_option(const char* option, const std::string& pa
 
 ReviewPlan plan_review(ReviewOptions options) {
   ReviewPlan plan;
-  plan.folder = ReviewFolder(options.directory);
+  plan.folder = review::ReviewFolder(options.directory);
   std::optional<render::SequencePattern> from;
   if (!options.from.empty()) {
     from = pattern_option("--from", options.from);
     try {
-      for (const SequenceFrame& frame : list_sequence(options.from, options.render.frames))
+      for (const pictures::SequenceFrame& frame : pictures::list_sequence(options.from, options.render.frames))
         plan.frames.push_back({frame.frame, frame.path});
     } catch (const std::invalid_argument& e) {
       throw InputError(fmt::format("--from: {}", e.what()));
@@ -127,22 +127,22 @@ std::optional<std::string> render_frames(PreparedRender& prepared, bool quiet) {
 }
 
 // The speed graph and the strobe image of the scene at the review's frames.
-void add_speed(ReviewPage& page, const ReviewPlan& plan, const ReviewOptions& options) {
+void add_speed(review::ReviewPage& page, const ReviewPlan& plan, const ReviewOptions& options) {
   if (!plan.render) {
     page.speed_note = "no scene given with --from: no speed graph";
     return;
   }
   std::vector<int> frames;
   for (const SourceFrame& f : plan.frames) frames.push_back(f.frame);
-  std::vector<ObjectSpeed> objects;
+  std::vector<measure::ObjectSpeed> objects;
   try {
-    objects = measure_speeds(plan.render->scene, frames);
+    objects = measure::measure_speeds(plan.render->scene, frames);
   } catch (const std::invalid_argument& e) {
     page.speed_note = fmt::format("no speed graph: {}", e.what());
     return;
   }
-  page.speed = speed_graph_json(plan.render->job.scene_label, objects);
-  render_strobe(plan.render->scene, objects, options.page.strobe_every).write(plan.folder.strobe().string());
+  page.speed = review::speed_graph_json(plan.render->job.scene_label, objects);
+  pictures::render_strobe(plan.render->scene, objects, options.page.strobe_every).write(plan.folder.strobe().string());
   page.strobe = plan.folder.url_of(plan.folder.strobe());
   page.strobe_caption = fmt::format(
       "an exposure every {} frames, the path ticked at every frame, coloured by speed "
@@ -171,19 +171,19 @@ int run_review(const ReviewOptions& options) {
     }
   }
 
-  ReviewPage page;
+  review::ReviewPage page;
   page.title = plan.render ? plan.render->job.scene_label : options.from;
   page.rate = playback_rate(plan);
   page.onion_frames = options.page.onion;
   try {
     // The first frame gives the size; every other frame must have it.
-    const render::Image first = read_sequence_frame({plan.frames.front().frame, plan.frames.front().path});
+    const render::Image first = pictures::read_sequence_frame({plan.frames.front().frame, plan.frames.front().path});
     page.width = first.width;
     page.height = first.height;
     for (const SourceFrame& source : plan.frames) {
-      ReviewFrame frame{source.frame, {}, {}};
+      review::ReviewFrame frame{source.frame, {}, {}};
       const std::string shown = plan.folder.frame_path("frame", source.frame);
-      write_display_frame(source.path, shown, page.width, page.height);
+      review::write_display_frame(source.path, shown, page.width, page.height);
       frame.image = plan.folder.url_of(shown);
       page.frames.push_back(std::move(frame));
     }
@@ -194,18 +194,18 @@ int run_review(const ReviewOptions& options) {
 
   add_speed(page, plan, options);
   if (plan.golden) {
-    page.golden = GoldenSettings{options.golden, golden_compare_options()};
+    page.golden = review::GoldenSettings{options.golden, compare::golden_compare_options()};
     int failed = 0;
     for (std::size_t i = 0; i < plan.frames.size(); ++i) {
       const SourceFrame& source = plan.frames[i];
-      page.frames[i].golden = compare_with_golden(plan.folder, source.frame, source.path,
+      page.frames[i].golden = review::compare_with_golden(plan.folder, source.frame, source.path,
                                                   plan.golden->path_for(source.frame), page.golden->options);
-      if (page.frames[i].golden->report.result >= CompareResult::failure) ++failed;
+      if (page.frames[i].golden->report.result >= compare::CompareResult::failure) ++failed;
     }
     fmt::print(stderr, "pace review: golden {}: {} of {} frames fail\n", options.golden, failed, plan.frames.size());
   }
-  write_review_page(plan.folder, page);
-  fmt::print("{}\n", file_url(plan.folder.page()));
+  review::write_review_page(plan.folder, page);
+  fmt::print("{}\n", review::file_url(plan.folder.page()));
   return exit_ok;
 }
 
@@ -223,7 +223,7 @@ void add_review_command(CLI::App& app, CommandAction& action) {
                      "scene, its speed graph too");
   review->add_option("--golden", options->golden,
                      "Golden frames to compare with (a pattern): G toggles golden / current / difference");
-  add_page_options(*review, options->page);
+  review::add_page_options(*review, options->page);
   review->add_flag("--quiet", options->quiet, "No progress output");
   review->callback([options, &action] { action = [options] { return run_review(*options); }; });
 }

@@ -28,9 +28,9 @@
 #include <httplib.h>
 
 #include "pace/cli/command.h"
-#include "pace/cli/file_watcher.h"
-#include "pace/cli/live_session.h"
-#include "pace/cli/page_options.h"
+#include "pace/review/file_watcher.h"
+#include "pace/review/live_session.h"
+#include "pace/review/page_options.h"
 #include "pace/cli/render_options.h"
 #include "pace/image/input_error.h"
 #include "pace/scene/scene_files.h"
@@ -50,7 +50,7 @@ struct ServeOptions {
   RenderOptions render;
   std::string host = "127.0.0.1";
   int port = 8080;
-  PageOptions page;
+  review::PageOptions page;
 };
 
 // SIGINT and SIGTERM as a descriptor to poll: blocked in this thread and so in every thread started
@@ -108,7 +108,7 @@ class WorkDirectory {
   fs::path path_;
 };
 
-void add_routes(httplib::Server& server, LiveSession& session) {
+void add_routes(httplib::Server& server, review::LiveSession& session) {
   const auto page = [&session](const httplib::Request&, httplib::Response& response) {
     response.set_header("Cache-Control", "no-store");
     response.set_content(session.page_html(), "text/html; charset=utf-8");
@@ -117,7 +117,7 @@ void add_routes(httplib::Server& server, LiveSession& session) {
   server.Get("/index.html", page);
   server.Get("/events", [&session](const httplib::Request&, httplib::Response& response) {
     response.set_header("Cache-Control", "no-store");
-    auto cursor = std::make_shared<EventCursor>();
+    auto cursor = std::make_shared<review::EventCursor>();
     response.set_chunked_content_provider(
         "text/event-stream", [&session, cursor](std::size_t, httplib::DataSink& sink) {
           const std::optional<std::string> events = session.next_events(*cursor, keep_alive_interval);
@@ -145,7 +145,7 @@ void add_routes(httplib::Server& server, LiveSession& session) {
 int run_serve(const ServeOptions& options) {
   const SignalStream signals;
   const WorkDirectory work;
-  LiveSettings settings{options.render, options.page.onion, options.page.strobe_every};
+  review::LiveSettings settings{options.render, options.page.onion, options.page.strobe_every};
   PreparedRender first;
   try {
     RenderOptions render = options.render;
@@ -156,7 +156,7 @@ int run_serve(const ServeOptions& options) {
     return exit_bad_input;
   }
   const std::string scene_label = first.job.scene_label;
-  FileWatcher watcher;
+  review::FileWatcher watcher;
   std::vector<fs::path> watched;
   for (const std::string& file : render::scene_input_files(first.scene)) watched.emplace_back(file);
   watcher.watch(watched);
@@ -172,11 +172,11 @@ int run_serve(const ServeOptions& options) {
     return exit_failure;
   }
 
-  LiveSession session(settings, std::move(first), work.path());
+  review::LiveSession session(settings, std::move(first), work.path());
   add_routes(server, session);
   // Stops the session first (which ends every event stream), then the server, however this returns.
   struct Serving {
-    LiveSession& session;
+    review::LiveSession& session;
     httplib::Server& server;
     std::thread thread;
     ~Serving() {
@@ -230,7 +230,7 @@ void add_serve_command(CLI::App& app, CommandAction& action) {
       ->capture_default_str();
   serve->add_option("--host", options->host, "Address to listen on (only this machine by default)")
       ->capture_default_str();
-  add_page_options(*serve, options->page);
+  review::add_page_options(*serve, options->page);
   serve->callback([options, &action] { action = [options] { return run_serve(*options); }; });
 }
 

@@ -1,12 +1,12 @@
 // `pace sheet`: a contact sheet — the frames of a sequence in a grid, each labelled with its
-// number, so spacing and poses can be read across a whole shot at once (pace/cli/contact_sheet.h).
+// number, so spacing and poses can be read across a whole shot at once (pace/pictures/contact_sheet.h).
 
 #include <memory>
 #include <string>
 
 #include "pace/cli/command.h"
-#include "pace/cli/contact_sheet.h"
-#include "pace/cli/picture_limits.h"
+#include "pace/pictures/contact_sheet.h"
+#include "pace/pictures/picture_limits.h"
 
 namespace pace::cli {
 namespace {
@@ -23,7 +23,7 @@ int run_sheet(const SheetOptions& options) {
   // A malformed pattern or frame list, a missing or unreadable frame: render::InputError, exit 2
   // (run_action). The sheet is written only once every frame is on it; a failed write throws
   // std::runtime_error: exit 1.
-  make_contact_sheet(list_sequence(options.pattern, options.frames), options.columns, options.cell_width)
+  pictures::make_contact_sheet(pictures::list_sequence(options.pattern, options.frames), options.columns, options.cell_width)
       .write(options.output);
   return exit_ok;
 }
@@ -39,7 +39,7 @@ void add_sheet_command(CLI::App& app, CommandAction& action) {
       ->check(CLI::PositiveNumber);
   sheet->add_option("--frames", options->frames, "Frames to show, e.g. 1-48x4 (default: every frame on disk)");
   sheet->add_option("--cell-width", options->cell_width, "Width of each frame on the sheet (default: its own)")
-      ->check(CLI::Range(min_sheet_cell_width, max_sheet_cell_width));
+      ->check(CLI::Range(pictures::min_sheet_cell_width, pictures::max_sheet_cell_width));
   sheet->callback([options, &action] { action = [options] { return run_sheet(*options); }; });
 }
 

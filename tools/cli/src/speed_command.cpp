@@ -12,13 +12,13 @@
 #include <fmt/core.h>
 
 #include "pace/cli/command.h"
-#include "pace/cli/picture_limits.h"
-#include "pace/cli/plot_speed.h"
+#include "pace/pictures/picture_limits.h"
+#include "pace/pictures/plot_speed.h"
 #include "pace/cli/render_options.h"
 #include "pace/cli/scene_path.h"
-#include "pace/cli/speed_report.h"
-#include "pace/cli/speed_samples.h"
-#include "pace/cli/strobe_image.h"
+#include "pace/measure/speed_report.h"
+#include "pace/measure/speed_samples.h"
+#include "pace/pictures/strobe_image.h"
 #include "pace/image/frame_list.h"
 #include "pace/image/input_error.h"
 #include "pace/scene/scene_error.h"
@@ -45,8 +45,8 @@ struct SpeedOptions {
 
 struct Measured {
   render::Scene scene;
-  std::vector<ObjectSpeed> objects;
-  std::vector<ObjectSpeed> compared;  // the same objects under --compare-timing
+  std::vector<measure::ObjectSpeed> objects;
+  std::vector<measure::ObjectSpeed> compared;  // the same objects under --compare-timing
 };
 
 // Everything that depends only on the input; throws render::InputError (SceneError included) for bad input.
@@ -60,11 +60,11 @@ Measured measure(const SpeedOptions& options, const std::string& scene_file) {
   if (!options.compare_timing.empty() && options.plot.empty())
     throw render::InputError("--compare-timing draws on the speed graph: give --plot FILE.png too");
   std::optional<anim::DistanceTiming> other_timing;
-  if (!options.compare_timing.empty()) other_timing = timing_for_mode(options.compare_timing, scene);
-  result.objects = measure_speeds(scene, frames, options.objects);
+  if (!options.compare_timing.empty()) other_timing = measure::timing_for_mode(options.compare_timing, scene);
+  result.objects = measure::measure_speeds(scene, frames, options.objects);
   if (other_timing) {
-    for (const ObjectSpeed& object : result.objects)
-      result.compared.push_back(measure_object_speed(scene, object.object, frames, other_timing));
+    for (const measure::ObjectSpeed& object : result.objects)
+      result.compared.push_back(measure::measure_object_speed(scene, object.object, frames, other_timing));
   }
   return result;
 }
@@ -77,28 +77,28 @@ int run_speed(const SpeedOptions& options) {
   print_warnings("speed", measured.scene);
 
   if (options.json) {
-    fmt::print("{}\n", speed_json(scene_file, measured.objects).dump(2));
+    fmt::print("{}\n", measure::speed_json(scene_file, measured.objects).dump(2));
   } else if (options.csv) {
-    fmt::print("{}", speed_csv(measured.objects));
+    fmt::print("{}", measure::speed_csv(measured.objects));
   } else {
-    fmt::print("{}", speed_table(scene_file, measured.objects));
+    fmt::print("{}", measure::speed_table(scene_file, measured.objects));
   }
   std::fflush(stdout);
 
   if (!options.plot.empty()) {
-    const std::vector<PlotSeries> series = speed_series(measured.objects, measured.compared);
-    const PlotLayout layout = plot_layout(series, options.plot_width, options.plot_height);
+    const std::vector<pictures::PlotSeries> series = pictures::speed_series(measured.objects, measured.compared);
+    const pictures::PlotLayout layout = pictures::plot_layout(series, options.plot_width, options.plot_height);
     // The file name, not the path: a long directory would run off the graph.
     const std::string title =
         fmt::format("speed along the path: {}", std::filesystem::path(scene_file).filename().string());
-    draw_speed_plot(series, layout, title).write(options.plot);
+    pictures::draw_speed_plot(series, layout, title).write(options.plot);
   }
   if (!options.strobe.empty())
-    render_strobe(measured.scene, measured.objects, options.strobe_every).write(options.strobe);
+    pictures::render_strobe(measured.scene, measured.objects, options.strobe_every).write(options.strobe);
 
   int code = exit_ok;
   if (options.check_uniform) {
-    for (const ObjectSpeed& object : measured.objects) {
+    for (const measure::ObjectSpeed& object : measured.objects) {
       if (object.summary.cv > *options.check_uniform) {
         fmt::print(stderr,
                    "pace speed: {}: not uniform: coefficient of variation {:.3g} exceeds {:.3g} (largest deviation "
@@ -132,12 +132,12 @@ void add_speed_command(CLI::App& app, CommandAction& action) {
       ->check(CLI::NonNegativeNumber);
   speed->add_option("--plot", options->plot, "Write a speed graph (speed against frame) to this PNG");
   speed->add_option("--compare-timing", options->compare_timing,
-                    "Also graph the same paths under this timing, dashed: " + comparable_timing_names());
+                    "Also graph the same paths under this timing, dashed: " + measure::comparable_timing_names());
   speed->add_option("--plot-width", options->plot_width, "Speed graph width in pixels")
-      ->check(CLI::Range(min_plot_width, max_plot_side))
+      ->check(CLI::Range(pictures::min_plot_width, pictures::max_plot_side))
       ->capture_default_str();
   speed->add_option("--plot-height", options->plot_height, "Speed graph height in pixels")
-      ->check(CLI::Range(min_plot_height, max_plot_side))
+      ->check(CLI::Range(pictures::min_plot_height, pictures::max_plot_side))
       ->capture_default_str();
   speed->add_option("--strobe", options->strobe,
                     "Write a stroboscopic image (objects at every N-th frame, path ticked every frame) to this PNG");

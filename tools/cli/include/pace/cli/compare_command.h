@@ -11,13 +11,13 @@
 #include <CLI/CLI.hpp>
 
 #include "pace/cli/command.h"
-#include "pace/cli/compare.h"
-#include "pace/cli/compare_sequence.h"
+#include "pace/compare/compare.h"
+#include "pace/compare/compare_sequence.h"
 
 namespace pace::cli {
 
 // Runs a parsed request: prints one line per frame (only those that do not pass when quiet)
 // and the summary to stdout, and returns the exit code.
-int run_compare(const SequenceRequest& request, bool quiet);
+int run_compare(const compare::SequenceRequest& request, bool quiet);
 
 }  // namespace pace::cli

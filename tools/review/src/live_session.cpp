@@ -1,0 +1,298 @@
+#include "pace/review/live_session.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <exception>
+#include <set>
+#include <string_view>
+#include <system_error>
+
+#include <fmt/core.h>
+
+#include "pace/review/review_folder.h"
+#include "pace/measure/speed_samples.h"
+#include "pace/pictures/strobe_image.h"
+#include "pace/image/frame_pattern.h"
+#include "pace/image/frame_rate.h"
+#include "pace/scene/scene_files.h"
+#include "pace/sequence/sequence_render.h"
+
+namespace pace::review {
+
+namespace fs = std::filesystem;
+
+// One rendering of every frame: a quarter size with one sample first, so an edit shows at once,
+// then full size.
+struct LiveSession::Pass {
+  const char* label;  // after "rendering n/N"
+  int divisor;        // of the image's sides
+  bool preview;       // one sample per pixel
+};
+
+namespace {
+
+constexpr const char* frames_folder = "frames";
+
+std::string pass_status(int done, int total, const char* label) {
+  return fmt::format("rendering {}/{}{}", done, total, label);
+}
+
+// Digits only, at least one.
+bool all_digits(std::string_view text) {
+  return !text.empty() && std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
+}
+
+// The pass a frame URL ("frames/<pass>/frame.0001.png") belongs to, or 0.
+int pass_of(std::string_view url) {
+  const std::string_view prefix = "frames/";
+  if (url.substr(0, prefix.size()) != prefix) return 0;
+  const std::string_view pass = url.substr(prefix.size(), url.find('/', prefix.size()) - prefix.size());
+  return all_digits(pass) && pass.size() < 9 ? std::stoi(std::string(pass)) : 0;
+}
+
+// The URLs the session makes: "frames/<pass>/frame.<frame>.png" and "frames/strobe-<generation>.png".
+bool is_session_url(std::string_view url) {
+  const auto between = [](std::string_view text, std::string_view before, std::string_view after) {
+    if (text.size() < before.size() + after.size() || text.substr(0, before.size()) != before ||
+        text.substr(text.size() - after.size()) != after)
+      return std::string_view();
+    return text.substr(before.size(), text.size() - before.size() - after.size());
+  };
+  if (all_digits(between(url, "frames/strobe-", ".png"))) return true;
+  if (pass_of(url) == 0) return false;
+  const std::string_view name = url.substr(url.find('/', 7) + 1);  // after "frames/<pass>/"
+  std::string_view frame = between(name, "frame.", ".png");
+  if (!frame.empty() && frame.front() == '-') frame.remove_prefix(1);
+  return all_digits(frame);
+}
+
+}  // namespace
+
+LiveSession::LiveSession(LiveSettings settings, PreparedRender first, fs::path work_directory)
+    : settings_(std::move(settings)), work_(std::move(work_directory)), first_(std::move(first)) {
+  page_.live = true;
+  page_.status = "loading";
+  page_.onion_frames = settings_.onion_frames;
+  worker_ = std::thread([this] { run(); });
+}
+
+LiveSession::~LiveSession() {
+  stop();
+  worker_.join();
+}
+
+void LiveSession::reload() {
+  ++requested_;
+  const std::lock_guard lock(mutex_);
+  wake_worker_.notify_all();
+}
+
+void LiveSession::stop() {
+  stopping_ = true;
+  const std::lock_guard lock(mutex_);
+  wake_worker_.notify_all();
+  wake_clients_.notify_all();
+}
+
+bool LiveSession::superseded(long generation) const noexcept { return stopping_ || requested_ != generation; }
+
+void LiveSession::run() {
+  long started = 0;
+  for (;;) {
+    std::optional<PreparedRender> prepared;
+    long generation = 0;
+    {
+      std::unique_lock lock(mutex_);
+      wake_worker_.wait(lock, [&] { return stopping_ || requested_ != started; });
+      if (stopping_) return;
+      generation = started = requested_;
+      prepared.swap(first_);  // the first generation was loaded by the caller
+    }
+    render_generation(generation, std::move(prepared));
+  }
+}
+
+void LiveSession::render_generation(long generation, std::optional<PreparedRender> prepared) {
+  static constexpr Pass passes[] = {{" (quarter size)", 4, true}, {"", 1, false}};
+  try {
+    if (!prepared) {
+      RenderOptions options = settings_.render;
+      options.output = (work_ / frames_folder / "pass.####.png").string();  // each pass names its own
+      prepared = prepare_render(options);
+    }
+    publish_scene(*prepared);
+    for (const Pass& pass : passes)
+      if (!render_pass(generation, *prepared, pass)) return;
+
+    std::vector<int> frames = prepared->job.frames;
+    std::string strobe;
+    try {
+      const std::vector<measure::ObjectSpeed> objects = measure::measure_speeds(prepared->scene, frames);
+      const fs::path file = work_ / frames_folder / fmt::format("strobe-{}.png", generation);
+      pictures::render_strobe(prepared->scene, objects, settings_.strobe_every).write(file.string());
+      strobe = fmt::format("{}/strobe-{}.png", frames_folder, generation);
+    } catch (const std::invalid_argument&) {
+      // No path object: the page says so under its graph.
+    }
+    {
+      const std::lock_guard lock(mutex_);
+      page_.strobe = strobe;
+    }
+    remove_unused_passes();  // the quarter-size pass, now every frame is full size
+    const std::lock_guard lock(mutex_);
+    page_.status = "ready";
+    ++state_version_;
+    wake_clients_.notify_all();
+  } catch (const std::exception& e) {
+    publish_error(e.what());
+  }
+}
+
+void LiveSession::publish_scene(const PreparedRender& prepared) {
+  ReviewPage next;
+  next.live = true;
+  next.title = prepared.job.scene_label;
+  next.rate = render::frame_rate_from_fps(prepared.scene.fps);
+  next.width = prepared.job.settings.width;
+  next.height = prepared.job.settings.height;
+  next.onion_frames = settings_.onion_frames;
+  next.status = pass_status(0, static_cast<int>(prepared.job.frames.size()), " (quarter size)");
+  try {
+    next.speed = speed_graph_json(prepared.job.scene_label, measure::measure_speeds(prepared.scene, prepared.job.frames));
+  } catch (const std::invalid_argument& e) {
+    next.speed_note = fmt::format("no speed graph: {}", e.what());
+  }
+  std::vector<fs::path> watched;
+  for (const std::string& file : render::scene_input_files(prepared.scene)) watched.emplace_back(file);
+
+  const std::lock_guard lock(mutex_);
+  // The last good frames stay on the page until this scene's replace them.
+  for (const int frame : prepared.job.frames) {
+    const auto old = std::find_if(page_.frames.begin(), page_.frames.end(),
+                                  [frame](const ReviewFrame& f) { return f.frame == frame; });
+    next.frames.push_back({frame, old != page_.frames.end() ? old->image : std::string(), std::nullopt});
+  }
+  page_ = std::move(next);
+  ++scene_version_;
+  ++state_version_;
+  if (watched != watched_) {
+    watched_ = std::move(watched);
+    ++watched_version_;
+  }
+  wake_clients_.notify_all();
+}
+
+bool LiveSession::render_pass(long generation, const PreparedRender& prepared, const Pass& pass) {
+  int pass_number = 0;
+  {
+    const std::lock_guard lock(mutex_);
+    pass_number = current_pass_ = next_pass_++;
+  }
+  remove_unused_passes();  // those that no frame on the page shows any more
+  const fs::path directory = work_ / frames_folder / std::to_string(pass_number);
+  fs::create_directories(directory);
+  render::SequenceJob job = prepared.job;
+  // Rendered as EXR, uncompressed (quick to write and read back), then shown as display frames.
+  job.pattern = (directory / "render.####.exr").string();
+  job.compression = render::ExrCompression::none;
+  job.skip_existing = false;
+  if (pass.divisor > 1) {
+    job.settings.width = std::max(1, job.settings.width / pass.divisor);
+    job.settings.height = std::max(1, job.settings.height / pass.divisor);
+  }
+  if (pass.preview) job.settings.samples = 1;
+
+  const int total = static_cast<int>(job.frames.size());
+  int done = 0;  // guarded by mutex_ (frames are written on the pipeline's writer thread)
+  render::SequenceHooks hooks;
+  hooks.frame_written = [&](int frame, const std::string& path) {
+    const std::string shown = render::expand_frame_pattern((directory / "frame.####.png").string(), frame);
+    try {
+      write_display_frame(path, shown, 0, 0);
+    } catch (const std::exception& e) {
+      publish_error(e.what());
+      return;
+    }
+    const std::lock_guard lock(mutex_);
+    const auto at = std::lower_bound(page_.frames.begin(), page_.frames.end(), frame,
+                                     [](const ReviewFrame& f, int wanted) { return f.frame < wanted; });
+    if (at != page_.frames.end() && at->frame == frame)
+      at->image = fmt::format("{}/{}/{}", frames_folder, pass_number, fs::path(shown).filename().string());
+    page_.status = pass_status(++done, total, pass.label);
+    ++state_version_;
+    wake_clients_.notify_all();
+  };
+  hooks.cancel_requested = [&] { return superseded(generation); };
+  const render::SequenceResult result = render::render_sequence(prepared.scene, prepared.prototypes, job, hooks);
+  if (result.error) {
+    publish_error(*result.error);
+    return false;
+  }
+  if (result.cancelled) return false;
+  std::fprintf(stderr, "pace serve: %zu frames at %dx%d, %d samples%s: %.2f s\n", result.rendered.size(),
+               job.settings.width, job.settings.height, job.settings.samples, pass.label, result.total_seconds);
+  return !superseded(generation);
+}
+
+void LiveSession::publish_error(const std::string& message) {
+  std::fprintf(stderr, "pace serve: %s\n", message.c_str());
+  const std::lock_guard lock(mutex_);
+  page_.error = message;
+  page_.status = "error";
+  ++state_version_;
+  wake_clients_.notify_all();
+}
+
+void LiveSession::remove_unused_passes() {
+  std::set<std::string> kept;
+  {
+    const std::lock_guard lock(mutex_);
+    for (const ReviewFrame& frame : page_.frames)
+      if (const int pass = pass_of(frame.image); pass > 0) kept.insert(std::to_string(pass));
+    kept.insert(std::to_string(current_pass_));
+    if (!page_.strobe.empty()) kept.insert(fs::path(page_.strobe).filename().string());
+  }
+  std::error_code error;
+  for (const auto& entry : fs::directory_iterator(work_ / frames_folder, error)) {
+    const std::string name = entry.path().filename().string();
+    if (kept.count(name) == 0) fs::remove_all(entry.path(), error);
+  }
+}
+
+std::string LiveSession::page_html() {
+  const std::lock_guard lock(mutex_);
+  return review_page_html(page_);
+}
+
+std::optional<std::string> LiveSession::next_events(EventCursor& cursor, std::chrono::milliseconds timeout) {
+  std::unique_lock lock(mutex_);
+  wake_clients_.wait_for(lock, timeout,
+                         [&] { return stopping_ || cursor.scene != scene_version_ || cursor.state != state_version_; });
+  if (stopping_) return std::nullopt;
+  std::string events;
+  if (cursor.scene != scene_version_) {
+    events += fmt::format("event: scene\ndata: {}\n\n", review_data(page_).dump());
+    cursor.scene = scene_version_;
+  }
+  if (cursor.state != state_version_) {
+    events += fmt::format("event: state\ndata: {}\n\n", review_state(page_).dump());
+    cursor.state = state_version_;
+  }
+  return events;
+}
+
+std::optional<fs::path> LiveSession::file_of(const std::string& url) const {
+  if (!is_session_url(url)) return std::nullopt;
+  fs::path file = work_ / url;
+  std::error_code error;
+  if (!fs::is_regular_file(file, error)) return std::nullopt;
+  return file;
+}
+
+std::vector<fs::path> LiveSession::watched_files(long& version) {
+  const std::lock_guard lock(mutex_);
+  version = watched_version_;
+  return watched_;
+}
+
+}  // namespace pace::review
