@@ -9,12 +9,12 @@
 #include <vector>
 
 #include "gltf_builder.h"
+#include "pace/gltf/gltf_loader.h"
+#include "pace/image/input_error.h"
 #include "pace/measure/node_speed.h"
 #include "pace/measure/speed_report.h"
 #include "pace/measure/speed_samples.h"
 #include "pace/measure/trajectory_length.h"
-#include "pace/gltf/gltf_loader.h"
-#include "pace/image/input_error.h"
 #include "pace/scene/asset_scene.h"
 
 using namespace pace;

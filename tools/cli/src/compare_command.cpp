@@ -38,11 +38,12 @@ std::string frame_list_problem(std::string& text) {
 
 int run_compare(const compare::SequenceRequest& request, bool quiet) {
   try {
-    const compare::SequenceReport sequence = compare::compare_sequences(request, [&](const compare::FrameComparison& frame) {
-      if (!quiet || frame.report.result != compare::CompareResult::pass)
-        fmt::print("{}\n", compare::format_frame_line(frame, request.options));
-      std::fflush(stdout);
-    });
+    const compare::SequenceReport sequence =
+        compare::compare_sequences(request, [&](const compare::FrameComparison& frame) {
+          if (!quiet || frame.report.result != compare::CompareResult::pass)
+            fmt::print("{}\n", compare::format_frame_line(frame, request.options));
+          std::fflush(stdout);
+        });
     if (!sequence.error.empty()) fmt::print(stderr, "pace compare: {}\n", sequence.error);
     fmt::print("{}\n", compare::format_summary(sequence));
     return static_cast<int>(sequence.worst);

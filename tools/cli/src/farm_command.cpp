@@ -20,14 +20,14 @@
 #include <fmt/core.h>
 #include <fmt/ranges.h>
 
-#include "pace/pictures/animated_gif.h"
 #include "pace/cli/command.h"
-#include "pace/pictures/contact_sheet.h"
 #include "pace/farm/farm_status.h"
 #include "pace/farm/farm_submit.h"
 #include "pace/image/frame_list.h"
 #include "pace/image/frame_pattern.h"
 #include "pace/image/input_error.h"
+#include "pace/pictures/animated_gif.h"
+#include "pace/pictures/contact_sheet.h"
 #include "pace/sequence/output_files.h"
 
 namespace pace::cli {
@@ -129,7 +129,9 @@ int run_resubmit(const FarmCommandOptions& options) {
 int run_cancel(const FarmCommandOptions& options) {
   const farm::FarmJob job = farm::read_farm_job(options.job_dir);
   const auto queue = farm::make_farm_queue(job.scheduler);
-  const auto live = [](farm::QueueState state) { return state == farm::QueueState::pending || state == farm::QueueState::running; };
+  const auto live = [](farm::QueueState state) {
+    return state == farm::QueueState::pending || state == farm::QueueState::running;
+  };
   std::vector<std::string> jobs;
   for (const farm::FarmSubmission& submission : job.submissions) {
     const auto tasks = queue->query_array(submission.array_job);

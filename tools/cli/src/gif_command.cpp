@@ -4,9 +4,9 @@
 #include <memory>
 #include <string>
 
-#include "pace/pictures/animated_gif.h"
 #include "pace/cli/command.h"
 #include "pace/image/image_output.h"
+#include "pace/pictures/animated_gif.h"
 
 namespace pace::cli {
 namespace {

@@ -9,10 +9,10 @@
 #include <fmt/core.h>
 
 #include "pace/cli/command.h"
-#include "pace/pictures/movie_encoder.h"
 #include "pace/image/frame_rate.h"
 #include "pace/image/image_output.h"
 #include "pace/image/input_error.h"
+#include "pace/pictures/movie_encoder.h"
 
 namespace pace::cli {
 namespace {

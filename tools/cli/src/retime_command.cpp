@@ -15,9 +15,9 @@
 #include <fmt/core.h>
 
 #include "pace/cli/command.h"
-#include "pace/measure/speed_samples.h"
 #include "pace/export/gltf_retime.h"
 #include "pace/image/input_error.h"
+#include "pace/measure/speed_samples.h"
 #include "pace/scene/asset_scene.h"
 #include "pace/scene/closest_match.h"
 #include "pace/scene/scene_loader.h"

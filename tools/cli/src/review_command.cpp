@@ -15,19 +15,19 @@
 #include <unistd.h>
 
 #include "pace/cli/command.h"
-#include "pace/review/page_options.h"
-#include "pace/pictures/plot_sequence.h"
 #include "pace/cli/progress.h"
 #include "pace/cli/render_options.h"
-#include "pace/review/review_folder.h"
-#include "pace/review/review_page.h"
-#include "pace/measure/speed_samples.h"
-#include "pace/pictures/strobe_image.h"
 #include "pace/image/frame_pattern.h"
 #include "pace/image/frame_rate.h"
 #include "pace/image/image_output.h"
 #include "pace/image/input_error.h"
 #include "pace/image/sequence_pattern.h"
+#include "pace/measure/speed_samples.h"
+#include "pace/pictures/plot_sequence.h"
+#include "pace/pictures/strobe_image.h"
+#include "pace/review/page_options.h"
+#include "pace/review/review_folder.h"
+#include "pace/review/review_page.h"
 #include "pace/sequence/sequence_render.h"
 
 namespace pace::cli {
@@ -199,7 +199,7 @@ int run_review(const ReviewOptions& options) {
     for (std::size_t i = 0; i < plan.frames.size(); ++i) {
       const SourceFrame& source = plan.frames[i];
       page.frames[i].golden = review::compare_with_golden(plan.folder, source.frame, source.path,
-                                                  plan.golden->path_for(source.frame), page.golden->options);
+                                                          plan.golden->path_for(source.frame), page.golden->options);
       if (page.frames[i].golden->report.result >= compare::CompareResult::failure) ++failed;
     }
     fmt::print(stderr, "pace review: golden {}: {} of {} frames fail\n", options.golden, failed, plan.frames.size());

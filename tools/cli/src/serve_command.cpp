@@ -28,11 +28,11 @@
 #include <httplib.h>
 
 #include "pace/cli/command.h"
+#include "pace/cli/render_options.h"
+#include "pace/image/input_error.h"
 #include "pace/review/file_watcher.h"
 #include "pace/review/live_session.h"
 #include "pace/review/page_options.h"
-#include "pace/cli/render_options.h"
-#include "pace/image/input_error.h"
 #include "pace/scene/scene_files.h"
 
 namespace pace::cli {

@@ -23,7 +23,8 @@ int run_sheet(const SheetOptions& options) {
   // A malformed pattern or frame list, a missing or unreadable frame: render::InputError, exit 2
   // (run_action). The sheet is written only once every frame is on it; a failed write throws
   // std::runtime_error: exit 1.
-  pictures::make_contact_sheet(pictures::list_sequence(options.pattern, options.frames), options.columns, options.cell_width)
+  pictures::make_contact_sheet(pictures::list_sequence(options.pattern, options.frames), options.columns,
+                               options.cell_width)
       .write(options.output);
   return exit_ok;
 }

@@ -12,15 +12,15 @@
 #include <fmt/core.h>
 
 #include "pace/cli/command.h"
-#include "pace/pictures/picture_limits.h"
-#include "pace/pictures/plot_speed.h"
 #include "pace/cli/render_options.h"
 #include "pace/cli/scene_path.h"
-#include "pace/measure/speed_report.h"
-#include "pace/measure/speed_samples.h"
-#include "pace/pictures/strobe_image.h"
 #include "pace/image/frame_list.h"
 #include "pace/image/input_error.h"
+#include "pace/measure/speed_report.h"
+#include "pace/measure/speed_samples.h"
+#include "pace/pictures/picture_limits.h"
+#include "pace/pictures/plot_speed.h"
+#include "pace/pictures/strobe_image.h"
 #include "pace/scene/scene_error.h"
 #include "pace/scene/scene_loader.h"
 

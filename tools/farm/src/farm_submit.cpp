@@ -11,11 +11,11 @@
 #include <fmt/core.h>
 #include <unistd.h>
 
-#include "pace/pictures/animated_gif.h"
 #include "pace/cli/command.h"
 #include "pace/farm/farm_status.h"
 #include "pace/image/frame_list.h"
 #include "pace/image/input_error.h"
+#include "pace/pictures/animated_gif.h"
 
 namespace pace::farm {
 namespace fs = std::filesystem;

@@ -7,8 +7,8 @@
 
 #include <fmt/core.h>
 
-#include "pace/measure/node_speed.h"
 #include "pace/image/input_error.h"
+#include "pace/measure/node_speed.h"
 #include "pace/scene/scene_evaluator.h"
 #include "pace/trace/camera.h"
 

@@ -7,10 +7,10 @@
 #include <OpenImageIO/imageio.h>
 #include <fmt/core.h>
 
-#include "pace/pictures/picture_limits.h"
 #include "pace/image/atomic_file.h"
 #include "pace/image/input_error.h"
 #include "pace/image/srgb.h"
+#include "pace/pictures/picture_limits.h"
 
 namespace pace::pictures {
 namespace {

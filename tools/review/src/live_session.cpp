@@ -9,11 +9,11 @@
 
 #include <fmt/core.h>
 
-#include "pace/review/review_folder.h"
-#include "pace/measure/speed_samples.h"
-#include "pace/pictures/strobe_image.h"
 #include "pace/image/frame_pattern.h"
 #include "pace/image/frame_rate.h"
+#include "pace/measure/speed_samples.h"
+#include "pace/pictures/strobe_image.h"
+#include "pace/review/review_folder.h"
 #include "pace/scene/scene_files.h"
 #include "pace/sequence/sequence_render.h"
 
@@ -158,7 +158,8 @@ void LiveSession::publish_scene(const PreparedRender& prepared) {
   next.onion_frames = settings_.onion_frames;
   next.status = pass_status(0, static_cast<int>(prepared.job.frames.size()), " (quarter size)");
   try {
-    next.speed = speed_graph_json(prepared.job.scene_label, measure::measure_speeds(prepared.scene, prepared.job.frames));
+    next.speed =
+        speed_graph_json(prepared.job.scene_label, measure::measure_speeds(prepared.scene, prepared.job.frames));
   } catch (const std::invalid_argument& e) {
     next.speed_note = fmt::format("no speed graph: {}", e.what());
   }

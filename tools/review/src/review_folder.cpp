@@ -8,10 +8,10 @@
 #include <OpenImageIO/imagebufalgo.h>
 #include <fmt/core.h>
 
-#include "pace/pictures/plot_sequence.h"
 #include "pace/image/atomic_file.h"
 #include "pace/image/frame_pattern.h"
 #include "pace/image/image_output.h"
+#include "pace/pictures/plot_sequence.h"
 
 namespace pace::review {
 

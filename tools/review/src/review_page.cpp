@@ -6,9 +6,9 @@
 
 #include <fmt/core.h>
 
-#include "pace/review/review_assets.h"
-#include "pace/measure/speed_report.h"
 #include "pace/image/srgb.h"
+#include "pace/measure/speed_report.h"
+#include "pace/review/review_assets.h"
 
 namespace pace::review {
 namespace {

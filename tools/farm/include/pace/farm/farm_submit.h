@@ -7,9 +7,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "pace/cli/render_options.h"
 #include "pace/farm/farm_job.h"
 #include "pace/farm/farm_queue.h"
-#include "pace/cli/render_options.h"
 
 namespace pace::farm {
 

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "pace/pictures/plot_sequence.h"
 #include "pace/image/frame_rate.h"
+#include "pace/pictures/plot_sequence.h"
 
 namespace pace::pictures {
 

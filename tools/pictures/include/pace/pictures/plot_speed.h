@@ -8,8 +8,8 @@
 
 #include <glm/glm.hpp>
 
-#include "pace/pictures/plot_canvas.h"
 #include "pace/measure/speed_samples.h"
+#include "pace/pictures/plot_canvas.h"
 
 namespace pace::pictures {
 
@@ -36,7 +36,8 @@ std::vector<double> nice_ticks(double low, double high, int count);
 
 // One series per object: its speed at every frame (the step to the next frame; on the last, the
 // step into it), in the object's colour (darkened if too pale to read on white); `compared` adds lighter dashed ones.
-std::vector<PlotSeries> speed_series(const std::vector<measure::ObjectSpeed>& objects, const std::vector<measure::ObjectSpeed>& compared);
+std::vector<PlotSeries> speed_series(const std::vector<measure::ObjectSpeed>& objects,
+                                     const std::vector<measure::ObjectSpeed>& compared);
 
 // The data range of every series: x over the frames, y from 0 to a tick above the fastest speed.
 PlotLayout plot_layout(const std::vector<PlotSeries>& series, int width, int height);

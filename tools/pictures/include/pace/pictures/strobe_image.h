@@ -7,8 +7,8 @@
 
 #include <vector>
 
-#include "pace/pictures/plot_canvas.h"
 #include "pace/measure/speed_samples.h"
+#include "pace/pictures/plot_canvas.h"
 #include "pace/scene/scene.h"
 
 namespace pace::pictures {

@@ -11,8 +11,8 @@
 #include <nlohmann/json.hpp>
 
 #include "pace/compare/compare.h"
-#include "pace/measure/speed_samples.h"
 #include "pace/image/frame_rate.h"
+#include "pace/measure/speed_samples.h"
 
 namespace pace::review {
 
@@ -37,7 +37,7 @@ struct ReviewFrame {
 };
 
 struct GoldenSettings {
-  std::string pattern;     // as the user gave it
+  std::string pattern;              // as the user gave it
   compare::CompareOptions options;  // the thresholds of the verdicts
 };
 
