@@ -76,7 +76,7 @@ TEST_CASE("KHR_texture_transform: offset, rotation and scale of each textureInfo
   CHECK(asset.warnings.empty());
 }
 
-TEST_CASE("KHR_texture_transform's texCoord replaces the textureInfo's; a set other than 0 warns at its pointer",
+TEST_CASE("KHR_texture_transform's texCoord replaces the textureInfo's, and a set other than 0 warns at its pointer",
           "[gltf][material]") {
   nlohmann::json info = transformed({{"texCoord", 0}});
   info["texCoord"] = 1;
