@@ -28,7 +28,7 @@ struct FloatCamera {
   float step_y[3];
 };
 
-FloatCamera float_camera(const render::CameraPose& pose, int width, int height) {
+FloatCamera float_camera(const world::CameraPose& pose, int width, int height) {
   const glm::dvec3 forward = glm::normalize(pose.look_at - pose.position);
   const glm::dvec3 right = glm::normalize(glm::cross(forward, glm::normalize(pose.up)));
   const glm::dvec3 up = glm::cross(right, forward);
@@ -60,7 +60,7 @@ struct EmbreeCeiling::Impl {
   }
 };
 
-EmbreeCeiling::EmbreeCeiling(const render::TriangleMesh& mesh, bool instanced) : impl_(std::make_unique<Impl>()) {
+EmbreeCeiling::EmbreeCeiling(const world::TriangleMesh& mesh, bool instanced) : impl_(std::make_unique<Impl>()) {
   impl_->device = rtcNewDevice(nullptr);
   if (impl_->device == nullptr) throw std::runtime_error("ceiling: rtcNewDevice failed");
   impl_->scene = rtcNewScene(impl_->device);
@@ -97,7 +97,7 @@ EmbreeCeiling::EmbreeCeiling(const render::TriangleMesh& mesh, bool instanced) :
 
 EmbreeCeiling::~EmbreeCeiling() = default;
 
-std::uint64_t EmbreeCeiling::trace_frame(const render::CameraPose& pose, int width, int height) const {
+std::uint64_t EmbreeCeiling::trace_frame(const world::CameraPose& pose, int width, int height) const {
   const FloatCamera camera = float_camera(pose, width, height);
   RTCScene scene = impl_->top != nullptr ? impl_->top : impl_->scene;
   std::atomic<std::uint64_t> hits{0};

@@ -9,7 +9,7 @@
 #include <cstdint>
 #include <memory>
 
-#include "pace/trace/frame_description.h"
+#include "pace/world/frame_description.h"
 
 namespace pace::bench {
 
@@ -17,14 +17,14 @@ class EmbreeCeiling {
  public:
   // Builds the BVH of `mesh`; with `instanced`, also a top-level scene holding one instance of it
   // (identity transform), which is then traced. Throws std::runtime_error if Embree fails.
-  explicit EmbreeCeiling(const render::TriangleMesh& mesh, bool instanced = false);
+  explicit EmbreeCeiling(const world::TriangleMesh& mesh, bool instanced = false);
   ~EmbreeCeiling();
   EmbreeCeiling(const EmbreeCeiling&) = delete;
   EmbreeCeiling& operator=(const EmbreeCeiling&) = delete;
 
   // Traces one pixel-centre ray per pixel of a width x height perspective image; returns how many
   // hit. The rays are width * height.
-  std::uint64_t trace_frame(const render::CameraPose& camera, int width, int height) const;
+  std::uint64_t trace_frame(const world::CameraPose& camera, int width, int height) const;
 
  private:
   struct Impl;

@@ -67,20 +67,20 @@ void perf_command(const char* command) {
 }
 
 struct LoadedScene {
-  pace::render::Scene scene;
-  pace::render::ScenePrototypes prototypes;
+  pace::scene::Scene scene;
+  pace::scene::ScenePrototypes prototypes;
 };
 
 LoadedScene load(const std::string& text, const std::string& file) {
-  LoadedScene loaded{text.empty() ? pace::render::load_scene(file) : pace::render::parse_scene(text, file), {}};
-  loaded.prototypes = pace::render::build_prototypes(loaded.scene);
+  LoadedScene loaded{text.empty() ? pace::scene::load_scene(file) : pace::scene::parse_scene(text, file), {}};
+  loaded.prototypes = pace::scene::build_prototypes(loaded.scene);
   return loaded;
 }
 
 void preview(benchmark::State& state) {
   const LoadedScene loaded = load("", g_options.scene);
   const int samples = static_cast<int>(state.range(0));
-  pace::render::Renderer renderer(loaded.prototypes.prototypes, {g_options.width, g_options.height, samples, 0, 0.0});
+  pace::trace::Renderer renderer(loaded.prototypes.prototypes, {g_options.width, g_options.height, samples, 0, 0.0});
   const int first = loaded.scene.frame_start, count = loaded.scene.frame_end - first + 1;
   std::uint64_t rays = 0;
   double trace = 0, wall = 0;
@@ -88,9 +88,9 @@ void preview(benchmark::State& state) {
   perf_command("enable");
   for (auto _ : state) {
     const auto start = Clock::now();
-    const pace::render::FrameDescription description =
-        pace::render::describe_frame(loaded.scene, loaded.prototypes, first + frame % count, 0.0);
-    pace::render::FrameStats stats;
+    const pace::world::FrameDescription description =
+        pace::scene::describe_frame(loaded.scene, loaded.prototypes, first + frame % count, 0.0);
+    pace::trace::FrameStats stats;
     benchmark::DoNotOptimize(renderer.render(description, &stats));
     wall += seconds_since(start);
     rays += stats.rays;
@@ -129,16 +129,16 @@ std::string animated_instances_scene(int count) {
 void instances(benchmark::State& state) {
   const int count = static_cast<int>(state.range(0));
   const LoadedScene loaded = load(animated_instances_scene(count), "instances.json");
-  pace::render::Renderer renderer(loaded.prototypes.prototypes, {g_options.width, g_options.height, 1, 0, 0.0});
+  pace::trace::Renderer renderer(loaded.prototypes.prototypes, {g_options.width, g_options.height, 1, 0, 0.0});
   double evaluate = 0, setup = 0, top_level = 0, trace = 0;
   int frame = 0;
   perf_command("enable");
   for (auto _ : state) {
     const auto start = Clock::now();
-    const pace::render::FrameDescription description =
-        pace::render::describe_frame(loaded.scene, loaded.prototypes, 1 + frame % 48, 0.0);
+    const pace::world::FrameDescription description =
+        pace::scene::describe_frame(loaded.scene, loaded.prototypes, 1 + frame % 48, 0.0);
     evaluate += seconds_since(start);
-    pace::render::FrameStats stats;
+    pace::trace::FrameStats stats;
     benchmark::DoNotOptimize(renderer.render(description, &stats));
     setup += stats.setup_seconds;
     top_level += stats.instance_seconds;

@@ -88,14 +88,14 @@ Options take_options(int& argc, char** argv) {
   return options;
 }
 
-pace::render::FrameDescription frame_for(const Options& options) {
-  pace::render::FrameDescription frame;
+pace::world::FrameDescription frame_for(const Options& options) {
+  pace::world::FrameDescription frame;
   frame.camera.position = options.position;
   frame.camera.look_at = options.look_at;
   frame.camera.up = options.up;
   frame.camera.fov_y_degrees = options.fov;
-  frame.lights = {pace::render::Light{}};  // ambient only: primary rays, no shadow rays
-  frame.instances = {pace::render::Instance{}};
+  frame.lights = {pace::world::Light{}};  // ambient only: primary rays, no shadow rays
+  frame.instances = {pace::world::Instance{}};
   return frame;
 }
 
@@ -118,18 +118,18 @@ double median(std::vector<double> values) {
   return values[values.size() / 2];
 }
 
-void primary_rays(benchmark::State& state, const Options& options, const pace::render::Prototype& mesh) {
-  pace::render::Renderer renderer({mesh}, {options.width, options.height, 1, 0, 0.0});
+void primary_rays(benchmark::State& state, const Options& options, const pace::world::Prototype& mesh) {
+  pace::trace::Renderer renderer({mesh}, {options.width, options.height, 1, 0, 0.0});
   const pace::bench::EmbreeCeiling ceiling(mesh.mesh);
   const pace::bench::EmbreeCeiling instanced_ceiling(mesh.mesh, true);
-  const pace::render::FrameDescription frame = frame_for(options);
+  const pace::world::FrameDescription frame = frame_for(options);
   const auto rays_per_frame = static_cast<std::uint64_t>(options.width) * static_cast<std::uint64_t>(options.height);
   // Contender 0 is pace, 1 the ceiling, 2 the ceiling through an instance; seconds for one frame.
   const auto run = [&](int contender) {
     const auto start = Clock::now();
     if (contender == 0) {
-      pace::render::FrameStats stats;
-      pace::render::Image image = renderer.render(frame, &stats);
+      pace::trace::FrameStats stats;
+      pace::image::Image image = renderer.render(frame, &stats);
       benchmark::DoNotOptimize(image.rgba.data());
       if (stats.primary_rays != rays_per_frame) state.SkipWithError("pace traced an unexpected number of rays");
     } else {
@@ -167,23 +167,23 @@ void primary_rays(benchmark::State& state, const Options& options, const pace::r
 
 int main(int argc, char** argv) {
   Options options;
-  pace::render::Prototype mesh;
+  pace::world::Prototype mesh;
   try {
     options = take_options(argc, argv);
-    mesh = pace::render::load_obj_mesh(options.obj);
+    mesh = pace::scene::load_obj_mesh(options.obj);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "primary_rays_benchmark: %s\n", e.what());
     return 2;
   }
   if (!options.image.empty()) {
     // Shaded with a headlight-like directional light so the terrain's relief is visible.
-    pace::render::FrameDescription frame = frame_for(options);
-    pace::render::Light light;
-    light.type = pace::render::Light::Type::directional;
+    pace::world::FrameDescription frame = frame_for(options);
+    pace::world::Light light;
+    light.type = pace::world::Light::Type::directional;
     light.direction = options.look_at - options.position;
     frame.lights = {light};
-    pace::render::Renderer renderer({mesh}, {options.width, options.height, 1, 0, 0.0});
-    pace::render::write_image(renderer.render(frame), options.image, {});
+    pace::trace::Renderer renderer({mesh}, {options.width, options.height, 1, 0, 0.0});
+    pace::image::write_image(renderer.render(frame), options.image, {});
   }
   benchmark::Initialize(&argc, argv);
   benchmark::RegisterBenchmark("primary_rays", primary_rays, options, mesh)

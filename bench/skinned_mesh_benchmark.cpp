@@ -5,7 +5,7 @@
 //   skinned_mesh_benchmark [--frames N] [--threads N] [--keep asset.glb]
 //
 // The asset is generated here (a capped tube on three joints, bending), written as a .glb and read
-// back through render::load_scene like any asset. Prints one line per quantity and PACE_SKIN_SHARE.
+// back through scene::load_scene like any asset. Prints one line per quantity and PACE_SKIN_SHARE.
 
 #include <algorithm>
 #include <chrono>
@@ -121,17 +121,17 @@ int main(int argc, char** argv) {
   GltfBuilder::write_bytes(path, asset.glb());
 
   const Clock::time_point load_start = Clock::now();
-  const pace::render::Scene scene = pace::render::load_scene(path);
+  const pace::scene::Scene scene = pace::scene::load_scene(path);
   const double load_seconds = seconds_since(load_start);
   const Clock::time_point build_start = Clock::now();
-  pace::render::ScenePrototypes prototypes = pace::render::build_prototypes(scene);
-  const pace::render::ScenePrototypes objects = prototypes;  // the object-to-prototype map, for describe_frame
-  pace::render::RenderSettings settings;
+  pace::scene::ScenePrototypes prototypes = pace::scene::build_prototypes(scene);
+  const pace::scene::ScenePrototypes objects = prototypes;  // the object-to-prototype map, for describe_frame
+  pace::trace::RenderSettings settings;
   settings.width = 640;
   settings.height = 360;
   settings.samples = 1;
   settings.threads = threads;
-  pace::render::Renderer renderer(std::move(prototypes.prototypes), settings);
+  pace::trace::Renderer renderer(std::move(prototypes.prototypes), settings);
   const double build_seconds = seconds_since(build_start);
 
   double evaluate = 0, deform = 0, setup = 0, trace = 0, total = 0;
@@ -139,10 +139,10 @@ int main(int argc, char** argv) {
   for (const auto& prototype : objects.prototypes) triangles += prototype.mesh.indices.size() / 3;
   for (int frame = 0; frame < frames; ++frame) {
     const Clock::time_point start = Clock::now();
-    const pace::render::FrameDescription description = pace::render::describe_frame(scene, objects, frame, 0);
+    const pace::world::FrameDescription description = pace::scene::describe_frame(scene, objects, frame, 0);
     evaluate += seconds_since(start);
-    pace::render::FrameStats stats;
-    const pace::render::Image image = renderer.render(description, &stats);
+    pace::trace::FrameStats stats;
+    const pace::image::Image image = renderer.render(description, &stats);
     total += seconds_since(start);
     deform += stats.deform_seconds;
     setup += stats.setup_seconds - stats.deform_seconds;

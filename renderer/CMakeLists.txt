@@ -7,7 +7,9 @@
 #   pace_sequence  the one sequence pipeline: evaluate, trace, encode on a writer thread, atomic write
 #   pace_export    a scene written as glTF 2.0 (tinygltf): meshes, materials, camera, lights, baked keys
 # anim knows nothing of any of them; each uses only the ones listed before it.
+add_subdirectory(base)
 add_subdirectory(image)
+add_subdirectory(world)
 add_subdirectory(trace)
 add_subdirectory(gltf)
 add_subdirectory(scene)

@@ -15,5 +15,5 @@ add_library(pace_export STATIC
 )
 target_include_directories(pace_export PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(pace_export
-  PUBLIC pace_scene pace_gltf pace_trace pace_image pace_anim glm::glm
+  PUBLIC pace_scene pace_gltf pace_world pace_base pace_image pace_anim glm::glm
   PRIVATE TinyGLTF::TinyGLTF fmt::fmt pace_version pace_warnings)

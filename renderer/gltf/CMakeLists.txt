@@ -19,5 +19,5 @@ add_library(pace_gltf STATIC
 )
 target_include_directories(pace_gltf PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(pace_gltf
-  PUBLIC pace_anim pace_trace pace_image glm::glm
+  PUBLIC pace_anim pace_world pace_base pace_image glm::glm
   PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json fmt::fmt pace_warnings)

@@ -16,5 +16,5 @@ add_library(pace_scene STATIC
 )
 target_include_directories(pace_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(pace_scene
-  PUBLIC pace_anim pace_trace pace_gltf pace_image glm::glm
+  PUBLIC pace_anim pace_world pace_gltf pace_base pace_image glm::glm
   PRIVATE nlohmann_json::nlohmann_json fmt::fmt tinyobjloader::tinyobjloader TBB::tbb pace_warnings)

@@ -2,7 +2,6 @@
 # tracer live in src/, and the public headers (renderer, camera, frame description, shapes) need
 # only glm and pace_image.
 add_library(pace_trace STATIC
-  src/camera.cpp
   src/camera_packet.cpp
   src/deforming_meshes.cpp
   src/embree_device.cpp
@@ -11,7 +10,6 @@ add_library(pace_trace STATIC
   src/prototype_scene.cpp
   src/renderer.cpp
   src/shading.cpp
-  src/shapes.cpp
   src/surface.cpp
   src/tile_tracer.cpp
 )
@@ -20,7 +18,7 @@ target_include_directories(pace_trace PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
 # in SIMD: sqrt must not set errno, and floating-point operations need not keep their trap flags.
 target_compile_options(pace_trace PRIVATE -fno-math-errno -fno-trapping-math)
 target_link_libraries(pace_trace
-  PUBLIC pace_image glm::glm
+  PUBLIC pace_world pace_image glm::glm
   PRIVATE embree TBB::tbb fmt::fmt pace_warnings)
 # The sanitizer build checks every ray packet before Embree traces it (ray_packet.h).
 if(PACE_SANITIZE)

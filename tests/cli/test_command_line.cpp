@@ -1,5 +1,5 @@
 // The command line's exit codes: what escapes a subcommand is the user's mistake only when it is a
-// render::InputError; anything else — a fault of pace's own, such as the renderer refusing its
+// base::InputError; anything else — a fault of pace's own, such as the renderer refusing its
 // input with std::invalid_argument — is a failure (1), never bad input (2).
 #include <catch2/catch.hpp>
 
@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
+#include "pace/base/input_error.h"
 #include "pace/cli/app.h"
 #include "pace/cli/command.h"
-#include "pace/image/input_error.h"
 #include "pace/scene/scene_error.h"
 #include "scratch_directory.h"
 
@@ -21,10 +21,10 @@ TEST_CASE("run_action: InputError is bad input, every other exception a failure"
   const auto throwing = [](auto error) { return CommandAction([error]() -> int { throw error; }); };
   CHECK(run_action("render", [] { return 0; }) == exit_ok);
   CHECK(run_action("speed", [] { return exit_failure; }) == exit_failure);
-  CHECK(run_action("render", throwing(pace::render::InputError("--width 0"))) == exit_bad_input);
-  CHECK(run_action("render", throwing(pace::render::SceneError("a.json", "/fps", {}, "expected a number"))) ==
+  CHECK(run_action("render", throwing(pace::base::InputError("--width 0"))) == exit_bad_input);
+  CHECK(run_action("render", throwing(pace::scene::SceneError("a.json", "/fps", {}, "expected a number"))) ==
         exit_bad_input);
-  CHECK(run_action("compare", throwing(pace::render::InputError("--frames"))) == exit_compare_bad_input);
+  CHECK(run_action("compare", throwing(pace::base::InputError("--frames"))) == exit_compare_bad_input);
   // The renderer's and anim's preconditions throw std::invalid_argument: a fault of pace's own.
   CHECK(run_action("render", throwing(std::invalid_argument("render settings: samples 0"))) == exit_failure);
   CHECK(run_action("speed", throwing(std::invalid_argument("camera: look_at equals position"))) == exit_failure);

@@ -17,8 +17,8 @@
 
 namespace pace::test {
 
-inline render::Scene export_test_scene(const std::string& name) {
-  return render::load_scene(std::string(PACE_SOURCE_DIR) + "/tests/export/scenes/" + name);
+inline scene::Scene export_test_scene(const std::string& name) {
+  return scene::load_scene(std::string(PACE_SOURCE_DIR) + "/tests/export/scenes/" + name);
 }
 
 }  // namespace pace::test

@@ -31,7 +31,7 @@ nlohmann::json sample(int frame, glm::dvec3 position, glm::dmat3 basis) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  pace::render::AssetOptions asset;
+  pace::scene::AssetOptions asset;
   for (int i = 2; i + 1 < argc; i += 2) {
     const std::string option = argv[i];
     if (option == "--fps")
@@ -46,24 +46,24 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    const pace::render::Scene scene = pace::render::load_scene(argv[1], asset);
+    const pace::scene::Scene scene = pace::scene::load_scene(argv[1], asset);
     nlohmann::json nodes = nlohmann::json::object();
     nlohmann::json frames = nlohmann::json::array();
     for (int frame = scene.frame_start; frame <= scene.frame_end; ++frame) {
       frames.push_back(frame);
-      const std::vector<glm::dmat4> world = pace::render::world_transforms(scene, frame);
+      const std::vector<glm::dmat4> world = pace::scene::world_transforms(scene, frame);
       for (std::size_t i = 0; i < scene.objects.size(); ++i) {
-        const pace::render::SceneObject& object = scene.objects[i];
+        const pace::scene::SceneObject& object = scene.objects[i];
         // The object's node sits at its pivot; the pivot node, below it, at world × origin.
         const glm::dvec3 pivot = glm::dvec3(world[i] * glm::dvec4(object.pivot, 1.0));
         nlohmann::json at = sample(frame, pivot, glm::dmat3(world[i]));
-        if (const std::vector<double> weights = pace::render::morph_weights(scene, i, frame); !weights.empty())
+        if (const std::vector<double> weights = pace::scene::morph_weights(scene, i, frame); !weights.empty())
           at["weights"] = weights;
         nodes[object.name].push_back(std::move(at));
         if (object.pivot != glm::dvec3(0.0))
           nodes[object.name + "/pivot"].push_back(sample(frame, glm::dvec3(world[i][3]), glm::dmat3(world[i])));
       }
-      const pace::render::CameraPose pose = pace::render::camera_pose(scene, frame);
+      const pace::world::CameraPose pose = pace::scene::camera_pose(scene, frame);
       const glm::dvec3 forward = glm::normalize(pose.look_at - pose.position);
       const glm::dvec3 right = glm::normalize(glm::cross(forward, pose.up));
       nodes["camera"].push_back(sample(frame, pose.position, glm::dmat3(right, glm::cross(right, forward), -forward)));

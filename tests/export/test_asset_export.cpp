@@ -42,7 +42,7 @@ tinygltf::Model read_asset(const std::string& path, EncodedImages* images = null
 }
 
 tinygltf::Model exported(const std::string& scene_path) {
-  return test::read_gltf(render::export_gltf(render::load_scene(scene_path), render::GltfContainer::binary).bytes);
+  return test::read_gltf(exporter::export_gltf(scene::load_scene(scene_path), exporter::GltfContainer::binary).bytes);
 }
 
 // One component of `type` at p, as a number.

@@ -25,7 +25,7 @@ using pace::test::ChannelKeys;
 namespace {
 
 // The look-at basis by hand: columns right, up, −forward (glTF cameras look down −Z).
-glm::dmat3 camera_basis(const render::CameraPose& pose) {
+glm::dmat3 camera_basis(const world::CameraPose& pose) {
   const glm::dvec3 forward = glm::normalize(pose.look_at - pose.position);
   const glm::dvec3 right = glm::normalize(glm::cross(forward, pose.up));
   return {right, glm::cross(right, forward), -forward};
@@ -50,23 +50,23 @@ glm::dvec4 quaternion4(const glm::dmat3& r) {
   return {q.x, q.y, q.z, q.w};
 }
 
-Channel pace_channel(const render::Scene& scene, const std::string& node, const std::string& path) {
+Channel pace_channel(const scene::Scene& scene, const std::string& node, const std::string& path) {
   if (node == "camera") {
     if (path == "translation")
-      return [&scene](double t) { return glm::dvec4(render::camera_pose(scene, t).position, 0); };
-    return [&scene](double t) { return quaternion4(camera_basis(render::camera_pose(scene, t))); };
+      return [&scene](double t) { return glm::dvec4(scene::camera_pose(scene, t).position, 0); };
+    return [&scene](double t) { return quaternion4(camera_basis(scene::camera_pose(scene, t))); };
   }
-  for (const render::SceneObject& object : scene.objects) {
+  for (const scene::SceneObject& object : scene.objects) {
     if (object.name != node) continue;
     if (path == "translation")
-      return [&scene, &object](double t) { return glm::dvec4(render::evaluate_point(scene, object.position, t), 0); };
+      return [&scene, &object](double t) { return glm::dvec4(scene::evaluate_point(scene, object.position, t), 0); };
     if (path == "scale")
       return [&scene, &object](double t) {
-        return glm::dvec4(object.scale.evaluate(render::timing_parameter(scene, object.scale.timing, t)), 0);
+        return glm::dvec4(object.scale.evaluate(scene::timing_parameter(scene, object.scale.timing, t)), 0);
       };
     return [&scene, &object](double t) {
       const anim::RotationChannel& rotation = *object.rotation;
-      return quaternion4(anim::evaluate(rotation, render::timing_parameter(scene, anim::timing_of(rotation), t)));
+      return quaternion4(anim::evaluate(rotation, scene::timing_parameter(scene, anim::timing_of(rotation), t)));
     };
   }
   throw std::runtime_error("no object " + node);
@@ -91,19 +91,19 @@ double second_derivative_bound(const Channel& f, double a, double b, glm::dvec4 
 }
 
 struct Exported {
-  render::Scene scene;
+  scene::Scene scene;
   tinygltf::Model model;
 };
 
-Exported export_scene(render::Scene scene, render::GltfContainer container) {
-  const render::GltfExport exported = render::export_gltf(scene, container);
+Exported export_scene(scene::Scene scene, exporter::GltfContainer container) {
+  const exporter::GltfExport exported = exporter::export_gltf(scene, container);
   return {std::move(scene), test::read_gltf(exported.bytes)};
 }
 
 void check_world_matrices_at_frames(const Exported& e) {
-  const render::Scene& scene = e.scene;
+  const scene::Scene& scene = e.scene;
   for (int frame = scene.frame_start; frame <= scene.frame_end; ++frame) {
-    const std::vector<glm::dmat4> world = render::world_transforms(scene, frame);
+    const std::vector<glm::dmat4> world = scene::world_transforms(scene, frame);
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
       const glm::dmat4 file =
           test::node_world(e.model, test::mesh_node(e.model, scene.objects[i].name), frame / scene.fps);
@@ -111,7 +111,7 @@ void check_world_matrices_at_frames(const Exported& e) {
       INFO(scene.objects[i].name << " at frame " << frame);
       CHECK(largest_difference(file, world[i]) <= 2e-6 * scale);
     }
-    const render::CameraPose pose = render::camera_pose(scene, frame);
+    const world::CameraPose pose = scene::camera_pose(scene, frame);
     const glm::dmat4 camera = test::node_world(e.model, test::node_named(e.model, "camera"), frame / scene.fps);
     glm::dmat4 expected(camera_basis(pose));
     expected[3] = glm::dvec4(pose.position, 1.0);
@@ -122,7 +122,7 @@ void check_world_matrices_at_frames(const Exported& e) {
 
 // Between frames: |file − pace| ≤ M h² / 4 (+ float storage); tangents: one-sided differences.
 void check_channels_between_frames(const Exported& e) {
-  const render::Scene& scene = e.scene;
+  const scene::Scene& scene = e.scene;
   const double fps = scene.fps;
   for (const tinygltf::Animation& animation : e.model.animations) {
     for (const tinygltf::AnimationChannel& channel : animation.channels) {
@@ -171,14 +171,14 @@ void check_channels_between_frames(const Exported& e) {
 }  // namespace
 
 TEST_CASE("every kind of motion, baked, reproduces pace's world matrices at every frame", "[export]") {
-  for (const auto container : {render::GltfContainer::binary, render::GltfContainer::text}) {
+  for (const auto container : {exporter::GltfContainer::binary, exporter::GltfContainer::text}) {
     const Exported e = export_scene(test::export_test_scene("features.json"), container);
     check_world_matrices_at_frames(e);
   }
 }
 
 TEST_CASE("every kind of motion, baked, stays with pace's motion between frames", "[export]") {
-  const Exported e = export_scene(test::export_test_scene("features.json"), render::GltfContainer::binary);
+  const Exported e = export_scene(test::export_test_scene("features.json"), exporter::GltfContainer::binary);
   // Every animated property has its channel, and the step channel is STEP.
   CHECK(e.model.animations.size() == 1);
   CHECK(e.model.animations[0].channels.size() == 9);
@@ -194,8 +194,8 @@ TEST_CASE("every kind of motion, baked, stays with pace's motion between frames"
 TEST_CASE("the shipped scenes, baked, reproduce pace's motion", "[export]") {
   for (const char* name : {"preview", "mesh_turntable", "ease_in_out", "ball_parametric_top"}) {
     INFO(name);
-    const Exported e = export_scene(render::load_scene(fmt::format("{}/scenes/{}.json", PACE_SOURCE_DIR, name)),
-                                    render::GltfContainer::binary);
+    const Exported e = export_scene(scene::load_scene(fmt::format("{}/scenes/{}.json", PACE_SOURCE_DIR, name)),
+                                    exporter::GltfContainer::binary);
     check_world_matrices_at_frames(e);
     check_channels_between_frames(e);
   }

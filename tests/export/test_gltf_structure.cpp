@@ -12,8 +12,8 @@
 
 #include "export_test_scenes.h"
 #include "gltf_reading.h"
+#include "pace/base/input_error.h"
 #include "pace/export/gltf_export.h"
-#include "pace/image/input_error.h"
 #include "pace/scene/scene_evaluator.h"
 #include "pace/scene/scene_loader.h"
 
@@ -40,7 +40,7 @@ double origin_distance(glm::dvec3 a, glm::dvec3 b, glm::dvec3 c) {
 }
 
 // How far inside the true shape the written triangles reach, in object units.
-double mesh_depth(const tinygltf::Model& model, const std::string& name, const render::ShapeSpec& shape) {
+double mesh_depth(const tinygltf::Model& model, const std::string& name, const scene::ShapeSpec& shape) {
   const tinygltf::Primitive& primitive =
       model.meshes[static_cast<std::size_t>(model.nodes[static_cast<std::size_t>(test::mesh_node(model, name))].mesh)]
           .primitives.at(0);
@@ -50,7 +50,7 @@ double mesh_depth(const tinygltf::Model& model, const std::string& name, const r
   for (std::size_t t = 0; t < indices.size(); t += 3) {
     const glm::dvec3 a = vertex(positions, indices[t]), b = vertex(positions, indices[t + 1]),
                      c = vertex(positions, indices[t + 2]);
-    if (shape.kind == render::ShapeSpec::Kind::sphere) {
+    if (shape.kind == scene::ShapeSpec::Kind::sphere) {
       least = std::min(least, origin_distance(a, b, c));
     } else {
       // Side faces are vertical: their plane's distance from the y axis; caps are exact.
@@ -73,11 +73,11 @@ double largest_stretch(const glm::dmat4& m) {
 
 // Pixels per unit of an object's own space at its nearest point, frame t: the stretch times the
 // perspective magnification f / depth, and sec φ for the widest ray in the frame.
-double pixels_per_unit(const render::Scene& scene, std::size_t object, double bounding_radius, double t) {
-  const glm::dmat4 world = render::world_transforms(scene, t)[object];
-  const render::CameraPose pose = render::camera_pose(scene, t);
+double pixels_per_unit(const scene::Scene& scene, std::size_t object, double bounding_radius, double t) {
+  const glm::dmat4 world = scene::world_transforms(scene, t)[object];
+  const world::CameraPose pose = scene::camera_pose(scene, t);
   const double stretch = largest_stretch(world);
-  if (pose.projection == render::CameraPose::Projection::orthographic)
+  if (pose.projection == world::CameraPose::Projection::orthographic)
     return stretch * scene.image.height / pose.view_height;
   const double half = std::tan(pose.fov_y_degrees * std::numbers::pi / 360.0);
   const double aspect = static_cast<double>(scene.image.width) / scene.image.height;
@@ -87,23 +87,23 @@ double pixels_per_unit(const render::Scene& scene, std::size_t object, double bo
   return stretch * (0.5 * scene.image.height / half) * widest_secant / depth;
 }
 
-void check_silhouettes(const render::Scene& scene) {
-  const tinygltf::Model model = test::read_gltf(render::export_gltf(scene, render::GltfContainer::binary).bytes);
+void check_silhouettes(const scene::Scene& scene) {
+  const tinygltf::Model model = test::read_gltf(exporter::export_gltf(scene, exporter::GltfContainer::binary).bytes);
   int checked = 0;
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
-    const render::ShapeSpec& shape = scene.objects[i].shape;
-    if (shape.kind != render::ShapeSpec::Kind::sphere && shape.kind != render::ShapeSpec::Kind::cylinder) continue;
+    const scene::ShapeSpec& shape = scene.objects[i].shape;
+    if (shape.kind != scene::ShapeSpec::Kind::sphere && shape.kind != scene::ShapeSpec::Kind::cylinder) continue;
     const double depth = mesh_depth(model, scene.objects[i].name, shape);
     const double bounding =
-        shape.kind == render::ShapeSpec::Kind::sphere ? shape.radius : std::hypot(shape.radius, 0.5 * shape.height);
+        shape.kind == scene::ShapeSpec::Kind::sphere ? shape.radius : std::hypot(shape.radius, 0.5 * shape.height);
     double worst = 0.0;
     for (int frame = scene.frame_start; frame <= scene.frame_end; ++frame)
       worst = std::max(worst, depth * pixels_per_unit(scene, i, bounding, frame));
     INFO(scene.objects[i].name << ": mesh depth " << depth << ", worst silhouette error " << worst << " px");
     CHECK(depth > 0.0);
-    CHECK(worst <= render::silhouette_tolerance_pixels);
+    CHECK(worst <= exporter::silhouette_tolerance_pixels);
     // Not needlessly fine: halving the sagitta budget would not have been necessary.
-    CHECK(worst >= 0.1 * render::silhouette_tolerance_pixels);
+    CHECK(worst >= 0.1 * exporter::silhouette_tolerance_pixels);
     ++checked;
   }
   CHECK(checked > 0);
@@ -117,8 +117,8 @@ const tinygltf::Node& named(const tinygltf::Model& model, const std::string& nam
 
 TEST_CASE("spheres and cylinders keep their silhouettes within half a pixel on every frame", "[export][tessellation]") {
   check_silhouettes(test::export_test_scene("features.json"));
-  check_silhouettes(render::load_scene(fmt::format("{}/scenes/preview.json", PACE_SOURCE_DIR)));
-  check_silhouettes(render::load_scene(fmt::format("{}/scenes/ball_parametric_top.json", PACE_SOURCE_DIR)));
+  check_silhouettes(scene::load_scene(fmt::format("{}/scenes/preview.json", PACE_SOURCE_DIR)));
+  check_silhouettes(scene::load_scene(fmt::format("{}/scenes/ball_parametric_top.json", PACE_SOURCE_DIR)));
 }
 
 TEST_CASE("a sphere seen larger is tessellated finer", "[export][tessellation]") {
@@ -128,14 +128,14 @@ TEST_CASE("a sphere seen larger is tessellated finer", "[export][tessellation]")
             "camera": {{"projection": "perspective", "position": [0, 0, {}], "look_at": [0, 0, 0]}},
             "objects": [{{"name": "ball", "shape": "sphere", "radius": 1}}]}})",
         distance);
-    return render::export_gltf(render::parse_scene(text, "ball.json"), render::GltfContainer::binary).triangles;
+    return exporter::export_gltf(scene::parse_scene(text, "ball.json"), exporter::GltfContainer::binary).triangles;
   };
   CHECK(triangles(3.0) > 4 * triangles(60.0));
 }
 
 TEST_CASE("hierarchy, pivots, camera, lights and materials are written as glTF has them", "[export]") {
-  const render::Scene scene = test::export_test_scene("features.json");
-  const render::GltfExport exported = render::export_gltf(scene, render::GltfContainer::text);
+  const scene::Scene scene = test::export_test_scene("features.json");
+  const exporter::GltfExport exported = exporter::export_gltf(scene, exporter::GltfContainer::text);
   const tinygltf::Model model = test::read_gltf(exported.bytes);
   // arm: a TRS node under base's, its pivot a child translated by −pivot holding mesh and children.
   const int arm = test::node_named(model, "arm");
@@ -189,22 +189,22 @@ TEST_CASE("hierarchy, pivots, camera, lights and materials are written as glTF h
 }
 
 TEST_CASE("a one-frame scene is its pose at that frame, without keys", "[export]") {
-  const render::Scene scene = test::export_test_scene("one_frame.json");
-  const tinygltf::Model model = test::read_gltf(render::export_gltf(scene, render::GltfContainer::binary).bytes);
+  const scene::Scene scene = test::export_test_scene("one_frame.json");
+  const tinygltf::Model model = test::read_gltf(exporter::export_gltf(scene, exporter::GltfContainer::binary).bytes);
   CHECK(model.animations.empty());
-  const glm::dvec3 expected = render::evaluate_point(scene, scene.objects[0].position, 5.0);
+  const glm::dvec3 expected = scene::evaluate_point(scene, scene.objects[0].position, 5.0);
   REQUIRE(named(model, "b").translation.size() == 3);
   CHECK(named(model, "b").translation[0] == Approx(expected.x));
 }
 
 TEST_CASE("output names and cameras that cannot be exported are refused", "[export]") {
-  CHECK(render::gltf_container_for("a/b.GLB") == render::GltfContainer::binary);
-  CHECK(render::gltf_container_for("b.gltf") == render::GltfContainer::text);
-  CHECK_THROWS_AS(render::gltf_container_for("b.obj"), render::InputError);
-  CHECK_THROWS_WITH(render::gltf_container_for("out"), Catch::Contains("expected a .gltf or .glb"));
+  CHECK(exporter::gltf_container_for("a/b.GLB") == exporter::GltfContainer::binary);
+  CHECK(exporter::gltf_container_for("b.gltf") == exporter::GltfContainer::text);
+  CHECK_THROWS_AS(exporter::gltf_container_for("b.obj"), base::InputError);
+  CHECK_THROWS_WITH(exporter::gltf_container_for("out"), Catch::Contains("expected a .gltf or .glb"));
   // A camera that passes through the point it looks at has no orientation there (the loader
   // refuses such files; a scene built in code can still have one).
-  render::Scene scene;
+  scene::Scene scene;
   scene.file = "through.json";
   scene.frame_start = 1;
   scene.frame_end = 3;
@@ -213,6 +213,6 @@ TEST_CASE("output names and cameras that cannot be exported are refused", "[expo
       anim::ScalarChannel(anim::Curve::from_values(std::vector{1.0, 3.0}, std::vector{2.0, -2.0},
                                                    anim::SlopeRule::linear, anim::Interpolation::linear)));
   scene.camera.look_at = glm::dvec3(0.0);
-  CHECK_THROWS_WITH(render::export_gltf(scene, render::GltfContainer::binary),
+  CHECK_THROWS_WITH(exporter::export_gltf(scene, exporter::GltfContainer::binary),
                     Catch::Contains("through.json: /camera: at frame 2"));
 }

@@ -17,9 +17,9 @@ namespace {
 
 using Catch::Matchers::WithinAbs;
 using pace::anim::Side;
-using pace::render::ChannelFunction;
-using pace::render::KeyTime;
-using pace::render::RetimeWarp;
+using pace::exporter::ChannelFunction;
+using pace::exporter::KeyTime;
+using pace::exporter::RetimeWarp;
 
 const glm::dvec3 direction = glm::normalize(glm::dvec3(1, 2, 2));
 
@@ -67,7 +67,7 @@ TEST_CASE("retime keys: values c(w(t)) and tangents c'(w(t)) · w'(t), worked by
   // t = 0.5: τ = 1, c = (3, 1, 1), c' = (3, 2, 0), w' = 1; t = 1.28: τ = 1.6, c = (4.8, 2.56, 1),
   // c' = (3, 3.2, 0), w' = 1/1.6 = 0.625, so the tangent is (1.875, 2, 0).
   const std::vector<KeyTime> times{{0.5, warp.value(0.5)}, {1.28, warp.value(1.28)}};
-  const pace::render::KeyTrack keys = pace::render::retime_smooth(hand_worked_channel(), warp, times);
+  const pace::exporter::KeyTrack keys = pace::exporter::retime_smooth(hand_worked_channel(), warp, times);
   const std::vector<double> values{3, 1, 1, 4.8, 2.56, 1}, tangents{3, 2, 0, 1.875, 2, 0};
   REQUIRE(keys.values.size() == 6);
   for (std::size_t i = 0; i < 6; ++i) {
@@ -83,7 +83,7 @@ TEST_CASE("retime keys: every whole frame, the ends, and each kink at the time t
   // Keys of the channel at τ = -1, 1 and 3: frames -1 … 3, and the kink at τ = 1 lands at t = 1/2
   // (√(2t) = 1), shown exactly at τ = 1 so that its tangents are the limits from either side.
   const std::vector<double> kinks{-1, 1, 3};
-  const std::vector<KeyTime> times = pace::render::retimed_key_times(warp, kinks, -1, 3, 1);
+  const std::vector<KeyTime> times = pace::exporter::retimed_key_times(warp, kinks, -1, 3, 1);
   REQUIRE(times.size() == 6);
   const std::vector<double> t{-1, 0, 0.5, 1, 2, 3};
   for (std::size_t i = 0; i < t.size(); ++i) CHECK_THAT(times[i].t, WithinAbs(t[i], 1e-7));
@@ -98,7 +98,7 @@ TEST_CASE("key times: frame n is stored at the largest 32-bit float at or below 
     for (int n = -48; n <= 4800; ++n) {
       INFO("frame " << n << " at " << fps << " fps");
       const double exact = n / fps;
-      const double stored = pace::render::key_seconds(n, fps);
+      const double stored = pace::exporter::key_seconds(n, fps);
       // At or below n / fps, and at or below frame n once multiplied back (pace's reader); the next
       // float up is past one of the two. For whole frame rates that is the float at or below n / fps.
       REQUIRE(stored <= exact);
@@ -106,12 +106,12 @@ TEST_CASE("key times: frame n is stored at the largest 32-bit float at or below 
       const double up = std::nextafter(static_cast<float>(stored), std::numeric_limits<float>::infinity());
       REQUIRE((up > exact || up * fps > n));
       if (fps == std::round(fps)) REQUIRE(pace::test::float_at_or_below(stored, exact));
-      REQUIRE_THAT(pace::render::stored_frame_time(n, fps), WithinAbs(stored * fps, 1e-12 * (1 + std::abs(n))));
-      REQUIRE(pace::render::key_seconds(pace::render::stored_frame_time(n, fps), fps) == stored);
+      REQUIRE_THAT(pace::exporter::stored_frame_time(n, fps), WithinAbs(stored * fps, 1e-12 * (1 + std::abs(n))));
+      REQUIRE(pace::exporter::key_seconds(pace::exporter::stored_frame_time(n, fps), fps) == stored);
       // A time already stored gives back its own float (pace retime stores, then writes).
       const double between = n + 0.37;
-      REQUIRE(pace::render::key_seconds(pace::render::stored_frame_time(between, fps), fps) ==
-              pace::render::key_seconds(between, fps));
+      REQUIRE(pace::exporter::key_seconds(pace::exporter::stored_frame_time(between, fps), fps) ==
+              pace::exporter::key_seconds(between, fps));
     }
   }
 }
@@ -119,7 +119,7 @@ TEST_CASE("key times: frame n is stored at the largest 32-bit float at or below 
 TEST_CASE("retime keys: STEP keys move to the warped times and keep their values") {
   const RetimeWarp warp = quadratic_line_warp();
   const std::vector<double> key_times{0, 1, 1.8};
-  const pace::render::KeyTrack keys = pace::render::retime_step(hand_worked_channel(), warp, key_times, 1);
+  const pace::exporter::KeyTrack keys = pace::exporter::retime_step(hand_worked_channel(), warp, key_times, 1);
   REQUIRE(keys.step);
   REQUIRE(keys.times.size() == 3);
   CHECK(keys.times[0] == 0);
@@ -135,7 +135,7 @@ TEST_CASE("retime keys: a rotation stays in one hemisphere, its tangent changing
   const RetimeWarp warp = quadratic_line_warp();
   ChannelFunction spin;
   spin.width = 4;
-  spin.path = pace::render::KeyedPath::rotation;
+  spin.path = pace::exporter::KeyedPath::rotation;
   // q(τ) = (0, 0, sin τ/2, cos τ/2), given with the sign flipped for τ > 1 (the same rotation).
   spin.sample = [](double tau, Side, std::span<double> value, std::span<double> rate) {
     const double sign = tau > 1 ? -1 : 1;
@@ -144,7 +144,7 @@ TEST_CASE("retime keys: a rotation stays in one hemisphere, its tangent changing
     rate[2] = sign * std::cos(tau / 2) / 2, rate[3] = -sign * std::sin(tau / 2) / 2;
   };
   const std::vector<KeyTime> times{{0.5, 1.0}, {1.28, 1.6}};
-  const pace::render::KeyTrack keys = pace::render::retime_smooth(spin, warp, times);
+  const pace::exporter::KeyTrack keys = pace::exporter::retime_smooth(spin, warp, times);
   CHECK_THAT(keys.values[6], WithinAbs(std::sin(0.8), 1e-12));  // flipped back
   CHECK_THAT(keys.values[7], WithinAbs(std::cos(0.8), 1e-12));
   CHECK_THAT(keys.out_tangents[6], WithinAbs(std::cos(0.8) / 2 * 0.625, 1e-5));
@@ -178,7 +178,7 @@ TEST_CASE("retime keys: keys are added where a player's cubic strays from c(w(t)
     rate[0] = 5 * std::cos(5 * tau);
   };
   const std::vector<KeyTime> frames{{0.5, warp.value(0.5)}, {1.0, warp.value(1.0)}, {2.0, warp.value(2.0)}};
-  const auto worst_error = [](const pace::render::KeyTrack& keys) {
+  const auto worst_error = [](const pace::exporter::KeyTrack& keys) {
     double worst = 0;
     for (std::size_t k = 0; k + 1 < keys.times.size(); ++k) {
       const double t0 = keys.times[k], h = keys.times[k + 1] - t0;
@@ -191,14 +191,14 @@ TEST_CASE("retime keys: keys are added where a player's cubic strays from c(w(t)
     }
     return worst;
   };
-  const pace::render::KeyTrack asked = pace::render::retime_smooth(wave, warp, frames);
+  const pace::exporter::KeyTrack asked = pace::exporter::retime_smooth(wave, warp, frames);
   CHECK(asked.times.size() == 3);
   CHECK(worst_error(asked) > 1e-2);
 
-  pace::render::KeyRefinement refinement;
+  pace::exporter::KeyRefinement refinement;
   refinement.tolerance = 1e-6;
   refinement.fps = 24;
-  const pace::render::KeyTrack refined = pace::render::retime_smooth(wave, warp, frames, refinement);
+  const pace::exporter::KeyTrack refined = pace::exporter::retime_smooth(wave, warp, frames, refinement);
   CHECK(refined.times.size() > 3);
   CHECK(worst_error(refined) < 1e-5);
   for (std::size_t k = 0; k < refined.times.size(); ++k) {

@@ -6,12 +6,12 @@
 #include <filesystem>
 #include <string>
 
+#include "pace/base/input_error.h"
 #include "pace/farm/farm_job.h"
-#include "pace/image/input_error.h"
 #include "scratch_directory.h"
 
 using namespace pace::farm;
-using pace::render::InputError;
+using pace::base::InputError;
 using pace::test::file_bytes;
 using pace::test::ScratchDirectory;
 using pace::test::write_text;

@@ -49,7 +49,7 @@ class TableQueue final : public FarmQueue {
 };
 
 void write_frame(const std::string& path, int frame) {
-  pace::render::write_image(pace::render::make_image(4, 2), path, {24, frame, "test"});
+  pace::image::write_image(pace::image::make_image(4, 2), path, {24, frame, "test"});
 }
 
 }  // namespace

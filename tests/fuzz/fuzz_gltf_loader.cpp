@@ -15,14 +15,16 @@
 
 #include <glm/glm.hpp>
 
+#include "pace/base/input_error.h"
 #include "pace/gltf/gltf_loader.h"
-#include "pace/image/input_error.h"
 #include "pace/scene/asset_scene.h"
 #include "pace/scene/scene_evaluator.h"
 
 namespace {
 
-namespace render = pace::render;
+namespace base = pace::base;
+namespace world = pace::world;
+namespace scene = pace::scene;
 
 [[noreturn]] void fail(const std::string& what, double frame) {
   std::fprintf(stderr, "fuzz property violated: %s at frame %.17g\n", what.c_str(), frame);
@@ -38,9 +40,9 @@ bool finite(const Vector& v) {
 
 bool finite(const glm::dmat4& m) { return finite(m[0]) && finite(m[1]) && finite(m[2]) && finite(m[3]); }
 
-void check_prototype(const render::Prototype& prototype) {
-  if (prototype.kind != render::Prototype::Kind::mesh) return;
-  const render::TriangleMesh& mesh = prototype.mesh;
+void check_prototype(const world::Prototype& prototype) {
+  if (prototype.kind != world::Prototype::Kind::mesh) return;
+  const world::TriangleMesh& mesh = prototype.mesh;
   const std::size_t vertices = mesh.positions.size();
   if (mesh.indices.empty() || mesh.indices.size() % 3 != 0) fail(prototype.name + ": no whole triangles", 0);
   for (const std::uint32_t index : mesh.indices)
@@ -59,17 +61,17 @@ void check_prototype(const render::Prototype& prototype) {
     if (material >= prototype.materials.size()) fail(prototype.name + ": a material past the materials", 0);
 }
 
-void check_frame(const render::Scene& scene, const render::ScenePrototypes& prototypes, double t) {
-  const render::FrameDescription frame = render::describe_frame(scene, prototypes, t, scene.shutter);
+void check_frame(const scene::Scene& scene, const scene::ScenePrototypes& prototypes, double t) {
+  const world::FrameDescription frame = scene::describe_frame(scene, prototypes, t, scene.shutter);
   if (!finite(frame.camera.position) || !finite(frame.camera.look_at) || !finite(frame.camera.up))
     fail("the camera is not finite", t);
-  for (const render::Light& light : frame.lights)
+  for (const world::Light& light : frame.lights)
     if (!finite(light.position) || !finite(light.direction) || !std::isfinite(light.intensity))
       fail("a light is not finite", t);
-  for (const render::Instance& instance : frame.instances)
+  for (const world::Instance& instance : frame.instances)
     if (!finite(instance.transform_open) || !finite(instance.transform_close)) fail("a transform is not finite", t);
-  for (const render::DeformedMesh& deformed : frame.deformed) {
-    const render::Prototype& prototype = prototypes.prototypes.at(deformed.prototype);
+  for (const world::DeformedMesh& deformed : frame.deformed) {
+    const world::Prototype& prototype = prototypes.prototypes.at(deformed.prototype);
     if (!prototype.deforming) fail("vertices for a rigid prototype", t);
     if (deformed.positions.size() != prototype.mesh.positions.size() ||
         deformed.normals.size() != prototype.mesh.normals.size())
@@ -84,17 +86,17 @@ void check_frame(const render::Scene& scene, const render::ScenePrototypes& prot
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   pace::gltf::LoadOptions options;
   options.read_external_files = false;
-  render::Scene scene;
+  scene::Scene scene;
   try {
-    scene = render::scene_from_asset(pace::gltf::parse_gltf(std::span(data, size), "fuzz.gltf", options), {});
-  } catch (const render::InputError& error) {
+    scene = scene::scene_from_asset(pace::gltf::parse_gltf(std::span(data, size), "fuzz.gltf", options), {});
+  } catch (const base::InputError& error) {
     // PACE_FUZZ_DUMP=1: say why an input was rejected, to check what the corpus reaches.
     if (std::getenv("PACE_FUZZ_DUMP")) std::fprintf(stderr, "rejected: %s\n", error.what());
     return 0;
   }
   if (std::getenv("PACE_FUZZ_DUMP")) std::fprintf(stderr, "loaded: %zu objects\n", scene.objects.size());
-  const render::ScenePrototypes prototypes = render::build_prototypes(scene);
-  for (const render::Prototype& prototype : prototypes.prototypes) check_prototype(prototype);
+  const scene::ScenePrototypes prototypes = scene::build_prototypes(scene);
+  for (const world::Prototype& prototype : prototypes.prototypes) check_prototype(prototype);
   const double start = scene.frame_start, end = scene.frame_end;
   for (const double t : {start, end, 0.5 * (start + end), start - 1.0, end + 0.25}) check_frame(scene, prototypes, t);
   return 0;

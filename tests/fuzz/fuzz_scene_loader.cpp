@@ -17,11 +17,12 @@
 #include "pace/scene/scene_error.h"
 #include "pace/scene/scene_evaluator.h"
 #include "pace/scene/scene_loader.h"
-#include "pace/trace/frame_description.h"
+#include "pace/world/frame_description.h"
 
 namespace {
 
-namespace render = pace::render;
+namespace world = pace::world;
+namespace scene = pace::scene;
 
 [[noreturn]] void fail(const std::string& what, double frame) {
   std::fprintf(stderr, "fuzz property violated: %s at frame %.17g\n", what.c_str(), frame);
@@ -39,19 +40,19 @@ void require_finite(const glm::dmat4& m, const std::string& what, double frame) 
 }
 
 // The frames a render of this scene could ask for, and a few it should survive anyway.
-std::vector<double> probe_frames(const render::Scene& scene) {
+std::vector<double> probe_frames(const scene::Scene& scene) {
   const double start = scene.frame_start;
   const double end = scene.frame_end;
   return {start, end, 0.5 * (start + end), start - 1.0, end + 1.0, start + 0.25, end - 0.5};
 }
 
-bool has_mesh(const render::Scene& scene) {
-  for (const render::SceneObject& object : scene.objects)
-    if (object.shape.kind == render::ShapeSpec::Kind::mesh) return true;
+bool has_mesh(const scene::Scene& scene) {
+  for (const scene::SceneObject& object : scene.objects)
+    if (object.shape.kind == scene::ShapeSpec::Kind::mesh) return true;
   return false;
 }
 
-void check_frame(const render::FrameDescription& frame, double t) {
+void check_frame(const world::FrameDescription& frame, double t) {
   require_finite(frame.camera.position, "camera position", t);
   require_finite(frame.camera.look_at, "camera look_at", t);
   require_finite(frame.camera.up, "camera up", t);
@@ -59,7 +60,7 @@ void check_frame(const render::FrameDescription& frame, double t) {
     fail("camera field of view is not finite", t);
   require_finite(frame.background, "background", t);
   for (std::size_t i = 0; i < frame.lights.size(); ++i) {
-    const render::Light& light = frame.lights[i];
+    const world::Light& light = frame.lights[i];
     const std::string name = "light " + std::to_string(i);
     require_finite(light.direction, name + " direction", t);
     require_finite(light.position, name + " position", t);
@@ -67,7 +68,7 @@ void check_frame(const render::FrameDescription& frame, double t) {
     if (!std::isfinite(light.intensity)) fail(name + " intensity is not finite", t);
   }
   for (std::size_t i = 0; i < frame.instances.size(); ++i) {
-    const render::Instance& instance = frame.instances[i];
+    const world::Instance& instance = frame.instances[i];
     const std::string name = "object " + std::to_string(i);
     require_finite(instance.transform_open, name + " transform (shutter open)", t);
     require_finite(instance.transform_close, name + " transform (shutter close)", t);
@@ -75,34 +76,34 @@ void check_frame(const render::FrameDescription& frame, double t) {
   }
 }
 
-void evaluate_scene(const render::Scene& scene) {
+void evaluate_scene(const scene::Scene& scene) {
   const std::vector<double> frames = probe_frames(scene);
   for (double t : frames) {
-    const std::vector<glm::dmat4> world = render::world_transforms(scene, t);
+    const std::vector<glm::dmat4> world = scene::world_transforms(scene, t);
     if (world.size() != scene.objects.size()) fail("world_transforms returned the wrong count", t);
     for (std::size_t i = 0; i < world.size(); ++i)
       require_finite(world[i], "object " + std::to_string(i) + " world transform", t);
-    const render::CameraPose camera = render::camera_pose(scene, t);
+    const world::CameraPose camera = scene::camera_pose(scene, t);
     require_finite(camera.position, "camera position", t);
     require_finite(camera.look_at, "camera look_at", t);
   }
   // Meshes would be read from disk: the geometry is fuzzed only for the built-in shapes.
   if (has_mesh(scene)) return;
-  const render::ScenePrototypes prototypes = render::build_prototypes(scene);
-  for (const render::Prototype& prototype : prototypes.prototypes)
+  const scene::ScenePrototypes prototypes = scene::build_prototypes(scene);
+  for (const world::Prototype& prototype : prototypes.prototypes)
     for (const glm::vec3& p : prototype.mesh.positions)
       if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) fail("a shape vertex is not finite", 0);
-  for (double t : frames) check_frame(render::describe_frame(scene, prototypes, t, scene.shutter), t);
+  for (double t : frames) check_frame(scene::describe_frame(scene, prototypes, t, scene.shutter), t);
 }
 
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
-  render::Scene scene;
+  scene::Scene scene;
   try {
-    scene = render::parse_scene(text, "fuzz.json");
-  } catch (const render::SceneError& error) {
+    scene = scene::parse_scene(text, "fuzz.json");
+  } catch (const scene::SceneError& error) {
     // PACE_FUZZ_DUMP=1: say why an input was rejected, to check what the corpus reaches.
     if (std::getenv("PACE_FUZZ_DUMP")) std::fprintf(stderr, "rejected: %s\n", error.what());
     return 0;

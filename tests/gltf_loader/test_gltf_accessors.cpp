@@ -9,7 +9,7 @@
 
 using namespace pace::gltf;
 using namespace pace::gltf::test;
-namespace render = pace::render;
+namespace world = pace::world;
 using pace::test::f32;
 using pace::test::i16;
 using pace::test::i8;
@@ -19,7 +19,7 @@ using pace::test::u8;
 
 namespace {
 
-render::TriangleMesh mesh_of(const Asset& asset, std::size_t mesh = 0) {
+world::TriangleMesh mesh_of(const Asset& asset, std::size_t mesh = 0) {
   REQUIRE(asset.meshes.size() > mesh);
   REQUIRE(asset.meshes[mesh] != nullptr);
   return asset.meshes[mesh]->rest.mesh;
@@ -46,7 +46,7 @@ TEST_CASE("every component type, normalised or not, reads as the spec says", "[g
   add_mesh_node(b, {{"attributes",
                      {{"POSITION", positions}, {"NORMAL", normals}, {"TEXCOORD_0", texcoords}, {"COLOR_0", colors}}},
                     {"indices", indices}});
-  const render::TriangleMesh mesh = mesh_of(load(b));
+  const world::TriangleMesh mesh = mesh_of(load(b));
   REQUIRE(mesh.positions.size() == 3);
   CHECK(mesh.positions[1] == glm::vec3(300, 0, 0));
   CHECK(mesh.positions[2] == glm::vec3(0, 65535, 7));
@@ -70,7 +70,7 @@ TEST_CASE("signed shorts, unsigned ints and normalised signed shorts", "[gltf][a
                                  "VEC3", {{"normalized", true}});
   const int indices = b.accessor(b.view(std::vector<std::uint32_t>{2, 1, 0}), u32, 3, "SCALAR");
   add_mesh_node(b, {{"attributes", {{"POSITION", positions}, {"NORMAL", normals}}}, {"indices", indices}});
-  const render::TriangleMesh mesh = mesh_of(load(b));
+  const world::TriangleMesh mesh = mesh_of(load(b));
   CHECK(mesh.positions[0] == glm::vec3(-2, 0, 0));
   CHECK(mesh.normals[0] == glm::vec3(0, 1, 0));
   CHECK(mesh.normals[1] == glm::vec3(0, -1, 0));
@@ -88,7 +88,7 @@ TEST_CASE("byteStride interleaves attributes in one view", "[gltf][accessor]") {
   const int positions = b.accessor(view, f32, 3, "VEC3");
   const int normals = b.accessor(view, f32, 3, "VEC3", {{"byteOffset", 12}});
   add_mesh_node(b, {{"attributes", {{"POSITION", positions}, {"NORMAL", normals}}}});
-  const render::TriangleMesh mesh = mesh_of(load(b));
+  const world::TriangleMesh mesh = mesh_of(load(b));
   CHECK(mesh.positions == std::vector<glm::vec3>{{0, 0, 0}, {2, 0, 0}, {0, 3, 0}});
   CHECK(mesh.normals == std::vector<glm::vec3>{{0, 0, 1}, {0, 1, 0}, {1, 0, 0}});
 }
@@ -109,7 +109,7 @@ TEST_CASE("sparse accessors substitute their values, with or without a base view
                     {"indices", indices},
                     {"targets", nlohmann::json::array({{{"POSITION", deltas}}})}});
   const Asset asset = load(b);
-  const render::TriangleMesh mesh = mesh_of(asset);
+  const world::TriangleMesh mesh = mesh_of(asset);
   CHECK(mesh.positions == std::vector<glm::vec3>{{0, 0, 0}, {5, 0, 0}, {0, 1, 0}, {7, 7, 0}});
   REQUIRE(asset.meshes[0]->targets.size() == 1);
   CHECK(asset.meshes[0]->targets[0].positions == std::vector<glm::vec3>{{0, 0, 0}, {5, 0, 0}, {0, 0, 0}, {7, 7, 0}});
@@ -123,7 +123,7 @@ TEST_CASE("triangle strips and fans become triangles of the same winding", "[glt
     GltfBuilder b;
     const int positions = b.floats({0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0, 0, 2, 0}, "VEC3");
     add_mesh_node(b, {{"attributes", {{"POSITION", positions}}}, {"mode", mode}});
-    const render::TriangleMesh mesh = mesh_of(load(b));
+    const world::TriangleMesh mesh = mesh_of(load(b));
     INFO("mode " << mode);
     CHECK(mesh.indices == (mode == 5 ? std::vector<std::uint32_t>{0, 1, 2, 1, 3, 2, 2, 3, 4}
                                      : std::vector<std::uint32_t>{1, 2, 0, 2, 3, 0, 3, 4, 0}));

@@ -11,7 +11,7 @@ using namespace pace::gltf;
 using namespace pace::gltf::test;
 using pace::test::u16;
 using pace::test::u8;
-namespace render = pace::render;
+namespace world = pace::world;
 
 namespace {
 
@@ -65,7 +65,7 @@ TEST_CASE("cameras: radians to degrees, aspect ratio, near plane, orthographic h
   CHECK(asset.cameras[0].aspect_ratio == std::optional<double>(1.5));
   CHECK(asset.cameras[0].znear == 0.1);
   CHECK(asset.cameras[0].name == "lens");
-  CHECK(asset.cameras[1].projection == render::CameraPose::Projection::orthographic);
+  CHECK(asset.cameras[1].projection == world::CameraPose::Projection::orthographic);
   CHECK(asset.cameras[1].xmag == 2);
   CHECK(asset.cameras[1].ymag == 1.5);
 }
@@ -80,12 +80,12 @@ TEST_CASE("KHR_lights_punctual: intensity over π, cone angles in degrees, colou
   b.document["nodes"] = {{{"extensions", {{"KHR_lights_punctual", {{"light", 2}}}}}}};
   const Asset asset = load(b);
   REQUIRE(asset.lights.size() == 3);
-  CHECK(asset.lights[0].light.type == render::Light::Type::directional);
+  CHECK(asset.lights[0].light.type == world::Light::Type::directional);
   CHECK(asset.lights[0].light.intensity == Approx(3 / pi));
   CHECK(asset.lights[0].light.color == glm::dvec3(1, 0.5, 0.25));
   CHECK(asset.lights[1].light.intensity == Approx(20 / pi));
   CHECK(asset.lights[1].light.range == 5);
-  CHECK(asset.lights[2].light.type == render::Light::Type::spot);
+  CHECK(asset.lights[2].light.type == world::Light::Type::spot);
   CHECK(asset.lights[2].light.intensity == Approx(1 / pi));
   CHECK(asset.lights[2].light.inner_cone_degrees == Approx(22.5));
   CHECK(asset.lights[2].light.outer_cone_degrees == Approx(45));
@@ -108,27 +108,27 @@ TEST_CASE("materials: factors, a decoded texture with its sampler, alpha modes, 
       {{"alphaMode", "MASK"}, {"alphaCutoff", 0.3}},
       {{"alphaMode", "BLEND"}}};
   const Asset asset = load(b);
-  const render::Material& textured = asset.meshes[0]->rest.materials.at(0);
+  const world::Material& textured = asset.meshes[0]->rest.materials.at(0);
   CHECK(textured.base_color == glm::vec4(0.5f, 0.25f, 1, 1));
   CHECK(textured.emissive.r == Approx(1));
   CHECK(textured.emissive.b == Approx(3));
   CHECK(textured.double_sided);
   REQUIRE(textured.base_color_texture);
-  const render::Texture& texture = *textured.base_color_texture;
+  const world::Texture& texture = *textured.base_color_texture;
   CHECK(texture.width == 2);
   CHECK(texture.height == 2);
   CHECK(texture.rgba == std::vector<std::uint8_t>{255, 0, 0, 255, 0, 255, 0, 128, 0, 0, 255, 255, 188, 188, 188, 0});
-  CHECK(texture.wrap_s == render::Texture::Wrap::clamp);
-  CHECK(texture.wrap_t == render::Texture::Wrap::mirror);
+  CHECK(texture.wrap_s == world::Texture::Wrap::clamp);
+  CHECK(texture.wrap_t == world::Texture::Wrap::mirror);
   CHECK(texture.nearest);
   CHECK(asset.meshes[0]->rest.mesh.triangle_materials == std::vector<std::uint32_t>{0});
-  const render::Material& masked = asset.meshes[1]->rest.materials.at(0);
-  CHECK(masked.alpha_mode == render::Material::AlphaMode::mask);
+  const world::Material& masked = asset.meshes[1]->rest.materials.at(0);
+  CHECK(masked.alpha_mode == world::Material::AlphaMode::mask);
   CHECK(masked.alpha_cutoff == 0.3f);
   CHECK_FALSE(masked.double_sided);
-  CHECK(asset.meshes[2]->rest.materials.at(0).alpha_mode == render::Material::AlphaMode::blend);
+  CHECK(asset.meshes[2]->rest.materials.at(0).alpha_mode == world::Material::AlphaMode::blend);
   CHECK(asset.warnings == std::vector<std::string>{"alphaMode BLEND is drawn opaque (pace draws no transparency)"});
-  const render::Material& fallback = asset.meshes[3]->rest.materials.at(0);
+  const world::Material& fallback = asset.meshes[3]->rest.materials.at(0);
   CHECK(fallback.base_color == glm::vec4(1));
   CHECK_FALSE(fallback.double_sided);
 }

@@ -13,7 +13,9 @@
 
 using namespace pace::gltf;
 using namespace pace::gltf::test;
-namespace render = pace::render;
+namespace image = pace::image;
+namespace world = pace::world;
+namespace trace = pace::trace;
 
 namespace {
 
@@ -42,13 +44,13 @@ GltfBuilder textured_square(const nlohmann::json& material) {
 
 // The asset's one mesh drawn 2x2 through an orthographic camera showing the square: pixel (i, j)
 // has its centre at uv ((2i + 1) / 4, (2j + 1) / 4), the centre of texel (i, j).
-render::Image render_asset(const Asset& asset, const std::vector<render::Light>& lights) {
-  render::Renderer renderer({asset.meshes.at(0)->rest}, {2, 2, 1, 1, 0});
-  render::FrameDescription frame;
-  frame.camera.projection = render::CameraPose::Projection::orthographic;
+image::Image render_asset(const Asset& asset, const std::vector<world::Light>& lights) {
+  trace::Renderer renderer({asset.meshes.at(0)->rest}, {2, 2, 1, 1, 0});
+  world::FrameDescription frame;
+  frame.camera.projection = world::CameraPose::Projection::orthographic;
   frame.camera.position = {0, 0, 10};
   frame.camera.view_height = 2;
-  frame.instances = {pace::render::test::instance_at(0, {0, 0, 0}, {1, 1, 1})};
+  frame.instances = {pace::test::instance_at(0, {0, 0, 0}, {1, 1, 1})};
   frame.lights = lights;
   return renderer.render(frame);
 }
@@ -70,9 +72,9 @@ TEST_CASE("KHR_texture_transform: offset, rotation and scale of each textureInfo
       {{"pbrMetallicRoughness",
         {{"baseColorTexture", transformed({{"offset", {0.5, -0.25}}, {"rotation", 0.75}, {"scale", {2, 3}}})}}},
        {"emissiveTexture", transformed({{"rotation", -1}})}}));
-  const render::Material& material = asset.meshes.at(0)->rest.materials.at(0);
-  CHECK(material.base_color_uv == render::UvTransform{{0.5f, -0.25f}, 0.75f, {2, 3}});
-  CHECK(material.emissive_uv == render::UvTransform{{0, 0}, -1, {1, 1}});
+  const world::Material& material = asset.meshes.at(0)->rest.materials.at(0);
+  CHECK(material.base_color_uv == world::UvTransform{{0.5f, -0.25f}, 0.75f, {2, 3}});
+  CHECK(material.emissive_uv == world::UvTransform{{0, 0}, -1, {1, 1}});
   CHECK(asset.warnings.empty());
 }
 
@@ -107,7 +109,7 @@ TEST_CASE("a rendered texture transform: rotation pi/2 and offset (0, 1) show te
       load(textured_square({{"pbrMetallicRoughness",
                              {{"baseColorFactor", {0.5, 1, 1, 1}},
                               {"baseColorTexture", transformed({{"offset", {0, 1}}, {"rotation", pi / 2}})}}}}));
-  const render::Image image = render_asset(asset, {pace::render::test::ambient_light(1)});
+  const image::Image image = render_asset(asset, {pace::test::ambient_light(1)});
   const double grey = srgb_to_linear(188);
   check_rgb(image.pixel(0, 0), {0, 0, 1});                 // texel (0, 1): blue
   check_rgb(image.pixel(1, 0), {0.5, 0, 0});               // texel (0, 0): red x 0.5
@@ -123,7 +125,7 @@ TEST_CASE("KHR_materials_emissive_strength multiplies the emission drawn: factor
       load(textured_square({{"emissiveFactor", {0.1, 0.2, 0.3}},
                             {"emissiveTexture", transformed({{"offset", {1, 0}}, {"scale", {-1, 1}}})},
                             {"extensions", {{"KHR_materials_emissive_strength", {{"emissiveStrength", 4}}}}}}));
-  const render::Image image = render_asset(asset, {});
+  const image::Image image = render_asset(asset, {});
   check_rgb(image.pixel(0, 0), {0, 0.2 * 4, 0});  // texel (1, 0): green
   check_rgb(image.pixel(1, 0), {0.4, 0, 0});      // texel (0, 0): red
   check_rgb(image.pixel(1, 1), {0, 0, 0.3 * 4});  // texel (0, 1): blue

@@ -9,7 +9,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "pace/image/atomic_file.h"
+#include "pace/base/atomic_file.h"
 #include "scratch_directory.h"
 
 using pace::test::ScratchDirectory;
@@ -38,7 +38,7 @@ long dead_pid() {
 }  // namespace
 
 TEST_CASE("temporary names carry the process and the machine", "[atomic_file]") {
-  const std::string name = pace::render::temporary_path_for("out/ball.0001.exr").filename().string();
+  const std::string name = pace::base::temporary_path_for("out/ball.0001.exr").filename().string();
   const std::string pid = std::to_string(getpid());
   const std::string expected_start = ".ball.0001.pace-tmp-" + pid + "-";
   CHECK(name.substr(0, expected_start.size()) == expected_start);
@@ -65,7 +65,7 @@ TEST_CASE("only this machine's temporaries of ended processes are removed", "[at
   };
   for (const std::string& name : removed) write_text(scratch.file(name), "x");
   for (const std::string& name : kept) write_text(scratch.file(name), "x");
-  CHECK(pace::render::remove_stale_temporaries(scratch.path()) == 2);
+  CHECK(pace::base::remove_stale_temporaries(scratch.path()) == 2);
   for (const std::string& name : removed) CHECK_FALSE(fs::exists(scratch.file(name)));
   for (const std::string& name : kept) CHECK(fs::exists(scratch.file(name)));
 }

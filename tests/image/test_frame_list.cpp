@@ -7,8 +7,8 @@
 
 #include "pace/image/frame_list.h"
 
-using pace::render::format_frame_list;
-using pace::render::parse_frame_list;
+using pace::image::format_frame_list;
+using pace::image::parse_frame_list;
 
 TEST_CASE("frame lists expand single frames, ranges and stepped ranges", "[frame_list]") {
   struct Row {

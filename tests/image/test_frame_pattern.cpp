@@ -5,8 +5,8 @@
 
 #include "pace/image/frame_pattern.h"
 
-using pace::render::expand_frame_pattern;
-using pace::render::has_frame_placeholder;
+using pace::image::expand_frame_pattern;
+using pace::image::has_frame_placeholder;
 
 TEST_CASE("frame patterns expand hash, at-sign and printf placeholders", "[frame_pattern]") {
   struct Row {

@@ -5,12 +5,13 @@
 #include <OpenImageIO/imageio.h>
 #include <catch2/catch.hpp>
 
+#include "pace/base/input_error.h"
 #include "pace/image/frame_rate.h"
 #include "pace/image/image_output.h"
-#include "pace/image/input_error.h"
 #include "scratch_directory.h"
 
-using namespace pace::render;
+using namespace pace::base;
+using namespace pace::image;
 using pace::test::ScratchDirectory;
 
 TEST_CASE("a scene's fps becomes an exact rational", "[frame_rate]") {

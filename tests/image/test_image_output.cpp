@@ -11,7 +11,7 @@
 #include "pace/image/image_output.h"
 #include "scratch_directory.h"
 
-using namespace pace::render;
+using namespace pace::image;
 using namespace pace::test;
 
 namespace {

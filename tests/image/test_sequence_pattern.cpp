@@ -9,7 +9,7 @@
 #include "pace/image/sequence_pattern.h"
 #include "scratch_directory.h"
 
-using pace::render::SequencePattern;
+using pace::image::SequencePattern;
 using pace::test::ScratchDirectory;
 
 TEST_CASE("frame patterns expand as the renderer names its frames", "[compare][pattern]") {

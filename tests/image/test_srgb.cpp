@@ -9,7 +9,7 @@
 
 #include "pace/image/srgb.h"
 
-using pace::render::encode_srgb8;
+using pace::image::encode_srgb8;
 
 namespace {
 

@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "gltf_builder.h"
+#include "pace/base/input_error.h"
 #include "pace/gltf/gltf_loader.h"
-#include "pace/image/input_error.h"
 #include "pace/measure/node_speed.h"
 #include "pace/measure/speed_report.h"
 #include "pace/measure/speed_samples.h"
@@ -26,11 +26,11 @@ namespace {
 constexpr double pi = std::numbers::pi;
 const float h = static_cast<float>(std::sqrt(0.5));
 
-render::Scene asset_scene(const GltfBuilder& b) {
+scene::Scene asset_scene(const GltfBuilder& b) {
   const std::string text = b.gltf_with_data_uri();
   gltf::LoadOptions options;
   options.read_external_files = false;
-  return render::scene_from_asset(
+  return scene::scene_from_asset(
       gltf::parse_gltf(std::span(reinterpret_cast<const std::uint8_t*>(text.data()), text.size()), "asset.gltf",
                        options),
       {});
@@ -74,7 +74,7 @@ TEST_CASE("a node swinging round its parent: a circular arc, and its world rotat
   add_node(b, {{"name", "still"}});
   add_node(b, {{"name", "tip"}, {"translation", {2, 0, 0}}}, hinge);
   animate(b, hinge, "rotation", {0, 1}, {0, 0, 0, 1, 0, 0, h, h}, "LINEAR", "VEC4");
-  const render::Scene scene = asset_scene(b);
+  const scene::Scene scene = asset_scene(b);
   const std::vector<ObjectSpeed> measured = measure_speeds(scene, frames_between(0, 24));
   REQUIRE(measured.size() == 2);
   CHECK(measured[0].name == "hinge");
@@ -104,7 +104,7 @@ TEST_CASE("a STEP jump counts as its straight distance", "[speed][asset]") {
   GltfBuilder b = with_scene();
   const int node = add_node(b, {{"name", "jumper"}});
   animate(b, node, "translation", {0, 0.5f}, {0, 0, 0, 3, 4, 0}, "STEP", "VEC3");
-  const render::Scene scene = asset_scene(b);
+  const scene::Scene scene = asset_scene(b);
   const ObjectSpeed speed = measure_speeds(scene, frames_between(0, 24))[0];
   CHECK(speed.length == Approx(5).epsilon(1e-12));
   CHECK(speed.samples[11].s == 0.0);
@@ -153,9 +153,9 @@ TEST_CASE("pace speed --object picks animated nodes by name, a still one is refu
   const int node = add_node(b, {{"name", "mover"}});
   add_node(b, {{"name", "still"}});
   animate(b, node, "translation", {0, 1}, {0, 0, 0, 1, 0, 0}, "LINEAR", "VEC3");
-  const render::Scene scene = asset_scene(b);
+  const scene::Scene scene = asset_scene(b);
   CHECK(measure_speeds(scene, {0, 12}, {"mover"}).size() == 1);
-  CHECK_THROWS_AS(measure_speeds(scene, {0, 12}, {"still"}), render::InputError);
+  CHECK_THROWS_AS(measure_speeds(scene, {0, 12}, {"still"}), base::InputError);
   CHECK_THROWS_WITH(measure_speeds(scene, {0, 12}, {"still"}),
                     Catch::Contains("neither follows a path nor is animated"));
 }

@@ -64,7 +64,7 @@ double integrate(const std::function<double(double)>& f, double a, double b) {
   return simpson(f, a, b, fa, fm, fb, (b - a) / 6 * (fa + 4 * fm + fb), 1e-12, 40);
 }
 
-ObjectSpeed measure_first(const render::Scene& scene) {
+ObjectSpeed measure_first(const scene::Scene& scene) {
   const std::vector<std::size_t> objects = measured_objects(scene, {});
   REQUIRE(!objects.empty());
   std::vector<int> frames;
@@ -77,12 +77,12 @@ ObjectSpeed measure_first(const render::Scene& scene) {
 TEST_CASE("constant-speed timing gives steps whose coefficient of variation is below 1e-5", "[speed]") {
   for (const char* method : {"adaptive", "chords"}) {
     INFO(method);
-    const render::Scene scene =
-        render::parse_scene(scene_text(fmt::format(R"({{"name": "ball", "shape": "sphere", "radius": 0.3,
+    const scene::Scene scene =
+        scene::parse_scene(scene_text(fmt::format(R"({{"name": "ball", "shape": "sphere", "radius": 0.3,
           "position": {{"path": {{"type": "catmull-rom", "points": [[-5, 0, 0], [-4, 0, 3], [0, 0, 4], [4, 0, -4], [5, 0, 0]]}},
                        "timing": {{"type": "constant-speed"}}, "arc_length": {{"method": "{}"}}}}}})",
-                                                   method)),
-                            "constant.json");
+                                                  method)),
+                           "constant.json");
     const ObjectSpeed speed = measure_first(scene);
     CHECK(speed.summary.cv < 1e-5);
     CHECK(speed.summary.max_deviation < 1e-5);
@@ -94,10 +94,10 @@ TEST_CASE("constant-speed timing gives steps whose coefficient of variation is b
 TEST_CASE("parametric timing on a straight Hermite cubic: per-frame steps are the cubic's closed form", "[speed]") {
   // x(u) = hermite(0, 2, 10, 2, u) = -16u^3 + 24u^2 + 2u along x, increasing on [0, 1], so the arc
   // length from the start is x(u) itself; parametric timing puts u = (f - 1) / 24 at frame f.
-  const render::Scene scene = render::parse_scene(scene_text(R"({"name": "ball", "shape": "sphere", "radius": 0.3,
+  const scene::Scene scene = scene::parse_scene(scene_text(R"({"name": "ball", "shape": "sphere", "radius": 0.3,
       "position": {"path": {"type": "hermite", "points": [[0, 0, 0], [10, 0, 0]], "tangents": [[2, 0, 0], [2, 0, 0]]},
                    "timing": {"type": "parametric"}}})"),
-                                                  "straight.json");
+                                                "straight.json");
   const ObjectSpeed speed = measure_first(scene);
   const auto x = [](double u) { return -16 * u * u * u + 24 * u * u + 2 * u; };
   REQUIRE(speed.samples.size() == 25);
@@ -118,10 +118,10 @@ TEST_CASE("parametric timing on a straight Hermite cubic: per-frame steps are th
 
 TEST_CASE("parametric timing on a curved Hermite arch: steps equal the quadrature of |x'(u)|", "[speed]") {
   // Points (0, 0, 0) and (4, 0, 0) with tangents (0, 0, 6) and (0, 0, -6): an arch in the x-z plane.
-  const render::Scene scene = render::parse_scene(scene_text(R"({"name": "ball", "shape": "sphere", "radius": 0.3,
+  const scene::Scene scene = scene::parse_scene(scene_text(R"({"name": "ball", "shape": "sphere", "radius": 0.3,
       "position": {"path": {"type": "hermite", "points": [[0, 0, 0], [4, 0, 0]], "tangents": [[0, 0, 6], [0, 0, -6]]},
                    "timing": {"type": "parametric"}}})"),
-                                                  "arch.json");
+                                                "arch.json");
   const ObjectSpeed speed = measure_first(scene);
   const auto speed_at = [](double u) {
     return std::hypot(hermite_slope(0, 0, 4, 0, u), hermite_slope(0, 6, 0, -6, u));
@@ -137,7 +137,7 @@ TEST_CASE("parametric timing on a curved Hermite arch: steps equal the quadratur
 
 TEST_CASE("a child's steps are world distances between its successive positions", "[speed]") {
   // The parent moves along x by 0.5 per frame; the child goes along z at constant speed on its path.
-  const render::Scene scene = render::parse_scene(
+  const scene::Scene scene = scene::parse_scene(
       scene_text(R"({"name": "cart", "shape": "box", "position": {"knots": [[1, [0, 0, 0]], [25, [12, 0, 0]]],
                                                                  "interpolation": "linear"}},
                     {"name": "ball", "shape": "sphere", "radius": 0.3, "parent": "cart",
@@ -154,9 +154,9 @@ TEST_CASE("a child's steps are world distances between its successive positions"
 }
 
 TEST_CASE("steps over a frame list with gaps are per frame, and the summary is of those speeds", "[speed]") {
-  const render::Scene scene = render::parse_scene(scene_text(R"({"name": "ball", "shape": "sphere",
+  const scene::Scene scene = scene::parse_scene(scene_text(R"({"name": "ball", "shape": "sphere",
       "position": {"path": {"type": "catmull-rom", "points": [[-6, 0, 0], [6, 0, 0]]}, "timing": {"type": "constant-speed"}}})"),
-                                                  "gaps.json");
+                                                "gaps.json");
   const ObjectSpeed speed = measure_object_speed(scene, 0, {1, 3, 9, 10});
   CHECK(speed.samples[0].step == Approx(1.0).epsilon(1e-9));  // 12 units over 24 frames: 0.5 per frame
   CHECK(speed.samples[1].step == Approx(3.0).epsilon(1e-9));
@@ -193,22 +193,22 @@ TEST_CASE("screen positions match the pixel centroid of the rendered object with
       R"({"projection": "orthographic", "position": [0, 10, 0], "look_at": [0, 0, 0], "up": [0, 0, -1], "height": 12})";
   for (const std::string& camera : {perspective, orthographic}) {
     INFO(camera);
-    const render::Scene scene =
-        render::parse_scene(scene_text(R"({"name": "ball", "shape": "sphere", "radius": 0.25, "color": [1, 0, 0],
+    const scene::Scene scene =
+        scene::parse_scene(scene_text(R"({"name": "ball", "shape": "sphere", "radius": 0.25, "color": [1, 0, 0],
           "position": {"path": {"type": "catmull-rom", "points": [[-4, 0, 1], [-1, 0, -3], [2, 0, 2], [4, 0, -1]]},
                        "timing": {"type": "parametric"}}})",
-                                       camera, 25, 480, 270),
-                            "centroid.json");
+                                      camera, 25, 480, 270),
+                           "centroid.json");
     const ObjectSpeed speed = measure_first(scene);
-    render::ScenePrototypes prototypes = render::build_prototypes(scene);
-    render::RenderSettings settings;
+    scene::ScenePrototypes prototypes = scene::build_prototypes(scene);
+    trace::RenderSettings settings;
     settings.width = scene.image.width;
     settings.height = scene.image.height;
     settings.samples = scene.image.samples;
-    render::Renderer renderer(prototypes.prototypes, settings);
+    trace::Renderer renderer(prototypes.prototypes, settings);
     for (const int frame : {1, 7, 13, 20, 25}) {
       INFO("frame " << frame);
-      const render::Image image = renderer.render(render::describe_frame(scene, prototypes, frame, 0));
+      const image::Image image = renderer.render(scene::describe_frame(scene, prototypes, frame, 0));
       // Red under flat ambient light is the coverage of the sphere in each pixel.
       double weight = 0, x = 0, y = 0;
       for (int j = 0; j < image.height; ++j)
@@ -228,24 +228,24 @@ TEST_CASE("screen positions match the pixel centroid of the rendered object with
 }
 
 TEST_CASE("measured objects: all of them, or those named, unknown or still names are errors", "[speed][errors]") {
-  const render::Scene scene = render::parse_scene(scene_text(R"({"name": "box", "shape": "box"},
+  const scene::Scene scene = scene::parse_scene(scene_text(R"({"name": "box", "shape": "box"},
                     {"name": "ball", "shape": "sphere",
                      "position": {"path": {"type": "catmull-rom", "points": [[-6, 0, 0], [6, 0, 0]]}}})"),
-                                                  "names.json");
+                                                "names.json");
   CHECK(measured_objects(scene, {}) == std::vector<std::size_t>{1});
   CHECK(measured_objects(scene, {"ball", "ball"}) == std::vector<std::size_t>{1});
   CHECK_THROWS_WITH(measured_objects(scene, {"bal"}), Contains("--object \"bal\": no object of that name"));
   CHECK_THROWS_WITH(measured_objects(scene, {"box"}),
                     Contains("--object \"box\": it neither follows a path nor is animated"));
-  const render::Scene still = render::parse_scene(scene_text(R"({"name": "box", "shape": "box"})"), "still.json");
+  const scene::Scene still = scene::parse_scene(scene_text(R"({"name": "box", "shape": "box"})"), "still.json");
   CHECK_THROWS_WITH(measured_objects(still, {}), Contains("still.json: no object follows a path or is animated"));
   CHECK_THROWS_WITH(timing_for_mode("linear", scene), Contains("--compare-timing \"linear\""));
 }
 
 TEST_CASE("JSON output has the documented shape", "[speed][json]") {
-  const render::Scene scene = render::parse_scene(scene_text(R"({"name": "ball", "shape": "sphere",
+  const scene::Scene scene = scene::parse_scene(scene_text(R"({"name": "ball", "shape": "sphere",
       "position": {"path": {"type": "catmull-rom", "points": [[-6, 0, 0], [6, 0, 0]]}}})"),
-                                                  "shape.json");
+                                                "shape.json");
   const nlohmann::json json = speed_json("shape.json", {measure_object_speed(scene, 0, frames_between(1, 3))});
   CHECK(json["scene"] == "shape.json");
   const nlohmann::json& ball = json["objects"][0];
@@ -276,7 +276,7 @@ TEST_CASE("timing names are one vocabulary: the scene's words come back in the J
   };
   for (const auto& row : rows) {
     INFO(row.timing);
-    const render::Scene scene = render::parse_scene(
+    const scene::Scene scene = scene::parse_scene(
         scene_text(fmt::format(R"({{"name": "ball", "shape": "sphere", "position": {{"path": {{"type": "catmull-rom",
             "points": [[-6, 0, 0], [0, 0, 2], [6, 0, 0]]}}, "timing": {}}}}})",
                                row.timing)),
@@ -288,9 +288,9 @@ TEST_CASE("timing names are one vocabulary: the scene's words come back in the J
     }
   }
   CHECK(comparable_timing_names() == "constant-speed, sine, constant-acceleration, parametric");
-  const render::Scene scene = render::parse_scene(scene_text(R"({"name": "ball", "shape": "sphere",
+  const scene::Scene scene = scene::parse_scene(scene_text(R"({"name": "ball", "shape": "sphere",
       "position": {"path": {"type": "catmull-rom", "points": [[-6, 0, 0], [6, 0, 0]]}}})"),
-                                                  "names.json");
+                                                "names.json");
   for (const char* other : {"distance-time", "acceleration", "sine-ease"})
     CHECK_THROWS_WITH(timing_for_mode(other, scene), Contains("expected one of constant-speed, sine"));
 }

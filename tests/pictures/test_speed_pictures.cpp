@@ -110,7 +110,7 @@ bool disc_shows(const Picture& picture, glm::dvec2 centre, double radius_px, glm
          glm::distance(matched_sum / static_cast<double>(matching), centre) < 1.5;
 }
 
-std::vector<ObjectSpeed> measure_scene(const render::Scene& scene) {
+std::vector<ObjectSpeed> measure_scene(const scene::Scene& scene) {
   std::vector<int> frames;
   for (int f = scene.frame_start; f <= scene.frame_end; ++f) frames.push_back(f);
   std::vector<ObjectSpeed> objects;
@@ -173,7 +173,7 @@ TEST_CASE("speed graph layout: frames end to end, speeds from 0 to a round numbe
   CHECK(layout.y_max == Approx(1.8));
 
   // Measured series: one per object and per compared object, the compared one dashed, every frame.
-  const render::Scene scene = render::load_scene(scenes_dir + "side_by_side.json");
+  const scene::Scene scene = scene::load_scene(scenes_dir + "side_by_side.json");
   const std::vector<ObjectSpeed> objects = measure_scene(scene);
   const std::vector<ObjectSpeed> compared = {
       measure_object_speed(scene, objects[0].object, {1, 2, 3, 4, 5}, timing_for_mode("constant-speed", scene))};
@@ -199,7 +199,7 @@ TEST_CASE("nice ticks are round numbers covering the range", "[speed][plot]") {
 TEST_CASE("strobe image: the scene's size, each strobed frame shows the object at its screen position",
           "[speed][strobe][render]") {
   ScratchDirectory scratch;
-  const render::Scene scene = render::load_scene(scenes_dir + "side_by_side.json");
+  const scene::Scene scene = scene::load_scene(scenes_dir + "side_by_side.json");
   const std::vector<ObjectSpeed> objects = measure_scene(scene);
   const int every = 6;
   const std::string path = scratch.file("strobe.png");
@@ -233,7 +233,7 @@ TEST_CASE("strobe image: the scene's size, each strobed frame shows the object a
 
 TEST_CASE("strobe image: children of a strobed object are strobed with it", "[speed][strobe][render]") {
   ScratchDirectory scratch;
-  const render::Scene scene = render::parse_scene(R"({"frames": {"start": 1, "end": 13},
+  const scene::Scene scene = scene::parse_scene(R"({"frames": {"start": 1, "end": 13},
     "image": {"width": 320, "height": 240, "samples": 4},
     "camera": {"projection": "orthographic", "position": [0, 10, 0], "look_at": [0, 0, 0], "up": [0, 0, -1], "height": 8},
     "lights": [{"type": "ambient", "color": [1, 1, 1]}],
@@ -241,7 +241,7 @@ TEST_CASE("strobe image: children of a strobed object are strobed with it", "[sp
       {"name": "carrier", "shape": "sphere", "radius": 0.3, "color": [1, 0, 0],
        "position": {"path": {"type": "catmull-rom", "points": [[-4, 0, -1], [4, 0, -1]]}}},
       {"name": "rider", "shape": "sphere", "radius": 0.3, "color": [0, 1, 0], "parent": "carrier", "position": [0, 0, 2]}]})",
-                                                  "children.json");
+                                                "children.json");
   const std::vector<ObjectSpeed> objects = measure_scene(scene);
   REQUIRE(objects.size() == 1);
   const std::string path = scratch.file("strobe.png");
@@ -322,10 +322,10 @@ glm::vec3 frame_colour(int frame) { return {0.1f * frame, 0.5f, 1.0f - 0.1f * fr
 
 void write_sequence(const std::string& pattern, int count, int width, int height) {
   for (int f = 1; f <= count; ++f) {
-    render::Image image = render::make_image(width, height);
+    image::Image image = image::make_image(width, height);
     for (int y = 0; y < height; ++y)
       for (int x = 0; x < width; ++x) image.set_pixel(x, y, frame_colour(f));
-    render::write_image(image, fmt::format(fmt::runtime(pattern), f), render::OutputMetadata{});
+    image::write_image(image, fmt::format(fmt::runtime(pattern), f), image::OutputMetadata{});
   }
 }
 
@@ -379,7 +379,7 @@ TEST_CASE("pace gif: one subimage per frame, the frames' size and colours, the r
   }
   CHECK(run_pace("gif", {scratch.file("f.####.png"), "-o", gif, "--fps", "0"}) == exit_bad_input);
   // A frame of another size is bad input, found while writing: no partial GIF is left.
-  render::write_image(render::make_image(20, 20), scratch.file("f.0006.png"), render::OutputMetadata{});
+  image::write_image(image::make_image(20, 20), scratch.file("f.0006.png"), image::OutputMetadata{});
   const std::string partial = scratch.file("partial.gif");
   CHECK(run_pace("gif", {scratch.file("f.####.png"), "-o", partial}) == exit_bad_input);
   CHECK_FALSE(std::filesystem::exists(partial));

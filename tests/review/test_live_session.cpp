@@ -74,10 +74,10 @@ TEST_CASE("a live session renders, follows reloads and keeps the last good frame
   const std::string scene_file = directory.file("scene.json");
   write_text(scene_file, scene_text(600, 0.9));
   std::filesystem::create_directories(directory.path() / "work");
-  render::RenderRequest options;
+  sequence::RenderRequest options;
   options.scene = scene_file;
   options.output = directory.file("work/frames/pass.####.png");
-  LiveSession session({options, default_onion_frames, default_strobe_every}, render::prepare_render(options),
+  LiveSession session({options, default_onion_frames, default_strobe_every}, sequence::prepare_render(options),
                       directory.path() / "work");
   Follower page(session);
 

@@ -7,18 +7,18 @@
 #include "pace/gltf/gltf_loader.h"
 #include "pace/scene/asset_scene.h"
 
-namespace pace::render::test {
+namespace pace::test {
 
 using pace::test::GltfBuilder;
 
-inline Scene asset_scene(const GltfBuilder& builder, const AssetOptions& options = {}) {
+inline scene::Scene asset_scene(const GltfBuilder& builder, const scene::AssetOptions& options = {}) {
   const std::string text = builder.gltf_with_data_uri();
   gltf::LoadOptions load;
   load.fps = options.fps.value_or(24);
   load.read_external_files = false;
   const gltf::Asset asset =
       gltf::parse_gltf(std::span(reinterpret_cast<const std::uint8_t*>(text.data()), text.size()), "test.gltf", load);
-  return scene_from_asset(asset, options);
+  return scene::scene_from_asset(asset, options);
 }
 
 // A node in the builder's default scene (a root unless `parent`), its index.
@@ -45,10 +45,10 @@ inline void animate(GltfBuilder& b, int node, const std::string& path, const std
                        {"samplers", {{{"input", input}, {"output", output}, {"interpolation", interpolation}}}}});
 }
 
-inline std::size_t object_named(const Scene& scene, const std::string& name) {
+inline std::size_t object_named(const scene::Scene& scene, const std::string& name) {
   for (std::size_t i = 0; i < scene.objects.size(); ++i)
     if (scene.objects[i].name == name) return i;
   throw std::invalid_argument("no object " + name);
 }
 
-}  // namespace pace::render::test
+}  // namespace pace::test

@@ -8,8 +8,12 @@
 #include "pace/scene/mesh_deformation.h"
 #include "pace/scene/scene_evaluator.h"
 
-using namespace pace::render;
-using namespace pace::render::test;
+using namespace pace::base;
+using namespace pace::image;
+using namespace pace::world;
+using namespace pace::trace;
+using namespace pace::scene;
+using namespace pace::test;
 using pace::test::u8;
 
 namespace {

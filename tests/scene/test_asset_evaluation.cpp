@@ -8,10 +8,14 @@
 
 #include "asset_test_support.h"
 #include "pace/scene/scene_evaluator.h"
-#include "pace/trace/camera.h"
+#include "pace/world/camera.h"
 
-using namespace pace::render;
-using namespace pace::render::test;
+using namespace pace::base;
+using namespace pace::image;
+using namespace pace::world;
+using namespace pace::trace;
+using namespace pace::scene;
+using namespace pace::test;
 
 namespace {
 

@@ -10,8 +10,12 @@
 #include "pace/trace/renderer.h"
 #include "scratch_directory.h"
 
-using namespace pace::render;
-using namespace pace::render::test;
+using namespace pace::base;
+using namespace pace::image;
+using namespace pace::world;
+using namespace pace::trace;
+using namespace pace::scene;
+using namespace pace::test;
 using pace::test::u8;
 
 namespace {

@@ -1,4 +1,4 @@
-// Every limit of a scene file is defined once (pace/scene/scene_limits.h, pace/trace/render_limits.h):
+// Every limit of a scene file is defined once (pace/scene/scene_limits.h, pace/world/render_limits.h):
 // docs/scene-format.md's "## Limits" table states exactly those values, and the loader accepts a
 // scene at each limit and rejects it just beyond; what a scene leaves out takes the documented defaults.
 #include <catch2/catch.hpp>
@@ -13,10 +13,14 @@
 #include "pace/scene/scene_error.h"
 #include "pace/scene/scene_limits.h"
 #include "pace/scene/scene_loader.h"
-#include "pace/trace/render_limits.h"
+#include "pace/world/render_limits.h"
 
-using namespace pace::render;
-namespace limits = pace::render::scene_limits;
+using namespace pace::base;
+using namespace pace::image;
+using namespace pace::world;
+using namespace pace::trace;
+using namespace pace::scene;
+namespace limits = pace::scene::scene_limits;
 
 namespace {
 

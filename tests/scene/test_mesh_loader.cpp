@@ -6,7 +6,8 @@
 #include "pace/scene/mesh_loader.h"
 #include "scratch_directory.h"
 
-using namespace pace::render;
+using namespace pace::world;
+using namespace pace::scene;
 using namespace pace::test;
 
 TEST_CASE("an OBJ quad becomes two triangles over its four corners", "[mesh_loader]") {

@@ -10,7 +10,10 @@
 #include "pace/scene/scene_evaluator.h"
 #include "pace/scene/scene_loader.h"
 
-using namespace pace::render;
+using namespace pace::image;
+using namespace pace::world;
+using namespace pace::trace;
+using namespace pace::scene;
 
 namespace {
 

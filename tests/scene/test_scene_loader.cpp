@@ -7,7 +7,11 @@
 #include "pace/scene/scene_error.h"
 #include "pace/scene/scene_loader.h"
 
-using namespace pace::render;
+using namespace pace::base;
+using namespace pace::image;
+using namespace pace::world;
+using namespace pace::trace;
+using namespace pace::scene;
 using Catch::Matchers::Contains;
 
 namespace {

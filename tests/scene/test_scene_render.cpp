@@ -5,11 +5,14 @@
 
 #include "pace/scene/scene_evaluator.h"
 #include "pace/scene/scene_loader.h"
-#include "pace/trace/camera.h"
 #include "pace/trace/renderer.h"
+#include "pace/world/camera.h"
 #include "render_test_support.h"
 
-using namespace pace::render;
+using namespace pace::image;
+using namespace pace::world;
+using namespace pace::trace;
+using namespace pace::scene;
 
 namespace {
 
@@ -35,7 +38,7 @@ TEST_CASE("in the orthographic contract scene the ball covers pi r^2 where anim 
   for (const int frame : {1, 7, 13, 19, 25}) {
     INFO("frame " << frame);
     const Image image = render_scene_frame(scene, frame);
-    const test::Footprint ball = test::footprint(image, glm::vec3(0));
+    const pace::test::Footprint ball = pace::test::footprint(image, glm::vec3(0));
     CHECK(std::abs(ball.area - expected_area) <= 0.02 * expected_area);
 
     // Where the anim library puts the ball at this frame, through the scene's camera.

@@ -23,7 +23,7 @@
 #include "pace/scene/scene_loader.h"
 #include "pace/sequence/sequence_render.h"
 
-namespace pace::render::test {
+namespace pace::test {
 
 inline constexpr int sequence_first_frame = 1;
 inline constexpr int sequence_last_frame = 8;
@@ -31,8 +31,8 @@ inline constexpr int sequence_image_size = 64;                             // pi
 inline constexpr glm::vec4 sequence_background{0.25f, 0.5f, 0.75f, 0.0f};  // exact in half float
 inline constexpr glm::vec4 sequence_ball{0.5f, 0.25f, 1.0f, 1.0f};
 
-inline Scene sequence_test_scene() {
-  return parse_scene(R"({
+inline scene::Scene sequence_test_scene() {
+  return scene::parse_scene(R"({
     "fps": 24,
     "frames": {"start": 1, "end": 8},
     "image": {"width": 64, "height": 64, "samples": 1},
@@ -44,7 +44,7 @@ inline Scene sequence_test_scene() {
                  "position": {"path": {"type": "catmull-rom", "points": [[-3.5, 0, 0], [3.5, 0, 0]]},
                               "timing": {"type": "parametric"}}}]
   })",
-                     "sequence_test_scene.json");
+                            "sequence_test_scene.json");
 }
 
 inline std::vector<int> all_sequence_frames() {
@@ -69,8 +69,8 @@ inline std::string sequence_frame_file(const std::filesystem::path& directory, i
 }
 
 // Every frame of the scene into `directory`, at the scene's size, on `threads` render threads.
-inline SequenceJob sequence_test_job(const std::filesystem::path& directory, int threads = 2) {
-  SequenceJob job;
+inline sequence::SequenceJob sequence_test_job(const std::filesystem::path& directory, int threads = 2) {
+  sequence::SequenceJob job;
   job.frames = all_sequence_frames();
   job.pattern = sequence_pattern(directory);
   job.settings.width = job.settings.height = sequence_image_size;
@@ -117,4 +117,4 @@ inline std::optional<FrameFile> read_frame_file(const std::string& path) {
   return file;
 }
 
-}  // namespace pace::render::test
+}  // namespace pace::test

@@ -13,8 +13,12 @@
 #include "scratch_directory.h"
 #include "sequence_test_scene.h"
 
-using namespace pace::render;
-using namespace pace::render::test;
+using namespace pace::image;
+using namespace pace::world;
+using namespace pace::trace;
+using namespace pace::scene;
+using namespace pace::sequence;
+using namespace pace::test;
 using pace::test::ScratchDirectory;
 
 namespace {

@@ -9,14 +9,14 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "pace/image/image.h"
-#include "pace/trace/frame_description.h"
+#include "pace/world/frame_description.h"
 
-namespace pace::render::test {
+namespace pace::test {
 
 inline glm::dmat4 translation(glm::dvec3 offset) { return glm::translate(glm::dmat4(1.0), offset); }
 
-inline Instance instance_at(std::uint32_t prototype, glm::dvec3 position, glm::dvec3 color = {0.8, 0.8, 0.8}) {
-  Instance instance;
+inline world::Instance instance_at(std::uint32_t prototype, glm::dvec3 position, glm::dvec3 color = {0.8, 0.8, 0.8}) {
+  world::Instance instance;
   instance.prototype = prototype;
   instance.transform_open = translation(position);
   instance.transform_close = instance.transform_open;
@@ -24,17 +24,17 @@ inline Instance instance_at(std::uint32_t prototype, glm::dvec3 position, glm::d
   return instance;
 }
 
-inline Light ambient_light(double intensity = 1.0) {
-  Light light;
-  light.type = Light::Type::ambient;
+inline world::Light ambient_light(double intensity = 1.0) {
+  world::Light light;
+  light.type = world::Light::Type::ambient;
   light.intensity = intensity;
   return light;
 }
 
 // Orthographic camera on the +y axis looking straight down, image x = world x, image y = world z.
-inline CameraPose top_view(double view_height) {
-  CameraPose pose;
-  pose.projection = CameraPose::Projection::orthographic;
+inline world::CameraPose top_view(double view_height) {
+  world::CameraPose pose;
+  pose.projection = world::CameraPose::Projection::orthographic;
   pose.position = {0, 10, 0};
   pose.look_at = {0, 0, 0};
   pose.up = {0, 0, -1};
@@ -68,8 +68,8 @@ Footprint footprint_where(int width, int height, Covered covered) {
   return f;
 }
 
-inline Footprint footprint(const Image& image, glm::vec3 background) {
+inline Footprint footprint(const image::Image& image, glm::vec3 background) {
   return footprint_where(image.width, image.height, [&](int x, int y) { return image.pixel(x, y) != background; });
 }
 
-}  // namespace pace::render::test
+}  // namespace pace::test

@@ -3,10 +3,10 @@
 
 #include <catch2/catch.hpp>
 
-#include "pace/trace/camera.h"
+#include "pace/world/camera.h"
 
-using pace::render::Camera;
-using pace::render::CameraPose;
+using pace::world::Camera;
+using pace::world::CameraPose;
 
 namespace {
 
@@ -70,7 +70,7 @@ TEST_CASE("project inverts ray for both projections", "[camera]") {
 TEST_CASE("the ray basis gives rays that land on their pixels, for both projections", "[camera]") {
   for (const CameraPose& pose : {perspective_pose(), orthographic_pose()}) {
     const Camera camera(pose, 640, 360);
-    const pace::render::RayBasis basis = camera.ray_basis();
+    const pace::world::RayBasis basis = camera.ray_basis();
     for (const glm::dvec2 pixel : {glm::dvec2{0, 0}, glm::dvec2{320, 180}, glm::dvec2{600.25, 17.75}}) {
       const glm::dvec3 origin = basis.origin + pixel.x * basis.origin_dx + pixel.y * basis.origin_dy;
       const glm::dvec3 direction = basis.direction + pixel.x * basis.direction_dx + pixel.y * basis.direction_dy;
@@ -85,7 +85,7 @@ TEST_CASE("the ray basis gives rays that land on their pixels, for both projecti
   level.position = {0, 0, 0};
   level.look_at = {0, 0, -1};
   level.fov_y_degrees = 60;
-  const pace::render::RayBasis basis = Camera(level, 400, 300).ray_basis();
+  const pace::world::RayBasis basis = Camera(level, 400, 300).ray_basis();
   const glm::dvec3 top = basis.direction + 200.0 * basis.direction_dx;
   CHECK(std::atan2(top.y, -top.z) == Approx(M_PI / 6).margin(1e-12));
   CHECK(basis.origin_dx == glm::dvec3(0));

@@ -4,7 +4,7 @@
 
 #include "embree_device.h"
 
-using pace::render::EmbreeDevice;
+using pace::trace::EmbreeDevice;
 
 TEST_CASE("an Embree error becomes a runtime_error carrying Embree's message", "[embree]") {
   const EmbreeDevice device;
@@ -21,9 +21,9 @@ TEST_CASE("an Embree error becomes a runtime_error carrying Embree's message", "
 
 TEST_CASE("Embree handles release on destruction and move ownership", "[embree]") {
   const EmbreeDevice device;
-  pace::render::EmbreeScene scene = device.new_scene();
+  pace::trace::EmbreeScene scene = device.new_scene();
   REQUIRE(scene);
-  pace::render::EmbreeScene moved = std::move(scene);
+  pace::trace::EmbreeScene moved = std::move(scene);
   CHECK_FALSE(scene);  // NOLINT(bugprone-use-after-move): the moved-from handle is empty by contract
   CHECK(moved);
   moved.reset();

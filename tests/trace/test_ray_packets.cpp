@@ -9,10 +9,11 @@
 #include <catch2/catch.hpp>
 
 #include "camera_packet.h"
-#include "pace/trace/camera.h"
+#include "pace/world/camera.h"
 #include "ray_packet.h"
 
-using namespace pace::render;
+using namespace pace::world;
+using namespace pace::trace;
 
 namespace {
 

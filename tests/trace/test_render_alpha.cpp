@@ -7,13 +7,15 @@
 
 #include <catch2/catch.hpp>
 
-#include "pace/trace/render_limits.h"
 #include "pace/trace/renderer.h"
-#include "pace/trace/shapes.h"
+#include "pace/world/render_limits.h"
+#include "pace/world/shapes.h"
 #include "render_test_support.h"
 
-using namespace pace::render;
-using namespace pace::render::test;
+using namespace pace::image;
+using namespace pace::world;
+using namespace pace::trace;
+using namespace pace::test;
 
 namespace {
 

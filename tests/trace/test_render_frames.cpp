@@ -1,13 +1,15 @@
 // Successive frames through one Renderer: only instances change, and the image follows them.
 #include <catch2/catch.hpp>
 
-#include "pace/trace/camera.h"
 #include "pace/trace/renderer.h"
-#include "pace/trace/shapes.h"
+#include "pace/world/camera.h"
+#include "pace/world/shapes.h"
 #include "render_test_support.h"
 
-using namespace pace::render;
-using namespace pace::render::test;
+using namespace pace::image;
+using namespace pace::world;
+using namespace pace::trace;
+using namespace pace::test;
 
 namespace {
 

@@ -8,12 +8,14 @@
 #include <catch2/catch.hpp>
 
 #include "pace/trace/renderer.h"
-#include "pace/trace/shapes.h"
+#include "pace/world/shapes.h"
 #include "prototype_scene.h"
 #include "render_test_support.h"
 
-using namespace pace::render;
-using namespace pace::render::test;
+using namespace pace::image;
+using namespace pace::world;
+using namespace pace::trace;
+using namespace pace::test;
 
 namespace {
 

@@ -10,7 +10,7 @@
 
 #include "sample_pattern.h"
 
-using pace::render::SamplePattern;
+using pace::trace::SamplePattern;
 
 TEST_CASE("one sample is the pixel centre", "[samples]") {
   const SamplePattern pattern(1);
@@ -63,7 +63,7 @@ TEST_CASE("permute is a permutation of 0 to n - 1 for every seed", "[samples]") 
     for (const std::uint32_t seed : {0u, 1u, 0x9e3779b9u, 0xffffffffu, 12345u}) {
       std::vector<bool> seen(n, false);
       for (std::uint32_t i = 0; i < n; ++i) {
-        const std::uint32_t j = pace::render::permute(i, n, seed);
+        const std::uint32_t j = pace::trace::permute(i, n, seed);
         REQUIRE(j < n);
         REQUIRE_FALSE(seen[j]);
         seen[j] = true;

@@ -9,7 +9,7 @@
 
 #include "pace/gltf/image_format.h"
 
-namespace pace::render {
+namespace pace::exporter {
 namespace {
 
 constexpr int no_target = 0;
@@ -38,14 +38,14 @@ void float_bounds(const std::vector<unsigned char>& bytes, std::size_t stride, s
 
 }  // namespace
 
-AssetExport::AssetExport(const Scene& scene, tinygltf::Model& model, GltfBuffer& buffer,
+AssetExport::AssetExport(const scene::Scene& scene, tinygltf::Model& model, GltfBuffer& buffer,
                          std::vector<std::string>& notes)
     : scene_(scene), model_(model), buffer_(buffer), notes_(notes), object_node_(scene.objects.size()) {
   if (scene.from_asset) {
     add_source(scene.file, "");
     return;
   }
-  for (const SceneObject& object : scene.objects)
+  for (const scene::SceneObject& object : scene.objects)
     if (!object.from_asset && !object.shape.asset_file.empty()) add_source(object.shape.asset_file, object.name + "/");
 }
 
@@ -82,7 +82,7 @@ void AssetExport::add_source(const std::string& file, const std::string& prefix)
                             node.object_name));
     }
     const bool lit = std::any_of(scene_.node_lights.begin(), scene_.node_lights.end(),
-                                 [&](const NodeLight& light) { return light.object == found->second; });
+                                 [&](const scene::NodeLight& light) { return light.object == found->second; });
     if (node.light && !lit) {
       note_once(fmt::format("{}: the light of node \"{}\" not written: pace does not light this scene with it", file,
                             node.object_name));
@@ -269,7 +269,7 @@ void AssetExport::link_skins(std::span<const int> object_nodes) {
     if (object_node_[i]) node_of[object_node_[i]->placement][object_node_[i]->node] = object_nodes[i];
   std::map<std::pair<std::size_t, std::size_t>, int> skins;  // (placement, file's skin) → exported
   for (std::size_t i = 0; i < object_node_.size(); ++i) {
-    const SceneObject& object = scene_.objects[i];
+    const scene::SceneObject& object = scene_.objects[i];
     if (!object_node_[i] || !object.deformer || !object.deformer->skin) continue;
     const NodeOf at = *object_node_[i];
     Source& source = *sources_[at.source];
@@ -290,4 +290,4 @@ void AssetExport::declare_extensions() {
   if (emissive_strength_) use("KHR_materials_emissive_strength", false);
 }
 
-}  // namespace pace::render
+}  // namespace pace::exporter

@@ -23,13 +23,13 @@
 #include "pace/gltf/gltf_model.h"
 #include "pace/scene/scene.h"
 
-namespace pace::render {
+namespace pace::exporter {
 
 class AssetExport {
  public:
   // Reads again every asset the scene places (or is) and matches its nodes to the scene's objects.
   // Throws gltf::AssetError (InputError) when an asset cannot be read.
-  AssetExport(const Scene& scene, tinygltf::Model& model, GltfBuffer& buffer, std::vector<std::string>& notes);
+  AssetExport(const scene::Scene& scene, tinygltf::Model& model, GltfBuffer& buffer, std::vector<std::string>& notes);
   ~AssetExport();
 
   // Whether the object is a node of an asset (SceneObject::from_asset).
@@ -70,7 +70,7 @@ class AssetExport {
   int copy_image(Source& source, int index);
   int copy_skin(Source& source, int index, std::span<const int> node_of_source_node);
 
-  const Scene& scene_;
+  const scene::Scene& scene_;
   tinygltf::Model& model_;
   GltfBuffer& buffer_;
   std::vector<std::string>& notes_;
@@ -81,4 +81,4 @@ class AssetExport {
   bool emissive_strength_ = false;
 };
 
-}  // namespace pace::render
+}  // namespace pace::exporter

@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <utility>
 
-namespace pace::render {
+namespace pace::exporter {
 
 GltfBuffer::GltfBuffer(tinygltf::Model& model) : model_(model) {
   if (!model_.buffers.empty()) bytes_ = std::move(model_.buffers[0].data);
@@ -105,4 +105,4 @@ std::vector<unsigned char> serialise_model(tinygltf::Model& model, bool binary) 
   return {text.begin(), text.end()};
 }
 
-}  // namespace pace::render
+}  // namespace pace::exporter

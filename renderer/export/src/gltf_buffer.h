@@ -10,7 +10,7 @@
 #include <tiny_gltf.h>
 #include <glm/glm.hpp>
 
-namespace pace::render {
+namespace pace::exporter {
 
 class GltfBuffer {
  public:
@@ -47,4 +47,4 @@ class GltfBuffer {
 // buffer inside as a data: URI. Throws std::runtime_error if tinygltf cannot serialise it.
 std::vector<unsigned char> serialise_model(tinygltf::Model& model, bool binary);
 
-}  // namespace pace::render
+}  // namespace pace::exporter

@@ -19,18 +19,18 @@
 #include "gltf_buffer.h"
 #include "key_sampler.h"
 #include "motion_keys.h"
-#include "pace/image/atomic_file.h"
-#include "pace/image/input_error.h"
+#include "pace/base/atomic_file.h"
+#include "pace/base/input_error.h"
 #include "pace/scene/scene_evaluator.h"
-#include "pace/trace/shapes.h"
+#include "pace/world/shapes.h"
 #include "tessellation.h"
 
-namespace pace::render {
+namespace pace::exporter {
 namespace {
 
 using Value = tinygltf::Value;
 
-std::vector<double> frame_times(const Scene& scene) {
+std::vector<double> frame_times(const scene::Scene& scene) {
   std::vector<double> frames;
   for (int frame = scene.frame_start; frame <= scene.frame_end; ++frame) frames.push_back(frame);
   return frames;
@@ -45,13 +45,13 @@ Value number_array(std::initializer_list<double> numbers) {
 Value vec3_value(glm::dvec3 v) { return number_array({v.x, v.y, v.z}); }
 
 // The radius of a sphere about the object-space origin that holds the shape (0: nothing to draw).
-double bounding_radius(const ShapeSpec& shape, const ScenePrototypes& prototypes, std::size_t object) {
+double bounding_radius(const scene::ShapeSpec& shape, const scene::ScenePrototypes& prototypes, std::size_t object) {
   const std::uint32_t index = prototypes.object_prototype[object];
-  if (index == ScenePrototypes::no_prototype) return 0.0;
-  const Prototype& prototype = prototypes.prototypes[index];
+  if (index == scene::ScenePrototypes::no_prototype) return 0.0;
+  const world::Prototype& prototype = prototypes.prototypes[index];
   switch (shape.kind) {
-    case ShapeSpec::Kind::sphere: return shape.radius;
-    case ShapeSpec::Kind::cylinder: return std::hypot(shape.radius, 0.5 * shape.height);
+    case scene::ShapeSpec::Kind::sphere: return shape.radius;
+    case scene::ShapeSpec::Kind::cylinder: return std::hypot(shape.radius, 0.5 * shape.height);
     default: break;
   }
   double radius = 0.0;
@@ -69,7 +69,7 @@ struct Geometry {
 
 class Exporter {
  public:
-  Exporter(const Scene& scene, GltfExport& result)
+  Exporter(const scene::Scene& scene, GltfExport& result)
       : scene_(scene),
         result_(result),
         frames_(frame_times(scene)),
@@ -106,10 +106,10 @@ class Exporter {
     if (motion.scale != glm::dvec3(1.0)) node.scale = {motion.scale.x, motion.scale.y, motion.scale.z};
   }
 
-  Geometry& geometry_for(const std::string& key, const Prototype& prototype) {
+  Geometry& geometry_for(const std::string& key, const world::Prototype& prototype) {
     auto found = geometry_.find(key);
     if (found != geometry_.end()) return found->second;
-    const TriangleMesh& mesh = prototype.mesh;
+    const world::TriangleMesh& mesh = prototype.mesh;
     Geometry geometry;
     geometry.positions = buffer_.add_vertices(mesh.positions, true);
     if (!mesh.normals.empty()) geometry.normals = buffer_.add_vertices(mesh.normals, false);
@@ -119,14 +119,14 @@ class Exporter {
   }
 
   // The mesh of object i: spheres and cylinders at the segment count their silhouettes need.
-  const Geometry& object_geometry(std::size_t i, const ScenePrototypes& prototypes, double pixels_per_unit) {
-    const SceneObject& object = scene_.objects[i];
-    const ShapeSpec& shape = object.shape;
-    if (shape.kind != ShapeSpec::Kind::sphere && shape.kind != ShapeSpec::Kind::cylinder)
+  const Geometry& object_geometry(std::size_t i, const scene::ScenePrototypes& prototypes, double pixels_per_unit) {
+    const scene::SceneObject& object = scene_.objects[i];
+    const scene::ShapeSpec& shape = object.shape;
+    if (shape.kind != scene::ShapeSpec::Kind::sphere && shape.kind != scene::ShapeSpec::Kind::cylinder)
       return geometry_for(fmt::format("prototype {}", prototypes.object_prototype[i]),
                           prototypes.prototypes[prototypes.object_prototype[i]]);
     const double radius_pixels = shape.radius * pixels_per_unit;
-    const bool sphere = shape.kind == ShapeSpec::Kind::sphere;
+    const bool sphere = shape.kind == scene::ShapeSpec::Kind::sphere;
     const int segments = sphere ? sphere_segments(radius_pixels, silhouette_tolerance_pixels)
                                 : circle_segments(radius_pixels, silhouette_tolerance_pixels);
     const double depth_pixels =
@@ -139,14 +139,14 @@ class Exporter {
     const std::string key =
         fmt::format("{} {} {} {}", sphere ? "sphere" : "cylinder", shape.radius, shape.height, segments);
     if (const auto found = geometry_.find(key); found != geometry_.end()) return found->second;
-    return geometry_for(
-        key, sphere ? make_sphere_mesh(shape.radius, segments) : make_cylinder(shape.radius, shape.height, segments));
+    return geometry_for(key, sphere ? world::make_sphere_mesh(shape.radius, segments)
+                                    : world::make_cylinder(shape.radius, shape.height, segments));
   }
 
   int add_material(std::size_t i) {
-    const SceneObject& object = scene_.objects[i];
+    const scene::SceneObject& object = scene_.objects[i];
     const double first = frames_.front();
-    const glm::dvec3 colour = object.color.evaluate(timing_parameter(scene_, object.color.timing, first));
+    const glm::dvec3 colour = object.color.evaluate(scene::timing_parameter(scene_, object.color.timing, first));
     if (!object.color.is_constant())
       note(
           fmt::format("/objects/{} ({}): its colour is animated; written as its colour at frame {} (tinygltf 2.7 "
@@ -164,7 +164,7 @@ class Exporter {
   }
 
   // The mesh of a scene-file shape, with a material of the object's colour.
-  int shape_mesh(std::size_t i, const ScenePrototypes& prototypes, double pixel_scale) {
+  int shape_mesh(std::size_t i, const scene::ScenePrototypes& prototypes, double pixel_scale) {
     const Geometry& geometry = object_geometry(i, prototypes, pixel_scale);
     result_.triangles += geometry.triangles;
     tinygltf::Primitive primitive;
@@ -183,14 +183,14 @@ class Exporter {
   // The mesh of an asset node, as its file has it (asset_export.h).
   int asset_mesh(std::size_t i) {
     const int mesh = assets_.mesh(i);
-    const ShapeSpec& shape = scene_.objects[i].shape;
-    if (mesh >= 0 && shape.kind == ShapeSpec::Kind::asset_mesh && scene_.meshes[shape.asset_mesh])
+    const scene::ShapeSpec& shape = scene_.objects[i].shape;
+    if (mesh >= 0 && shape.kind == scene::ShapeSpec::Kind::asset_mesh && scene_.meshes[shape.asset_mesh])
       result_.triangles += static_cast<int>(scene_.meshes[shape.asset_mesh]->rest.mesh.indices.size() / 3);
     return mesh;
   }
 
   // Morph weights as pace plays them: the first frame's on the node, keys when they move.
-  std::optional<KeyTrack> set_weights(tinygltf::Node& node, const Deformer& deformer) {
+  std::optional<KeyTrack> set_weights(tinygltf::Node& node, const scene::Deformer& deformer) {
     if (deformer.weights.empty()) return std::nullopt;
     WeightMotion weights = weight_motion(scene_, deformer.weights, frames_);
     node.weights = weights.first;
@@ -198,7 +198,7 @@ class Exporter {
   }
 
   void add_objects() {
-    const ScenePrototypes prototypes = build_prototypes(scene_);
+    const scene::ScenePrototypes prototypes = scene::build_prototypes(scene_);
     std::vector<double> radius;
     for (std::size_t i = 0; i < scene_.objects.size(); ++i)
       radius.push_back(bounding_radius(scene_.objects[i].shape, prototypes, i));
@@ -206,9 +206,9 @@ class Exporter {
     const std::vector<double> pixel_scale = object_pixel_scales(scene_, radius, frames_);
     std::vector<int> holder(scene_.objects.size(), -1);  // the node that carries the mesh and children
     for (std::size_t i = 0; i < scene_.objects.size(); ++i) {
-      const SceneObject& object = scene_.objects[i];
+      const scene::SceneObject& object = scene_.objects[i];
       const int mesh_index = assets_.is_asset_node(i) ? asset_mesh(i)
-                             : object.shape.kind == ShapeSpec::Kind::none
+                             : object.shape.kind == scene::ShapeSpec::Kind::none
                                  ? -1  // a transform alone: the object that places an asset
                                  : shape_mesh(i, prototypes, pixel_scale[i]);
       NodeMotion motion = object_motion(scene_, object, frames_);
@@ -255,9 +255,9 @@ class Exporter {
     double nearest_view = std::numeric_limits<double>::infinity();
     double farthest = 0.0;
     for (const double t : frames_) {
-      const CameraPose pose = camera_pose(scene_, t);
+      const world::CameraPose pose = scene::camera_pose(scene_, t);
       nearest_view = std::min(nearest_view, glm::length(pose.look_at - pose.position));
-      const std::vector<glm::dmat4> world = world_transforms(scene_, t);
+      const std::vector<glm::dmat4> world = scene::world_transforms(scene_, t);
       for (std::size_t i = 0; i < world.size(); ++i) {
         const double reach = glm::length(glm::dmat3(world[i]) * glm::dvec3(object_radius_[i]));
         farthest = std::max(farthest, glm::length(glm::dvec3(world[i][3]) - pose.position) + reach);
@@ -273,7 +273,7 @@ class Exporter {
     tinygltf::Camera camera;
     camera.name = "camera";
     const double aspect = static_cast<double>(scene_.image.width) / scene_.image.height;
-    if (scene_.camera.projection == CameraPose::Projection::perspective) {
+    if (scene_.camera.projection == world::CameraPose::Projection::perspective) {
       camera.type = "perspective";
       camera.perspective.yfov = glm::radians(scene_.camera.fov_y_degrees);
       camera.perspective.aspectRatio = aspect;
@@ -304,8 +304,8 @@ class Exporter {
 
   void add_lights() {
     for (std::size_t i = 0; i < scene_.lights.size(); ++i) {
-      const Light& light = scene_.lights[i];
-      if (light.type == Light::Type::ambient) {
+      const world::Light& light = scene_.lights[i];
+      if (light.type == world::Light::Type::ambient) {
         ambient_ += light.color * light.intensity;
         note(
             fmt::format("/lights/{}: an ambient light has no glTF counterpart; kept only in the scene's extras "
@@ -324,7 +324,7 @@ class Exporter {
       out.intensity = std::numbers::pi * light.intensity * excess;
       tinygltf::Node node;
       node.name = out.name;
-      if (light.type == Light::Type::directional) {
+      if (light.type == world::Light::Type::directional) {
         out.type = "directional";  // shines down its node's −Z
         const glm::dvec3 direction = glm::normalize(light.direction);
         const glm::dvec3 helper = std::abs(direction.y) < 0.9 ? glm::dvec3(0, 1, 0) : glm::dvec3(1, 0, 0);
@@ -339,7 +339,7 @@ class Exporter {
       node.extensions["KHR_lights_punctual"] = Value(std::move(reference));
       roots_.push_back(add_node(std::move(node)));
     }
-    for (const NodeLight& light : scene_.node_lights) {
+    for (const scene::NodeLight& light : scene_.node_lights) {
       // An asset's KHR light, on the node of its object.
       Value::Object reference{{"light", Value(assets_.light(light.object))}};
       model_.nodes[static_cast<std::size_t>(object_node_[light.object])].extensions["KHR_lights_punctual"] =
@@ -398,7 +398,7 @@ class Exporter {
     model_.defaultScene = 0;
   }
 
-  const Scene& scene_;
+  const scene::Scene& scene_;
   GltfExport& result_;
   std::vector<double> frames_;
   tinygltf::Model model_;
@@ -423,22 +423,22 @@ GltfContainer gltf_container_for(const std::filesystem::path& output) {
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   if (extension == ".gltf") return GltfContainer::text;
   if (extension == ".glb") return GltfContainer::binary;
-  throw InputError(fmt::format("{}: expected a .gltf or .glb file name", output.string()));
+  throw base::InputError(fmt::format("{}: expected a .gltf or .glb file name", output.string()));
 }
 
 void write_gltf_output(const std::filesystem::path& output, std::span<const unsigned char> bytes) {
   try {
-    write_file_atomically(output, bytes);
+    base::write_file_atomically(output, bytes);
   } catch (const std::runtime_error& e) {
-    throw InputError(fmt::format("cannot write the output: {}", e.what()));
+    throw base::InputError(fmt::format("cannot write the output: {}", e.what()));
   }
 }
 
-GltfExport export_gltf(const Scene& scene, GltfContainer container) {
+GltfExport export_gltf(const scene::Scene& scene, GltfContainer container) {
   GltfExport result;
   Exporter exporter(scene, result);
   result.bytes = exporter.run(container);
   return result;
 }
 
-}  // namespace pace::render
+}  // namespace pace::exporter

@@ -13,15 +13,15 @@
 
 #include "gltf_buffer.h"
 #include "key_sampler.h"
+#include "pace/base/closest_match.h"
+#include "pace/base/input_error.h"
 #include "pace/export/retime_keys.h"
 #include "pace/gltf/gltf_model.h"
 #include "pace/gltf/image_format.h"
-#include "pace/image/input_error.h"
 #include "pace/scene/asset_scene.h"
-#include "pace/scene/closest_match.h"
 #include "pace/scene/scene_limits.h"
 
-namespace pace::render {
+namespace pace::exporter {
 namespace {
 
 using gltf::AssetError;
@@ -49,7 +49,7 @@ std::size_t find_node(const gltf::Asset& asset, const std::string& name) {
     if (asset.nodes[i].object_name == name) return i;
     names.push_back(asset.nodes[i].object_name);
   }
-  const auto suggestion = closest_match(name, names);
+  const auto suggestion = base::closest_match(name, names);
   throw AssetError(asset.file, "--node",
                    fmt::format("no node named \"{}\"{}", name,
                                suggestion            ? fmt::format(" (did you mean \"{}\"?)", *suggestion)
@@ -177,7 +177,7 @@ class Retimer {
   void select_channels() {
     std::vector<std::size_t> animations;
     try {
-      animations = played_animations(asset_, request_.animation);
+      animations = scene::played_animations(asset_, request_.animation);
     } catch (const std::invalid_argument& e) {
       fail("--animation", e.what());
     }
@@ -226,7 +226,7 @@ class Retimer {
       first = std::min(first, channel->start_frame);
       last = std::max(last, channel->end_frame);
     }
-    const int max_frame = scene_limits::max_frame_number;
+    const int max_frame = scene::scene_limits::max_frame_number;
     const auto check = [&](int frame, const char* which) {
       if (frame < -max_frame || frame > max_frame)
         fail("--frames", fmt::format("{} frame {} is beyond ±{}", which, frame, max_frame));
@@ -402,9 +402,9 @@ class Retimer {
 }  // namespace
 
 RetimeResult retime_gltf(const RetimeRequest& request, GltfContainer container) {
-  if (!(request.fps >= scene_limits::min_fps && request.fps <= scene_limits::max_fps)) {
-    throw InputError(fmt::format("--fps {}: expected a frame rate from {} to {}", request.fps, scene_limits::min_fps,
-                                 scene_limits::max_fps));
+  if (!(request.fps >= scene::scene_limits::min_fps && request.fps <= scene::scene_limits::max_fps)) {
+    throw base::InputError(fmt::format("--fps {}: expected a frame rate from {} to {}", request.fps,
+                                       scene::scene_limits::min_fps, scene::scene_limits::max_fps));
   }
   gltf::EditableAsset editable = gltf::load_editable_gltf(request.input, {.fps = request.fps});
   RetimeResult result;
@@ -413,4 +413,4 @@ RetimeResult retime_gltf(const RetimeRequest& request, GltfContainer container) 
   return result;
 }
 
-}  // namespace pace::render
+}  // namespace pace::exporter

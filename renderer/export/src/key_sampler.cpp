@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <vector>
 
-namespace pace::render {
+namespace pace::exporter {
 
 void write_key_sampler(const KeyTrack& track, double fps, GltfBuffer& buffer, tinygltf::AnimationSampler& sampler,
                        int times_accessor) {
@@ -42,4 +42,4 @@ void write_key_sampler(const KeyTrack& track, double fps, GltfBuffer& buffer, ti
   sampler.interpolation = track.step ? "STEP" : "CUBICSPLINE";
 }
 
-}  // namespace pace::render
+}  // namespace pace::exporter

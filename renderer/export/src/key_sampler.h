@@ -8,7 +8,7 @@
 #include "gltf_buffer.h"
 #include "pace/export/key_track.h"
 
-namespace pace::render {
+namespace pace::exporter {
 
 // Sets `sampler`'s input, output and interpolation (and nothing else: a retimed sampler keeps the
 // rest of what the file had). `times_accessor` >= 0 is an accessor already written by this
@@ -17,4 +17,4 @@ namespace pace::render {
 void write_key_sampler(const KeyTrack& track, double fps, GltfBuffer& buffer, tinygltf::AnimationSampler& sampler,
                        int times_accessor = -1);
 
-}  // namespace pace::render
+}  // namespace pace::exporter

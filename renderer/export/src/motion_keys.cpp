@@ -8,17 +8,17 @@
 
 #include "pace/anim/rotation_rate.h"
 #include "pace/anim/side.h"
-#include "pace/image/input_error.h"
+#include "pace/base/input_error.h"
 #include "pace/scene/scene_evaluator.h"
 
-namespace pace::render {
+namespace pace::exporter {
 namespace {
 
 using anim::Side;
 
 Side opposite(Side side) noexcept { return side == Side::left ? Side::right : Side::left; }
 
-const anim::ParameterTiming& timing_named(const Scene& scene, const std::string& name) {
+const anim::ParameterTiming& timing_named(const scene::Scene& scene, const std::string& name) {
   // Names were checked against the registry when the scene was read.
   if (name.empty() || !scene.timings.contains(name)) return scene.timings.global();
   return scene.timings.find(name);
@@ -32,7 +32,7 @@ struct TimingAt {
   Side side_in_u;
 };
 
-TimingAt timing_at(const Scene& scene, const std::string& name, double t, Side side) {
+TimingAt timing_at(const scene::Scene& scene, const std::string& name, double t, Side side) {
   const anim::ParameterTiming& timing = timing_named(scene, name);
   const double rate = timing.parameter_rate(t, side);
   return {timing.parameter_at(t), rate, rate < 0.0 ? opposite(side) : side};
@@ -48,12 +48,12 @@ bool only_steps(const anim::Curve* curve) noexcept {
 }
 
 // A timing u(t) that only steps makes every channel following it step too.
-bool timing_steps(const Scene& scene, const std::string& name) {
+bool timing_steps(const scene::Scene& scene, const std::string& name) {
   const anim::Curve* curve = timing_named(scene, name).curve();
   return curve != nullptr && only_steps(curve);
 }
 
-bool channel_steps(const Scene& scene, const anim::Vec3Channel& channel) {
+bool channel_steps(const scene::Scene& scene, const anim::Vec3Channel& channel) {
   if (timing_steps(scene, channel.timing)) return true;
   for (int axis = 0; axis < 3; ++axis)
     if (!only_steps(channel.component(axis).curve())) return false;
@@ -92,16 +92,16 @@ struct RotationOnlySteps {
 
 bool rotation_moves(const anim::RotationChannel& rotation) { return std::visit(RotationMoves{}, rotation); }
 
-bool rotation_steps(const Scene& scene, const anim::RotationChannel& rotation) {
+bool rotation_steps(const scene::Scene& scene, const anim::RotationChannel& rotation) {
   return timing_steps(scene, anim::timing_of(rotation)) || std::visit(RotationOnlySteps{}, rotation);
 }
 
-bool point_moves(const PointMotion& motion) {
+bool point_moves(const scene::PointMotion& motion) {
   if (const auto* keyed = std::get_if<anim::Vec3Channel>(&motion)) return !keyed->is_constant();
   return std::holds_alternative<anim::PositionMotion>(motion);
 }
 
-bool point_steps(const Scene& scene, const PointMotion& motion) {
+bool point_steps(const scene::Scene& scene, const scene::PointMotion& motion) {
   const auto* keyed = std::get_if<anim::Vec3Channel>(&motion);
   return keyed != nullptr && channel_steps(scene, *keyed);
 }
@@ -117,7 +117,7 @@ glm::dvec4 as4(glm::dvec3 v) noexcept { return {v, 0.0}; }
 glm::dvec4 as4(glm::dquat q) noexcept { return {q.x, q.y, q.z, q.w}; }  // glTF order x, y, z, w
 
 // c(u(t)) and c'(u) · u'(t) from each side.
-Sampled keyed_sample(const Scene& scene, const anim::Vec3Channel& channel, double t) {
+Sampled keyed_sample(const scene::Scene& scene, const anim::Vec3Channel& channel, double t) {
   Sampled sample;
   sample.value = as4(channel.evaluate(timing_at(scene, channel.timing, t, Side::right).u));
   for (const Side side : {Side::left, Side::right}) {
@@ -128,10 +128,10 @@ Sampled keyed_sample(const Scene& scene, const anim::Vec3Channel& channel, doubl
   return sample;
 }
 
-Sampled point_sample(const Scene& scene, const PointMotion& motion, double t) {
+Sampled point_sample(const scene::Scene& scene, const scene::PointMotion& motion, double t) {
   if (const auto* keyed = std::get_if<anim::Vec3Channel>(&motion)) return keyed_sample(scene, *keyed, t);
   Sampled sample;
-  sample.value = as4(evaluate_point(scene, motion, t));
+  sample.value = as4(scene::evaluate_point(scene, motion, t));
   if (const auto* path = std::get_if<anim::PositionMotion>(&motion)) {
     sample.left = as4(path->velocity(t, Side::left));
     sample.right = as4(path->velocity(t, Side::right));
@@ -140,7 +140,7 @@ Sampled point_sample(const Scene& scene, const PointMotion& motion, double t) {
 }
 
 // q(u(t)) and dq/du · u'(t) from each side.
-Sampled rotation_sample(const Scene& scene, const anim::RotationChannel& rotation, double t) {
+Sampled rotation_sample(const scene::Scene& scene, const anim::RotationChannel& rotation, double t) {
   const std::string& timing_name = anim::timing_of(rotation);
   Sampled sample;
   // A knot's own value is the right limit (Curve::value), so the key's value is too.
@@ -202,11 +202,11 @@ glm::dmat3 look_at_rotation(glm::dvec3 position, glm::dvec3 look_at, glm::dvec3 
   return glm::dmat3(right, glm::cross(right, forward), -forward);
 }
 
-NodeMotion object_motion(const Scene& scene, const SceneObject& object, std::span<const double> frames) {
+NodeMotion object_motion(const scene::Scene& scene, const scene::SceneObject& object, std::span<const double> frames) {
   NodeMotion motion;
   const double first = frames.front();
   const bool animated = frames.size() >= 2;  // one frame is a pose: glTF keys need two
-  motion.translation = evaluate_point(scene, object.position, first);
+  motion.translation = scene::evaluate_point(scene, object.position, first);
   if (animated && point_moves(object.position)) {
     motion.translation_keys = bake(frames, KeyedPath::translation, point_steps(scene, object.position),
                                    [&](double t) { return point_sample(scene, object.position, t); });
@@ -228,7 +228,7 @@ NodeMotion object_motion(const Scene& scene, const SceneObject& object, std::spa
   return motion;
 }
 
-WeightMotion weight_motion(const Scene& scene, std::span<const anim::ScalarChannel> weights,
+WeightMotion weight_motion(const scene::Scene& scene, std::span<const anim::ScalarChannel> weights,
                            std::span<const double> frames) {
   WeightMotion motion;
   bool moves = false;
@@ -259,8 +259,8 @@ WeightMotion weight_motion(const Scene& scene, std::span<const anim::ScalarChann
   return motion;
 }
 
-NodeMotion camera_motion(const Scene& scene, std::span<const double> frames) {
-  const SceneCamera& camera = scene.camera;
+NodeMotion camera_motion(const scene::Scene& scene, std::span<const double> frames) {
+  const scene::SceneCamera& camera = scene.camera;
   const glm::dvec3 up = camera.up;
   // R = [r, u, −f] with f = d/|d|, d = L − P; r = c/|c|, c = f × up; u = r × f, and their rates:
   // f' = (d' − f (f·d')) / |d|, r' = (c' − r (r·c')) / |c| with c' = f' × up, u' = r' × f + r × f'.
@@ -273,7 +273,7 @@ NodeMotion camera_motion(const Scene& scene, std::span<const double> frames) {
     const glm::dvec3 c = glm::cross(f, up);
     const double c_length = glm::length(c);
     if (!(distance > 0.0) || !(c_length > 1e-9 * glm::length(up)))
-      throw InputError(
+      throw base::InputError(
           fmt::format("{}: /camera: at frame {} the camera looks at its own position or along its up "
                       "vector, so it has no orientation to export",
                       scene.file, t));
@@ -316,4 +316,4 @@ NodeMotion camera_motion(const Scene& scene, std::span<const double> frames) {
   return motion;
 }
 
-}  // namespace pace::render
+}  // namespace pace::exporter

@@ -19,7 +19,7 @@
 #include "pace/export/key_track.h"
 #include "pace/scene/scene.h"
 
-namespace pace::render {
+namespace pace::exporter {
 
 // A node's TRS at the first frame, and the keys of the properties that move.
 struct NodeMotion {
@@ -33,7 +33,7 @@ struct NodeMotion {
 
 // The object's own TRS, translate(position) · rotate · scale (its pivot is a child node), at
 // `frames` (t in frames, increasing). A single frame gives the pose there and no keys.
-NodeMotion object_motion(const Scene& scene, const SceneObject& object, std::span<const double> frames);
+NodeMotion object_motion(const scene::Scene& scene, const scene::SceneObject& object, std::span<const double> frames);
 
 // An asset mesh's morph weights at the first frame, and their keys when one of them is keyed.
 struct WeightMotion {
@@ -42,15 +42,15 @@ struct WeightMotion {
 };
 
 // The weights w_k(u(t)) of a Deformer at `frames` (t in frames, increasing), tangents w_k'(u) · u'(t).
-WeightMotion weight_motion(const Scene& scene, std::span<const anim::ScalarChannel> weights,
+WeightMotion weight_motion(const scene::Scene& scene, std::span<const anim::ScalarChannel> weights,
                            std::span<const double> frames);
 
 // The camera as a node: translation at its position, rotation looking at look_at with `up`
 // (glTF cameras look down their local −Z with +Y up). Throws InputError naming the frame where the
 // camera looks at its own position or along `up`.
-NodeMotion camera_motion(const Scene& scene, std::span<const double> frames);
+NodeMotion camera_motion(const scene::Scene& scene, std::span<const double> frames);
 
 // The rotation of a look-at camera: columns right, up and −forward.
 glm::dmat3 look_at_rotation(glm::dvec3 position, glm::dvec3 look_at, glm::dvec3 up) noexcept;
 
-}  // namespace pace::render
+}  // namespace pace::exporter

@@ -9,7 +9,7 @@
 
 #include "pace/anim/hermite.h"
 
-namespace pace::render {
+namespace pace::exporter {
 
 RetimeWarp::RetimeWarp(anim::TimeWarp warp, Velocity velocity)
     : warp_(std::move(warp)),
@@ -202,4 +202,4 @@ KeyTrack retime_step(const ChannelFunction& channel, const RetimeWarp& warp, std
   return keys;
 }
 
-}  // namespace pace::render
+}  // namespace pace::exporter

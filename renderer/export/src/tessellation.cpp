@@ -9,7 +9,7 @@
 
 #include "pace/scene/scene_evaluator.h"
 
-namespace pace::render {
+namespace pace::exporter {
 namespace {
 
 constexpr int min_segments = 8;
@@ -70,14 +70,14 @@ int sphere_segments(double radius_pixels, double tolerance_pixels) noexcept {
   return std::min(n, max_tessellation_segments);
 }
 
-std::vector<double> object_pixel_scales(const Scene& scene, std::span<const double> bounding_radius,
+std::vector<double> object_pixel_scales(const scene::Scene& scene, std::span<const double> bounding_radius,
                                         std::span<const double> frames) {
   std::vector<double> scale(scene.objects.size(), 0.0);
   const double height = scene.image.height;
   const double aspect = static_cast<double>(scene.image.width) / height;
   for (const double t : frames) {
-    const std::vector<glm::dmat4> world = world_transforms(scene, t);
-    const CameraPose camera = camera_pose(scene, t);
+    const std::vector<glm::dmat4> world = scene::world_transforms(scene, t);
+    const world::CameraPose camera = scene::camera_pose(scene, t);
     const glm::dvec3 forward = glm::normalize(camera.look_at - camera.position);
     const double half_tan = std::tan(0.5 * glm::radians(camera.fov_y_degrees));
     // Off-axis a scene unit across the ray covers sec φ times more than on axis.
@@ -85,7 +85,7 @@ std::vector<double> object_pixel_scales(const Scene& scene, std::span<const doub
     for (std::size_t i = 0; i < world.size(); ++i) {
       const double stretch = stretch_bound(world[i]);
       double pixels_per_unit = 0.0;
-      if (camera.projection == CameraPose::Projection::orthographic) {
+      if (camera.projection == world::CameraPose::Projection::orthographic) {
         pixels_per_unit = height / camera.view_height;
       } else {
         const glm::dvec3 centre(world[i][3]);
@@ -99,4 +99,4 @@ std::vector<double> object_pixel_scales(const Scene& scene, std::span<const doub
   return scale;
 }
 
-}  // namespace pace::render
+}  // namespace pace::exporter

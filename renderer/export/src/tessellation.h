@@ -12,7 +12,7 @@
 
 #include "pace/scene/scene.h"
 
-namespace pace::render {
+namespace pace::exporter {
 
 // Beyond this, a shape that comes too close to the camera (or behind it) is left coarser and the
 // export says so: 512 meridians make a sphere of 262,144 triangles.
@@ -35,7 +35,7 @@ int sphere_segments(double radius_pixels, double tolerance_pixels) noexcept;
 // magnification at the nearest depth of a sphere of `bounding_radius[i]` about its origin
 // (perspective: f / depth · sec of the widest ray's angle; orthographic: height / view height).
 // +infinity when that sphere reaches the camera's plane.
-std::vector<double> object_pixel_scales(const Scene& scene, std::span<const double> bounding_radius,
+std::vector<double> object_pixel_scales(const scene::Scene& scene, std::span<const double> bounding_radius,
                                         std::span<const double> frames);
 
-}  // namespace pace::render
+}  // namespace pace::exporter

@@ -11,11 +11,11 @@
 namespace pace::gltf {
 namespace {
 
-render::Texture::Wrap wrap_of(int mode) noexcept {
+world::Texture::Wrap wrap_of(int mode) noexcept {
   switch (mode) {
-    case TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE: return render::Texture::Wrap::clamp;
-    case TINYGLTF_TEXTURE_WRAP_MIRRORED_REPEAT: return render::Texture::Wrap::mirror;
-    default: return render::Texture::Wrap::repeat;
+    case TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE: return world::Texture::Wrap::clamp;
+    case TINYGLTF_TEXTURE_WRAP_MIRRORED_REPEAT: return world::Texture::Wrap::mirror;
+    default: return world::Texture::Wrap::repeat;
   }
 }
 
@@ -52,7 +52,7 @@ MaterialTable::MaterialTable(const Document& document, const LoadContext& contex
   for (std::size_t i = 0; i < document.model.materials.size(); ++i) {
     const tinygltf::Material& source = document.model.materials[i];
     const std::string where = pointer("materials", i);
-    render::Material material;
+    world::Material material;
     material.name = source.name.empty() ? fmt::format("material {}", i) : source.name;
     const std::vector<double> base = factor(source.pbrMetallicRoughness.baseColorFactor, 4, {1, 1, 1, 1},
                                             where + "/pbrMetallicRoughness/baseColorFactor", context);
@@ -77,9 +77,9 @@ MaterialTable::MaterialTable(const Document& document, const LoadContext& contex
     if (material.emissive_texture)
       material.emissive_uv = uv_transform(source.emissiveTexture, where + "/emissiveTexture");
     if (source.alphaMode == "MASK") {
-      material.alpha_mode = render::Material::AlphaMode::mask;
+      material.alpha_mode = world::Material::AlphaMode::mask;
     } else if (source.alphaMode == "BLEND") {
-      material.alpha_mode = render::Material::AlphaMode::blend;
+      material.alpha_mode = world::Material::AlphaMode::blend;
       context.warn("alphaMode BLEND is drawn opaque (pace draws no transparency)");
     } else if (source.alphaMode != "OPAQUE") {
       context.fail(where + "/alphaMode",
@@ -94,7 +94,7 @@ MaterialTable::MaterialTable(const Document& document, const LoadContext& contex
   }
 }
 
-const render::Material& MaterialTable::material(int index, const std::string& used_at) const {
+const world::Material& MaterialTable::material(int index, const std::string& used_at) const {
   if (index == -1) return default_material_;
   if (index < 0 || static_cast<std::size_t>(index) >= materials_.size()) {
     context_->fail(used_at, fmt::format("material {} does not exist (there are {})", index, materials_.size()));
@@ -102,8 +102,8 @@ const render::Material& MaterialTable::material(int index, const std::string& us
   return materials_[static_cast<std::size_t>(index)];
 }
 
-render::UvTransform MaterialTable::uv_transform(const tinygltf::TextureInfo& info, const std::string& used_at) const {
-  render::UvTransform transform;
+world::UvTransform MaterialTable::uv_transform(const tinygltf::TextureInfo& info, const std::string& used_at) const {
+  world::UvTransform transform;
   int texcoord = info.texCoord;
   std::string texcoord_at = used_at + "/texCoord";
   if (const auto found = info.extensions.find(texture_transform_extension); found != info.extensions.end()) {
@@ -133,8 +133,8 @@ render::UvTransform MaterialTable::uv_transform(const tinygltf::TextureInfo& inf
   return transform;
 }
 
-std::shared_ptr<const render::Texture> MaterialTable::texture(const Document& document, int index,
-                                                              const std::string& used_at) {
+std::shared_ptr<const world::Texture> MaterialTable::texture(const Document& document, int index,
+                                                             const std::string& used_at) {
   if (index == -1) return nullptr;
   const tinygltf::Model& model = document.model;
   if (index < 0 || static_cast<std::size_t>(index) >= model.textures.size()) {
@@ -158,7 +158,7 @@ std::shared_ptr<const render::Texture> MaterialTable::texture(const Document& do
   const auto encoded = document.encoded_images.find(source.source);
   if (encoded == document.encoded_images.end()) context_->fail(image_at, "the image's bytes were not found");
   const tinygltf::Image& image = model.images[static_cast<std::size_t>(source.source)];
-  auto texture = std::make_shared<render::Texture>();
+  auto texture = std::make_shared<world::Texture>();
   DecodedImage decoded = decode_texture(encoded->second, image_at, *context_);
   texture->width = decoded.width;
   texture->height = decoded.height;

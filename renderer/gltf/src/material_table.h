@@ -10,7 +10,7 @@
 
 #include "gltf_document.h"
 #include "load_context.h"
-#include "pace/trace/frame_description.h"
+#include "pace/world/frame_description.h"
 
 namespace pace::gltf {
 
@@ -21,18 +21,18 @@ class MaterialTable {
 
   // glTF material `index` (-1: the spec's default material). Throws AssetError at `used_at` if it
   // does not exist.
-  const render::Material& material(int index, const std::string& used_at) const;
+  const world::Material& material(int index, const std::string& used_at) const;
 
  private:
-  std::shared_ptr<const render::Texture> texture(const Document& document, int index, const std::string& used_at);
+  std::shared_ptr<const world::Texture> texture(const Document& document, int index, const std::string& used_at);
   // The textureInfo's KHR_texture_transform (the identity without one); warns when the texture
   // coordinate set it reads is not TEXCOORD_0.
-  render::UvTransform uv_transform(const tinygltf::TextureInfo& info, const std::string& used_at) const;
+  world::UvTransform uv_transform(const tinygltf::TextureInfo& info, const std::string& used_at) const;
 
   const LoadContext* context_;
-  std::vector<render::Material> materials_;
-  std::vector<std::shared_ptr<const render::Texture>> textures_;  // by texture index, decoded on first use
-  render::Material default_material_;
+  std::vector<world::Material> materials_;
+  std::vector<std::shared_ptr<const world::Texture>> textures_;  // by texture index, decoded on first use
+  world::Material default_material_;
 };
 
 }  // namespace pace::gltf

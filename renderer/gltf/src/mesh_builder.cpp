@@ -216,10 +216,10 @@ std::shared_ptr<const Mesh> build_mesh(const Document& document, std::size_t ind
 
   auto mesh = std::make_shared<Mesh>();
   mesh->name = source.name.empty() ? fmt::format("mesh {}", index) : source.name;
-  render::Prototype& rest = mesh->rest;
-  rest.kind = render::Prototype::Kind::mesh;
+  world::Prototype& rest = mesh->rest;
+  rest.kind = world::Prototype::Kind::mesh;
   rest.name = mesh->name;
-  render::TriangleMesh& geometry = rest.mesh;
+  world::TriangleMesh& geometry = rest.mesh;
   const auto all = [&](auto has) { return std::all_of(primitives.begin(), primitives.end(), has); };
   const auto any = [&](auto has) { return std::any_of(primitives.begin(), primitives.end(), has); };
   const bool normals = all([](const PrimitiveData& p) { return !p.normals.empty(); });

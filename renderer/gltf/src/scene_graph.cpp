@@ -208,7 +208,7 @@ Camera read_camera(const tinygltf::Camera& source, const std::string& where, con
     }
     camera.znear = non_negative(source.perspective.znear, where + "/perspective/znear");
   } else if (source.type == "orthographic") {
-    camera.projection = render::CameraPose::Projection::orthographic;
+    camera.projection = world::CameraPose::Projection::orthographic;
     camera.xmag = positive(std::abs(source.orthographic.xmag), where + "/orthographic/xmag");
     camera.ymag = positive(std::abs(source.orthographic.ymag), where + "/orthographic/ymag");
     camera.znear = non_negative(source.orthographic.znear, where + "/orthographic/znear");
@@ -222,13 +222,13 @@ Camera read_camera(const tinygltf::Camera& source, const std::string& where, con
 Light read_light(const tinygltf::Light& source, const std::string& where, const LoadContext& context) {
   Light result;
   result.name = source.name;
-  render::Light& light = result.light;
+  world::Light& light = result.light;
   if (source.type == "directional") {
-    light.type = render::Light::Type::directional;
+    light.type = world::Light::Type::directional;
   } else if (source.type == "point") {
-    light.type = render::Light::Type::point;
+    light.type = world::Light::Type::point;
   } else if (source.type == "spot") {
-    light.type = render::Light::Type::spot;
+    light.type = world::Light::Type::spot;
     const double inner = source.spot.innerConeAngle, outer = source.spot.outerConeAngle;
     if (!(inner >= 0 && inner < outer && outer <= std::numbers::pi / 2)) {
       context.fail(where + "/spot",
@@ -254,7 +254,7 @@ Light read_light(const tinygltf::Light& source, const std::string& where, const 
   if (!(source.range >= 0) || !std::isfinite(source.range)) {
     context.fail(where + "/range", fmt::format("expected a positive number, got {}", source.range));
   }
-  light.range = light.type == render::Light::Type::directional ? 0 : source.range;
+  light.range = light.type == world::Light::Type::directional ? 0 : source.range;
   return result;
 }
 

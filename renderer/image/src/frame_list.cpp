@@ -10,9 +10,9 @@
 
 #include <fmt/core.h>
 
-#include "pace/image/input_error.h"
+#include "pace/base/input_error.h"
 
-namespace pace::render {
+namespace pace::image {
 namespace {
 
 // Safety valve: "1-2000000000" would otherwise allocate gigabytes.
@@ -34,7 +34,7 @@ std::optional<int> take_int(std::string_view& text) noexcept {
 }
 
 [[noreturn]] void fail(const std::string& spec, std::string_view item, std::string_view why) {
-  throw InputError(fmt::format("frame list \"{}\": item \"{}\": {}", spec, item, why));
+  throw base::InputError(fmt::format("frame list \"{}\": item \"{}\": {}", spec, item, why));
 }
 
 void append_item(const std::string& spec, std::string_view item, std::vector<int>& frames) {
@@ -69,7 +69,7 @@ void append_item(const std::string& spec, std::string_view item, std::vector<int
 }  // namespace
 
 std::vector<int> parse_frame_list(const std::string& spec) {
-  if (trimmed(spec).empty()) throw InputError("frame list is empty");
+  if (trimmed(spec).empty()) throw base::InputError("frame list is empty");
   std::vector<int> frames;
   std::string_view remaining = spec;
   while (true) {
@@ -106,4 +106,4 @@ std::string format_frame_list(const std::vector<int>& frames) {
   return list;
 }
 
-}  // namespace pace::render
+}  // namespace pace::image

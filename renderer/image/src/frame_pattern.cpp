@@ -5,9 +5,9 @@
 
 #include <fmt/core.h>
 
-#include "pace/image/input_error.h"
+#include "pace/base/input_error.h"
 
-namespace pace::render {
+namespace pace::image {
 namespace {
 
 // A '#' alone means the customary four digits; a run of n means n digits.
@@ -37,7 +37,7 @@ PrintfConversion parse_printf(const std::string& pattern, std::size_t at) {
       cursor < pattern.size() && pattern[cursor] == 'd' && (zero_padded ? width > 0 : width == 0) && width <= 32;
   if (!well_formed) {
     const std::size_t shown_end = std::min(pattern.size(), cursor + 1);
-    throw InputError(
+    throw base::InputError(
         fmt::format("frame pattern \"{}\": unsupported '%' sequence \"{}\" at position {} (use %d, %0Nd or %%)",
                     pattern, pattern.substr(at, shown_end - at), at));
   }
@@ -96,4 +96,4 @@ bool has_frame_placeholder(const std::string& pattern) {
   return found;
 }
 
-}  // namespace pace::render
+}  // namespace pace::image

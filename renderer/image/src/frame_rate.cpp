@@ -9,9 +9,9 @@
 #include <OpenImageIO/imageio.h>
 #include <fmt/core.h>
 
-#include "pace/image/input_error.h"
+#include "pace/base/input_error.h"
 
-namespace pace::render {
+namespace pace::image {
 namespace {
 
 FrameRate reduced(long long numerator, long long denominator) noexcept {
@@ -64,7 +64,7 @@ FrameRate frame_rate_from_fps(double fps) noexcept {
 
 FrameRate parse_frame_rate(const std::string& text) {
   if (const auto rate = rate_from_text(text)) return *rate;
-  throw InputError(
+  throw base::InputError(
       fmt::format("frame rate \"{}\": expected frames per second as N, N/D or a decimal, more than 0 "
                   "and at most {} (e.g. 24 or 24000/1001)",
                   text, max_fps));
@@ -93,4 +93,4 @@ std::optional<FrameRate> read_frame_rate(const std::string& path) {
   return std::nullopt;
 }
 
-}  // namespace pace::render
+}  // namespace pace::image

@@ -4,7 +4,7 @@
 
 #include <fmt/core.h>
 
-namespace pace::render {
+namespace pace::image {
 
 Image make_image_for_overwrite(int width, int height) {
   if (width <= 0 || height <= 0) {
@@ -26,4 +26,4 @@ Image make_image(int width, int height) {
   return image;
 }
 
-}  // namespace pace::render
+}  // namespace pace::image

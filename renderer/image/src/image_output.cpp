@@ -13,11 +13,11 @@
 #include <OpenImageIO/imageio.h>
 #include <fmt/core.h>
 
-#include "pace/image/atomic_file.h"
+#include "pace/base/atomic_file.h"
 #include "pace/image/frame_rate.h"
 #include "pace/image/srgb.h"
 
-namespace pace::render {
+namespace pace::image {
 namespace {
 
 namespace fs = std::filesystem;
@@ -159,7 +159,7 @@ void write_image(const Image& image, const std::string& path, const OutputMetada
     }
   }
 
-  write_file_atomically(path, encoded);
+  base::write_file_atomically(path, encoded);
 }
 
 Image read_image(const std::string& path) {
@@ -207,4 +207,4 @@ Image read_image(const std::string& path) {
   return image;
 }
 
-}  // namespace pace::render
+}  // namespace pace::image

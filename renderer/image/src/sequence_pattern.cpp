@@ -9,10 +9,10 @@
 
 #include <fmt/core.h>
 
+#include "pace/base/input_error.h"
 #include "pace/image/frame_pattern.h"
-#include "pace/image/input_error.h"
 
-namespace pace::render {
+namespace pace::image {
 namespace {
 
 // Every integer written in `name` (maximal digit runs, with a '-' just before taken as a sign
@@ -39,17 +39,18 @@ std::vector<int> numbers_in(std::string_view name) {
 }  // namespace
 
 SequencePattern::SequencePattern(std::string pattern) : pattern_(std::move(pattern)) {
-  if (!render::has_frame_placeholder(pattern_))
-    throw InputError(fmt::format("frame pattern \"{}\" has no frame placeholder ('#', '@', %d or %0Nd)", pattern_));
+  if (!image::has_frame_placeholder(pattern_))
+    throw base::InputError(
+        fmt::format("frame pattern \"{}\" has no frame placeholder ('#', '@', %d or %0Nd)", pattern_));
   namespace fs = std::filesystem;
   if (fs::path(path_for(0)).parent_path() != fs::path(path_for(1)).parent_path())
-    throw InputError(
+    throw base::InputError(
         fmt::format("frame pattern \"{}\": the frame placeholder must be in the file name, not a directory", pattern_));
 }
 
-bool SequencePattern::has_frame_token(const std::string& text) { return render::has_frame_placeholder(text); }
+bool SequencePattern::has_frame_token(const std::string& text) { return image::has_frame_placeholder(text); }
 
-std::string SequencePattern::path_for(int frame) const { return render::expand_frame_pattern(pattern_, frame); }
+std::string SequencePattern::path_for(int frame) const { return image::expand_frame_pattern(pattern_, frame); }
 
 std::vector<int> SequencePattern::frames_on_disk() const {
   namespace fs = std::filesystem;
@@ -71,4 +72,4 @@ std::vector<int> SequencePattern::frames_on_disk() const {
   return frames;
 }
 
-}  // namespace pace::render
+}  // namespace pace::image

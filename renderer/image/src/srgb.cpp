@@ -7,7 +7,7 @@
 #include <limits>
 #include <vector>
 
-namespace pace::render {
+namespace pace::image {
 namespace {
 
 // The encoded value of linear v in [0, 1], in double: the reference for the table.
@@ -61,4 +61,4 @@ std::uint8_t encode_srgb8(float linear) noexcept {
   return static_cast<std::uint8_t>(code + (v >= table.lowest[code] ? 1 : 0));
 }
 
-}  // namespace pace::render
+}  // namespace pace::image

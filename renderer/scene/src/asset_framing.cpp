@@ -8,7 +8,7 @@
 
 #include "pace/scene/scene_evaluator.h"
 
-namespace pace::render {
+namespace pace::scene {
 namespace {
 
 // Frames sampled over the range: enough to catch the extremes of a walk cycle.
@@ -73,4 +73,4 @@ SceneCamera framing_camera(const Scene& scene, double aspect) {
   return camera;
 }
 
-}  // namespace pace::render
+}  // namespace pace::scene

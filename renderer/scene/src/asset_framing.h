@@ -4,7 +4,7 @@
 
 #include "pace/scene/scene.h"
 
-namespace pace::render {
+namespace pace::scene {
 
 // A perspective camera with a 40° vertical field of view on the centre of the world bounds of
 // every asset mesh, sampled over frames frame_start..frame_end (deformed meshes as deformed), from
@@ -12,4 +12,4 @@ namespace pace::render {
 // image of width/height `aspect`. A scene that draws nothing gets the default camera.
 SceneCamera framing_camera(const Scene& scene, double aspect);
 
-}  // namespace pace::render
+}  // namespace pace::scene

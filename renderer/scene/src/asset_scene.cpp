@@ -10,10 +10,10 @@
 #include "asset_framing.h"
 #include "pace/gltf/asset_error.h"
 #include "pace/scene/scene_evaluator.h"
-#include "pace/trace/camera.h"
-#include "pace/trace/render_limits.h"
+#include "pace/world/camera.h"
+#include "pace/world/render_limits.h"
 
-namespace pace::render {
+namespace pace::scene {
 namespace {
 
 constexpr int default_width = 640;
@@ -97,13 +97,13 @@ SceneObject node_object(const gltf::Asset& asset, std::size_t node_index, const 
   return object;
 }
 
-Light key_light(const CameraPose& pose) {
+world::Light key_light(const world::CameraPose& pose) {
   // From behind the camera's left shoulder, above: towards the light = back + up + left.
   const glm::dvec3 forward = glm::normalize(pose.look_at - pose.position);
   const glm::dvec3 right = glm::normalize(glm::cross(forward, pose.up));
   const glm::dvec3 up = glm::cross(right, forward);
-  Light light;
-  light.type = Light::Type::directional;
+  world::Light light;
+  light.type = world::Light::Type::directional;
   light.direction = -glm::normalize(-forward + 0.9 * up - 0.6 * right);
   light.intensity = 0.8;
   return light;
@@ -142,7 +142,7 @@ void set_camera(Scene& scene, const gltf::Camera& camera, std::size_t object) {
   result.fov_y_degrees = camera.yfov_degrees;
   result.view_height = 2 * camera.ymag;
   result.near_clip = camera.znear;
-  result.aspect_ratio = camera.projection == CameraPose::Projection::orthographic
+  result.aspect_ratio = camera.projection == world::CameraPose::Projection::orthographic
                             ? std::optional<double>(camera.xmag / camera.ymag)
                             : camera.aspect_ratio;
 }
@@ -151,7 +151,7 @@ void set_camera(Scene& scene, const gltf::Camera& camera, std::size_t object) {
 void check_camera_poses(const Scene& scene, const gltf::Asset& asset) {
   for (int frame = scene.frame_start; frame <= scene.frame_end; ++frame) {
     try {
-      Camera(camera_pose(scene, frame), scene.image.width, scene.image.height);
+      world::Camera(camera_pose(scene, frame), scene.image.width, scene.image.height);
     } catch (const std::invalid_argument& e) {
       throw gltf::AssetError(asset.file, fmt::format("camera node \"{}\"", scene.objects[*scene.camera.node].name),
                              fmt::format("at frame {}: {}", frame, e.what()));
@@ -282,16 +282,16 @@ Scene scene_from_asset(const gltf::Asset& asset, const AssetOptions& options) {
     scene.camera = framing_camera(scene, aspect);
   }
   scene.image.width = default_width;
-  scene.image.height = std::clamp(static_cast<int>(std::lround(default_width / aspect)), 1, max_image_side);
+  scene.image.height = std::clamp(static_cast<int>(std::lround(default_width / aspect)), 1, world::max_image_side);
   if (camera) check_camera_poses(scene, asset);
 
   if (scene.node_lights.empty()) {
     scene.lights.push_back(key_light(camera_pose(scene, scene.frame_start)));
-    Light ambient;
+    world::Light ambient;
     ambient.intensity = 0.2;
     scene.lights.push_back(ambient);
   }
   return scene;
 }
 
-}  // namespace pace::render
+}  // namespace pace::scene

@@ -8,7 +8,7 @@
 
 #include "pace/scene/scene_limits.h"
 
-namespace pace::render {
+namespace pace::scene {
 namespace {
 
 const std::vector<std::string> slope_rule_names{"catmull-rom", "flat", "linear", "monotone"};
@@ -114,7 +114,7 @@ std::string read_timing_name(JsonObject& object, const TimingNames& timings) {
   if (!timings.count(name)) {
     std::vector<std::string> names;
     for (const auto& [known, unused] : timings) names.push_back(known);
-    const auto suggestion = closest_match(name, names);
+    const auto suggestion = base::closest_match(name, names);
     value->fail(fmt::format("no timing curve named \"{}\" in \"timings\"{}", name,
                             suggestion ? fmt::format(" (did you mean \"{}\"?)", *suggestion) : ""));
   }
@@ -217,4 +217,4 @@ anim::RotationChannel read_rotation(const JsonValue& value, const TimingNames& t
   }
 }
 
-}  // namespace pace::render
+}  // namespace pace::scene

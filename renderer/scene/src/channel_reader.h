@@ -11,7 +11,7 @@
 #include "pace/anim/curve.h"
 #include "pace/anim/rotation.h"
 
-namespace pace::render {
+namespace pace::scene {
 
 // The names of the scene's timing curves, so that channels can be checked against them.
 using TimingNames = std::map<std::string, bool>;
@@ -36,4 +36,4 @@ void check_spacing(const JsonValue& value, const std::vector<double>& times, con
 // The optional "timing" key of a channel object: the name of one of the scene's timing curves.
 std::string read_timing_name(JsonObject& object, const TimingNames& timings);
 
-}  // namespace pace::render
+}  // namespace pace::scene

@@ -2,7 +2,7 @@
 
 #include <vector>
 
-namespace pace::render {
+namespace pace::scene {
 
 std::string escape_pointer_token(std::string_view key) {
   std::string token;
@@ -127,4 +127,4 @@ SourceLocation JsonLocations::find(const std::string& pointer) const {
   return it == starts_.end() ? SourceLocation{} : it->second;
 }
 
-}  // namespace pace::render
+}  // namespace pace::scene

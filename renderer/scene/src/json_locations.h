@@ -10,7 +10,7 @@
 
 #include "pace/scene/scene_error.h"
 
-namespace pace::render {
+namespace pace::scene {
 
 class JsonLocations {
  public:
@@ -31,4 +31,4 @@ class JsonLocations {
 // Escapes a key for use in a JSON pointer (RFC 6901: '~' → "~0", '/' → "~1").
 std::string escape_pointer_token(std::string_view key);
 
-}  // namespace pace::render
+}  // namespace pace::scene

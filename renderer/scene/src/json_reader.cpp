@@ -8,7 +8,7 @@
 
 #include "pace/scene/scene_limits.h"
 
-namespace pace::render {
+namespace pace::scene {
 namespace {
 
 using scene_limits::max_nesting_depth;
@@ -251,4 +251,4 @@ void JsonObject::finish() const {
   }
 }
 
-}  // namespace pace::render
+}  // namespace pace::scene

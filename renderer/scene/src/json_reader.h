@@ -14,10 +14,10 @@
 #include <nlohmann/json.hpp>
 
 #include "json_locations.h"
-#include "pace/scene/closest_match.h"
+#include "pace/base/closest_match.h"
 #include "pace/scene/scene_error.h"
 
-namespace pace::render {
+namespace pace::scene {
 
 // The parsed text of one file and where its values start.
 class JsonDocument {
@@ -95,4 +95,4 @@ class JsonObject {
   std::set<std::string> known_;
 };
 
-}  // namespace pace::render
+}  // namespace pace::scene

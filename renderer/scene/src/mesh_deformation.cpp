@@ -6,7 +6,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
-namespace pace::render {
+namespace pace::scene {
 namespace {
 
 // Vertices are moved in parallel tasks of this many (each vertex on its own: the result does not
@@ -81,4 +81,4 @@ std::vector<glm::mat4> joint_matrices(std::span<const glm::dmat4> joint_world,
   return matrices;
 }
 
-}  // namespace pace::render
+}  // namespace pace::scene

@@ -9,7 +9,7 @@
 #include <fmt/core.h>
 #include <tiny_obj_loader.h>
 
-namespace pace::render {
+namespace pace::scene {
 namespace {
 
 [[noreturn]] void fail(const std::string& path, const std::string& reason) {
@@ -23,7 +23,7 @@ std::string first_line(const std::string& text) {
 
 }  // namespace
 
-Prototype load_obj_mesh(const std::string& path) {
+world::Prototype load_obj_mesh(const std::string& path) {
   std::error_code error;
   if (!std::filesystem::is_regular_file(path, error)) fail(path, "no such file");
   if (!std::ifstream(path).good()) fail(path, "cannot be opened for reading");
@@ -45,7 +45,7 @@ Prototype load_obj_mesh(const std::string& path) {
 
   // OBJ indexes positions and normals separately; each distinct (position, normal) pair
   // becomes one mesh vertex.
-  TriangleMesh mesh;
+  world::TriangleMesh mesh;
   bool every_corner_has_normal = true;
   std::vector<glm::vec3> vertex_normals;
   std::unordered_map<std::uint64_t, std::uint32_t> vertex_of_pair;
@@ -91,11 +91,11 @@ Prototype load_obj_mesh(const std::string& path) {
   if (mesh.indices.empty()) fail(path, "contains no triangles");
   if (every_corner_has_normal) mesh.normals = std::move(vertex_normals);
 
-  Prototype prototype;
-  prototype.kind = Prototype::Kind::mesh;
+  world::Prototype prototype;
+  prototype.kind = world::Prototype::Kind::mesh;
   prototype.mesh = std::move(mesh);
   prototype.name = std::filesystem::path(path).filename().string();
   return prototype;
 }
 
-}  // namespace pace::render
+}  // namespace pace::scene

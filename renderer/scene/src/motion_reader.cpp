@@ -9,7 +9,7 @@
 #include "pace/anim/distance_timing.h"
 #include "pace/scene/scene_limits.h"
 
-namespace pace::render {
+namespace pace::scene {
 namespace {
 
 std::vector<glm::dvec3> read_points(const JsonValue& value, std::size_t min_count) {
@@ -173,4 +173,4 @@ PointMotion read_point_motion(const JsonValue& value, const MotionContext& conte
   return read_vec3_channel(value, context.timings, false);
 }
 
-}  // namespace pace::render
+}  // namespace pace::scene

@@ -7,7 +7,7 @@
 #include "pace/anim/path.h"
 #include "pace/scene/scene.h"
 
-namespace pace::render {
+namespace pace::scene {
 
 struct MotionContext {
   const TimingNames& timings;
@@ -21,4 +21,4 @@ PointMotion read_point_motion(const JsonValue& value, const MotionContext& conte
 // {"type": "catmull-rom" | "hermite" | "bspline", "points": [...], "tangents": [...], "params": [...]}
 anim::Path read_path(const JsonValue& value);
 
-}  // namespace pace::render
+}  // namespace pace::scene

@@ -2,7 +2,7 @@
 
 #include <fmt/core.h>
 
-namespace pace::render {
+namespace pace::scene {
 namespace {
 
 std::string format_message(const std::string& file, const std::string& pointer, SourceLocation where,
@@ -17,10 +17,10 @@ std::string format_message(const std::string& file, const std::string& pointer, 
 }  // namespace
 
 SceneError::SceneError(std::string file, std::string pointer, SourceLocation where, std::string what)
-    : InputError(format_message(file, pointer, where, what)),
+    : base::InputError(format_message(file, pointer, where, what)),
       file_(std::move(file)),
       pointer_(std::move(pointer)),
       where_(where),
       what_(std::move(what)) {}
 
-}  // namespace pace::render
+}  // namespace pace::scene

@@ -12,9 +12,9 @@
 
 #include "pace/scene/mesh_loader.h"
 #include "pace/scene/scene_error.h"
-#include "pace/trace/shapes.h"
+#include "pace/world/shapes.h"
 
-namespace pace::render {
+namespace pace::scene {
 namespace {
 
 // Objects evaluated per parallel task: one object's transform takes a few hundred ns, so a task
@@ -55,9 +55,9 @@ std::string prototype_key(const Scene& scene, std::size_t object_index) {
   return {};
 }
 
-Prototype asset_prototype(const Scene& scene, const SceneObject& object) {
+world::Prototype asset_prototype(const Scene& scene, const SceneObject& object) {
   const gltf::Mesh& mesh = *scene.meshes[object.shape.asset_mesh];
-  Prototype prototype = mesh.rest;
+  world::Prototype prototype = mesh.rest;
   prototype.deforming = deforms(object);
   const std::vector<double> weights = fixed_weights(object);
   if (!prototype.deforming && !all_zero(weights)) {
@@ -68,14 +68,14 @@ Prototype asset_prototype(const Scene& scene, const SceneObject& object) {
   return prototype;
 }
 
-Prototype make_prototype(const Scene& scene, std::size_t object_index) {
+world::Prototype make_prototype(const Scene& scene, std::size_t object_index) {
   const SceneObject& object = scene.objects[object_index];
   const ShapeSpec& shape = object.shape;
   switch (shape.kind) {
-    case ShapeSpec::Kind::sphere: return make_sphere(shape.radius);
-    case ShapeSpec::Kind::box: return make_box(shape.box_size);
-    case ShapeSpec::Kind::plane: return make_plane(shape.plane_size);
-    case ShapeSpec::Kind::cylinder: return make_cylinder(shape.radius, shape.height);
+    case ShapeSpec::Kind::sphere: return world::make_sphere(shape.radius);
+    case ShapeSpec::Kind::box: return world::make_box(shape.box_size);
+    case ShapeSpec::Kind::plane: return world::make_plane(shape.plane_size);
+    case ShapeSpec::Kind::cylinder: return world::make_cylinder(shape.radius, shape.height);
     case ShapeSpec::Kind::mesh: try { return load_obj_mesh(shape.mesh_file);
       } catch (const std::exception& e) {
         throw SceneError(scene.file, fmt::format("/objects/{}/file", object_index), {},
@@ -118,8 +118,8 @@ bool is_finite(const MeshVertices& vertices) noexcept {
 }
 
 // A node light at its object's origin, shining down its −Z; nothing when the transform is degenerate.
-std::optional<Light> placed_light(const NodeLight& node_light, const glm::dmat4& world) noexcept {
-  Light light = node_light.light;
+std::optional<world::Light> placed_light(const NodeLight& node_light, const glm::dmat4& world) noexcept {
+  world::Light light = node_light.light;
   light.position = glm::dvec3(world[3]);
   light.direction = -glm::dvec3(world[2]);
   const double length = glm::length(light.direction);
@@ -259,8 +259,8 @@ MeshVertices deformed_vertices(const Scene& scene, std::size_t object_index, con
   return vertices;
 }
 
-CameraPose camera_pose(const Scene& scene, double t) noexcept {
-  CameraPose pose;
+world::CameraPose camera_pose(const Scene& scene, double t) noexcept {
+  world::CameraPose pose;
   pose.projection = scene.camera.projection;
   if (scene.camera.node) {
     // glTF cameras look down their node's −Z, +Y up.
@@ -279,10 +279,10 @@ CameraPose camera_pose(const Scene& scene, double t) noexcept {
   return pose;
 }
 
-FrameDescription describe_frame(const Scene& scene, const ScenePrototypes& prototypes, double frame, double shutter,
-                                std::vector<std::size_t>* instance_objects) {
+world::FrameDescription describe_frame(const Scene& scene, const ScenePrototypes& prototypes, double frame,
+                                       double shutter, std::vector<std::size_t>* instance_objects) {
   if (instance_objects != nullptr) instance_objects->clear();
-  FrameDescription description;
+  world::FrameDescription description;
   description.camera = camera_pose(scene, frame);
   description.lights = scene.lights;
   description.background = scene.background;
@@ -298,7 +298,7 @@ FrameDescription describe_frame(const Scene& scene, const ScenePrototypes& proto
     const SceneObject& object = scene.objects[i];
     const std::uint32_t prototype = prototypes.object_prototype[i];
     if (prototype == ScenePrototypes::no_prototype) continue;
-    Instance instance;
+    world::Instance instance;
     instance.prototype = prototype;
     instance.transform_open = open[i];
     instance.transform_close = close[i];
@@ -311,7 +311,8 @@ FrameDescription describe_frame(const Scene& scene, const ScenePrototypes& proto
     }
     // What the renderer cannot place is left out of this frame (a scale passing through 0); a
     // skinned mesh is placed by its joints, its own node's transform does not matter.
-    if (!is_renderable_transform(instance.transform_open) || !is_renderable_transform(instance.transform_close))
+    if (!world::is_renderable_transform(instance.transform_open) ||
+        !world::is_renderable_transform(instance.transform_close))
       continue;
     instance.color = object.color.evaluate(timing_parameter(scene, object.color.timing, frame));
     description.instances.push_back(instance);
@@ -320,4 +321,4 @@ FrameDescription describe_frame(const Scene& scene, const ScenePrototypes& proto
   return description;
 }
 
-}  // namespace pace::render
+}  // namespace pace::scene

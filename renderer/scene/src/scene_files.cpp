@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-namespace pace::render {
+namespace pace::scene {
 
 std::vector<std::string> scene_input_files(const Scene& scene) {
   std::vector<std::string> files;
@@ -15,4 +15,4 @@ std::vector<std::string> scene_input_files(const Scene& scene) {
   return files;
 }
 
-}  // namespace pace::render
+}  // namespace pace::scene

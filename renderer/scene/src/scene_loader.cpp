@@ -14,10 +14,10 @@
 #include "pace/scene/scene_error.h"
 #include "pace/scene/scene_evaluator.h"
 #include "pace/scene/scene_limits.h"
-#include "pace/trace/camera.h"
-#include "pace/trace/render_limits.h"
+#include "pace/world/camera.h"
+#include "pace/world/render_limits.h"
 
-namespace pace::render {
+namespace pace::scene {
 namespace fs = std::filesystem;
 namespace {
 
@@ -42,12 +42,12 @@ void read_frames(JsonObject& root, Scene& scene) {
 void read_image(JsonObject& root, Scene& scene) {
   if (const auto image = root.optional("image")) {
     JsonObject settings(*image);
-    if (const auto w = settings.optional("width")) scene.image.width = w->integer_in(1, max_image_side);
-    if (const auto h = settings.optional("height")) scene.image.height = h->integer_in(1, max_image_side);
-    if (const auto s = settings.optional("samples")) scene.image.samples = s->integer_in(1, max_samples);
+    if (const auto w = settings.optional("width")) scene.image.width = w->integer_in(1, world::max_image_side);
+    if (const auto h = settings.optional("height")) scene.image.height = h->integer_in(1, world::max_image_side);
+    if (const auto s = settings.optional("samples")) scene.image.samples = s->integer_in(1, world::max_samples);
     settings.finish();
   }
-  if (const auto shutter = root.optional("shutter")) scene.shutter = shutter->number_in(0, max_shutter);
+  if (const auto shutter = root.optional("shutter")) scene.shutter = shutter->number_in(0, world::max_shutter);
   if (const auto background = root.optional("background")) scene.background = background->color();
 }
 
@@ -62,7 +62,7 @@ void read_camera(JsonObject& root, Scene& scene, const MotionContext& context) {
     if (result.up == glm::dvec3(0.0)) up->fail("expected a non-zero up vector");
   }
   if (projection == "perspective") {
-    result.projection = CameraPose::Projection::perspective;
+    result.projection = world::CameraPose::Projection::perspective;
     if (const auto fov = camera.optional("fov_y")) {
       result.fov_y_degrees = fov->number();
       if (!(result.fov_y_degrees > 0 && result.fov_y_degrees < scene_limits::max_fov_y_degrees)) {
@@ -71,26 +71,26 @@ void read_camera(JsonObject& root, Scene& scene, const MotionContext& context) {
       }
     }
   } else {
-    result.projection = CameraPose::Projection::orthographic;
+    result.projection = world::CameraPose::Projection::orthographic;
     result.view_height = camera.required("height").positive_number();
   }
   camera.finish();
 }
 
-Light read_light(const JsonValue& value) {
+world::Light read_light(const JsonValue& value) {
   JsonObject object(value);
-  Light light;
+  world::Light light;
   const std::string type = object.required("type").choice({"directional", "point", "ambient"});
   if (type == "directional") {
-    light.type = Light::Type::directional;
+    light.type = world::Light::Type::directional;
     const JsonValue direction = object.required("direction");
     light.direction = direction.vec3();
     if (light.direction == glm::dvec3(0.0)) direction.fail("expected a non-zero direction");
   } else if (type == "point") {
-    light.type = Light::Type::point;
+    light.type = world::Light::Type::point;
     light.position = object.required("position").vec3();
   } else {
-    light.type = Light::Type::ambient;
+    light.type = world::Light::Type::ambient;
   }
   if (const auto color = object.optional("color")) light.color = color->color();
   if (const auto intensity = object.optional("intensity"))
@@ -102,7 +102,7 @@ Light read_light(const JsonValue& value) {
 void read_lights(JsonObject& root, Scene& scene) {
   const auto lights = root.optional("lights");
   if (!lights) {
-    scene.lights.push_back(Light{});  // an ambient white light: flat colours
+    scene.lights.push_back(world::Light{});  // an ambient white light: flat colours
     return;
   }
   for (const JsonValue& light : lights->elements()) scene.lights.push_back(read_light(light));
@@ -179,7 +179,7 @@ void place_assets(const std::vector<AssetPlacement>& placements, Scene& scene) {
     gltf::Asset asset;
     try {
       asset = gltf::load_gltf(file, options);
-    } catch (const InputError& e) {
+    } catch (const base::InputError& e) {
       fail("/file", e.what());
     }
     std::vector<std::size_t> animations;
@@ -207,7 +207,7 @@ void link_parents(const std::vector<std::optional<JsonValue>>& parent_values, Sc
     const std::string parent = parent_values[i]->string();
     const auto found = index_by_name.find(parent);
     if (found == index_by_name.end()) {
-      const auto suggestion = closest_match(parent, names);
+      const auto suggestion = base::closest_match(parent, names);
       parent_values[i]->fail(fmt::format("no object named \"{}\"{}", parent,
                                          suggestion ? fmt::format(" (did you mean \"{}\"?)", *suggestion) : ""));
     }
@@ -306,7 +306,7 @@ void read_objects(JsonObject& root, Scene& scene, const MotionContext& context, 
 void check_camera_poses(const JsonDocument& document, const Scene& scene) {
   for (int frame = scene.frame_start; frame <= scene.frame_end; ++frame) {
     try {
-      Camera(camera_pose(scene, frame), scene.image.width, scene.image.height);
+      world::Camera(camera_pose(scene, frame), scene.image.width, scene.image.height);
     } catch (const std::invalid_argument& e) {
       const bool moves = !std::holds_alternative<glm::dvec3>(scene.camera.position) ||
                          !std::holds_alternative<glm::dvec3>(scene.camera.look_at);
@@ -344,12 +344,12 @@ Scene load_scene(const std::string& path, const AssetOptions& asset) {
     gltf::LoadOptions options;
     options.fps = asset.fps.value_or(default_asset_fps);
     if (!(options.fps >= 1e-3 && options.fps <= 1e4)) {
-      throw InputError(fmt::format("--fps {}: expected a frame rate from 0.001 to 10000", options.fps));
+      throw base::InputError(fmt::format("--fps {}: expected a frame rate from 0.001 to 10000", options.fps));
     }
     return scene_from_asset(gltf::load_gltf(path, options), asset);
   }
   if (asset.any()) {
-    throw InputError(
+    throw base::InputError(
         fmt::format("{}: --camera, --animation and --fps are for glTF assets (.gltf, .glb); a scene "
                     "file sets its own camera and fps",
                     path));
@@ -370,4 +370,4 @@ Scene load_scene(const std::string& path, const AssetOptions& asset) {
   return parse_scene(text.str(), path);
 }
 
-}  // namespace pace::render
+}  // namespace pace::scene

@@ -3,9 +3,9 @@
 #include <exception>
 #include <utility>
 
-namespace pace::render {
+namespace pace::sequence {
 
-FrameWriter::FrameWriter(OutputMetadata metadata, ExrCompression compression, WrittenCallback written)
+FrameWriter::FrameWriter(image::OutputMetadata metadata, image::ExrCompression compression, WrittenCallback written)
     : metadata_(std::move(metadata)),
       compression_(compression),
       written_callback_(std::move(written)),
@@ -13,7 +13,7 @@ FrameWriter::FrameWriter(OutputMetadata metadata, ExrCompression compression, Wr
 
 FrameWriter::~FrameWriter() { finish(); }
 
-void FrameWriter::push(int frame, std::string path, Image image) {
+void FrameWriter::push(int frame, std::string path, image::Image image) {
   std::unique_lock lock(mutex_);
   space_.wait(lock, [&] { return queue_.size() < capacity || failed_; });
   queue_.push_back(Pending{frame, std::move(path), std::move(image)});
@@ -43,9 +43,9 @@ void FrameWriter::run() {
     }
     if (failed_) continue;
     try {
-      OutputMetadata metadata = metadata_;
+      image::OutputMetadata metadata = metadata_;
       metadata.frame = pending.frame;
-      write_image(pending.image, pending.path, metadata, compression_);
+      image::write_image(pending.image, pending.path, metadata, compression_);
       ++written_;
       if (written_callback_) written_callback_(pending.frame, pending.path);
     } catch (const std::exception& e) {
@@ -57,4 +57,4 @@ void FrameWriter::run() {
   }
 }
 
-}  // namespace pace::render
+}  // namespace pace::sequence

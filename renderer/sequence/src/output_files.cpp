@@ -12,37 +12,38 @@
 #include <fmt/core.h>
 #include <unistd.h>
 
+#include "pace/base/input_error.h"
 #include "pace/image/frame_pattern.h"
-#include "pace/image/input_error.h"
 
-namespace pace::render {
+namespace pace::sequence {
 namespace fs = std::filesystem;
 
 void check_output_pattern(const std::string& pattern, const std::vector<int>& frames) {
-  if (pattern.empty()) throw InputError("output pattern is empty");
-  if (frames.size() > 1 && !has_frame_placeholder(pattern)) {
-    throw InputError(
+  if (pattern.empty()) throw base::InputError("output pattern is empty");
+  if (frames.size() > 1 && !image::has_frame_placeholder(pattern)) {
+    throw base::InputError(
         fmt::format("output \"{}\" has no frame placeholder (####, @ or %04d) but {} frames are to be rendered",
                     pattern, frames.size()));
   }
-  const fs::path first = expand_frame_pattern(pattern, frames.empty() ? 0 : frames.front());
+  const fs::path first = image::expand_frame_pattern(pattern, frames.empty() ? 0 : frames.front());
   std::string extension = first.extension().string();
   for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   if (extension != ".exr" && extension != ".png") {
-    throw InputError(fmt::format("output \"{}\": expected a .exr or .png file name", pattern));
+    throw base::InputError(fmt::format("output \"{}\": expected a .exr or .png file name", pattern));
   }
   fs::path directory = first.parent_path();
   if (directory.empty()) directory = ".";
   std::error_code error;
   fs::create_directories(directory, error);
   if (error) {
-    throw InputError(fmt::format("output directory \"{}\" cannot be created: {}", directory.string(), error.message()));
+    throw base::InputError(
+        fmt::format("output directory \"{}\" cannot be created: {}", directory.string(), error.message()));
   }
   if (!fs::is_directory(directory) || ::access(directory.c_str(), W_OK | X_OK) != 0) {
-    throw InputError(fmt::format("output directory \"{}\" is not writable", directory.string()));
+    throw base::InputError(fmt::format("output directory \"{}\" is not writable", directory.string()));
   }
   if (fs::is_directory(first)) {
-    throw InputError(fmt::format("output \"{}\" is a directory, expected a file name", first.string()));
+    throw base::InputError(fmt::format("output \"{}\" is a directory, expected a file name", first.string()));
   }
 }
 
@@ -64,7 +65,7 @@ bool is_complete_image(const std::string& path) {
     if (tail != iend) return false;
   }
   try {
-    read_image(path);
+    image::read_image(path);
     return true;
   } catch (const std::exception&) {
     return false;
@@ -73,15 +74,15 @@ bool is_complete_image(const std::string& path) {
 
 namespace {
 
-constexpr std::array<std::pair<const char*, ExrCompression>, 8> exr_compressions{{
-    {"none", ExrCompression::none},
-    {"zip", ExrCompression::zip},
-    {"zips", ExrCompression::zips},
-    {"piz", ExrCompression::piz},
-    {"rle", ExrCompression::rle},
-    {"pxr24", ExrCompression::pxr24},
-    {"b44", ExrCompression::b44},
-    {"dwaa", ExrCompression::dwaa},
+constexpr std::array<std::pair<const char*, image::ExrCompression>, 8> exr_compressions{{
+    {"none", image::ExrCompression::none},
+    {"zip", image::ExrCompression::zip},
+    {"zips", image::ExrCompression::zips},
+    {"piz", image::ExrCompression::piz},
+    {"rle", image::ExrCompression::rle},
+    {"pxr24", image::ExrCompression::pxr24},
+    {"b44", image::ExrCompression::b44},
+    {"dwaa", image::ExrCompression::dwaa},
 }};
 
 }  // namespace
@@ -92,18 +93,18 @@ std::string exr_compression_names() {
   return list;
 }
 
-ExrCompression parse_exr_compression(const std::string& name) {
+image::ExrCompression parse_exr_compression(const std::string& name) {
   for (const auto& [text, value] : exr_compressions)
     if (name == text) return value;
-  throw InputError(fmt::format("EXR compression \"{}\": expected one of {}", name, exr_compression_names()));
+  throw base::InputError(fmt::format("EXR compression \"{}\": expected one of {}", name, exr_compression_names()));
 }
 
 std::vector<int> frames_missing_on_disk(const std::string& pattern, const std::vector<int>& frames) {
   std::vector<int> missing;
   for (const int frame : frames) {
-    if (!is_complete_image(expand_frame_pattern(pattern, frame))) missing.push_back(frame);
+    if (!is_complete_image(image::expand_frame_pattern(pattern, frame))) missing.push_back(frame);
   }
   return missing;
 }
 
-}  // namespace pace::render
+}  // namespace pace::sequence

@@ -6,14 +6,14 @@
 
 #include <fmt/core.h>
 
+#include "pace/base/input_error.h"
 #include "pace/image/frame_list.h"
-#include "pace/image/input_error.h"
 #include "pace/scene/scene_loader.h"
 #include "pace/sequence/output_files.h"
 #include "pace/sequence/scene_path.h"
-#include "pace/trace/render_limits.h"
+#include "pace/world/render_limits.h"
 
-namespace pace::render {
+namespace pace::sequence {
 
 std::vector<std::string> render_arguments(const RenderRequest& request, const std::string& frames) {
   std::vector<std::string> arguments;
@@ -38,32 +38,32 @@ std::vector<std::string> render_arguments(const RenderRequest& request, const st
 }
 
 void check_image_settings(int width, int height, int samples, double shutter) {
-  if (width < 1 || width > max_image_side) {
-    throw InputError(fmt::format("image width {}: expected 1 to {} pixels", width, max_image_side));
+  if (width < 1 || width > world::max_image_side) {
+    throw base::InputError(fmt::format("image width {}: expected 1 to {} pixels", width, world::max_image_side));
   }
-  if (height < 1 || height > max_image_side) {
-    throw InputError(fmt::format("image height {}: expected 1 to {} pixels", height, max_image_side));
+  if (height < 1 || height > world::max_image_side) {
+    throw base::InputError(fmt::format("image height {}: expected 1 to {} pixels", height, world::max_image_side));
   }
-  if (samples < 1 || samples > max_samples) {
-    throw InputError(fmt::format("samples {}: expected 1 to {} per pixel", samples, max_samples));
+  if (samples < 1 || samples > world::max_samples) {
+    throw base::InputError(fmt::format("samples {}: expected 1 to {} per pixel", samples, world::max_samples));
   }
-  if (!std::isfinite(shutter) || shutter < 0 || shutter > max_shutter) {
-    throw InputError(fmt::format("shutter {}: expected 0 to {} frames", shutter, max_shutter));
+  if (!std::isfinite(shutter) || shutter < 0 || shutter > world::max_shutter) {
+    throw base::InputError(fmt::format("shutter {}: expected 0 to {} frames", shutter, world::max_shutter));
   }
 }
 
-std::vector<int> scene_frame_range(const Scene& scene) {
+std::vector<int> scene_frame_range(const scene::Scene& scene) {
   std::vector<int> frames;
   for (int f = scene.frame_start; f <= scene.frame_end; ++f) frames.push_back(f);
   return frames;
 }
 
-std::vector<int> requested_frames(const std::string& spec, const Scene& scene) {
+std::vector<int> requested_frames(const std::string& spec, const scene::Scene& scene) {
   if (spec.empty()) return scene_frame_range(scene);
   try {
-    return parse_frame_list(spec);
-  } catch (const InputError& e) {
-    throw InputError(fmt::format("--frames \"{}\": {}", spec, e.what()));
+    return image::parse_frame_list(spec);
+  } catch (const base::InputError& e) {
+    throw base::InputError(fmt::format("--frames \"{}\": {}", spec, e.what()));
   }
 }
 
@@ -71,8 +71,8 @@ PreparedRender prepare_render(const RenderRequest& request) {
   const ScenePath path = resolve_scene_path(request.scene);
   PreparedRender prepared;
   prepared.scene_file = path.file;
-  prepared.scene = load_scene(path.file, request.asset);
-  Scene& scene = prepared.scene;
+  prepared.scene = scene::load_scene(path.file, request.asset);
+  scene::Scene& scene = prepared.scene;
   // An asset's image has its camera's aspect ratio: one side given, the other follows.
   const double aspect = static_cast<double>(scene.image.width) / scene.image.height;
   if (scene.from_asset && request.width && !request.height) {
@@ -99,8 +99,8 @@ PreparedRender prepare_render(const RenderRequest& request) {
   job.settings.samples = scene.image.samples;
   job.settings.threads = request.threads;
   job.settings.shutter = scene.shutter;
-  prepared.prototypes = build_prototypes(scene);
+  prepared.prototypes = scene::build_prototypes(scene);
   return prepared;
 }
 
-}  // namespace pace::render
+}  // namespace pace::sequence

@@ -3,7 +3,7 @@
 #include <filesystem>
 #include <system_error>
 
-namespace pace::render {
+namespace pace::sequence {
 namespace fs = std::filesystem;
 namespace {
 
@@ -29,4 +29,4 @@ ScenePath resolve_scene_path(const std::string& given) {
   return {label, label};  // not found anywhere: the loader names it in its error
 }
 
-}  // namespace pace::render
+}  // namespace pace::sequence

@@ -7,12 +7,12 @@
 
 #include <tbb/task_arena.h>
 
-#include "pace/image/atomic_file.h"
+#include "pace/base/atomic_file.h"
 #include "pace/image/frame_pattern.h"
 #include "pace/sequence/frame_writer.h"
 #include "pace/sequence/output_files.h"
 
-namespace pace::render {
+namespace pace::sequence {
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -21,7 +21,7 @@ double seconds_since(Clock::time_point start) { return std::chrono::duration<dou
 
 }  // namespace
 
-SequenceResult render_sequence(const Scene& scene, ScenePrototypes prototypes, const SequenceJob& job,
+SequenceResult render_sequence(const scene::Scene& scene, scene::ScenePrototypes prototypes, const SequenceJob& job,
                                const SequenceHooks& hooks) {
   const auto started = Clock::now();
   SequenceResult result;
@@ -29,16 +29,17 @@ SequenceResult render_sequence(const Scene& scene, ScenePrototypes prototypes, c
 
   // A killed render may have left temporary files; with skip_existing, frames already on disk and
   // readable are kept and truncated ones are redone.
-  remove_stale_temporaries(std::filesystem::path(expand_frame_pattern(job.pattern, job.frames.front())).parent_path());
+  base::remove_stale_temporaries(
+      std::filesystem::path(image::expand_frame_pattern(job.pattern, job.frames.front())).parent_path());
   std::vector<int> todo = job.skip_existing ? frames_missing_on_disk(job.pattern, job.frames) : job.frames;
   result.kept = static_cast<int>(job.frames.size() - todo.size());
   if (hooks.started) hooks.started(static_cast<int>(todo.size()));
 
   try {
-    Renderer renderer(std::move(prototypes.prototypes), job.settings);
+    trace::Renderer renderer(std::move(prototypes.prototypes), job.settings);
     // The scene is evaluated in parallel (world_transforms), on no more threads than it is traced.
     tbb::task_arena evaluation_arena(job.settings.threads == 0 ? tbb::task_arena::automatic : job.settings.threads);
-    FrameWriter writer(OutputMetadata{scene.fps, 0, job.scene_label}, job.compression, hooks.frame_written);
+    FrameWriter writer(image::OutputMetadata{scene.fps, 0, job.scene_label}, job.compression, hooks.frame_written);
     for (const int frame : todo) {
       if (writer.failed()) break;
       if (hooks.cancel_requested && hooks.cancel_requested()) {
@@ -46,18 +47,19 @@ SequenceResult render_sequence(const Scene& scene, ScenePrototypes prototypes, c
         break;
       }
       const auto frame_started = Clock::now();
-      FrameDescription description;
-      evaluation_arena.execute(
-          [&] { description = describe_frame(scene, prototypes, static_cast<double>(frame), job.settings.shutter); });
-      FrameStats stats;
-      Image image = renderer.render(description, &stats);
+      world::FrameDescription description;
+      evaluation_arena.execute([&] {
+        description = scene::describe_frame(scene, prototypes, static_cast<double>(frame), job.settings.shutter);
+      });
+      trace::FrameStats stats;
+      image::Image image = renderer.render(description, &stats);
       result.trace_seconds += seconds_since(frame_started);
       result.totals.rays += stats.rays;
       result.totals.primary_rays += stats.primary_rays;
       result.totals.shadow_rays += stats.shadow_rays;
       result.totals.trace_seconds += stats.trace_seconds;
       result.totals.setup_seconds += stats.setup_seconds;
-      std::string path = expand_frame_pattern(job.pattern, frame);
+      std::string path = image::expand_frame_pattern(job.pattern, frame);
       writer.push(frame, path, std::move(image));
       result.rendered.push_back(frame);
       if (hooks.frame_rendered) hooks.frame_rendered(frame, path);
@@ -70,4 +72,4 @@ SequenceResult render_sequence(const Scene& scene, ScenePrototypes prototypes, c
   return result;
 }
 
-}  // namespace pace::render
+}  // namespace pace::sequence

@@ -1,8 +1,8 @@
 #include "camera_packet.h"
 
-namespace pace::render {
+namespace pace::trace {
 
-PacketBasis packet_basis(const RayBasis& rays, int x0, int y0) noexcept {
+PacketBasis packet_basis(const world::RayBasis& rays, int x0, int y0) noexcept {
   const double px = x0, py = y0;
   return {glm::vec3(rays.origin + px * rays.origin_dx + py * rays.origin_dy),
           glm::vec3(rays.origin_dx),
@@ -51,4 +51,4 @@ void generate_camera_rays(const PacketBasis& basis, bool perspective, const floa
   }
 }
 
-}  // namespace pace::render
+}  // namespace pace::trace

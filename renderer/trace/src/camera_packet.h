@@ -6,10 +6,10 @@
 #include <glm/glm.hpp>
 
 #include "lane_math.h"
-#include "pace/trace/camera.h"
+#include "pace/world/camera.h"
 #include "ray_packet.h"
 
-namespace pace::render {
+namespace pace::trace {
 
 // Lane i covers pixel (x0 + lane_offsets.ix[i], y0 + lane_offsets.iy[i]) of its packet.
 struct LaneOffsets {
@@ -35,7 +35,7 @@ struct PacketBasis {
 };
 
 // The basis at pixel corner (x0, y0).
-PacketBasis packet_basis(const RayBasis& rays, int x0, int y0) noexcept;
+PacketBasis packet_basis(const world::RayBasis& rays, int x0, int y0) noexcept;
 
 // Sets the fields no sample changes (tnear = the basis' near_t, time 0, mask, id, flags): once per
 // packet buffer.
@@ -46,4 +46,4 @@ void prepare_camera_packet(RayHitPacket& packet, float near_t) noexcept;
 void generate_camera_rays(const PacketBasis& basis, bool perspective, const float* u, const float* v,
                           const LaneBits* active, RayHitPacket& packet) noexcept;
 
-}  // namespace pace::render
+}  // namespace pace::trace

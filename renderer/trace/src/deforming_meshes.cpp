@@ -6,7 +6,7 @@
 
 #include <fmt/core.h>
 
-namespace pace::render {
+namespace pace::trace {
 namespace {
 
 [[noreturn]] void reject(std::size_t entry, const std::string& why) {
@@ -15,14 +15,15 @@ namespace {
 
 }  // namespace
 
-void validate_deformed(const std::vector<DeformedMesh>& deformed, const std::vector<Prototype>& prototypes) {
+void validate_deformed(const std::vector<world::DeformedMesh>& deformed,
+                       const std::vector<world::Prototype>& prototypes) {
   std::vector<bool> seen(prototypes.size(), false);
   for (std::size_t i = 0; i < deformed.size(); ++i) {
-    const DeformedMesh& entry = deformed[i];
+    const world::DeformedMesh& entry = deformed[i];
     if (entry.prototype >= prototypes.size()) {
       reject(i, fmt::format("prototype {} does not exist (there are {})", entry.prototype, prototypes.size()));
     }
-    const Prototype& prototype = prototypes[entry.prototype];
+    const world::Prototype& prototype = prototypes[entry.prototype];
     if (!prototype.deforming)
       reject(i, fmt::format("prototype {} (\"{}\") is not deforming", entry.prototype, prototype.name));
     if (seen[entry.prototype]) reject(i, fmt::format("prototype {} is deformed twice", entry.prototype));
@@ -43,11 +44,12 @@ void validate_deformed(const std::vector<DeformedMesh>& deformed, const std::vec
   }
 }
 
-std::vector<bool> apply_deformed(const std::vector<DeformedMesh>& deformed, std::vector<Prototype>& prototypes,
+std::vector<bool> apply_deformed(const std::vector<world::DeformedMesh>& deformed,
+                                 std::vector<world::Prototype>& prototypes,
                                  const std::vector<EmbreeScene>& prototype_scenes, const EmbreeDevice& device) {
   std::vector<bool> changed(prototypes.size(), false);
-  for (const DeformedMesh& entry : deformed) {
-    Prototype& prototype = prototypes[entry.prototype];
+  for (const world::DeformedMesh& entry : deformed) {
+    world::Prototype& prototype = prototypes[entry.prototype];
     RTCScene scene = prototype_scenes[entry.prototype].get();
     RTCGeometry geometry = rtcGetGeometry(scene, 0);
     auto* vertices = static_cast<float*>(rtcGetGeometryBufferData(geometry, RTC_BUFFER_TYPE_VERTEX, 0));
@@ -65,4 +67,4 @@ std::vector<bool> apply_deformed(const std::vector<DeformedMesh>& deformed, std:
   return changed;
 }
 
-}  // namespace pace::render
+}  // namespace pace::trace

@@ -4,7 +4,7 @@
 
 #include <fmt/core.h>
 
-namespace pace::render {
+namespace pace::trace {
 namespace {
 
 const char* error_name(RTCError code) noexcept {
@@ -64,4 +64,4 @@ EmbreeGeometry EmbreeDevice::new_geometry(RTCGeometryType type) const {
   return geometry;
 }
 
-}  // namespace pace::render
+}  // namespace pace::trace

@@ -10,7 +10,7 @@
 
 #include <embree3/rtcore.h>
 
-namespace pace::render {
+namespace pace::trace {
 
 // Owns one reference to an Embree handle (RTCDevice, RTCScene, RTCGeometry); move-only.
 template <typename Handle, void (*release)(Handle)>
@@ -72,4 +72,4 @@ class EmbreeDevice {
   EmbreeHandle<RTCDevice, rtcReleaseDevice> device_;
 };
 
-}  // namespace pace::render
+}  // namespace pace::trace

@@ -8,7 +8,7 @@
 #include <tbb/task_arena.h>
 #include <tbb/task_scheduler_observer.h>
 
-namespace pace::render {
+namespace pace::trace {
 
 inline void flush_denormals_on_this_thread() noexcept {
   _MM_SET_FLUSH_ZERO_MODE(_MM_FLUSH_ZERO_ON);
@@ -49,4 +49,4 @@ class FloatingPointModeGuard {
   unsigned saved_;
 };
 
-}  // namespace pace::render
+}  // namespace pace::trace

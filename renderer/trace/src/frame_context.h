@@ -8,15 +8,15 @@
 #include <glm/glm.hpp>
 
 #include "material_shading.h"
-#include "pace/trace/camera.h"
-#include "pace/trace/frame_description.h"
+#include "pace/world/camera.h"
+#include "pace/world/frame_description.h"
 #include "sample_pattern.h"
 
-namespace pace::render {
+namespace pace::trace {
 
 struct InstanceShading {
-  const TriangleMesh* mesh = nullptr;  // null for spheres
-  bool interpolate_normals = false;    // mesh has vertex normals that are not just its face normals
+  const world::TriangleMesh* mesh = nullptr;  // null for spheres
+  bool interpolate_normals = false;           // mesh has vertex normals that are not just its face normals
   // The instance colour, times the prototype's constant material colour when it has no
   // PrototypeMaterials; else the instance colour alone, which multiplies what `materials` give.
   glm::vec3 albedo{0.8f};
@@ -42,7 +42,7 @@ struct ShadowLight {
 
 struct FrameContext {
   RTCScene scene = nullptr;
-  RayBasis camera_rays;  // this frame's camera (Camera::ray_basis)
+  world::RayBasis camera_rays;  // this frame's camera (Camera::ray_basis)
   bool perspective = true;
   const SamplePattern* samples = nullptr;
   std::vector<InstanceShading> instances;  // by instance geometry ID
@@ -53,4 +53,4 @@ struct FrameContext {
   bool emission = false;  // some instance's materials emit: shading adds SurfacePacket's emissive
 };
 
-}  // namespace pace::render
+}  // namespace pace::trace

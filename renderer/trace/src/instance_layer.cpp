@@ -5,16 +5,16 @@
 
 #include <fmt/core.h>
 
-namespace pace::render {
+namespace pace::trace {
 
 bool is_renderable_transform(const glm::dmat4& m) noexcept {
   for (int c = 0; c < 4; ++c) {
     for (int r = 0; r < 4; ++r) {
-      if (!std::isfinite(m[c][r]) || std::abs(m[c][r]) > max_transform_entry) return false;
+      if (!std::isfinite(m[c][r]) || std::abs(m[c][r]) > world::max_transform_entry) return false;
     }
   }
   const double determinant = glm::determinant(glm::dmat3(m));
-  return std::isfinite(determinant) && std::abs(determinant) > min_transform_determinant;
+  return std::isfinite(determinant) && std::abs(determinant) > world::min_transform_determinant;
 }
 
 namespace {
@@ -26,15 +26,15 @@ void to_float3x4(const glm::dmat4& m, float out[12]) noexcept {
   }
 }
 
-bool same_placement(const Instance& a, const Instance& b) noexcept {
+bool same_placement(const world::Instance& a, const world::Instance& b) noexcept {
   return a.prototype == b.prototype && a.transform_open == b.transform_open && a.transform_close == b.transform_close;
 }
 
 }  // namespace
 
-void validate_instances(const std::vector<Instance>& instances, std::size_t prototype_count) {
+void validate_instances(const std::vector<world::Instance>& instances, std::size_t prototype_count) {
   for (std::size_t i = 0; i < instances.size(); ++i) {
-    const Instance& instance = instances[i];
+    const world::Instance& instance = instances[i];
     if (instance.prototype >= prototype_count) {
       throw std::invalid_argument(fmt::format("instance {}: prototype {} does not exist (there are {})", i,
                                               instance.prototype, prototype_count));
@@ -60,7 +60,7 @@ InstanceLayer::InstanceLayer(const EmbreeDevice& device, bool motion_blur)
   device_->check("configuring the top-level scene");
 }
 
-void InstanceLayer::set_transforms(RTCGeometry geometry, const Instance& instance) const noexcept {
+void InstanceLayer::set_transforms(RTCGeometry geometry, const world::Instance& instance) const noexcept {
   float open[12];
   to_float3x4(instance.transform_open, open);
   rtcSetGeometryTransform(geometry, 0, RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR, open);
@@ -71,7 +71,8 @@ void InstanceLayer::set_transforms(RTCGeometry geometry, const Instance& instanc
   }
 }
 
-void InstanceLayer::update(const std::vector<Instance>& instances, const std::vector<EmbreeScene>& prototype_scenes,
+void InstanceLayer::update(const std::vector<world::Instance>& instances,
+                           const std::vector<EmbreeScene>& prototype_scenes,
                            const std::vector<bool>& changed_prototypes) {
   bool changed = !ever_committed_;
   // Objects that went away.
@@ -82,7 +83,7 @@ void InstanceLayer::update(const std::vector<Instance>& instances, const std::ve
     changed = true;
   }
   for (std::size_t i = 0; i < instances.size(); ++i) {
-    const Instance& instance = instances[i];
+    const world::Instance& instance = instances[i];
     const bool refitted = instance.prototype < changed_prototypes.size() && changed_prototypes[instance.prototype];
     if (i < geometries_.size() && same_placement(committed_[i], instance) && !refitted) continue;
     changed = true;
@@ -109,4 +110,4 @@ void InstanceLayer::update(const std::vector<Instance>& instances, const std::ve
   device_->check("updating the instances");
 }
 
-}  // namespace pace::render
+}  // namespace pace::trace

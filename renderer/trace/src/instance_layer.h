@@ -6,13 +6,13 @@
 #include <vector>
 
 #include "embree_device.h"
-#include "pace/trace/frame_description.h"
+#include "pace/world/frame_description.h"
 
-namespace pace::render {
+namespace pace::trace {
 
 // Throws std::invalid_argument naming instance i if its prototype index is not below
-// `prototype_count`, or a transform fails is_renderable_transform() (pace/trace/frame_description.h).
-void validate_instances(const std::vector<Instance>& instances, std::size_t prototype_count);
+// `prototype_count`, or a transform fails is_renderable_transform() (pace/world/frame_description.h).
+void validate_instances(const std::vector<world::Instance>& instances, std::size_t prototype_count);
 
 class InstanceLayer {
  public:
@@ -24,20 +24,20 @@ class InstanceLayer {
   // geometry ID i. Commits only what changed: moved instances, and instances of the prototypes
   // whose BVH changed (`changed_prototypes`, per prototype; may be empty). Throws
   // std::runtime_error with Embree's message.
-  void update(const std::vector<Instance>& instances, const std::vector<EmbreeScene>& prototype_scenes,
+  void update(const std::vector<world::Instance>& instances, const std::vector<EmbreeScene>& prototype_scenes,
               const std::vector<bool>& changed_prototypes = {});
 
   [[nodiscard]] RTCScene scene() const noexcept { return top_.get(); }
 
  private:
-  void set_transforms(RTCGeometry geometry, const Instance& instance) const noexcept;
+  void set_transforms(RTCGeometry geometry, const world::Instance& instance) const noexcept;
 
   const EmbreeDevice* device_;
   bool motion_blur_;
   EmbreeScene top_;
   std::vector<EmbreeGeometry> geometries_;  // geometries_[i] has ID i in top_
-  std::vector<Instance> committed_;         // what geometries_ currently show
+  std::vector<world::Instance> committed_;  // what geometries_ currently show
   bool ever_committed_ = false;
 };
 
-}  // namespace pace::render
+}  // namespace pace::trace

@@ -7,7 +7,7 @@
 #include <bit>
 #include <cstdint>
 
-namespace pace::render {
+namespace pace::trace {
 
 using LaneBits = std::int32_t;  // 0 or -1
 
@@ -21,4 +21,4 @@ constexpr LaneBits select_lane(LaneBits mask, LaneBits if_set, LaneBits otherwis
   return (if_set & mask) | (otherwise & ~mask);
 }
 
-}  // namespace pace::render
+}  // namespace pace::trace

@@ -7,29 +7,29 @@
 #include "pace/image/srgb.h"
 #include "vertex_interpolation.h"
 
-namespace pace::render {
+namespace pace::trace {
 namespace {
 
 // Texel index `i` (may be outside 0..size-1 by one) wrapped into 0..size-1.
-int wrap_index(int i, int size, Texture::Wrap wrap) noexcept {
+int wrap_index(int i, int size, world::Texture::Wrap wrap) noexcept {
   switch (wrap) {
-    case Texture::Wrap::clamp: return std::clamp(i, 0, size - 1);
-    case Texture::Wrap::mirror: {
+    case world::Texture::Wrap::clamp: return std::clamp(i, 0, size - 1);
+    case world::Texture::Wrap::mirror: {
       const int period = 2 * size;
       const int m = ((i % period) + period) % period;
       return m < size ? m : period - 1 - m;
     }
-    case Texture::Wrap::repeat: break;
+    case world::Texture::Wrap::repeat: break;
   }
   return ((i % size) + size) % size;
 }
 
 // A texture coordinate brought into one period of its wrap mode, so texel indices stay small.
-float reduce(float t, Texture::Wrap wrap) noexcept {
+float reduce(float t, world::Texture::Wrap wrap) noexcept {
   switch (wrap) {
-    case Texture::Wrap::clamp: return std::clamp(t, 0.0f, 1.0f);
-    case Texture::Wrap::mirror: return t - 2.0f * std::floor(0.5f * t);  // [0, 2)
-    case Texture::Wrap::repeat: break;
+    case world::Texture::Wrap::clamp: return std::clamp(t, 0.0f, 1.0f);
+    case world::Texture::Wrap::mirror: return t - 2.0f * std::floor(0.5f * t);  // [0, 2)
+    case world::Texture::Wrap::repeat: break;
   }
   return t - std::floor(t);  // [0, 1)
 }
@@ -40,23 +40,23 @@ glm::vec4 texel(const LinearTexture& texture, int x, int y) noexcept {
                         static_cast<std::size_t>(wrap_index(x, texture.width, texture.wrap_s))];
 }
 
-bool is_constant(const Prototype& prototype) noexcept {
+bool is_constant(const world::Prototype& prototype) noexcept {
   if (prototype.materials.empty()) return true;
   if (!prototype.mesh.colors.empty()) return false;
-  const Material& first = prototype.materials.front();
-  return std::all_of(prototype.materials.begin(), prototype.materials.end(), [&](const Material& m) {
+  const world::Material& first = prototype.materials.front();
+  return std::all_of(prototype.materials.begin(), prototype.materials.end(), [&](const world::Material& m) {
     return m.base_color == first.base_color && m.base_color_texture == nullptr && m.emissive == glm::vec3(0.0f) &&
-           m.alpha_mode != Material::AlphaMode::mask && m.double_sided;
+           m.alpha_mode != world::Material::AlphaMode::mask && m.double_sided;
   });
 }
 
 }  // namespace
 
-LinearTexture linear_texture(const Texture& texture) {
+LinearTexture linear_texture(const world::Texture& texture) {
   std::array<float, 256> rgb{}, alpha{};
   for (int code = 0; code < 256; ++code) {
     const float encoded = static_cast<float>(code) / 255.0f;
-    rgb[static_cast<std::size_t>(code)] = texture.srgb ? decode_srgb(encoded) : encoded;
+    rgb[static_cast<std::size_t>(code)] = texture.srgb ? image::decode_srgb(encoded) : encoded;
     alpha[static_cast<std::size_t>(code)] = encoded;
   }
   LinearTexture linear;
@@ -88,7 +88,7 @@ glm::vec4 sample_texture(const LinearTexture& texture, glm::vec2 uv) noexcept {
   return (1.0f - wy) * top + wy * bottom;
 }
 
-glm::mat3x2 uv_matrix(const UvTransform& transform) noexcept {
+glm::mat3x2 uv_matrix(const world::UvTransform& transform) noexcept {
   // Columns: where (1, 0) and (0, 1) go, R · S, and the offset T (KHR_texture_transform's T · R · S).
   // R has rows (cos, sin) and (-sin, cos): the spec's example (offset [0, 1], rotation pi/2, scale
   // [0.5, 0.5] shows "the lower left quadrant") and three.js read it so; its GLSL mat3, taken as
@@ -100,22 +100,22 @@ glm::mat3x2 uv_matrix(const UvTransform& transform) noexcept {
   return glm::mat3x2(u_axis, v_axis, transform.offset);
 }
 
-std::unique_ptr<PrototypeMaterials> PrototypeMaterials::prepare(const Prototype& prototype) {
-  if (prototype.kind != Prototype::Kind::mesh || is_constant(prototype)) return nullptr;
+std::unique_ptr<PrototypeMaterials> PrototypeMaterials::prepare(const world::Prototype& prototype) {
+  if (prototype.kind != world::Prototype::Kind::mesh || is_constant(prototype)) return nullptr;
   return std::unique_ptr<PrototypeMaterials>(new PrototypeMaterials(prototype));
 }
 
-glm::vec3 PrototypeMaterials::constant_albedo(const Prototype& prototype) noexcept {
+glm::vec3 PrototypeMaterials::constant_albedo(const world::Prototype& prototype) noexcept {
   return prototype.materials.empty() ? glm::vec3(1.0f) : glm::vec3(prototype.materials.front().base_color);
 }
 
-PrototypeMaterials::PrototypeMaterials(const Prototype& prototype) : mesh_(&prototype.mesh) {
-  const auto prepared_texture = [&](const std::shared_ptr<const Texture>& texture) -> const LinearTexture* {
+PrototypeMaterials::PrototypeMaterials(const world::Prototype& prototype) : mesh_(&prototype.mesh) {
+  const auto prepared_texture = [&](const std::shared_ptr<const world::Texture>& texture) -> const LinearTexture* {
     if (texture == nullptr) return nullptr;
     textures_.push_back(std::make_unique<LinearTexture>(linear_texture(*texture)));
     return textures_.back().get();
   };
-  for (const Material& source : prototype.materials) {
+  for (const world::Material& source : prototype.materials) {
     PreparedMaterial material;
     material.base_color = source.base_color;
     // Texture coordinates are needed to sample; without them glTF reads texel (0, 0) everywhere.
@@ -124,7 +124,7 @@ PrototypeMaterials::PrototypeMaterials(const Prototype& prototype) : mesh_(&prot
     material.emissive = source.emissive;
     material.emissive_texture = prepared_texture(source.emissive_texture);
     material.emissive_uv = uv_matrix(source.emissive_uv);
-    material.mask = source.alpha_mode == Material::AlphaMode::mask;
+    material.mask = source.alpha_mode == world::Material::AlphaMode::mask;
     material.alpha_cutoff = source.alpha_cutoff;
     material.double_sided = source.double_sided;
     filters_camera_rays_ = filters_camera_rays_ || material.mask || !material.double_sided;
@@ -189,4 +189,4 @@ bool PrototypeMaterials::is_opaque(std::uint32_t triangle, float u, float v) con
   return passes_mask(material_of(triangle), triangle, u, v);
 }
 
-}  // namespace pace::render
+}  // namespace pace::trace

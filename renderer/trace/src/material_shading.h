@@ -14,22 +14,22 @@
 
 #include <glm/glm.hpp>
 
-#include "pace/trace/frame_description.h"
+#include "pace/world/frame_description.h"
 
-namespace pace::render {
+namespace pace::trace {
 
 // A texture as shading reads it: linear RGBA floats, rows from the top.
 struct LinearTexture {
   int width = 0;
   int height = 0;
   std::vector<glm::vec4> texels;  // width x height, row-major
-  Texture::Wrap wrap_s = Texture::Wrap::repeat;
-  Texture::Wrap wrap_t = Texture::Wrap::repeat;
+  world::Texture::Wrap wrap_s = world::Texture::Wrap::repeat;
+  world::Texture::Wrap wrap_t = world::Texture::Wrap::repeat;
   bool nearest = false;
 };
 
 // `texture` decoded: RGB through the sRGB transfer function when texture.srgb, alpha / 255.
-[[nodiscard]] LinearTexture linear_texture(const Texture& texture);
+[[nodiscard]] LinearTexture linear_texture(const world::Texture& texture);
 
 // The texture at texture coordinates `uv` ((0, 0) the image's top-left corner, (1, 1) its
 // bottom-right), bilinear between texel centres unless nearest, wrapped per axis. Non-finite
@@ -37,7 +37,7 @@ struct LinearTexture {
 [[nodiscard]] glm::vec4 sample_texture(const LinearTexture& texture, glm::vec2 uv) noexcept;
 
 // `transform` as the matrix that takes (u, v, 1) to the coordinates a texture is read at.
-[[nodiscard]] glm::mat3x2 uv_matrix(const UvTransform& transform) noexcept;
+[[nodiscard]] glm::mat3x2 uv_matrix(const world::UvTransform& transform) noexcept;
 
 struct PreparedMaterial {
   glm::vec4 base_color{1.0f};
@@ -61,11 +61,11 @@ class PrototypeMaterials {
  public:
   // The materials of a validated mesh prototype, or nothing when a constant albedo shades it the
   // same (see above; constant_albedo() then gives that albedo).
-  [[nodiscard]] static std::unique_ptr<PrototypeMaterials> prepare(const Prototype& prototype);
+  [[nodiscard]] static std::unique_ptr<PrototypeMaterials> prepare(const world::Prototype& prototype);
 
   // The constant albedo factor of a prototype prepare() returned nothing for: its one material's
   // base colour, white without materials.
-  [[nodiscard]] static glm::vec3 constant_albedo(const Prototype& prototype) noexcept;
+  [[nodiscard]] static glm::vec3 constant_albedo(const world::Prototype& prototype) noexcept;
 
   // The material's colour and emission at barycentric (u, v) of triangle `triangle`.
   [[nodiscard]] MaterialSample sample(std::uint32_t triangle, float u, float v) const noexcept;
@@ -85,7 +85,7 @@ class PrototypeMaterials {
   [[nodiscard]] bool emits() const noexcept { return emits_; }
 
  private:
-  explicit PrototypeMaterials(const Prototype& prototype);
+  explicit PrototypeMaterials(const world::Prototype& prototype);
   [[nodiscard]] const PreparedMaterial& material_of(std::uint32_t triangle) const noexcept;
   [[nodiscard]] glm::vec2 texcoord(std::uint32_t triangle, float u, float v) const noexcept;
   // Whether a hit at (u, v) is there for `material`'s alpha mode: always, but for MASK where the
@@ -93,7 +93,7 @@ class PrototypeMaterials {
   [[nodiscard]] bool passes_mask(const PreparedMaterial& material, std::uint32_t triangle, float u,
                                  float v) const noexcept;
 
-  const TriangleMesh* mesh_;  // the prototype's (its vertices may change each frame; the topology does not)
+  const world::TriangleMesh* mesh_;  // the prototype's (its vertices may change each frame; the topology does not)
   std::vector<PreparedMaterial> materials_;
   std::vector<std::unique_ptr<LinearTexture>> textures_;
   bool filters_camera_rays_ = false;
@@ -101,4 +101,4 @@ class PrototypeMaterials {
   bool emits_ = false;
 };
 
-}  // namespace pace::render
+}  // namespace pace::trace

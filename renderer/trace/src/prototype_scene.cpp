@@ -6,16 +6,16 @@
 
 #include <fmt/core.h>
 
-#include "finite.h"
+#include "pace/world/finite.h"
 
-namespace pace::render {
+namespace pace::trace {
 namespace {
 
-[[noreturn]] void reject(const Prototype& prototype, std::size_t index, const std::string& why) {
+[[noreturn]] void reject(const world::Prototype& prototype, std::size_t index, const std::string& why) {
   throw std::invalid_argument(fmt::format("prototype {} (\"{}\"): {}", index, prototype.name, why));
 }
 
-EmbreeGeometry sphere_geometry(const EmbreeDevice& device, const Prototype& prototype) {
+EmbreeGeometry sphere_geometry(const EmbreeDevice& device, const world::Prototype& prototype) {
   EmbreeGeometry geometry = device.new_geometry(RTC_GEOMETRY_TYPE_SPHERE_POINT);
   auto* point = static_cast<float*>(
       rtcSetNewGeometryBuffer(geometry.get(), RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, 4 * sizeof(float), 1));
@@ -25,7 +25,7 @@ EmbreeGeometry sphere_geometry(const EmbreeDevice& device, const Prototype& prot
   return geometry;
 }
 
-EmbreeGeometry mesh_geometry(const EmbreeDevice& device, const TriangleMesh& mesh) {
+EmbreeGeometry mesh_geometry(const EmbreeDevice& device, const world::TriangleMesh& mesh) {
   EmbreeGeometry geometry = device.new_geometry(RTC_GEOMETRY_TYPE_TRIANGLE);
   auto* positions = static_cast<float*>(rtcSetNewGeometryBuffer(
       geometry.get(), RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), mesh.positions.size()));
@@ -41,7 +41,8 @@ EmbreeGeometry mesh_geometry(const EmbreeDevice& device, const TriangleMesh& mes
   return geometry;
 }
 
-void validate_texture(const Prototype& prototype, std::size_t index, const Texture* texture, const Material& material) {
+void validate_texture(const world::Prototype& prototype, std::size_t index, const world::Texture* texture,
+                      const world::Material& material) {
   if (texture == nullptr) return;
   if (texture->width <= 0 || texture->height <= 0 ||
       texture->rgba.size() !=
@@ -52,8 +53,8 @@ void validate_texture(const Prototype& prototype, std::size_t index, const Textu
   }
 }
 
-void validate_materials(const Prototype& prototype, std::size_t index) {
-  const TriangleMesh& mesh = prototype.mesh;
+void validate_materials(const world::Prototype& prototype, std::size_t index) {
+  const world::TriangleMesh& mesh = prototype.mesh;
   if (!mesh.triangle_materials.empty()) {
     if (mesh.triangle_materials.size() != mesh.indices.size() / 3) {
       reject(prototype, index,
@@ -68,8 +69,9 @@ void validate_materials(const Prototype& prototype, std::size_t index) {
       }
     }
   }
-  for (const Material& material : prototype.materials) {
-    if (!is_finite(material.base_color) || !is_finite(glm::vec4(material.emissive, material.alpha_cutoff))) {
+  for (const world::Material& material : prototype.materials) {
+    if (!world::is_finite(material.base_color) ||
+        !world::is_finite(glm::vec4(material.emissive, material.alpha_cutoff))) {
       reject(prototype, index, fmt::format("material \"{}\" has a number that is not finite", material.name));
     }
     validate_texture(prototype, index, material.base_color_texture.get(), material);
@@ -105,14 +107,14 @@ void filter_shadow_hits(const RTCFilterFunctionNArguments* args) noexcept {
 
 }  // namespace
 
-void validate_prototype(const Prototype& prototype, std::size_t index) {
-  if (prototype.kind == Prototype::Kind::sphere) {
+void validate_prototype(const world::Prototype& prototype, std::size_t index) {
+  if (prototype.kind == world::Prototype::Kind::sphere) {
     if (!(prototype.sphere_radius > 0.0) || !std::isfinite(prototype.sphere_radius)) {
       reject(prototype, index, fmt::format("sphere radius {} must be positive and finite", prototype.sphere_radius));
     }
     return;
   }
-  const TriangleMesh& mesh = prototype.mesh;
+  const world::TriangleMesh& mesh = prototype.mesh;
   if (mesh.indices.empty()) reject(prototype, index, "mesh has no triangles");
   if (mesh.indices.size() % 3 != 0) {
     reject(prototype, index, fmt::format("mesh has {} indices, not a multiple of 3", mesh.indices.size()));
@@ -141,9 +143,9 @@ void validate_prototype(const Prototype& prototype, std::size_t index) {
   validate_materials(prototype, index);
 }
 
-bool needs_normal_interpolation(const Prototype& prototype) noexcept {
-  const TriangleMesh& mesh = prototype.mesh;
-  if (prototype.kind != Prototype::Kind::mesh || mesh.normals.empty()) return false;
+bool needs_normal_interpolation(const world::Prototype& prototype) noexcept {
+  const world::TriangleMesh& mesh = prototype.mesh;
+  if (prototype.kind != world::Prototype::Kind::mesh || mesh.normals.empty()) return false;
   if (prototype.deforming) return true;  // its normals change every frame
   constexpr float tolerance = 1e-6f;
   for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
@@ -164,17 +166,17 @@ bool needs_normal_interpolation(const Prototype& prototype) noexcept {
   return false;
 }
 
-EmbreeScene build_prototype_scene(const EmbreeDevice& device, const Prototype& prototype,
+EmbreeScene build_prototype_scene(const EmbreeDevice& device, const world::Prototype& prototype,
                                   const PrototypeMaterials* materials) {
   EmbreeScene scene = device.new_scene();
-  const bool deforming = prototype.deforming && prototype.kind == Prototype::Kind::mesh;
+  const bool deforming = prototype.deforming && prototype.kind == world::Prototype::Kind::mesh;
   // A deforming mesh keeps its topology and gets new vertices every frame: Embree refits its BVH
   // (a per-geometry quality, which Embree honours under a low-quality scene) instead of building
   // it again.
   rtcSetSceneFlags(scene.get(), deforming ? RTC_SCENE_FLAG_ROBUST | RTC_SCENE_FLAG_DYNAMIC : RTC_SCENE_FLAG_ROBUST);
   rtcSetSceneBuildQuality(scene.get(), deforming ? RTC_BUILD_QUALITY_LOW : RTC_BUILD_QUALITY_HIGH);
-  EmbreeGeometry geometry = prototype.kind == Prototype::Kind::sphere ? sphere_geometry(device, prototype)
-                                                                      : mesh_geometry(device, prototype.mesh);
+  EmbreeGeometry geometry = prototype.kind == world::Prototype::Kind::sphere ? sphere_geometry(device, prototype)
+                                                                             : mesh_geometry(device, prototype.mesh);
   rtcSetGeometryBuildQuality(geometry.get(), deforming ? RTC_BUILD_QUALITY_REFIT : RTC_BUILD_QUALITY_HIGH);
   if (materials != nullptr) {
     rtcSetGeometryUserData(geometry.get(), const_cast<PrototypeMaterials*>(materials));
@@ -188,4 +190,4 @@ EmbreeScene build_prototype_scene(const EmbreeDevice& device, const Prototype& p
   return scene;
 }
 
-}  // namespace pace::render
+}  // namespace pace::trace

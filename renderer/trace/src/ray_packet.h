@@ -13,7 +13,7 @@
 
 #include <embree3/rtcore.h>
 
-namespace pace::render {
+namespace pace::trace {
 
 // Pixels per packet: 4 x 4 lanes for rtcIntersect16, chosen by measurement over 8 x 2 and 4 x 2
 // (rtcIntersect8) packets (bench/README.md).
@@ -103,4 +103,4 @@ inline void check_packet([[maybe_unused]] const RayPacket& ray, [[maybe_unused]]
 #endif
 }
 
-}  // namespace pace::render
+}  // namespace pace::trace

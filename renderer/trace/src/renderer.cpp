@@ -14,18 +14,18 @@
 
 #include "deforming_meshes.h"
 #include "embree_device.h"
-#include "finite.h"
 #include "flush_denormals_observer.h"
 #include "frame_context.h"
 #include "instance_layer.h"
 #include "material_shading.h"
-#include "pace/trace/camera.h"
-#include "pace/trace/render_limits.h"
+#include "pace/world/camera.h"
+#include "pace/world/finite.h"
+#include "pace/world/render_limits.h"
 #include "prototype_scene.h"
 #include "sample_pattern.h"
 #include "tile_tracer.h"
 
-namespace pace::render {
+namespace pace::trace {
 namespace {
 
 // Tiles are the unit of parallel work: small enough to balance, large enough that a 4x4 packet
@@ -41,9 +41,9 @@ void validate_settings(const RenderSettings& settings) {
     throw std::invalid_argument(
         fmt::format("render settings: image size {}x{} must be positive", settings.width, settings.height));
   }
-  if (settings.samples < 1 || settings.samples > max_samples) {
+  if (settings.samples < 1 || settings.samples > world::max_samples) {
     throw std::invalid_argument(
-        fmt::format("render settings: samples {} must be in 1..{}", settings.samples, max_samples));
+        fmt::format("render settings: samples {} must be in 1..{}", settings.samples, world::max_samples));
   }
   if (settings.threads < 0) {
     throw std::invalid_argument(
@@ -54,26 +54,27 @@ void validate_settings(const RenderSettings& settings) {
   }
 }
 
-void validate_lights(const std::vector<Light>& lights) {
+void validate_lights(const std::vector<world::Light>& lights) {
   for (std::size_t i = 0; i < lights.size(); ++i) {
-    const Light& light = lights[i];
-    if (!is_finite(light.color) || !std::isfinite(light.intensity)) {
+    const world::Light& light = lights[i];
+    if (!world::is_finite(light.color) || !std::isfinite(light.intensity)) {
       throw std::invalid_argument(fmt::format("light {}: colour and intensity must be finite", i));
     }
-    if (light.type == Light::Type::directional &&
-        (!is_finite(light.direction) || glm::length(light.direction) == 0.0)) {
+    if (light.type == world::Light::Type::directional &&
+        (!world::is_finite(light.direction) || glm::length(light.direction) == 0.0)) {
       throw std::invalid_argument(fmt::format("light {}: directional light needs a finite non-zero direction", i));
     }
-    const bool placed = light.type == Light::Type::point || light.type == Light::Type::spot;
-    if (placed && !is_finite(light.position)) {
+    const bool placed = light.type == world::Light::Type::point || light.type == world::Light::Type::spot;
+    if (placed && !world::is_finite(light.position)) {
       throw std::invalid_argument(fmt::format("light {}: point and spot light positions must be finite", i));
     }
     if (placed && !(light.range >= 0.0 && std::isfinite(light.range))) {
       throw std::invalid_argument(fmt::format("light {}: range {} must be finite and >= 0", i, light.range));
     }
-    if (light.type == Light::Type::spot &&
-        (!is_finite(light.direction) || glm::length(light.direction) == 0.0 || !(light.inner_cone_degrees >= 0.0) ||
-         !(light.inner_cone_degrees < light.outer_cone_degrees) || !(light.outer_cone_degrees <= 90.0))) {
+    if (light.type == world::Light::Type::spot &&
+        (!world::is_finite(light.direction) || glm::length(light.direction) == 0.0 ||
+         !(light.inner_cone_degrees >= 0.0) || !(light.inner_cone_degrees < light.outer_cone_degrees) ||
+         !(light.outer_cone_degrees <= 90.0))) {
       throw std::invalid_argument(fmt::format(
           "light {}: a spot light needs a finite non-zero direction and cone angles 0 <= inner < outer <= 90", i));
     }
@@ -81,13 +82,13 @@ void validate_lights(const std::vector<Light>& lights) {
 }
 
 // A point or spot light for shading: KHR_lights_punctual's range window and cone factors.
-ShadowLight placed_light(const Light& light, glm::vec3 radiance) noexcept {
+ShadowLight placed_light(const world::Light& light, glm::vec3 radiance) noexcept {
   ShadowLight placed;
   placed.is_point = true;
   placed.position = glm::vec3(light.position);
   placed.radiance = radiance;
   placed.inverse_range = light.range > 0.0 ? static_cast<float>(1.0 / light.range) : 0.0f;
-  if (light.type == Light::Type::spot) {
+  if (light.type == world::Light::Type::spot) {
     const double cos_inner = std::cos(glm::radians(light.inner_cone_degrees));
     const double cos_outer = std::cos(glm::radians(light.outer_cone_degrees));
     placed.is_spot = true;
@@ -98,10 +99,10 @@ ShadowLight placed_light(const Light& light, glm::vec3 radiance) noexcept {
   return placed;
 }
 
-InstanceShading shading_of(const Instance& instance, const Prototype& prototype, bool interpolate_normals,
+InstanceShading shading_of(const world::Instance& instance, const world::Prototype& prototype, bool interpolate_normals,
                            const PrototypeMaterials* materials, bool motion_blur) noexcept {
   InstanceShading shading;
-  shading.mesh = prototype.kind == Prototype::Kind::mesh ? &prototype.mesh : nullptr;
+  shading.mesh = prototype.kind == world::Prototype::Kind::mesh ? &prototype.mesh : nullptr;
   shading.interpolate_normals = interpolate_normals;
   shading.materials = materials;
   shading.albedo = glm::vec3(instance.color);
@@ -114,17 +115,17 @@ InstanceShading shading_of(const Instance& instance, const Prototype& prototype,
 }
 
 // Ambient lights summed; directional, point and spot lights as the shading stage wants them.
-void add_lights(const std::vector<Light>& lights, FrameContext& context) {
-  for (const Light& light : lights) {
+void add_lights(const std::vector<world::Light>& lights, FrameContext& context) {
+  for (const world::Light& light : lights) {
     const glm::vec3 radiance = glm::vec3(light.color * light.intensity);
     switch (light.type) {
-      case Light::Type::ambient: context.ambient += radiance; break;
-      case Light::Type::directional:
+      case world::Light::Type::ambient: context.ambient += radiance; break;
+      case world::Light::Type::directional:
         context.shadow_lights.push_back(
             {false, glm::vec3(-glm::normalize(light.direction)), glm::vec3(0.0f), radiance});
         break;
-      case Light::Type::point:
-      case Light::Type::spot: context.shadow_lights.push_back(placed_light(light, radiance)); break;
+      case world::Light::Type::point:
+      case world::Light::Type::spot: context.shadow_lights.push_back(placed_light(light, radiance)); break;
     }
   }
 }
@@ -132,7 +133,7 @@ void add_lights(const std::vector<Light>& lights, FrameContext& context) {
 }  // namespace
 
 struct Renderer::Impl {
-  Impl(std::vector<Prototype> prototypes_in, RenderSettings settings_in)
+  Impl(std::vector<world::Prototype> prototypes_in, RenderSettings settings_in)
       : settings(settings_in),
         prototypes(std::move(prototypes_in)),
         instances(device, settings.shutter > 0.0),
@@ -144,7 +145,7 @@ struct Renderer::Impl {
     const FloatingPointModeGuard keep_callers_mode;
     arena.execute([&] {
       flush_denormals_on_this_thread();
-      for (const Prototype& prototype : prototypes) {
+      for (const world::Prototype& prototype : prototypes) {
         materials.push_back(PrototypeMaterials::prepare(prototype));
         prototype_scenes.push_back(build_prototype_scene(device, prototype, materials.back().get()));
         interpolate_normals.push_back(needs_normal_interpolation(prototype));
@@ -153,7 +154,7 @@ struct Renderer::Impl {
   }
 
   RenderSettings settings;
-  std::vector<Prototype> prototypes;
+  std::vector<world::Prototype> prototypes;
   // Per prototype, null where a constant albedo shades it; before the scenes, whose filters use them.
   std::vector<std::unique_ptr<PrototypeMaterials>> materials;
   EmbreeDevice device;  // declared before every Embree handle, so released after them
@@ -168,7 +169,7 @@ struct Renderer::Impl {
 namespace {
 
 // Validation before anything is built, so bad input never reaches Embree.
-std::vector<Prototype> validated(std::vector<Prototype> prototypes, const RenderSettings& settings) {
+std::vector<world::Prototype> validated(std::vector<world::Prototype> prototypes, const RenderSettings& settings) {
   validate_settings(settings);
   for (std::size_t i = 0; i < prototypes.size(); ++i) validate_prototype(prototypes[i], i);
   return prototypes;
@@ -176,7 +177,7 @@ std::vector<Prototype> validated(std::vector<Prototype> prototypes, const Render
 
 }  // namespace
 
-Renderer::Renderer(std::vector<Prototype> prototypes, RenderSettings settings)
+Renderer::Renderer(std::vector<world::Prototype> prototypes, RenderSettings settings)
     : impl_(std::make_unique<Impl>(validated(std::move(prototypes), settings), settings)) {}
 
 Renderer::~Renderer() = default;
@@ -185,14 +186,14 @@ Renderer& Renderer::operator=(Renderer&&) noexcept = default;
 
 const RenderSettings& Renderer::settings() const noexcept { return impl_->settings; }
 
-Image Renderer::render(const FrameDescription& frame, FrameStats* stats) {
+image::Image Renderer::render(const world::FrameDescription& frame, FrameStats* stats) {
   Impl& impl = *impl_;
   const RenderSettings& settings = impl.settings;
   const Clock::time_point setup_start = Clock::now();
-  const Camera camera(frame.camera, settings.width, settings.height);
+  const world::Camera camera(frame.camera, settings.width, settings.height);
   validate_instances(frame.instances, impl.prototypes.size());
   validate_lights(frame.lights);
-  if (!is_finite(frame.background)) throw std::invalid_argument("frame background colour must be finite");
+  if (!world::is_finite(frame.background)) throw std::invalid_argument("frame background colour must be finite");
 
   validate_deformed(frame.deformed, impl.prototypes);
 
@@ -214,12 +215,12 @@ Image Renderer::render(const FrameDescription& frame, FrameStats* stats) {
   FrameContext context;
   context.scene = impl.instances.scene();
   context.camera_rays = camera.ray_basis();
-  context.perspective = frame.camera.projection == CameraPose::Projection::perspective;
+  context.perspective = frame.camera.projection == world::CameraPose::Projection::perspective;
   context.samples = &impl.samples;
   context.background = glm::vec3(frame.background);
   context.motion_blur = settings.shutter > 0.0;
   context.instances.reserve(frame.instances.size());
-  for (const Instance& instance : frame.instances) {
+  for (const world::Instance& instance : frame.instances) {
     const PrototypeMaterials* materials = impl.materials[instance.prototype].get();
     context.instances.push_back(shading_of(instance, impl.prototypes[instance.prototype],
                                            impl.interpolate_normals[instance.prototype], materials,
@@ -228,7 +229,7 @@ Image Renderer::render(const FrameDescription& frame, FrameStats* stats) {
   }
   add_lights(frame.lights, context);
 
-  Image image = make_image_for_overwrite(settings.width, settings.height);  // every pixel is traced
+  image::Image image = image::make_image_for_overwrite(settings.width, settings.height);  // every pixel is traced
   image.background = context.background;
   const double setup_seconds = seconds_since(setup_start);
   const int tiles_x = (settings.width + tile_side - 1) / tile_side;
@@ -268,4 +269,4 @@ Image Renderer::render(const FrameDescription& frame, FrameStats* stats) {
   return image;
 }
 
-}  // namespace pace::render
+}  // namespace pace::trace

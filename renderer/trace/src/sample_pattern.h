@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <vector>
 
-namespace pace::render {
+namespace pace::trace {
 
 // A well-mixed 64-bit hash (splitmix64 finaliser).
 constexpr std::uint64_t mix_bits(std::uint64_t z) noexcept {
@@ -99,4 +99,4 @@ class SamplePattern {
   std::vector<std::array<std::uint64_t, 3>> sample_hashes_;
 };
 
-}  // namespace pace::render
+}  // namespace pace::trace

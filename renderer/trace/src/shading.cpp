@@ -5,7 +5,7 @@
 
 #include "lane_math.h"
 
-namespace pace::render {
+namespace pace::trace {
 namespace {
 
 // How a light reaches a surface: from a direction; from a point by the inverse square law; from a
@@ -128,4 +128,4 @@ std::uint64_t shade_packet(const FrameContext& frame, const SurfacePacket& s, Ra
   return shadow_rays;
 }
 
-}  // namespace pace::render
+}  // namespace pace::trace

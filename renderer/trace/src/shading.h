@@ -10,7 +10,7 @@
 #include "ray_packet.h"
 #include "surface.h"
 
-namespace pace::render {
+namespace pace::trace {
 
 // Linear RGB per lane.
 struct alignas(64) PacketRadiance {
@@ -31,4 +31,4 @@ std::uint64_t shade_packet(const FrameContext& frame, const SurfacePacket& surfa
 // The shadow-packet fields no light changes.
 void prepare_shadow_packet(RayPacket& shadow) noexcept;
 
-}  // namespace pace::render
+}  // namespace pace::trace

@@ -7,7 +7,7 @@
 #include "lane_math.h"
 #include "vertex_interpolation.h"
 
-namespace pace::render {
+namespace pace::trace {
 namespace {
 
 // Shadow rays start this far off the surface, relative to the hit's coordinate magnitude,
@@ -31,8 +31,9 @@ struct ObjectNormals {
 };
 
 // The object-space vertex normal interpolated at the hit in `lane`, into `normals`.
-[[gnu::always_inline]] inline void interpolate_vertex_normal(const TriangleMesh& mesh, const RayHitPacket& packet,
-                                                             int lane, ObjectNormals& normals) noexcept {
+[[gnu::always_inline]] inline void interpolate_vertex_normal(const world::TriangleMesh& mesh,
+                                                             const RayHitPacket& packet, int lane,
+                                                             ObjectNormals& normals) noexcept {
   const glm::vec3 n =
       at_barycentric(mesh.normals, mesh.indices, packet.hit.primID[lane], packet.hit.u[lane], packet.hit.v[lane]);
   normals.x[lane] = n.x;
@@ -190,4 +191,4 @@ void read_surfaces(const FrameContext& frame, const RayHitPacket& __restrict pac
   geometry_lanes<LaneMatrices, true>(packet, matrices, normals, surfaces);
 }
 
-}  // namespace pace::render
+}  // namespace pace::trace

@@ -13,7 +13,7 @@
 #include "frame_context.h"
 #include "ray_packet.h"
 
-namespace pace::render {
+namespace pace::trace {
 
 // One value per lane.
 using LaneFloats = float[packet_size];
@@ -50,4 +50,4 @@ struct alignas(64) SurfacePacket {
 void read_surfaces(const FrameContext& frame, const RayHitPacket& packet, LaneMask hits, SurfaceDetail detail,
                    SurfacePacket& surfaces) noexcept;
 
-}  // namespace pace::render
+}  // namespace pace::trace

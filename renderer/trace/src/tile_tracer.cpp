@@ -8,7 +8,7 @@
 #include "shading.h"
 #include "surface.h"
 
-namespace pace::render {
+namespace pace::trace {
 namespace {
 
 // One packet's pixels inside the tile.
@@ -36,8 +36,9 @@ struct alignas(64) PacketFilm {
   }
 
   // Mean radiance and coverage of each pixel of the packet, into the image: one write per pixel.
-  void write(Image& image, int x0, int y0, LaneMask active, float inverse_samples, float samples) const noexcept {
-    alignas(64) float pixels[packet_size][Image::channels];
+  void write(image::Image& image, int x0, int y0, LaneMask active, float inverse_samples,
+             float samples) const noexcept {
+    alignas(64) float pixels[packet_size][image::Image::channels];
     for (int i = 0; i < packet_size; ++i) {
       pixels[i][0] = sum.r[i] * inverse_samples;
       pixels[i][1] = sum.g[i] * inverse_samples;
@@ -49,10 +50,11 @@ struct alignas(64) PacketFilm {
       if (((active >> lane0) & 1u) == 0) break;  // rows past the tile are inactive
       float* target = &image.rgba[image.offset(x0, y0 + row)];
       if (((active >> (lane0 + packet_width - 1)) & 1u) != 0) {  // the whole row
-        std::memcpy(target, pixels[lane0], sizeof(float) * Image::channels * packet_width);
+        std::memcpy(target, pixels[lane0], sizeof(float) * image::Image::channels * packet_width);
       } else {
         for (int lane = lane0; lane < lane0 + packet_width && ((active >> lane) & 1u); ++lane)
-          std::memcpy(target + Image::channels * (lane - lane0), pixels[lane], sizeof(float) * Image::channels);
+          std::memcpy(target + image::Image::channels * (lane - lane0), pixels[lane],
+                      sizeof(float) * image::Image::channels);
       }
     }
   }
@@ -68,7 +70,7 @@ LaneMask hit_lanes(const RayHitPacket& packet, LaneMask active) noexcept {
 
 }  // namespace
 
-RayCounts trace_tile(const FrameContext& frame, TileRect tile, Image& image) noexcept {
+RayCounts trace_tile(const FrameContext& frame, TileRect tile, image::Image& image) noexcept {
   RayCounts counts;
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
@@ -128,4 +130,4 @@ RayCounts trace_tile(const FrameContext& frame, TileRect tile, Image& image) noe
   return counts;
 }
 
-}  // namespace pace::render
+}  // namespace pace::trace

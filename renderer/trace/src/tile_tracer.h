@@ -6,7 +6,7 @@
 #include "frame_context.h"
 #include "pace/image/image.h"
 
-namespace pace::render {
+namespace pace::trace {
 
 struct TileRect {
   int x0, y0, x1, y1;  // pixels [x0, x1) x [y0, y1)
@@ -19,6 +19,6 @@ struct RayCounts {
 
 // Writes the tile's pixels of `image` (and nothing else, so tiles may run concurrently).
 // Each pixel's value depends only on the frame and its coordinates.
-RayCounts trace_tile(const FrameContext& frame, TileRect tile, Image& image) noexcept;
+RayCounts trace_tile(const FrameContext& frame, TileRect tile, image::Image& image) noexcept;
 
-}  // namespace pace::render
+}  // namespace pace::trace

@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <vector>
 
-namespace pace::render {
+namespace pace::trace {
 
 // `values` (one per vertex) at barycentric (u, v) of triangle `triangle` of `indices`.
 template <class T>
@@ -16,4 +16,4 @@ template <class T>
   return (1.0f - u - v) * values[corners[0]] + u * values[corners[1]] + v * values[corners[2]];
 }
 
-}  // namespace pace::render
+}  // namespace pace::trace

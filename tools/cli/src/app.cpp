@@ -6,8 +6,8 @@
 #include <fmt/core.h>
 #include <CLI/CLI.hpp>
 
+#include "pace/base/input_error.h"
 #include "pace/cli/command.h"
-#include "pace/image/input_error.h"
 
 namespace pace::cli {
 namespace {
@@ -50,7 +50,7 @@ int bad_input_exit_code(const std::string& command) noexcept {
 int run_action(const std::string& command, const CommandAction& action) {
   try {
     return action();
-  } catch (const render::InputError& e) {
+  } catch (const base::InputError& e) {
     return report(command, e, bad_input_exit_code(command));
   } catch (const std::exception& e) {
     return report(command, e, exit_failure);
@@ -81,7 +81,7 @@ int run_command_line(const std::vector<std::string>& arguments) {
     const std::string name = command.empty() ? "pace" : "pace " + command;
     fmt::print(stderr, "{}: {} (see {} --help)\n", name, e.what(), name);
     return bad_input_exit_code(command);
-  } catch (const render::InputError& e) {
+  } catch (const base::InputError& e) {
     // A subcommand's callback rejected what it was given.
     return report(chosen_subcommand(app), e, bad_input_exit_code(chosen_subcommand(app)));
   }

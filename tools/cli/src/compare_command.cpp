@@ -15,12 +15,12 @@
 #include <fmt/core.h>
 #include <CLI/CLI.hpp>
 
+#include "pace/base/input_error.h"
 #include "pace/cli/command.h"
 #include "pace/compare/compare.h"
 #include "pace/compare/compare_report.h"
 #include "pace/compare/compare_sequence.h"
 #include "pace/image/frame_list.h"
-#include "pace/image/input_error.h"
 
 namespace pace::cli {
 namespace {
@@ -38,9 +38,9 @@ struct CompareArguments {
 // CLI11 check: empty when `text` is a valid frame list, else the reason.
 std::string frame_list_problem(std::string& text) {
   try {
-    render::parse_frame_list(text);
+    image::parse_frame_list(text);
     return {};
-  } catch (const render::InputError& e) {
+  } catch (const base::InputError& e) {
     return e.what();
   }
 }
@@ -58,7 +58,7 @@ int run_compare(const compare::SequenceRequest& request, bool quiet) {
     if (!sequence.error.empty()) fmt::print(stderr, "pace compare: {}\n", sequence.error);
     fmt::print("{}\n", compare::format_summary(sequence));
     return static_cast<int>(sequence.worst);
-  } catch (const render::InputError& e) {
+  } catch (const base::InputError& e) {
     fmt::print(stderr, "pace compare: {}\n", e.what());
     return exit_compare_bad_input;
   } catch (const std::exception& e) {
@@ -116,7 +116,7 @@ void add_compare_command(CLI::App& app, CommandAction& action) {
 
   compare->callback([arguments, &action] {
     compare::SequenceRequest request = arguments->request;
-    if (arguments->frames_option->count() > 0) request.frames = render::parse_frame_list(arguments->frame_list);
+    if (arguments->frames_option->count() > 0) request.frames = image::parse_frame_list(arguments->frame_list);
     if (arguments->scale_option->count() > 0) request.options.difference_scale = arguments->difference_scale;
     const bool quiet = arguments->quiet;
     action = [request, quiet] { return run_compare(request, quiet); };

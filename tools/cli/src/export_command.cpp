@@ -8,10 +8,10 @@
 
 #include <fmt/core.h>
 
+#include "pace/base/input_error.h"
 #include "pace/cli/command.h"
 #include "pace/cli/render_options.h"
 #include "pace/export/gltf_export.h"
-#include "pace/image/input_error.h"
 #include "pace/scene/scene_loader.h"
 
 namespace pace::cli {
@@ -21,15 +21,15 @@ struct ExportOptions {
   std::string scene;
   std::string output;
   bool quiet = false;
-  render::AssetOptions asset;  // a glTF asset as the scene: --camera, --animation, --fps
+  scene::AssetOptions asset;  // a glTF asset as the scene: --camera, --animation, --fps
 };
 
 int run_export(const ExportOptions& options) {
   // Everything that can be wrong with the input is found before anything is written.
-  const render::GltfContainer container = render::gltf_container_for(options.output);
-  const render::Scene scene = render::load_scene(options.scene, options.asset);
-  const render::GltfExport exported = render::export_gltf(scene, container);
-  render::write_gltf_output(options.output, exported.bytes);
+  const exporter::GltfContainer container = exporter::gltf_container_for(options.output);
+  const scene::Scene scene = scene::load_scene(options.scene, options.asset);
+  const exporter::GltfExport exported = exporter::export_gltf(scene, container);
+  exporter::write_gltf_output(options.output, exported.bytes);
   for (const std::string& note : exported.notes) fmt::print(stderr, "pace export: note: {}\n", note);
   if (!options.quiet) {
     fmt::print("{}: {} nodes, {} triangles, {} animated channels x {} keys ({} bytes)\n", options.output,

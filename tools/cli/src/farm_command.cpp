@@ -20,13 +20,13 @@
 #include <fmt/core.h>
 #include <fmt/ranges.h>
 
+#include "pace/base/input_error.h"
 #include "pace/cli/command.h"
 #include "pace/cli/render_options.h"
 #include "pace/farm/farm_status.h"
 #include "pace/farm/farm_submit.h"
 #include "pace/image/frame_list.h"
 #include "pace/image/frame_pattern.h"
-#include "pace/image/input_error.h"
 #include "pace/pictures/animated_gif.h"
 #include "pace/pictures/contact_sheet.h"
 #include "pace/sequence/output_files.h"
@@ -55,7 +55,7 @@ int submit_and_report(farm::FarmJob& job, farm::FarmQueue& queue, const std::vec
     }
     std::sort(frames.begin(), frames.end());
     fmt::print("array job {}: frames {} in {} chunk{} of up to {}; assemble job {}\njob folder: {}\n",
-               submission.array_job, render::format_frame_list(frames), submission.chunks.size(),
+               submission.array_job, image::format_frame_list(frames), submission.chunks.size(),
                submission.chunks.size() == 1 ? "" : "s", job.chunk_size, submission.assemble_job,
                job.directory.string());
   }
@@ -100,7 +100,7 @@ int run_resubmit(const FarmCommandOptions& options) {
   }
   if (!live.empty()) {
     fmt::print(stderr, "pace farm resubmit: chunks {} are still queued or running; not resubmitted\n",
-               render::format_frame_list(live));
+               image::format_frame_list(live));
   }
   if (again.empty()) {
     if (options.json) {
@@ -139,17 +139,17 @@ int run_cancel(const FarmCommandOptions& options) {
 
 std::vector<pictures::SequenceFrame> job_frames(const farm::FarmJob& job) {
   std::vector<pictures::SequenceFrame> frames;
-  for (const int frame : job.frames()) frames.push_back({frame, render::expand_frame_pattern(job.output, frame)});
+  for (const int frame : job.frames()) frames.push_back({frame, image::expand_frame_pattern(job.output, frame)});
   return frames;
 }
 
 int run_check(const FarmCommandOptions& options) {
   const farm::FarmJob job = farm::read_farm_job(options.job_dir);
   const std::vector<int> frames = job.frames();
-  const std::vector<int> missing = render::frames_missing_on_disk(job.output, frames);
+  const std::vector<int> missing = sequence::frames_missing_on_disk(job.output, frames);
   if (!missing.empty()) {
     fmt::print(stderr, "pace farm check: {} of {} frames missing or unreadable: {}\n", missing.size(), frames.size(),
-               render::format_frame_list(missing));
+               image::format_frame_list(missing));
     return exit_failure;
   }
   fmt::print("pace farm check: all {} frames of {} complete\n", frames.size(), job.output);

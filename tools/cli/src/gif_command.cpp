@@ -15,11 +15,11 @@ struct GifOptions {
   std::string pattern;
   std::string output;
   std::string frames;
-  double fps = render::default_fps;
+  double fps = image::default_fps;
 };
 
 int run_gif(const GifOptions& options) {
-  // Bad input throws render::InputError (exit 2, run_action), failing to write anything else (exit 1).
+  // Bad input throws base::InputError (exit 2, run_action), failing to write anything else (exit 1).
   pictures::check_gif_fps(options.fps);
   pictures::write_animated_gif(pictures::list_sequence(options.pattern, options.frames), options.output, options.fps);
   return exit_ok;

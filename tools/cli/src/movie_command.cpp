@@ -9,21 +9,21 @@
 
 #include <fmt/core.h>
 
+#include "pace/base/input_error.h"
 #include "pace/cli/command.h"
 #include "pace/image/frame_rate.h"
 #include "pace/image/image_output.h"
-#include "pace/image/input_error.h"
 #include "pace/pictures/movie_encoder.h"
 
 namespace pace::cli {
 namespace {
 
 // The rate the user's first frame records; a frame that cannot be read is the user's bad input.
-std::optional<render::FrameRate> recorded_frame_rate(const std::string& path) {
+std::optional<image::FrameRate> recorded_frame_rate(const std::string& path) {
   try {
-    return render::read_frame_rate(path);
+    return image::read_frame_rate(path);
   } catch (const std::runtime_error& e) {
-    throw render::InputError(e.what());
+    throw base::InputError(e.what());
   }
 }
 
@@ -38,21 +38,21 @@ struct MovieOptions {
 // Bad input throws InputError (exit 2 through run_action); a movie that cannot be encoded or
 // written throws std::runtime_error (exit 1).
 int run_movie(const MovieOptions& options) {
-  if (!render::has_extension(options.output, ".mp4"))
-    throw render::InputError(fmt::format("{}: expected an .mp4 file (H.264 in MP4)", options.output));
+  if (!image::has_extension(options.output, ".mp4"))
+    throw base::InputError(fmt::format("{}: expected an .mp4 file (H.264 in MP4)", options.output));
   const std::vector<pictures::SequenceFrame> frames = pictures::list_sequence(options.pattern, options.frames);
   pictures::MovieSettings settings;
   settings.crf = options.crf;
   if (!options.fps.empty()) {
-    settings.rate = render::parse_frame_rate(options.fps);
+    settings.rate = image::parse_frame_rate(options.fps);
   } else if (const auto recorded = recorded_frame_rate(frames.front().path)) {
     settings.rate = *recorded;
   } else {
     fmt::print(stderr, "pace movie: {} records no FramesPerSecond: {} fps (give --fps)\n", frames.front().path,
-               render::format_frame_rate(settings.rate));
+               image::format_frame_rate(settings.rate));
   }
   pictures::write_movie(frames, options.output, settings);
-  fmt::print("{}: {} frames at {} fps\n", options.output, frames.size(), render::format_frame_rate(settings.rate));
+  fmt::print("{}: {} frames at {} fps\n", options.output, frames.size(), image::format_frame_rate(settings.rate));
   return exit_ok;
 }
 

@@ -18,25 +18,25 @@ namespace pace::cli {
 namespace {
 
 struct RenderCommandOptions {
-  render::RenderRequest render;
+  sequence::RenderRequest render;
   bool stats = false;
   bool quiet = false;
 };
 
 int run_render(const RenderCommandOptions& options) {
   const auto started = std::chrono::steady_clock::now();
-  // Bad input throws render::InputError: run_action() reports it, exit 2, before any frame exists.
-  render::PreparedRender prepared = render::prepare_render(options.render);
+  // Bad input throws base::InputError: run_action() reports it, exit 2, before any frame exists.
+  sequence::PreparedRender prepared = sequence::prepare_render(options.render);
   if (!options.quiet) print_warnings("render", prepared.scene);
 
   std::unique_ptr<Progress> progress;
-  render::SequenceHooks hooks;
+  sequence::SequenceHooks hooks;
   hooks.started = [&](int frame_count) {
     progress = std::make_unique<Progress>(frame_count, options.quiet, isatty(fileno(stderr)) != 0);
   };
   hooks.frame_rendered = [&](int frame, const std::string& path) { progress->frame_done(frame, path); };
-  const render::SequenceResult result =
-      render::render_sequence(prepared.scene, std::move(prepared.prototypes), prepared.job, hooks);
+  const sequence::SequenceResult result =
+      sequence::render_sequence(prepared.scene, std::move(prepared.prototypes), prepared.job, hooks);
   if (progress) progress->finish();
   if (result.error) {
     fmt::print(stderr, "pace render: {}\n", *result.error);
@@ -45,7 +45,7 @@ int run_render(const RenderCommandOptions& options) {
 
   if (options.stats) {
     const double total_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-    const render::RenderSettings& settings = prepared.job.settings;
+    const trace::RenderSettings& settings = prepared.job.settings;
     const long long pixels = static_cast<long long>(result.rendered.size()) * settings.width * settings.height;
     fmt::print("stats: frames={} pixels={} rays={} trace_s={:.3f} total_s={:.3f} mrays_per_s={:.2f}\n",
                result.rendered.size(), pixels, result.totals.rays, result.trace_seconds, total_seconds,

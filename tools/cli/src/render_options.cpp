@@ -6,7 +6,7 @@
 
 namespace pace::cli {
 
-void add_asset_options(CLI::App& command, render::AssetOptions& options) {
+void add_asset_options(CLI::App& command, scene::AssetOptions& options) {
   command.add_option("--camera", options.camera,
                      "glTF assets: the camera node (or camera) to look through; default: the scene's first");
   command.add_option("--animation", options.animation,
@@ -14,11 +14,11 @@ void add_asset_options(CLI::App& command, render::AssetOptions& options) {
   command.add_option("--fps", options.fps, "glTF assets: frames per second; frame n shows t = n / fps (default 24)");
 }
 
-void print_warnings(const std::string& command, const render::Scene& scene) {
+void print_warnings(const std::string& command, const scene::Scene& scene) {
   for (const std::string& warning : scene.warnings) fmt::print(stderr, "pace {}: warning: {}\n", command, warning);
 }
 
-void add_render_options(CLI::App& command, render::RenderRequest& options, OutputOption output) {
+void add_render_options(CLI::App& command, sequence::RenderRequest& options, OutputOption output) {
   command.add_option("scene", options.scene,
                      "Scene file (JSON) or glTF asset (.gltf, .glb); default: the preview scene, scenes/preview.json");
   command.add_option("--frames", options.frames, "Frames to render, e.g. 1-48x2,60 (default: the scene's range)");
@@ -34,7 +34,7 @@ void add_render_options(CLI::App& command, render::RenderRequest& options, Outpu
   command.add_flag("--skip-existing", options.skip_existing, "Keep frames already written and readable");
   command.add_option("--shutter", options.shutter, "Motion blur shutter interval in frames (0: none)");
   command
-      .add_option("--exr-compression", options.exr_compression, "EXR compression: " + render::exr_compression_names())
+      .add_option("--exr-compression", options.exr_compression, "EXR compression: " + sequence::exr_compression_names())
       ->capture_default_str();
   add_asset_options(command, options.asset);
 }

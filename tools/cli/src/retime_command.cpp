@@ -14,12 +14,12 @@
 
 #include <fmt/core.h>
 
+#include "pace/base/closest_match.h"
+#include "pace/base/input_error.h"
 #include "pace/cli/command.h"
 #include "pace/export/gltf_retime.h"
-#include "pace/image/input_error.h"
 #include "pace/measure/speed_samples.h"
 #include "pace/scene/asset_scene.h"
-#include "pace/scene/closest_match.h"
 #include "pace/scene/scene_loader.h"
 
 namespace pace::cli {
@@ -51,13 +51,13 @@ const std::vector<std::string> timing_types{word(Kind::constant_speed), std::str
 const std::vector<std::string> ease_types{word(Kind::sine_ease), word(Kind::acceleration_ease)};
 
 [[noreturn]] void bad_option(const std::string& option, const std::string& what) {
-  throw render::InputError(fmt::format("{}: {}", option, what));
+  throw base::InputError(fmt::format("{}: {}", option, what));
 }
 
 std::string one_of(const std::string& option, const std::string& word, const std::vector<std::string>& choices) {
   for (const std::string& choice : choices)
     if (word == choice) return word;
-  const auto suggestion = render::closest_match(word, choices);
+  const auto suggestion = base::closest_match(word, choices);
   std::string list;
   for (const std::string& choice : choices) list += (list.empty() ? "" : ", ") + choice;
   bad_option(option, fmt::format("unknown value \"{}\"{}; expected one of {}", word,
@@ -98,8 +98,8 @@ std::vector<anim::DistanceKnot> parse_knots(const std::string& text) {
   return knots;
 }
 
-render::RetimeTiming parse_timing(const RetimeOptions& options) {
-  render::RetimeTiming timing;
+exporter::RetimeTiming parse_timing(const RetimeOptions& options) {
+  exporter::RetimeTiming timing;
   if (options.timing.empty() || options.timing.size() > 2) bad_option("--timing", "expected a timing word");
   const std::string type = one_of("--timing", options.timing[0], timing_types);
   const bool knots_given = options.timing.size() == 2;
@@ -142,14 +142,14 @@ std::pair<int, int> parse_frames(const std::string& text) {
 }
 
 // The node as `pace speed` measures it, over the retimed frames.
-measure::ObjectSpeed measure_node(const render::Scene& scene, const render::RetimeResult& result) {
+measure::ObjectSpeed measure_node(const scene::Scene& scene, const exporter::RetimeResult& result) {
   std::vector<int> frames;
   for (int f = result.first_frame; f <= result.last_frame; ++f) frames.push_back(f);
   return measure::measure_speeds(scene, frames, {result.node_name}).front();
 }
 
-render::AssetOptions asset_options(const RetimeOptions& options) {
-  render::AssetOptions asset;
+scene::AssetOptions asset_options(const RetimeOptions& options) {
+  scene::AssetOptions asset;
   asset.animation = options.animation;
   asset.fps = options.fps;
   return asset;
@@ -161,7 +161,7 @@ render::AssetOptions asset_options(const RetimeOptions& options) {
 void check_output_is_not_input(const RetimeOptions& options) {
   std::error_code error;
   if (!std::filesystem::equivalent(options.asset, options.output, error) || error) return;
-  throw render::InputError(
+  throw base::InputError(
       fmt::format("{}: -o {} is this file; pace retime does not write over its input (its "
                   "original keys would be lost): name another output",
                   options.asset, options.output));
@@ -177,7 +177,7 @@ void print_measures(const char* when, const measure::ObjectSpeed& speed) {
 
 int run_retime(const RetimeOptions& options) {
   // Everything that can be wrong with the input is found before anything is written.
-  render::RetimeRequest request;
+  exporter::RetimeRequest request;
   request.input = options.asset;
   request.node = options.node;
   request.animation = options.animation;
@@ -185,20 +185,20 @@ int run_retime(const RetimeOptions& options) {
   try {
     request.timing = parse_timing(options);
     if (!options.frames.empty()) std::tie(request.first_frame, request.last_frame) = parse_frames(options.frames);
-  } catch (const render::InputError& e) {
-    throw render::InputError(fmt::format("{}: {}", options.asset, e.what()));  // the options for this file
+  } catch (const base::InputError& e) {
+    throw base::InputError(fmt::format("{}: {}", options.asset, e.what()));  // the options for this file
   }
-  request.fps = options.fps.value_or(render::default_asset_fps);
+  request.fps = options.fps.value_or(scene::default_asset_fps);
   check_output_is_not_input(options);
-  const render::GltfContainer container = render::gltf_container_for(options.output);
-  const render::RetimeResult result = render::retime_gltf(request, container);
+  const exporter::GltfContainer container = exporter::gltf_container_for(options.output);
+  const exporter::RetimeResult result = exporter::retime_gltf(request, container);
   // Before from the asset the retime read (the input is read once), after from the written file.
   std::optional<measure::ObjectSpeed> before;
-  if (!options.quiet) before = measure_node(render::scene_from_asset(result.input, asset_options(options)), result);
-  render::write_gltf_output(options.output, result.bytes);
+  if (!options.quiet) before = measure_node(scene::scene_from_asset(result.input, asset_options(options)), result);
+  exporter::write_gltf_output(options.output, result.bytes);
   for (const std::string& note : result.notes) fmt::print(stderr, "pace retime: note: {}\n", note);
   if (before) {
-    const measure::ObjectSpeed after = measure_node(render::load_scene(options.output, asset_options(options)), result);
+    const measure::ObjectSpeed after = measure_node(scene::load_scene(options.output, asset_options(options)), result);
     fmt::print("{}: node \"{}\", frames {}-{}: {} channel(s) retimed, {} keys ({} bytes)\n", options.output,
                result.node_name, result.first_frame, result.last_frame, result.channels, result.keys,
                result.bytes.size());

@@ -14,6 +14,7 @@
 #include <fmt/core.h>
 #include <unistd.h>
 
+#include "pace/base/input_error.h"
 #include "pace/cli/command.h"
 #include "pace/cli/page_flags.h"
 #include "pace/cli/progress.h"
@@ -21,7 +22,6 @@
 #include "pace/image/frame_pattern.h"
 #include "pace/image/frame_rate.h"
 #include "pace/image/image_output.h"
-#include "pace/image/input_error.h"
 #include "pace/image/sequence_pattern.h"
 #include "pace/pictures/plot_sequence.h"
 #include "pace/review/review_folder.h"
@@ -33,10 +33,10 @@ namespace pace::cli {
 namespace {
 
 namespace fs = std::filesystem;
-using render::InputError;
+using base::InputError;
 
 struct ReviewOptions {
-  render::RenderRequest render;
+  sequence::RenderRequest render;
   std::string directory;  // -o DIR
   std::string from;       // frames already rendered, instead of rendering
   std::string golden;     // golden frame pattern
@@ -53,17 +53,17 @@ struct SourceFrame {
 // Everything checked before any frame is rendered or written.
 struct ReviewPlan {
   review::ReviewFolder folder{"."};
-  std::optional<render::PreparedRender> render;  // the scene, when there is one (always, unless --from alone)
+  std::optional<sequence::PreparedRender> render;  // the scene, when there is one (always, unless --from alone)
   std::vector<SourceFrame> frames;
   bool render_frames = false;  // false: --from
-  std::optional<render::SequencePattern> golden;
+  std::optional<image::SequencePattern> golden;
 };
 
-bool is_exr(const std::string& path) { return render::has_extension(path, ".exr"); }
+bool is_exr(const std::string& path) { return image::has_extension(path, ".exr"); }
 
-render::SequencePattern pattern_option(const char* option, const std::string& pattern) {
+image::SequencePattern pattern_option(const char* option, const std::string& pattern) {
   try {
-    return render::SequencePattern(pattern);
+    return image::SequencePattern(pattern);
   } catch (const std::invalid_argument& e) {
     throw InputError(fmt::format("{} {}: {}", option, pattern, e.what()));
   }
@@ -72,7 +72,7 @@ render::SequencePattern pattern_option(const char* option, const std::string& pa
 ReviewPlan plan_review(ReviewOptions options) {
   ReviewPlan plan;
   plan.folder = review::ReviewFolder(options.directory);
-  std::optional<render::SequencePattern> from;
+  std::optional<image::SequencePattern> from;
   if (!options.from.empty()) {
     from = pattern_option("--from", options.from);
     try {
@@ -94,11 +94,11 @@ ReviewPlan plan_review(ReviewOptions options) {
   if (plan.render_frames || !options.render.scene.empty()) {
     // The render itself (with its alpha, what golden frames are compared with), beside the frames shown.
     options.render.output = plan.folder.frame_pattern("render", golden_exr ? "exr" : "png");
-    plan.render = render::prepare_render(options.render);
+    plan.render = sequence::prepare_render(options.render);
   }
   if (plan.render_frames) {
     for (const int frame : plan.render->job.frames)
-      plan.frames.push_back({frame, render::expand_frame_pattern(plan.render->job.pattern, frame)});
+      plan.frames.push_back({frame, image::expand_frame_pattern(plan.render->job.pattern, frame)});
   }
   if (plan.golden) {
     const bool any = std::any_of(plan.frames.begin(), plan.frames.end(),
@@ -111,16 +111,16 @@ ReviewPlan plan_review(ReviewOptions options) {
 }
 
 // Renders the frames through the one sequence pipeline. Returns the error, if any.
-std::optional<std::string> render_frames(render::PreparedRender& prepared, bool quiet) {
+std::optional<std::string> render_frames(sequence::PreparedRender& prepared, bool quiet) {
   std::unique_ptr<Progress> progress;
-  render::SequenceHooks hooks;
+  sequence::SequenceHooks hooks;
   hooks.started = [&](int frame_count) {
     progress = std::make_unique<Progress>(frame_count, quiet, isatty(fileno(stderr)) != 0);
   };
   hooks.frame_rendered = [&](int frame, const std::string& path) { progress->frame_done(frame, path); };
   // The scene and its geometry stay for the speed data and the strobe image.
-  const render::SequenceResult result =
-      render::render_sequence(prepared.scene, prepared.prototypes, prepared.job, hooks);
+  const sequence::SequenceResult result =
+      sequence::render_sequence(prepared.scene, prepared.prototypes, prepared.job, hooks);
   if (progress) progress->finish();
   return result.error;
 }
@@ -143,10 +143,10 @@ void add_speed(review::ReviewPage& page, const ReviewPlan& plan, const ReviewOpt
   }
 }
 
-render::FrameRate playback_rate(const ReviewPlan& plan) {
-  if (plan.render_frames) return render::frame_rate_from_fps(plan.render->scene.fps);
-  if (const auto recorded = render::read_frame_rate(plan.frames.front().path)) return *recorded;
-  return plan.render ? render::frame_rate_from_fps(plan.render->scene.fps) : render::FrameRate{};
+image::FrameRate playback_rate(const ReviewPlan& plan) {
+  if (plan.render_frames) return image::frame_rate_from_fps(plan.render->scene.fps);
+  if (const auto recorded = image::read_frame_rate(plan.frames.front().path)) return *recorded;
+  return plan.render ? image::frame_rate_from_fps(plan.render->scene.fps) : image::FrameRate{};
 }
 
 int run_review(const ReviewOptions& options) {
@@ -164,7 +164,7 @@ int run_review(const ReviewOptions& options) {
   page.onion_frames = options.page.onion;
   {
     // The first frame gives the size; every other frame must have it (else InputError).
-    const render::Image first = pictures::read_sequence_frame({plan.frames.front().frame, plan.frames.front().path});
+    const image::Image first = pictures::read_sequence_frame({plan.frames.front().frame, plan.frames.front().path});
     page.width = first.width;
     page.height = first.height;
     for (const SourceFrame& source : plan.frames) {

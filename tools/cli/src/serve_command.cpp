@@ -27,10 +27,10 @@
 #include <fmt/core.h>
 #include <httplib.h>
 
+#include "pace/base/input_error.h"
 #include "pace/cli/command.h"
 #include "pace/cli/page_flags.h"
 #include "pace/cli/render_options.h"
-#include "pace/image/input_error.h"
 #include "pace/review/file_watcher.h"
 #include "pace/review/live_session.h"
 #include "pace/scene/scene_files.h"
@@ -47,7 +47,7 @@ constexpr auto settle_time = std::chrono::milliseconds(100);
 constexpr auto keep_alive_interval = std::chrono::seconds(10);
 
 struct ServeOptions {
-  render::RenderRequest render;
+  sequence::RenderRequest render;
   std::string host = "127.0.0.1";
   int port = 8080;
   review::PageOptions page;
@@ -146,13 +146,13 @@ int run_serve(const ServeOptions& options) {
   const SignalStream signals;
   const WorkDirectory work;
   review::LiveSettings settings{options.render, options.page.onion, options.page.strobe_every};
-  render::RenderRequest request = options.render;
+  sequence::RenderRequest request = options.render;
   request.output = (work.path() / "frames" / "pass.####.png").string();  // each pass names its own
-  render::PreparedRender first = render::prepare_render(request);        // bad input throws before serving
+  sequence::PreparedRender first = sequence::prepare_render(request);    // bad input throws before serving
   const std::string scene_label = first.job.scene_label;
   review::FileWatcher watcher;
   std::vector<fs::path> watched;
-  for (const std::string& file : render::scene_input_files(first.scene)) watched.emplace_back(file);
+  for (const std::string& file : scene::scene_input_files(first.scene)) watched.emplace_back(file);
   watcher.watch(watched);
 
   httplib::Server server;

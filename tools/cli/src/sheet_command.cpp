@@ -20,7 +20,7 @@ struct SheetOptions {
 };
 
 int run_sheet(const SheetOptions& options) {
-  // A malformed pattern or frame list, a missing or unreadable frame: render::InputError, exit 2
+  // A malformed pattern or frame list, a missing or unreadable frame: base::InputError, exit 2
   // (run_action). The sheet is written only once every frame is on it; a failed write throws
   // std::runtime_error: exit 1.
   pictures::make_contact_sheet(pictures::list_sequence(options.pattern, options.frames), options.columns,

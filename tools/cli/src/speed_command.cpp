@@ -11,10 +11,10 @@
 
 #include <fmt/core.h>
 
+#include "pace/base/input_error.h"
 #include "pace/cli/command.h"
 #include "pace/cli/render_options.h"
 #include "pace/image/frame_list.h"
-#include "pace/image/input_error.h"
 #include "pace/measure/speed_report.h"
 #include "pace/measure/speed_samples.h"
 #include "pace/pictures/picture_limits.h"
@@ -40,25 +40,25 @@ struct SpeedOptions {
   int plot_height = 500;
   std::string strobe;
   int strobe_every = 4;
-  render::AssetOptions asset;  // glTF assets: --camera, --animation, --fps
+  scene::AssetOptions asset;  // glTF assets: --camera, --animation, --fps
 };
 
 struct Measured {
-  render::Scene scene;
+  scene::Scene scene;
   std::vector<measure::ObjectSpeed> objects;
   std::vector<measure::ObjectSpeed> compared;  // the same objects under --compare-timing
 };
 
-// Everything that depends only on the input; throws render::InputError (SceneError included) for bad input.
+// Everything that depends only on the input; throws base::InputError (SceneError included) for bad input.
 Measured measure(const SpeedOptions& options, const std::string& scene_file) {
   Measured result;
-  result.scene = render::load_scene(scene_file, options.asset);
-  const render::Scene& scene = result.scene;
-  const std::vector<int> frames = render::requested_frames(options.frames, scene);
+  result.scene = scene::load_scene(scene_file, options.asset);
+  const scene::Scene& scene = result.scene;
+  const std::vector<int> frames = sequence::requested_frames(options.frames, scene);
   if (options.strobe_every < 1)
-    throw render::InputError(fmt::format("--strobe-every {}: expected 1 or more", options.strobe_every));
+    throw base::InputError(fmt::format("--strobe-every {}: expected 1 or more", options.strobe_every));
   if (!options.compare_timing.empty() && options.plot.empty())
-    throw render::InputError("--compare-timing draws on the speed graph: give --plot FILE.png too");
+    throw base::InputError("--compare-timing draws on the speed graph: give --plot FILE.png too");
   std::optional<anim::DistanceTiming> other_timing;
   if (!options.compare_timing.empty()) other_timing = measure::timing_for_mode(options.compare_timing, scene);
   result.objects = measure::measure_speeds(scene, frames, options.objects);
@@ -70,7 +70,7 @@ Measured measure(const SpeedOptions& options, const std::string& scene_file) {
 }
 
 int run_speed(const SpeedOptions& options) {
-  const std::string scene_file = render::resolve_scene_path(options.scene).file;
+  const std::string scene_file = sequence::resolve_scene_path(options.scene).file;
   // Bad input throws before anything is printed; run_action() reports it (exit 2). A picture
   // that cannot be drawn or written throws later, after the numbers: exit 1.
   const Measured measured = measure(options, scene_file);

@@ -8,7 +8,7 @@
 
 #include <fmt/core.h>
 
-#include "pace/image/input_error.h"
+#include "pace/base/input_error.h"
 #include "pace/image/sequence_pattern.h"
 
 namespace pace::compare {
@@ -17,10 +17,10 @@ namespace {
 // One side of the comparison: a pattern, or one file standing for every frame.
 struct Side {
   std::string text;
-  std::optional<render::SequencePattern> pattern;
+  std::optional<image::SequencePattern> pattern;
 
   explicit Side(const std::string& argument) : text(argument) {
-    if (render::SequencePattern::has_frame_token(argument)) pattern.emplace(argument);
+    if (image::SequencePattern::has_frame_token(argument)) pattern.emplace(argument);
   }
   std::string path_for(int frame) const { return pattern ? pattern->path_for(frame) : text; }
 };
@@ -65,17 +65,17 @@ SequenceReport compare_sequences(const SequenceRequest& request,
   const Side a(request.a), b(request.b);
   if (!a.pattern && !b.pattern) {
     if (request.frames)
-      throw render::InputError(
+      throw base::InputError(
           fmt::format("--frames needs a frame pattern, but \"{}\" and \"{}\" are single files", request.a, request.b));
     record(FrameComparison{std::nullopt, request.a, request.b, compare_images(request.a, request.b, request.options)});
     return sequence;
   }
 
   const std::string& difference_pattern = request.options.difference_path;
-  std::optional<render::SequencePattern> difference;
+  std::optional<image::SequencePattern> difference;
   if (!difference_pattern.empty()) {
-    if (!render::SequencePattern::has_frame_token(difference_pattern))
-      throw render::InputError(fmt::format(
+    if (!image::SequencePattern::has_frame_token(difference_pattern))
+      throw base::InputError(fmt::format(
           "--diff \"{}\" needs a frame token ('#', '@' or %0Nd) when comparing sequences", difference_pattern));
     difference.emplace(difference_pattern);
   }

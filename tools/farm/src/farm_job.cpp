@@ -10,15 +10,15 @@
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
 
-#include "pace/image/atomic_file.h"
+#include "pace/base/atomic_file.h"
+#include "pace/base/input_error.h"
 #include "pace/image/frame_list.h"
 #include "pace/image/frame_pattern.h"
-#include "pace/image/input_error.h"
 
 namespace pace::farm {
 namespace fs = std::filesystem;
+using base::InputError;
 using nlohmann::ordered_json;
-using render::InputError;
 namespace {
 
 constexpr int job_file_version = 1;
@@ -26,7 +26,7 @@ constexpr int job_file_version = 1;
 ordered_json submission_json(const FarmSubmission& submission) {
   return {{"array_job", submission.array_job},
           {"assemble_job", submission.assemble_job},
-          {"chunks", render::format_frame_list(submission.chunks)},
+          {"chunks", image::format_frame_list(submission.chunks)},
           {"submitted", submission.submitted}};
 }
 
@@ -57,8 +57,8 @@ class JobReader {
   std::vector<int> frame_list(const ordered_json& object, const std::string& pointer, const char* key) const {
     const auto text = get<std::string>(object, pointer, key);
     try {
-      return render::parse_frame_list(text);
-    } catch (const render::InputError& e) {
+      return image::parse_frame_list(text);
+    } catch (const base::InputError& e) {
       fail(pointer + "/" + key, e.what());
     }
   }
@@ -92,7 +92,7 @@ const FarmSubmission* FarmJob::latest_submission_of(int index) const {
 void write_farm_job(const FarmJob& job) {
   ordered_json chunks = ordered_json::array();
   for (const FarmChunk& chunk : job.chunks) {
-    chunks.push_back({{"index", chunk.index}, {"frames", render::format_frame_list(chunk.frames)}});
+    chunks.push_back({{"index", chunk.index}, {"frames", image::format_frame_list(chunk.frames)}});
   }
   ordered_json submissions = ordered_json::array();
   for (const FarmSubmission& submission : job.submissions) submissions.push_back(submission_json(submission));
@@ -102,7 +102,7 @@ void write_farm_job(const FarmJob& job) {
       {"scheduler", job.scheduler},
       {"scene", job.scene},
       {"output", job.output},
-      {"frames", render::format_frame_list(job.frames())},
+      {"frames", image::format_frame_list(job.frames())},
       {"chunk_size", job.chunk_size},
       {"chunks", chunks},
       {"task_command", job.task.command},
@@ -126,8 +126,8 @@ void write_farm_job(const FarmJob& job) {
       {"submissions", submissions},
   };
   const std::string text = document.dump(2) + "\n";
-  render::write_file_atomically(job.directory / farm_job_file,
-                                {reinterpret_cast<const unsigned char*>(text.data()), text.size()});
+  base::write_file_atomically(job.directory / farm_job_file,
+                              {reinterpret_cast<const unsigned char*>(text.data()), text.size()});
 }
 
 FarmJob read_farm_job(const fs::path& directory) {
@@ -163,7 +163,7 @@ FarmJob read_farm_job(const fs::path& directory) {
   job.task.command = read.get<std::vector<std::string>>(document, "", "task_command");
   job.task.task_argument = read.get<std::size_t>(document, "", "task_argument");
   if (job.task.task_argument >= job.task.command.size()) read.fail("/task_argument", "past the end of task_command");
-  for (const FarmChunk& chunk : job.chunks) job.task.task_values.push_back(render::format_frame_list(chunk.frames));
+  for (const FarmChunk& chunk : job.chunks) job.task.task_values.push_back(image::format_frame_list(chunk.frames));
   job.assemble = read.get<std::vector<std::string>>(document, "", "assemble_command");
   job.request.name = read.get<std::string>(document, "", "job_name");
   job.request.description = read.get<std::string>(document, "", "description");
@@ -199,7 +199,7 @@ std::string local_time_text(const char* format) {
 }
 
 fs::path default_job_directory(const std::string& output_pattern, const std::string& scene_file) {
-  const fs::path first_frame = render::expand_frame_pattern(output_pattern, 0);
+  const fs::path first_frame = image::expand_frame_pattern(output_pattern, 0);
   const fs::path output_folder = fs::absolute(first_frame.parent_path().empty() ? "." : first_frame.parent_path());
   const fs::path base = output_folder.lexically_normal() / ".pace-farm" /
                         (fs::path(scene_file).stem().string() + "-" + local_time_text("%Y%m%d-%H%M%S"));

@@ -2,8 +2,8 @@
 
 #include <fmt/core.h>
 
+#include "pace/base/input_error.h"
 #include "pace/farm/slurm_queue.h"
-#include "pace/image/input_error.h"
 
 namespace pace::farm {
 
@@ -22,7 +22,7 @@ const char* to_string(QueueState state) noexcept {
 std::unique_ptr<FarmQueue> make_farm_queue(const std::string& name) {
   // One line per scheduler pace can hand work to.
   if (name == "slurm") return std::make_unique<SlurmQueue>();
-  throw render::InputError(fmt::format("scheduler \"{}\": expected slurm", name));
+  throw base::InputError(fmt::format("scheduler \"{}\": expected slurm", name));
 }
 
 }  // namespace pace::farm

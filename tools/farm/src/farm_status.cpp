@@ -59,8 +59,8 @@ FarmStatus farm_status(const FarmJob& job, const FarmQueue& queue) {
   for (const FarmChunk& chunk : job.chunks) {
     ChunkStatus entry;
     entry.index = chunk.index;
-    entry.frames = render::format_frame_list(chunk.frames);
-    entry.missing = render::frames_missing_on_disk(job.output, chunk.frames);
+    entry.frames = image::format_frame_list(chunk.frames);
+    entry.missing = sequence::frames_missing_on_disk(job.output, chunk.frames);
     QueueStatus task;
     if (const FarmSubmission* submission = job.latest_submission_of(chunk.index)) {
       task = task_status(*submission, chunk.index);
@@ -110,7 +110,7 @@ std::string tail_of_file(const fs::path& file, int lines) {
 std::string status_text(const FarmJob& job, const FarmStatus& status, int tail_lines) {
   std::string text =
       fmt::format("{}: {} of {} frames done", job.directory.string(), status.frames_done, status.frames_total);
-  if (!status.missing.empty()) text += fmt::format("; missing {}", render::format_frame_list(status.missing));
+  if (!status.missing.empty()) text += fmt::format("; missing {}", image::format_frame_list(status.missing));
   text += "\n";
 
   std::map<ChunkState, int> counts;
@@ -127,7 +127,7 @@ std::string status_text(const FarmJob& job, const FarmStatus& status, int tail_l
       text += fmt::format(" ({})", chunk.queue_detail);
     }
     if (!chunk.missing.empty() && chunk.state != ChunkState::pending) {
-      text += fmt::format(", missing {}", render::format_frame_list(chunk.missing));
+      text += fmt::format(", missing {}", image::format_frame_list(chunk.missing));
     }
     text += "\n";
     // The log says why: shown for failed chunks, and for missing ones whose task the queue forgot

@@ -11,14 +11,14 @@
 #include <fmt/core.h>
 #include <unistd.h>
 
+#include "pace/base/input_error.h"
 #include "pace/farm/farm_status.h"
 #include "pace/image/frame_list.h"
-#include "pace/image/input_error.h"
 #include "pace/pictures/animated_gif.h"
 
 namespace pace::farm {
 namespace fs = std::filesystem;
-using render::InputError;
+using base::InputError;
 namespace {
 
 // A file the assemble job will write: its extension and a folder it can write to, checked now.
@@ -74,7 +74,8 @@ void check_limits(const FarmSubmitOptions& options) {
 
 FarmJob create_farm_job(const FarmSubmitOptions& options, const FarmQueue& queue) {
   check_limits(options);
-  const render::PreparedRender prepared = render::prepare_render(options.render);  // the scene and every render option
+  const sequence::PreparedRender prepared =
+      sequence::prepare_render(options.render);  // the scene and every render option
   FarmJob job;
   job.scheduler = queue.name();
   job.scene = prepared.job.scene_label;
@@ -90,14 +91,15 @@ FarmJob create_farm_job(const FarmSubmitOptions& options, const FarmQueue& queue
 
   job.directory = job_folder(options.job_dir, job.output, prepared.scene_file);
   const std::string pace = this_executable();
-  render::RenderRequest task = options.render;
+  sequence::RenderRequest task = options.render;
   task.skip_existing = true;  // a re-run task renders only what is missing
   job.task.command = {pace, "render"};
   constexpr const char* placeholder = "CHUNK";
-  for (const std::string& argument : render::render_arguments(task, placeholder)) job.task.command.push_back(argument);
+  for (const std::string& argument : sequence::render_arguments(task, placeholder))
+    job.task.command.push_back(argument);
   job.task.task_argument = static_cast<std::size_t>(
       std::find(job.task.command.begin(), job.task.command.end(), placeholder) - job.task.command.begin());
-  for (const FarmChunk& chunk : job.chunks) job.task.task_values.push_back(render::format_frame_list(chunk.frames));
+  for (const FarmChunk& chunk : job.chunks) job.task.task_values.push_back(image::format_frame_list(chunk.frames));
   job.assemble = {pace, "farm", "check", job.directory.string()};
 
   const std::string stem = fs::path(prepared.scene_file).stem().string();
@@ -108,7 +110,7 @@ FarmJob create_farm_job(const FarmSubmitOptions& options, const FarmQueue& queue
   job.request.scheduler_arguments = options.scheduler_arguments;
   job.request.description = fmt::format(
       "pace farm: {}, frames {} in {} chunks of {}, to {}\nWritten by `pace farm submit` on {}; job folder {}",
-      job.scene, render::format_frame_list(prepared.job.frames), job.chunks.size(), job.chunk_size, job.output,
+      job.scene, image::format_frame_list(prepared.job.frames), job.chunks.size(), job.chunk_size, job.output,
       local_time_text(), job.directory.string());
   job.array_script = "render" + queue.script_extension();
   job.assemble_script = "assemble" + queue.script_extension();
@@ -160,7 +162,7 @@ nlohmann::ordered_json submission_json(const FarmJob& job, const FarmSubmission*
     result["array_job"] = submission->array_job;
     result["assemble_job"] = submission->assemble_job;
     for (const int index : submission->chunks) {
-      chunks.push_back({{"index", index}, {"frames", render::format_frame_list(job.chunks.at(index).frames)}});
+      chunks.push_back({{"index", index}, {"frames", image::format_frame_list(job.chunks.at(index).frames)}});
     }
   }
   result["chunks"] = chunks;

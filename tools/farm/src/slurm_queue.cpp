@@ -9,14 +9,14 @@
 
 #include <fmt/core.h>
 
+#include "pace/base/atomic_file.h"
+#include "pace/base/input_error.h"
 #include "pace/farm/process.h"
-#include "pace/image/atomic_file.h"
 #include "pace/image/frame_list.h"
-#include "pace/image/input_error.h"
 
 namespace pace::farm {
 namespace fs = std::filesystem;
-using render::InputError;
+using base::InputError;
 namespace {
 
 std::string trimmed(std::string_view text) {
@@ -104,7 +104,7 @@ std::string command_line(const std::vector<std::string>& command) {
 }
 
 void write_script(const fs::path& script, const std::string& text) {
-  render::write_file_atomically(script, {reinterpret_cast<const unsigned char*>(text.data()), text.size()});
+  base::write_file_atomically(script, {reinterpret_cast<const unsigned char*>(text.data()), text.size()});
   fs::permissions(script, fs::perms::owner_exec | fs::perms::group_exec | fs::perms::others_exec,
                   fs::perm_options::add);
 }
@@ -161,7 +161,7 @@ std::map<int, QueueStatus> parse_squeue_tasks(const std::string& output) {
 
 std::string slurm_array_spec(const std::vector<int>& indices, int max_running) {
   // A frame list with Slurm's step separator ("0-20:2" where pace writes "0-20x2").
-  std::string spec = render::format_frame_list(indices);
+  std::string spec = image::format_frame_list(indices);
   std::replace(spec.begin(), spec.end(), 'x', ':');
   if (max_running > 0) spec += fmt::format("%{}", max_running);
   return spec;

@@ -7,7 +7,7 @@
 
 #include "pace/measure/trajectory_length.h"
 #include "pace/scene/scene_evaluator.h"
-#include "pace/trace/camera.h"
+#include "pace/world/camera.h"
 #include "speed_steps.h"
 
 namespace pace::measure {
@@ -25,33 +25,33 @@ glm::dvec4 world_rotation(const glm::dmat4& world) noexcept {
   return {q.x, q.y, q.z, q.w};
 }
 
-ObjectSpeed measure_node_speed(const render::Scene& scene, std::size_t index, const std::vector<int>& frames) {
+ObjectSpeed measure_node_speed(const scene::Scene& scene, std::size_t index, const std::vector<int>& frames) {
   if (index >= scene.objects.size()) throw std::invalid_argument("measure_node_speed: no such object");
   if (frames.empty()) throw std::invalid_argument("measure_node_speed: no frames to measure");
-  const render::SceneObject& object = scene.objects[index];
+  const scene::SceneObject& object = scene.objects[index];
   const auto position = [&](double t) {
-    return glm::dvec3(render::world_transform(scene, index, t) * glm::dvec4(object.pivot, 1.0));
+    return glm::dvec3(scene::world_transform(scene, index, t) * glm::dvec4(object.pivot, 1.0));
   };
-  const std::vector<double> breakpoints = render::motion_breakpoints(scene, index);
+  const std::vector<double> breakpoints = scene::motion_breakpoints(scene, index);
 
   ObjectSpeed result;
   result.name = object.name;
   result.object = index;
   result.timing = "asset";
   result.has_parent = true;  // steps are world distances
-  result.color = object.color.evaluate(render::timing_parameter(scene, object.color.timing, frames.front()));
+  result.color = object.color.evaluate(scene::timing_parameter(scene, object.color.timing, frames.front()));
   for (std::size_t k = 0; k < frames.size(); ++k) {
     const double t = frames[k];
     SpeedSample sample;
     sample.frame = frames[k];
-    sample.time = render::seconds_at(scene, t);
+    sample.time = scene::seconds_at(scene, t);
     sample.u = sample.time;
-    const glm::dmat4 world = render::world_transform(scene, index, t);
+    const glm::dmat4 world = scene::world_transform(scene, index, t);
     sample.position = glm::dvec3(world * glm::dvec4(object.pivot, 1.0));
     sample.rotation = world_rotation(world);
-    sample.weights = render::morph_weights(scene, index, t);
+    sample.weights = scene::morph_weights(scene, index, t);
     sample.s = k == 0 ? 0.0 : result.samples.back().s + trajectory_length(position, frames[k - 1], t, breakpoints);
-    const render::Camera camera(render::camera_pose(scene, t), scene.image.width, scene.image.height);
+    const world::Camera camera(scene::camera_pose(scene, t), scene.image.width, scene.image.height);
     sample.screen = camera.project(sample.position);
     result.samples.push_back(sample);
   }

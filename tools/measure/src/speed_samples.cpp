@@ -7,20 +7,20 @@
 
 #include <fmt/core.h>
 
-#include "pace/image/input_error.h"
+#include "pace/base/input_error.h"
 #include "pace/measure/node_speed.h"
 #include "pace/scene/scene_evaluator.h"
-#include "pace/trace/camera.h"
+#include "pace/world/camera.h"
 #include "speed_steps.h"
 
 namespace pace::measure {
 namespace {
 
-const anim::PositionMotion* path_motion(const render::SceneObject& object) noexcept {
+const anim::PositionMotion* path_motion(const scene::SceneObject& object) noexcept {
   return std::get_if<anim::PositionMotion>(&object.position);
 }
 
-anim::FrameInterval scene_interval(const render::Scene& scene) {
+anim::FrameInterval scene_interval(const scene::Scene& scene) {
   return {static_cast<double>(scene.frame_start), static_cast<double>(scene.frame_end)};
 }
 
@@ -34,7 +34,7 @@ std::string comparable_timing_names() {
   return names;
 }
 
-anim::DistanceTiming timing_for_mode(const std::string& mode, const render::Scene& scene) {
+anim::DistanceTiming timing_for_mode(const std::string& mode, const scene::Scene& scene) {
   const anim::FrameInterval frames = scene_interval(scene);
   using Kind = anim::DistanceTimingKind;
   switch (anim::distance_timing_kind_from_name(mode).value_or(Kind::distance_curve)) {
@@ -44,28 +44,28 @@ anim::DistanceTiming timing_for_mode(const std::string& mode, const render::Scen
     case Kind::acceleration_ease: return anim::DistanceTiming::acceleration_ease(frames);
     case Kind::distance_curve: break;  // needs knots: not a mode
   }
-  throw render::InputError(
+  throw base::InputError(
       fmt::format("--compare-timing \"{}\": unknown timing (expected one of {})", mode, comparable_timing_names()));
 }
 
-std::vector<std::size_t> measured_objects(const render::Scene& scene, const std::vector<std::string>& names) {
+std::vector<std::size_t> measured_objects(const scene::Scene& scene, const std::vector<std::string>& names) {
   const auto moves = [&](std::size_t i) { return path_motion(scene.objects[i]) || scene.objects[i].animated; };
   std::vector<std::size_t> result;
   for (std::size_t i = 0; i < scene.objects.size(); ++i)
     if (moves(i)) result.push_back(i);
   if (result.empty()) {
-    throw render::InputError(fmt::format("{}: no object follows a path or is animated", scene.file));
+    throw base::InputError(fmt::format("{}: no object follows a path or is animated", scene.file));
   }
   if (names.empty()) return result;
   std::vector<std::size_t> picked;
   for (const std::string& name : names) {
     const auto found = std::find_if(scene.objects.begin(), scene.objects.end(),
-                                    [&](const render::SceneObject& object) { return object.name == name; });
+                                    [&](const scene::SceneObject& object) { return object.name == name; });
     if (found == scene.objects.end())
-      throw render::InputError(fmt::format("{}: --object \"{}\": no object of that name", scene.file, name));
+      throw base::InputError(fmt::format("{}: --object \"{}\": no object of that name", scene.file, name));
     const auto index = static_cast<std::size_t>(found - scene.objects.begin());
     if (!moves(index)) {
-      throw render::InputError(
+      throw base::InputError(
           fmt::format("{}: --object \"{}\": it neither follows a path nor is animated", scene.file, name));
     }
     if (std::find(picked.begin(), picked.end(), index) == picked.end()) picked.push_back(index);
@@ -73,11 +73,11 @@ std::vector<std::size_t> measured_objects(const render::Scene& scene, const std:
   return picked;
 }
 
-ObjectSpeed measure_object_speed(const render::Scene& scene, std::size_t index, const std::vector<int>& frames,
+ObjectSpeed measure_object_speed(const scene::Scene& scene, std::size_t index, const std::vector<int>& frames,
                                  const std::optional<anim::DistanceTiming>& timing) {
   if (index < scene.objects.size() && !path_motion(scene.objects[index]) && scene.objects[index].animated) {
     if (timing) {
-      throw render::InputError(
+      throw base::InputError(
           fmt::format("--compare-timing: \"{}\" is moved by its animation, not by a path", scene.objects[index].name));
     }
     return measure_node_speed(scene, index, frames);
@@ -87,13 +87,13 @@ ObjectSpeed measure_object_speed(const render::Scene& scene, std::size_t index, 
   if (frames.empty()) throw std::invalid_argument("no frames to measure");
 
   // A retimed copy keeps the original scene untouched; the arc-length table is shared by value.
-  std::optional<render::Scene> retimed;
+  std::optional<scene::Scene> retimed;
   if (timing) {
     retimed = scene;
     std::get<anim::PositionMotion>(retimed->objects[index].position).set_timing(*timing);
   }
-  const render::Scene& measured = retimed ? *retimed : scene;
-  const render::SceneObject& object = measured.objects[index];
+  const scene::Scene& measured = retimed ? *retimed : scene;
+  const scene::SceneObject& object = measured.objects[index];
   const anim::PositionMotion& motion = *path_motion(object);
 
   ObjectSpeed result;
@@ -103,7 +103,7 @@ ObjectSpeed measure_object_speed(const render::Scene& scene, std::size_t index, 
   result.has_parent = object.parent.has_value();
   result.length = motion.length();
   const auto color_at = [&](double t) {
-    return object.color.evaluate(render::timing_parameter(measured, object.color.timing, t));
+    return object.color.evaluate(scene::timing_parameter(measured, object.color.timing, t));
   };
   result.color = color_at(frames.front());
 
@@ -115,9 +115,9 @@ ObjectSpeed measure_object_speed(const render::Scene& scene, std::size_t index, 
     sample.time = (t - measured.frame_start) / measured.fps;
     sample.u = motion.u_at_time(t);
     sample.s = motion.s_at_time(t);
-    const glm::dmat4 world = render::world_transforms(measured, t)[index];
+    const glm::dmat4 world = scene::world_transforms(measured, t)[index];
     sample.position = glm::dvec3(world * glm::dvec4(object.pivot, 1.0));
-    const render::Camera camera(render::camera_pose(measured, t), measured.image.width, measured.image.height);
+    const world::Camera camera(scene::camera_pose(measured, t), measured.image.width, measured.image.height);
     sample.screen = camera.project(sample.position);
     result.samples.push_back(sample);
   }
@@ -125,7 +125,7 @@ ObjectSpeed measure_object_speed(const render::Scene& scene, std::size_t index, 
   return result;
 }
 
-std::vector<ObjectSpeed> measure_speeds(const render::Scene& scene, const std::vector<int>& frames,
+std::vector<ObjectSpeed> measure_speeds(const scene::Scene& scene, const std::vector<int>& frames,
                                         const std::vector<std::string>& names) {
   std::vector<ObjectSpeed> measured;
   for (const std::size_t index : measured_objects(scene, names))

@@ -7,8 +7,8 @@
 #include <OpenImageIO/imageio.h>
 #include <fmt/core.h>
 
-#include "pace/image/atomic_file.h"
-#include "pace/image/input_error.h"
+#include "pace/base/atomic_file.h"
+#include "pace/base/input_error.h"
 #include "pace/image/srgb.h"
 #include "pace/pictures/picture_limits.h"
 
@@ -16,13 +16,13 @@ namespace pace::pictures {
 namespace {
 
 // 8-bit sRGB pixels of a linear frame, row by row.
-std::vector<unsigned char> display_pixels(const render::Image& image) {
+std::vector<unsigned char> display_pixels(const image::Image& image) {
   std::vector<unsigned char> pixels;
   pixels.reserve(static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 3);
   for (int y = 0; y < image.height; ++y)
     for (int x = 0; x < image.width; ++x) {
       const glm::vec3 linear = image.pixel(x, y);
-      for (int c = 0; c < 3; ++c) pixels.push_back(render::encode_srgb8(linear[c]));
+      for (int c = 0; c < 3; ++c) pixels.push_back(image::encode_srgb8(linear[c]));
     }
   return pixels;
 }
@@ -33,10 +33,10 @@ void write_animated_gif(const std::vector<SequenceFrame>& frames, const std::str
   auto out = OIIO::ImageOutput::create(path);
   if (!out) throw std::runtime_error(fmt::format("{}: {}", path, OIIO::geterror()));
   if (!out->supports("multiimage") || !out->supports("appendsubimage"))
-    throw render::InputError(fmt::format("{}: this format cannot hold an animation; use .gif", path));
-  render::Image image = read_sequence_frame(frames.front());
+    throw base::InputError(fmt::format("{}: this format cannot hold an animation; use .gif", path));
+  image::Image image = read_sequence_frame(frames.front());
   const int width = image.width, height = image.height;
-  render::AtomicFile file(path);
+  base::AtomicFile file(path);
   const std::string temporary = file.temporary().string();
   OIIO::ImageSpec spec(width, height, 3, OIIO::TypeDesc::UINT8);
   // GIF delays are in hundredths of a second; the writer derives them from this rational rate.
@@ -63,7 +63,7 @@ void write_animated_gif(const std::vector<SequenceFrame>& frames, const std::str
 
 void check_gif_fps(double fps) {
   if (!(fps > 0 && fps <= max_gif_fps))
-    throw render::InputError(fmt::format("--fps {}: expected more than 0 and at most {}", fps, max_gif_fps));
+    throw base::InputError(fmt::format("--fps {}: expected more than 0 and at most {}", fps, max_gif_fps));
 }
 
 }  // namespace pace::pictures

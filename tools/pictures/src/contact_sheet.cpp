@@ -7,7 +7,7 @@
 
 #include <fmt/core.h>
 
-#include "pace/image/input_error.h"
+#include "pace/base/input_error.h"
 
 namespace pace::pictures {
 namespace {
@@ -16,7 +16,7 @@ constexpr int gap = 4;  // pixels between cells and around the sheet
 const glm::vec3 sheet_background{0.12f, 0.12f, 0.13f};
 
 // A frame scaled to cell_width (keeping its aspect), sRGB-encoded.
-Canvas cell_picture(const render::Image& image, int cell_width, int cell_height) {
+Canvas cell_picture(const image::Image& image, int cell_width, int cell_height) {
   Canvas full = Canvas::from_linear(image);
   if (cell_width == image.width) return full;
   return full.resized(cell_width, cell_height);
@@ -25,8 +25,8 @@ Canvas cell_picture(const render::Image& image, int cell_width, int cell_height)
 }  // namespace
 
 Canvas make_contact_sheet(const std::vector<SequenceFrame>& frames, int columns, int cell_width) {
-  if (frames.empty()) throw render::InputError("a contact sheet needs at least one frame");
-  render::Image first = read_sequence_frame(frames.front());
+  if (frames.empty()) throw base::InputError("a contact sheet needs at least one frame");
+  image::Image first = read_sequence_frame(frames.front());
   const int count = static_cast<int>(frames.size());
   if (columns <= 0) columns = static_cast<int>(std::ceil(std::sqrt(count)));
   columns = std::min(columns, count);
@@ -40,7 +40,7 @@ Canvas make_contact_sheet(const std::vector<SequenceFrame>& frames, int columns,
     const int x = gap + (i % columns) * (cell_width + gap);
     const int y = gap + (i / columns) * (cell_height + gap);
     const auto& frame = frames[static_cast<std::size_t>(i)];
-    const render::Image image = i == 0 ? std::move(first) : read_sequence_frame(frame, width, height);
+    const image::Image image = i == 0 ? std::move(first) : read_sequence_frame(frame, width, height);
     sheet.paste(cell_picture(image, cell_width, cell_height), x, y);
     const std::string label = fmt::format("{}", frame.frame);
     // A dark tab behind the number keeps it readable on any frame.

@@ -13,7 +13,7 @@ extern "C" {
 #include <libswscale/swscale.h>
 }
 
-#include "pace/image/atomic_file.h"
+#include "pace/base/atomic_file.h"
 #include "pace/image/srgb.h"
 
 namespace pace::pictures {
@@ -49,13 +49,13 @@ struct FormatFree {
 };
 
 // 8-bit sRGB RGB rows of a linear frame, padded to even sides by repeating the last column and row.
-std::vector<std::uint8_t> display_rgb(const render::Image& image, int width, int height) {
+std::vector<std::uint8_t> display_rgb(const image::Image& image, int width, int height) {
   std::vector<std::uint8_t> rgb(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 3);
   for (int y = 0; y < height; ++y) {
     for (int x = 0; x < width; ++x) {
       const glm::vec3 linear = image.pixel(std::min(x, image.width - 1), std::min(y, image.height - 1));
       const std::size_t at = 3 * (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + x);
-      for (int c = 0; c < 3; ++c) rgb[at + c] = render::encode_srgb8(linear[c]);
+      for (int c = 0; c < 3; ++c) rgb[at + c] = image::encode_srgb8(linear[c]);
     }
   }
   return rgb;
@@ -168,9 +168,9 @@ class Mp4Writer {
 void write_movie(const std::vector<SequenceFrame>& frames, const std::string& path, const MovieSettings& settings) {
   if (frames.empty()) throw std::invalid_argument(fmt::format("{}: no frames to write", path));
   av_log_set_level(AV_LOG_ERROR);  // x264 reports its settings at the info level
-  render::Image image = read_sequence_frame(frames.front());
+  image::Image image = read_sequence_frame(frames.front());
   const int width = image.width, height = image.height;
-  render::AtomicFile file(path);
+  base::AtomicFile file(path);
   {
     Mp4Writer writer(file.temporary().string(), path, padded_side(width), padded_side(height), settings);
     for (std::size_t i = 0; i < frames.size(); ++i) {

@@ -37,11 +37,11 @@ Canvas::Canvas(int width, int height, glm::vec3 background) : width_(width), hei
   OIIO::ImageBufAlgo::fill(buffer_, channels(background));
 }
 
-Canvas Canvas::from_linear(const render::Image& image) {
+Canvas Canvas::from_linear(const image::Image& image) {
   Canvas canvas(image.width, image.height, glm::vec3(0));
   for (int y = 0; y < image.height; ++y)
     for (int x = 0; x < image.width; ++x) {
-      const auto value = channels(render::encode_srgb(image.pixel(x, y)));
+      const auto value = channels(image::encode_srgb(image.pixel(x, y)));
       canvas.buffer_.setpixel(x, y, value.data(), 3);
     }
   return canvas;

@@ -58,7 +58,7 @@ std::vector<PlotSeries> speed_series(const std::vector<measure::ObjectSpeed>& ob
   std::vector<PlotSeries> series;
   auto add = [&](const measure::ObjectSpeed& object, bool dashed) {
     PlotSeries s;
-    const glm::vec3 color = readable(render::encode_srgb(glm::vec3(object.color)));
+    const glm::vec3 color = readable(image::encode_srgb(glm::vec3(object.color)));
     s.color = dashed ? color * 0.55f + white * 0.45f : color;
     s.dashed = dashed;
     s.label = fmt::format("{} ({})", object.name, object.timing);

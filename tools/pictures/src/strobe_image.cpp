@@ -7,8 +7,8 @@
 #include <fmt/core.h>
 
 #include "pace/scene/scene_evaluator.h"
-#include "pace/trace/camera.h"
 #include "pace/trace/renderer.h"
+#include "pace/world/camera.h"
 
 namespace pace::pictures {
 namespace {
@@ -17,15 +17,15 @@ constexpr int path_subsamples = 8;      // path polyline points per frame
 constexpr double tick_half_length = 6;  // pixels
 
 // The path on screen, sampled between the frames of `object` (world positions through `camera`).
-std::vector<glm::dvec2> path_on_screen(const render::Scene& scene, const measure::ObjectSpeed& object,
-                                       const render::Camera& camera) {
+std::vector<glm::dvec2> path_on_screen(const scene::Scene& scene, const measure::ObjectSpeed& object,
+                                       const world::Camera& camera) {
   std::vector<glm::dvec2> points;
   const glm::dvec3 pivot = scene.objects[object.object].pivot;
   const int first = object.samples.front().frame, last = object.samples.back().frame;
   const int count = std::max(1, (last - first) * path_subsamples);
   for (int i = 0; i <= count; ++i) {
     const double t = first + (last - first) * static_cast<double>(i) / count;
-    const glm::dmat4 world = render::world_transforms(scene, t)[object.object];
+    const glm::dmat4 world = scene::world_transforms(scene, t)[object.object];
     if (const auto p = camera.project(glm::dvec3(world * glm::dvec4(pivot, 1.0)))) points.push_back(*p);
   }
   return points;
@@ -45,17 +45,17 @@ glm::vec3 relative_speed_color(double speed, double mean) noexcept {
   return speed_ramp(0.5 + (speed / mean - 1.0));
 }
 
-Canvas render_strobe(const render::Scene& scene, const std::vector<measure::ObjectSpeed>& objects, int every) {
+Canvas render_strobe(const scene::Scene& scene, const std::vector<measure::ObjectSpeed>& objects, int every) {
   if (objects.empty() || objects.front().samples.empty()) throw std::invalid_argument("strobe: nothing to draw");
   const std::vector<measure::SpeedSample>& ticks = objects.front().samples;
   std::vector<int> frames;
   for (const measure::SpeedSample& sample : ticks) frames.push_back(sample.frame);
   const std::vector<int> exposures = strobed_frames(frames, every);
 
-  render::ScenePrototypes prototypes = render::build_prototypes(scene);
+  scene::ScenePrototypes prototypes = scene::build_prototypes(scene);
   const double first = frames.front();
   std::vector<std::size_t> instance_objects;
-  render::FrameDescription description = render::describe_frame(scene, prototypes, first, 0, &instance_objects);
+  world::FrameDescription description = scene::describe_frame(scene, prototypes, first, 0, &instance_objects);
   // Strobed objects, and whatever hangs from them, leave the base frame and come back once per
   // exposure (parents come before children in the evaluation order).
   std::vector<bool> strobed(scene.objects.size(), false);
@@ -63,32 +63,32 @@ Canvas render_strobe(const render::Scene& scene, const std::vector<measure::Obje
   for (const std::size_t i : scene.evaluation_order)
     if (const auto parent = scene.objects[i].parent) strobed[i] = strobed[i] || strobed[*parent];
   // Deforming meshes (skins, morphs) stay as they are at the first frame.
-  for (std::size_t i = 0; i < scene.objects.size(); ++i) strobed[i] = strobed[i] && !render::deforms(scene.objects[i]);
-  std::vector<render::Instance> instances;
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) strobed[i] = strobed[i] && !scene::deforms(scene.objects[i]);
+  std::vector<world::Instance> instances;
   for (std::size_t i = 0; i < description.instances.size(); ++i)
     if (!strobed[instance_objects[i]]) instances.push_back(description.instances[i]);
   for (const int frame : exposures) {
-    const std::vector<glm::dmat4> world = render::world_transforms(scene, frame);
+    const std::vector<glm::dmat4> world = scene::world_transforms(scene, frame);
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
-      if (!strobed[i] || prototypes.object_prototype[i] == render::ScenePrototypes::no_prototype) continue;
-      const render::SceneObject& scene_object = scene.objects[i];
-      render::Instance instance;
+      if (!strobed[i] || prototypes.object_prototype[i] == scene::ScenePrototypes::no_prototype) continue;
+      const scene::SceneObject& scene_object = scene.objects[i];
+      world::Instance instance;
       instance.prototype = prototypes.object_prototype[i];
       instance.transform_open = instance.transform_close = world[i];
-      instance.color = scene_object.color.evaluate(render::timing_parameter(scene, scene_object.color.timing, frame));
+      instance.color = scene_object.color.evaluate(scene::timing_parameter(scene, scene_object.color.timing, frame));
       instances.push_back(instance);
     }
   }
   description.instances = std::move(instances);
 
-  render::RenderSettings settings;
+  trace::RenderSettings settings;
   settings.width = scene.image.width;
   settings.height = scene.image.height;
   settings.samples = scene.image.samples;
-  render::Renderer renderer(std::move(prototypes.prototypes), settings);
+  trace::Renderer renderer(std::move(prototypes.prototypes), settings);
   Canvas canvas = Canvas::from_linear(renderer.render(description));
 
-  const render::Camera camera(description.camera, scene.image.width, scene.image.height);
+  const world::Camera camera(description.camera, scene.image.width, scene.image.height);
   for (const measure::ObjectSpeed& object : objects) {
     // A light line on a dark edge reads on dark and light backgrounds alike.
     const std::vector<glm::dvec2> path = path_on_screen(scene, object, camera);

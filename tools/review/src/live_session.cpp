@@ -67,7 +67,7 @@ bool is_session_url(std::string_view url) {
 
 }  // namespace
 
-LiveSession::LiveSession(LiveSettings settings, render::PreparedRender first, fs::path work_directory)
+LiveSession::LiveSession(LiveSettings settings, sequence::PreparedRender first, fs::path work_directory)
     : settings_(std::move(settings)), work_(std::move(work_directory)), first_(std::move(first)) {
   page_.live = true;
   page_.status = "loading";
@@ -98,7 +98,7 @@ bool LiveSession::superseded(long generation) const noexcept { return stopping_ 
 void LiveSession::run() {
   long started = 0;
   for (;;) {
-    std::optional<render::PreparedRender> prepared;
+    std::optional<sequence::PreparedRender> prepared;
     long generation = 0;
     {
       std::unique_lock lock(mutex_);
@@ -111,13 +111,13 @@ void LiveSession::run() {
   }
 }
 
-void LiveSession::render_generation(long generation, std::optional<render::PreparedRender> prepared) {
+void LiveSession::render_generation(long generation, std::optional<sequence::PreparedRender> prepared) {
   static constexpr Pass passes[] = {{" (quarter size)", 4, true}, {"", 1, false}};
   try {
     if (!prepared) {
-      render::RenderRequest options = settings_.render;
+      sequence::RenderRequest options = settings_.render;
       options.output = (work_ / frames_folder / "pass.####.png").string();  // each pass names its own
-      prepared = render::prepare_render(options);
+      prepared = sequence::prepare_render(options);
     }
     const SpeedPanel panel = publish_scene(*prepared);
     for (const Pass& pass : passes)
@@ -144,11 +144,11 @@ void LiveSession::render_generation(long generation, std::optional<render::Prepa
   }
 }
 
-SpeedPanel LiveSession::publish_scene(const render::PreparedRender& prepared) {
+SpeedPanel LiveSession::publish_scene(const sequence::PreparedRender& prepared) {
   ReviewPage next;
   next.live = true;
   next.title = prepared.job.scene_label;
-  next.rate = render::frame_rate_from_fps(prepared.scene.fps);
+  next.rate = image::frame_rate_from_fps(prepared.scene.fps);
   next.width = prepared.job.settings.width;
   next.height = prepared.job.settings.height;
   next.onion_frames = settings_.onion_frames;
@@ -157,7 +157,7 @@ SpeedPanel LiveSession::publish_scene(const render::PreparedRender& prepared) {
   next.speed = panel.graph;
   next.speed_note = panel.note;
   std::vector<fs::path> watched;
-  for (const std::string& file : render::scene_input_files(prepared.scene)) watched.emplace_back(file);
+  for (const std::string& file : scene::scene_input_files(prepared.scene)) watched.emplace_back(file);
 
   const std::lock_guard lock(mutex_);
   // The last good frames stay on the page until this scene's replace them.
@@ -177,7 +177,7 @@ SpeedPanel LiveSession::publish_scene(const render::PreparedRender& prepared) {
   return panel;
 }
 
-bool LiveSession::render_pass(long generation, const render::PreparedRender& prepared, const Pass& pass) {
+bool LiveSession::render_pass(long generation, const sequence::PreparedRender& prepared, const Pass& pass) {
   int pass_number = 0;
   {
     const std::lock_guard lock(mutex_);
@@ -186,10 +186,10 @@ bool LiveSession::render_pass(long generation, const render::PreparedRender& pre
   remove_unused_passes();  // those that no frame on the page shows any more
   const fs::path directory = work_ / frames_folder / std::to_string(pass_number);
   fs::create_directories(directory);
-  render::SequenceJob job = prepared.job;
+  sequence::SequenceJob job = prepared.job;
   // Rendered as EXR, uncompressed (quick to write and read back), then shown as display frames.
   job.pattern = (directory / "render.####.exr").string();
-  job.compression = render::ExrCompression::none;
+  job.compression = image::ExrCompression::none;
   job.skip_existing = false;
   if (pass.divisor > 1) {
     job.settings.width = std::max(1, job.settings.width / pass.divisor);
@@ -199,9 +199,9 @@ bool LiveSession::render_pass(long generation, const render::PreparedRender& pre
 
   const int total = static_cast<int>(job.frames.size());
   int done = 0;  // guarded by mutex_ (frames are written on the pipeline's writer thread)
-  render::SequenceHooks hooks;
+  sequence::SequenceHooks hooks;
   hooks.frame_written = [&](int frame, const std::string& path) {
-    const std::string shown = render::expand_frame_pattern((directory / "frame.####.png").string(), frame);
+    const std::string shown = image::expand_frame_pattern((directory / "frame.####.png").string(), frame);
     try {
       write_display_frame(path, shown, 0, 0);
     } catch (const std::exception& e) {
@@ -218,7 +218,7 @@ bool LiveSession::render_pass(long generation, const render::PreparedRender& pre
     wake_clients_.notify_all();
   };
   hooks.cancel_requested = [&] { return superseded(generation); };
-  const render::SequenceResult result = render::render_sequence(prepared.scene, prepared.prototypes, job, hooks);
+  const sequence::SequenceResult result = sequence::render_sequence(prepared.scene, prepared.prototypes, job, hooks);
   if (result.error) {
     publish_error(*result.error);
     return false;

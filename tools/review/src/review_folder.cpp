@@ -8,7 +8,7 @@
 #include <OpenImageIO/imagebufalgo.h>
 #include <fmt/core.h>
 
-#include "pace/image/atomic_file.h"
+#include "pace/base/atomic_file.h"
 #include "pace/image/frame_pattern.h"
 #include "pace/image/image_output.h"
 #include "pace/pictures/plot_sequence.h"
@@ -22,7 +22,7 @@ std::string ReviewFolder::frame_pattern(const std::string& name, const std::stri
 }
 
 std::string ReviewFolder::frame_path(const std::string& name, int frame) const {
-  return render::expand_frame_pattern(frame_pattern(name), frame);
+  return image::expand_frame_pattern(frame_pattern(name), frame);
 }
 
 std::string ReviewFolder::url_of(const fs::path& path) const {
@@ -32,10 +32,10 @@ std::string ReviewFolder::url_of(const fs::path& path) const {
 void write_display_frame(const std::string& source, const std::string& target, int width, int height) {
   // RGB is the frame as seen (a PNG's straight colour is put back over its background); shown
   // opaque, as `pace sheet` and `pace gif` show frames.
-  render::Image image = pictures::read_sequence_frame({0, source}, width, height);
-  for (std::size_t at = render::Image::channels - 1; at < image.rgba.size(); at += render::Image::channels)
+  image::Image image = pictures::read_sequence_frame({0, source}, width, height);
+  for (std::size_t at = image::Image::channels - 1; at < image.rgba.size(); at += image::Image::channels)
     image.rgba[at] = 1.0f;
-  render::write_image(image, target, {});
+  image::write_image(image, target, {});
 }
 
 bool write_display_difference(const std::string& a, const std::string& b, const std::string& target) {
@@ -49,7 +49,7 @@ bool write_display_difference(const std::string& a, const std::string& b, const 
       OIIO::ImageBufAlgo::mul(OIIO::ImageBufAlgo::absdiff(OIIO::ImageBufAlgo::channels(first, 3, rgb),
                                                           OIIO::ImageBufAlgo::channels(second, 3, rgb)),
                               review_difference_scale);
-  render::AtomicFile file(target);
+  base::AtomicFile file(target);
   if (!difference.write(file.temporary().string(), OIIO::TypeDesc::UINT8, "png")) return false;
   file.commit();
   return true;
@@ -76,8 +76,8 @@ GoldenComparison compare_with_golden(const ReviewFolder& folder, int frame, cons
 
 void write_review_page(const ReviewFolder& folder, const ReviewPage& page) {
   const std::string html = review_page_html(page);
-  render::write_file_atomically(folder.page(),
-                                std::span(reinterpret_cast<const unsigned char*>(html.data()), html.size()));
+  base::write_file_atomically(folder.page(),
+                              std::span(reinterpret_cast<const unsigned char*>(html.data()), html.size()));
 }
 
 std::string file_url(const fs::path& path) {

@@ -15,8 +15,8 @@ namespace {
 
 std::string hex_color(glm::dvec3 linear) {
   const glm::vec3 c(linear);
-  return fmt::format("#{:02x}{:02x}{:02x}", render::encode_srgb8(c.r), render::encode_srgb8(c.g),
-                     render::encode_srgb8(c.b));
+  return fmt::format("#{:02x}{:02x}{:02x}", image::encode_srgb8(c.r), image::encode_srgb8(c.g),
+                     image::encode_srgb8(c.b));
 }
 
 // JSON has no infinity: identical images have an infinite PSNR, written as null.
@@ -87,7 +87,7 @@ nlohmann::json review_data(const ReviewPage& page) {
   }
   return {{"title", page.title},
           {"fps", page.rate.fps()},
-          {"fps_text", render::format_frame_rate(page.rate)},
+          {"fps_text", image::format_frame_rate(page.rate)},
           {"width", page.width},
           {"height", page.height},
           {"frames", std::move(frames)},

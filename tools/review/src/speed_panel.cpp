@@ -9,7 +9,7 @@
 
 namespace pace::review {
 
-SpeedPanel measure_speed_panel(const render::Scene& scene, const std::string& scene_label,
+SpeedPanel measure_speed_panel(const scene::Scene& scene, const std::string& scene_label,
                                const std::vector<int>& frames) {
   SpeedPanel panel;
   try {
@@ -29,7 +29,7 @@ std::string strobe_caption(int strobe_every) {
       strobe_every);
 }
 
-bool write_strobe(const SpeedPanel& panel, const render::Scene& scene, int strobe_every,
+bool write_strobe(const SpeedPanel& panel, const scene::Scene& scene, int strobe_every,
                   const std::filesystem::path& file) {
   if (panel.objects.empty()) return false;
   pictures::render_strobe(scene, panel.objects, strobe_every).write(file.string());

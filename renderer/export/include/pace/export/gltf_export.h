@@ -18,7 +18,7 @@
 
 #include "pace/scene/scene.h"
 
-namespace pace::render {
+namespace pace::exporter {
 
 enum class GltfContainer {
   text,    // .gltf: JSON with the buffer inside as a data: URI (one self-contained file)
@@ -49,6 +49,6 @@ inline constexpr double silhouette_tolerance_pixels = 0.5;
 // The scene as glTF. Loads its OBJ meshes (SceneError naming the object's file if one cannot be
 // loaded) and reads its glTF assets again (gltf::AssetError naming the file). Throws InputError for
 // a frame where the camera looks at its own position (docs/gltf-export.md).
-GltfExport export_gltf(const Scene& scene, GltfContainer container);
+GltfExport export_gltf(const scene::Scene& scene, GltfContainer container);
 
-}  // namespace pace::render
+}  // namespace pace::exporter

@@ -16,7 +16,7 @@
 #include "pace/gltf/gltf_asset.h"
 #include "pace/scene/asset_scene.h"
 
-namespace pace::render {
+namespace pace::exporter {
 
 // A timing by distance before its interval is known (the interval is the retimed frames [A, B]).
 struct RetimeTiming {
@@ -31,7 +31,7 @@ struct RetimeRequest {
   std::string input;                           // a .gltf or .glb file
   std::string node;                            // a node's object name (docs/gltf.md, "Names")
   std::string animation;                       // as `--animation`: a name, else an index; empty: every animation
-  double fps = default_asset_fps;              // frame n is t = n / fps seconds
+  double fps = scene::default_asset_fps;       // frame n is t = n / fps seconds
   std::optional<int> first_frame, last_frame;  // default: the node's animated range
   RetimeTiming timing;
   bool with_children = false;
@@ -57,4 +57,4 @@ struct RetimeResult {
 // that does not move; and whatever the glTF loader refuses.
 RetimeResult retime_gltf(const RetimeRequest& request, GltfContainer container);
 
-}  // namespace pace::render
+}  // namespace pace::exporter

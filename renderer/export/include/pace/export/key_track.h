@@ -7,7 +7,7 @@
 #include <limits>
 #include <vector>
 
-namespace pace::render {
+namespace pace::exporter {
 
 // What a track animates: glTF's target path (and so its output accessor's type).
 enum class KeyedPath { translation, rotation, scale, weights };
@@ -53,4 +53,4 @@ struct KeyTrack {
   return frames;
 }
 
-}  // namespace pace::render
+}  // namespace pace::exporter

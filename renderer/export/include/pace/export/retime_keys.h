@@ -16,7 +16,7 @@
 #include "pace/anim/time_warp.h"
 #include "pace/export/key_track.h"
 
-namespace pace::render {
+namespace pace::exporter {
 
 // w(t): the distance warp over its interval [A, B] (anim::TimeWarp, w(A) = A, w(B) = B), the
 // identity outside it, so that keys before A and after B keep their times.
@@ -95,4 +95,4 @@ KeyTrack retime_smooth(const ChannelFunction& channel, const RetimeWarp& warp, s
 KeyTrack retime_step(const ChannelFunction& channel, const RetimeWarp& warp, std::span<const double> key_times,
                      double fps);
 
-}  // namespace pace::render
+}  // namespace pace::exporter

@@ -3,11 +3,11 @@
 
 #include <string>
 
-#include "pace/image/input_error.h"
+#include "pace/base/input_error.h"
 
 namespace pace::gltf {
 
-class AssetError : public render::InputError {
+class AssetError : public base::InputError {
  public:
   // Message "<file>: <place>: <what>" (the place left out when empty).
   AssetError(std::string file, std::string place, std::string what);

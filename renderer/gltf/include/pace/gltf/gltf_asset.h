@@ -16,7 +16,7 @@
 
 #include "pace/anim/channels.h"
 #include "pace/anim/quaternion_curve.h"
-#include "pace/trace/frame_description.h"
+#include "pace/world/frame_description.h"
 
 namespace pace::gltf {
 
@@ -36,7 +36,7 @@ struct SkinWeights {
 
 // A glTF mesh, all its triangle primitives in one prototype (one material per primitive).
 struct Mesh {
-  render::Prototype rest;  // the rest pose; its mesh has normals, flat where the file had none
+  world::Prototype rest;  // the rest pose; its mesh has normals, flat where the file had none
   std::vector<MorphTarget> targets;
   std::vector<double> default_weights;  // one per target (the mesh's `weights`, else 0)
   SkinWeights skin;
@@ -50,7 +50,7 @@ struct Skin {
 };
 
 struct Camera {
-  render::CameraPose::Projection projection = render::CameraPose::Projection::perspective;
+  world::CameraPose::Projection projection = world::CameraPose::Projection::perspective;
   double yfov_degrees = 40;            // perspective: full vertical field of view
   std::optional<double> aspect_ratio;  // perspective: width / height, when the file gives it
   double znear = 0;                    // distance to the near plane
@@ -60,7 +60,7 @@ struct Camera {
 
 // A KHR_lights_punctual light in pace's units (docs/gltf.md): its node places and aims it.
 struct Light {
-  render::Light light;  // type, colour, intensity, range, cone angles; position and direction unset
+  world::Light light;  // type, colour, intensity, range, cone angles; position and direction unset
   std::string name;
 };
 

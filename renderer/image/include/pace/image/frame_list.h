@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-namespace pace::render {
+namespace pace::image {
 
 // Parses a comma-separated list of items, each "N" (one frame), "A-B" (A to B inclusive) or
 // "A-BxS" (every S-th frame from A, not past B). Frames may be negative ("-5--1"); spaces around
@@ -18,4 +18,4 @@ std::vector<int> parse_frame_list(const std::string& spec);
 // everything else as single frames ("1-3,5-11x3,20"). Empty for no frames.
 std::string format_frame_list(const std::vector<int>& frames);
 
-}  // namespace pace::render
+}  // namespace pace::image

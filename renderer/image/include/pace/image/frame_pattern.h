@@ -3,7 +3,7 @@
 
 #include <string>
 
-namespace pace::render {
+namespace pace::image {
 
 // Replaces every frame placeholder in `pattern` by `frame`:
 //   "####" -> zero-padded to the run length ("0042"), a lone "#" -> four digits ("0042");
@@ -17,4 +17,4 @@ std::string expand_frame_pattern(const std::string& pattern, int frame);
 // Throws InputError for a malformed '%' sequence, like expand_frame_pattern.
 bool has_frame_placeholder(const std::string& pattern);
 
-}  // namespace pace::render
+}  // namespace pace::image

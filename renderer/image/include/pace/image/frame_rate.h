@@ -6,7 +6,7 @@
 #include <optional>
 #include <string>
 
-namespace pace::render {
+namespace pace::image {
 
 struct FrameRate {
   int numerator = 24;   // frames ...
@@ -36,4 +36,4 @@ std::string format_frame_rate(FrameRate rate);
 // valid one. Throws std::runtime_error "<path>: <OpenImageIO's message>" when the file cannot be read.
 std::optional<FrameRate> read_frame_rate(const std::string& path);
 
-}  // namespace pace::render
+}  // namespace pace::image

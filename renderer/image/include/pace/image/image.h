@@ -14,7 +14,7 @@
 
 #include <glm/glm.hpp>
 
-namespace pace::render {
+namespace pace::image {
 
 // An allocator whose vectors grow without zeroing: make_image_for_overwrite() uses it for images
 // that are written whole (a render), which then skip a pass over memory.
@@ -72,4 +72,4 @@ Image make_image(int width, int height);
 // The same size checks, but the pixels are left unset: for a writer that sets every one of them.
 Image make_image_for_overwrite(int width, int height);
 
-}  // namespace pace::render
+}  // namespace pace::image

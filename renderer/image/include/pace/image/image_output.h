@@ -6,7 +6,7 @@
 
 #include "pace/image/image.h"
 
-namespace pace::render {
+namespace pace::image {
 
 enum class ExrCompression { none, zip, zips, piz, rle, pxr24, b44, dwaa };
 
@@ -47,4 +47,4 @@ bool has_extension(const std::string& path, std::string_view extension);
 // seen. Throws std::runtime_error "<path>: <OpenImageIO's message>".
 Image read_image(const std::string& path);
 
-}  // namespace pace::render
+}  // namespace pace::image

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-namespace pace::render {
+namespace pace::image {
 
 class SequencePattern {
  public:
@@ -31,4 +31,4 @@ class SequencePattern {
   std::string pattern_;
 };
 
-}  // namespace pace::render
+}  // namespace pace::image

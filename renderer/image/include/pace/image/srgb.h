@@ -8,7 +8,7 @@
 
 #include <glm/glm.hpp>
 
-namespace pace::render {
+namespace pace::image {
 
 // Linear value to sRGB-encoded, both in [0, 1]; clamped to [0, 1] first, NaN becomes 0.
 inline float encode_srgb(float linear) noexcept {
@@ -31,4 +31,4 @@ inline float decode_srgb(float encoded) noexcept {
   return encoded <= 0.04045f ? encoded / 12.92f : std::pow((encoded + 0.055f) / 1.055f, 2.4f);
 }
 
-}  // namespace pace::render
+}  // namespace pace::image

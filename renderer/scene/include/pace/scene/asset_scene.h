@@ -11,7 +11,7 @@
 #include "pace/gltf/gltf_asset.h"
 #include "pace/scene/scene.h"
 
-namespace pace::render {
+namespace pace::scene {
 
 // What the command line chooses about an asset (`--camera`, `--animation`, `--fps`).
 struct AssetOptions {
@@ -46,4 +46,4 @@ PlacedAsset place_asset(Scene& scene, const gltf::Asset& asset, const std::vecto
 // or a camera that cannot see at some frame.
 Scene scene_from_asset(const gltf::Asset& asset, const AssetOptions& options);
 
-}  // namespace pace::render
+}  // namespace pace::scene

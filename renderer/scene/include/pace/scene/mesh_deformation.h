@@ -9,7 +9,7 @@
 
 #include "pace/gltf/gltf_asset.h"
 
-namespace pace::render {
+namespace pace::scene {
 
 struct MeshVertices {
   std::vector<glm::vec3> positions;
@@ -29,4 +29,4 @@ void skin_vertices(const gltf::SkinWeights& skin, std::span<const glm::mat4> joi
 std::vector<glm::mat4> joint_matrices(std::span<const glm::dmat4> joint_world,
                                       std::span<const glm::dmat4> inverse_bind);
 
-}  // namespace pace::render
+}  // namespace pace::scene

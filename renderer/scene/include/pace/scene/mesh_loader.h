@@ -3,9 +3,9 @@
 
 #include <string>
 
-#include "pace/trace/frame_description.h"
+#include "pace/world/frame_description.h"
 
-namespace pace::render {
+namespace pace::scene {
 
 // Loads every shape of the OBJ at `path` into one triangle mesh (polygons are fan-triangulated,
 // materials ignored). Per-vertex normals are kept when every face corner has one, otherwise the
@@ -13,6 +13,6 @@ namespace pace::render {
 // Throws std::runtime_error "<path>: <reason>" if the file is missing or unreadable, if the parser
 // fails, if a face refers to a vertex or normal that does not exist, if a coordinate is not
 // finite, or if there is not a single triangle.
-Prototype load_obj_mesh(const std::string& path);
+world::Prototype load_obj_mesh(const std::string& path);
 
-}  // namespace pace::render
+}  // namespace pace::scene

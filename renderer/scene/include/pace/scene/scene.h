@@ -20,10 +20,10 @@
 #include "pace/anim/timing.h"
 #include "pace/gltf/gltf_asset.h"
 #include "pace/image/image_output.h"
-#include "pace/trace/frame_description.h"
 #include "pace/trace/renderer.h"
+#include "pace/world/frame_description.h"
 
-namespace pace::render {
+namespace pace::scene {
 
 struct ShapeSpec {
   // none: a transform alone (a glTF node without a mesh, the object that places an asset);
@@ -74,42 +74,42 @@ struct SceneObject {
 // A light placed and aimed by an object's world transform each frame: at its origin, shining down
 // its −Z (KHR_lights_punctual).
 struct NodeLight {
-  Light light;
+  world::Light light;
   std::size_t object = 0;
 };
 
 // Defaults are the renderer's own (CameraPose, RenderSettings), so a scene file that leaves a key
 // out gets what the renderer would do.
 struct SceneCamera {
-  CameraPose::Projection projection = CameraPose{}.projection;
-  PointMotion position = CameraPose{}.position;
-  PointMotion look_at = CameraPose{}.look_at;
-  glm::dvec3 up = CameraPose{}.up;
-  double fov_y_degrees = CameraPose{}.fov_y_degrees;
-  double view_height = CameraPose{}.view_height;
+  world::CameraPose::Projection projection = world::CameraPose{}.projection;
+  PointMotion position = world::CameraPose{}.position;
+  PointMotion look_at = world::CameraPose{}.look_at;
+  glm::dvec3 up = world::CameraPose{}.up;
+  double fov_y_degrees = world::CameraPose{}.fov_y_degrees;
+  double view_height = world::CameraPose{}.view_height;
   // An object whose world transform places the camera instead of position and look_at: it looks
   // down the object's −Z with +Y up (a glTF camera node).
   std::optional<std::size_t> node;
-  double near_clip = CameraPose{}.near_clip;  // world units along the view
-  std::optional<double> aspect_ratio;         // width / height the camera was made for (glTF)
+  double near_clip = world::CameraPose{}.near_clip;  // world units along the view
+  std::optional<double> aspect_ratio;                // width / height the camera was made for (glTF)
 };
 
 struct ImageSettings {
-  int width = RenderSettings{}.width;      // pixels
-  int height = RenderSettings{}.height;    // pixels
-  int samples = RenderSettings{}.samples;  // per pixel
+  int width = trace::RenderSettings{}.width;      // pixels
+  int height = trace::RenderSettings{}.height;    // pixels
+  int samples = trace::RenderSettings{}.samples;  // per pixel
 };
 
 struct Scene {
-  std::string file;          // where it was read from, for messages and metadata
-  double fps = default_fps;  // pace/image/image_output.h
+  std::string file;                 // where it was read from, for messages and metadata
+  double fps = image::default_fps;  // pace/image/image_output.h
   int frame_start = 1;
   int frame_end = 48;
   ImageSettings image;
   double shutter = 0;  // motion blur interval in frames; 0: none
   glm::dvec3 background{0, 0, 0};
   SceneCamera camera;
-  std::vector<Light> lights;
+  std::vector<world::Light> lights;
   std::vector<SceneObject> objects;
   // Named timing curves u(t): t in frames to the parameter u of the channels that follow them.
   // A channel whose timing name is empty follows the global timing, u = t.
@@ -125,4 +125,4 @@ struct Scene {
   std::vector<std::string> warnings;  // each once, for the command to print
 };
 
-}  // namespace pace::render
+}  // namespace pace::scene

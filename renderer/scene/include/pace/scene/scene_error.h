@@ -5,9 +5,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "pace/image/input_error.h"
+#include "pace/base/input_error.h"
 
-namespace pace::render {
+namespace pace::scene {
 
 struct SourceLocation {
   int line = 0;    // 1-based; 0 when unknown
@@ -15,7 +15,7 @@ struct SourceLocation {
 };
 
 // Bad input (an InputError): the command line exits 2 with the message.
-class SceneError : public InputError {
+class SceneError : public base::InputError {
  public:
   // Message: "<file>:<line>:<column>: <pointer>: <what>" (line:column and pointer left out when unknown).
   SceneError(std::string file, std::string pointer, SourceLocation where, std::string what);
@@ -32,4 +32,4 @@ class SceneError : public InputError {
   std::string what_;
 };
 
-}  // namespace pace::render
+}  // namespace pace::scene

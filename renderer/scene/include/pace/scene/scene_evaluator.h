@@ -8,16 +8,16 @@
 
 #include "pace/scene/mesh_deformation.h"
 #include "pace/scene/scene.h"
-#include "pace/trace/frame_description.h"
+#include "pace/world/frame_description.h"
 
-namespace pace::render {
+namespace pace::scene {
 
 // The geometry of a scene, built once: one prototype per distinct shape (and one of its own for
 // each object whose mesh deforms), and for each object the prototype it instances.
 struct ScenePrototypes {
   static constexpr std::uint32_t no_prototype = 0xFFFFFFFFu;  // an object with nothing to draw
 
-  std::vector<Prototype> prototypes;
+  std::vector<world::Prototype> prototypes;
   std::vector<std::uint32_t> object_prototype;  // per Scene::objects entry, or no_prototype
 };
 
@@ -58,12 +58,12 @@ std::vector<double> morph_weights(const Scene& scene, std::size_t object, double
 MeshVertices deformed_vertices(const Scene& scene, std::size_t object, const std::vector<glm::dmat4>& world, double t);
 
 // The camera at time t (frames).
-CameraPose camera_pose(const Scene& scene, double t) noexcept;
+world::CameraPose camera_pose(const Scene& scene, double t) noexcept;
 
 // Everything the renderer needs for `frame`; with shutter > 0, instances also carry their
 // transforms at frame + shutter for motion blur. Objects with nothing to draw (or nothing drawable
 // this frame) have no instance; `instance_objects`, when given, receives each instance's object.
-FrameDescription describe_frame(const Scene& scene, const ScenePrototypes& prototypes, double frame, double shutter,
-                                std::vector<std::size_t>* instance_objects = nullptr);
+world::FrameDescription describe_frame(const Scene& scene, const ScenePrototypes& prototypes, double frame,
+                                       double shutter, std::vector<std::size_t>* instance_objects = nullptr);
 
-}  // namespace pace::render
+}  // namespace pace::scene

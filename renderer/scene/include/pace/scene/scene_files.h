@@ -6,10 +6,10 @@
 
 #include "pace/scene/scene.h"
 
-namespace pace::render {
+namespace pace::scene {
 
 // The scene file itself, then every file it names (meshes, resolved as the loader resolved them),
 // each once, in the order of first mention.
 std::vector<std::string> scene_input_files(const Scene& scene);
 
-}  // namespace pace::render
+}  // namespace pace::scene

@@ -1,7 +1,7 @@
 #pragma once
 // What a scene file may hold, defined once: the loader checks these, and docs/scene-format.md's
 // table of limits is tested against them (tests/scene/test_documented_limits.cpp). The image
-// limits (size, samples, shutter) are the renderer's own, pace/trace/render_limits.h.
+// limits (size, samples, shutter) are the renderer's own, pace/world/render_limits.h.
 //
 // They are tighter than anim's (pace/anim/knot.h): a scene is measured in scene units, frames and
 // degrees, so a number beyond them is a mistake — and would overflow or underflow once multiplied
@@ -9,7 +9,7 @@
 
 #include <cstdint>
 
-namespace pace::render::scene_limits {
+namespace pace::scene::scene_limits {
 
 // Every number in a scene: 0, or a magnitude in [min_number_magnitude, max_number_magnitude].
 inline constexpr double max_number_magnitude = 1e9;
@@ -46,4 +46,4 @@ inline constexpr double min_arc_length_tolerance = 1e-12;
 inline constexpr double max_arc_length_tolerance = 0.1;
 inline constexpr int max_chords_per_segment = 1000;
 
-}  // namespace pace::render::scene_limits
+}  // namespace pace::scene::scene_limits

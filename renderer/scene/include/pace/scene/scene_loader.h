@@ -4,7 +4,7 @@
 #include "pace/scene/asset_scene.h"
 #include "pace/scene/scene.h"
 
-namespace pace::render {
+namespace pace::scene {
 
 // Reads a scene: a glTF asset when the extension is .gltf or .glb (docs/gltf.md, with `asset`'s
 // camera, animation and frame rate), else a scene file (JSON, documented in docs/scene-format.md).
@@ -18,4 +18,4 @@ Scene load_scene(const std::string& path, const AssetOptions& asset = {});
 // The same, from text already in memory; `file` names it in messages and resolves mesh paths.
 Scene parse_scene(const std::string& text, const std::string& file);
 
-}  // namespace pace::render
+}  // namespace pace::scene

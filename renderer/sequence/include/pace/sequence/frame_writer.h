@@ -1,7 +1,7 @@
 #pragma once
 // Encodes and writes rendered frames on a thread of its own while the next frame renders. At most
 // `capacity` frames wait, so memory stays flat however long the sequence. Each file is written
-// atomically (pace/image/atomic_file.h).
+// atomically (pace/base/atomic_file.h).
 
 #include <atomic>
 #include <condition_variable>
@@ -16,20 +16,20 @@
 #include "pace/image/image.h"
 #include "pace/image/image_output.h"
 
-namespace pace::render {
+namespace pace::sequence {
 
 class FrameWriter {
  public:
   // Called on the writer thread after each frame is on disk.
   using WrittenCallback = std::function<void(int frame, const std::string& path)>;
 
-  FrameWriter(OutputMetadata metadata, ExrCompression compression, WrittenCallback written = {});
+  FrameWriter(image::OutputMetadata metadata, image::ExrCompression compression, WrittenCallback written = {});
   ~FrameWriter();
   FrameWriter(const FrameWriter&) = delete;
   FrameWriter& operator=(const FrameWriter&) = delete;
 
   // Queues a frame, waiting while `capacity` frames are already queued.
-  void push(int frame, std::string path, Image image);
+  void push(int frame, std::string path, image::Image image);
   // Waits for every queued frame; returns the first write error, if any. Safe to call twice.
   std::optional<std::string> finish();
   // True once a write failed; later frames are dropped.
@@ -42,12 +42,12 @@ class FrameWriter {
   struct Pending {
     int frame = 0;
     std::string path;
-    Image image;
+    image::Image image;
   };
   void run();
 
-  OutputMetadata metadata_;
-  ExrCompression compression_;
+  image::OutputMetadata metadata_;
+  image::ExrCompression compression_;
   WrittenCallback written_callback_;
   std::mutex mutex_;
   std::condition_variable ready_, space_;
@@ -59,4 +59,4 @@ class FrameWriter {
   std::thread thread_;  // last: started once everything above exists
 };
 
-}  // namespace pace::render
+}  // namespace pace::sequence

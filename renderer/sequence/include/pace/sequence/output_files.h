@@ -8,7 +8,7 @@
 
 #include "pace/image/image_output.h"
 
-namespace pace::render {
+namespace pace::sequence {
 
 // The pattern must name a writable place (its directory is created if need be) and, when more
 // than one frame is rendered, contain a frame placeholder; its extension must be .exr or .png.
@@ -21,11 +21,11 @@ std::string default_output_pattern(const std::string& scene_file);
 bool is_complete_image(const std::string& path);
 
 // "zip", "piz", … as in OpenEXR; throws InputError listing the choices.
-ExrCompression parse_exr_compression(const std::string& name);
+image::ExrCompression parse_exr_compression(const std::string& name);
 // The names parse_exr_compression() takes, as one line: "none, zip, zips, ...".
 std::string exr_compression_names();
 
 // The frames of `frames` whose file under `pattern` is not complete on disk, in order.
 std::vector<int> frames_missing_on_disk(const std::string& pattern, const std::vector<int>& frames);
 
-}  // namespace pace::render
+}  // namespace pace::sequence

@@ -13,7 +13,7 @@
 #include "pace/scene/scene_evaluator.h"
 #include "pace/sequence/sequence_render.h"
 
-namespace pace::render {
+namespace pace::sequence {
 
 // The EXR compression a render writes unless asked for another (lossless).
 inline constexpr const char* default_exr_compression = "zip";
@@ -27,14 +27,14 @@ struct RenderRequest {
   bool skip_existing = false;
   std::optional<double> shutter;  // frames
   std::string exr_compression = default_exr_compression;
-  AssetOptions asset;  // glTF assets: camera, animation, fps (docs/gltf.md)
+  scene::AssetOptions asset;  // glTF assets: camera, animation, fps (docs/gltf.md)
 };
 
 // A render ready to run: the scene loaded, its geometry built, every value checked.
 struct PreparedRender {
   std::string scene_file;  // where the scene was read from
-  Scene scene;
-  ScenePrototypes prototypes;
+  scene::Scene scene;
+  scene::ScenePrototypes prototypes;
   SequenceJob job;
 };
 
@@ -51,10 +51,10 @@ std::vector<std::string> render_arguments(const RenderRequest& request, const st
 void check_image_settings(int width, int height, int samples, double shutter);
 
 // Every frame of the scene's range, first to last.
-std::vector<int> scene_frame_range(const Scene& scene);
+std::vector<int> scene_frame_range(const scene::Scene& scene);
 
 // A frame list ("1-48x2,60"), or the scene's range when `spec` is empty. Throws InputError naming
 // --frames.
-std::vector<int> requested_frames(const std::string& spec, const Scene& scene);
+std::vector<int> requested_frames(const std::string& spec, const scene::Scene& scene);
 
-}  // namespace pace::render
+}  // namespace pace::sequence

@@ -3,7 +3,7 @@
 
 #include <string>
 
-namespace pace::render {
+namespace pace::sequence {
 
 struct ScenePath {
   std::string file;   // where to read it
@@ -20,4 +20,4 @@ ScenePath resolve_scene_path(const std::string& given);
 // when there is none.
 std::string installed_scenes_directory();
 
-}  // namespace pace::render
+}  // namespace pace::sequence

@@ -14,13 +14,13 @@
 #include "pace/trace/render_stats.h"
 #include "pace/trace/renderer.h"
 
-namespace pace::render {
+namespace pace::sequence {
 
 struct SequenceJob {
   std::vector<int> frames;  // ascending; checked with check_output_pattern() beforehand
   std::string pattern;      // output pattern (pace/image/frame_pattern.h)
-  RenderSettings settings;
-  ExrCompression compression = ExrCompression::zip;
+  trace::RenderSettings settings;
+  image::ExrCompression compression = image::ExrCompression::zip;
   bool skip_existing = false;  // keep frames already complete on disk
   std::string scene_label;     // the scene as the user named it, for the files' pace:scene_file
 };
@@ -40,7 +40,7 @@ struct SequenceHooks {
 struct SequenceResult {
   std::vector<int> rendered;  // frames traced (and written, unless `error`)
   int kept = 0;               // frames left as they were on disk (skip_existing)
-  FrameStats totals;          // rays of every rendered frame
+  trace::FrameStats totals;   // rays of every rendered frame
   double trace_seconds = 0;   // evaluating and tracing, summed over frames
   double total_seconds = 0;   // wall time of the whole call
   bool cancelled = false;
@@ -50,7 +50,7 @@ struct SequenceResult {
 // Renders `job.frames` of `scene` (whose geometry is `prototypes`, from build_prototypes()).
 // Temporary files of killed renders in the output directory are removed first. Never throws for
 // a failing frame: the result carries the error, and only complete frames are ever on disk.
-SequenceResult render_sequence(const Scene& scene, ScenePrototypes prototypes, const SequenceJob& job,
+SequenceResult render_sequence(const scene::Scene& scene, scene::ScenePrototypes prototypes, const SequenceJob& job,
                                const SequenceHooks& hooks = {});
 
-}  // namespace pace::render
+}  // namespace pace::sequence

@@ -3,7 +3,7 @@
 
 #include <cstdint>
 
-namespace pace::render {
+namespace pace::trace {
 
 struct FrameStats {
   std::uint64_t rays = 0;          // primary_rays + shadow_rays
@@ -17,4 +17,4 @@ struct FrameStats {
                                    // top-level BVH over all of them (Embree's part of the non-ray cost)
 };
 
-}  // namespace pace::render
+}  // namespace pace::trace

@@ -6,10 +6,10 @@
 #include <vector>
 
 #include "pace/image/image.h"
-#include "pace/trace/frame_description.h"
 #include "pace/trace/render_stats.h"
+#include "pace/world/frame_description.h"
 
-namespace pace::render {
+namespace pace::trace {
 
 struct RenderSettings {
   int width = 640;     // pixels
@@ -25,7 +25,7 @@ class Renderer {
   // Builds one BVH per prototype. Throws std::invalid_argument for invalid settings or a
   // malformed prototype (naming it and what is wrong), std::runtime_error with Embree's message
   // if Embree fails.
-  Renderer(std::vector<Prototype> prototypes, RenderSettings settings);
+  Renderer(std::vector<world::Prototype> prototypes, RenderSettings settings);
   ~Renderer();
   Renderer(Renderer&&) noexcept;
   Renderer& operator=(Renderer&&) noexcept;
@@ -37,7 +37,7 @@ class Renderer {
   // std::invalid_argument for an instance naming a missing prototype or with a non-finite or
   // singular transform, or for an invalid camera; std::runtime_error if Embree fails.
   // Call from one thread at a time.
-  Image render(const FrameDescription& frame, FrameStats* stats = nullptr);
+  image::Image render(const world::FrameDescription& frame, FrameStats* stats = nullptr);
 
   [[nodiscard]] const RenderSettings& settings() const noexcept;
 
@@ -46,4 +46,4 @@ class Renderer {
   std::unique_ptr<Impl> impl_;
 };
 
-}  // namespace pace::render
+}  // namespace pace::trace

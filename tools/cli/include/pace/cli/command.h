@@ -26,7 +26,7 @@ using CommandAction = std::function<int()>;
 int bad_input_exit_code(const std::string& command) noexcept;
 
 // Runs `command`'s action and returns its exit code. What escapes it is printed as one line,
-// "pace COMMAND: what", and becomes bad_input_exit_code(command) for a render::InputError (the
+// "pace COMMAND: what", and becomes bad_input_exit_code(command) for a base::InputError (the
 // user's mistake: SceneError included) and exit_failure for any other exception, so that a fault
 // of pace's own — a renderer's std::invalid_argument, say — is never reported as the user's.
 int run_action(const std::string& command, const CommandAction& action);

@@ -1,6 +1,6 @@
 #pragma once
 // The options of every command that renders frames (`pace render`, and the commands built on the
-// sequence pipeline), declared once: their CLI11 flags bound to a render::RenderRequest
+// sequence pipeline), declared once: their CLI11 flags bound to a sequence::RenderRequest
 // (pace/sequence/render_request.h), which the libraries take.
 
 #include <string>
@@ -18,12 +18,13 @@ namespace pace::cli {
 enum class OutputOption { pattern, chosen_by_command };
 
 // Adds the scene argument and an option for each of the request's values to `command`.
-void add_render_options(CLI::App& command, render::RenderRequest& request, OutputOption output = OutputOption::pattern);
+void add_render_options(CLI::App& command, sequence::RenderRequest& request,
+                        OutputOption output = OutputOption::pattern);
 
 // Adds --camera NAME, --animation NAME|INDEX and --fps F (glTF assets only) to `command`.
-void add_asset_options(CLI::App& command, render::AssetOptions& options);
+void add_asset_options(CLI::App& command, scene::AssetOptions& options);
 
 // Prints the scene's warnings on stderr, one line each: "pace COMMAND: warning: ...".
-void print_warnings(const std::string& command, const render::Scene& scene);
+void print_warnings(const std::string& command, const scene::Scene& scene);
 
 }  // namespace pace::cli

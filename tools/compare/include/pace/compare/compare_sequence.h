@@ -30,7 +30,7 @@ struct SequenceReport {
 // otherwise every frame found on disk on either side; a frame missing on one side fails with
 // file_error. A plain file facing a pattern is compared with every frame. With a pattern,
 // options.difference_path must be a pattern too and gets one difference image per frame that
-// does not pass. Throws render::InputError for contradictory arguments (frames for two
+// does not pass. Throws base::InputError for contradictory arguments (frames for two
 // plain files, a plain difference path for a sequence, a malformed pattern).
 struct SequenceRequest {
   std::string a, b;

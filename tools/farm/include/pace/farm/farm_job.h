@@ -49,7 +49,7 @@ inline constexpr const char* farm_job_file = "job.json";
 // Writes `directory`/job.json atomically.
 void write_farm_job(const FarmJob& job);
 
-// Reads `directory`/job.json. Throws render::InputError naming the file and the key when the folder
+// Reads `directory`/job.json. Throws base::InputError naming the file and the key when the folder
 // holds no job or job.json is malformed.
 FarmJob read_farm_job(const std::filesystem::path& directory);
 

@@ -60,7 +60,7 @@ class FarmQueue {
   // How its job scripts' file names end (".sbatch").
   [[nodiscard]] virtual std::string script_extension() const = 0;
 
-  // Throws render::InputError with one line when the scheduler cannot be used from here (its
+  // Throws base::InputError with one line when the scheduler cannot be used from here (its
   // commands are not installed, its controller does not answer). Nothing is submitted.
   virtual void check_reachable() const = 0;
 
@@ -92,7 +92,7 @@ class FarmQueue {
   [[nodiscard]] virtual std::filesystem::path job_log(const JobRequest& request, const std::string& job) const = 0;
 };
 
-// The queue called `name` ("slurm"); throws render::InputError for a name pace does not know.
+// The queue called `name` ("slurm"); throws base::InputError for a name pace does not know.
 std::unique_ptr<FarmQueue> make_farm_queue(const std::string& name);
 
 }  // namespace pace::farm

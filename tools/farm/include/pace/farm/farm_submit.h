@@ -14,7 +14,7 @@
 namespace pace::farm {
 
 struct FarmSubmitOptions {
-  render::RenderRequest render;
+  sequence::RenderRequest render;
   int chunk_size = 0;
   int max_running = 0;  // 0: no limit
   std::string partition;
@@ -25,7 +25,7 @@ struct FarmSubmitOptions {
   std::string job_dir;  // empty: default_job_directory()
 };
 
-// Checks the scene, every option, the output folder and the queue (throwing render::InputError with
+// Checks the scene, every option, the output folder and the queue (throwing base::InputError with
 // one line, before anything is written or submitted), then writes the job folder: job.json, the two
 // scripts and logs/. Nothing is submitted yet.
 FarmJob create_farm_job(const FarmSubmitOptions& options, const FarmQueue& queue);

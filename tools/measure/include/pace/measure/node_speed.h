@@ -15,7 +15,7 @@ namespace pace::measure {
 // Measures animated object `index` at `frames` (ascending, at least one): per frame its time
 // (seconds), world position of its origin, world rotation, s = arc length of the trajectory from
 // the first frame, and the steps between frames; `length` over the whole range.
-ObjectSpeed measure_node_speed(const render::Scene& scene, std::size_t index, const std::vector<int>& frames);
+ObjectSpeed measure_node_speed(const scene::Scene& scene, std::size_t index, const std::vector<int>& frames);
 
 // The rotation of a world matrix as a unit quaternion [x, y, z, w] with scale removed: the columns
 // of its 3x3 part normalised (a negative determinant negating the first, as three.js's

@@ -55,26 +55,26 @@ std::string comparable_timing_names();
 
 // A path object's timing replaced by `mode` over the scene's frame range: "parametric",
 // "constant-speed", "sine" or "constant-acceleration" (its default fractions: a quarter each way).
-// Throws render::InputError naming the mode when it is unknown.
-anim::DistanceTiming timing_for_mode(const std::string& mode, const render::Scene& scene);
+// Throws base::InputError naming the mode when it is unknown.
+anim::DistanceTiming timing_for_mode(const std::string& mode, const scene::Scene& scene);
 
 // The objects pace speed measures, in scene order: those whose position follows a path and the
 // glTF nodes an animation moves (SceneObject::animated); `names` (when not empty) picks among them.
-// Throws render::InputError naming an object that does not exist or does not move so, or when
+// Throws base::InputError naming an object that does not exist or does not move so, or when
 // the scene has no such object at all.
-std::vector<std::size_t> measured_objects(const render::Scene& scene, const std::vector<std::string>& names);
+std::vector<std::size_t> measured_objects(const scene::Scene& scene, const std::vector<std::string>& names);
 
 // Measures object `index` (which must follow a path, or be an animated glTF node: then see
 // node_speed.h) at `frames` (ascending, at least one).
 // With `timing` set, the object's path is measured under that timing instead of its own.
 // Objects without a parent step by differences of s; children by world distance between
 // successive positions, as their parents move them too.
-ObjectSpeed measure_object_speed(const render::Scene& scene, std::size_t index, const std::vector<int>& frames,
+ObjectSpeed measure_object_speed(const scene::Scene& scene, std::size_t index, const std::vector<int>& frames,
                                  const std::optional<anim::DistanceTiming>& timing = std::nullopt);
 
 // What `pace speed` measures, and `pace review` graphs: every moving object of the scene that it
 // measures (those named in `names`, when not empty) at `frames`. Throws like measured_objects().
-std::vector<ObjectSpeed> measure_speeds(const render::Scene& scene, const std::vector<int>& frames,
+std::vector<ObjectSpeed> measure_speeds(const scene::Scene& scene, const std::vector<int>& frames,
                                         const std::vector<std::string>& names = {});
 
 // Mean, coefficient of variation and largest relative deviation of `samples`' speeds, over every

@@ -10,7 +10,7 @@
 namespace pace::pictures {
 
 // The frames, `columns` to a row (0: about square), each `cell_width` pixels wide keeping its
-// aspect (0: the frames' own width). Frames are read one at a time. Throws render::InputError
+// aspect (0: the frames' own width). Frames are read one at a time. Throws base::InputError
 // for no frames, or naming a frame that is unreadable or not the size of the first.
 Canvas make_contact_sheet(const std::vector<SequenceFrame>& frames, int columns = 0, int cell_width = 0);
 

@@ -18,7 +18,7 @@ inline constexpr int default_movie_crf = 18;
 inline constexpr int max_movie_crf = 51;
 
 struct MovieSettings {
-  render::FrameRate rate;
+  image::FrameRate rate;
   int crf = default_movie_crf;
 };
 

@@ -26,7 +26,7 @@ class Canvas {
   // Throws std::invalid_argument unless both sides are positive.
   Canvas(int width, int height, glm::vec3 background);
   // A rendered frame, sRGB-encoded for display.
-  static Canvas from_linear(const render::Image& image);
+  static Canvas from_linear(const image::Image& image);
 
   [[nodiscard]] int width() const noexcept { return width_; }
   [[nodiscard]] int height() const noexcept { return height_; }

@@ -16,13 +16,13 @@ struct SequenceFrame {
 };
 
 // The frames of `pattern`: those of `frame_list` ("1-48x2,60") when not empty, else every frame
-// found on disk. Throws render::InputError naming the pattern or the list when it is malformed,
+// found on disk. Throws base::InputError naming the pattern or the list when it is malformed,
 // when no frame is found, or when a listed frame's file does not exist (naming it).
 std::vector<SequenceFrame> list_sequence(const std::string& pattern, const std::string& frame_list);
 
-// Reads one frame as linear RGB (render::read_image). With a positive width and height, the
-// frame must have that size. Throws render::InputError naming the file when it is unreadable or
+// Reads one frame as linear RGB (image::read_image). With a positive width and height, the
+// frame must have that size. Throws base::InputError naming the file when it is unreadable or
 // of another size.
-render::Image read_sequence_frame(const SequenceFrame& frame, int width = 0, int height = 0);
+image::Image read_sequence_frame(const SequenceFrame& frame, int width = 0, int height = 0);
 
 }  // namespace pace::pictures

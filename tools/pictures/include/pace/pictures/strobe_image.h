@@ -20,7 +20,7 @@ std::vector<int> strobed_frames(const std::vector<int>& frames, int every);
 // Renders the strobe image for `objects` (measured at the frames to tick, ascending), exposures
 // at strobed_frames(frames, every), from the camera at the first frame. Throws what the renderer
 // throws (std::invalid_argument for a bad scene camera, std::runtime_error for Embree failures).
-Canvas render_strobe(const render::Scene& scene, const std::vector<measure::ObjectSpeed>& objects, int every);
+Canvas render_strobe(const scene::Scene& scene, const std::vector<measure::ObjectSpeed>& objects, int every);
 
 // The tick colour for `speed` against `mean`: the middle of speed_ramp when equal, its blue end at
 // half the mean or less, its red end at one and a half times or more.

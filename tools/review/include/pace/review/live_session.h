@@ -22,7 +22,7 @@
 namespace pace::review {
 
 struct LiveSettings {
-  render::RenderRequest render;  // output is chosen by the session
+  sequence::RenderRequest render;  // output is chosen by the session
   int onion_frames = default_onion_frames;
   int strobe_every = default_strobe_every;
 };
@@ -37,7 +37,7 @@ class LiveSession {
  public:
   // Starts rendering `first` (already prepared by the caller, who reported its bad input) into
   // frames under `work_directory`, which the session owns from now on.
-  LiveSession(LiveSettings settings, render::PreparedRender first, std::filesystem::path work_directory);
+  LiveSession(LiveSettings settings, sequence::PreparedRender first, std::filesystem::path work_directory);
   ~LiveSession();  // stops and joins the worker
   LiveSession(const LiveSession&) = delete;
   LiveSession& operator=(const LiveSession&) = delete;
@@ -61,10 +61,10 @@ class LiveSession {
  private:
   struct Pass;
   void run();
-  void render_generation(long generation, std::optional<render::PreparedRender> prepared);
-  bool render_pass(long generation, const render::PreparedRender& prepared, const Pass& pass);
+  void render_generation(long generation, std::optional<sequence::PreparedRender> prepared);
+  bool render_pass(long generation, const sequence::PreparedRender& prepared, const Pass& pass);
   // Publishes the new scene's page (frames not yet rendered) and returns its speed panel.
-  SpeedPanel publish_scene(const render::PreparedRender& prepared);
+  SpeedPanel publish_scene(const sequence::PreparedRender& prepared);
   void publish_error(const std::string& message);
   void remove_unused_passes();
   [[nodiscard]] bool superseded(long generation) const noexcept;
@@ -77,7 +77,7 @@ class LiveSession {
   long scene_version_ = 1, state_version_ = 1;
   std::vector<std::filesystem::path> watched_;
   long watched_version_ = 0;
-  std::optional<render::PreparedRender> first_;
+  std::optional<sequence::PreparedRender> first_;
   int next_pass_ = 1;
   int current_pass_ = 0;
   std::atomic<long> requested_{1};  // the generation wanted: one more per reload()

@@ -43,7 +43,7 @@ struct GoldenSettings {
 
 struct ReviewPage {
   std::string title;
-  render::FrameRate rate;  // playback rate
+  image::FrameRate rate;  // playback rate
   int width = 0, height = 0;
   std::vector<ReviewFrame> frames;  // ascending
   nlohmann::json speed;             // speed_graph_json(), or null for no graph

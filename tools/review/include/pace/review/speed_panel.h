@@ -22,7 +22,7 @@ struct SpeedPanel {
 
 // Measures every moving object of `scene` at `frames` once. A scene where nothing moves gets a
 // note instead of a graph, not an exception.
-SpeedPanel measure_speed_panel(const render::Scene& scene, const std::string& scene_label,
+SpeedPanel measure_speed_panel(const scene::Scene& scene, const std::string& scene_label,
                                const std::vector<int>& frames);
 
 // The caption under the strobe image.
@@ -30,7 +30,7 @@ std::string strobe_caption(int strobe_every);
 
 // Renders the strobe image of the panel's objects (an exposure every `strobe_every` frames) to
 // `file`. False, and nothing written, when the panel measured nothing.
-bool write_strobe(const SpeedPanel& panel, const render::Scene& scene, int strobe_every,
+bool write_strobe(const SpeedPanel& panel, const scene::Scene& scene, int strobe_every,
                   const std::filesystem::path& file);
 
 }  // namespace pace::review

@@ -7,9 +7,9 @@
 
 #include <glm/glm.hpp>
 
-#include "pace/trace/frame_description.h"
+#include "pace/world/frame_description.h"
 
-namespace pace::render {
+namespace pace::world {
 
 struct Ray {
   glm::dvec3 origin;
@@ -70,4 +70,4 @@ class Camera {
   int height_;
 };
 
-}  // namespace pace::render
+}  // namespace pace::world

@@ -9,7 +9,7 @@
 #include <span>
 #include <string_view>
 
-namespace pace::render {
+namespace pace::base {
 
 // What marks a temporary name; remove_stale_temporaries() looks for it.
 inline constexpr std::string_view temporary_marker = ".pace-tmp-";
@@ -50,4 +50,4 @@ class AtomicFile {
 // Returns how many it removed.
 int remove_stale_temporaries(const std::filesystem::path& directory);
 
-}  // namespace pace::render
+}  // namespace pace::base

@@ -4,9 +4,9 @@
 
 #include <glm/glm.hpp>
 
-#include "pace/trace/frame_description.h"
+#include "pace/world/frame_description.h"
 
-namespace pace::render {
+namespace pace::world {
 
 // Sides of the cylinder's polygonal cross-section that the renderer uses: silhouette error
 // r(1 − cos(π/n)) is about 0.05 % of the radius, invisible at preview resolutions.
@@ -32,4 +32,4 @@ Prototype make_plane(glm::dvec2 size);
 // circle.
 Prototype make_cylinder(double radius, double height, int segments = cylinder_segments);
 
-}  // namespace pace::render
+}  // namespace pace::world

@@ -1,4 +1,4 @@
-#include "pace/trace/shapes.h"
+#include "pace/world/shapes.h"
 
 #include <array>
 #include <cmath>
@@ -8,7 +8,7 @@
 #include <fmt/core.h>
 #include <glm/gtc/constants.hpp>
 
-namespace pace::render {
+namespace pace::world {
 namespace {
 
 void require_positive(double value, const char* shape, const char* parameter) {
@@ -158,4 +158,4 @@ Prototype make_cylinder(double radius, double height, int segments) {
   return prototype;
 }
 
-}  // namespace pace::render
+}  // namespace pace::world

@@ -6,11 +6,11 @@
 
 #include <glm/glm.hpp>
 
-namespace pace::render {
+namespace pace::world {
 
 inline bool is_finite(glm::dvec3 v) noexcept { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 inline bool is_finite(glm::vec4 v) noexcept {
   return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z) && std::isfinite(v.w);
 }
 
-}  // namespace pace::render
+}  // namespace pace::world

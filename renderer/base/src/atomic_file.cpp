@@ -1,4 +1,4 @@
-#include "pace/image/atomic_file.h"
+#include "pace/base/atomic_file.h"
 
 #include <atomic>
 #include <cctype>
@@ -14,7 +14,7 @@
 #include <fmt/core.h>
 #include <unistd.h>
 
-namespace pace::render {
+namespace pace::base {
 namespace fs = std::filesystem;
 namespace {
 
@@ -155,4 +155,4 @@ int remove_stale_temporaries(const fs::path& directory) {
   return removed;
 }
 
-}  // namespace pace::render
+}  // namespace pace::base

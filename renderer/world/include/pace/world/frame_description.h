@@ -10,7 +10,7 @@
 
 #include <glm/glm.hpp>
 
-namespace pace::render {
+namespace pace::world {
 
 // A pinhole or orthographic camera, world units. `up` need not be orthogonal to the view.
 struct CameraPose {
@@ -143,4 +143,4 @@ struct FrameDescription {
   std::vector<DeformedMesh> deformed;
 };
 
-}  // namespace pace::render
+}  // namespace pace::world

@@ -7,11 +7,11 @@
 #include <stdexcept>
 #include <string>
 
-namespace pace::render {
+namespace pace::base {
 
 class InputError : public std::invalid_argument {
  public:
   using std::invalid_argument::invalid_argument;
 };
 
-}  // namespace pace::render
+}  // namespace pace::base

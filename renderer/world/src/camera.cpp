@@ -1,4 +1,4 @@
-#include "pace/trace/camera.h"
+#include "pace/world/camera.h"
 
 #include <cmath>
 #include <stdexcept>
@@ -6,9 +6,9 @@
 #include <fmt/core.h>
 #include <glm/gtc/constants.hpp>
 
-#include "finite.h"
+#include "pace/world/finite.h"
 
-namespace pace::render {
+namespace pace::world {
 namespace {
 
 // Below this |sin(angle between up and view)| the image orientation is numerically meaningless.
@@ -94,4 +94,4 @@ std::optional<glm::dvec2> Camera::project(glm::dvec3 world) const noexcept {
   return glm::dvec2{0.5 * (sx + 1.0) * width_, 0.5 * (1.0 - sy) * height_};
 }
 
-}  // namespace pace::render
+}  // namespace pace::world

@@ -6,9 +6,9 @@
 #include <string_view>
 #include <vector>
 
-namespace pace::render {
+namespace pace::base {
 
 // The candidate closest to `word` by edit distance, when it is close enough to be a likely typo.
 std::optional<std::string> closest_match(std::string_view word, const std::vector<std::string>& candidates);
 
-}  // namespace pace::render
+}  // namespace pace::base

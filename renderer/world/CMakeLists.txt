@@ -1,0 +1,12 @@
+# pace_world: what a frame shows, with every motion evaluated — camera pose, lights, meshes,
+# materials, prototypes, instances (frame_description.h), the camera's rays and projection, the
+# built-in shapes and the render limits. glm only: the loaders and the exporter use it without
+# reaching Embree; pace_trace draws it.
+add_library(pace_world STATIC
+  src/camera.cpp
+  src/shapes.cpp
+)
+target_include_directories(pace_world PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(pace_world
+  PUBLIC glm::glm
+  PRIVATE fmt::fmt pace_warnings)
