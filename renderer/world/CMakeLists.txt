@@ -4,6 +4,7 @@
 # reaching Embree; pace_trace draws it.
 add_library(pace_world STATIC
   src/camera.cpp
+  src/frame_description.cpp
   src/shapes.cpp
 )
 target_include_directories(pace_world PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -11,7 +11,6 @@
 using namespace pace::base;
 using namespace pace::image;
 using namespace pace::world;
-using namespace pace::trace;
 using namespace pace::scene;
 using namespace pace::test;
 using pace::test::u8;

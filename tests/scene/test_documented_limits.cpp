@@ -18,7 +18,6 @@
 using namespace pace::base;
 using namespace pace::image;
 using namespace pace::world;
-using namespace pace::trace;
 using namespace pace::scene;
 namespace limits = pace::scene::scene_limits;
 

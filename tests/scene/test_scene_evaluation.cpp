@@ -12,7 +12,6 @@
 
 using namespace pace::image;
 using namespace pace::world;
-using namespace pace::trace;
 using namespace pace::scene;
 
 namespace {

@@ -5,7 +5,6 @@
 
 using namespace pace::image;
 using namespace pace::world;
-using namespace pace::trace;
 using namespace pace::scene;
 
 TEST_CASE("a scene is made of its file and each mesh it names, once", "[scene_files]") {

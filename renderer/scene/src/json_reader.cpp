@@ -49,38 +49,7 @@ std::string type_name(const nlohmann::json& value) {
   return "an object";
 }
 
-std::size_t edit_distance(std::string_view a, std::string_view b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t above = row[j];
-      const std::size_t substitution = diagonal + (a[i - 1] == b[j - 1] ? 0 : 1);
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, substitution});
-      diagonal = above;
-    }
-  }
-  return row[b.size()];
-}
-
 }  // namespace
-
-std::optional<std::string> closest_match(std::string_view word, const std::vector<std::string>& candidates) {
-  std::optional<std::string> best;
-  std::size_t best_distance = std::numeric_limits<std::size_t>::max();
-  for (const auto& candidate : candidates) {
-    const std::size_t d = edit_distance(word, candidate);
-    if (d < best_distance) {
-      best_distance = d;
-      best = candidate;
-    }
-  }
-  // A typo changes a few letters; more than a third of the word is a different word.
-  if (best && best_distance <= std::max<std::size_t>(2, word.size() / 3)) return best;
-  return std::nullopt;
-}
 
 JsonDocument::JsonDocument(std::string file, std::string text) : file_(std::move(file)) {
   check_nesting(file_, text);
@@ -160,7 +129,7 @@ std::string JsonValue::choice(const std::vector<std::string>& choices) const {
   if (std::find(choices.begin(), choices.end(), word) != choices.end()) return word;
   std::string list;
   for (const auto& c : choices) list += (list.empty() ? "" : ", ") + c;
-  const auto suggestion = closest_match(word, choices);
+  const auto suggestion = base::closest_match(word, choices);
   fail(fmt::format("unknown value \"{}\"{}; expected one of: {}", word,
                    suggestion ? fmt::format(" (did you mean \"{}\"?)", *suggestion) : "", list));
 }
@@ -242,7 +211,7 @@ void JsonObject::finish() const {
   const std::vector<std::string> known(known_.begin(), known_.end());
   for (const auto& [key, unused] : value_.json().items()) {
     if (known_.count(key)) continue;
-    const auto suggestion = closest_match(key, known);
+    const auto suggestion = base::closest_match(key, known);
     std::string list;
     for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
     value_.document().fail(value_.pointer() + "/" + escape_pointer_token(key),

@@ -7,16 +7,6 @@
 
 namespace pace::trace {
 
-bool is_renderable_transform(const glm::dmat4& m) noexcept {
-  for (int c = 0; c < 4; ++c) {
-    for (int r = 0; r < 4; ++r) {
-      if (!std::isfinite(m[c][r]) || std::abs(m[c][r]) > world::max_transform_entry) return false;
-    }
-  }
-  const double determinant = glm::determinant(glm::dmat3(m));
-  return std::isfinite(determinant) && std::abs(determinant) > world::min_transform_determinant;
-}
-
 namespace {
 
 // Embree's column-major 3x4 layout: the linear part's columns, then the translation.
@@ -39,10 +29,10 @@ void validate_instances(const std::vector<world::Instance>& instances, std::size
       throw std::invalid_argument(fmt::format("instance {}: prototype {} does not exist (there are {})", i,
                                               instance.prototype, prototype_count));
     }
-    if (!is_renderable_transform(instance.transform_open)) {
+    if (!world::is_renderable_transform(instance.transform_open)) {
       throw std::invalid_argument(fmt::format("instance {}: transform_open is not finite, too large or singular", i));
     }
-    if (!is_renderable_transform(instance.transform_close)) {
+    if (!world::is_renderable_transform(instance.transform_close)) {
       throw std::invalid_argument(fmt::format("instance {}: transform_close is not finite, too large or singular", i));
     }
   }

@@ -20,8 +20,8 @@
 #include "pace/anim/timing.h"
 #include "pace/gltf/gltf_asset.h"
 #include "pace/image/image_output.h"
-#include "pace/trace/renderer.h"
 #include "pace/world/frame_description.h"
+#include "pace/world/render_limits.h"
 
 namespace pace::scene {
 
@@ -78,7 +78,7 @@ struct NodeLight {
   std::size_t object = 0;
 };
 
-// Defaults are the renderer's own (CameraPose, RenderSettings), so a scene file that leaves a key
+// Defaults are the renderer's own (CameraPose, render_limits.h), so a scene file that leaves a key
 // out gets what the renderer would do.
 struct SceneCamera {
   world::CameraPose::Projection projection = world::CameraPose{}.projection;
@@ -95,9 +95,9 @@ struct SceneCamera {
 };
 
 struct ImageSettings {
-  int width = trace::RenderSettings{}.width;      // pixels
-  int height = trace::RenderSettings{}.height;    // pixels
-  int samples = trace::RenderSettings{}.samples;  // per pixel
+  int width = world::default_image_width;    // pixels
+  int height = world::default_image_height;  // pixels
+  int samples = world::default_samples;      // per pixel
 };
 
 struct Scene {

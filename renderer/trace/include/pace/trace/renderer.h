@@ -8,16 +8,17 @@
 #include "pace/image/image.h"
 #include "pace/trace/render_stats.h"
 #include "pace/world/frame_description.h"
+#include "pace/world/render_limits.h"
 
 namespace pace::trace {
 
 struct RenderSettings {
-  int width = 640;     // pixels
-  int height = 360;    // pixels
-  int samples = 1;     // per pixel, stratified; 1 = the pixel centre
-  int threads = 0;     // 0 = all cores
-  double shutter = 0;  // > 0 enables motion blur between Instance::transform_open and _close;
-                       // the length itself is the caller's business (it chose the transforms)
+  int width = world::default_image_width;    // pixels
+  int height = world::default_image_height;  // pixels
+  int samples = world::default_samples;      // per pixel, stratified; 1 = the pixel centre
+  int threads = 0;                           // 0 = all cores
+  double shutter = 0;                        // > 0 enables motion blur between Instance::transform_open and _close;
+                                             // the length itself is the caller's business (it chose the transforms)
 };
 
 class Renderer {

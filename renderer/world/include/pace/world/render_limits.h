@@ -1,6 +1,6 @@
 #pragma once
-// The limits of what pace renders, defined once: the scene loader, the command line, the renderer
-// and docs/scene-format.md all use these.
+// The limits and defaults of what pace renders, defined once: the scene loader, the command line,
+// the renderer and docs/scene-format.md all use these.
 
 namespace pace::world {
 
@@ -10,5 +10,10 @@ inline constexpr int max_image_side = 16384;
 inline constexpr int max_samples = 1024;
 // Motion-blur shutter interval, frames.
 inline constexpr double max_shutter = 1.0;
+
+// What a render gets when nothing says otherwise (trace::RenderSettings, a scene file's "image").
+inline constexpr int default_image_width = 640;   // pixels
+inline constexpr int default_image_height = 360;  // pixels
+inline constexpr int default_samples = 1;         // per pixel: the pixel centre
 
 }  // namespace pace::world
