@@ -1,6 +1,5 @@
 # image_tests: pace_image — frame lists and patterns, sequences on disk, image files, the sRGB encoding.
 add_executable(image_tests
-  test_atomic_file.cpp
   test_frame_list.cpp
   test_frame_pattern.cpp
   test_frame_rate.cpp

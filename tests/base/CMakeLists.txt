@@ -1,0 +1,7 @@
+# base_tests: pace_base — atomic files, the "did you mean" match.
+add_executable(base_tests
+  test_atomic_file.cpp
+  test_closest_match.cpp
+)
+target_link_libraries(base_tests PRIVATE pace_base pace_test_support)
+pace_test_cases(base_tests)
