@@ -22,7 +22,7 @@ if(PACE_BUILD_RENDERER)
   # ways (top_level_alternatives.h), compiled once for the two benchmarks below that link it.
   add_library(top_level_alternatives STATIC top_level_alternatives.cpp)
   target_include_directories(top_level_alternatives PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(top_level_alternatives PRIVATE embree TBB::tbb glm::glm pace_warnings)
+  target_link_libraries(top_level_alternatives PRIVATE pace_world embree TBB::tbb glm::glm pace_warnings)
 
   # frame_benchmark: whole frames of the preview with shadows (1 and 4 spp: Mrays/s, frames/s) and the
   # per-frame cost that is not rays for 10 / 1,000 / 10,000 animated instances (target: <= 10% of a

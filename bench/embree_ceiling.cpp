@@ -12,6 +12,8 @@
 #include <tbb/parallel_for.h>
 #include <tbb/partitioner.h>
 
+#include "pace/world/look_at.h"
+
 namespace pace::bench {
 namespace {
 
@@ -29,9 +31,8 @@ struct FloatCamera {
 };
 
 FloatCamera float_camera(const world::CameraPose& pose, int width, int height) {
-  const glm::dvec3 forward = glm::normalize(pose.look_at - pose.position);
-  const glm::dvec3 right = glm::normalize(glm::cross(forward, glm::normalize(pose.up)));
-  const glm::dvec3 up = glm::cross(right, forward);
+  const world::LookAtBasis basis = world::look_at_basis(pose.position, pose.look_at, pose.up);
+  const glm::dvec3 forward = basis.forward, right = basis.right, up = basis.up;
   const double half_height = std::tan(0.5 * pose.fov_y_degrees * 3.14159265358979323846 / 180.0);
   const double half_width = half_height * width / height;
   const glm::dvec3 corner = forward - half_width * right + half_height * up;

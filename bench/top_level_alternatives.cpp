@@ -11,6 +11,8 @@
 #include <glm/glm.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "pace/world/look_at.h"
+
 namespace pace::bench {
 namespace {
 
@@ -220,9 +222,8 @@ void MovingSpheres::move_to(int frame) {
 std::uint64_t MovingSpheres::trace(int width, int height) const {
   const RTCScene top = impl_->top;
   const glm::vec3 eye(0, 30, 30);  // frame_benchmark's instances camera: looking at the origin, 50 degrees
-  const glm::vec3 forward = glm::normalize(-eye);
-  const glm::vec3 right = glm::normalize(glm::cross(forward, glm::vec3(0, 1, 0)));
-  const glm::vec3 up = glm::cross(right, forward);
+  const world::LookAtBasis basis = world::look_at_basis(glm::dvec3(eye), glm::dvec3(0), glm::dvec3(0, 1, 0));
+  const glm::vec3 forward(basis.forward), right(basis.right), up(basis.up);
   const float half_height = std::tan(glm::radians(25.0f)), aspect = static_cast<float>(width) / height;
   const glm::vec3 to_light = glm::normalize(glm::vec3(1, 2, 1));
   const int tiles_x = width / 16, tiles_y = height / 8;

@@ -5,6 +5,7 @@
 add_library(pace_world STATIC
   src/camera.cpp
   src/frame_description.cpp
+  src/look_at.cpp
   src/shapes.cpp
 )
 target_include_directories(pace_world PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

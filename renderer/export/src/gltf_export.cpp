@@ -22,6 +22,7 @@
 #include "pace/base/atomic_file.h"
 #include "pace/base/input_error.h"
 #include "pace/scene/scene_evaluator.h"
+#include "pace/world/look_at.h"
 #include "pace/world/shapes.h"
 #include "tessellation.h"
 
@@ -328,7 +329,8 @@ class Exporter {
         out.type = "directional";  // shines down its node's −Z
         const glm::dvec3 direction = glm::normalize(light.direction);
         const glm::dvec3 helper = std::abs(direction.y) < 0.9 ? glm::dvec3(0, 1, 0) : glm::dvec3(1, 0, 0);
-        const glm::dquat q = glm::normalize(glm::quat_cast(look_at_rotation(glm::dvec3(0.0), direction, helper)));
+        const glm::dquat q = glm::normalize(
+            glm::quat_cast(world::look_at_rotation(world::look_at_basis(glm::dvec3(0.0), direction, helper))));
         node.rotation = {q.x, q.y, q.z, q.w};
       } else {
         out.type = "point";

@@ -10,6 +10,7 @@
 #include "pace/anim/side.h"
 #include "pace/base/input_error.h"
 #include "pace/scene/scene_evaluator.h"
+#include "pace/world/look_at.h"
 
 namespace pace::exporter {
 namespace {
@@ -196,12 +197,6 @@ glm::dquat quaternion_of(glm::dvec4 xyzw) noexcept { return glm::dquat(xyzw.w, x
 
 }  // namespace
 
-glm::dmat3 look_at_rotation(glm::dvec3 position, glm::dvec3 look_at, glm::dvec3 up) noexcept {
-  const glm::dvec3 forward = glm::normalize(look_at - position);
-  const glm::dvec3 right = glm::normalize(glm::cross(forward, up));
-  return glm::dmat3(right, glm::cross(right, forward), -forward);
-}
-
 NodeMotion object_motion(const scene::Scene& scene, const scene::SceneObject& object, std::span<const double> frames) {
   NodeMotion motion;
   const double first = frames.front();
@@ -261,24 +256,26 @@ WeightMotion weight_motion(const scene::Scene& scene, std::span<const anim::Scal
 
 NodeMotion camera_motion(const scene::Scene& scene, std::span<const double> frames) {
   const scene::SceneCamera& camera = scene.camera;
-  const glm::dvec3 up = camera.up;
-  // R = [r, u, −f] with f = d/|d|, d = L − P; r = c/|c|, c = f × up; u = r × f, and their rates:
-  // f' = (d' − f (f·d')) / |d|, r' = (c' − r (r·c')) / |c| with c' = f' × up, u' = r' × f + r × f'.
+  // A unit up: the rates below scale with it as c does, so only its direction matters.
+  const glm::dvec3 up = glm::normalize(camera.up);
+  // R = [r, u, −f] with f = d/|d|, d = L − P; r = c/|c|, c = f × up; u = r × f (world::look_at_basis),
+  // and their rates: f' = (d' − f (f·d')) / |d|, r' = (c' − r (r·c')) / |c| with c' = f' × up,
+  // u' = r' × f + r × f'.
   const auto sample = [&](double t) {
     const Sampled position = point_sample(scene, camera.position, t);
     const Sampled target = point_sample(scene, camera.look_at, t);
-    const glm::dvec3 d = glm::dvec3(target.value - position.value);
-    const double distance = glm::length(d);
-    const glm::dvec3 f = d / distance;
-    const glm::dvec3 c = glm::cross(f, up);
-    const double c_length = glm::length(c);
-    if (!(distance > 0.0) || !(c_length > 1e-9 * glm::length(up)))
+    const world::LookAtBasis basis =
+        world::look_at_basis(glm::dvec3(position.value), glm::dvec3(target.value), camera.up);
+    if (basis.failure != world::LookAtBasis::Failure::none)
       throw base::InputError(
           fmt::format("{}: /camera: at frame {} the camera looks at its own position or along its up "
                       "vector, so it has no orientation to export",
                       scene.file, t));
-    const glm::dvec3 r = c / c_length;
-    const glm::dmat3 rotation(r, glm::cross(r, f), -f);
+    const glm::dvec3 f = basis.forward;
+    const glm::dvec3 r = basis.right;
+    const double distance = glm::length(glm::dvec3(target.value - position.value));
+    const double c_length = glm::length(glm::cross(f, up));
+    const glm::dmat3 rotation = world::look_at_rotation(basis);
     const glm::dquat q = glm::quat_cast(rotation);
     Sampled out;
     out.value = as4(glm::dvec3(position.value));

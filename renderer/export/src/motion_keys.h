@@ -50,7 +50,4 @@ WeightMotion weight_motion(const scene::Scene& scene, std::span<const anim::Scal
 // camera looks at its own position or along `up`.
 NodeMotion camera_motion(const scene::Scene& scene, std::span<const double> frames);
 
-// The rotation of a look-at camera: columns right, up and −forward.
-glm::dmat3 look_at_rotation(glm::dvec3 position, glm::dvec3 look_at, glm::dvec3 up) noexcept;
-
 }  // namespace pace::exporter

@@ -11,6 +11,7 @@
 #include "pace/gltf/asset_error.h"
 #include "pace/scene/scene_evaluator.h"
 #include "pace/world/camera.h"
+#include "pace/world/look_at.h"
 #include "pace/world/render_limits.h"
 
 namespace pace::scene {
@@ -99,12 +100,10 @@ SceneObject node_object(const gltf::Asset& asset, std::size_t node_index, const 
 
 world::Light key_light(const world::CameraPose& pose) {
   // From behind the camera's left shoulder, above: towards the light = back + up + left.
-  const glm::dvec3 forward = glm::normalize(pose.look_at - pose.position);
-  const glm::dvec3 right = glm::normalize(glm::cross(forward, pose.up));
-  const glm::dvec3 up = glm::cross(right, forward);
+  const world::LookAtBasis view = world::look_at_basis(pose.position, pose.look_at, pose.up);
   world::Light light;
   light.type = world::Light::Type::directional;
-  light.direction = -glm::normalize(-forward + 0.9 * up - 0.6 * right);
+  light.direction = -glm::normalize(-view.forward + 0.9 * view.up - 0.6 * view.right);
   light.intensity = 0.8;
   return light;
 }

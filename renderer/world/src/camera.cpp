@@ -7,14 +7,9 @@
 #include <glm/gtc/constants.hpp>
 
 #include "pace/world/finite.h"
+#include "pace/world/look_at.h"
 
 namespace pace::world {
-namespace {
-
-// Below this |sin(angle between up and view)| the image orientation is numerically meaningless.
-constexpr double min_up_sine = 1e-9;
-
-}  // namespace
 
 Camera::Camera(const CameraPose& pose, int width, int height)
     : projection_(pose.projection), width_(width), height_(height) {
@@ -24,14 +19,17 @@ Camera::Camera(const CameraPose& pose, int width, int height)
   if (!is_finite(pose.position) || !is_finite(pose.look_at) || !is_finite(pose.up)) {
     throw std::invalid_argument("camera: position, look_at and up must be finite");
   }
-  const glm::dvec3 view = pose.look_at - pose.position;
-  if (glm::length(view) == 0.0) throw std::invalid_argument("camera: look_at equals position");
-  forward_ = glm::normalize(view);
-  if (glm::length(pose.up) == 0.0) throw std::invalid_argument("camera: up is the zero vector");
-  const glm::dvec3 side = glm::cross(forward_, glm::normalize(pose.up));
-  if (glm::length(side) < min_up_sine) throw std::invalid_argument("camera: up is parallel to the view direction");
-  right_ = glm::normalize(side);
-  up_ = glm::cross(right_, forward_);
+  const LookAtBasis basis = look_at_basis(pose.position, pose.look_at, pose.up);
+  switch (basis.failure) {
+    case LookAtBasis::Failure::none: break;
+    case LookAtBasis::Failure::look_at_is_position: throw std::invalid_argument("camera: look_at equals position");
+    case LookAtBasis::Failure::up_is_zero: throw std::invalid_argument("camera: up is the zero vector");
+    case LookAtBasis::Failure::up_along_view:
+      throw std::invalid_argument("camera: up is parallel to the view direction");
+  }
+  forward_ = basis.forward;
+  right_ = basis.right;
+  up_ = basis.up;
   position_ = pose.position;
 
   const double aspect = static_cast<double>(width) / static_cast<double>(height);
