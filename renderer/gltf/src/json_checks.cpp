@@ -3,10 +3,13 @@
 #include <algorithm>
 #include <cctype>
 #include <string_view>
+#include <utility>
+#include <variant>
 
 #include <fmt/format.h>
 #include <tiny_gltf.h>
 
+#include "pace/base/json_text.h"
 #include "schema_types.h"
 
 namespace pace::gltf {
@@ -199,62 +202,29 @@ std::string tinygltf_decoded_uri(const std::string& uri) {
   return result;
 }
 
-nlohmann::json parse_json(std::span<const std::uint8_t> text, const LoadContext& context) {
+nlohmann::json parse_json(std::span<const std::uint8_t> bytes, const LoadContext& context) {
+  const std::string_view text(reinterpret_cast<const char*>(bytes.data()), bytes.size());
   const auto place = [&](std::size_t offset) {
-    int line = 1, column = 1;
-    for (std::size_t i = 0; i < offset && i < text.size(); ++i) {
-      if (text[i] == '\n') {
-        ++line;
-        column = 1;
-      } else {
-        ++column;
-      }
-    }
-    return fmt::format("{}:{}", line, column);
+    const base::TextPlace where = base::place_in_text(text, offset);
+    return fmt::format("{}:{}", where.line, where.column);
   };
   // Deeply nested arrays cost stack when they are taken apart (here and in tinygltf): refuse them
   // before parsing. Brackets inside strings do not count.
-  int depth = 0;
-  bool in_string = false;
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    const std::uint8_t c = text[i];
-    if (in_string) {
-      if (c == '\\')
-        ++i;
-      else if (c == '"')
-        in_string = false;
-    } else if (c == '"') {
-      in_string = true;
-    } else if (c == '[' || c == '{') {
-      if (++depth > max_json_depth) {
-        context.fail(place(i), fmt::format("invalid JSON: nesting deeper than {} levels", max_json_depth));
-      }
-    } else if (c == ']' || c == '}') {
-      --depth;
-    }
+  if (const auto too_deep = base::first_too_deep(text, max_json_depth)) {
+    context.fail(place(*too_deep), fmt::format("invalid JSON: nesting deeper than {} levels", max_json_depth));
   }
-  try {
-    return json::parse(text.begin(), text.end());
-  } catch (const json::parse_error& e) {
-    // byte is 1-based, one past the offending character: the place of that character.
-    std::string message = e.what();
-    const std::size_t colon = message.rfind(": ");
-    if (colon != std::string::npos) message = message.substr(colon + 2);
-    context.fail(place(e.byte == 0 ? 0 : e.byte - 1), "invalid JSON: " + message);
-  } catch (const json::exception& e) {
-    // A number too large for a double ("1e400"): nlohmann names the literal but not its place.
-    std::string message = e.what();
-    const std::size_t bracket = message.find("] ");
-    if (bracket != std::string::npos) message = message.substr(bracket + 2);
-    const std::size_t quote = message.find('\'');
-    std::string where = "";
-    if (quote != std::string::npos) {
-      const std::string literal = message.substr(quote + 1, message.find('\'', quote + 1) - quote - 1);
-      const auto found = std::search(text.begin(), text.end(), literal.begin(), literal.end());
-      if (!literal.empty() && found != text.end()) where = place(static_cast<std::size_t>(found - text.begin()));
+  auto parsed = base::parse_json_text(text);
+  if (const auto* failure = std::get_if<base::JsonParseFailure>(&parsed)) {
+    if (failure->kind == base::JsonParseFailure::Kind::syntax) {
+      std::string message = failure->what;
+      const std::size_t colon = message.rfind(": ");
+      if (colon != std::string::npos) message = message.substr(colon + 2);
+      context.fail(place(*failure->offset), "invalid JSON: " + message);
     }
-    context.fail(where, "invalid JSON: " + message + "; expected a finite number");
+    context.fail(failure->offset ? place(*failure->offset) : "",
+                 "invalid JSON: " + failure->reason + "; expected a finite number");
   }
+  return std::move(std::get<json>(parsed));
 }
 
 ExternalFiles check_document(const json& root, std::optional<std::uint64_t> bin_bytes, const LoadContext& context) {

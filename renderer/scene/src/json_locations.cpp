@@ -2,6 +2,8 @@
 
 #include <vector>
 
+#include "pace/base/json_text.h"
+
 namespace pace::scene {
 
 std::string escape_pointer_token(std::string_view key) {
@@ -19,16 +21,8 @@ std::string escape_pointer_token(std::string_view key) {
 }
 
 SourceLocation JsonLocations::at_offset(std::string_view text, std::size_t offset) noexcept {
-  SourceLocation where{1, 1};
-  for (std::size_t i = 0; i < offset && i < text.size(); ++i) {
-    if (text[i] == '\n') {
-      ++where.line;
-      where.column = 1;
-    } else {
-      ++where.column;
-    }
-  }
-  return where;
+  const base::TextPlace place = base::place_in_text(text, offset);
+  return {place.line, place.column};
 }
 
 namespace {

@@ -6,6 +6,7 @@
 
 #include <fmt/core.h>
 
+#include "pace/base/json_text.h"
 #include "pace/scene/scene_limits.h"
 
 namespace pace::scene {
@@ -14,31 +15,6 @@ namespace {
 using scene_limits::max_nesting_depth;
 using scene_limits::max_number_magnitude;
 using scene_limits::min_number_magnitude;
-
-void check_nesting(const std::string& file, const std::string& text) {
-  int depth = 0;
-  bool in_string = false;
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    const char c = text[i];
-    if (in_string) {
-      if (c == '\\')
-        ++i;
-      else if (c == '"')
-        in_string = false;
-      continue;
-    }
-    if (c == '"')
-      in_string = true;
-    else if (c == '[' || c == '{') {
-      if (++depth > max_nesting_depth) {
-        throw SceneError(file, "", JsonLocations::at_offset(text, i),
-                         fmt::format("nesting deeper than {} levels; expected a scene file", max_nesting_depth));
-      }
-    } else if (c == ']' || c == '}') {
-      --depth;
-    }
-  }
-}
 
 std::string type_name(const nlohmann::json& value) {
   if (value.is_number()) return "a number";
@@ -52,30 +28,22 @@ std::string type_name(const nlohmann::json& value) {
 }  // namespace
 
 JsonDocument::JsonDocument(std::string file, std::string text) : file_(std::move(file)) {
-  check_nesting(file_, text);
-  try {
-    root_ = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    // e.byte is 1-based and points just past the offending character.
-    const std::size_t offset = e.byte > 0 ? e.byte - 1 : 0;
-    std::string reason = e.what();
-    const auto colon = reason.find("syntax error");
-    if (colon != std::string::npos) reason = reason.substr(colon);
-    throw SceneError(file_, "", JsonLocations::at_offset(text, offset), "invalid JSON: " + reason);
-  } catch (const nlohmann::json::exception& e) {
-    // A number too large for a double ("1e400"): nlohmann names the literal but not its place.
-    std::string reason = e.what();
-    const auto bracket = reason.find("] ");
-    if (bracket != std::string::npos) reason = reason.substr(bracket + 2);
-    SourceLocation where{};
-    const auto quote = reason.find('\'');
-    if (quote != std::string::npos) {
-      const std::string literal = reason.substr(quote + 1, reason.find('\'', quote + 1) - quote - 1);
-      const auto at = text.find(literal);
-      if (!literal.empty() && at != std::string::npos) where = JsonLocations::at_offset(text, at);
-    }
-    throw SceneError(file_, "", where, "invalid JSON: " + reason + "; expected a finite number");
+  if (const auto too_deep = base::first_too_deep(text, max_nesting_depth)) {
+    throw SceneError(file_, "", JsonLocations::at_offset(text, *too_deep),
+                     fmt::format("nesting deeper than {} levels; expected a scene file", max_nesting_depth));
   }
+  auto parsed = base::parse_json_text(text);
+  if (const auto* failure = std::get_if<base::JsonParseFailure>(&parsed)) {
+    if (failure->kind == base::JsonParseFailure::Kind::syntax) {
+      std::string reason = failure->what;
+      const auto colon = reason.find("syntax error");
+      if (colon != std::string::npos) reason = reason.substr(colon);
+      throw SceneError(file_, "", JsonLocations::at_offset(text, *failure->offset), "invalid JSON: " + reason);
+    }
+    const SourceLocation where = failure->offset ? JsonLocations::at_offset(text, *failure->offset) : SourceLocation{};
+    throw SceneError(file_, "", where, "invalid JSON: " + failure->reason + "; expected a finite number");
+  }
+  root_ = std::move(std::get<nlohmann::json>(parsed));
   locations_ = JsonLocations(text);
 }
 
