@@ -1,5 +1,5 @@
 # pace_scene: scene files (JSON, docs/scene-format.md), glTF assets (pace_gltf) and OBJ meshes read
-# into anim motions and trace prototypes; a scene evaluated at a frame into a trace::FrameDescription.
+# into anim motions and world prototypes; a scene evaluated at a frame into a world::FrameDescription.
 add_library(pace_scene STATIC
   src/asset_framing.cpp
   src/asset_scene.cpp

@@ -1,6 +1,6 @@
-# pace_trace: the Embree 3 ray tracer. Embree and TBB are private: embree_device.h and the tile
-# tracer live in src/, and the public headers (renderer, camera, frame description, shapes) need
-# only glm and pace_image.
+# pace_trace: the Embree 3 ray tracer, drawing pace_world's frame descriptions. Embree and TBB are
+# private: embree_device.h and the tile tracer live in src/, and the public headers (renderer,
+# render stats) need only glm, pace_world and pace_image.
 add_library(pace_trace STATIC
   src/camera_packet.cpp
   src/deforming_meshes.cpp
