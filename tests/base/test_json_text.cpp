@@ -16,11 +16,11 @@ TEST_CASE("place_in_text: 1-based line and byte column") {
   constexpr std::string_view text = "ab\ncd\n\ne";
   CHECK(place_in_text(text, 0).line == 1);
   CHECK(place_in_text(text, 0).column == 1);
-  CHECK(place_in_text(text, 4).line == 2);    // 'd'
+  CHECK(place_in_text(text, 4).line == 2);  // 'd'
   CHECK(place_in_text(text, 4).column == 2);
-  CHECK(place_in_text(text, 7).line == 4);    // 'e', after an empty line
+  CHECK(place_in_text(text, 7).line == 4);  // 'e', after an empty line
   CHECK(place_in_text(text, 7).column == 1);
-  CHECK(place_in_text(text, 99).line == 4);   // past the end: the end
+  CHECK(place_in_text(text, 99).line == 4);  // past the end: the end
   CHECK(place_in_text(text, 99).column == 2);
 }
 
