@@ -3,17 +3,7 @@
 # each frame with exact tangents (docs/gltf-export.md); and `pace retime`: a glTF asset's node retimed by
 # distance, the rest of the file kept as tinygltf read it. tinygltf stays private: the public header
 # speaks of scenes and bytes.
-add_library(pace_export STATIC
-  src/asset_export.cpp
-  src/gltf_buffer.cpp
-  src/gltf_export.cpp
-  src/gltf_retime.cpp
-  src/key_sampler.cpp
-  src/motion_keys.cpp
-  src/retime_keys.cpp
-  src/tessellation.cpp
-)
-target_include_directories(pace_export PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(pace_export
+pace_add_library(pace_export
+  SOURCES src/asset_export.cpp src/gltf_buffer.cpp src/gltf_export.cpp src/gltf_retime.cpp src/key_sampler.cpp src/motion_keys.cpp src/retime_keys.cpp src/tessellation.cpp
   PUBLIC pace_scene pace_gltf pace_world pace_base pace_image pace_anim glm::glm
-  PRIVATE TinyGLTF::TinyGLTF fmt::fmt pace_version pace_warnings)
+  PRIVATE TinyGLTF::TinyGLTF fmt::fmt pace_version)

@@ -2,22 +2,7 @@
 # materials, morph targets and skin weights, nodes, skins, cameras, KHR_lights_punctual lights and
 # animations as anim curves — every accessor checked before it is read. pace_scene turns an asset
 # into scene objects; this library knows nothing of scenes.
-add_library(pace_gltf STATIC
-  src/accessor_bytes.cpp
-  src/accessor_reader.cpp
-  src/animation_builder.cpp
-  src/asset_error.cpp
-  src/glb_container.cpp
-  src/gltf_document.cpp
-  src/gltf_loader.cpp
-  src/json_checks.cpp
-  src/material_table.cpp
-  src/mesh_builder.cpp
-  src/scene_graph.cpp
-  src/schema_types.cpp
-  src/texture_decode.cpp
-)
-target_include_directories(pace_gltf PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(pace_gltf
+pace_add_library(pace_gltf
+  SOURCES src/accessor_bytes.cpp src/accessor_reader.cpp src/animation_builder.cpp src/asset_error.cpp src/glb_container.cpp src/gltf_document.cpp src/gltf_loader.cpp src/json_checks.cpp src/material_table.cpp src/mesh_builder.cpp src/scene_graph.cpp src/schema_types.cpp src/texture_decode.cpp
   PUBLIC pace_anim pace_world pace_base pace_image glm::glm
-  PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json fmt::fmt pace_warnings)
+  PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json fmt::fmt)

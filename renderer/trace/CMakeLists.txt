@@ -1,25 +1,13 @@
 # pace_trace: the Embree 3 ray tracer, drawing pace_world's frame descriptions. Embree and TBB are
 # private: embree_device.h and the tile tracer live in src/, and the public headers (renderer,
 # render stats) need only glm, pace_world and pace_image.
-add_library(pace_trace STATIC
-  src/camera_packet.cpp
-  src/deforming_meshes.cpp
-  src/embree_device.cpp
-  src/instance_layer.cpp
-  src/material_shading.cpp
-  src/prototype_scene.cpp
-  src/renderer.cpp
-  src/shading.cpp
-  src/surface.cpp
-  src/tile_tracer.cpp
-)
-target_include_directories(pace_trace PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+pace_add_library(pace_trace
+  SOURCES src/camera_packet.cpp src/deforming_meshes.cpp src/embree_device.cpp src/instance_layer.cpp src/material_shading.cpp src/prototype_scene.cpp src/renderer.cpp src/shading.cpp src/surface.cpp src/tile_tracer.cpp
+  PUBLIC pace_world pace_image glm::glm
+  PRIVATE embree TBB::tbb fmt::fmt)
 # The tracer's lane loops (ray generation, surfaces, shading) are written for the compiler to run
 # in SIMD: sqrt must not set errno, and floating-point operations need not keep their trap flags.
 target_compile_options(pace_trace PRIVATE -fno-math-errno -fno-trapping-math)
-target_link_libraries(pace_trace
-  PUBLIC pace_world pace_image glm::glm
-  PRIVATE embree TBB::tbb fmt::fmt pace_warnings)
 # The sanitizer build checks every ray packet before Embree traces it (ray_packet.h).
 if(PACE_SANITIZE)
   target_compile_definitions(pace_trace PRIVATE PACE_CHECK_PACKETS)

@@ -2,13 +2,7 @@
 # materials, prototypes, instances (frame_description.h), the camera's rays and projection, the
 # built-in shapes and the render limits. glm only: the loaders and the exporter use it without
 # reaching Embree; pace_trace draws it.
-add_library(pace_world STATIC
-  src/camera.cpp
-  src/frame_description.cpp
-  src/look_at.cpp
-  src/shapes.cpp
-)
-target_include_directories(pace_world PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(pace_world
+pace_add_library(pace_world
+  SOURCES src/camera.cpp src/frame_description.cpp src/look_at.cpp src/shapes.cpp
   PUBLIC glm::glm
-  PRIVATE fmt::fmt pace_warnings)
+  PRIVATE fmt::fmt)

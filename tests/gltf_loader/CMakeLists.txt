@@ -8,5 +8,5 @@ add_executable(gltf_tests
   test_image_format.cpp
 )
 target_include_directories(gltf_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(gltf_tests PRIVATE pace_gltf pace_test_support nlohmann_json::nlohmann_json)
+target_link_libraries(gltf_tests PRIVATE pace_gltf pace_trace pace_test_support nlohmann_json::nlohmann_json)
 pace_test_cases(gltf_tests TEST_PREFIX "gltf: ")

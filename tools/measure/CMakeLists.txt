@@ -4,5 +4,5 @@
 pace_add_library(pace_measure
   SOURCES src/node_speed.cpp src/speed_report.cpp src/speed_samples.cpp src/trajectory_length.cpp
   # Public: speed_report.h returns nlohmann_json values; the samples name scene types.
-  PUBLIC pace_scene pace_trace pace_anim nlohmann_json::nlohmann_json glm::glm
+  PUBLIC pace_scene pace_world pace_anim nlohmann_json::nlohmann_json glm::glm
   PRIVATE fmt::fmt)
