@@ -24,7 +24,8 @@ check "review --help lists --golden and --from" bash -c "'$pace' review --help |
 "$pace" review "$scene" --frames 1-12 -o "$work/review" --quiet > "$work/stdout"
 check "it prints one line: the page's file:// URL" test "$(cat "$work/stdout")" = "file://$work/review/index.html"
 check "DIR holds index.html, 12 frames shown and rendered, and the strobe image" bash -c "test -f '$work/review/index.html' && test -f '$work/review/strobe.png' && test \$(ls '$work/review/frames' | grep -c '^frame\.') -eq 12 && test \$(ls '$work/review/frames' | grep -c '^render\.') -eq 12"
-check "the page loads no script, style or anything else from elsewhere" bash -c "! grep -Eiq '<(script|link|img|iframe)[^>]*(src|href)=' '$work/review/index.html'"
+# (a data: URL, the inline icon, is part of the page: nothing is fetched for it)
+check "the page loads no script, style or anything else from elsewhere" bash -c "! grep -Piq '<(script|link|img|iframe)[^>]*(src|href)=[\"\x27]?+(?!data:)' '$work/review/index.html'"
 check "  ... and names no http(s) URL but the SVG namespace" bash -c "test \$(grep -Eo 'https?://[^\"'\'' ]*' '$work/review/index.html' | grep -vc '^http://www.w3.org/2000/svg$') -eq 0"
 check "the page has the required elements" bash -c "grep -q '<input type=\"range\" id=\"scrub\"' '$work/review/index.html' && grep -q 'id=\"frame\"' '$work/review/index.html' && grep -q 'id=\"viewer\"' '$work/review/index.html' && grep -q '<svg id=\"speed-graph\"' '$work/review/index.html' && grep -q 'id=\"status\"' '$work/review/index.html'"
 page_data "$work/review/index.html" > "$work/data.json"
