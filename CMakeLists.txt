@@ -49,6 +49,11 @@ install(FILES ${PROJECT_BINARY_DIR}/paceConfig.cmake ${PROJECT_BINARY_DIR}/paceC
 if(PACE_BUILD_RENDERER)
   add_subdirectory(renderer)
   add_subdirectory(tools)
+  # The loaders and the exporter reach no Embree (nor the tracer that wraps it).
+  include(cmake/LayerCheck.cmake)
+  foreach(library pace_base pace_image pace_world pace_gltf pace_scene pace_export pace_measure)
+    pace_check_does_not_reach(${library} pace_trace embree)
+  endforeach()
 endif()
 if(PACE_BUILD_TESTS)
   enable_testing()
