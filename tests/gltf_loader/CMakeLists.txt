@@ -1,5 +1,7 @@
 # gltf_tests: pace_gltf — glTF files built by the tests (tests/support/gltf_builder.h) read back:
 # accessors, meshes, materials, nodes, cameras, lights, skins, animations, and bad input.
+# Compiled alone in the sanitizer pass's unity build: its helpers' short names (pi) are also another file's.
+set_source_files_properties(test_gltf_texture_transform.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 add_executable(gltf_tests
   test_gltf_accessors.cpp
   test_gltf_content.cpp

@@ -151,8 +151,8 @@ constexpr Field primitive[] = {{"attributes", Kind::index_map, read},
 constexpr Field mesh[] = {{"primitives", Kind::objects, read, fields_of(primitive)},
                           {"weights", Kind::numbers, read},
                           {"name", Kind::string, read}};
-constexpr Field node_light[] = {{"light", Kind::index, read}};
-constexpr Field node_extensions[] = {{"KHR_lights_punctual", Kind::object, read, fields_of(node_light)}};
+constexpr Field node_light_fields[] = {{"light", Kind::index, read}};
+constexpr Field node_extensions[] = {{"KHR_lights_punctual", Kind::object, read, fields_of(node_light_fields)}};
 constexpr Field node[] = {{"camera", Kind::index, read},
                           {"children", Kind::indices, read},
                           {"skin", Kind::index, read},
