@@ -80,6 +80,10 @@ TEST_CASE("accessors and buffer views out of range are refused before any read",
   bad["bufferViews"][0]["buffer"] = 3;
   CHECK(error_of_document(bad) == "memory.gltf: /bufferViews/0/buffer: expected a whole number from 0 to 0, got 3");
   bad = d;
+  // Beyond 2^64: found by fuzz_gltf_loader (casting it to an integer was undefined behaviour).
+  bad["bufferViews"][0]["byteLength"] = 5.55556e+48;
+  CHECK_THAT(error_of_document(bad), Contains("/bufferViews/0/byteLength: expected a whole number from"));
+  bad = d;
   bad["accessors"][0]["bufferView"] = 9;
   CHECK(error_of_document(bad) == "memory.gltf: /accessors/0/bufferView: buffer view 9 does not exist (there are 1)");
   bad = d;

@@ -43,8 +43,10 @@ std::vector<const json*> objects_of(const json& root, const char* key, const Loa
 
 std::uint64_t whole_number(const json& value, const std::string& where, std::uint64_t low, std::uint64_t high,
                            const LoadContext& context) {
+  // A float converts only below 2^64 (larger ones are undefined behaviour to cast); such a value is
+  // out of every range here anyway.
   const bool whole = value.is_number_unsigned() || (value.is_number_integer() && value.get<std::int64_t>() >= 0) ||
-                     (value.is_number_float() && value.get<double>() >= 0 &&
+                     (value.is_number_float() && value.get<double>() >= 0 && value.get<double>() < 0x1p64 &&
                       value.get<double>() == static_cast<double>(static_cast<std::uint64_t>(value.get<double>())));
   const std::uint64_t number = !whole                    ? 0
                                : value.is_number_float() ? static_cast<std::uint64_t>(value.get<double>())
