@@ -54,7 +54,8 @@ seed_gltf_corpus() {
   cp "$repo"/tests/gltf/assets/*.gl* "$repo"/tests/bad_input/scenes/gltf/*.gl* "$here"/seeds/gltf/*.gl* "$corpus"/ 2>/dev/null || true
   {
     for token in '{' '}' '[' ']' ',' ':' 'glTF' 'JSON' 'BIN' 'data:application/octet-stream;base64,' \
-      'CUBICSPLINE' 'STEP' 'LINEAR' 'MASK' 'BLEND' '5120' '5121' '5122' '5123' '5125' '5126' '-1' '0' '1' '4294967295'; do
+      'CUBICSPLINE' 'STEP' 'LINEAR' 'MASK' 'BLEND' '5120' '5121' '5122' '5123' '5125' '5126' '-1' '0' '1' '4294967295' \
+      '1e308' '-1e308' '1e49' '1e-320' '0.5' '18446744073709551616' '9007199254740993'; do
       printf '"%s"\n' "$token"
     done
     cat "$repo"/tests/gltf/assets/*.gltf "$here"/seeds/gltf/*.gltf 2>/dev/null |
