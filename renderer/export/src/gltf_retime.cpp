@@ -4,12 +4,12 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <memory>
 #include <set>
 #include <stdexcept>
 
 #include <fmt/core.h>
-#include <glm/gtc/matrix_transform.hpp>
-#include <glm/gtc/quaternion.hpp>
+#include <glm/geometric.hpp>
 
 #include "gltf_buffer.h"
 #include "key_sampler.h"
@@ -20,6 +20,7 @@
 #include "pace/gltf/image_format.h"
 #include "pace/scene/asset_scene.h"
 #include "pace/scene/scene_limits.h"
+#include "world_origin.h"
 
 namespace pace::exporter {
 namespace {
@@ -55,23 +56,6 @@ std::size_t find_node(const gltf::Asset& asset, const std::string& name) {
                                suggestion            ? fmt::format(" (did you mean \"{}\"?)", *suggestion)
                                : asset.nodes.empty() ? std::string(" (the asset has no nodes)")
                                                      : std::string()));
-}
-
-glm::dmat4 local_matrix(const gltf::Node& node) {
-  if (node.matrix) return *node.matrix;
-  return glm::translate(glm::dmat4(1.0), node.translation) * glm::mat4_cast(node.rotation) *
-         glm::scale(glm::dmat4(1.0), node.scale);
-}
-
-std::vector<double> key_times(const gltf::Channel& channel) {
-  std::vector<double> times;
-  if (channel.rotation) {
-    for (const anim::QuaternionKey& key : channel.rotation->keys()) times.push_back(key.time);
-  } else {
-    const anim::Curve* curve = channel.vector ? channel.vector->component(0).curve() : channel.weights.front().curve();
-    for (const anim::Knot& knot : curve->knots()) times.push_back(knot.time);
-  }
-  return times;
 }
 
 // How closely a player's cubic between keys must follow c(w(t)) before pace retime adds keys: 1e-5
@@ -174,6 +158,17 @@ class Retimer {
   }
   std::string node_place() const { return fmt::format("/nodes/{}", node_); }
 
+  bool animation_scope() const noexcept { return request_.scope == RetimeScope::animation; }
+
+  // Unspecified scope under a moving ancestor, where the node's own channels cannot change its
+  // world speed: refused, pointing to the scope that can.
+  [[noreturn]] void refuse_node_scope(const std::string& why) const {
+    fail(node_place(),
+         fmt::format("retiming node \"{}\" alone cannot change its world speed: {}, and its world motion comes "
+                     "from its animated ancestor \"{}\"; {}",
+                     result_.node_name, why, asset_.nodes[*animated_ancestor_].object_name, animation_scope_hint));
+  }
+
   void select_channels() {
     std::vector<std::size_t> animations;
     try {
@@ -196,33 +191,55 @@ class Retimer {
     std::set<std::size_t> ancestors;
     for (auto parent = asset_.nodes[node_].parent; parent; parent = asset_.nodes[*parent].parent)
       ancestors.insert(*parent);
+    std::set<std::size_t> moving;  // the played animations with a channel on the node or an ancestor
     for (const std::size_t a : animations) {
       for (const gltf::Channel& channel : asset_.animations[a].channels) {
-        const auto [file_animation, index] = channel_place(channel);
-        if (targets.count(channel.node)) channels_.push_back({&channel, file_animation, index});
+        played_.push_back(&channel);
         if (channel.node == node_) {
           own_.push_back(&channel);
           if (channel.path == gltf::TargetPath::translation) translation_ = &channel;  // the later one plays
         }
-        if (ancestors.count(channel.node) && !animated_ancestor_) animated_ancestor_ = channel.node;
+        // An ancestor's morph weights do not move the node; its translation, rotation and scale do.
+        const bool moves_ancestor = ancestors.count(channel.node) && channel.path != gltf::TargetPath::weights;
+        if (moves_ancestor && !animated_ancestor_) animated_ancestor_ = channel.node;
+        if (channel.node == node_ || moves_ancestor) {
+          moving.insert(a);
+          chain_.push_back(&channel);
+        }
       }
     }
-    if (own_.empty()) {
+    for (const std::size_t a : animations) {
+      for (const gltf::Channel& channel : asset_.animations[a].channels) {
+        if (targets.count(channel.node) || (animation_scope() && moving.count(a))) {
+          const auto [file_animation, index] = channel_place(channel);
+          channels_.push_back({&channel, file_animation, index});
+        }
+      }
+      if (animation_scope() && moving.count(a)) retimed_animations_.push_back(asset_.animations[a].name);
+    }
+    const bool refusable = request_.scope == RetimeScope::unspecified && animated_ancestor_;
+    if (own_.empty() && !(animation_scope() && animated_ancestor_)) {
+      if (refusable) refuse_node_scope("no played channel animates it");
       fail(node_place(),
-           fmt::format("node \"{}\" is not animated{}; nothing to retime", result_.node_name,
+           fmt::format("node \"{}\" is not animated{}{}; nothing to retime", result_.node_name,
+                       animation_scope() ? " (nor is any of its ancestors)" : "",
                        request_.animation.empty() ? std::string(" by any animation")
                                                   : fmt::format(" by animation \"{}\"", request_.animation)));
     }
-    if (translation_ == nullptr) {
-      fail(node_place(), fmt::format("node \"{}\" has no animated translation: its origin does not move, so there "
-                                     "is no path to retime by distance",
-                                     result_.node_name));
+    if (translation_ == nullptr && !animation_scope()) {
+      if (refusable) refuse_node_scope("its translation is not animated");
+      fail(node_place(), fmt::format("node \"{}\" has no animated translation: its origin does not move{}, so there "
+                                     "is no path to retime by distance{}",
+                                     result_.node_name, animated_ancestor_ ? " relative to its parent" : "",
+                                     animated_ancestor_ ? " (--scope animation retimes its world path)" : ""));
     }
   }
 
   void choose_frames() {
-    double first = own_.front()->start_frame, last = own_.front()->end_frame;
-    for (const gltf::Channel* channel : own_) {
+    // The node's animated range; in animation scope, of every channel that moves it.
+    const std::vector<const gltf::Channel*>& ranged = animation_scope() ? chain_ : own_;
+    double first = ranged.front()->start_frame, last = ranged.front()->end_frame;
+    for (const gltf::Channel* channel : ranged) {
       first = std::min(first, channel->start_frame);
       last = std::max(last, channel->end_frame);
     }
@@ -268,47 +285,58 @@ class Retimer {
     return anim::DistanceTiming::constant_speed(frames);
   }
 
-  // The trajectory: the node's origin, P · T(τ), P its parent's world matrix (static), or the
-  // identity when an ancestor moves (the parent's space).
+  // The trajectory: the node's origin in world space (its ancestors' channels composed), or, in node
+  // scope under an animated ancestor, in its parent's space (its translation channel alone).
   RetimeWarp measure() {
-    glm::dmat4 parent(1.0);
-    if (animated_ancestor_) {
+    const bool parent_space = !animation_scope() && animated_ancestor_;
+    result_.scope = animation_scope() ? RetimeScope::animation : RetimeScope::node;
+    if (parent_space) {
+      result_.moving_ancestor = asset_.nodes[*animated_ancestor_].object_name;
       result_.notes.push_back(
           fmt::format("node \"{}\" is animated too: the warp is computed in the parent's space "
-                      "(the path of \"{}\" relative to its parent), not in world space",
-                      asset_.nodes[*animated_ancestor_].object_name, result_.node_name));
-    } else {
-      for (auto p = asset_.nodes[node_].parent; p; p = asset_.nodes[*p].parent)
-        parent = local_matrix(asset_.nodes[*p]) * parent;
+                      "(the path of \"{}\" relative to its parent), not in world space (--scope animation: from "
+                      "its world path)",
+                      *result_.moving_ancestor, result_.node_name));
+    } else if (animation_scope()) {
+      std::string names;
+      for (const std::string& name : retimed_animations_)
+        names += fmt::format("{}\"{}\"", names.empty() ? "" : ", ", name);
+      result_.notes.push_back(
+          fmt::format("the warp is computed from the world path of \"{}\"; every channel of "
+                      "animation(s) {} follows it",
+                      result_.node_name, names));
     }
-    const glm::dmat3 linear(parent);
-    const glm::dvec3 offset(parent[3]);
-    const anim::Vec3Channel* translation = &*translation_->vector;
+    const auto origin = std::make_shared<const WorldOrigin>(asset_, node_, played_, parent_space);
     const double a = result_.first_frame, b = result_.last_frame;
     anim::Trajectory trajectory;
-    trajectory.position = [=](double tau) { return linear * translation->evaluate(tau) + offset; };
+    trajectory.position = [origin](double tau) { return origin->position(tau); };
     // The limit from inside [A, B] at its ends (beyond a last key the channel holds still); at a
     // break inside, the later side (the table's adaptive nodes close in on a kink there).
-    trajectory.velocity = [=](double tau) {
-      return linear * translation->evaluate(tau, tau >= b ? anim::Side::left : anim::Side::right).slope;
+    trajectory.velocity = [origin, b](double tau) {
+      return origin->velocity(tau, tau >= b ? anim::Side::left : anim::Side::right);
     };
     trajectory.breaks.push_back(a);
-    for (const double t : key_times(*translation_))
+    for (const double t : origin->key_times())
       if (t > a && t < b) trajectory.breaks.push_back(t);
     trajectory.breaks.push_back(b);
     trajectory_breaks_ = trajectory.breaks;
-    const auto velocity = [=](double tau, anim::Side side) { return linear * translation->evaluate(tau, side).slope; };
+    const auto velocity = [origin](double tau, anim::Side side) { return origin->velocity(tau, side); };
     // Float noise in keys that hold still (exporters sample every frame) is no motion either.
     double extent = 1;
     for (const double t : trajectory_breaks_) extent = std::max(extent, glm::length(trajectory.position(t)));
     const auto does_not_move = [&](const std::string& how) {
+      if (parent_space && request_.scope == RetimeScope::unspecified)
+        refuse_node_scope(fmt::format("its origin does not move relative to its parent in frames {}-{}{}",
+                                      result_.first_frame, result_.last_frame, how));
       fail(node_place(), fmt::format("the origin of node \"{}\" does not move in frames {}-{}{}{}: no path to "
-                                     "retime by distance",
+                                     "retime by distance{}",
                                      result_.node_name, result_.first_frame, result_.last_frame,
-                                     animated_ancestor_ ? " relative to its parent" : "", how));
+                                     parent_space ? " relative to its parent" : "", how,
+                                     parent_space ? " (--scope animation retimes its world path)" : ""));
     };
     try {
-      anim::TimeWarp warp(std::move(trajectory), timing());
+      result_.timing = timing();
+      anim::TimeWarp warp(std::move(trajectory), result_.timing);
       result_.length = warp.length();
       if (warp.length() < min_travel * extent)
         does_not_move(fmt::format(" (it travels {:.3g}, rounding noise)", warp.length()));
@@ -361,7 +389,7 @@ class Retimer {
     tinygltf::AnimationChannel& target = animation.channels[retimed.index];
     const tinygltf::AnimationSampler& original = animation.samplers[static_cast<std::size_t>(target.sampler)];
     const ChannelFunction function = channel_function(channel);
-    const std::vector<double> keys_at = key_times(channel);
+    const std::vector<double> keys_at = channel_key_times(channel);
     KeyTrack keys;
     if (original.interpolation == "STEP") {
       keys = retime_step(function, warp, keys_at, request_.fps);
@@ -393,13 +421,31 @@ class Retimer {
   tinygltf::Model& model_;
   std::size_t node_ = 0;
   std::vector<RetimedChannel> channels_;
-  std::vector<const gltf::Channel*> own_;
+  std::vector<const gltf::Channel*> played_;     // every played channel, in the order pace plays them
+  std::vector<const gltf::Channel*> own_;        // the node's
+  std::vector<const gltf::Channel*> chain_;      // the node's and its ancestors'
+  std::vector<std::string> retimed_animations_;  // animation scope: the animations that move the node
   const gltf::Channel* translation_ = nullptr;
   std::optional<std::size_t> animated_ancestor_;
   std::vector<double> trajectory_breaks_;
 };
 
 }  // namespace
+
+std::string_view retime_scope_name(RetimeScope scope) noexcept {
+  switch (scope) {
+    case RetimeScope::node: return "node";
+    case RetimeScope::animation: return "animation";
+    case RetimeScope::unspecified: break;
+  }
+  return "";
+}
+
+std::optional<RetimeScope> retime_scope_named(std::string_view name) noexcept {
+  for (const RetimeScope scope : {RetimeScope::node, RetimeScope::animation})
+    if (name == retime_scope_name(scope)) return scope;
+  return std::nullopt;
+}
 
 RetimeResult retime_gltf(const RetimeRequest& request, GltfContainer container) {
   if (!(request.fps >= scene::scene_limits::min_fps && request.fps <= scene::scene_limits::max_fps)) {
