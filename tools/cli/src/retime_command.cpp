@@ -1,8 +1,9 @@
 // `pace retime`: a glTF node's motion retimed by distance — constant speed, an ease, or
 // distance-time knots — with the rest of the file kept (docs/gltf-export.md, "pace retime").
 // It prints the node's length, mean speed, cv of its per-frame steps and worst frame before and
-// after, both measured as `pace speed` measures them (the before from the one read of the input,
-// the after from the written file). The output may not be the input (see check_output_is_not_input).
+// after, both measured as `pace speed` measures them (measure::retime_with_figures: the before from
+// the one read of the input, the after from the bytes written). The output may not be the input (see
+// check_output_is_not_input).
 
 #include <cstdio>
 #include <filesystem>
@@ -18,9 +19,8 @@
 #include "pace/base/input_error.h"
 #include "pace/cli/command.h"
 #include "pace/export/gltf_retime.h"
-#include "pace/measure/speed_samples.h"
+#include "pace/measure/retime_figures.h"
 #include "pace/scene/asset_scene.h"
-#include "pace/scene/scene_loader.h"
 
 namespace pace::cli {
 namespace {
@@ -37,6 +37,7 @@ struct RetimeOptions {
   std::string frames;  // "A-B"; empty: the node's animated range
   std::optional<double> fps;
   bool with_children = false;
+  std::string scope;  // empty: unspecified
   std::string animation;
   bool quiet = false;
 };
@@ -141,20 +142,6 @@ std::pair<int, int> parse_frames(const std::string& text) {
   return {static_cast<int>(a), static_cast<int>(b)};
 }
 
-// The node as `pace speed` measures it, over the retimed frames.
-measure::ObjectSpeed measure_node(const scene::Scene& scene, const exporter::RetimeResult& result) {
-  std::vector<int> frames;
-  for (int f = result.first_frame; f <= result.last_frame; ++f) frames.push_back(f);
-  return measure::measure_speeds(scene, frames, {result.node_name}).front();
-}
-
-scene::AssetOptions asset_options(const RetimeOptions& options) {
-  scene::AssetOptions asset;
-  asset.animation = options.animation;
-  asset.fps = options.fps;
-  return asset;
-}
-
 // The output may not be the input, by the same name or through another (a symlink, a hard link):
 // the retime replaces the node's keys, and the original ones are what an animator edits and what
 // the "before" compares with. Writing over them is refused rather than done.
@@ -184,6 +171,11 @@ int run_retime(const RetimeOptions& options) {
   request.with_children = options.with_children;
   try {
     request.timing = parse_timing(options);
+    if (!options.scope.empty()) {
+      const std::vector<std::string> scopes{std::string(exporter::retime_scope_name(exporter::RetimeScope::node)),
+                                            std::string(exporter::retime_scope_name(exporter::RetimeScope::animation))};
+      request.scope = *exporter::retime_scope_named(one_of("--scope", options.scope, scopes));
+    }
     if (!options.frames.empty()) std::tie(request.first_frame, request.last_frame) = parse_frames(options.frames);
   } catch (const base::InputError& e) {
     throw base::InputError(fmt::format("{}: {}", options.asset, e.what()));  // the options for this file
@@ -191,19 +183,18 @@ int run_retime(const RetimeOptions& options) {
   request.fps = options.fps.value_or(scene::default_asset_fps);
   check_output_is_not_input(options);
   const exporter::GltfContainer container = exporter::gltf_container_for(options.output);
-  const exporter::RetimeResult result = exporter::retime_gltf(request, container);
-  // Before from the asset the retime read (the input is read once), after from the written file.
-  std::optional<measure::ObjectSpeed> before;
-  if (!options.quiet) before = measure_node(scene::scene_from_asset(result.input, asset_options(options)), result);
+  // Retimed and measured (before from the one read of the input, after from the bytes written), and
+  // refused, with nothing written, where the unspecified scope cannot change the node's world speed.
+  const measure::RetimeFigures figures = measure::retime_with_figures(request, container, options.output);
+  const exporter::RetimeResult& result = figures.result;
   exporter::write_gltf_output(options.output, result.bytes);
   for (const std::string& note : result.notes) fmt::print(stderr, "pace retime: note: {}\n", note);
-  if (before) {
-    const measure::ObjectSpeed after = measure_node(scene::load_scene(options.output, asset_options(options)), result);
+  if (!options.quiet) {
     fmt::print("{}: node \"{}\", frames {}-{}: {} channel(s) retimed, {} keys ({} bytes)\n", options.output,
                result.node_name, result.first_frame, result.last_frame, result.channels, result.keys,
                result.bytes.size());
-    print_measures("before", *before);
-    print_measures("after", after);
+    print_measures("before", figures.before);
+    print_measures("after", figures.after);
   }
   return exit_ok;
 }
@@ -236,6 +227,10 @@ void add_retime_command(CLI::App& app, CommandAction& action) {
   command->add_option("--frames", options->frames, "Frames A-B to retime (default: the node's animated range)");
   command->add_option("--fps", options->fps, "Frames per second; frame n is t = n / fps (default 24)");
   command->add_flag("--with-children", options->with_children, "The node's descendants follow the same warp");
+  command->add_option("--scope", options->scope,
+                      "animation: the warp from the node's world path, followed by every channel of the "
+                      "animations that move it; node: its own channels, its path in its parent's space. Default: "
+                      "node, refused where that cannot change its world speed");
   command->add_option("--animation", options->animation,
                       "Only this animation (a name or an index); default: all of them, as played together");
   command->add_flag("--quiet", options->quiet, "Print nothing but notes");
