@@ -3,8 +3,10 @@
 # glTF Validator on its output (.glb and .gltf, from .glb, .gltf + .bin and .gltf with data: URIs),
 # `pace speed` on its own output, everything outside the retimed animation kept (the JSON, the images), and bad input —
 # an unknown node (with a "did you mean"), a node without animation, a timing that does not parse,
-# an unwritable output, an output that is the input (by any name): exit 2, one line naming the file
-# and the place, the input untouched, no output (not even a partial one).
+# an unwritable output, an output that is the input (by any name), a retime without --scope that
+# cannot change the node's world speed (world_rig.glb: a fixed-offset hand under a turning forearm,
+# a node sliding evenly under a turning shoulder): exit 2, one line naming the file and the place,
+# the input untouched, no output (not even a partial one); --scope node writes the latter anyway.
 #   retime_cli_test.sh PACE SOURCE_DIR
 set -euo pipefail
 pace=$1
@@ -42,9 +44,20 @@ mkdir "$work/unpacked"
 python3 "$source_dir/tests/gltf/unpack_glb.py" "$assets/hierarchy.glb" "$work/unpacked/hierarchy.gltf"
 "$pace" retime "$work/unpacked/hierarchy.gltf" --node root -o "$work/unpacked_root.glb" --quiet
 "$pace" retime "$assets/shared_sampler.glb" --node lead -o "$work/lead.glb" --quiet
+rig=$assets/world_rig.glb
+"$pace" retime "$rig" --node hand --scope animation -o "$work/hand.glb" > "$work/stdout" 2> "$work/notes"
+check "--scope animation: every channel of the clip that moves the hand (all 6 of swing's)" \
+  grep -qE 'hand.glb: node "hand", frames 0-48: 6 channel\(s\) retimed' "$work/stdout"
+check "--scope animation: one note names the animation that follows the warp" \
+  bash -c "[ \$(wc -l < '$work/notes') = 1 ] && grep -qF 'every channel of animation(s) \"swing\" follows it' '$work/notes'"
+check "--scope animation: the world cv of steps falls below 1e-3 (pace speed's chords between frames)" \
+  bash -c "'$pace' speed '$work/hand.glb' --object hand --check-uniform 1e-3 > /dev/null"
+"$pace" retime "$rig" --node nudged --scope node -o "$work/nudged.glb" > "$work/stdout" 2> "$work/notes"
+check "--scope node, given: written though its world speed does not change" test -s "$work/nudged.glb"
+check "--scope node: the parent's-space note" grep -qF "the warp is computed in the parent's space" "$work/notes"
 check "validator: 0 errors" node "$source_dir/tests/js/gltf_validate.mjs" "$work/slider.glb" "$work/mover.gltf" \
   "$work/eased.glb" "$work/knots.glb" "$work/rider.glb" "$work/morph.glb" "$work/root.gltf" "$work/ball.glb" \
-  "$work/unpacked_root.glb" "$work/lead.glb"
+  "$work/unpacked_root.glb" "$work/lead.glb" "$work/hand.glb" "$work/nudged.glb"
 check "kept: hierarchy.glb (GLB image, lights, cameras, matrix, two scenes)" \
   python3 "$source_dir/tests/gltf/check_retime_kept.py" "$assets/hierarchy.glb" "$work/root.gltf" --node root
 check "kept: hierarchy as .gltf + .bin with a data: URI image, written as .glb" \
@@ -76,6 +89,20 @@ bad_case "knots that do not parse" '--timing distance-time: knot 1 "12"' "$asset
   -o "$work/bad.glb"
 bad_case "node whose origin does not move" 'textured.gltf: /nodes/2: node "turntable" has no animated translation' \
   "$assets/textured.gltf" --node turntable -o "$work/bad.glb"
+bad_case "no --scope, own keys a fixed offset under a turning parent" \
+  'world_rig.glb: /nodes/3: retiming node "hand" alone cannot change its world speed: its origin does not move relative to its parent in frames 0-48' \
+  "$rig" --node hand -o "$work/bad.glb"
+check "  ... and points to --scope animation" grep -qF 'retime with --scope animation' "$work/stderr"
+bad_case "no --scope, own motion even under a turning parent" \
+  'world_rig.glb: /nodes/5: retiming node "nudged" alone does not change its world speed: its world steps' \
+  "$rig" --node nudged -o "$work/bad.glb"
+check "  ... with the cv before and after (0.37 each)" grep -qF "cv 0.37 before, 0.37 after" "$work/stderr"
+check "  ... and points to --scope animation, or --scope node" \
+  grep -qF 'retime with --scope animation (the warp from its world path, followed by every channel of the animations that move it), or --scope node to write it anyway' "$work/stderr"
+bad_case "--scope node on a node whose origin does not move relative to its parent" \
+  'world_rig.glb: /nodes/3: the origin of node "hand" does not move in frames 0-48 relative to its parent' \
+  "$rig" --node hand --scope node -o "$work/bad.glb"
+bad_case "an unknown --scope" '--scope: unknown value "world"' "$rig" --node hand --scope world -o "$work/bad.glb"
 touch "$work/a_file"
 bad_case "unwritable output" "cannot write the output: $work/a_file/bad.glb" "$asset" --node mover -o "$work/a_file/bad.glb"
 check "the input is untouched" test "$before" = "$(sha256sum "$asset")"

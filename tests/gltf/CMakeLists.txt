@@ -16,7 +16,7 @@ set(blender_dir ${PROJECT_SOURCE_DIR}/tests/blender)
 pace_add_end_to_end_test("gltf: assets valid (Khronos validator)"
   COMMAND node ${js_dir}/gltf_validate.mjs ${gltf_assets}/samplers.glb ${gltf_assets}/hierarchy.glb
     ${gltf_assets}/skin.glb ${gltf_assets}/blender_rig.glb ${gltf_assets}/morph.gltf ${gltf_assets}/textured.gltf
-    ${gltf_assets}/retime.glb ${gltf_assets}/shared_sampler.glb)
+    ${gltf_assets}/retime.glb ${gltf_assets}/shared_sampler.glb ${gltf_assets}/world_rig.glb)
 pace_add_end_to_end_test("gltf: the validator names the pointers pace names for files from the wild"
   COMMAND node ${js_dir}/validator_pointers_test.mjs ${PROJECT_SOURCE_DIR})
 pace_add_end_to_end_test("gltf: assets match their generators" COMMAND bash ${gltf_dir}/check_assets_current.sh)
@@ -99,3 +99,8 @@ pace_retime_three("straight line, sine ease" retime.glb slider "--retime=--timin
 # As Blender writes motion: LINEAR keys at every frame (the velocity jumps at each key). Not --straight:
 # its steps (0.025) against coordinates near 1.5 leave float32 keys a cv floor of ~2e-6 between frames.
 pace_retime_three("Blender export" blender_rig.glb ball)
+# Motion from a parent's rotation (a fixed-offset hand under a turning shoulder and forearm),
+# retimed in world space: the hand's world arc-length steps even, and every other node of the clip
+# (its ancestors, its child, a node beside them) at the clip's warped time; the other animation kept.
+pace_retime_three("world path, --scope animation" world_rig.glb hand "--retime=--scope animation" --follows shoulder
+  --follows forearm --follows finger --follows nudged --follows tail --untouched bystander)

@@ -3,7 +3,7 @@
 three.js (tests/js/gltf_sample.mjs, GLTFLoader + AnimationMixer) — pace's own evaluation is not used.
 
     check_retime_three.py PACE ASSET --node NAME [--retime "OPTIONS"] [--child NAME] [--child-moves]
-                          [--untouched NAME]... [--straight]
+                          [--untouched NAME]... [--follows NAME]... [--straight]
 
 Runs `PACE retime ASSET --node NAME -o OUT.glb OPTIONS`; the frames A-B it must have retimed come
 from ASSET itself (the min and max of the time accessors of the node's channels, times fps,
@@ -30,7 +30,10 @@ Checks, for the node:
   - --child NAME: the child's pose relative to the node (position and rotation) is the original's
     at the same point of the path (1e-4·L, 2e-3 rad); with --child-moves the opposite must hold
     (the child was not retimed with its parent: its relative pose must differ — the check can fail);
-  - --untouched NAME: that node moves at frame times exactly as in the original (1e-6).
+  - --untouched NAME: that node moves at frame times exactly as in the original (1e-6);
+  - --follows NAME (--scope animation: the whole clip follows one warp): that node's world position
+    and rotation are the original's at the same point of the node's path, i.e. at the original time
+    the clip's warp shows there (1e-4·L, 2e-3 rad).
 Exit codes: 0 pass, 1 a check failed (each is printed), 77 Node.js missing (ctest SKIP_RETURN_CODE).
 """
 import argparse
@@ -265,6 +268,7 @@ def main():
     parser.add_argument("--child")
     parser.add_argument("--child-moves", action="store_true")
     parser.add_argument("--untouched", action="append", default=[])
+    parser.add_argument("--follows", action="append", default=[])
     parser.add_argument("--straight", action="store_true")
     args = parser.parse_args()
     if shutil.which("node") is None:
@@ -303,6 +307,7 @@ def main():
 
     hint, worst_path, worst_rotation, worst_distance, worst_weights, along = 0, 0.0, 0.0, 0.0, None, []
     worst_child_position = worst_child_rotation = 0.0
+    worst_follows = {name: [0.0, 0.0] for name in args.follows}  # position (·L), rotation (rad)
     progress_known = expected_progress(words, first, first, last) is not None
     for k, frame in enumerate(node_retimed):
         distance, index = path.nearest(frame["position"], hint)
@@ -317,6 +322,11 @@ def main():
         if progress_known:
             t = first + (last - first) * k / (len(node_retimed) - 1)
             worst_distance = max(worst_distance, abs(along[-1] - length * expected_progress(words, t, first, last)))
+        for name in args.follows:
+            got = retimed[name][k]
+            worst = worst_follows[name]
+            worst[0] = max(worst[0], norm(sub(got["position"], at_index(original[name], index, "position"))) / length)
+            worst[1] = max(worst[1], qangle(at_index(original[name], index, "rotation"), got["rotation"]))
         if args.child:
             got_position, got_rotation = relative_pose(frame, retimed[args.child][k])
             parent_then = {"position": at_index(node_original, index, "position"), "rotation": want}
@@ -345,6 +355,9 @@ def main():
         else:
             check(f"{args.child}: relative position at the same point of the path (·L)", worst_child_position, 1e-4)
             check(f"{args.child}: relative rotation at the same point of the path (rad)", worst_child_rotation, 2e-3)
+    for name, (position, rotation) in worst_follows.items():
+        check(f"{name}: world position at the clip's warped time (·L)", position, 1e-4)
+        check(f"{name}: world rotation at the clip's warped time (rad)", rotation, 2e-3)
     for name in args.untouched:
         worst = 0.0
         for a, b in zip(original[name][::DENSE], retimed[name][::SPARSE]):

@@ -18,6 +18,7 @@ node "$generators/morph.mjs" "$assets/morph.gltf"        # writes morph.bin besi
 node "$generators/textured.mjs" "$assets/textured.gltf"  # data: URIs only
 node "$generators/retime.mjs" "$assets/retime.glb"
 node "$generators/shared_sampler.mjs" "$assets/shared_sampler.glb"
+node "$generators/world_rig.mjs" "$assets/world_rig.glb"
 bash "$here/../blender/blender.sh" --python "$generators/blender_rig.py" -- "$assets/blender_rig.glb" >/dev/null
 
 node "$here/../js/gltf_validate.mjs" "$assets"/*.glb "$assets"/*.gltf
