@@ -31,7 +31,8 @@ double world_deviation_from_timing(const ObjectSpeed& speed, const anim::Distanc
   if (!(total > 0)) return 0;
   double squares = 0;
   for (std::size_t i = 0; i + 1 < samples.size(); ++i) {
-    const double asked = total * (timing.progress(samples[i + 1].frame, total) - timing.progress(samples[i].frame, total));
+    const double asked =
+        total * (timing.progress(samples[i + 1].frame, total) - timing.progress(samples[i].frame, total));
     squares += (samples[i].step - asked) * (samples[i].step - asked);
   }
   const double steps = static_cast<double>(samples.size() - 1);
