@@ -5,6 +5,7 @@ set_source_files_properties(test_render_geometry.cpp test_render_lighting.cpp te
 add_executable(trace_tests
   test_embree_device.cpp
   test_render_deforming.cpp
+  test_render_direct.cpp
   test_ray_packets.cpp
   test_render_alpha.cpp
   test_render_determinism.cpp

@@ -42,6 +42,9 @@ struct ShadowLight {
 
 struct FrameContext {
   RTCScene scene = nullptr;
+  // The scene holds the instances' geometries themselves, geometry ID = instance index, with no
+  // instance level (direct_layer.h); else its geometries are instances.
+  bool direct = false;
   world::RayBasis camera_rays;  // this frame's camera (Camera::ray_basis)
   bool perspective = true;
   const SamplePattern* samples = nullptr;

@@ -13,6 +13,7 @@
 #include <glm/gtc/constants.hpp>
 
 #include "deforming_meshes.h"
+#include "direct_layer.h"
 #include "embree_device.h"
 #include "flush_denormals_observer.h"
 #include "frame_context.h"
@@ -137,6 +138,7 @@ struct Renderer::Impl {
       : settings(settings_in),
         prototypes(std::move(prototypes_in)),
         instances(device, settings.shutter > 0.0),
+        direct_layer(device),
         samples(settings.samples),
         arena(settings.threads == 0 ? tbb::task_arena::automatic : settings.threads),
         observer(arena) {
@@ -161,6 +163,7 @@ struct Renderer::Impl {
   std::vector<EmbreeScene> prototype_scenes;
   std::vector<bool> interpolate_normals;  // per prototype: needs_normal_interpolation()
   InstanceLayer instances;
+  DirectLayer direct_layer;  // frames whose instances all sit untransformed
   SamplePattern samples;
   tbb::task_arena arena;
   FlushDenormalsObserver observer;
@@ -186,7 +189,7 @@ Renderer& Renderer::operator=(Renderer&&) noexcept = default;
 
 const RenderSettings& Renderer::settings() const noexcept { return impl_->settings; }
 
-image::Image Renderer::render(const world::FrameDescription& frame, FrameStats* stats) {
+image::Image Renderer::render(const world::FrameDescription& frame, FrameStats* stats, image::Image storage) {
   Impl& impl = *impl_;
   const RenderSettings& settings = impl.settings;
   const Clock::time_point setup_start = Clock::now();
@@ -206,14 +209,22 @@ image::Image Renderer::render(const world::FrameDescription& frame, FrameStats* 
   });
   const double deform_seconds = seconds_since(deform_start);
   const Clock::time_point instance_start = Clock::now();
+  const bool direct = DirectLayer::applies(frame.instances, impl.prototypes, settings.shutter > 0.0);
+  RTCScene scene = nullptr;
   impl.arena.execute([&] {
     flush_denormals_on_this_thread();
-    impl.instances.update(frame.instances, impl.prototype_scenes, refitted);
+    if (direct) {
+      scene = impl.direct_layer.update(frame.instances, impl.prototype_scenes);
+    } else {
+      impl.instances.update(frame.instances, impl.prototype_scenes, refitted);
+      scene = impl.instances.scene();
+    }
   });
   const double instance_seconds = seconds_since(instance_start);
 
   FrameContext context;
-  context.scene = impl.instances.scene();
+  context.scene = scene;
+  context.direct = direct;
   context.camera_rays = camera.ray_basis();
   context.perspective = frame.camera.projection == world::CameraPose::Projection::perspective;
   context.samples = &impl.samples;
@@ -229,7 +240,13 @@ image::Image Renderer::render(const world::FrameDescription& frame, FrameStats* 
   }
   add_lights(frame.lights, context);
 
-  image::Image image = image::make_image_for_overwrite(settings.width, settings.height);  // every pixel is traced
+  // Every pixel is traced, so the storage's old pixels never show.
+  const std::size_t floats =
+      image::Image::channels * static_cast<std::size_t>(settings.width) * static_cast<std::size_t>(settings.height);
+  image::Image image = storage.rgba.size() == floats ? std::move(storage)
+                                                     : image::make_image_for_overwrite(settings.width, settings.height);
+  image.width = settings.width;
+  image.height = settings.height;
   image.background = context.background;
   const double setup_seconds = seconds_since(setup_start);
   const int tiles_x = (settings.width + tile_side - 1) / tile_side;

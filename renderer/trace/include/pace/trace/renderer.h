@@ -37,8 +37,9 @@ class Renderer {
   // depends only on `frame` and the settings, never on the thread count. Throws
   // std::invalid_argument for an instance naming a missing prototype or with a non-finite or
   // singular transform, or for an invalid camera; std::runtime_error if Embree fails.
-  // Call from one thread at a time.
-  image::Image render(const world::FrameDescription& frame, FrameStats* stats = nullptr);
+  // Call from one thread at a time. `storage`, a spent image, lends its pixel memory when it
+  // holds as many pixels (a sequence reuses its written frames' memory); its contents do not matter.
+  image::Image render(const world::FrameDescription& frame, FrameStats* stats = nullptr, image::Image storage = {});
 
   [[nodiscard]] const RenderSettings& settings() const noexcept;
 
