@@ -87,6 +87,6 @@ check "  ... and writes nothing" test ! -e "$work/bad"
 # The default scene, from outside the source tree; the --stats line.
 (cd "$work" && "$pace" render --frames 1 -o "$work/default/p.####.png" --width 160 --height 90 --stats --quiet) > "$work/stats.txt"
 check "without a scene the default preview renders" test -f "$work/default/p.0001.png"
-check "--stats prints its one line" grep -Eq '^stats: frames=1 pixels=14400 rays=[0-9]+ trace_s=[0-9.]+ total_s=[0-9.]+ mrays_per_s=[0-9.]+$' "$work/stats.txt"
+check "--stats prints its one line" grep -Eq '^stats: frames=1 pixels=14400 rays=[0-9]+ trace_s=[0-9.]+ total_s=[0-9.]+ mrays_per_s=[0-9.]+ evaluate_s=[0-9.]+ encode_s=[0-9.]+ wait_s=[0-9.]+$' "$work/stats.txt"
 
 finish

@@ -67,6 +67,22 @@ TEST_CASE("the frame writer writes each frame pushed, in order, and calls back o
   CHECK_FALSE(writer.finish());                      // a second finish() is harmless
 }
 
+TEST_CASE("the frame writer hands back written frames' memory, never a frame still to be written",
+          "[sequence][writer]") {
+  const ScratchDirectory out;
+  FrameWriter writer(OutputMetadata{24, 0, "test.json"}, ExrCompression::zip);
+  CHECK(writer.spare_image().rgba.empty());  // nothing written yet
+  Image first = constant_image(1);
+  const float* memory = first.rgba.data();
+  writer.push(1, sequence_frame_file(out.path(), 1), std::move(first));
+  CHECK_FALSE(writer.finish());
+  const Image spare = writer.spare_image();
+  CHECK(spare.rgba.data() == memory);                             // the frame's own pixels, not a copy
+  CHECK(writer.spare_image().rgba.empty());                       // handed out once
+  check_constant_file(sequence_frame_file(out.path(), 1), 1, 1);  // and written before it was handed back
+  CHECK(writer.encode_seconds() > 0);
+}
+
 TEST_CASE("the frame writer replaces an existing file whole and leaves no temporary file", "[sequence][writer]") {
   const ScratchDirectory out;
   const std::string path = sequence_frame_file(out.path(), 2);

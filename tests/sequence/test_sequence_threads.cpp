@@ -49,6 +49,11 @@ TEST_CASE("a sequence writes every frame, in order, each file holding its own fr
   CHECK_FALSE(result.cancelled);
   CHECK(result.rendered == std::vector<int>{1, 2, 3, 4, 5, 6, 7, 8});
   CHECK(written.frames == std::vector<int>{1, 2, 3, 4, 5, 6, 7, 8});
+  // --stats' parts: evaluation is part of trace_seconds; encoding runs beside it, on the writer.
+  CHECK(result.evaluate_seconds > 0);
+  CHECK(result.evaluate_seconds < result.trace_seconds);
+  CHECK(result.encode_seconds > 0);
+  CHECK(result.wait_seconds >= 0);
 
   std::set<std::string> expected_names;
   for (int frame = sequence_first_frame; frame <= sequence_last_frame; ++frame) {

@@ -51,8 +51,9 @@ SequenceResult render_sequence(const scene::Scene& scene, scene::ScenePrototypes
       evaluation_arena.execute([&] {
         description = scene::describe_frame(scene, prototypes, static_cast<double>(frame), job.settings.shutter);
       });
+      result.evaluate_seconds += seconds_since(frame_started);
       trace::FrameStats stats;
-      image::Image image = renderer.render(description, &stats);
+      image::Image image = renderer.render(description, &stats, writer.spare_image());
       result.trace_seconds += seconds_since(frame_started);
       result.totals.rays += stats.rays;
       result.totals.primary_rays += stats.primary_rays;
@@ -65,6 +66,8 @@ SequenceResult render_sequence(const scene::Scene& scene, scene::ScenePrototypes
       if (hooks.frame_rendered) hooks.frame_rendered(frame, path);
     }
     result.error = writer.finish();
+    result.encode_seconds = writer.encode_seconds();
+    result.wait_seconds = writer.wait_seconds();
   } catch (const std::exception& e) {
     result.error = e.what();
   }

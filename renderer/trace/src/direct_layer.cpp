@@ -32,8 +32,7 @@ RTCScene DirectLayer::update(const std::vector<world::Instance>& instances,
   rtcSetSceneBuildQuality(scene_.get(), RTC_BUILD_QUALITY_HIGH);
   for (std::size_t i = 0; i < wanted.size(); ++i) {
     // A geometry may be in several scenes: the prototype's and this one share it.
-    rtcAttachGeometryByID(scene_.get(), rtcGetGeometry(prototype_scenes[wanted[i]].get(), 0),
-                          static_cast<unsigned>(i));
+    rtcAttachGeometryByID(scene_.get(), rtcGetGeometry(prototype_scenes[wanted[i]].get(), 0), static_cast<unsigned>(i));
   }
   rtcCommitScene(scene_.get());
   attached_ = std::move(wanted);

@@ -47,9 +47,13 @@ int run_render(const RenderCommandOptions& options) {
     const double total_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     const trace::RenderSettings& settings = prepared.job.settings;
     const long long pixels = static_cast<long long>(result.rendered.size()) * settings.width * settings.height;
-    fmt::print("stats: frames={} pixels={} rays={} trace_s={:.3f} total_s={:.3f} mrays_per_s={:.2f}\n",
-               result.rendered.size(), pixels, result.totals.rays, result.trace_seconds, total_seconds,
-               result.trace_seconds > 0 ? static_cast<double>(result.totals.rays) / result.trace_seconds / 1e6 : 0.0);
+    // Keys are only ever appended: scripts read trace_s and mrays_per_s.
+    fmt::print(
+        "stats: frames={} pixels={} rays={} trace_s={:.3f} total_s={:.3f} mrays_per_s={:.2f} evaluate_s={:.3f} "
+        "encode_s={:.3f} wait_s={:.3f}\n",
+        result.rendered.size(), pixels, result.totals.rays, result.trace_seconds, total_seconds,
+        result.trace_seconds > 0 ? static_cast<double>(result.totals.rays) / result.trace_seconds / 1e6 : 0.0,
+        result.evaluate_seconds, result.encode_seconds, result.wait_seconds);
   }
   return exit_ok;
 }

@@ -12,6 +12,7 @@
 #include <optional>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "pace/image/image.h"
 #include "pace/image/image_output.h"
@@ -30,11 +31,18 @@ class FrameWriter {
 
   // Queues a frame, waiting while `capacity` frames are already queued.
   void push(int frame, std::string path, image::Image image);
+  // A frame already written, whose pixel memory the next render may reuse (Renderer::render's
+  // `storage`): the pages are then not faulted in again every frame. Empty when none is spare.
+  [[nodiscard]] image::Image spare_image();
   // Waits for every queued frame; returns the first write error, if any. Safe to call twice.
   std::optional<std::string> finish();
   // True once a write failed; later frames are dropped.
   [[nodiscard]] bool failed() const noexcept { return failed_; }
   [[nodiscard]] int written() const noexcept { return written_; }
+  // After finish(): seconds the writer thread spent encoding and writing files, and seconds push()
+  // waited for room in the queue (the renderer outrunning the writer).
+  [[nodiscard]] double encode_seconds() const noexcept { return encode_seconds_; }
+  [[nodiscard]] double wait_seconds() const noexcept { return wait_seconds_; }
 
   static constexpr std::size_t capacity = 2;
 
@@ -52,11 +60,14 @@ class FrameWriter {
   std::mutex mutex_;
   std::condition_variable ready_, space_;
   std::deque<Pending> queue_;
+  std::vector<image::Image> spare_;  // written frames, at most `capacity`
   bool done_ = false;
   std::atomic<bool> failed_{false};
   std::atomic<int> written_{0};
   std::optional<std::string> error_;
-  std::thread thread_;  // last: started once everything above exists
+  double encode_seconds_ = 0;  // written by the writer thread only
+  double wait_seconds_ = 0;    // written by push() only
+  std::thread thread_;         // last: started once everything above exists
 };
 
 }  // namespace pace::sequence

@@ -38,11 +38,14 @@ struct SequenceHooks {
 };
 
 struct SequenceResult {
-  std::vector<int> rendered;  // frames traced (and written, unless `error`)
-  int kept = 0;               // frames left as they were on disk (skip_existing)
-  trace::FrameStats totals;   // rays of every rendered frame
-  double trace_seconds = 0;   // evaluating and tracing, summed over frames
-  double total_seconds = 0;   // wall time of the whole call
+  std::vector<int> rendered;    // frames traced (and written, unless `error`)
+  int kept = 0;                 // frames left as they were on disk (skip_existing)
+  trace::FrameStats totals;     // rays of every rendered frame
+  double trace_seconds = 0;     // evaluating and tracing, summed over frames
+  double total_seconds = 0;     // wall time of the whole call
+  double evaluate_seconds = 0;  // of trace_seconds: evaluating the scene (motions, skins) per frame
+  double encode_seconds = 0;    // on the writer thread, beside the rendering: encoding and writing files
+  double wait_seconds = 0;      // the rendering waiting for the writer (its queue full)
   bool cancelled = false;
   std::optional<std::string> error;  // the first rendering or writing failure
 };
