@@ -11,6 +11,10 @@ so Blender frame n shows what pace's frame n shows.
 import sys
 
 import bpy
+import numpy
+
+if "bool" not in vars(numpy):  # Blender 3.4's skin import uses numpy.bool, which Debian's numpy dropped
+    numpy.bool = bool
 
 
 def main():

@@ -20,8 +20,8 @@ using namespace pace::test;
 
 namespace {
 
-constexpr int width = 96;
-constexpr int height = 64;
+constexpr int direct_width = 96;
+constexpr int direct_height = 64;
 
 // A box whose own vertices sit beside the origin, so that untransformed it does not hide the sphere.
 Prototype box_beside_origin() {
@@ -52,7 +52,7 @@ Instance out_of_sight(std::uint32_t prototype) { return instance_at(prototype, {
 TEST_CASE("untransformed instances give the instanced path's pixels bit for bit", "[render][direct]") {
   const std::vector<Prototype> prototypes = {make_sphere(0.5), box_beside_origin(), make_plane({4, 4}),
                                              make_sphere(0.1)};
-  Renderer renderer(prototypes, {width, height, 4, 0, 0});
+  Renderer renderer(prototypes, {direct_width, direct_height, 4, 0, 0});
   const Instance sphere = instance_at(0, {0, 0, 0}, {0.9, 0.2, 0.1});
   const Instance box = instance_at(1, {0, 0, 0}, {0.1, 0.8, 0.3});
   const Instance floor = instance_at(2, {0, 0, 0}, {0.6, 0.6, 0.7});
@@ -66,7 +66,7 @@ TEST_CASE("untransformed instances give the instanced path's pixels bit for bit"
   SECTION("several instances: one scene of their geometries, each hit shaded as its own instance") {
     const Image direct = renderer.render(lit_frame({floor, sphere, box}));
     const Image instanced = renderer.render(lit_frame({floor, sphere, box, out_of_sight(3)}));
-    const glm::dvec2 top = *Camera(lit_frame({}).camera, width, height).project({0, 0.45, 0});
+    const glm::dvec2 top = *Camera(lit_frame({}).camera, direct_width, direct_height).project({0, 0.45, 0});
     const glm::vec3 sphere_top = direct.pixel(static_cast<int>(top.x), static_cast<int>(top.y));
     CHECK(sphere_top.r > 2 * sphere_top.g);  // the sphere's red, not the box's green or the floor's grey
     CHECK(direct.rgba == instanced.rgba);
@@ -76,14 +76,15 @@ TEST_CASE("untransformed instances give the instanced path's pixels bit for bit"
 }
 
 TEST_CASE("a spent image lends its memory to the next frame without showing through", "[render][direct]") {
-  Renderer renderer({make_sphere(0.5)}, {width, height, 2, 0, 0});
+  Renderer renderer({make_sphere(0.5)}, {direct_width, direct_height, 2, 0, 0});
   const FrameDescription frame = lit_frame({instance_at(0, {0, 0, 0})});
   const Image fresh = renderer.render(frame);
-  Image spent = make_image(width, height);
+  Image spent = make_image(direct_width, direct_height);
   for (float& value : spent.rgba) value = std::numeric_limits<float>::quiet_NaN();
   const float* memory = spent.rgba.data();
   const Image reused = renderer.render(frame, nullptr, std::move(spent));
   CHECK(reused.rgba.data() == memory);
   CHECK(reused.rgba == fresh.rgba);
-  CHECK(renderer.render(frame, nullptr, make_image(width / 2, height)).rgba == fresh.rgba);  // wrong size: not used
+  CHECK(renderer.render(frame, nullptr, make_image(direct_width / 2, direct_height)).rgba ==
+        fresh.rgba);  // wrong size: not used
 }
