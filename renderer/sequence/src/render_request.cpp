@@ -89,9 +89,11 @@ PreparedRender prepare_render(const RenderRequest& request) {
 
   SequenceJob& job = prepared.job;
   job.frames = requested_frames(request.frames, scene);
-  job.pattern = request.output.empty() ? default_output_pattern(path.file) : request.output;
-  job.compression = parse_exr_compression(request.exr_compression);
-  check_output_pattern(job.pattern, job.frames);
+  if (!request.in_memory) {
+    job.pattern = request.output.empty() ? default_output_pattern(path.file) : request.output;
+    job.compression = parse_exr_compression(request.exr_compression);
+    check_output_pattern(job.pattern, job.frames);
+  }
   job.skip_existing = request.skip_existing;
   job.scene_label = path.label;
   job.settings.width = scene.image.width;

@@ -28,6 +28,7 @@ struct RenderRequest {
   std::optional<double> shutter;  // frames
   std::string exr_compression = default_exr_compression;
   scene::AssetOptions asset;  // glTF assets: camera, animation, fps (docs/gltf.md)
+  bool in_memory = false;     // frames are returned (frame_render.h), not written: no output is checked
 };
 
 // A render ready to run: the scene loaded, its geometry built, every value checked.
