@@ -10,5 +10,5 @@ cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 jobs=$(nproc 2>/dev/null || echo 2)
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DPACE_BUILD_TESTS=OFF -DPACE_BUILD_BENCHMARKS=OFF >/dev/null
-cmake --build build -j"$jobs" --target pace
+cmake --build build -j"$jobs" --target pace _pace  # _pace: the Python module, build/python/pace
 build/tools/pace review scenes/preview.json -o out/preview "$@"

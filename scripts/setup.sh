@@ -27,6 +27,8 @@ packages=(
   # glTF (tinygltf), the live server (cpp-httplib), movies (libav*)
   libtinygltf-dev libcpp-httplib-dev libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
   fonts-dejavu-core  # the labels of pace's plots (tools/cli/include/pace/pictures/plot_canvas.h)
+  # the Python module `import pace` (python/, built by default for Debian's /usr/bin/python3)
+  pybind11-dev python3-dev python3-numpy
 )
 if $with_tests; then
   packages+=(
@@ -37,8 +39,11 @@ if $with_tests; then
     # independent references: OpenImageIO's idiff and oiiotool, OpenEXR's exrheader, ffprobe and
     # ffmpeg (pace movie's files)
     openimageio-tools openexr ffmpeg
-    # Blender (glTF import, Cycles); 3.4's glTF importer needs numpy, which --no-install-recommends leaves out
-    blender python3-numpy
+    # Blender (glTF import, Cycles); 3.4's glTF importer needs numpy (python3-numpy, in the first set)
+    blender
+    # the Python module's tests (python/tests): pytest, SciPy (curves, arc length), OpenImageIO's
+    # Python binding (reads the EXR pace render writes)
+    python3-pytest python3-scipy python3-openimageio
     chromium      # review pages, driven by playwright-core (tests/js)
     firefox-esr   # the review page in Firefox too (tests/js/review_firefox_test.mjs, puppeteer-core)
     slurm-wlm munge  # the one-node Slurm cluster the farm: tests start (scripts/slurm_local.sh)

@@ -83,10 +83,12 @@ if enabled "${PACE_TEST_SANITIZERS:-${CI:-false}}"; then
   # the cost, so they run there only. The libraries are a unity build, and each test executable
   # runs once (PACE_TEST_EACH_CASE=OFF): an instrumented process takes seconds to start. The tests
   # are unity builds too (PACE_UNITY_TESTS; tests/CMakeLists.txt says which files stay alone).
+  # No Python module: Debian's python3 cannot load an instrumented one (the sanitizer runtime must
+  # come first); the Release pass runs its tests.
   # -O1, as AddressSanitizer's documentation advises, and -g1 (line tables only: file:line in every
   # stack frame, no variable info): the build costs about half its CPU time at -O2 -g.
   cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" \
-    -DPACE_SANITIZE=ON -DPACE_BUILD_BENCHMARKS=OFF \
+    -DPACE_SANITIZE=ON -DPACE_BUILD_BENCHMARKS=OFF -DPACE_BUILD_PYTHON=OFF \
     -DPACE_END_TO_END_TESTS=OFF -DPACE_TEST_EACH_CASE=OFF -DCMAKE_UNITY_BUILD=ON -DPACE_UNITY_TESTS=ON -DPACE_WERROR=$werror \
     "${launcher[@]}" >/dev/null
   phase "build with AddressSanitizer + UndefinedBehaviorSanitizer (unity) in build-asan/" \

@@ -39,7 +39,8 @@ anim::Curve make_curve(const py::object& knots, const std::string& slopes, const
       static_cast<anim::Interpolation>(choice_index("Curve: interpolation", interpolation, anim::interpolation_names));
   const auto outside =
       static_cast<anim::Extrapolation>(choice_index("Curve: extrapolation", extrapolation, anim::extrapolation_names));
-  return built_from_arguments("Curve", [&] { return anim::Curve(knots_from(knots, rule, segments), outside, outside); });
+  return built_from_arguments("Curve",
+                              [&] { return anim::Curve(knots_from(knots, rule, segments), outside, outside); });
 }
 
 }  // namespace
@@ -56,7 +57,10 @@ after the last knot.)")
            py::arg("interpolation") = std::string(anim::interpolation_names[0]),
            py::arg("extrapolation") = std::string(anim::extrapolation_names[0]))
       .def(
-          "value", [](const anim::Curve& self, const py::object& t) { return map_scalar(t, [&](double v) { return self.value(v); }); },
+          "value",
+          [](const anim::Curve& self, const py::object& t) {
+            return map_scalar(t, [&](double v) { return self.value(v); });
+          },
           py::arg("t"), "v(t)")
       .def(
           "slope",

@@ -11,12 +11,6 @@ namespace {
 
 using Kind = anim::DistanceTimingKind;
 
-// The scene format's "type" words: the two eases are one type with an "ease".
-constexpr std::array<std::string_view, 4> timing_types{anim::distance_timing_kind_names[0], anim::ease_in_out_name,
-                                                       anim::distance_timing_kind_names[3],
-                                                       anim::distance_timing_kind_names[4]};
-constexpr std::array<std::string_view, 2> ease_types{anim::distance_timing_kind_names[1],
-                                                     anim::distance_timing_kind_names[2]};
 constexpr std::array<std::string_view, 2> distance_units{"fraction", "absolute"};
 
 struct PyDistanceTiming {
@@ -38,10 +32,9 @@ PyDistanceTiming make_timing(const std::string& type, const py::object& frames, 
                              const std::string& distance) {
   if (!(length >= 0 && length < anim::max_magnitude))
     throw base::InputError(fmt::format("DistanceTiming: length {}: expected a length ≥ 0 (scene units)", length));
-  const std::size_t kind = choice_index("DistanceTiming: type", type, timing_types);
+  const std::size_t kind = choice_index("DistanceTiming: type", type, timing_type_names);
   const bool acceleration =
-      kind == 1 && !ease.is_none() &&
-      choice_index("DistanceTiming: ease", ease.cast<std::string>(), ease_types) == 1;
+      kind == 1 && !ease.is_none() && choice_index("DistanceTiming: ease", ease.cast<std::string>(), ease_names) == 1;
   if (!ease.is_none() && kind != 1) throw base::InputError("DistanceTiming: ease: only for type \"ease-in-out\"");
   if ((!ease_in.is_none() || !ease_out.is_none()) && !acceleration)
     throw base::InputError("DistanceTiming: ease_in/ease_out: only for ease \"constant-acceleration\"");
@@ -56,7 +49,8 @@ PyDistanceTiming make_timing(const std::string& type, const py::object& frames, 
     for (std::size_t i = 0; i < list.size(); ++i) list[i] = {array.data()[2 * i], array.data()[2 * i + 1]};
     const auto unit =
         static_cast<anim::DistanceUnit>(choice_index("DistanceTiming: distance", distance, distance_units));
-    result.timing = built_from_arguments("DistanceTiming", [&] { return anim::DistanceTiming::distance_curve(list, unit); });
+    result.timing =
+        built_from_arguments("DistanceTiming", [&] { return anim::DistanceTiming::distance_curve(list, unit); });
     return result;
   }
   const anim::FrameInterval interval = interval_from(frames);
@@ -67,9 +61,10 @@ PyDistanceTiming make_timing(const std::string& type, const py::object& frames, 
     const double in = ease_in.is_none() ? anim::default_ease_fraction : ease_in.cast<double>();
     const double out = ease_out.is_none() ? anim::default_ease_fraction : ease_out.cast<double>();
     if (!(in >= 0 && out >= 0 && in + out <= 1))
-      throw base::InputError(fmt::format("DistanceTiming: ease_in {}, ease_out {}: expected fractions ≥ 0 with "
-                                         "ease_in + ease_out ≤ 1",
-                                         in, out));
+      throw base::InputError(
+          fmt::format("DistanceTiming: ease_in {}, ease_out {}: expected fractions ≥ 0 with "
+                      "ease_in + ease_out ≤ 1",
+                      in, out));
     return anim::DistanceTiming::acceleration_ease(interval, in, 1.0 - out);
   });
   return result;

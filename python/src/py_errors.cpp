@@ -53,9 +53,9 @@ void read_asset_place(const std::string& place, Place& where) {
 
 void raise_input_error(const std::string& message, const Place& where) {
   const py::object input_error = py::module_::import("pace").attr("InputError");
-  const py::object error = input_error(text_of(message), py::arg("file") = where.file,
-                                       py::arg("pointer") = where.pointer, py::arg("line") = where.line,
-                                       py::arg("column") = where.column);
+  const py::object error =
+      input_error(text_of(message), py::arg("file") = where.file, py::arg("pointer") = where.pointer,
+                  py::arg("line") = where.line, py::arg("column") = where.column);
   PyErr_SetObject(input_error.ptr(), error.ptr());
 }
 

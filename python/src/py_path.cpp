@@ -70,10 +70,16 @@ Every evaluator takes a float or an array and returns the same shape (points: sh
            py::arg("type"), py::arg("points"), py::arg("tangents") = py::none(), py::arg("params") = py::none(),
            py::arg("tolerance") = default_tolerance)
       .def(
-          "point", [](const PyPath& self, const py::object& u) { return map_point(u, [&](double v) { return self.path().position(v); }); },
+          "point",
+          [](const PyPath& self, const py::object& u) {
+            return map_point(u, [&](double v) { return self.path().position(v); });
+          },
           py::arg("u"), "x(u), scene units; u is clamped to [u_begin, u_end]")
       .def(
-          "tangent", [](const PyPath& self, const py::object& u) { return map_point(u, [&](double v) { return self.path().derivative(v); }); },
+          "tangent",
+          [](const PyPath& self, const py::object& u) {
+            return map_point(u, [&](double v) { return self.path().derivative(v); });
+          },
           py::arg("u"), "dx/du, scene units per unit of u (one-sided at the ends)")
       .def(
           "length", [](const PyPath& self) { return self.table().length(); }, "the arc length, scene units")

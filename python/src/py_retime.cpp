@@ -18,18 +18,12 @@ namespace {
 
 using Kind = anim::DistanceTimingKind;
 
-// The words of `pace retime --timing` and the scene format's "type".
-constexpr std::array<std::string_view, 4> timing_types{anim::distance_timing_kind_names[0], anim::ease_in_out_name,
-                                                       anim::distance_timing_kind_names[3],
-                                                       anim::distance_timing_kind_names[4]};
-constexpr std::array<std::string_view, 2> ease_types{anim::distance_timing_kind_names[1],
-                                                     anim::distance_timing_kind_names[2]};
 // The keywords beyond the timing word.
 const std::vector<std::string> timing_keywords{"ease", "ease_in", "ease_out", "knots", "frames", "fps", "animation"};
 
 exporter::RetimeTiming timing_from(const std::string& word, const py::dict& keys) {
   exporter::RetimeTiming timing;
-  const std::size_t type = choice_index("timing", word, timing_types);
+  const std::size_t type = choice_index("timing", word, timing_type_names);
   if (type == 2) {
     if (!keys.contains("knots"))
       throw base::InputError("timing distance-time: expected knots=[(frame, fraction), ...], e.g. [(0, 0), (48, 1)]");
@@ -43,8 +37,8 @@ exporter::RetimeTiming timing_from(const std::string& word, const py::dict& keys
   } else if (type == 3) {
     timing.kind = Kind::parametric;
   } else if (type == 1) {
-    const std::string ease = keys.contains("ease") ? keys["ease"].cast<std::string>() : std::string(ease_types[0]);
-    timing.kind = choice_index("ease", ease, ease_types) == 1 ? Kind::acceleration_ease : Kind::sine_ease;
+    const std::string ease = keys.contains("ease") ? keys["ease"].cast<std::string>() : std::string(ease_names[0]);
+    timing.kind = choice_index("ease", ease, ease_names) == 1 ? Kind::acceleration_ease : Kind::sine_ease;
   }
   if (keys.contains("ease") && type != 1) throw base::InputError("ease: only for timing ease-in-out");
   if ((keys.contains("ease_in") || keys.contains("ease_out")) && timing.kind != Kind::acceleration_ease)
@@ -52,12 +46,14 @@ exporter::RetimeTiming timing_from(const std::string& word, const py::dict& keys
   if (keys.contains("ease_in")) timing.ease_in = keys["ease_in"].cast<double>();
   if (keys.contains("ease_out")) timing.ease_out = keys["ease_out"].cast<double>();
   for (const auto& [name, value] : {std::pair{"ease_in", timing.ease_in}, std::pair{"ease_out", timing.ease_out}}) {
-    if (!(value >= 0 && value <= 1)) throw base::InputError(fmt::format("{} {}: expected a fraction from 0 to 1", name, value));
+    if (!(value >= 0 && value <= 1))
+      throw base::InputError(fmt::format("{} {}: expected a fraction from 0 to 1", name, value));
   }
   if (timing.ease_in + timing.ease_out > 1) {
-    throw base::InputError(fmt::format("ease_in/ease_out: expected ease-in + ease-out ≤ 1 (fractions of the frames), "
-                                       "got {} + {}",
-                                       timing.ease_in, timing.ease_out));
+    throw base::InputError(
+        fmt::format("ease_in/ease_out: expected ease-in + ease-out ≤ 1 (fractions of the frames), "
+                    "got {} + {}",
+                    timing.ease_in, timing.ease_out));
   }
   return timing;
 }
@@ -78,8 +74,8 @@ measure::ObjectSpeed measure_node(const scene::Scene& scene, const exporter::Ret
   return measure::measure_speeds(scene, frames, {result.node_name}).front();
 }
 
-py::dict retime(const std::string& asset, const std::string& node, const std::string& output,
-                const std::string& timing, bool with_children, const py::kwargs& keys) {
+py::dict retime(const std::string& asset, const std::string& node, const std::string& output, const std::string& timing,
+                bool with_children, const py::kwargs& keys) {
   for (const auto& [key, value] : keys) {
     const std::string name = py::str(key);
     if (std::find(timing_keywords.begin(), timing_keywords.end(), name) == timing_keywords.end())
@@ -94,8 +90,8 @@ py::dict retime(const std::string& asset, const std::string& node, const std::st
     if (keys.contains("frames")) {
       const auto frames = keys["frames"].cast<std::pair<int, int>>();
       if (!(frames.second > frames.first))
-        throw base::InputError(fmt::format("frames ({}, {}): expected whole frames (A, B) with B after A",
-                                           frames.first, frames.second));
+        throw base::InputError(
+            fmt::format("frames ({}, {}): expected whole frames (A, B) with B after A", frames.first, frames.second));
       request.first_frame = frames.first;
       request.last_frame = frames.second;
     }
@@ -108,9 +104,10 @@ py::dict retime(const std::string& asset, const std::string& node, const std::st
   request.fps = options.fps.value_or(scene::default_asset_fps);
   std::error_code error;
   if (std::filesystem::equivalent(asset, output, error) && !error) {
-    throw base::InputError(fmt::format("{}: output {} is this file; pace.retime does not write over its input (its "
-                                       "original keys would be lost): name another output",
-                                       asset, output));
+    throw base::InputError(
+        fmt::format("{}: output {} is this file; pace.retime does not write over its input (its "
+                    "original keys would be lost): name another output",
+                    asset, output));
   }
   py::dict summary;
   {

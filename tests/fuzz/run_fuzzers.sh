@@ -23,7 +23,7 @@ jobs=${PACE_FUZZ_JOBS:-$(nproc 2>/dev/null || echo 2)}
 
 echo "== fuzz: build ($targets) with clang++ in $build"
 # A unity build: the libraries compile several files at a time.
-cmake -S "$repo" -B "$build" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_UNITY_BUILD=ON \
+cmake -S "$repo" -B "$build" -DCMAKE_CXX_COMPILER=clang++ -DPACE_BUILD_PYTHON=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_UNITY_BUILD=ON \
   -DPACE_BUILD_FUZZERS=ON -DPACE_BUILD_TESTS=OFF -DPACE_BUILD_BENCHMARKS=OFF >/dev/null
 # shellcheck disable=SC2086
 cmake --build "$build" -j"$jobs" --target $targets
