@@ -1,6 +1,7 @@
 """pace.anim against independent references: SciPy's CubicHermiteSpline and BSpline for the
 curves, scipy.integrate.quad for arc length, closed forms for the timings."""
 
+import sys
 import threading
 
 import numpy as np
@@ -167,16 +168,37 @@ def test_bad_arguments_raise_input_error():
 
 
 def test_the_gil_is_released_while_evaluating():
+    """Another thread runs Python while this one is inside the evaluation: a watcher that finds
+    this thread's top frame in evaluate() could not run at all if the call held the GIL, but for
+    a switch interval or two at the bytecodes around the call (0.1 ms here: about ten thousand turns
+    at most, against hundreds of thousands through a 0.3 s call)."""
     path = Path("catmull-rom", POINTS, params=PARAMS)
     distances = np.random.default_rng(3).uniform(0, path.length(), 3_000_000)
-    worker = threading.Thread(target=path.point_at_distance, args=(distances,))
-    counted = 0
-    worker.start()
-    while worker.is_alive():
-        counted += 1
-    worker.join()
-    # Holding the GIL, the call would leave this thread a handful of turns at most.
-    assert counted > 10_000
+    here = threading.get_ident()
+    stop = threading.Event()
+    seen_inside = 0
+
+    def evaluate():
+        return path.point_at_distance(distances)
+
+    def watch():
+        nonlocal seen_inside
+        while not stop.is_set():
+            frame = sys._current_frames().get(here)
+            if frame is not None and frame.f_code is evaluate.__code__:
+                seen_inside += 1
+
+    interval = sys.getswitchinterval()
+    sys.setswitchinterval(1e-4)
+    try:
+        watcher = threading.Thread(target=watch)
+        watcher.start()
+        evaluate()
+        stop.set()
+        watcher.join()
+    finally:
+        sys.setswitchinterval(interval)
+    assert seen_inside > 50_000
 
 
 def test_version_is_the_command_lines():
