@@ -17,10 +17,14 @@ class SkipCounter:
         if report.skipped:
             self.skipped += 1
 
+    def pytest_collectreport(self, report):  # a whole file skipped (pytest.importorskip at its top)
+        if report.skipped:
+            self.skipped += 1
+
 
 counter = SkipCounter()
 code = pytest.main(["-q", "-p", "no:cacheprovider", sys.argv[1]], plugins=[counter])
-if code == 0 and counter.skipped:
+if code in (0, pytest.ExitCode.NO_TESTS_COLLECTED) and counter.skipped:
     print(f"{counter.skipped} test(s) skipped")
     sys.exit(77)
 sys.exit(int(code))
