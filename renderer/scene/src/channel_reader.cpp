@@ -1,31 +1,37 @@
 #include "channel_reader.h"
 
+#include <algorithm>
 #include <array>
 #include <stdexcept>
 #include <vector>
 
 #include <fmt/core.h>
 
+#include "pace/anim/curve_names.h"
 #include "pace/scene/scene_limits.h"
 
 namespace pace::scene {
 namespace {
 
-const std::vector<std::string> slope_rule_names{"catmull-rom", "flat", "linear", "monotone"};
-const std::vector<std::string> interpolation_names{"hermite", "linear", "step"};
-const std::vector<std::string> extrapolation_names{"held", "linear"};
+// The scene format's words for these enums, one definition in anim (curve_names.h).
+template <std::size_t N>
+std::vector<std::string> words_of(const std::array<std::string_view, N>& names) {
+  return {names.begin(), names.end()};
+}
+const std::vector<std::string> slope_rule_names = words_of(anim::slope_rule_names);
+const std::vector<std::string> interpolation_names = words_of(anim::interpolation_names);
+const std::vector<std::string> extrapolation_names = words_of(anim::extrapolation_names);
 
-anim::SlopeRule slope_rule(const std::string& name) {
-  if (name == "flat") return anim::SlopeRule::flat;
-  if (name == "linear") return anim::SlopeRule::linear;
-  if (name == "monotone") return anim::SlopeRule::monotone;
-  return anim::SlopeRule::catmull_rom;
+// The enum value of a word read with choice() from `names` (in the enum's order).
+template <class Enum>
+Enum enum_of(const std::string& word, const std::vector<std::string>& names) {
+  return static_cast<Enum>(std::find(names.begin(), names.end(), word) - names.begin());
 }
 
+anim::SlopeRule slope_rule(const std::string& name) { return enum_of<anim::SlopeRule>(name, slope_rule_names); }
+
 anim::Interpolation interpolation(const std::string& name) {
-  if (name == "linear") return anim::Interpolation::linear;
-  if (name == "step") return anim::Interpolation::step;
-  return anim::Interpolation::hermite;
+  return enum_of<anim::Interpolation>(name, interpolation_names);
 }
 
 // The options shared by every curve object, scalar or vector.
@@ -39,9 +45,8 @@ CurveStyle read_curve_style(JsonObject& object) {
   CurveStyle style;
   style.rule = slope_rule(object.choice_or("slopes", slope_rule_names, "catmull-rom"));
   style.interpolation = interpolation(object.choice_or("interpolation", interpolation_names, "hermite"));
-  style.extrapolation = object.choice_or("extrapolation", extrapolation_names, "held") == "linear"
-                            ? anim::Extrapolation::linear
-                            : anim::Extrapolation::held;
+  style.extrapolation =
+      enum_of<anim::Extrapolation>(object.choice_or("extrapolation", extrapolation_names, "held"), extrapolation_names);
   return style;
 }
 

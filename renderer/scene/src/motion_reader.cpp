@@ -6,6 +6,7 @@
 #include <fmt/core.h>
 
 #include "pace/anim/arc_length.h"
+#include "pace/anim/curve_names.h"
 #include "pace/anim/distance_timing.h"
 #include "pace/scene/scene_limits.h"
 
@@ -119,7 +120,8 @@ anim::DistanceTiming read_distance_timing(const JsonValue& value, const MotionCo
 
 anim::Path read_path(const JsonValue& value) {
   JsonObject object(value);
-  const std::string type = object.required("type").choice({"catmull-rom", "hermite", "bspline"});
+  const std::string type = object.required("type").choice(  // anim::path_type_names: one definition of the words
+      std::vector<std::string>(anim::path_type_names.begin(), anim::path_type_names.end()));
   const JsonValue points_value = object.required("points");
   std::vector<glm::dvec3> points = read_points(points_value, type == "bspline" ? 4 : 2);
   bool all_same = true;
