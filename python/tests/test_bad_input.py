@@ -16,11 +16,11 @@ SCENES = os.path.join(BAD_INPUT_DIR, "scenes")
 
 # Keyword arguments take the place of these options.
 RENDER_OPTIONS = {"--frames": "frames", "-o": "output", "--width": "width", "--height": "height",
-                  "--samples": "samples", "--exr-compression": "exr_compression"}
+                  "--samples": "samples", "--exr-compression": "exr_compression", "--threads": "threads"}
 LOAD_OPTIONS = {"--animation": "animation", "--camera": "camera", "--fps": "fps"}
 RETIME_OPTIONS = {"--node": "node", "-o": "output", "--ease": "ease", "--ease-in": "ease_in",
                   "--ease-out": "ease_out", "--frames": "frames", "--fps": "fps", "--animation": "animation"}
-NUMBERS = {"width", "height", "samples", "fps", "ease_in", "ease_out"}
+NUMBERS = {"width", "height", "samples", "threads", "fps", "ease_in", "ease_out"}
 
 # Where a Python argument is typed and the option is text, the module's words differ from the
 # command line's: the catalogue's text, then the module's.

@@ -86,6 +86,10 @@ PreparedRender prepare_render(const RenderRequest& request) {
   if (request.samples) scene.image.samples = *request.samples;
   if (request.shutter) scene.shutter = *request.shutter;
   check_image_settings(scene.image.width, scene.image.height, scene.image.samples, scene.shutter);
+  if (request.threads < 0 || request.threads > world::max_threads) {
+    throw base::InputError(
+        fmt::format("--threads {}: expected 0 (all cores) to {}", request.threads, world::max_threads));
+  }
 
   SequenceJob& job = prepared.job;
   job.frames = requested_frames(request.frames, scene);

@@ -10,6 +10,9 @@ inline constexpr int max_image_side = 16384;
 inline constexpr int max_samples = 1024;
 // Motion-blur shutter interval, frames.
 inline constexpr double max_shutter = 1.0;
+// Render threads a request may ask for (0: all cores): more than any machine pace runs on; TBB
+// crashed pace with 100000.
+inline constexpr int max_threads = 1024;
 
 // What a render gets when nothing says otherwise (trace::RenderSettings, a scene file's "image").
 inline constexpr int default_image_width = 640;   // pixels
