@@ -49,5 +49,7 @@ def test_bad_samples_raise_input_error():
         pace.measure_positions([1, 2], np.zeros((3, 3)))
     with pytest.raises(pace.InputError, match=r"positions\[1\]: expected finite"):
         pace.measure_positions([1, 2], [[0, 0, 0], [np.inf, 0, 0]])
+    with pytest.raises(pace.InputError, match=r"positions\[2\]: expected finite coordinates of magnitude at most 1e\+100"):
+        pace.measure_positions([1, 2, 3], [[0, 0, 0], [1, 0, 0], [0, 1e300, 0]])
     with pytest.raises(pace.InputError, match=r"frames\[0\]: expected a whole frame"):
         pace.measure_positions([1.5, 2], np.zeros((2, 3)))

@@ -4,6 +4,7 @@
 
 #include <fmt/core.h>
 
+#include "pace/anim/knot.h"
 #include "pace/base/input_error.h"
 #include "speed_steps.h"
 
@@ -23,8 +24,12 @@ ObjectSpeed measure_positions(const std::vector<int>& frames, const std::vector<
   result.has_parent = true;  // steps are world distances between the samples
   for (std::size_t k = 0; k < frames.size(); ++k) {
     const glm::dvec3& p = positions[k];
-    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
-      throw base::InputError(fmt::format("positions[{}]: expected finite coordinates", k));
+    // Within anim's magnitude limit, so that no chord, sum or square of the summary overflows.
+    const auto in_range = [](double v) { return std::abs(v) <= anim::max_magnitude; };
+    if (!in_range(p.x) || !in_range(p.y) || !in_range(p.z)) {
+      throw base::InputError(
+          fmt::format("positions[{}]: expected finite coordinates of magnitude at most {:g}", k, anim::max_magnitude));
+    }
     if (k > 0 && frames[k] <= frames[k - 1]) {
       throw base::InputError(fmt::format("frames[{}]: frame {} is not after frame {}", k, frames[k], frames[k - 1]));
     }

@@ -15,8 +15,8 @@ namespace pace::measure {
 
 // frames strictly increasing whole frames, one world position (scene units) each; fps gives each
 // sample's time in seconds from the first frame. s is the polyline's length up to each frame.
-// Throws base::InputError naming the first bad frame or position (not finite, not increasing,
-// counts that differ, none at all) or a frame rate that is not positive.
+// Throws base::InputError naming the first bad frame or position (not increasing; a coordinate
+// not finite or beyond anim::max_magnitude; counts that differ, none at all) or a frame rate that is not positive.
 ObjectSpeed measure_positions(const std::vector<int>& frames, const std::vector<glm::dvec3>& positions, double fps,
                               std::string name = "positions");
 
