@@ -3,8 +3,8 @@
 # JSON or CSV. `pace speed`, the review page and the retime report all measure through it
 # (retime_figures.h: pace_export's retime with its figures, for the command line and the module).
 pace_add_library(pace_measure
-  SOURCES src/node_speed.cpp src/retime_figures.cpp src/speed_report.cpp src/speed_samples.cpp
-          src/trajectory_length.cpp
+  SOURCES src/node_speed.cpp src/position_speed.cpp src/retime_figures.cpp src/speed_report.cpp
+          src/speed_samples.cpp src/trajectory_length.cpp
   # Public: speed_report.h returns nlohmann_json values; the samples name scene types; the retime
   # figures hold pace_export's result.
   PUBLIC pace_export pace_scene pace_world pace_anim nlohmann_json::nlohmann_json glm::glm

@@ -86,12 +86,18 @@ PreparedRender prepare_render(const RenderRequest& request) {
   if (request.samples) scene.image.samples = *request.samples;
   if (request.shutter) scene.shutter = *request.shutter;
   check_image_settings(scene.image.width, scene.image.height, scene.image.samples, scene.shutter);
+  if (request.threads < 0 || request.threads > world::max_threads) {
+    throw base::InputError(
+        fmt::format("--threads {}: expected 0 (all cores) to {}", request.threads, world::max_threads));
+  }
 
   SequenceJob& job = prepared.job;
   job.frames = requested_frames(request.frames, scene);
-  job.pattern = request.output.empty() ? default_output_pattern(path.file) : request.output;
-  job.compression = parse_exr_compression(request.exr_compression);
-  check_output_pattern(job.pattern, job.frames);
+  if (!request.in_memory) {
+    job.pattern = request.output.empty() ? default_output_pattern(path.file) : request.output;
+    job.compression = parse_exr_compression(request.exr_compression);
+    check_output_pattern(job.pattern, job.frames);
+  }
   job.skip_existing = request.skip_existing;
   job.scene_label = path.label;
   job.settings.width = scene.image.width;
