@@ -94,6 +94,7 @@ def retime(
     frames: Tuple[int, int] = ...,
     fps: float = ...,
     animation: Union[str, int] = ...,
+    scope: Optional[str] = None,
 ) -> dict[str, Any]:
     """A glTF node retimed by distance: {output, node, frames, channels, keys, bytes, notes,
     before, after}, before/after {length, mean_step, cv, max_deviation, max_deviation_frames}."""

@@ -96,11 +96,7 @@ std::vector<double> numbers_from(const py::handle& input, const std::string& wha
 }
 
 void unknown_choice(const std::string& argument, const std::string& word, const std::vector<std::string>& names) {
-  const auto suggestion = base::closest_match(word, names);
-  std::string list;
-  for (const std::string& name : names) list += (list.empty() ? "" : ", ") + name;
-  throw base::InputError(fmt::format("{}: unknown value \"{}\"{}; expected one of {}", argument, word,
-                                     suggestion ? fmt::format(" (did you mean \"{}\"?)", *suggestion) : "", list));
+  throw base::InputError(base::unknown_value_message(argument, word, names));
 }
 
 py::array_t<double> array_of(const std::vector<double>& values) {

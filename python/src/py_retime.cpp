@@ -8,54 +8,36 @@
 
 #include "pace/anim/distance_timing.h"
 #include "pace/export/gltf_retime.h"
+#include "pace/export/retime_timing.h"
+#include "pace/measure/retime_figures.h"
 #include "pace/measure/speed_samples.h"
 #include "pace/scene/asset_scene.h"
-#include "pace/scene/scene_loader.h"
 #include "py_pace.h"
 
 namespace pace::python {
 namespace {
 
-using Kind = anim::DistanceTimingKind;
-
 // The keywords beyond the timing word.
-const std::vector<std::string> timing_keywords{"ease", "ease_in", "ease_out", "knots", "frames", "fps", "animation"};
+const std::vector<std::string> timing_keywords{"ease",   "ease_in", "ease_out",  "knots",
+                                               "frames", "fps",     "animation", "scope"};
 
+// The keywords as the export library checks them for `pace retime` and the module alike, named
+// as Python spells them.
 exporter::RetimeTiming timing_from(const std::string& word, const py::dict& keys) {
-  exporter::RetimeTiming timing;
-  const std::size_t type = choice_index("timing", word, timing_type_names);
-  if (type == 2) {
-    if (!keys.contains("knots"))
-      throw base::InputError("timing distance-time: expected knots=[(frame, fraction), ...], e.g. [(0, 0), (48, 1)]");
-    timing.kind = Kind::distance_curve;
+  exporter::RetimeTimingWords words{word, std::nullopt, std::nullopt, std::nullopt, std::nullopt};
+  if (keys.contains("ease")) words.ease = keys["ease"].cast<std::string>();
+  if (keys.contains("ease_in")) words.ease_in = keys["ease_in"].cast<double>();
+  if (keys.contains("ease_out")) words.ease_out = keys["ease_out"].cast<double>();
+  if (keys.contains("knots")) {
     const DoubleArray array = DoubleArray::ensure(keys["knots"]);
     if (!array || array.ndim() != 2 || array.shape(1) != 2)
       throw base::InputError("knots: expected [(frame, fraction of the length), ...]");
-    for (py::ssize_t i = 0; i < array.shape(0); ++i) timing.knots.push_back({array.at(i, 0), array.at(i, 1)});
-  } else if (keys.contains("knots")) {
-    throw base::InputError(fmt::format("knots: only timing distance-time takes knots, not {}", word));
-  } else if (type == 3) {
-    timing.kind = Kind::parametric;
-  } else if (type == 1) {
-    const std::string ease = keys.contains("ease") ? keys["ease"].cast<std::string>() : std::string(ease_names[0]);
-    timing.kind = choice_index("ease", ease, ease_names) == 1 ? Kind::acceleration_ease : Kind::sine_ease;
+    words.knots.emplace();
+    for (py::ssize_t i = 0; i < array.shape(0); ++i) words.knots->push_back({array.at(i, 0), array.at(i, 1)});
   }
-  if (keys.contains("ease") && type != 1) throw base::InputError("ease: only for timing ease-in-out");
-  if ((keys.contains("ease_in") || keys.contains("ease_out")) && timing.kind != Kind::acceleration_ease)
-    throw base::InputError("ease_in/ease_out: only for timing ease-in-out, ease constant-acceleration");
-  if (keys.contains("ease_in")) timing.ease_in = keys["ease_in"].cast<double>();
-  if (keys.contains("ease_out")) timing.ease_out = keys["ease_out"].cast<double>();
-  for (const auto& [name, value] : {std::pair{"ease_in", timing.ease_in}, std::pair{"ease_out", timing.ease_out}}) {
-    if (!(value >= 0 && value <= 1))
-      throw base::InputError(fmt::format("{} {}: expected a fraction from 0 to 1", name, value));
-  }
-  if (timing.ease_in + timing.ease_out > 1) {
-    throw base::InputError(
-        fmt::format("ease_in/ease_out: expected ease-in + ease-out ≤ 1 (fractions of the frames), "
-                    "got {} + {}",
-                    timing.ease_in, timing.ease_out));
-  }
-  return timing;
+  const exporter::RetimeTimingArguments arguments{"timing", "ease", "ease_in", "ease_out",
+                                                  "knots=[(frame, fraction), ...], e.g. [(0, 0), (48, 1)]"};
+  return exporter::retime_timing_from(words, arguments);
 }
 
 py::dict figures(const measure::ObjectSpeed& speed) {
@@ -66,12 +48,6 @@ py::dict figures(const measure::ObjectSpeed& speed) {
   result["max_deviation"] = speed.summary.max_deviation;
   result["max_deviation_frames"] = py::make_tuple(speed.summary.max_deviation_from, speed.summary.max_deviation_to);
   return result;
-}
-
-measure::ObjectSpeed measure_node(const scene::Scene& scene, const exporter::RetimeResult& result) {
-  std::vector<int> frames;
-  for (int f = result.first_frame; f <= result.last_frame; ++f) frames.push_back(f);
-  return measure::measure_speeds(scene, frames, {result.node_name}).front();
 }
 
 py::dict retime(const std::string& asset, const std::string& node, const std::string& output, const std::string& timing,
@@ -87,6 +63,8 @@ py::dict retime(const std::string& asset, const std::string& node, const std::st
   request.with_children = with_children;
   try {
     request.timing = timing_from(timing, keys);
+    if (keys.contains("scope") && !keys["scope"].is_none())
+      request.scope = exporter::retime_scope_from(keys["scope"].cast<std::string>(), "scope");
     if (keys.contains("frames")) {
       const auto frames = keys["frames"].cast<std::pair<int, int>>();
       if (!(frames.second > frames.first))
@@ -113,10 +91,10 @@ py::dict retime(const std::string& asset, const std::string& node, const std::st
   {
     py::gil_scoped_release unlocked;
     const exporter::GltfContainer container = exporter::gltf_container_for(output);
-    const exporter::RetimeResult result = exporter::retime_gltf(request, container);
-    const measure::ObjectSpeed before = measure_node(scene::scene_from_asset(result.input, options), result);
+    // Retimed, measured and (unspecified scope) refused as `pace retime` does, before anything is written.
+    const measure::RetimeFigures measured = measure::retime_with_figures(request, container, output);
+    const exporter::RetimeResult& result = measured.result;
     exporter::write_gltf_output(output, result.bytes);
-    const measure::ObjectSpeed after = measure_node(scene::load_scene(output, options), result);
     py::gil_scoped_acquire locked;
     summary["output"] = output;
     summary["node"] = result.node_name;
@@ -125,8 +103,8 @@ py::dict retime(const std::string& asset, const std::string& node, const std::st
     summary["keys"] = result.keys;
     summary["bytes"] = result.bytes.size();
     summary["notes"] = result.notes;
-    summary["before"] = figures(before);
-    summary["after"] = figures(after);
+    summary["before"] = figures(measured.before);
+    summary["after"] = figures(measured.after);
   }
   return summary;
 }
@@ -144,7 +122,8 @@ asset: a .gltf or .glb file; node: the node's name (or name#index); output: a .g
 "distance-time" (knots=[(frame, fraction of the length), ...], first at the first frame, last at
 the last) or "parametric". with_children: the node's descendants follow the same warp. Further
 keywords: frames=(A, B) (default: the node's animated range), fps (default 24), animation (a
-name or an index; default all, played together).
+name or an index; default all, played together), scope ("node" or "animation"; default: node,
+refused where retiming the node alone cannot change its world speed, as `pace retime` refuses).
 Returns {output, node, frames, channels, keys, bytes, notes, before, after}; before and after
 hold {length (asset units), mean_step (per frame), cv, max_deviation, max_deviation_frames}.)");
 }

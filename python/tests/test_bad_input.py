@@ -19,15 +19,14 @@ RENDER_OPTIONS = {"--frames": "frames", "-o": "output", "--width": "width", "--h
                   "--samples": "samples", "--exr-compression": "exr_compression", "--threads": "threads"}
 LOAD_OPTIONS = {"--animation": "animation", "--camera": "camera", "--fps": "fps"}
 RETIME_OPTIONS = {"--node": "node", "-o": "output", "--ease": "ease", "--ease-in": "ease_in",
-                  "--ease-out": "ease_out", "--frames": "frames", "--fps": "fps", "--animation": "animation"}
+                  "--ease-out": "ease_out", "--frames": "frames", "--fps": "fps", "--animation": "animation",
+                  "--scope": "scope"}
 NUMBERS = {"width", "height", "samples", "threads", "fps", "ease_in", "ease_out"}
 
 # Where a Python argument is typed and the option is text, the module's words differ from the
 # command line's: the catalogue's text, then the module's.
 MODULE_TEXT = {
     '--timing distance-time: knot 1 "x": expected FRAME:DISTANCE': "knots: expected [(frame, fraction of the length)",
-    "--ease-in/--ease-out: only for --timing ease-in-out --ease constant-acceleration":
-        "ease_in/ease_out: only for timing ease-in-out, ease constant-acceleration",
     '--frames: "10-5": expected whole frames A-B with B after A': "frames (10, 5): expected whole frames (A, B) with B "
                                                                  "after A",
 }

@@ -55,3 +55,20 @@ def test_retime_refuses_unknown_keywords(tmp_path):
     with pytest.raises(pace.InputError, match='keyword: unknown value "eas"'):
         pace.retime(ASSET, "slider", str(tmp_path / "o.glb"), "ease-in-out", eas="sine")
     assert os.listdir(tmp_path) == []
+
+
+WORLD_RIG = os.path.join(os.path.dirname(BAD_INPUT_DIR), "gltf", "assets", "world_rig.glb")
+
+
+def test_retime_scope_animation_writes_what_pace_retime_writes(tmp_path):
+    """The hand's world motion comes from its turning ancestors: scope="animation" retimes the clip
+    as `pace retime --scope animation` does, byte for byte; without a scope it is refused, as the
+    command line refuses it, and nothing is written."""
+    ours, theirs = str(tmp_path / "module.glb"), str(tmp_path / "cli.glb")
+    with pytest.raises(pace.InputError, match="--scope animation"):
+        pace.retime(WORLD_RIG, "hand", ours)
+    assert os.listdir(tmp_path) == []
+    result = pace.retime(WORLD_RIG, "hand", ours, scope="animation")
+    run("retime", WORLD_RIG, "--node", "hand", "--scope", "animation", "-o", theirs)
+    assert open(ours, "rb").read() == open(theirs, "rb").read()
+    assert result["after"]["cv"] < 1e-3 < result["before"]["cv"]

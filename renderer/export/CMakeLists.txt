@@ -5,6 +5,6 @@
 # speaks of scenes and bytes.
 pace_add_library(pace_export
   SOURCES src/asset_export.cpp src/gltf_buffer.cpp src/gltf_export.cpp src/gltf_retime.cpp src/key_sampler.cpp
-          src/motion_keys.cpp src/retime_keys.cpp src/tessellation.cpp src/world_origin.cpp
+          src/motion_keys.cpp src/retime_keys.cpp src/retime_timing.cpp src/tessellation.cpp src/world_origin.cpp
   PUBLIC pace_scene pace_gltf pace_world pace_base pace_image pace_anim glm::glm
   PRIVATE TinyGLTF::TinyGLTF fmt::fmt pace_version)

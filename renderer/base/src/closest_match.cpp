@@ -40,4 +40,13 @@ std::optional<std::string> closest_match(std::string_view word, const std::vecto
   return std::nullopt;
 }
 
+std::string unknown_value_message(std::string_view argument, std::string_view word,
+                                  const std::vector<std::string>& choices) {
+  std::string message = std::string(argument) + ": unknown value \"" + std::string(word) + "\"";
+  if (const auto suggestion = closest_match(word, choices)) message += " (did you mean \"" + *suggestion + "\"?)";
+  message += "; expected one of ";
+  for (std::size_t i = 0; i < choices.size(); ++i) message += (i == 0 ? "" : ", ") + choices[i];
+  return message;
+}
+
 }  // namespace pace::base

@@ -15,10 +15,10 @@
 
 #include <fmt/core.h>
 
-#include "pace/base/closest_match.h"
 #include "pace/base/input_error.h"
 #include "pace/cli/command.h"
 #include "pace/export/gltf_retime.h"
+#include "pace/export/retime_timing.h"
 #include "pace/measure/retime_figures.h"
 #include "pace/scene/asset_scene.h"
 
@@ -32,7 +32,7 @@ struct RetimeOptions {
   // A timing word, and distance-time's knots.
   std::vector<std::string> timing{
       std::string(anim::distance_timing_kind_name(anim::DistanceTimingKind::constant_speed))};
-  std::string ease{anim::distance_timing_kind_name(anim::DistanceTimingKind::sine_ease)};
+  std::optional<std::string> ease;  // default: sine
   std::optional<double> ease_in, ease_out;
   std::string frames;  // "A-B"; empty: the node's animated range
   std::optional<double> fps;
@@ -42,27 +42,8 @@ struct RetimeOptions {
   bool quiet = false;
 };
 
-using Kind = anim::DistanceTimingKind;
-
-std::string word(Kind kind) { return std::string(anim::distance_timing_kind_name(kind)); }
-
-// The scene format's words (docs/scene-format.md, "timing"): the two eases under ease-in-out.
-const std::vector<std::string> timing_types{word(Kind::constant_speed), std::string(anim::ease_in_out_name),
-                                            word(Kind::distance_curve), word(Kind::parametric)};
-const std::vector<std::string> ease_types{word(Kind::sine_ease), word(Kind::acceleration_ease)};
-
 [[noreturn]] void bad_option(const std::string& option, const std::string& what) {
   throw base::InputError(fmt::format("{}: {}", option, what));
-}
-
-std::string one_of(const std::string& option, const std::string& word, const std::vector<std::string>& choices) {
-  for (const std::string& choice : choices)
-    if (word == choice) return word;
-  const auto suggestion = base::closest_match(word, choices);
-  std::string list;
-  for (const std::string& choice : choices) list += (list.empty() ? "" : ", ") + choice;
-  bad_option(option, fmt::format("unknown value \"{}\"{}; expected one of {}", word,
-                                 suggestion ? fmt::format(" (did you mean \"{}\"?)", *suggestion) : "", list));
 }
 
 double number_in(const std::string& option, const std::string& text, double low, double high) {
@@ -99,36 +80,17 @@ std::vector<anim::DistanceKnot> parse_knots(const std::string& text) {
   return knots;
 }
 
+// The words as the export library checks them for the command line and the module alike.
 exporter::RetimeTiming parse_timing(const RetimeOptions& options) {
-  exporter::RetimeTiming timing;
   if (options.timing.empty() || options.timing.size() > 2) bad_option("--timing", "expected a timing word");
-  const std::string type = one_of("--timing", options.timing[0], timing_types);
-  const bool knots_given = options.timing.size() == 2;
-  if (type == word(Kind::distance_curve)) {
-    if (!knots_given) bad_option("--timing distance-time", "expected KNOTS after it, e.g. 0:0,12:0.3,48:1");
-    timing.kind = Kind::distance_curve;
-    timing.knots = parse_knots(options.timing[1]);
-  } else if (knots_given) {
-    bad_option("--timing " + type, fmt::format("unexpected \"{}\": only distance-time takes knots", options.timing[1]));
-  } else if (type == word(Kind::parametric)) {
-    timing.kind = Kind::parametric;
-  } else if (type == anim::ease_in_out_name) {
-    const bool acceleration = one_of("--ease", options.ease, ease_types) == word(Kind::acceleration_ease);
-    timing.kind = acceleration ? Kind::acceleration_ease : Kind::sine_ease;
+  exporter::RetimeTimingWords words{options.timing[0], options.ease, options.ease_in, options.ease_out, std::nullopt};
+  // Knots are read only for distance-time; given to another type, the library refuses them by name.
+  if (options.timing.size() == 2) {
+    const bool distance_time =
+        options.timing[0] == anim::distance_timing_kind_name(anim::DistanceTimingKind::distance_curve);
+    words.knots = distance_time ? parse_knots(options.timing[1]) : std::vector<anim::DistanceKnot>{};
   }
-  if ((options.ease_in || options.ease_out) && timing.kind != Kind::acceleration_ease)
-    bad_option("--ease-in/--ease-out", "only for --timing ease-in-out --ease constant-acceleration");
-  timing.ease_in = options.ease_in.value_or(timing.ease_in);
-  timing.ease_out = options.ease_out.value_or(timing.ease_out);
-  for (const auto& [name, value] : {std::pair{"--ease-in", timing.ease_in}, std::pair{"--ease-out", timing.ease_out}}) {
-    if (!(value >= 0 && value <= 1)) bad_option(name, fmt::format("{}: expected a fraction from 0 to 1", value));
-  }
-  if (timing.ease_in + timing.ease_out > 1) {
-    bad_option("--ease-in/--ease-out", fmt::format("expected ease-in + ease-out ≤ 1 (fractions of the frames), got "
-                                                   "{} + {}",
-                                                   timing.ease_in, timing.ease_out));
-  }
-  return timing;
+  return exporter::retime_timing_from(words);
 }
 
 // "A-B": the frames retimed.
@@ -171,11 +133,7 @@ int run_retime(const RetimeOptions& options) {
   request.with_children = options.with_children;
   try {
     request.timing = parse_timing(options);
-    if (!options.scope.empty()) {
-      const std::vector<std::string> scopes{std::string(exporter::retime_scope_name(exporter::RetimeScope::node)),
-                                            std::string(exporter::retime_scope_name(exporter::RetimeScope::animation))};
-      request.scope = *exporter::retime_scope_named(one_of("--scope", options.scope, scopes));
-    }
+    if (!options.scope.empty()) request.scope = exporter::retime_scope_from(options.scope, "--scope");
     if (!options.frames.empty()) std::tie(request.first_frame, request.last_frame) = parse_frames(options.frames);
   } catch (const base::InputError& e) {
     throw base::InputError(fmt::format("{}: {}", options.asset, e.what()));  // the options for this file
