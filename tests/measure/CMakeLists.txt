@@ -3,7 +3,7 @@
 # Compiled alone in the sanitizer pass's unity build: its helpers' short names (frames_between) are also
 # another file's.
 set_source_files_properties(test_speed_samples.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
-add_executable(measure_tests test_asset_speed.cpp test_speed_samples.cpp)
+add_executable(measure_tests test_asset_speed.cpp test_speed_samples.cpp test_still_objects.cpp)
 target_compile_definitions(measure_tests PRIVATE PACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(measure_tests PRIVATE pace_measure pace_sequence pace_gltf pace_test_support fmt::fmt)
 pace_test_cases(measure_tests TEST_PREFIX "speed: ")

@@ -2,7 +2,8 @@
 # speed of scene paths and glTF nodes, their summary (cv, worst step), and the report as a table,
 # JSON or CSV. `pace speed`, the review page and the retime report all measure through it.
 pace_add_library(pace_measure
-  SOURCES src/node_speed.cpp src/speed_report.cpp src/speed_samples.cpp src/trajectory_length.cpp
+  SOURCES src/node_speed.cpp src/speed_report.cpp src/speed_samples.cpp src/still_objects.cpp
+          src/trajectory_length.cpp
   # Public: speed_report.h returns nlohmann_json values; the samples name scene types.
   PUBLIC pace_scene pace_world pace_anim nlohmann_json::nlohmann_json glm::glm
   PRIVATE fmt::fmt)

@@ -99,7 +99,7 @@ int run_speed(const SpeedOptions& options) {
   int code = exit_ok;
   if (options.check_uniform) {
     for (const measure::ObjectSpeed& object : measured.objects) {
-      if (object.summary.cv > *options.check_uniform) {
+      if (!object.summary.still && object.summary.cv > *options.check_uniform) {
         fmt::print(stderr,
                    "pace speed: {}: not uniform: coefficient of variation {:.3g} exceeds {:.3g} (largest deviation "
                    "{:.1f}% from frame {} to {})\n",

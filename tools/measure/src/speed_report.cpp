@@ -2,6 +2,8 @@
 
 #include <fmt/core.h>
 
+#include "pace/measure/still_objects.h"
+
 namespace pace::measure {
 namespace {
 
@@ -40,6 +42,7 @@ nlohmann::json speed_json(const std::string& scene_file, const std::vector<Objec
                                  {"summary",
                                   {{"mean_step", summary.mean_step},
                                    {"cv", summary.cv},
+                                   {"still", summary.still},
                                    {"max_deviation", summary.max_deviation},
                                    {"max_deviation_frames", {summary.max_deviation_from, summary.max_deviation_to}}}}});
   }
@@ -78,6 +81,11 @@ std::string speed_table(const std::string& scene_file, const std::vector<ObjectS
                           sample.time, sample.u, sample.s, position, sample.speed, screen, sample.screen_step);
     }
     const SpeedSummary& summary = object.summary;
+    if (summary.still) {
+      text += fmt::format("summary: still (path length {:.3g}, under {:g} of the scene's extent): no cv\n",
+                          object.length, still_length_fraction);
+      continue;
+    }
     text += fmt::format(
         "summary: mean step {:.6g} per frame, coefficient of variation {:.3g}, largest deviation {:.2f}% "
         "(frames {}-{})\n",

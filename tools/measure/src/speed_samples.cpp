@@ -9,6 +9,7 @@
 
 #include "pace/base/input_error.h"
 #include "pace/measure/node_speed.h"
+#include "pace/measure/still_objects.h"
 #include "pace/scene/scene_evaluator.h"
 #include "pace/world/camera.h"
 #include "speed_steps.h"
@@ -130,6 +131,7 @@ std::vector<ObjectSpeed> measure_speeds(const scene::Scene& scene, const std::ve
   std::vector<ObjectSpeed> measured;
   for (const std::size_t index : measured_objects(scene, names))
     measured.push_back(measure_object_speed(scene, index, frames));
+  mark_still_objects(measured, scene_extent(scene, frames));
   return measured;
 }
 

@@ -36,6 +36,7 @@ struct SpeedSummary {
   double max_deviation = 0;    // largest |speed − mean| / mean
   int max_deviation_from = 0;  // the step where it happens: from this frame ...
   int max_deviation_to = 0;    // ... to this one
+  bool still = false;          // the path is too short to measure (still_objects.h): cv and deviations 0
 };
 
 struct ObjectSpeed {
@@ -73,7 +74,8 @@ ObjectSpeed measure_object_speed(const scene::Scene& scene, std::size_t index, c
                                  const std::optional<anim::DistanceTiming>& timing = std::nullopt);
 
 // What `pace speed` measures, and `pace review` graphs: every moving object of the scene that it
-// measures (those named in `names`, when not empty) at `frames`. Throws like measured_objects().
+// measures (those named in `names`, when not empty) at `frames`, still ones marked so
+// (still_objects.h). Throws like measured_objects().
 std::vector<ObjectSpeed> measure_speeds(const scene::Scene& scene, const std::vector<int>& frames,
                                         const std::vector<std::string>& names = {});
 
