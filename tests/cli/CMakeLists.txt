@@ -61,13 +61,20 @@ pace_add_end_to_end_test("review: cli" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/
 pace_add_end_to_end_test("movie: cli" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/movie_cli_test.sh $<TARGET_FILE:pace>
   ${PROJECT_SOURCE_DIR})
 
+# `pace serve` over real HTTP without a browser: a port in use, /frames/ 404s, the timing editor's
+# routes (ETag, If-Match, 400s leaving the file, the Content-Type/Host/Origin guard, a 20-PUT burst).
+pace_add_end_to_end_test("serve: cli" COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/serve_cli_test.py
+  $<TARGET_FILE:pace> ${PROJECT_SOURCE_DIR})
+
 # The review page and the live server in Debian's Chromium (playwright-core) and Firefox ESR
 # (puppeteer-core over WebDriver BiDi) (tests/js/). Exit code 77: the browser is not installed.
 find_program(PACE_NODE_EXECUTABLE node)
 if(PACE_NODE_EXECUTABLE)
   foreach(browser_test IN ITEMS "review: page in Chromium|review_page_test.mjs" "serve: live page in Chromium|serve_page_test.mjs"
                                 "review: page in Firefox|review_firefox_test.mjs"
-                                "serve: live page in Firefox|serve_firefox_test.mjs")
+                                "serve: live page in Firefox|serve_firefox_test.mjs"
+                                "serve: timing editor in Chromium|timing_page_test.mjs"
+                                "serve: timing editor in Firefox|timing_firefox_test.mjs")
     string(REPLACE "|" ";" browser_test "${browser_test}")
     list(GET browser_test 0 name)
     list(GET browser_test 1 script)

@@ -139,7 +139,8 @@ export async function testReviewPage(driver, [pace, source]) {
 
     // The table shows what `pace speed --json` prints.
     const speed = JSON.parse(run(pace, ['speed', scene, '--json'])).objects[0];
-    const cells = await inPage(([s]) => [...document.querySelectorAll(s)].map((td) => td.textContent),
+    // (the first cell holds the box that shows or hides the object's curve)
+    const cells = await inPage(([s]) => [...document.querySelectorAll(s)].slice(1).map((td) => td.textContent),
       '#speed-table tr[data-object="ball"] td');
     check('the speed table has the object, its length, mean step and cv', cells[0] === 'ball' &&
       cells[1] === speed.length.toFixed(3) && cells[2] === speed.summary.mean_step.toFixed(4) &&

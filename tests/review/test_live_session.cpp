@@ -6,6 +6,7 @@
 #include <chrono>
 #include <filesystem>
 #include <string>
+#include <thread>
 
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
@@ -96,8 +97,16 @@ TEST_CASE("a live session renders, follows reloads and keeps the last good frame
     CHECK(url.get<std::string>().rfind("frames/3/frame.", 0) == 0);
     CHECK(session.file_of(url.get<std::string>()).has_value());
   }
-  CHECK_FALSE(std::filesystem::exists(directory.path() / "work/frames/1"));
-  CHECK_FALSE(std::filesystem::exists(directory.path() / "work/frames/2"));  // replaced by pass 3
+  // Passes no frame shows go after a grace of a few seconds (a page may still be fetching them).
+  const auto gone = [&](const char* pass) {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+    while (std::filesystem::exists(directory.path() / "work/frames" / pass) &&
+           std::chrono::steady_clock::now() < deadline)
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    return !std::filesystem::exists(directory.path() / "work/frames" / pass);
+  };
+  CHECK(gone("1"));
+  CHECK(gone("2"));  // replaced by pass 3
   CHECK(session.file_of(ready["strobe"].get<std::string>()).has_value());
 
   CHECK_FALSE(session.file_of("frames/../scene.json").has_value());

@@ -4,7 +4,7 @@
 pace_add_library(pace_cli
   SOURCES src/app.cpp src/compare_command.cpp src/export_command.cpp src/farm_command.cpp src/gif_command.cpp
           src/movie_command.cpp src/progress.cpp src/render_command.cpp src/render_options.cpp
-          src/retime_command.cpp src/review_command.cpp src/serve_command.cpp src/sheet_command.cpp
+          src/retime_command.cpp src/review_command.cpp src/serve_command.cpp src/serve_edit_routes.cpp src/sheet_command.cpp
           src/speed_command.cpp
   # Public: the headers expose CLI11 (command.h) and the render request (render_options.h).
   PUBLIC pace_sequence CLI11::CLI11

@@ -8,6 +8,7 @@
 #include <signal.h>
 #include <stdlib.h>
 #include <sys/signalfd.h>
+#include <sys/socket.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -20,6 +21,7 @@
 #include <iterator>
 #include <memory>
 #include <optional>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -34,6 +36,7 @@
 #include "pace/review/file_watcher.h"
 #include "pace/review/live_session.h"
 #include "pace/scene/scene_files.h"
+#include "serve_edit_routes.h"
 
 namespace pace::cli {
 namespace {
@@ -50,6 +53,7 @@ struct ServeOptions {
   sequence::RenderRequest render;
   std::string host = "127.0.0.1";
   int port = 8080;
+  bool allow_edits = false;  // the timing editor on a non-loopback --host
   review::PageOptions page;
 };
 
@@ -133,7 +137,8 @@ void add_routes(httplib::Server& server, review::LiveSession& session) {
     const std::optional<fs::path> file = session.file_of(request.path.substr(1));
     std::ifstream in;
     if (file) in.open(*file, std::ios::binary);
-    if (!in) {
+    // A stream never opened is not in a failed state: is_open(), not !in, tells "no such frame".
+    if (!in.is_open()) {
       response.status = 404;
       return;
     }
@@ -145,10 +150,17 @@ void add_routes(httplib::Server& server, review::LiveSession& session) {
 int run_serve(const ServeOptions& options) {
   const SignalStream signals;
   const WorkDirectory work;
-  review::LiveSettings settings{options.render, options.page.onion, options.page.strobe_every};
   sequence::RenderRequest request = options.render;
   request.output = (work.path() / "frames" / "pass.####.png").string();  // each pass names its own
   sequence::PreparedRender first = sequence::prepare_render(request);    // bad input throws before serving
+  const review::EditAccess access{options.host, 0, options.allow_edits};
+  // The timing editor writes scene files; a glTF asset is edited through POST /api/retime instead.
+  std::optional<review::TimingEditor> editor;
+  if (!first.scene.from_asset) editor.emplace(first.scene_file);
+  const std::filesystem::path served_file = first.scene_file;
+  const bool served_asset = first.scene.from_asset;
+  review::LiveSettings settings{options.render, options.page.onion, options.page.strobe_every,
+                                editor.has_value() && review::edits_enabled(access)};
   const std::string scene_label = first.job.scene_label;
   review::FileWatcher watcher;
   std::vector<fs::path> watched;
@@ -158,16 +170,26 @@ int run_serve(const ServeOptions& options) {
   httplib::Server server;
   server.new_task_queue = [] { return new httplib::ThreadPool(16); };  // each open page holds one for its events
   server.set_keep_alive_timeout(1);
+  // SO_REUSEADDR alone: cpp-httplib's default adds SO_REUSEPORT, with which a second server binds the
+  // same port and the kernel splits the connections between the two.
+  server.set_socket_options([](socket_t socket) {
+    const int yes = 1;
+    ::setsockopt(socket, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+  });
   const int port = options.port == 0 ? server.bind_to_any_port(options.host)
                                      : (server.bind_to_port(options.host, options.port) ? options.port : -1);
   if (port < 0) {
-    fmt::print(stderr, "pace serve: cannot listen on {}:{} (in use? --port 0 takes any free port)\n", options.host,
-               options.port);
+    fmt::print(stderr, "pace serve: port {} on {} is in use or cannot be opened (--port 0 takes any free port)\n",
+               options.port, options.host);
     return exit_failure;
   }
 
   review::LiveSession session(settings, std::move(first), work.path());
   add_routes(server, session);
+  review::EditAccess served = access;
+  served.port = port;
+  if (editor) add_edit_routes(server, *editor, session, served);
+  if (served_asset) add_retime_route(server, served_file, options.render.asset, served);
   // Stops the session first (which ends every event stream), then the server, however this returns.
   struct Serving {
     review::LiveSession& session;
@@ -201,7 +223,15 @@ int run_serve(const ServeOptions& options) {
     if (::poll(descriptors, 2, timeout_ms) < 0 && errno != EINTR)
       throw std::runtime_error(fmt::format("poll: {}", std::strerror(errno)));
     if ((descriptors[0].revents & POLLIN) != 0 && signals.received()) break;
-    if ((descriptors[1].revents & POLLIN) != 0 && watcher.changed()) settle_until = Clock::now() + settle_time;
+    if ((descriptors[1].revents & POLLIN) != 0) {
+      const std::set<fs::path> changed = watcher.changed_files();
+      // The event of the editor's own write was reloaded already (by content: an edit made in an
+      // editor since then is another content, and is rendered).
+      const bool own_write = changed.size() == 1 && editor &&
+                             *changed.begin() == fs::absolute(editor->file()).lexically_normal() &&
+                             editor->holds_own_write();
+      if (!changed.empty() && !own_write) settle_until = Clock::now() + settle_time;
+    }
     if (settle_until != nothing_pending && Clock::now() >= settle_until) {
       settle_until = nothing_pending;
       fmt::print(stderr, "pace serve: {} changed: rendering again\n", scene_label);
@@ -224,6 +254,8 @@ void add_serve_command(CLI::App& app, CommandAction& action) {
       ->capture_default_str();
   serve->add_option("--host", options->host, "Address to listen on (only this machine by default)")
       ->capture_default_str();
+  serve->add_flag("--allow-edits", options->allow_edits,
+                  "Let the page's timing editor write the scene even with a --host other than the loopback");
   add_page_options(*serve, options->page);
   serve->callback([options, &action] { action = [options] { return run_serve(*options); }; });
 }

@@ -26,8 +26,33 @@
     clock: null,  // while playing: {start: ms (performance.now), frame: frame time at start}
     server: null,  // under pace serve: the latest "state" event
     connection: '',  // under pace serve: why the event stream is down, when it is
+    shown: null,  // names of the objects whose speed curves the graph shows (null: the default)
+    sort: { key: 'length', descending: true },  // of the speed table
+    filter: '',  // the speed table shows only names containing this (case-insensitive)
   };
+  // The default of the graph: the longest few paths (a rigged asset has dozens of joints).
+  const defaultCurves = 6;
   const images = new Map();  // URL -> HTMLImageElement, so a frame loads once
+
+  // What timing_panel.js (the timing editor, a script of its own) shares with this one.
+  const review = {
+    selected: null,  // the object the timing editor edits
+    editStatus: () => null,  // {text, kind} while an edit is under way, else null (set by the editor)
+    onLoad: () => {},  // called with the data after each load (set by the editor)
+    onFrame: () => {},  // called with the frame shown (set by the editor)
+    select(name) {  // a click on a table row
+      review.selected = name;
+      for (const tr of document.querySelectorAll('#speed-table tr[data-object]'))
+        tr.classList.toggle('selected', tr.dataset.object === name);
+      review.onSelect(name);
+    },
+    onSelect: () => {},
+    updateStatus: () => updateStatus(),
+    data: () => view.data,
+    frame: () => (view.frames.length ? view.frames[view.index].frame : null),
+    goToFrame: (frame) => goTo(indexOfFrame(frame)),
+  };
+  window.paceReview = review;
 
   // ---- images --------------------------------------------------------------------------------
 
@@ -110,6 +135,7 @@
     const seconds = (f.frame - view.frames[0].frame) / view.data.fps;
     byId('frame-time').textContent = `${seconds.toFixed(2)} s`;
     movePlayhead(f.frame);
+    review.onFrame(f.frame);
     showVerdict(f.entry);
     for (const row of document.querySelectorAll('#golden-table tr[data-index]'))
       row.classList.toggle('current', Number(row.dataset.index) === view.index);
@@ -294,9 +320,27 @@
     playhead.setAttribute('x2', x);
   }
 
+  // Each object its own colour, whatever its albedo (a rig's joints are all white): hues a golden
+  // angle apart at three lightnesses, so that 30 and more stay distinct on the dark panel.
+  function objectColor(index) {
+    const hue = (index * 137.508) % 360;
+    const lightness = [62, 74, 52][index % 3];
+    return `hsl(${hue.toFixed(1)}, 72%, ${lightness}%)`;
+  }
+
+  const speedObjects = () => (view.data && view.data.speed ? view.data.speed.objects : []);
+
+  // The names the graph shows: those ticked, or by default the longest few paths.
+  function shownNames() {
+    if (view.shown) return view.shown;
+    const longest = speedObjects().slice().sort((a, b) => b.length - a.length).slice(0, defaultCurves);
+    return new Set(longest.map((o) => o.name));
+  }
+
   function buildGraph() {
     graph.replaceChildren();
-    const objects = view.data.speed ? view.data.speed.objects : [];
+    const shown = shownNames();
+    const objects = speedObjects().filter((o) => shown.has(o.name));
     const bottom = plot.height - plot.bottom;
     let top = 0;
     for (const object of objects)
@@ -320,17 +364,17 @@
     svg('line', { class: 'axis', x1: plot.left, x2: plot.left, y1: plot.top, y2: bottom }, graph);
     svg('text', { x: plot.width - plot.right, y: plot.height - 2, 'text-anchor': 'end' }, graph).textContent = 'frame';
 
-    objects.forEach((object, n) => {
+    // The legend is the table beside the graph: each row's swatch, and its checkbox shows the curve.
+    for (const object of objects) {
+      const color = objectColor(speedObjects().indexOf(object));
       const samples = object.frames.slice(0, -1);  // the last frame has no step after it
       const points = samples.map((s) => `${xOfFrame(s.frame).toFixed(2)},${y(s.speed).toFixed(2)}`).join(' ');
       const group = svg('g', { class: 'object', 'data-object': object.name }, graph);
-      if (samples.length > 1) svg('polyline', { class: 'curve', points, stroke: object.color }, group);
+      svg('title', {}, group).textContent = `${object.name} (${object.timing})`;
+      if (samples.length > 1) svg('polyline', { class: 'curve', points, stroke: color }, group);
       for (const s of samples)
-        svg('circle', { class: 'sample', cx: xOfFrame(s.frame), cy: y(s.speed), r: 1.8, fill: object.color }, group);
-      const legend = svg('text', { x: plot.width - plot.right - 4, y: plot.top + 12 + 14 * n, 'text-anchor': 'end' }, graph);
-      legend.textContent = `${object.name} (${object.timing})`;
-      legend.setAttribute('style', `fill: ${object.color}`);
-    });
+        svg('circle', { class: 'sample', cx: xOfFrame(s.frame), cy: y(s.speed), r: 1.8, fill: color }, group);
+    }
     svg('line', { id: 'playhead', x1: plot.left, x2: plot.left, y1: plot.top, y2: bottom }, graph);
     byId('speed-note').textContent = view.data.speed_note || '';
   }
@@ -366,29 +410,95 @@
 
   const fixed = (value, digits) => (Number.isFinite(value) ? value.toFixed(digits) : '–');
 
+  // The table's columns: header, the value it sorts by.
+  const speedColumns = [
+    ['object', (o) => o.name],
+    ['length', (o) => o.length],
+    ['mean step', (o) => o.summary.mean_step],
+    ['cv', (o) => (o.summary.still ? -1 : o.summary.cv)],
+    ['worst step', (o) => (o.summary.still ? -1 : o.summary.max_deviation)],
+  ];
+
+  function sortedObjects() {
+    const column = speedColumns.find(([key]) => key === view.sort.key) || speedColumns[1];
+    const value = column[1];
+    const filter = view.filter.toLowerCase();
+    const order = view.sort.descending ? -1 : 1;
+    return speedObjects()
+      .filter((o) => o.name.toLowerCase().includes(filter))
+      .sort((a, b) => {
+        const x = value(a);
+        const y = value(b);
+        return order * (typeof x === 'string' ? x.localeCompare(y) : x - y);
+      });
+  }
+
   function buildSpeedTable() {
     const table = byId('speed-table');
     table.replaceChildren();
-    const objects = view.data.speed ? view.data.speed.objects : [];
+    const objects = speedObjects();
+    byId('speed-filter').hidden = objects.length < 2;
     if (!objects.length) return;
-    table.appendChild(row(['object', 'length', 'mean step', 'cv', 'worst step'], true));
-    for (const object of objects) {
+    const header = row(['', ...speedColumns.map(([key]) => key)], true);
+    speedColumns.forEach(([key], i) => {
+      const th = header.children[i + 1];
+      th.className = 'sortable';
+      th.dataset.sort = key;
+      if (key === view.sort.key) th.setAttribute('aria-sort', view.sort.descending ? 'descending' : 'ascending');
+      th.addEventListener('click', () => {
+        view.sort = { key, descending: key === view.sort.key ? !view.sort.descending : key !== 'object' };
+        buildSpeedTable();
+      });
+    });
+    table.appendChild(header);
+    const shown = shownNames();
+    for (const object of sortedObjects()) {
+      const toggle = document.createElement('input');
+      toggle.type = 'checkbox';
+      toggle.className = 'show-curve';
+      toggle.checked = shown.has(object.name);
+      toggle.title = 'show this curve on the graph';
+      toggle.addEventListener('click', (event) => event.stopPropagation());
+      toggle.addEventListener('change', () => {
+        const names = new Set(shownNames());
+        if (toggle.checked) names.add(object.name);
+        else names.delete(object.name);
+        view.shown = names;
+        buildGraph();
+        movePlayhead(view.frames.length ? view.frames[view.index].frame : 0);
+      });
       const name = document.createElement('span');
       const swatch = document.createElement('span');
       swatch.className = 'swatch';
-      swatch.style.background = object.color;
+      swatch.style.background = objectColor(objects.indexOf(object));
       name.append(swatch, object.name);
       const summary = object.summary;
       const [from, to] = summary.max_deviation_frames;
-      const tr = row([name, fixed(object.length, 3), fixed(summary.mean_step, 4), fixed(summary.cv, 4),
-        `${from} → ${to}, ${fixed(100 * summary.max_deviation, 1)} % off`]);
+      const worst = document.createElement('span');
+      worst.textContent = summary.still ? '–' : `${from} → ${to}, ${fixed(100 * summary.max_deviation, 1)} % off`;
+      const tr = row([toggle, name, fixed(object.length, 3), fixed(summary.mean_step, 4),
+        summary.still ? 'still' : fixed(summary.cv, 4), worst]);
       tr.dataset.object = object.name;
-      tr.className = 'jump';
-      tr.title = `go to frame ${from}`;
-      tr.addEventListener('click', () => goTo(indexOfFrame(from)));
+      tr.classList.toggle('selected', object.name === review.selected);
+      const worstCell = tr.children[5];
+      if (!summary.still) {
+        worstCell.className = 'jump';
+        worstCell.title = `go to frame ${from}`;
+        worstCell.addEventListener('click', (event) => {
+          event.stopPropagation();
+          goTo(indexOfFrame(from));
+        });
+      }
+      tr.className += ' pick';
+      tr.title = 'edit its timing';
+      tr.addEventListener('click', () => review.select(object.name));
       table.appendChild(tr);
     }
   }
+  byId('speed-filter').addEventListener('input', (event) => {
+    view.filter = event.target.value;
+    buildSpeedTable();
+  });
 
   function showVerdict(entry) {
     const verdict = byId('verdict');
@@ -455,7 +565,11 @@
     const server = view.server;
     let text = 'ready';
     let kind = '';
-    if (server && server.error) {
+    const edit = review.editStatus();
+    if (edit) {
+      text = edit.text;
+      kind = edit.kind;
+    } else if (server && server.error) {
       text = `error: ${server.error}`;
       kind = 'error';
     } else if (view.connection) {
@@ -506,6 +620,7 @@
     buildSpeedTable();
     buildGolden();
     updateTransport();
+    review.onLoad(data);
     show(previous === null ? 0 : indexOfFrame(previous));
     pruneImages();
     updateStatus();
@@ -529,19 +644,23 @@
     updateStatus();
   }
 
-  load(JSON.parse(byId('review-data').textContent));
-  if (view.data.live) {
-    view.server = { status: view.data.status, error: view.data.error || '' };
-    const events = new EventSource('events');
-    events.addEventListener('scene', (event) => load(JSON.parse(event.data)));
-    events.addEventListener('state', (event) => applyState(JSON.parse(event.data)));
-    events.addEventListener('open', () => {
-      view.connection = '';
-      updateStatus();
-    });
-    events.addEventListener('error', () => {
-      view.connection = 'disconnected from pace serve (retrying)';
-      updateStatus();
-    });
+  // Started once every script of the page has run (the timing editor registers its hooks first).
+  window.addEventListener('DOMContentLoaded', start);
+  function start() {
+    load(JSON.parse(byId('review-data').textContent));
+    if (view.data.live) {
+      view.server = { status: view.data.status, error: view.data.error || '' };
+      const events = new EventSource('events');
+      events.addEventListener('scene', (event) => load(JSON.parse(event.data)));
+      events.addEventListener('state', (event) => applyState(JSON.parse(event.data)));
+      events.addEventListener('open', () => {
+        view.connection = '';
+        updateStatus();
+      });
+      events.addEventListener('error', () => {
+        view.connection = 'disconnected from pace serve (retrying)';
+        updateStatus();
+      });
+    }
   }
 })();

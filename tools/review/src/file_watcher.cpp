@@ -41,8 +41,8 @@ void FileWatcher::watch(const std::vector<fs::path>& files) {
   }
 }
 
-bool FileWatcher::changed() {
-  bool any = false;
+std::set<fs::path> FileWatcher::changed_files() {
+  std::set<fs::path> changed;
   alignas(inotify_event) char buffer[16 * 1024];
   for (;;) {
     const ssize_t length = ::read(descriptor_, buffer, sizeof buffer);
@@ -53,10 +53,10 @@ bool FileWatcher::changed() {
       const auto directory = directories_.find(event->wd);
       if (directory == directories_.end() || event->len == 0) continue;
       if ((event->mask & file_events) == 0) continue;
-      if (files_.count(directory->second / event->name) != 0) any = true;
+      if (const fs::path file = directory->second / event->name; files_.count(file) != 0) changed.insert(file);
     }
   }
-  return any;
+  return changed;
 }
 
 }  // namespace pace::review

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cstdio>
 #include <exception>
+#include <fstream>
+#include <iterator>
 #include <set>
 #include <string_view>
 #include <system_error>
@@ -13,6 +15,7 @@
 #include "pace/image/frame_rate.h"
 #include "pace/review/review_folder.h"
 #include "pace/review/speed_panel.h"
+#include "pace/review/timing_editor.h"
 #include "pace/scene/scene_files.h"
 #include "pace/sequence/sequence_render.h"
 
@@ -31,6 +34,8 @@ struct LiveSession::Pass {
 namespace {
 
 constexpr const char* frames_folder = "frames";
+// How long a pass no frame on the page shows any more is kept for pages still fetching it.
+constexpr auto pass_grace = std::chrono::seconds(3);
 
 std::string pass_status(int done, int total, const char* label) {
   return fmt::format("rendering {}/{}{}", done, total, label);
@@ -65,11 +70,20 @@ bool is_session_url(std::string_view url) {
   return all_digits(frame);
 }
 
+// The ETag of the scene file as it is now (read just after loading it), so the page can tell its
+// own edit has been loaded; empty for a file that cannot be read.
+std::string file_etag(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return {};
+  return content_etag(std::string(std::istreambuf_iterator<char>(in), {}));
+}
+
 }  // namespace
 
 LiveSession::LiveSession(LiveSettings settings, sequence::PreparedRender first, fs::path work_directory)
     : settings_(std::move(settings)), work_(std::move(work_directory)), first_(std::move(first)) {
   page_.live = true;
+  page_.editable = settings_.editable;
   page_.status = "loading";
   page_.onion_frames = settings_.onion_frames;
   worker_ = std::thread([this] { run(); });
@@ -102,7 +116,12 @@ void LiveSession::run() {
     long generation = 0;
     {
       std::unique_lock lock(mutex_);
-      wake_worker_.wait(lock, [&] { return stopping_ || requested_ != started; });
+      // While idle, passes no page shows any more go once their grace is over.
+      while (!wake_worker_.wait_for(lock, pass_grace, [&] { return stopping_ || requested_ != started; })) {
+        lock.unlock();
+        remove_unused_passes();
+        lock.lock();
+      }
       if (stopping_) return;
       generation = started = requested_;
       prepared.swap(first_);  // the first generation was loaded by the caller
@@ -134,7 +153,7 @@ void LiveSession::render_generation(long generation, std::optional<sequence::Pre
       page_.strobe = strobe;
       page_.strobe_caption = caption;
     }
-    remove_unused_passes();  // the quarter-size pass, now every frame is full size
+    remove_unused_passes();  // the quarter-size pass, now every frame is full size, after its grace
     const std::lock_guard lock(mutex_);
     page_.status = "ready";
     ++state_version_;
@@ -147,6 +166,8 @@ void LiveSession::render_generation(long generation, std::optional<sequence::Pre
 SpeedPanel LiveSession::publish_scene(const sequence::PreparedRender& prepared) {
   ReviewPage next;
   next.live = true;
+  next.editable = settings_.editable;
+  next.source_etag = file_etag(prepared.scene.file);
   next.title = prepared.job.scene_label;
   next.rate = image::frame_rate_from_fps(prepared.scene.fps);
   next.width = prepared.job.settings.width;
@@ -183,7 +204,7 @@ bool LiveSession::render_pass(long generation, const sequence::PreparedRender& p
     const std::lock_guard lock(mutex_);
     pass_number = current_pass_ = next_pass_++;
   }
-  remove_unused_passes();  // those that no frame on the page shows any more
+  remove_unused_passes();  // those that no frame on the page has shown for a while
   const fs::path directory = work_ / frames_folder / std::to_string(pass_number);
   fs::create_directories(directory);
   sequence::SequenceJob job = prepared.job;
@@ -248,9 +269,17 @@ void LiveSession::remove_unused_passes() {
     if (!page_.strobe.empty()) kept.insert(fs::path(page_.strobe).filename().string());
   }
   std::error_code error;
+  const auto now = std::chrono::steady_clock::now();
   for (const auto& entry : fs::directory_iterator(work_ / frames_folder, error)) {
     const std::string name = entry.path().filename().string();
-    if (kept.count(name) == 0) fs::remove_all(entry.path(), error);
+    if (kept.count(name) != 0) {
+      unused_since_.erase(name);
+      continue;
+    }
+    const auto since = unused_since_.emplace(name, now).first->second;
+    if (now - since < pass_grace) continue;
+    fs::remove_all(entry.path(), error);
+    unused_since_.erase(name);
   }
 }
 

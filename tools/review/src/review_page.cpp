@@ -98,6 +98,8 @@ nlohmann::json review_data(const ReviewPage& page) {
           {"onion_frames", page.onion_frames},
           {"golden", std::move(golden)},
           {"live", page.live},
+          {"editable", page.editable},
+          {"source_etag", page.source_etag},
           {"status", page.status},
           {"error", page.error}};
 }
@@ -115,6 +117,7 @@ std::string review_page_html(const ReviewPage& page) {
   std::string html(review_asset("index.html"));
   fill(html, "{{review.css}}", review_asset("review.css"));
   fill(html, "{{review.js}}", review_asset("review.js"));
+  fill(html, "{{timing_panel.js}}", review_asset("timing_panel.js"));
   // Last: the data holds the user's names, which may contain anything, markers included.
   fill(html, "{{data}}", script_safe(review_data(page).dump()));
   return html;

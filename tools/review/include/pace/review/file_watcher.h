@@ -27,7 +27,9 @@ class FileWatcher {
 
   // Reads what is pending without waiting; true when a watched file was written and closed,
   // renamed into place, or removed.
-  bool changed();
+  bool changed() { return !changed_files().empty(); }
+  // The same, naming the watched files (absolute, normalised) that changed.
+  std::set<std::filesystem::path> changed_files();
 
  private:
   int descriptor_ = -1;

@@ -9,6 +9,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <filesystem>
+#include <map>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -25,6 +26,7 @@ struct LiveSettings {
   sequence::RenderRequest render;  // output is chosen by the session
   int onion_frames = default_onion_frames;
   int strobe_every = default_strobe_every;
+  bool editable = false;  // the page's timing editor writes through the edit routes
 };
 
 // What one event-stream client has seen.
@@ -66,6 +68,8 @@ class LiveSession {
   // Publishes the new scene's page (frames not yet rendered) and returns its speed panel.
   SpeedPanel publish_scene(const sequence::PreparedRender& prepared);
   void publish_error(const std::string& message);
+  // Removes the pass folders no frame on the page has shown for a grace period (a page may still be
+  // fetching frames of the state before: edits by dragging start a new render every few hundred ms).
   void remove_unused_passes();
   [[nodiscard]] bool superseded(long generation) const noexcept;
 
@@ -80,6 +84,7 @@ class LiveSession {
   std::optional<sequence::PreparedRender> first_;
   int next_pass_ = 1;
   int current_pass_ = 0;
+  std::map<std::string, std::chrono::steady_clock::time_point> unused_since_;  // the worker's own
   std::atomic<long> requested_{1};  // the generation wanted: one more per reload()
   std::atomic<bool> stopping_{false};
   std::thread worker_;  // last: started once everything above exists

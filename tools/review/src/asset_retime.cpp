@@ -1,0 +1,138 @@
+#include "pace/review/asset_retime.h"
+
+#include <system_error>
+#include <variant>
+
+#include <fmt/core.h>
+
+#include "pace/base/input_error.h"
+#include "pace/base/json_text.h"
+#include "pace/measure/speed_samples.h"
+#include "pace/scene/scene_loader.h"
+
+namespace pace::review {
+namespace {
+
+namespace fs = std::filesystem;
+using Kind = anim::DistanceTimingKind;
+
+[[noreturn]] void refuse(const std::string& pointer, const std::string& what) {
+  throw base::InputError(fmt::format("request body: {}: {}", pointer, what));
+}
+
+double fraction_at(const nlohmann::json& object, const char* key, double fallback) {
+  if (!object.contains(key)) return fallback;
+  const nlohmann::json& value = object[key];
+  if (!value.is_number() || !(value.get<double>() >= 0 && value.get<double>() <= 1))
+    refuse(fmt::format("/timing/{}", key), "expected a fraction from 0 to 1");
+  return value.get<double>();
+}
+
+nlohmann::json measures_json(const measure::ObjectSpeed& speed) {
+  return {{"length", speed.length},
+          {"mean_step", speed.summary.mean_step},
+          {"cv", speed.summary.cv},
+          {"still", speed.summary.still}};
+}
+
+measure::ObjectSpeed measure_retimed_node(const scene::Scene& scene, const exporter::RetimeResult& result) {
+  std::vector<int> frames;
+  for (int f = result.first_frame; f <= result.last_frame; ++f) frames.push_back(f);
+  return measure::measure_speeds(scene, frames, {result.node_name}).front();
+}
+
+// The output: a plain file name in the asset's folder, never the asset itself.
+fs::path output_path(const fs::path& asset, const nlohmann::json& output) {
+  if (!output.is_string()) refuse("/output", "expected a file name (a string)");
+  const std::string name = output.get<std::string>();
+  const fs::path relative(name);
+  if (name.empty() || relative.has_parent_path() || relative.is_absolute() || name == "." || name == ".." ||
+      name.find('/') != std::string::npos || name.find('\\') != std::string::npos)
+    refuse("/output", fmt::format("\"{}\": expected a file name in the asset's folder, without a directory", name));
+  const fs::path path = asset.parent_path() / relative;
+  std::error_code error;
+  if (fs::equivalent(asset, path, error) && !error)
+    refuse("/output",
+           fmt::format("\"{}\" is the served asset: name another output (its original keys would be lost)", name));
+  return path;
+}
+
+}  // namespace
+
+exporter::RetimeTiming retime_timing_from_json(const nlohmann::json& timing) {
+  if (!timing.is_object()) refuse("/timing", "expected a timing object, e.g. {\"type\": \"constant-speed\"}");
+  const std::string type = timing.value("type", std::string());
+  exporter::RetimeTiming result;
+  if (type == anim::distance_timing_kind_name(Kind::constant_speed)) {
+    result.kind = Kind::constant_speed;
+  } else if (type == anim::distance_timing_kind_name(Kind::parametric)) {
+    result.kind = Kind::parametric;
+  } else if (type == anim::ease_in_out_name) {
+    const std::string ease = timing.value("ease", std::string(anim::distance_timing_kind_name(Kind::sine_ease)));
+    if (ease == anim::distance_timing_kind_name(Kind::sine_ease)) {
+      result.kind = Kind::sine_ease;
+    } else if (ease == anim::distance_timing_kind_name(Kind::acceleration_ease)) {
+      result.kind = Kind::acceleration_ease;
+      result.ease_in = fraction_at(timing, "ease_in", result.ease_in);
+      result.ease_out = fraction_at(timing, "ease_out", result.ease_out);
+      if (result.ease_in + result.ease_out > 1) refuse("/timing", "expected ease_in + ease_out ≤ 1");
+    } else {
+      refuse("/timing/ease", fmt::format("\"{}\": expected sine or constant-acceleration", ease));
+    }
+  } else if (type == anim::distance_timing_kind_name(Kind::distance_curve)) {
+    result.kind = Kind::distance_curve;
+    if (!timing.contains("knots") || !timing["knots"].is_array() || timing["knots"].empty())
+      refuse("/timing/knots", "expected knots [[frame, fraction], ...]");
+    for (std::size_t k = 0; k < timing["knots"].size(); ++k) {
+      const nlohmann::json& knot = timing["knots"][k];
+      if (!knot.is_array() || knot.size() != 2 || !knot[0].is_number() || !knot[1].is_number())
+        refuse(fmt::format("/timing/knots/{}", k), "expected a knot [frame, fraction]");
+      result.knots.push_back({knot[0].get<double>(), knot[1].get<double>()});
+    }
+  } else {
+    refuse("/timing/type",
+           fmt::format("\"{}\": expected constant-speed, ease-in-out, distance-time or parametric", type));
+  }
+  return result;
+}
+
+EditAnswer retime_asset(const fs::path& asset, const scene::AssetOptions& options, const std::string& body) {
+  try {
+    const auto parsed = base::parse_json_text(body);
+    if (const auto* failure = std::get_if<base::JsonParseFailure>(&parsed)) {
+      const base::TextPlace place = base::place_in_text(body, failure->offset.value_or(body.size()));
+      refuse(fmt::format("{}:{}", place.line, place.column), fmt::format("invalid JSON: {}", failure->reason));
+    }
+    const nlohmann::json& request = std::get<nlohmann::json>(parsed);
+    if (!request.is_object()) refuse("", "expected {\"node\", \"timing\", \"output\"}");
+    if (!request.contains("node") || !request["node"].is_string()) refuse("/node", "expected the node's name");
+    const fs::path output = output_path(asset, request.value("output", nlohmann::json()));
+    const bool overwrite = request.value("overwrite", false);
+    std::error_code error;
+    if (fs::exists(output, error) && !overwrite) {
+      return {409, {{"error", fmt::format("{} exists: send \"overwrite\": true to replace it", output.string())}}, {}};
+    }
+    exporter::RetimeRequest retime;
+    retime.input = asset.string();
+    retime.node = request["node"].get<std::string>();
+    retime.animation = options.animation;
+    retime.fps = options.fps.value_or(scene::default_asset_fps);
+    retime.timing = retime_timing_from_json(request.value("timing", nlohmann::json()));
+    const exporter::RetimeResult result = exporter::retime_gltf(retime, exporter::gltf_container_for(output));
+    const measure::ObjectSpeed before = measure_retimed_node(scene::scene_from_asset(result.input, options), result);
+    exporter::write_gltf_output(output, result.bytes);
+    const measure::ObjectSpeed after = measure_retimed_node(scene::load_scene(output.string(), options), result);
+    return {200,
+            {{"ok", true},
+             {"output", output.filename().string()},
+             {"node", result.node_name},
+             {"frames", {result.first_frame, result.last_frame}},
+             {"before", measures_json(before)},
+             {"after", measures_json(after)}},
+            {}};
+  } catch (const std::invalid_argument& e) {
+    return {400, {{"error", e.what()}}, {}};
+  }
+}
+
+}  // namespace pace::review
