@@ -32,6 +32,20 @@ check "parametric side-by-side is not uniform: exit 1" test "$(exit_code "$pace"
 check "the failure names the object" grep -q "parametric: not uniform" "$work/stderr"
 check "the constant-speed one is: exit 0" test "$(exit_code "$pace" speed "$scenes/side_by_side.json" --check-uniform 1e-5 --object constant_speed)" -eq 0
 check "ball_constant_speed is uniform: exit 0" test "$(exit_code "$pace" speed "$scenes/ball_constant_speed.json" --check-uniform 1e-5)" -eq 0
+# A still object (a path 1e-7 long beside one 10 long, under the uneven parametric timing) has no
+# cv to fail: --check-uniform passes, and --json says "still": true with cv 0.
+cat > "$work/still.json" <<'JSON'
+{"frames": {"start": 1, "end": 25}, "camera": {"projection": "orthographic", "position": [0, 10, 0], "look_at": [0, 0, 0], "up": [0, 0, -1], "height": 12},
+ "objects": [
+  {"name": "traveller", "shape": "sphere", "position": {"path": {"type": "catmull-rom", "points": [[-5, 0, 0], [0, 0, 0], [5, 0, 0]]}}},
+  {"name": "wobbler", "shape": "sphere", "position": {"path": {"type": "catmull-rom", "points": [[1, 0, 1], [1.00000001, 0, 1], [1.0000001, 0, 1]]},
+   "timing": {"type": "parametric"}}}]}
+JSON
+check "a still object never fails --check-uniform: exit 0" test "$(exit_code "$pace" speed "$work/still.json" --check-uniform 1e-3)" -eq 0
+check "  ... its JSON summary: \"still\": true, cv 0" python3 -c "
+import json, subprocess, sys
+summary = json.loads(subprocess.run([sys.argv[1], 'speed', sys.argv[2], '--json'], capture_output=True, text=True).stdout)['objects'][1]['summary']
+assert summary['still'] is True and summary['cv'] == 0, summary" "$pace" "$work/still.json"
 
 # Bad input: exit 2, one line naming the place.
 check "an unknown object: exit 2" test "$(exit_code "$pace" speed "$scenes/side_by_side.json" --object nobody)" -eq 2

@@ -20,7 +20,7 @@ using Kind = anim::DistanceTimingKind;
   throw base::InputError(fmt::format("request body: {}: {}", pointer, what));
 }
 
-double fraction_at(const nlohmann::json& object, const char* key, double fallback) {
+double timing_fraction(const nlohmann::json& object, const char* key, double fallback) {
   if (!object.contains(key)) return fallback;
   const nlohmann::json& value = object[key];
   if (!value.is_number() || !(value.get<double>() >= 0 && value.get<double>() <= 1))
@@ -73,8 +73,8 @@ exporter::RetimeTiming retime_timing_from_json(const nlohmann::json& timing) {
       result.kind = Kind::sine_ease;
     } else if (ease == anim::distance_timing_kind_name(Kind::acceleration_ease)) {
       result.kind = Kind::acceleration_ease;
-      result.ease_in = fraction_at(timing, "ease_in", result.ease_in);
-      result.ease_out = fraction_at(timing, "ease_out", result.ease_out);
+      result.ease_in = timing_fraction(timing, "ease_in", result.ease_in);
+      result.ease_out = timing_fraction(timing, "ease_out", result.ease_out);
       if (result.ease_in + result.ease_out > 1) refuse("/timing", "expected ease_in + ease_out ≤ 1");
     } else {
       refuse("/timing/ease", fmt::format("\"{}\": expected sine or constant-acceleration", ease));
