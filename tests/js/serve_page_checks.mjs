@@ -6,11 +6,11 @@
 // serve_firefox_test.mjs: Firefox), touching the page only through what playwright's and
 // puppeteer's pages share (goto, evaluate) and the browser module's `shoot`, as
 // review_page_checks.mjs does.
-import { spawn } from 'node:child_process';
 import { mkdirSync, mkdtempSync, readdirSync, readFileSync, renameSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { checks, idiff, run } from './browser.mjs';
+import { startServe } from './serve_process.mjs';
 
 // Runs every check on `pace serve`'s page in the browser of `driver` (chromium.mjs, firefox.mjs:
 // launchBrowser, watchedPage). `args`: PACE SOURCE_DIR.
@@ -39,16 +39,8 @@ export async function testServePage(driver, [pace, source]) {
   const srgb8 = (v) => Math.round(255 * (v <= 0.0031308 ? 12.92 * v : 1.055 * v ** (1 / 2.4) - 0.055));
   const expected = (albedo) => albedo.map(srgb8);
 
-  const server = spawn(pace, ['serve', sceneFile, '--port', '0', '--frames', '1-12'], {
-    env: { ...process.env, TMPDIR: serverTemp },
-    stdio: ['ignore', 'pipe', 'pipe'],
-  });
-  let serverOut = '';
-  let serverErr = '';
-  server.stdout.on('data', (d) => { serverOut += d; });
-  server.stderr.on('data', (d) => { serverErr += d; });
-  const exited = new Promise((resolve) => server.on('exit', (code, signal) => resolve({ code, signal })));
-  const killServer = () => { if (server.exitCode === null && server.signalCode === null) server.kill('SIGKILL'); };
+  const serve = startServe(pace, [sceneFile, '--port', '0', '--frames', '1-12'], serverTemp);
+  const { server, exited, kill: killServer } = serve;
   // Should the test end early (the browser not installed: exit 77), the server and the folder go too.
   process.on('exit', () => {
     killServer();
@@ -67,8 +59,8 @@ export async function testServePage(driver, [pace, source]) {
 
   let browser;
   try {
-    await waitFor('pace serve to print its URL', () => /http:\/\/\S+\//.test(serverOut), 30000);
-    const url = serverOut.match(/http:\/\/\S+\//)[0];
+    await waitFor('pace serve to print its URL', () => /http:\/\/\S+\//.test(serve.out), 30000);
+    const url = serve.out.match(/http:\/\/\S+\//)[0];
     check('pace serve listens on 127.0.0.1 by default', url.startsWith('http://127.0.0.1:'), url);
     const origin = url.replace(/\/$/, '');
 
@@ -137,7 +129,7 @@ export async function testServePage(driver, [pace, source]) {
     const seen = await statuses();
     check('  ... the status said "rendering n/N" and then "ready"', seen.some((s) => /^rendering \d+\/12/.test(s)) &&
       seen[seen.length - 1] === 'ready', JSON.stringify(seen));
-    const passes = serverErr.match(/pace serve: 12 frames at \d+x\d+.*/g) || [];
+    const passes = serve.err.match(/pace serve: 12 frames at \d+x\d+.*/g) || [];
     check('  ... rendered at a quarter size first, then full', passes.length >= 4 &&
       /at 24x16, 1 samples \(quarter size\)/.test(passes[passes.length - 2]) && /at 96x64, 1 samples:/.test(passes[passes.length - 1]),
       JSON.stringify(passes));
@@ -179,10 +171,10 @@ export async function testServePage(driver, [pace, source]) {
     server.kill('SIGINT');
     const ended = await Promise.race([exited, new Promise((r) => setTimeout(() => r(null), 15000))]);
     check('SIGINT stops pace serve with exit code 0', ended !== null && ended.code === 0, JSON.stringify(ended));
-    check('  ... saying so', /pace serve: stopped\n$/.test(serverErr), serverErr.slice(-200));
+    check('  ... saying so', /pace serve: stopped\n$/.test(serve.err), serve.err.slice(-200));
     check('  ... and leaves no frames behind', readdirSync(serverTemp).length === 0, readdirSync(serverTemp).join(' '));
   } catch (error) {
-    check('the test ran to its end', false, `${error.message}\n--- pace serve's stderr:\n${serverErr}`);
+    check('the test ran to its end', false, `${error.message}\n--- pace serve's stderr:\n${serve.err}`);
   } finally {
     if (browser) await browser.close();
     killServer();

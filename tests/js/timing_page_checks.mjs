@@ -7,11 +7,11 @@
 // Node's own JSON parser and from `pace speed`, never from the page. One scenario for every browser
 // (timing_page_test.mjs: Chromium, timing_firefox_test.mjs: Firefox).
 // With PACE_TIMING_SCREENSHOT=FILE it also saves the page mid-drag there (docs/review-timing.png).
-import { spawn } from 'node:child_process';
 import { mkdirSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { checks, run } from './browser.mjs';
+import { startServe } from './serve_process.mjs';
 
 export async function testTimingPage(driver, [pace, source]) {
   const work = mkdtempSync(join(tmpdir(), 'pace-timing-test-'));
@@ -23,21 +23,18 @@ export async function testTimingPage(driver, [pace, source]) {
   const scene = JSON.parse(readFileSync(join(source, 'tests/js/scenes/review_ball.json'), 'utf8'));
   scene.objects.push({ name: 'slider', shape: 'sphere', radius: 0.4, color: [0.2, 0.8, 0.3],
     position: { path: { type: 'catmull-rom', points: [[-4, 0, 2.2], [0, 0, 2.6], [4, 0, 2.2]] } } });
+  // A named timing u(t) turning a box: its own editor mode.
+  scene.timings = { turn: { knots: [[1, 1], [12, 6], [24, 24]], slopes: 'monotone' } };
+  scene.objects.push({ name: 'turner', shape: 'box', size: [0.6, 0.6, 0.6], position: [3, 0, -2],
+    rotation: { type: 'hinge', axis: [0, 1, 0], timing: 'turn', angle: { knots: [[1, 0], [24, 90]] } } });
   const sceneFile = join(work, 'scene.json');
   const originalText = `${JSON.stringify(scene, null, 1)}\n`;
   writeFileSync(sceneFile, originalText);
   const fileJson = () => JSON.parse(readFileSync(sceneFile, 'utf8'));
   const ballTiming = () => fileJson().objects[1].position.timing;
 
-  const server = spawn(pace, ['serve', sceneFile, '--port', '0'], {
-    env: { ...process.env, TMPDIR: serverTemp },
-    stdio: ['ignore', 'pipe', 'pipe'],
-  });
-  let serverOut = '';
-  let serverErr = '';
-  server.stdout.on('data', (d) => { serverOut += d; });
-  server.stderr.on('data', (d) => { serverErr += d; });
-  const killServer = () => { if (server.exitCode === null && server.signalCode === null) server.kill('SIGKILL'); };
+  const serve = startServe(pace, [sceneFile, '--port', '0'], serverTemp);
+  const killServer = serve.kill;
   process.on('exit', () => {
     killServer();
     rmSync(work, { recursive: true, force: true });
@@ -54,8 +51,8 @@ export async function testTimingPage(driver, [pace, source]) {
 
   let browser;
   try {
-    await waitFor('pace serve to print its URL', () => /http:\/\/\S+\//.test(serverOut));
-    const url = serverOut.match(/http:\/\/\S+\//)[0];
+    await waitFor('pace serve to print its URL', () => /http:\/\/\S+\//.test(serve.out));
+    const url = serve.out.match(/http:\/\/\S+\//)[0];
     const origin = url.replace(/\/$/, '');
     browser = await driver.launchBrowser();
     const { page, record } = await driver.watchedPage(browser, (u) => u.startsWith(`${origin}/`) || u.startsWith('data:'));
@@ -204,6 +201,44 @@ export async function testTimingPage(driver, [pace, source]) {
     check('undoing every edit gives back the original JSON value exactly',
       JSON.stringify(fileJson()) === JSON.stringify(JSON.parse(originalText)), JSON.stringify(fileJson().objects.slice(1)));
 
+    // ---- a named timing: u against frame, knots dragged likewise, no presets ----
+    await inPage(() => {
+      const picker = document.getElementById('timing-object');
+      picker.value = 'named:turn';
+      picker.dispatchEvent(new Event('change'));
+    });
+    await waitFor('the named timing in the editor', async () => (await inPage(() =>
+      document.querySelectorAll('#timing [data-u]').length)) === 3);
+    check('a named timing shows its knots as u (data-u), the presets off', await inPage(() =>
+      [...document.querySelectorAll('#timing-presets button')].every((b) => b.disabled)));
+    const uKnot = await inPage(() => {
+      const { x, y, width, height } = document.querySelector('#timing [data-knot="1"]').getBoundingClientRect();
+      return { x, y, width, height };
+    });
+    const [ux, uy] = centre(uKnot);
+    await page.mouse.move(ux, uy);
+    await page.mouse.down();
+    for (let step = 1; step <= 4; ++step) await page.mouse.move(ux, uy - 6 * step);
+    await page.mouse.up();
+    await waitFor('the dragged named timing', async () => (await ready()) && fileJson().timings.turn.knots[1][1] > 6);
+    const turn = fileJson().timings.turn;
+    const shownU = await inPage(() => Number(document.querySelector('#timing [data-knot="1"]').dataset.u));
+    check('dragging its knot up rewrites timings.turn in the file, its other keys kept',
+      turn.slopes === 'monotone' && Math.abs(turn.knots[1][0] - 12) < 0.5 && turn.knots[1][1] === shownU,
+      JSON.stringify({ turn, shownU }));
+    const others = fileJson();
+    delete others.timings;
+    const originalOthers = JSON.parse(originalText);
+    delete originalOthers.timings;
+    check('  ... and nothing else in the file', JSON.stringify(others) === JSON.stringify(originalOthers));
+    await inPage(() => {
+      const picker = document.getElementById('timing-object');
+      picker.value = 'object:ball';
+      picker.dispatchEvent(new Event('change'));
+    });
+    await waitFor('the ball in the editor again', async () => (await inPage(() =>
+      document.querySelectorAll('#timing [data-fraction]').length)) >= 2);
+
     // (before the invalid edit below, whose 400 the browser logs as an error)
     check('no console errors', record.consoleErrors.length === 0, record.consoleErrors.join(' | '));
     check('no page errors', record.pageErrors.length === 0, record.pageErrors.join(' | '));
@@ -216,7 +251,7 @@ export async function testTimingPage(driver, [pace, source]) {
       /\/objects\/\d+\/position\/timing/.test(error) && !error.includes('\n'), error);
     check('  ... and the file is unchanged, byte for byte', readFileSync(sceneFile).equals(untouched));
   } catch (error) {
-    check('the test ran to its end', false, `${error.message}\n--- pace serve's stderr:\n${serverErr.slice(-1500)}`);
+    check('the test ran to its end', false, `${error.message}\n--- pace serve's stderr:\n${serve.err.slice(-1500)}`);
   } finally {
     if (browser) await browser.close();
     killServer();

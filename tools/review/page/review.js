@@ -565,8 +565,10 @@
     const server = view.server;
     let text = 'ready';
     let kind = '';
+    // The timing editor's edit under way comes first; its reading of the file only stands for "ready"
+    // (the render's own status says more).
     const edit = review.editStatus();
-    if (edit) {
+    if (edit && !edit.onlyForReady) {
       text = edit.text;
       kind = edit.kind;
     } else if (server && server.error) {
@@ -584,6 +586,9 @@
       if (loaded < wanted.length) {
         text = `loading ${loaded}/${wanted.length}`;
         kind = 'busy';
+      } else if (edit) {
+        text = edit.text;
+        kind = edit.kind;
       }
     }
     status.textContent = text;

@@ -537,7 +537,7 @@
     if (editor.error) return { text: `error: ${editor.error}`, kind: 'error' };
     if (editor.sending || editor.queued || (editor.drag && editor.drag.moved)) return { text: 'saving the edit', kind: 'busy' };
     if (editor.awaiting) return { text: 'rendering the edit', kind: 'busy' };
-    if (editor.fetching) return { text: 'reading the timing', kind: 'busy' };
+    if (editor.fetching) return { text: 'reading the timing', kind: 'busy', onlyForReady: true };
     return null;
   };
 
