@@ -201,6 +201,29 @@ export async function testTimingPage(driver, [pace, source]) {
     check('undoing every edit gives back the original JSON value exactly',
       JSON.stringify(fileJson()) === JSON.stringify(JSON.parse(originalText)), JSON.stringify(fileJson().objects.slice(1)));
 
+    // ---- the speed table: sort, filter, a box per row showing its curve, a colour each ----
+    const rows = () => inPage(() => [...document.querySelectorAll('#speed-table tr[data-object]')].map((tr) => tr.dataset.object));
+    const lengths = Object.fromEntries(JSON.parse(run(pace, ['speed', sceneFile, '--json'])).objects.map((o) => [o.name, o.length]));
+    const byLength = Object.keys(lengths).sort((a, b) => lengths[b] - lengths[a]);
+    check('the table lists the longest path first by default', JSON.stringify(await rows()) === JSON.stringify(byLength),
+      JSON.stringify({ page: await rows(), byLength }));
+    await page.mouse.click(...centre(await box('#speed-table th[data-sort="object"]')));
+    check('  ... a click on the object header sorts by name', JSON.stringify(await rows()) ===
+      JSON.stringify(Object.keys(lengths).sort()), JSON.stringify(await rows()));
+    await page.mouse.click(...centre(await box('#speed-filter')));
+    await page.keyboard.type('sli');
+    check('  ... the filter keeps the names that contain its text', JSON.stringify(await rows()) === '["slider"]',
+      JSON.stringify(await rows()));
+    const curves = () => inPage(() => document.querySelectorAll('#speed-graph polyline').length);
+    const curvesBefore = await curves();
+    await page.mouse.click(...centre(await box('#speed-table tr[data-object="slider"] input.show-curve')));
+    check('  ... its row\'s box hides the curve', (await curves()) === curvesBefore - 1, `${curvesBefore} -> ${await curves()}`);
+    await page.mouse.click(...centre(await box('#speed-table tr[data-object="slider"] input.show-curve')));
+    check('  ... and shows it again', (await curves()) === curvesBefore);
+    const colours = await inPage(() => [...document.querySelectorAll('#speed-graph polyline')].map((p) => p.getAttribute('stroke')));
+    check('each curve has its own colour', new Set(colours).size === colours.length && colours.length >= 2, JSON.stringify(colours));
+    for (let n = 0; n < 3; ++n) await page.keyboard.press('Backspace');
+
     // ---- a named timing: u against frame, knots dragged likewise, no presets ----
     await inPage(() => {
       const picker = document.getElementById('timing-object');

@@ -232,6 +232,8 @@
     'keydown',
     (event) => {
       if (event.ctrlKey || event.metaKey || event.altKey || !view.frames.length) return;
+      // Text typed into the table's filter is text, not keys of the player.
+      if (event.target instanceof HTMLInputElement && event.target.type === 'search') return;
       switch (event.key) {
         case ' ':
           if (view.playing) pause();
