@@ -55,7 +55,8 @@ export async function testTimingPage(driver, [pace, source]) {
     const url = serve.out.match(/http:\/\/\S+\//)[0];
     const origin = url.replace(/\/$/, '');
     browser = await driver.launchBrowser();
-    const { page, record } = await driver.watchedPage(browser, (u) => u.startsWith(`${origin}/`) || u.startsWith('data:'));
+    // (a let: the asset's page at the end is another, allowed only its own server)
+    let { page, record } = await driver.watchedPage(browser, (u) => u.startsWith(`${origin}/`) || u.startsWith('data:'));
     const inPage = (f, ...args) => page.evaluate(f, args);
     const status = () => inPage(() => document.getElementById('status').textContent);
     const ready = async () => (await status()) === 'ready';
@@ -273,6 +274,40 @@ export async function testTimingPage(driver, [pace, source]) {
     check('an invalid edit shows the server\'s one-line error in #status, naming the pointer',
       /\/objects\/\d+\/position\/timing/.test(error) && !error.includes('\n'), error);
     check('  ... and the file is unchanged, byte for byte', readFileSync(sceneFile).equals(untouched));
+
+    // ---- a glTF asset: the same panel writes a retimed copy beside it ----
+    const assets = join(work, 'assets');
+    mkdirSync(assets);
+    const asset = join(assets, 'retime.glb');
+    writeFileSync(asset, readFileSync(join(source, 'tests/gltf/assets/retime.glb')));
+    const assetServe = startServe(pace, [asset, '--port', '0'], serverTemp);
+    await waitFor('the asset server', () => /http:\/\/\S+\//.test(assetServe.out));
+    const assetUrl = assetServe.out.match(/http:\/\/\S+\//)[0];
+    ({ page, record } = await driver.watchedPage(browser, (u) => u.startsWith(assetUrl) || u.startsWith('data:')));
+    await page.goto(assetUrl);
+    await waitFor('the asset page', ready);
+    await inPage(() => {
+      const picker = document.getElementById('timing-object');
+      picker.value = 'object:slider';
+      picker.dispatchEvent(new Event('change'));
+    });
+    await waitFor('the node in the editor', async () => (await knots()).length >= 2);
+    check('an asset\'s node shows its knots, and the name of the copy to write',
+      (await inPage(() => document.getElementById('retime-output').value)) === 'retime.retimed.glb');
+    await page.mouse.click(...centre(await box('[data-preset="constant-speed"]')));
+    await waitFor('the retimed copy', async () => (await inPage(() =>
+      document.getElementById('timing-mode').textContent)).startsWith('wrote retime.retimed.glb'));
+    let copyUniform = 0;
+    try {
+      run(pace, ['speed', join(assets, 'retime.retimed.glb'), '--object', 'slider', '--check-uniform', '1e-4']);
+    } catch (error) { copyUniform = error.status; }
+    check('  ... the constant-speed preset writes it: pace speed --check-uniform 1e-4 passes on the copy',
+      copyUniform === 0, copyUniform);
+    check('  ... and the asset is untouched',
+      readFileSync(asset).equals(readFileSync(join(source, 'tests/gltf/assets/retime.glb'))));
+    check('  ... with no console or page errors', record.consoleErrors.length === 0 && record.pageErrors.length === 0,
+      [...record.consoleErrors, ...record.pageErrors].join(' | '));
+    assetServe.kill();
   } catch (error) {
     check('the test ran to its end', false, `${error.message}\n--- pace serve's stderr:\n${serve.err.slice(-1500)}`);
   } finally {

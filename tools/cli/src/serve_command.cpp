@@ -160,7 +160,8 @@ int run_serve(const ServeOptions& options) {
   const std::filesystem::path served_file = first.scene_file;
   const bool served_asset = first.scene.from_asset;
   review::LiveSettings settings{options.render, options.page.onion, options.page.strobe_every,
-                                editor.has_value() && review::edits_enabled(access)};
+                                editor.has_value() && review::edits_enabled(access),
+                                first.scene.from_asset && review::edits_enabled(access)};
   const std::string scene_label = first.job.scene_label;
   review::FileWatcher watcher;
   std::vector<fs::path> watched;

@@ -55,6 +55,9 @@ void add_edit_routes(httplib::Server& server, review::TimingEditor& editor, revi
 
 void add_retime_route(httplib::Server& server, const std::filesystem::path& asset, const scene::AssetOptions& options,
                       const review::EditAccess& access) {
+  server.Get("/api/timing/(.+)", [&asset, &options](const httplib::Request& request, httplib::Response& response) {
+    answer(response, review::asset_node_timing(asset, options, request.matches[1]));
+  });
   server.Post("/api/retime", [&asset, &options, &access](const httplib::Request& request, httplib::Response& response) {
     if (const auto refused = refusal(request, access)) {
       answer(response, *refused);

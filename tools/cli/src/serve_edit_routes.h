@@ -17,7 +17,8 @@ namespace pace::cli {
 void add_edit_routes(httplib::Server& server, review::TimingEditor& editor, review::LiveSession& session,
                      const review::EditAccess& access);
 
-// POST /api/retime for a served glTF asset (asset_retime.h), behind the same guard. The references
+// GET /api/timing/NAME of a node and POST /api/retime for a served glTF asset (asset_retime.h),
+// the POST behind the same guard. The references
 // must outlive the server.
 void add_retime_route(httplib::Server& server, const std::filesystem::path& asset, const scene::AssetOptions& options,
                       const review::EditAccess& access);

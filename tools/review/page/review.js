@@ -232,8 +232,8 @@
     'keydown',
     (event) => {
       if (event.ctrlKey || event.metaKey || event.altKey || !view.frames.length) return;
-      // Text typed into the table's filter is text, not keys of the player.
-      if (event.target instanceof HTMLInputElement && event.target.type === 'search') return;
+      // Text typed into the table's filter (or a file name) is text, not keys of the player.
+      if (event.target instanceof HTMLInputElement && ['search', 'text'].includes(event.target.type)) return;
       switch (event.key) {
         case ' ':
           if (view.playing) pause();

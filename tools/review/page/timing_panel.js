@@ -50,6 +50,9 @@
     error: '',
     drag: null,  // {index, pointerId, before}
     timingNames: [],
+    asset: false,  // pace serve of a glTF asset: an edit writes a retimed copy (POST api/retime)
+    ownOutputs: new Set(),  // copies this page wrote: it may replace them
+    result: '',  // what the last retime wrote
   };
 
   function svg(name, attributes, parent) {
@@ -231,7 +234,9 @@
     byId('redo').disabled = !editor.redo.length;
     const named = editor.target && editor.target.kind === 'named';
     for (const button of document.querySelectorAll('#timing-presets button')) button.disabled = named || !editor.loaded;
-    byId('timing-mode').textContent = !editor.target ? '' : named
+    byId('timing-mode').textContent = !editor.target ? '' : editor.asset
+      ? editor.result || `path length ${editor.loaded ? editor.loaded.length.toFixed(3) : '–'}: an edit writes the copy named here`
+      : named
       ? 'a named timing u(t): no presets'
       : `path length ${editor.loaded ? editor.loaded.length.toFixed(3) : '–'}`;
   }
@@ -282,13 +287,13 @@
     editor.sending = true;
     editor.lastSent = performance.now();
     try {
-      const response = await fetch(routeOf(target), {
-        method: 'PUT',
-        headers: { 'Content-Type': 'application/json', 'If-Match': editor.etag },
-        body: JSON.stringify(value),
-      });
+      const response = await request(value, target);
       const answer = await response.json();
-      if (response.ok) {
+      if (response.ok && editor.asset) {
+        editor.ownOutputs.add(answer.output);
+        editor.value = value;
+        editor.result = `wrote ${answer.output}: cv ${answer.before.cv.toFixed(4)} → ${answer.after.cv.toFixed(4)}`;
+      } else if (response.ok) {
         editor.etag = response.headers.get('ETag') || '';
         editor.awaiting = editor.etag;
         editor.value = value;
@@ -315,6 +320,25 @@
     }
   }
 
+  // A scene's edit rewrites its timing (PUT); an asset's writes a retimed copy beside it (POST).
+  function request(value, target) {
+    if (!editor.asset) {
+      return fetch(routeOf(target), {
+        method: 'PUT',
+        headers: { 'Content-Type': 'application/json', 'If-Match': editor.etag },
+        body: JSON.stringify(value),
+      });
+    }
+    const output = byId('retime-output').value.trim();
+    const r = frameRange();
+    return fetch('api/retime', {
+      method: 'POST',
+      headers: { 'Content-Type': 'application/json' },
+      body: JSON.stringify({ node: target.name, timing: value, output, overwrite: editor.ownOutputs.has(output),
+        frames: [r.first, r.last] }),
+    });
+  }
+
   // The page's data now shows our own last write: read the timing back (the server's curve and knots).
   function ownWriteLoaded() {
     editor.awaiting = '';
@@ -330,7 +354,8 @@
 
   function edit(value, before) {
     if (!editor.loaded) return;  // the target's timing is still being read: its value is not known yet
-    send(value, { target: editor.target, before, after: value });
+    // (an asset's copy has no undo: its timing was the asset's own, which no timing object says)
+    send(value, editor.asset ? null : { target: editor.target, before, after: value });
   }
 
   // ---- gestures -----------------------------------------------------------------------------------
@@ -376,8 +401,9 @@
     moveKnot(drag.index, event);
     drag.moved = true;
     review.updateStatus();
-    // Live while dragging: the render follows, at most every dragSendInterval ms (no undo record).
-    if (performance.now() - editor.lastSent > dragSendInterval) send(knotsValue(), null);
+    // Live while dragging: the render follows, at most every dragSendInterval ms (no undo record);
+    // an asset's copy is written once, on release.
+    if (!editor.asset && performance.now() - editor.lastSent > dragSendInterval) send(knotsValue(), null);
   });
   const endDrag = (event) => {
     const drag = editor.drag;
@@ -490,7 +516,8 @@
   }
 
   function fillPicker(data) {
-    const objects = (data.speed?.objects || []).filter((o) => o.timing !== 'asset');
+    // A scene's path objects, or an asset's animated nodes when it is retimed.
+    const objects = (data.speed?.objects || []).filter((o) => (o.timing === 'asset') === editor.asset);
     const options = objects.map((o) => ({ kind: 'object', name: o.name, label: o.name }));
     for (const name of editor.timingNames) options.push({ kind: 'named', name, label: `timing ${name} (u)` });
     const current = picker.value;
@@ -516,8 +543,14 @@
   review.onSelect = (name) => select({ kind: 'object', name });
   review.onFrame = movePlayhead;
   review.onLoad = (data) => {
-    editor.live = Boolean(data.live && data.editable);
+    editor.asset = Boolean(data.live && data.retime);
+    editor.live = Boolean(data.live && (data.editable || data.retime));
     panel.classList.toggle('read-only', !editor.live);
+    byId('retime-controls').hidden = !editor.asset;
+    if (editor.asset && !byId('retime-output').value) {
+      const stem = data.title.split('/').pop().replace(/\.(glb|gltf)$/i, '');
+      byId('retime-output').value = `${stem}.retimed.glb`;
+    }
     const options = fillPicker(data);
     if (!options.length) return;
     const stillThere = editor.target && options.some((o) => o.kind === editor.target.kind && o.name === editor.target.name);

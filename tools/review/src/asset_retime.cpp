@@ -1,5 +1,6 @@
 #include "pace/review/asset_retime.h"
 
+#include <algorithm>
 #include <system_error>
 #include <variant>
 
@@ -9,6 +10,7 @@
 #include "pace/base/json_text.h"
 #include "pace/measure/speed_samples.h"
 #include "pace/scene/scene_loader.h"
+#include "timing_knots.h"
 
 namespace pace::review {
 namespace {
@@ -57,7 +59,49 @@ fs::path output_path(const fs::path& asset, const nlohmann::json& output) {
   return path;
 }
 
+// Linear between the measured whole frames: the reference the node's knots are fitted to.
+double sampled_fraction(const std::vector<int>& frames, const std::vector<double>& fraction, double t) {
+  if (t <= frames.front()) return fraction.front();
+  if (t >= frames.back()) return fraction.back();
+  const auto next = static_cast<std::size_t>(std::upper_bound(frames.begin(), frames.end(), t) - frames.begin());
+  const double a = frames[next - 1], b = frames[next];
+  return fraction[next - 1] + (fraction[next] - fraction[next - 1]) * (t - a) / (b - a);
+}
+
 }  // namespace
+
+EditAnswer asset_node_timing(const fs::path& asset, const scene::AssetOptions& options, const std::string& name) {
+  try {
+    const scene::Scene scene = scene::load_scene(asset.string(), options);
+    std::vector<int> frames;
+    for (int f = scene.frame_start; f <= scene.frame_end; ++f) frames.push_back(f);
+    const auto named = std::find_if(scene.objects.begin(), scene.objects.end(),
+                                    [&](const scene::SceneObject& o) { return o.name == name && o.animated; });
+    if (named == scene.objects.end())
+      return {404, {{"error", fmt::format("{}: no animated node named \"{}\"", asset.string(), name)}}, {}};
+    const measure::ObjectSpeed speed =
+        measure::measure_object_speed(scene, static_cast<std::size_t>(named - scene.objects.begin()), frames);
+    std::vector<double> fraction;
+    for (const measure::SpeedSample& sample : speed.samples)
+      fraction.push_back(speed.length > 0 ? sample.s / speed.length : 0.0);
+    nlohmann::json knots = nlohmann::json::array();
+    const anim::FrameInterval interval{static_cast<double>(frames.front()), static_cast<double>(frames.back())};
+    for (const anim::DistanceKnot& knot :
+         knots_reproducing([&](double t) { return sampled_fraction(frames, fraction, t); }, interval))
+      knots.push_back({knot.time, knot.distance});
+    return {200,
+            {{"object", name},
+             {"timing", nullptr},
+             {"length", speed.length},
+             {"frames", frames},
+             {"fraction", fraction},
+             {"knots", std::move(knots)},
+             {"asset", true}},
+            {}};
+  } catch (const std::invalid_argument& e) {
+    return {400, {{"error", e.what()}}, {}};
+  }
+}
 
 exporter::RetimeTiming retime_timing_from_json(const nlohmann::json& timing) {
   if (!timing.is_object()) refuse("/timing", "expected a timing object, e.g. {\"type\": \"constant-speed\"}");
@@ -118,6 +162,13 @@ EditAnswer retime_asset(const fs::path& asset, const scene::AssetOptions& option
     retime.animation = options.animation;
     retime.fps = options.fps.value_or(scene::default_asset_fps);
     retime.timing = retime_timing_from_json(request.value("timing", nlohmann::json()));
+    if (request.contains("frames")) {
+      const nlohmann::json& range = request["frames"];
+      if (!range.is_array() || range.size() != 2 || !range[0].is_number_integer() || !range[1].is_number_integer())
+        refuse("/frames", "expected [first, last] whole frames");
+      retime.first_frame = range[0].get<int>();
+      retime.last_frame = range[1].get<int>();
+    }
     const exporter::RetimeResult result = exporter::retime_gltf(retime, exporter::gltf_container_for(output));
     const measure::ObjectSpeed before = measure_retimed_node(scene::scene_from_asset(result.input, options), result);
     exporter::write_gltf_output(output, result.bytes);

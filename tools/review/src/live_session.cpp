@@ -84,6 +84,7 @@ LiveSession::LiveSession(LiveSettings settings, sequence::PreparedRender first, 
     : settings_(std::move(settings)), work_(std::move(work_directory)), first_(std::move(first)) {
   page_.live = true;
   page_.editable = settings_.editable;
+  page_.retime = settings_.retime;
   page_.status = "loading";
   page_.onion_frames = settings_.onion_frames;
   worker_ = std::thread([this] { run(); });
@@ -167,6 +168,7 @@ SpeedPanel LiveSession::publish_scene(const sequence::PreparedRender& prepared) 
   ReviewPage next;
   next.live = true;
   next.editable = settings_.editable;
+  next.retime = settings_.retime;
   next.source_etag = file_etag(prepared.scene.file);
   next.title = prepared.job.scene_label;
   next.rate = image::frame_rate_from_fps(prepared.scene.fps);

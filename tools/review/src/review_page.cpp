@@ -99,6 +99,7 @@ nlohmann::json review_data(const ReviewPage& page) {
           {"golden", std::move(golden)},
           {"live", page.live},
           {"editable", page.editable},
+          {"retime", page.retime},
           {"source_etag", page.source_etag},
           {"status", page.status},
           {"error", page.error}};

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
 namespace pace::review {
 namespace {
@@ -11,15 +12,15 @@ double fraction_at(const anim::PositionMotion& motion, double t) noexcept {
   return length > 0 ? motion.s_at_time(t) / length : 0.0;
 }
 
-// The time where `knots`' curve is furthest from the motion's fraction, and that distance.
-std::pair<double, double> worst_error(const anim::PositionMotion& motion, const std::vector<anim::DistanceKnot>& knots,
-                                      anim::FrameInterval interval) {
+// The time where `knots`' curve is furthest from `fraction`, and that distance.
+std::pair<double, double> worst_error(const std::function<double(double)>& fraction,
+                                      const std::vector<anim::DistanceKnot>& knots, anim::FrameInterval interval) {
   const anim::DistanceTiming curve = anim::DistanceTiming::distance_curve(knots);
   const int checks = std::max(1, static_cast<int>(std::ceil((interval.end - interval.start) * knot_checks_per_frame)));
   double worst = 0, where = interval.start;
   for (int k = 0; k <= checks; ++k) {
     const double t = interval.start + (interval.end - interval.start) * k / checks;
-    const double error = std::abs(curve.progress(t, 1.0) - fraction_at(motion, t));
+    const double error = std::abs(curve.progress(t, 1.0) - fraction(t));
     if (error > worst) {
       worst = error;
       where = t;
@@ -41,11 +42,16 @@ std::vector<anim::DistanceKnot> timing_knots(const anim::PositionMotion& motion,
     }
     return knots;
   }
-  std::vector<anim::DistanceKnot> knots = {{interval.start, fraction_at(motion, interval.start)},
-                                           {interval.end, fraction_at(motion, interval.end)}};
+  return knots_reproducing([&](double t) { return fraction_at(motion, t); }, interval);
+}
+
+std::vector<anim::DistanceKnot> knots_reproducing(const std::function<double(double)>& fraction,
+                                                  anim::FrameInterval interval) {
+  std::vector<anim::DistanceKnot> knots = {{interval.start, fraction(interval.start)},
+                                           {interval.end, fraction(interval.end)}};
   if (!(interval.end > interval.start)) return {knots.front()};
   while (static_cast<int>(knots.size()) < max_converted_knots) {
-    const auto [where, error] = worst_error(motion, knots, interval);
+    const auto [where, error] = worst_error(fraction, knots, interval);
     if (error <= knot_tolerance) break;
     // A whole frame when that is a new knot time, else the worst point itself.
     double t = std::round(where);
@@ -57,7 +63,7 @@ std::vector<anim::DistanceKnot> timing_knots(const anim::PositionMotion& motion,
     if (taken(t)) break;
     const auto at = std::lower_bound(knots.begin(), knots.end(), t,
                                      [](const anim::DistanceKnot& k, double time) { return k.time < time; });
-    knots.insert(at, {t, fraction_at(motion, t)});
+    knots.insert(at, {t, fraction(t)});
   }
   return knots;
 }

@@ -4,6 +4,7 @@
 // (its two ends, then one more where the error is largest, at whole frames where they can be)
 // whose monotone interpolation stays within knot_tolerance of the timing's s(t)/L.
 
+#include <functional>
 #include <vector>
 
 #include "pace/anim/distance_timing.h"
@@ -19,5 +20,10 @@ inline constexpr int max_converted_knots = 64;
 
 // Knots [frame, fraction of length] over `interval` (frames), ascending in frame.
 std::vector<anim::DistanceKnot> timing_knots(const anim::PositionMotion& motion, anim::FrameInterval interval);
+
+// The same conversion for any fraction of time (a glTF node's, measured at whole frames and
+// interpolated linearly between them).
+std::vector<anim::DistanceKnot> knots_reproducing(const std::function<double(double)>& fraction,
+                                                  anim::FrameInterval interval);
 
 }  // namespace pace::review

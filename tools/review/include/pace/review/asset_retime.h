@@ -20,8 +20,14 @@ namespace pace::review {
 // under /timing.
 exporter::RetimeTiming retime_timing_from_json(const nlohmann::json& timing);
 
-// Answers one POST /api/retime: 200 {"ok", "output", "node", "before", "after"}, 400 for a bad
-// request (naming the key), 409 for an existing output without "overwrite".
+// GET /api/timing/NAME of a served asset: {"object", "timing": null, "length", "frames", "fraction"
+// (s/L per frame, as pace speed measures the node), "knots" (the conversion of timing_knots.h),
+// "asset": true}; 404 for a name that is no animated node.
+EditAnswer asset_node_timing(const std::filesystem::path& asset, const scene::AssetOptions& options,
+                             const std::string& name);
+
+// Answers one POST /api/retime (with an optional "frames": [A, B], the frames retimed): 200 {"ok", "output", "node",
+// "before", "after"}, 400 for a bad request (naming the key), 409 for an existing output without "overwrite".
 EditAnswer retime_asset(const std::filesystem::path& asset, const scene::AssetOptions& options,
                         const std::string& body);
 

@@ -27,6 +27,7 @@ struct LiveSettings {
   int onion_frames = default_onion_frames;
   int strobe_every = default_strobe_every;
   bool editable = false;  // the page's timing editor writes through the edit routes
+  bool retime = false;    // ... or, for a glTF asset, retimed copies through POST /api/retime
 };
 
 // What one event-stream client has seen.

@@ -54,6 +54,7 @@ struct ReviewPage {
   std::optional<GoldenSettings> golden;
   bool live = false;        // served by `pace serve`: the page follows its event stream
   bool editable = false;    // the timing editor may write (pace serve of a scene file, edits on)
+  bool retime = false;      // the timing editor writes retimed copies (pace serve of a glTF asset, edits on)
   std::string source_etag;  // pace serve: the ETag of the scene file this page shows (timing_editor.h)
   std::string status = "ready";
   std::string error;  // the one-line error of the last reload (pace serve)
