@@ -2,7 +2,7 @@
 # write), the checks of where its frames go, and the render request every command that renders
 # frames fills (render_request.h: the scene loaded, every value checked, before the first frame).
 pace_add_library(pace_sequence
-  SOURCES src/frame_writer.cpp src/output_files.cpp src/render_request.cpp src/scene_path.cpp
+  SOURCES src/frame_source.cpp src/frame_writer.cpp src/output_files.cpp src/render_request.cpp src/scene_path.cpp
           src/sequence_render.cpp
   PUBLIC pace_scene pace_trace pace_image
   PRIVATE fmt::fmt Threads::Threads TBB::tbb)

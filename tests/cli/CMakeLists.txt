@@ -78,3 +78,8 @@ if(PACE_NODE_EXECUTABLE)
     endif()
   endforeach()
 endif()
+
+# `pace render --aov` end to end: channels, the motion pass against `pace speed`, determinism,
+# --skip-existing, refusals.
+pace_add_end_to_end_test("cli: render passes"
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/aov_cli_test.sh $<TARGET_FILE:pace> ${PROJECT_SOURCE_DIR})

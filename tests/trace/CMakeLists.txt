@@ -1,12 +1,13 @@
 # trace_tests: pace_trace — the Embree device, ray packets, sample patterns, and rendered
 # pixels (geometry, lighting, alpha, motion blur, determinism, frames).
 # Compiled alone in the sanitizer pass's unity build: their helpers' short names are also another file's.
-set_source_files_properties(test_render_geometry.cpp test_render_lighting.cpp test_render_motion_blur.cpp test_render_punctual_lights.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+set_source_files_properties(test_render_aovs.cpp test_render_geometry.cpp test_render_lighting.cpp test_render_motion_blur.cpp test_render_punctual_lights.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 add_executable(trace_tests
   test_embree_device.cpp
   test_render_deforming.cpp
   test_ray_packets.cpp
   test_render_alpha.cpp
+  test_render_aovs.cpp
   test_render_determinism.cpp
   test_render_frames.cpp
   test_render_geometry.cpp

@@ -60,11 +60,36 @@ const char* compression_name(ExrCompression compression) noexcept {
   return "zip";
 }
 
+// The passes after R, G, B, A: 32-bit float, so depths and vectors keep their precision.
+void add_aov_channels(const Image& image, OIIO::ImageSpec& spec) {
+  if (image.aov_names.empty()) return;
+  spec.channelformats.assign(Image::channels, spec.format);
+  for (const std::string& name : image.aov_names) {
+    spec.channelnames.push_back(name);
+    spec.channelformats.push_back(OIIO::TypeDesc::FLOAT);
+  }
+  spec.nchannels = static_cast<int>(spec.channelnames.size());
+}
+
+// R, G, B, A and the passes of each pixel side by side, as OpenImageIO writes them.
+std::vector<float> interleaved_channels(const Image& image) {
+  const std::size_t extra = image.aov_names.size();
+  const std::size_t stride = Image::channels + extra;
+  const std::size_t pixels = image.rgba.size() / Image::channels;
+  std::vector<float> all(pixels * stride);
+  for (std::size_t p = 0; p < pixels; ++p) {
+    std::copy_n(&image.rgba[p * Image::channels], Image::channels, &all[p * stride]);
+    std::copy_n(&image.aovs[p * extra], extra, &all[p * stride + Image::channels]);
+  }
+  return all;
+}
+
 OIIO::ImageSpec make_spec(const Image& image, FileFormat format, const OutputMetadata& metadata,
                           ExrCompression compression) {
   const OIIO::TypeDesc pixel_type = format == FileFormat::exr ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::UINT8;
   OIIO::ImageSpec spec(image.width, image.height, static_cast<int>(Image::channels), pixel_type);  // R, G, B, A
   spec.alpha_channel = 3;
+  add_aov_channels(image, spec);
   spec.attribute("DateTime", fixed_date_time);
   spec.attribute("pace:scene_file", metadata.scene_file);
   if (format == FileFormat::exr) {
@@ -135,6 +160,12 @@ void write_image(const Image& image, const std::string& path, const OutputMetada
     throw std::invalid_argument(fmt::format("{}: image {}x{} has {} floats, expected {} per pixel", path, image.width,
                                             image.height, image.rgba.size(), Image::channels));
   }
+  if (!image.aov_names.empty() &&
+      (format != FileFormat::exr ||
+       image.aovs.size() != image.aov_names.size() * (image.rgba.size() / Image::channels))) {
+    throw std::invalid_argument(fmt::format("{}: passes ({} channels) need an EXR file with {} floats per pixel", path,
+                                            image.aov_names.size(), image.aov_names.size()));
+  }
   // Encode into memory, then write the bytes ourselves: OpenEXR's writer does not report a full
   // disk (it leaves an empty file and says nothing), so every write() and fsync() is checked here.
   std::vector<unsigned char> encoded;
@@ -145,7 +176,10 @@ void write_image(const Image& image, const std::string& path, const OutputMetada
     const OIIO::ImageSpec spec = make_spec(image, format, metadata, compression);
     bool written = output->set_ioproxy(&proxy) && output->open(path, spec);
     if (written) {
-      if (format == FileFormat::exr) {
+      if (format == FileFormat::exr && !image.aov_names.empty()) {
+        const std::vector<float> all = interleaved_channels(image);
+        written = output->write_image(OIIO::TypeDesc::FLOAT, all.data());
+      } else if (format == FileFormat::exr) {
         written = output->write_image(OIIO::TypeDesc::FLOAT, image.rgba.data());
       } else {
         const std::vector<std::uint8_t> bytes = png_bytes(image);

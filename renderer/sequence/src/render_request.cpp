@@ -7,7 +7,9 @@
 #include <fmt/core.h>
 
 #include "pace/base/input_error.h"
+#include "pace/image/aov.h"
 #include "pace/image/frame_list.h"
+#include "pace/image/image_output.h"
 #include "pace/scene/scene_loader.h"
 #include "pace/sequence/output_files.h"
 #include "pace/sequence/scene_path.h"
@@ -30,6 +32,7 @@ std::vector<std::string> render_arguments(const RenderRequest& request, const st
   if (request.threads != 0) add("--threads", std::to_string(request.threads));
   if (request.shutter) add("--shutter", fmt::format("{}", *request.shutter));
   add("--exr-compression", request.exr_compression);
+  if (!request.aov.empty()) add("--aov", request.aov);
   if (!request.asset.camera.empty()) add("--camera", request.asset.camera);
   if (!request.asset.animation.empty()) add("--animation", request.asset.animation);
   if (request.asset.fps) add("--fps", fmt::format("{}", *request.asset.fps));
@@ -67,6 +70,27 @@ std::vector<int> requested_frames(const std::string& spec, const scene::Scene& s
   }
 }
 
+namespace {
+
+// Passes need EXR files whose compression keeps every bit: pxr24 rounds floats to 24 bits, b44 and
+// dwaa quantise them, which would corrupt depths and IDs.
+image::AovSelection checked_aovs(const std::string& list, const std::string& pattern, const std::string& compression) {
+  const image::AovSelection selection = image::parse_aov_list(list);
+  if (!image::has_extension(pattern, ".exr")) {
+    throw base::InputError(fmt::format("--aov \"{}\": passes need EXR output, not \"{}\"", list, pattern));
+  }
+  const image::ExrCompression parsed = parse_exr_compression(compression);
+  if (parsed == image::ExrCompression::pxr24 || parsed == image::ExrCompression::b44 ||
+      parsed == image::ExrCompression::dwaa) {
+    throw base::InputError(fmt::format(
+        "--aov \"{}\": --exr-compression {} is lossy and would alter the passes (use none, zip, zips, piz or rle)",
+        list, compression));
+  }
+  return selection;
+}
+
+}  // namespace
+
 PreparedRender prepare_render(const RenderRequest& request) {
   const ScenePath path = resolve_scene_path(request.scene);
   PreparedRender prepared;
@@ -92,6 +116,7 @@ PreparedRender prepare_render(const RenderRequest& request) {
   job.pattern = request.output.empty() ? default_output_pattern(path.file) : request.output;
   job.compression = parse_exr_compression(request.exr_compression);
   check_output_pattern(job.pattern, job.frames);
+  if (!request.aov.empty()) job.aovs = checked_aovs(request.aov, job.pattern, request.exr_compression);
   job.skip_existing = request.skip_existing;
   job.scene_label = path.label;
   job.settings.width = scene.image.width;

@@ -7,6 +7,7 @@
 
 #include <tbb/task_arena.h>
 
+#include "frame_source.h"
 #include "pace/base/atomic_file.h"
 #include "pace/image/frame_pattern.h"
 #include "pace/sequence/frame_writer.h"
@@ -36,9 +37,10 @@ SequenceResult render_sequence(const scene::Scene& scene, scene::ScenePrototypes
   if (hooks.started) hooks.started(static_cast<int>(todo.size()));
 
   try {
-    trace::Renderer renderer(std::move(prototypes.prototypes), job.settings);
+    trace::Renderer renderer(std::move(prototypes.prototypes), job.settings, job.aovs);
     // The scene is evaluated in parallel (world_transforms), on no more threads than it is traced.
     tbb::task_arena evaluation_arena(job.settings.threads == 0 ? tbb::task_arena::automatic : job.settings.threads);
+    FrameSource frames(scene, prototypes, job.settings.shutter, job.aovs.motion);
     FrameWriter writer(image::OutputMetadata{scene.fps, 0, job.scene_label}, job.compression, hooks.frame_written);
     for (const int frame : todo) {
       if (writer.failed()) break;
@@ -47,12 +49,9 @@ SequenceResult render_sequence(const scene::Scene& scene, scene::ScenePrototypes
         break;
       }
       const auto frame_started = Clock::now();
-      world::FrameDescription description;
-      evaluation_arena.execute([&] {
-        description = scene::describe_frame(scene, prototypes, static_cast<double>(frame), job.settings.shutter);
-      });
+      evaluation_arena.execute([&] { frames.advance(frame); });
       trace::FrameStats stats;
-      image::Image image = renderer.render(description, &stats);
+      image::Image image = renderer.render(frames.frame(), &stats, frames.next());
       result.trace_seconds += seconds_since(frame_started);
       result.totals.rays += stats.rays;
       result.totals.primary_rays += stats.primary_rays;

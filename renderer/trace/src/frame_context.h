@@ -40,6 +40,8 @@ struct ShadowLight {
   float cone_offset = 0.0f;                     // spot: and lightAngleOffset
 };
 
+struct AovContext;
+
 struct FrameContext {
   RTCScene scene = nullptr;
   world::RayBasis camera_rays;  // this frame's camera (Camera::ray_basis)
@@ -50,7 +52,8 @@ struct FrameContext {
   glm::vec3 ambient{0.0f};  // sum of ambient colour x intensity
   glm::vec3 background{0.0f};
   bool motion_blur = false;
-  bool emission = false;  // some instance's materials emit: shading adds SurfacePacket's emissive
+  bool emission = false;             // some instance's materials emit: shading adds SurfacePacket's emissive
+  const AovContext* aovs = nullptr;  // the passes beside the beauty (aov_film.h); null: beauty only
 };
 
 }  // namespace pace::trace

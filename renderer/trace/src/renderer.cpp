@@ -12,6 +12,7 @@
 #include <tbb/task_arena.h>
 #include <glm/gtc/constants.hpp>
 
+#include "aov_film.h"
 #include "deforming_meshes.h"
 #include "embree_device.h"
 #include "flush_denormals_observer.h"
@@ -133,8 +134,9 @@ void add_lights(const std::vector<world::Light>& lights, FrameContext& context) 
 }  // namespace
 
 struct Renderer::Impl {
-  Impl(std::vector<world::Prototype> prototypes_in, RenderSettings settings_in)
+  Impl(std::vector<world::Prototype> prototypes_in, RenderSettings settings_in, image::AovSelection aovs_in)
       : settings(settings_in),
+        aovs(aovs_in),
         prototypes(std::move(prototypes_in)),
         instances(device, settings.shutter > 0.0),
         samples(settings.samples),
@@ -154,6 +156,7 @@ struct Renderer::Impl {
   }
 
   RenderSettings settings;
+  image::AovSelection aovs;
   std::vector<world::Prototype> prototypes;
   // Per prototype, null where a constant albedo shades it; before the scenes, whose filters use them.
   std::vector<std::unique_ptr<PrototypeMaterials>> materials;
@@ -177,8 +180,8 @@ std::vector<world::Prototype> validated(std::vector<world::Prototype> prototypes
 
 }  // namespace
 
-Renderer::Renderer(std::vector<world::Prototype> prototypes, RenderSettings settings)
-    : impl_(std::make_unique<Impl>(validated(std::move(prototypes), settings), settings)) {}
+Renderer::Renderer(std::vector<world::Prototype> prototypes, RenderSettings settings, image::AovSelection aovs)
+    : impl_(std::make_unique<Impl>(validated(std::move(prototypes), settings), settings, aovs)) {}
 
 Renderer::~Renderer() = default;
 Renderer::Renderer(Renderer&&) noexcept = default;
@@ -186,7 +189,7 @@ Renderer& Renderer::operator=(Renderer&&) noexcept = default;
 
 const RenderSettings& Renderer::settings() const noexcept { return impl_->settings; }
 
-image::Image Renderer::render(const world::FrameDescription& frame, FrameStats* stats) {
+image::Image Renderer::render(const world::FrameDescription& frame, FrameStats* stats, const NextFrame* next) {
   Impl& impl = *impl_;
   const RenderSettings& settings = impl.settings;
   const Clock::time_point setup_start = Clock::now();
@@ -231,6 +234,12 @@ image::Image Renderer::render(const world::FrameDescription& frame, FrameStats* 
 
   image::Image image = image::make_image_for_overwrite(settings.width, settings.height);  // every pixel is traced
   image.background = context.background;
+  AovContext aovs;
+  if (impl.aovs.any()) {
+    aovs = make_aov_context(impl.aovs, frame, next, impl.prototypes, settings.width, settings.height);
+    add_aov_planes(aovs, image);
+    context.aovs = &aovs;
+  }
   const double setup_seconds = seconds_since(setup_start);
   const int tiles_x = (settings.width + tile_side - 1) / tile_side;
   const int tiles_y = (settings.height + tile_side - 1) / tile_side;

@@ -2,6 +2,7 @@
 
 #include <cstring>
 
+#include "aov_film.h"
 #include "camera_packet.h"
 #include "lane_math.h"
 #include "ray_packet.h"
@@ -78,7 +79,8 @@ RayCounts trace_tile(const FrameContext& frame, TileRect tile, image::Image& ima
   const SamplePattern& pattern = *frame.samples;
   const int samples = pattern.count();
   const float inverse_samples = 1.0f / static_cast<float>(samples);
-  const SurfaceDetail detail = surface_detail_for(frame);
+  const SurfaceDetail detail =
+      frame.aovs != nullptr && needs_surface_geometry(*frame.aovs) ? SurfaceDetail::full : surface_detail_for(frame);
 
   alignas(64) RayHitPacket packet;
   prepare_camera_packet(packet, static_cast<float>(frame.camera_rays.near_t));
@@ -87,6 +89,7 @@ RayCounts trace_tile(const FrameContext& frame, TileRect tile, image::Image& ima
   SurfacePacket surfaces;
   PacketRadiance radiance;
   PacketFilm film;
+  PacketAovFilm aov_film;
   for (int y0 = tile.y0; y0 < tile.y1; y0 += packet_height) {
     for (int x0 = tile.x0; x0 < tile.x1; x0 += packet_width) {
       const LaneMask active = active_lanes(x0, y0, tile);
@@ -123,8 +126,10 @@ RayCounts trace_tile(const FrameContext& frame, TileRect tile, image::Image& ima
         read_surfaces(frame, packet, hits, detail, surfaces);
         counts.shadow += shade_packet(frame, surfaces, shadow, radiance);
         film.add(radiance, surfaces, sample == 0);
+        if (frame.aovs != nullptr) aov_film.add(*frame.aovs, packet, surfaces, sample == 0);
       }
       film.write(image, x0, y0, active, inverse_samples, static_cast<float>(samples));
+      if (frame.aovs != nullptr) aov_film.write(*frame.aovs, image, x0, y0, active, film.covered);
     }
   }
   return counts;

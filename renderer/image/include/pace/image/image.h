@@ -9,6 +9,7 @@
 
 #include <cstddef>
 #include <memory>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -46,6 +47,10 @@ struct Image {
   int height = 0;
   PixelBuffer rgba;            // channels * width * height
   glm::vec3 background{0.0f};  // linear RGB that uncovered samples saw (already inside RGB)
+  // Passes beside the beauty (aov.h), EXR only: aov_names.size() floats per pixel, interleaved,
+  // row-major like rgba; both empty for a beauty-only frame.
+  std::vector<std::string> aov_names;
+  PixelBuffer aovs;
 
   [[nodiscard]] std::size_t offset(int x, int y) const noexcept {
     return channels * (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x));

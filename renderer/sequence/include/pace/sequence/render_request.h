@@ -27,6 +27,7 @@ struct RenderRequest {
   bool skip_existing = false;
   std::optional<double> shutter;  // frames
   std::string exr_compression = default_exr_compression;
+  std::string aov;            // passes beside the beauty, "depth,normal,motion" (pace/image/aov.h); EXR, lossless only
   scene::AssetOptions asset;  // glTF assets: camera, animation, fps (docs/gltf.md)
 };
 

@@ -20,6 +20,7 @@ struct SequenceJob {
   std::vector<int> frames;  // ascending; checked with check_output_pattern() beforehand
   std::string pattern;      // output pattern (pace/image/frame_pattern.h)
   trace::RenderSettings settings;
+  image::AovSelection aovs;  // passes beside the beauty (EXR only, checked by prepare_render)
   image::ExrCompression compression = image::ExrCompression::zip;
   bool skip_existing = false;  // keep frames already complete on disk
   std::string scene_label;     // the scene as the user named it, for the files' pace:scene_file

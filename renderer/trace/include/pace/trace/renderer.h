@@ -5,7 +5,9 @@
 #include <memory>
 #include <vector>
 
+#include "pace/image/aov.h"
 #include "pace/image/image.h"
+#include "pace/trace/next_frame.h"
 #include "pace/trace/render_stats.h"
 #include "pace/world/frame_description.h"
 #include "pace/world/render_limits.h"
@@ -26,7 +28,8 @@ class Renderer {
   // Builds one BVH per prototype. Throws std::invalid_argument for invalid settings or a
   // malformed prototype (naming it and what is wrong), std::runtime_error with Embree's message
   // if Embree fails.
-  Renderer(std::vector<world::Prototype> prototypes, RenderSettings settings);
+  // `aovs`: the passes each frame carries beside the beauty (Image::aovs).
+  Renderer(std::vector<world::Prototype> prototypes, RenderSettings settings, image::AovSelection aovs = {});
   ~Renderer();
   Renderer(Renderer&&) noexcept;
   Renderer& operator=(Renderer&&) noexcept;
@@ -37,8 +40,10 @@ class Renderer {
   // depends only on `frame` and the settings, never on the thread count. Throws
   // std::invalid_argument for an instance naming a missing prototype or with a non-finite or
   // singular transform, or for an invalid camera; std::runtime_error if Embree fails.
+  // With the motion pass, `next` says where each instance is next frame (null: motion 0).
   // Call from one thread at a time.
-  image::Image render(const world::FrameDescription& frame, FrameStats* stats = nullptr);
+  image::Image render(const world::FrameDescription& frame, FrameStats* stats = nullptr,
+                      const NextFrame* next = nullptr);
 
   [[nodiscard]] const RenderSettings& settings() const noexcept;
 

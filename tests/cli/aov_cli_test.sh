@@ -1,0 +1,85 @@
+#!/usr/bin/env bash
+# `pace render --aov` end to end: the channels and their types as OpenImageIO reads them, the
+# motion pass against `pace speed --json`'s screen steps, the last frame's zero motion, byte
+# identity across thread counts, --skip-existing, and the refusals (exit 2, one line, nothing
+# written). Usage: aov_cli_test.sh PACE SOURCE_DIR
+set -euo pipefail
+pace=$1
+source_dir=$2
+scenes=$source_dir/scenes
+source "$(dirname "$0")/cli_test_lib.sh"
+export PYTHONPATH="$(dirname "$0")${PYTHONPATH:+:$PYTHONPATH}"
+
+# Refusals: nothing is written.
+check "--aov with PNG output: exit 2" test "$(exit_code "$pace" render "$scenes/ball_parametric_top.json" --frames 1 --aov depth -o "$work/refused/p.####.png")" -eq 2
+check "  ... one line saying passes need EXR" bash -c "test \$(wc -l < '$work/stderr') -eq 1 && grep -q 'passes need EXR output' '$work/stderr'"
+for lossy in pxr24 b44 dwaa; do
+  check "--aov with --exr-compression $lossy: exit 2" test "$(exit_code "$pace" render "$scenes/ball_parametric_top.json" --frames 1 --aov normal --exr-compression $lossy -o "$work/refused/p.####.exr")" -eq 2
+  check "  ... one line naming $lossy as lossy" bash -c "test \$(wc -l < '$work/stderr') -eq 1 && grep -q -- '--exr-compression $lossy is lossy' '$work/stderr'"
+done
+check "an unknown pass: exit 2" test "$(exit_code "$pace" render "$scenes/ball_parametric_top.json" --frames 1 --aov depth,velocity -o "$work/refused/p.####.exr")" -eq 2
+check "  ... one line naming it" bash -c "test \$(wc -l < '$work/stderr') -eq 1 && grep -q 'unknown pass \"velocity\"' '$work/stderr'"
+check "nothing was written" none_match "$work/refused/*"
+
+# The channels: R, G, B, A half, then the passes 32-bit float.
+"$pace" render "$scenes/ball_parametric_top.json" --frames 1-4,25 --samples 4 --aov depth,normal,motion -o "$work/top/b.####.exr" --quiet
+check "the channel list and types" bash -c "oiiotool --info -v '$work/top/b.0001.exr' | grep -q 'channel list: R (half), G (half), B (half), A (half), Z (float), N.X (float), N.Y (float), N.Z (float), motion.X (float), motion.Y (float)'"
+
+# A perspective scene with one ball on a straight line, the camera far enough that the ball's
+# surface points (nearer the camera than its centre by up to its radius) move within 2 % of the centre.
+cat > "$work/line.json" <<'JSON'
+{"fps": 24, "frames": {"start": 1, "end": 6}, "image": {"width": 320, "height": 180, "samples": 4},
+ "camera": {"projection": "perspective", "position": [0, 4, 30], "look_at": [0, 0, 0], "fov_y": 20},
+ "lights": [{"type": "ambient", "color": [1, 1, 1]}],
+ "objects": [{"name": "ball", "shape": "sphere", "radius": 0.4, "color": [1, 0.5, 0.2],
+   "position": {"path": {"type": "catmull-rom", "points": [[-4, 0, 2], [4, 0, -3]]}, "timing": {"type": "ease-in-out"}}}]}
+JSON
+"$pace" render "$work/line.json" --aov motion -o "$work/line/b.####.exr" --quiet
+
+# The mean motion over the pixels the ball covers fully against pace speed's screen[f+1] - screen[f].
+motion_agrees() {  # SCENE PATTERN_PREFIX FRAMES...
+  local scene=$1 prefix=$2; shift 2
+  "$pace" speed "$scene" --object ball --json > "$work/speed.json"
+  python3 - "$work/speed.json" "$prefix" "$@" <<'PY'
+import json, sys
+from exr_pixels import read_channels
+speed = json.load(open(sys.argv[1]))["objects"][0]["frames"]
+screen = {f["frame"]: f["screen"] for f in speed}
+ok = True
+for frame in map(int, sys.argv[3:]):
+    _, _, c = read_channels(f"{sys.argv[2]}.{frame:04d}.exr")
+    full = [i for i, a in enumerate(c["A"]) if a == 1.0]
+    mean = [sum(c[n][i] for i in full) / len(full) for n in ("motion.X", "motion.Y")]
+    step = [screen[frame + 1][k] - screen[frame][k] for k in (0, 1)]
+    length = (step[0] ** 2 + step[1] ** 2) ** 0.5
+    good = all(abs(m - s) <= 0.05 + 0.03 * length for m, s in zip(mean, step))
+    print(f"frame {frame}: {len(full)} pixels, mean motion {mean[0]:.4f} {mean[1]:.4f}, speed's step {step[0]:.4f} {step[1]:.4f}")
+    ok = ok and good and len(full) > 20 and length > 1
+sys.exit(0 if ok else 1)
+PY
+}
+check "orthographic: mean motion = pace speed's screen step" motion_agrees "$scenes/ball_parametric_top.json" "$work/top/b" 1 2 3 4
+check "perspective: mean motion = pace speed's screen step" motion_agrees "$work/line.json" "$work/line/b" 1 2 3 4 5
+check "the range's last frame has no motion" python3 - "$work/top/b.0025.exr" "$work/line/b.0006.exr" <<'PY'
+import sys
+from exr_pixels import read_channels
+for path in sys.argv[1:]:
+    _, _, c = read_channels(path)
+    assert sum(c["A"]) > 20 and all(v == 0 for v in c["motion.X"] + c["motion.Y"]), path
+PY
+
+# Deterministic: byte-identical on 1 and 4 threads, with motion blur.
+for threads in 1 4; do
+  "$pace" render "$work/line.json" --frames 2-3 --shutter 0.5 --threads $threads --aov depth,normal,motion -o "$work/t$threads/b.####.exr" --quiet
+done
+check "1 and 4 threads: byte-identical frames" bash -c "cmp '$work/t1/b.0002.exr' '$work/t4/b.0002.exr' && cmp '$work/t1/b.0003.exr' '$work/t4/b.0003.exr'"
+
+# --skip-existing redoes only the missing frame, the same bytes as before.
+cp "$work/line/b.0003.exr" "$work/frame3.exr"
+rm "$work/line/b.0003.exr"
+touch -d '2001-01-01' "$work/line/b.0002.exr"
+"$pace" render "$work/line.json" --aov motion -o "$work/line/b.####.exr" --skip-existing --quiet
+check "--skip-existing: the missing frame again, byte-identical" cmp "$work/line/b.0003.exr" "$work/frame3.exr"
+check "  ... the others kept" test "$(stat -c %Y "$work/line/b.0002.exr")" -lt 1000000000
+
+finish
