@@ -37,6 +37,7 @@ if $with_tests; then
     # independent references: OpenImageIO's idiff and oiiotool, OpenEXR's exrheader, ffprobe and
     # ffmpeg (pace movie's files)
     openimageio-tools openexr ffmpeg
+    python3-openimageio  # tests/cli/exr_pixels.py: EXR channels read exactly (Cryptomatte IDs are arbitrary float bits)
     # Blender (glTF import, Cycles); 3.4's glTF importer needs numpy, which --no-install-recommends leaves out
     blender python3-numpy
     chromium      # review pages, driven by playwright-core (tests/js)

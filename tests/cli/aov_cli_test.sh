@@ -40,7 +40,7 @@ JSON
 motion_agrees() {  # SCENE PATTERN_PREFIX FRAMES...
   local scene=$1 prefix=$2; shift 2
   "$pace" speed "$scene" --object ball --json > "$work/speed.json"
-  python3 - "$work/speed.json" "$prefix" "$@" <<'PY'
+  /usr/bin/python3 - "$work/speed.json" "$prefix" "$@" <<'PY'
 import json, sys
 from exr_pixels import read_channels
 speed = json.load(open(sys.argv[1]))["objects"][0]["frames"]
@@ -60,7 +60,7 @@ PY
 }
 check "orthographic: mean motion = pace speed's screen step" motion_agrees "$scenes/ball_parametric_top.json" "$work/top/b" 1 2 3 4
 check "perspective: mean motion = pace speed's screen step" motion_agrees "$work/line.json" "$work/line/b" 1 2 3 4 5
-check "the range's last frame has no motion" python3 - "$work/top/b.0025.exr" "$work/line/b.0006.exr" <<'PY'
+check "the range's last frame has no motion" /usr/bin/python3 - "$work/top/b.0025.exr" "$work/line/b.0006.exr" <<'PY'
 import sys
 from exr_pixels import read_channels
 for path in sys.argv[1:]:
@@ -81,5 +81,61 @@ touch -d '2001-01-01' "$work/line/b.0002.exr"
 "$pace" render "$work/line.json" --aov motion -o "$work/line/b.####.exr" --skip-existing --quiet
 check "--skip-existing: the missing frame again, byte-identical" cmp "$work/line/b.0003.exr" "$work/frame3.exr"
 check "  ... the others kept" test "$(stat -c %Y "$work/line/b.0002.exr")" -lt 1000000000
+
+# Cryptomatte: the header as the specification names it (hash and key checked by a MurmurHash3
+# written here), each object's matte, and the mattes summing to alpha in every pixel.
+"$pace" render "$scenes/side_by_side.json" --frames 7 --samples 4 --aov cryptomatte -o "$work/crypto/s.####.exr" --quiet
+check "CryptoObject: header, manifest and mattes summing to alpha" /usr/bin/python3 - "$work/crypto/s.0007.exr" <<'PY'
+import json, re, struct, subprocess, sys
+from exr_pixels import read_channels
+
+def murmur3(data, seed=0):
+    data = data.encode()
+    rotl = lambda x, r: ((x << r) | (x >> (32 - r))) & 0xffffffff
+    mix = lambda k: (rotl((k * 0xcc9e2d51) & 0xffffffff, 15) * 0x1b873593) & 0xffffffff
+    h = seed
+    whole = len(data) // 4 * 4
+    for i in range(0, whole, 4):
+        h = (rotl(h ^ mix(int.from_bytes(data[i:i + 4], "little")), 13) * 5 + 0xe6546b64) & 0xffffffff
+    if len(data) > whole:
+        h ^= mix(int.from_bytes(data[whole:], "little"))
+    h ^= len(data)
+    h = ((h ^ (h >> 16)) * 0x85ebca6b) & 0xffffffff
+    h = ((h ^ (h >> 13)) * 0xc2b2ae35) & 0xffffffff
+    return h ^ (h >> 16)
+
+def id_bits(name):
+    h = murmur3(name)
+    exponent = min(max((h >> 23) & 0xff, 1), 254)
+    return (h & 0x807fffff) | (exponent << 23)
+
+assert murmur3("The quick brown fox jumps over the lazy dog", 0x9747b28c) == 0x2FA826CD
+assert "%08x" % id_bits("bunny") == "13851a76"  # the specification's example
+path = sys.argv[1]
+info = subprocess.run(["oiiotool", "--info", "-v", path], check=True, capture_output=True, text=True).stdout
+key = "%08x" % murmur3("CryptoObject")
+key = key[:7]
+attribute = lambda name: re.search(r"cryptomatte/%s/%s: \"(.*)\"\n" % (key, name), info).group(1)
+assert attribute("name") == "CryptoObject" and attribute("hash") == "MurmurHash3_32"
+assert attribute("conversion") == "uint32_to_float32"
+manifest = json.loads(attribute("manifest"))
+assert manifest == {n: "%08x" % id_bits(n) for n in ("parametric", "constant_speed")}, manifest
+_, _, c = read_channels(path)
+ids = {n: struct.unpack("<f", struct.pack("<I", id_bits(n)))[0] for n in manifest}
+ranks = [(f"CryptoObject{r // 2:02d}." + "RB"[r % 2], f"CryptoObject{r // 2:02d}." + "GA"[r % 2]) for r in range(6)]
+matte = {n: [0.0] * len(c["A"]) for n in ids}
+for p, alpha in enumerate(c["A"]):
+    total = 0.0
+    for id_channel, coverage_channel in ranks:
+        coverage = c[coverage_channel][p]
+        total += coverage
+        for n, value in ids.items():
+            if coverage > 0 and c[id_channel][p] == value:
+                matte[n][p] += coverage
+    assert abs(total - alpha) < 1e-3, (p, total, alpha)
+for n in ids:
+    assert sum(matte[n]) > 100, n
+assert abs(sum(map(sum, matte.values())) - sum(c["A"])) < 0.5
+PY
 
 finish

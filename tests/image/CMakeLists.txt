@@ -2,6 +2,7 @@
 add_executable(image_tests
   test_frame_list.cpp
   test_frame_pattern.cpp
+  test_cryptomatte.cpp
   test_frame_rate.cpp
   test_image_output.cpp
   test_sequence_pattern.cpp

@@ -11,6 +11,7 @@
 #include <glm/gtc/constants.hpp>
 
 #include "pace/image/aov.h"
+#include "pace/image/cryptomatte.h"
 #include "pace/trace/renderer.h"
 #include "pace/world/shapes.h"
 #include "render_test_support.h"
@@ -25,7 +26,7 @@ namespace {
 constexpr int aov_width = 64;
 constexpr int aov_height = 48;
 constexpr double fov_degrees = 40;
-const AovSelection all_passes{true, true, true};
+const AovSelection all_passes{true, true, true, false};
 
 // A camera at `eye` looking down -z (right +x, up +y): pixel (i, j)'s centre ray, with unit length
 // along the view axis, by the pinhole model: x = (2 (i + ½) / w − 1) tan(fov/2) w/h, y likewise.
@@ -84,8 +85,7 @@ FrameDescription one_instance(const CameraPose& camera, glm::dvec3 position) {
 }  // namespace
 
 TEST_CASE("the passes are named Z, N.X/Y/Z, motion.X/Y in that order, only those asked for", "[render][aov]") {
-  CHECK(aov_channel_names(all_passes) ==
-        std::vector<std::string>{"Z", "N.X", "N.Y", "N.Z", "motion.X", "motion.Y"});
+  CHECK(aov_channel_names(all_passes) == std::vector<std::string>{"Z", "N.X", "N.Y", "N.Z", "motion.X", "motion.Y"});
   CHECK(aov_channel_names(parse_aov_list("motion,depth")) == std::vector<std::string>{"Z", "motion.X", "motion.Y"});
   CHECK(format_aov_list(parse_aov_list("normal,depth")) == "depth,normal");
   CHECK_THROWS_WITH(parse_aov_list("depth,colour"), Catch::Contains("unknown pass \"colour\""));
@@ -125,12 +125,11 @@ TEST_CASE("depth and normal of a perspective sphere match the ray-sphere interse
   CHECK(outside > 200);
 }
 
-TEST_CASE("depth and normal of a box and a plane seen at an angle match their planes' intersections",
-          "[render][aov]") {
+TEST_CASE("depth and normal of a box and a plane seen at an angle match their planes' intersections", "[render][aov]") {
   // A box of half size 0.5 at the origin under a tilted plane y = -0.5 ... from above, orthographic:
   // every ray is straight down, so depth is 10 − 0.5 on the box's top and 10 + 0.5 on the floor.
   const RenderSettings settings{aov_width, aov_height, 1, 0, 0};
-  Renderer renderer({make_box({1, 1, 1}), make_plane({40, 40})}, settings, {true, true, false});
+  Renderer renderer({make_box({1, 1, 1}), make_plane({40, 40})}, settings, {true, true, false, false});
   FrameDescription frame;
   frame.camera = top_view(4);  // 12 pixels per world unit
   frame.lights = {ambient_light()};
@@ -139,7 +138,8 @@ TEST_CASE("depth and normal of a box and a plane seen at an angle match their pl
   const double pixels_per_unit = aov_height / 4.0;
   for (int j = 0; j < aov_height; ++j) {
     for (int i = 0; i < aov_width; ++i) {
-      const double x = (i + 0.5 - aov_width / 2.0) / pixels_per_unit, z = (j + 0.5 - aov_height / 2.0) / pixels_per_unit;
+      const double x = (i + 0.5 - aov_width / 2.0) / pixels_per_unit,
+                   z = (j + 0.5 - aov_height / 2.0) / pixels_per_unit;
       const bool on_box = std::abs(x) < 0.5 && std::abs(z) < 0.5;
       CHECK(pass(top, i, j, 0) == Approx(on_box ? 9.5 : 10.5).epsilon(1e-6));
       CHECK(pass(top, i, j, 1) == Approx(0).margin(1e-6));
@@ -170,10 +170,10 @@ TEST_CASE("the motion of a translating sphere is where each surface point projec
   const glm::dvec3 eye{0, 0, 6}, centre{-0.5, 0.2, 0}, step{0.3, -0.15, 0.4};
   const double radius = 1.1;
   const RenderSettings settings{aov_width, aov_height, 1, 0, 0};
-  Renderer renderer({make_sphere(radius)}, settings, {false, false, true});
+  Renderer renderer({make_sphere(radius)}, settings, {false, false, true, false});
   const FrameDescription frame = one_instance(looking_down_z(eye), centre);
   const FrameDescription following = one_instance(looking_down_z(eye), centre + step);
-  const NextFrame next{&following, {0}};
+  const FramePasses next{&following, {0}, {}};
   const Image image = renderer.render(frame, nullptr, &next);
   int inside = 0;
   for (int j = 0; j < aov_height; ++j) {
@@ -191,7 +191,7 @@ TEST_CASE("the motion of a translating sphere is where each surface point projec
   }
   CHECK(inside > 200);
   // Without a next frame (the range's last), or with the object gone from it, motion is 0.
-  const NextFrame gone{&following, {-1}};
+  const FramePasses gone{&following, {-1}, {}};
   for (const Image& still : {renderer.render(frame), renderer.render(frame, nullptr, &gone)}) {
     bool all_zero = true;
     for (const float value : still.aovs) all_zero = all_zero && value == 0.0f;
@@ -204,12 +204,12 @@ TEST_CASE("the motion of a deforming mesh follows each point to next frame's ver
   // centre (0.25, 0, -0.25): the point at p goes to c + 2 (p − c), a step of (p − c) · 12 pixels.
   Prototype square;
   const glm::vec3 c{0.25f, 0, -0.25f};
-  square.mesh.positions = {c + glm::vec3(-0.5f, 0, -0.5f), c + glm::vec3(0.5f, 0, -0.5f),
-                           c + glm::vec3(0.5f, 0, 0.5f), c + glm::vec3(-0.5f, 0, 0.5f)};
+  square.mesh.positions = {c + glm::vec3(-0.5f, 0, -0.5f), c + glm::vec3(0.5f, 0, -0.5f), c + glm::vec3(0.5f, 0, 0.5f),
+                           c + glm::vec3(-0.5f, 0, 0.5f)};
   square.mesh.indices = {0, 1, 2, 0, 2, 3};
   square.deforming = true;
   const RenderSettings settings{aov_width, aov_height, 1, 0, 0};
-  Renderer renderer({square}, settings, {false, false, true});
+  Renderer renderer({square}, settings, {false, false, true, false});
   FrameDescription frame;
   frame.camera = top_view(4);
   frame.lights = {ambient_light()};
@@ -218,7 +218,7 @@ TEST_CASE("the motion of a deforming mesh follows each point to next frame's ver
   std::vector<glm::vec3> grown;
   for (const glm::vec3& p : square.mesh.positions) grown.push_back(c + 2.0f * (p - c));
   following.deformed = {{0, grown, {}}};
-  const NextFrame next{&following, {0}};
+  const FramePasses next{&following, {0}, {}};
   const Image image = renderer.render(frame, nullptr, &next);
   const double pixels_per_unit = aov_height / 4.0;
   int covered = 0;
@@ -226,7 +226,8 @@ TEST_CASE("the motion of a deforming mesh follows each point to next frame's ver
     for (int i = 0; i < aov_width; ++i) {
       if (image.alpha(i, j) != 1.0f) continue;
       ++covered;
-      const double x = (i + 0.5 - aov_width / 2.0) / pixels_per_unit, z = (j + 0.5 - aov_height / 2.0) / pixels_per_unit;
+      const double x = (i + 0.5 - aov_width / 2.0) / pixels_per_unit,
+                   z = (j + 0.5 - aov_height / 2.0) / pixels_per_unit;
       CHECK(pass(image, i, j, 0) == Approx((x - c.x) * pixels_per_unit).margin(1e-3));
       CHECK(pass(image, i, j, 1) == Approx((z - c.z) * pixels_per_unit).margin(1e-3));
     }
@@ -239,7 +240,7 @@ TEST_CASE("the passes are byte-identical on 1 and 4 threads, with motion blur an
   FrameDescription frame = one_instance(looking_down_z(eye), {0, 0, 0});
   frame.instances[0].transform_close = translation({0.4, 0.1, 0});
   const FrameDescription following = one_instance(looking_down_z(eye), {0.5, 0.2, 0.1});
-  const NextFrame next{&following, {0}};
+  const FramePasses next{&following, {0}, {}};
   std::vector<Image> images;
   for (const int threads : {1, 4}) {
     Renderer renderer({make_sphere(1)}, {aov_width, aov_height, 4, threads, 0.5}, all_passes);
@@ -247,4 +248,37 @@ TEST_CASE("the passes are byte-identical on 1 and 4 threads, with motion blur an
   }
   REQUIRE(images[0].aovs.size() == images[1].aovs.size());
   CHECK(std::memcmp(images[0].aovs.data(), images[1].aovs.data(), images[0].aovs.size() * sizeof(float)) == 0);
+}
+
+TEST_CASE("Cryptomatte coverages sum to alpha, ranked highest first, with the instances' IDs", "[render][aov]") {
+  // Two spheres overlapping on screen, one motion-blurred, 16 samples: edge pixels mix both
+  // objects and the background.
+  const float near_id = cryptomatte_id("near"), far_id = cryptomatte_id("far");
+  FrameDescription frame = one_instance(looking_down_z({0, 0, 6}), {-0.4, 0, 1});
+  frame.instances.push_back(instance_at(0, {0.5, 0.2, 0}));
+  frame.instances[0].transform_close = translation({-0.1, 0, 1});
+  FramePasses passes;
+  passes.object_ids = {near_id, far_id};
+  Renderer renderer({make_sphere(0.8)}, {aov_width, aov_height, 16, 0, 0.5}, AovSelection{false, false, false, true});
+  const Image image = renderer.render(frame, nullptr, &passes);
+  REQUIRE(image.aov_names.size() == 12);
+  int mixed = 0, both = 0;
+  for (int j = 0; j < aov_height; ++j) {
+    for (int i = 0; i < aov_width; ++i) {
+      float sum = 0, previous = 2;
+      for (int rank = 0; rank < 6; ++rank) {
+        const float id = pass(image, i, j, 2 * rank), coverage = pass(image, i, j, 2 * rank + 1);
+        CHECK(coverage <= previous);
+        previous = coverage;
+        if (coverage > 0) CHECK((id == near_id || id == far_id));
+        if (coverage == 0) CHECK(id == 0.0f);
+        sum += coverage;
+      }
+      CHECK(sum == Approx(image.alpha(i, j)).margin(1e-6));
+      mixed += image.alpha(i, j) > 0 && image.alpha(i, j) < 1;
+      both += pass(image, i, j, 3) > 0;
+    }
+  }
+  CHECK(mixed > 20);
+  CHECK(both > 20);  // pixels where both objects have coverage
 }

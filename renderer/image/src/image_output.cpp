@@ -69,6 +69,7 @@ void add_aov_channels(const Image& image, OIIO::ImageSpec& spec) {
     spec.channelformats.push_back(OIIO::TypeDesc::FLOAT);
   }
   spec.nchannels = static_cast<int>(spec.channelnames.size());
+  for (const auto& [name, value] : image.aov_attributes) spec.attribute(name, value);
 }
 
 // R, G, B, A and the passes of each pixel side by side, as OpenImageIO writes them.

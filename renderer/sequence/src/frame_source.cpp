@@ -1,13 +1,23 @@
 #include "frame_source.h"
 
 #include <unordered_map>
-#include <utility>
+
+#include "pace/image/cryptomatte.h"
 
 namespace pace::sequence {
 
 FrameSource::FrameSource(const scene::Scene& scene, const scene::ScenePrototypes& prototypes, double shutter,
-                         bool with_next)
-    : scene_(scene), prototypes_(prototypes), shutter_(shutter), with_next_(with_next) {}
+                         const image::AovSelection& aovs)
+    : scene_(scene), prototypes_(prototypes), shutter_(shutter), aovs_(aovs) {
+  if (!aovs.cryptomatte) return;
+  // The manifest names every object that can be drawn, so it is the same on every frame.
+  std::vector<std::string> names;
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    object_ids_.push_back(image::cryptomatte_id(scene.objects[i].name));
+    if (prototypes.object_prototype[i] != scene::ScenePrototypes::no_prototype) names.push_back(scene.objects[i].name);
+  }
+  attributes_ = image::cryptomatte_attributes(image::cryptomatte_object_layer, names);
+}
 
 FrameSource::Described FrameSource::describe(int frame) const {
   Described described;
@@ -24,17 +34,27 @@ void FrameSource::advance(int frame) {
     current_ = describe(frame);
   }
   following_.reset();
-  if (!with_next_ || frame >= scene_.frame_end) return;
+  passes_.next = nullptr;
+  passes_.next_instance.clear();
+  passes_.object_ids.clear();
+  if (aovs_.cryptomatte) {
+    for (const std::size_t object : current_->objects) passes_.object_ids.push_back(object_ids_[object]);
+  }
+  if (!aovs_.motion || frame >= scene_.frame_end) return;
   following_ = describe(frame + 1);
   std::unordered_map<std::size_t, int> instance_of_object;
   for (std::size_t j = 0; j < following_->objects.size(); ++j)
     instance_of_object.emplace(following_->objects[j], static_cast<int>(j));
-  next_.frame = &following_->description;
-  next_.instance.assign(current_->objects.size(), -1);
+  passes_.next = &following_->description;
+  passes_.next_instance.assign(current_->objects.size(), -1);
   for (std::size_t i = 0; i < current_->objects.size(); ++i) {
     if (const auto found = instance_of_object.find(current_->objects[i]); found != instance_of_object.end())
-      next_.instance[i] = found->second;
+      passes_.next_instance[i] = found->second;
   }
+}
+
+void FrameSource::annotate(image::Image& image) const {
+  image.aov_attributes.insert(image.aov_attributes.end(), attributes_.begin(), attributes_.end());
 }
 
 }  // namespace pace::sequence

@@ -1,29 +1,35 @@
 #pragma once
-// The frames a sequence renders, described in turn; with the motion pass each frame's successor
-// too (where every object is one frame later), which becomes the next frame's own description when
-// frames are consecutive, so each frame is evaluated once.
+// The frames a sequence renders, described in turn, with what their passes need: for the motion
+// pass each frame's successor (where every object is one frame later), which becomes the next
+// frame's own description when frames are consecutive, so each frame is evaluated once; for
+// Cryptomatte each instance's object ID and the layer's header attributes.
 
 #include <cstddef>
 #include <optional>
+#include <string>
+#include <utility>
 #include <vector>
 
+#include "pace/image/aov.h"
+#include "pace/image/image.h"
 #include "pace/scene/scene.h"
 #include "pace/scene/scene_evaluator.h"
-#include "pace/trace/next_frame.h"
+#include "pace/trace/frame_passes.h"
 #include "pace/world/frame_description.h"
 
 namespace pace::sequence {
 
 class FrameSource {
  public:
-  // `with_next`: also describe frame + 1 while it is within the scene's range (the motion pass).
-  FrameSource(const scene::Scene& scene, const scene::ScenePrototypes& prototypes, double shutter, bool with_next);
+  FrameSource(const scene::Scene& scene, const scene::ScenePrototypes& prototypes, double shutter,
+              const image::AovSelection& aovs);
 
-  // Describes `frame` (and its successor).
+  // Describes `frame` (and what its passes need).
   void advance(int frame);
   [[nodiscard]] const world::FrameDescription& frame() const noexcept { return current_->description; }
-  // The successor with each instance's counterpart, or null (no motion pass, or the range's last frame).
-  [[nodiscard]] const trace::NextFrame* next() const noexcept { return following_ ? &next_ : nullptr; }
+  [[nodiscard]] const trace::FramePasses* passes() const noexcept { return &passes_; }
+  // Adds the passes' header attributes (Cryptomatte's manifest) to a frame rendered from frame().
+  void annotate(image::Image& image) const;
 
  private:
   struct Described {
@@ -36,9 +42,11 @@ class FrameSource {
   const scene::Scene& scene_;
   const scene::ScenePrototypes& prototypes_;
   double shutter_;
-  bool with_next_;
+  image::AovSelection aovs_;
+  std::vector<float> object_ids_;  // per scene object: its name's Cryptomatte ID
+  std::vector<std::pair<std::string, std::string>> attributes_;
   std::optional<Described> current_, following_;
-  trace::NextFrame next_;
+  trace::FramePasses passes_;
 };
 
 }  // namespace pace::sequence

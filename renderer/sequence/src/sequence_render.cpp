@@ -40,7 +40,7 @@ SequenceResult render_sequence(const scene::Scene& scene, scene::ScenePrototypes
     trace::Renderer renderer(std::move(prototypes.prototypes), job.settings, job.aovs);
     // The scene is evaluated in parallel (world_transforms), on no more threads than it is traced.
     tbb::task_arena evaluation_arena(job.settings.threads == 0 ? tbb::task_arena::automatic : job.settings.threads);
-    FrameSource frames(scene, prototypes, job.settings.shutter, job.aovs.motion);
+    FrameSource frames(scene, prototypes, job.settings.shutter, job.aovs);
     FrameWriter writer(image::OutputMetadata{scene.fps, 0, job.scene_label}, job.compression, hooks.frame_written);
     for (const int frame : todo) {
       if (writer.failed()) break;
@@ -51,7 +51,8 @@ SequenceResult render_sequence(const scene::Scene& scene, scene::ScenePrototypes
       const auto frame_started = Clock::now();
       evaluation_arena.execute([&] { frames.advance(frame); });
       trace::FrameStats stats;
-      image::Image image = renderer.render(frames.frame(), &stats, frames.next());
+      image::Image image = renderer.render(frames.frame(), &stats, frames.passes());
+      frames.annotate(image);
       result.trace_seconds += seconds_since(frame_started);
       result.totals.rays += stats.rays;
       result.totals.primary_rays += stats.primary_rays;

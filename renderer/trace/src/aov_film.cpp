@@ -2,8 +2,10 @@
 
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "camera_packet.h"
+#include "pace/image/cryptomatte.h"
 #include "vertex_interpolation.h"
 
 namespace pace::trace {
@@ -17,9 +19,9 @@ glm::dvec2 motion_of(const AovContext& context, const InstanceMotion& motion, gl
                      float u, float v, float time) noexcept {
   if (!motion.in_next_frame || !context.next_camera) return glm::dvec2(0.0);
   // Embree interpolates instance matrices linearly over the shutter.
-  const glm::dmat4 inverse =
-      motion.moving ? glm::inverse(motion.open * (1.0 - time) + motion.close * static_cast<double>(time))
-                    : motion.inverse_open;
+  const glm::dmat4 inverse = motion.moving
+                                 ? glm::inverse(motion.open * (1.0 - time) + motion.close * static_cast<double>(time))
+                                 : motion.inverse_open;
   const glm::dvec3 local = glm::dvec3(inverse * glm::dvec4(world, 1.0));
   const glm::dvec3 local_next =
       motion.next_vertices != nullptr
@@ -41,15 +43,23 @@ const std::vector<glm::vec3>* deformed_vertices(const world::FrameDescription& f
 }  // namespace
 
 AovContext make_aov_context(const image::AovSelection& selection, const world::FrameDescription& frame,
-                            const NextFrame* next, const std::vector<world::Prototype>& prototypes, int width,
-                            int height) {
+                            const FramePasses* next, const std::vector<world::Prototype>& prototypes, int width,
+                            int height, int samples) {
   AovContext context;
   context.selection = selection;
   context.channels = static_cast<int>(image::aov_channel_names(selection).size());
+  context.plain_channels = context.channels - (selection.cryptomatte ? 2 * image::cryptomatte_ranks : 0);
+  context.samples = samples;
+  if (selection.cryptomatte) {
+    if (next == nullptr || next->object_ids.size() != frame.instances.size()) {
+      throw std::invalid_argument("the Cryptomatte pass needs an ID for every instance");
+    }
+    context.object_ids = &next->object_ids;
+  }
   if (!selection.motion) return context;
   context.camera.emplace(frame.camera, width, height);
-  const bool has_next = next != nullptr && next->frame != nullptr;
-  if (has_next) context.next_camera.emplace(next->frame->camera, width, height);
+  const bool has_next = next != nullptr && next->next != nullptr;
+  if (has_next) context.next_camera.emplace(next->next->camera, width, height);
   context.instances.resize(frame.instances.size());
   for (std::size_t i = 0; i < frame.instances.size(); ++i) {
     const world::Instance& instance = frame.instances[i];
@@ -60,13 +70,13 @@ AovContext make_aov_context(const image::AovSelection& selection, const world::F
     motion.inverse_open = glm::inverse(instance.transform_open);
     const world::Prototype& prototype = prototypes[instance.prototype];
     motion.mesh = prototype.kind == world::Prototype::Kind::mesh ? &prototype.mesh : nullptr;
-    const int target = has_next && i < next->instance.size() ? next->instance[i] : -1;
-    if (target < 0 || static_cast<std::size_t>(target) >= next->frame->instances.size()) continue;
-    const world::Instance& following = next->frame->instances[static_cast<std::size_t>(target)];
+    const int target = has_next && i < next->next_instance.size() ? next->next_instance[i] : -1;
+    if (target < 0 || static_cast<std::size_t>(target) >= next->next->instances.size()) continue;
+    const world::Instance& following = next->next->instances[static_cast<std::size_t>(target)];
     if (following.prototype != instance.prototype) continue;
     motion.in_next_frame = true;
     motion.next = following.transform_open;
-    if (prototype.deforming) motion.next_vertices = deformed_vertices(*next->frame, instance.prototype);
+    if (prototype.deforming) motion.next_vertices = deformed_vertices(*next->next, instance.prototype);
   }
   return context;
 }
@@ -101,8 +111,9 @@ void PacketAovFilm::add(const AovContext& context, const RayHitPacket& packet, c
       values[c++][i] = static_cast<float>(step.y);
     }
   }
-  for (int c = 0; c < context.channels; ++c)
+  for (int c = 0; c < context.plain_channels; ++c)
     for (int i = 0; i < packet_size; ++i) sum[c][i] = first ? values[c][i] : sum[c][i] + values[c][i];
+  if (context.object_ids != nullptr) crypto.add(*context.object_ids, packet, surfaces.hits, first);
 }
 
 void PacketAovFilm::write(const AovContext& context, image::Image& image, int x0, int y0, LaneMask active,
@@ -115,7 +126,8 @@ void PacketAovFilm::write(const AovContext& context, image::Image& image, int x0
         static_cast<std::size_t>(y0 + lane_offsets.iy[lane]) * static_cast<std::size_t>(image.width) +
         static_cast<std::size_t>(x0 + lane_offsets.ix[lane]);
     float* target = &image.aovs[pixel * channels];
-    for (int c = 0; c < context.channels; ++c) {
+    if (context.object_ids != nullptr) crypto.write(lane, context.samples, target + context.plain_channels);
+    for (int c = 0; c < context.plain_channels; ++c) {
       if (covered[lane] == 0) {
         target[c] = c == depth_channel ? std::numeric_limits<float>::infinity() : 0.0f;
       } else {

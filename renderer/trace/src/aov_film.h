@@ -7,9 +7,10 @@
 
 #include <glm/glm.hpp>
 
+#include "crypto_film.h"
 #include "pace/image/aov.h"
 #include "pace/image/image.h"
-#include "pace/trace/next_frame.h"
+#include "pace/trace/frame_passes.h"
 #include "pace/world/camera.h"
 #include "ray_packet.h"
 #include "surface.h"
@@ -19,26 +20,31 @@ namespace pace::trace {
 // Where one instance's surface points go by the next frame.
 struct InstanceMotion {
   bool in_next_frame = false;
-  bool moving = false;             // transform_close differs from transform_open (motion blur)
-  glm::dmat4 open{1.0};            // this frame's transforms, object to world
+  bool moving = false;   // transform_close differs from transform_open (motion blur)
+  glm::dmat4 open{1.0};  // this frame's transforms, object to world
   glm::dmat4 close{1.0};
   glm::dmat4 inverse_open{1.0};
-  glm::dmat4 next{1.0};            // the next frame's transform_open
-  const world::TriangleMesh* mesh = nullptr;            // for its indices; null for spheres
+  glm::dmat4 next{1.0};                                   // the next frame's transform_open
+  const world::TriangleMesh* mesh = nullptr;              // for its indices; null for spheres
   const std::vector<glm::vec3>* next_vertices = nullptr;  // a deforming mesh's vertices next frame
 };
 
 struct AovContext {
   image::AovSelection selection;
-  int channels = 0;  // floats per pixel in Image::aovs
+  int channels = 0;                                  // floats per pixel in Image::aovs
+  int plain_channels = 0;                            // those before Cryptomatte's: depth, normal, motion
+  int samples = 1;                                   // per pixel
+  const std::vector<float>* object_ids = nullptr;    // Cryptomatte: per instance (FramePasses)
   std::optional<world::Camera> camera, next_camera;  // motion: this frame's and the next's
   std::vector<InstanceMotion> instances;             // motion: by instance geometry ID
 };
 
-// The context for `frame`'s passes; `next` may be null (motion then 0 everywhere).
+// The context for `frame`'s passes; `next` may be null (motion then 0 everywhere, and every
+// object's Cryptomatte ID 0). Throws std::invalid_argument when Cryptomatte is asked for and
+// `next` does not hold an ID per instance.
 AovContext make_aov_context(const image::AovSelection& selection, const world::FrameDescription& frame,
-                            const NextFrame* next, const std::vector<world::Prototype>& prototypes, int width,
-                            int height);
+                            const FramePasses* next, const std::vector<world::Prototype>& prototypes, int width,
+                            int height, int samples);
 
 // Gives `image` its pass channels (unset: every pixel is written by PacketAovFilm::write).
 void add_aov_planes(const AovContext& context, image::Image& image);
@@ -51,10 +57,10 @@ void add_aov_planes(const AovContext& context, image::Image& image);
 struct alignas(64) PacketAovFilm {
   static constexpr int max_channels = 6;
   LaneFloats sum[max_channels];
+  PacketCryptoFilm crypto;
 
   // Adds one sample of every lane (the first sample starts the sums); lanes without a hit add 0.
-  void add(const AovContext& context, const RayHitPacket& packet, const SurfacePacket& surfaces,
-           bool first) noexcept;
+  void add(const AovContext& context, const RayHitPacket& packet, const SurfacePacket& surfaces, bool first) noexcept;
   // The means into the image's passes: `covered` samples hit in each lane; none: Z +inf, rest 0.
   void write(const AovContext& context, image::Image& image, int x0, int y0, LaneMask active,
              const int* covered) const noexcept;

@@ -189,7 +189,7 @@ Renderer& Renderer::operator=(Renderer&&) noexcept = default;
 
 const RenderSettings& Renderer::settings() const noexcept { return impl_->settings; }
 
-image::Image Renderer::render(const world::FrameDescription& frame, FrameStats* stats, const NextFrame* next) {
+image::Image Renderer::render(const world::FrameDescription& frame, FrameStats* stats, const FramePasses* next) {
   Impl& impl = *impl_;
   const RenderSettings& settings = impl.settings;
   const Clock::time_point setup_start = Clock::now();
@@ -236,7 +236,7 @@ image::Image Renderer::render(const world::FrameDescription& frame, FrameStats* 
   image.background = context.background;
   AovContext aovs;
   if (impl.aovs.any()) {
-    aovs = make_aov_context(impl.aovs, frame, next, impl.prototypes, settings.width, settings.height);
+    aovs = make_aov_context(impl.aovs, frame, next, impl.prototypes, settings.width, settings.height, settings.samples);
     add_aov_planes(aovs, image);
     context.aovs = &aovs;
   }

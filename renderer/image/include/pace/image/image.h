@@ -51,6 +51,8 @@ struct Image {
   // row-major like rgba; both empty for a beauty-only frame.
   std::vector<std::string> aov_names;
   PixelBuffer aovs;
+  std::vector<std::pair<std::string, std::string>>
+      aov_attributes;  // the passes' string header attributes (Cryptomatte's)
 
   [[nodiscard]] std::size_t offset(int x, int y) const noexcept {
     return channels * (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x));

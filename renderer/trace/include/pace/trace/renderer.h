@@ -7,7 +7,7 @@
 
 #include "pace/image/aov.h"
 #include "pace/image/image.h"
-#include "pace/trace/next_frame.h"
+#include "pace/trace/frame_passes.h"
 #include "pace/trace/render_stats.h"
 #include "pace/world/frame_description.h"
 #include "pace/world/render_limits.h"
@@ -40,10 +40,11 @@ class Renderer {
   // depends only on `frame` and the settings, never on the thread count. Throws
   // std::invalid_argument for an instance naming a missing prototype or with a non-finite or
   // singular transform, or for an invalid camera; std::runtime_error if Embree fails.
-  // With the motion pass, `next` says where each instance is next frame (null: motion 0).
+  // With passes, `next` says where each instance is next frame (null: motion 0) and its object's
+  // Cryptomatte ID (required for that pass).
   // Call from one thread at a time.
   image::Image render(const world::FrameDescription& frame, FrameStats* stats = nullptr,
-                      const NextFrame* next = nullptr);
+                      const FramePasses* next = nullptr);
 
   [[nodiscard]] const RenderSettings& settings() const noexcept;
 

@@ -1,0 +1,27 @@
+#pragma once
+// Cryptomatte's ranking filter for one packet: each pixel's samples counted per object ID, then
+// the IDs ranked by coverage (the share of all the pixel's samples, so a pixel's coverages sum to
+// its alpha) and written as (ID, coverage) pairs, highest first (pace/image/cryptomatte.h).
+
+#include <vector>
+
+#include "ray_packet.h"
+
+namespace pace::trace {
+
+struct PacketCryptoFilm {
+  // Distinct objects counted per pixel; more are dropped (their coverage lost), which a preview's
+  // pixels never reach: 6 are written.
+  static constexpr int max_ids = 16;
+  float ids[packet_size][max_ids];
+  int counts[packet_size][max_ids];
+  int found[packet_size];
+
+  // One sample of every lane in `hits`, whose instance's ID `object_ids` holds.
+  void add(const std::vector<float>& object_ids, const RayHitPacket& packet, LaneMask hits, bool first) noexcept;
+  // Lane `lane`'s ranks into target[0 .. 2 * cryptomatte_ranks): ID, coverage, ID, coverage, ...;
+  // ranks without an object hold ID 0 and coverage 0.
+  void write(int lane, int samples, float* target) const noexcept;
+};
+
+}  // namespace pace::trace
