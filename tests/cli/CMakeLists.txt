@@ -83,3 +83,9 @@ endif()
 # --skip-existing, refusals.
 pace_add_end_to_end_test("cli: render passes"
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/aov_cli_test.sh $<TARGET_FILE:pace> ${PROJECT_SOURCE_DIR})
+
+# Blender's compositor picks objects' mattes from a pace EXR with Cryptomatte (skipped, 77,
+# without Blender).
+pace_add_end_to_end_test("cli: cryptomatte in Blender's compositor"
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cryptomatte_blender_test.sh $<TARGET_FILE:pace> ${PROJECT_SOURCE_DIR})
+set_tests_properties("cli: cryptomatte in Blender's compositor" PROPERTIES LABELS "end_to_end;reference")

@@ -55,7 +55,8 @@ TEST_CASE("the reference MurmurHash3 gives the published test vectors", "[crypto
 TEST_CASE("pace's MurmurHash3 agrees with the reference on every length and tail", "[cryptomatte]") {
   std::string key;
   for (int length = 0; length < 70; ++length) {
-    for (const std::uint32_t seed : {0u, 1u, 0x9747b28cu}) CHECK(murmur_hash3_32(key, seed) == reference_murmur3(key, seed));
+    for (const std::uint32_t seed : {0u, 1u, 0x9747b28cu})
+      CHECK(murmur_hash3_32(key, seed) == reference_murmur3(key, seed));
     key.push_back(static_cast<char>(0x20 + (length * 37) % 200));  // bytes above 0x7f too
   }
   CHECK(murmur_hash3_32("The quick brown fox jumps over the lazy dog", 0x9747b28cu) == 0x2FA826CDu);

@@ -26,7 +26,8 @@ std::string cryptomatte_key(std::string_view layer) {
 std::vector<std::string> cryptomatte_channel_names(std::string_view layer) {
   std::vector<std::string> names;
   for (int group = 0; group < cryptomatte_ranks / 2; ++group)
-    for (const char* component : {"R", "G", "B", "A"}) names.push_back(fmt::format("{}{:02d}.{}", layer, group, component));
+    for (const char* component : {"R", "G", "B", "A"})
+      names.push_back(fmt::format("{}{:02d}.{}", layer, group, component));
   return names;
 }
 

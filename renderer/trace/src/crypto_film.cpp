@@ -38,8 +38,7 @@ void PacketCryptoFilm::write(int lane, int samples, float* target) const noexcep
   for (int rank = 0; rank < image::cryptomatte_ranks; ++rank) {
     const bool filled = rank < found[lane];
     target[2 * rank] = filled ? ids[lane][order[rank]] : 0.0f;
-    target[2 * rank + 1] =
-        filled ? static_cast<float>(counts[lane][order[rank]]) / static_cast<float>(samples) : 0.0f;
+    target[2 * rank + 1] = filled ? static_cast<float>(counts[lane][order[rank]]) / static_cast<float>(samples) : 0.0f;
   }
 }
 
