@@ -81,6 +81,11 @@ touch -d '2001-01-01' "$work/line/b.0002.exr"
 "$pace" render "$work/line.json" --aov motion -o "$work/line/b.####.exr" --skip-existing --quiet
 check "--skip-existing: the missing frame again, byte-identical" cmp "$work/line/b.0003.exr" "$work/frame3.exr"
 check "  ... the others kept" test "$(stat -c %Y "$work/line/b.0002.exr")" -lt 1000000000
+# A frame on disk without the passes asked for is rendered again.
+"$pace" render "$work/line.json" --frames 4 -o "$work/line/b.####.exr" --quiet
+"$pace" render "$work/line.json" --aov motion -o "$work/line/b.####.exr" --skip-existing --quiet
+check "--skip-existing: a frame without the passes is redone" bash -c "oiiotool --info -v '$work/line/b.0004.exr' | grep -q 'motion.X'"
+check "  ... the complete ones still kept" test "$(stat -c %Y "$work/line/b.0002.exr")" -lt 1000000000
 
 # Cryptomatte: the header as the specification names it (hash and key checked by a MurmurHash3
 # written here), each object's matte, and the mattes summing to alpha in every pixel.

@@ -242,4 +242,13 @@ Image read_image(const std::string& path) {
   return image;
 }
 
+std::vector<std::string> read_channel_names(const std::string& path) {
+  std::unique_ptr<OIIO::ImageInput> input = OIIO::ImageInput::open(path);
+  if (!input) {
+    (void)OIIO::geterror();  // cleared, so it does not surface in a later message
+    return {};
+  }
+  return input->spec().channelnames;
+}
+
 }  // namespace pace::image

@@ -1,5 +1,6 @@
 #include "pace/sequence/output_files.h"
 
+#include <algorithm>
 #include <array>
 #include <filesystem>
 #include <fstream>
@@ -99,10 +100,18 @@ image::ExrCompression parse_exr_compression(const std::string& name) {
   throw base::InputError(fmt::format("EXR compression \"{}\": expected one of {}", name, exr_compression_names()));
 }
 
-std::vector<int> frames_missing_on_disk(const std::string& pattern, const std::vector<int>& frames) {
+std::vector<int> frames_missing_on_disk(const std::string& pattern, const std::vector<int>& frames,
+                                        const std::vector<std::string>& required_channels) {
   std::vector<int> missing;
   for (const int frame : frames) {
-    if (!is_complete_image(image::expand_frame_pattern(pattern, frame))) missing.push_back(frame);
+    const std::string path = image::expand_frame_pattern(pattern, frame);
+    bool complete = is_complete_image(path);
+    if (complete && !required_channels.empty()) {
+      const std::vector<std::string> present = image::read_channel_names(path);
+      for (const std::string& channel : required_channels)
+        complete = complete && std::find(present.begin(), present.end(), channel) != present.end();
+    }
+    if (!complete) missing.push_back(frame);
   }
   return missing;
 }

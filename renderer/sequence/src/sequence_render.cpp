@@ -32,7 +32,9 @@ SequenceResult render_sequence(const scene::Scene& scene, scene::ScenePrototypes
   // readable are kept and truncated ones are redone.
   base::remove_stale_temporaries(
       std::filesystem::path(image::expand_frame_pattern(job.pattern, job.frames.front())).parent_path());
-  std::vector<int> todo = job.skip_existing ? frames_missing_on_disk(job.pattern, job.frames) : job.frames;
+  std::vector<int> todo = job.skip_existing
+                              ? frames_missing_on_disk(job.pattern, job.frames, image::aov_channel_names(job.aovs))
+                              : job.frames;
   result.kept = static_cast<int>(job.frames.size() - todo.size());
   if (hooks.started) hooks.started(static_cast<int>(todo.size()));
 

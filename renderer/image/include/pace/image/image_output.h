@@ -3,6 +3,7 @@
 
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "pace/image/image.h"
 
@@ -46,5 +47,9 @@ bool has_extension(const std::string& path, std::string_view extension);
 // (PNG) is put back over "pace:background" (black when absent), so RGB is always the frame as
 // seen. Throws std::runtime_error "<path>: <OpenImageIO's message>".
 Image read_image(const std::string& path);
+
+// The channel names of an image file, in file order ("R", "G", "B", "A", "Z", ...); empty when it
+// cannot be opened.
+std::vector<std::string> read_channel_names(const std::string& path);
 
 }  // namespace pace::image

@@ -25,7 +25,9 @@ image::ExrCompression parse_exr_compression(const std::string& name);
 // The names parse_exr_compression() takes, as one line: "none, zip, zips, ...".
 std::string exr_compression_names();
 
-// The frames of `frames` whose file under `pattern` is not complete on disk, in order.
-std::vector<int> frames_missing_on_disk(const std::string& pattern, const std::vector<int>& frames);
+// The frames of `frames` whose file under `pattern` is not complete on disk, or lacks one of
+// `required_channels` (the passes a render asks for), in order.
+std::vector<int> frames_missing_on_disk(const std::string& pattern, const std::vector<int>& frames,
+                                        const std::vector<std::string>& required_channels = {});
 
 }  // namespace pace::sequence
