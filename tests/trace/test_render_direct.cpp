@@ -82,9 +82,9 @@ TEST_CASE("a spent image lends its memory to the next frame without showing thro
   Image spent = make_image(direct_width, direct_height);
   for (float& value : spent.rgba) value = std::numeric_limits<float>::quiet_NaN();
   const float* memory = spent.rgba.data();
-  const Image reused = renderer.render(frame, nullptr, std::move(spent));
+  const Image reused = renderer.render(frame, nullptr, nullptr, std::move(spent));
   CHECK(reused.rgba.data() == memory);
   CHECK(reused.rgba == fresh.rgba);
-  CHECK(renderer.render(frame, nullptr, make_image(direct_width / 2, direct_height)).rgba ==
+  CHECK(renderer.render(frame, nullptr, nullptr, make_image(direct_width / 2, direct_height)).rgba ==
         fresh.rgba);  // wrong size: not used
 }

@@ -38,19 +38,18 @@ RetimeTiming retime_timing_from(const RetimeTimingWords& words, const RetimeTimi
   const std::string& type = one_of(arguments.timing, words.type, retime_timing_type_words());
   if (type == word_of(Kind::distance_curve)) {
     if (!words.knots) {
-      throw base::InputError(
-          fmt::format("{} {}: expected {}", arguments.timing, type, arguments.knots_example));
+      throw base::InputError(fmt::format("{} {}: expected {}", arguments.timing, type, arguments.knots_example));
     }
     timing.kind = Kind::distance_curve;
     timing.knots = *words.knots;
   } else if (words.knots) {
-    throw base::InputError(fmt::format("{} {}: only {} takes knots", arguments.timing, type,
-                                       word_of(Kind::distance_curve)));
+    throw base::InputError(
+        fmt::format("{} {}: only {} takes knots", arguments.timing, type, word_of(Kind::distance_curve)));
   } else if (type == word_of(Kind::parametric)) {
     timing.kind = Kind::parametric;
   } else if (type == anim::ease_in_out_name) {
-    const std::string ease = words.ease ? one_of(arguments.ease, *words.ease, retime_ease_words())
-                                        : word_of(Kind::sine_ease);
+    const std::string ease =
+        words.ease ? one_of(arguments.ease, *words.ease, retime_ease_words()) : word_of(Kind::sine_ease);
     timing.kind = ease == word_of(Kind::acceleration_ease) ? Kind::acceleration_ease : Kind::sine_ease;
   }
   if (words.ease && type != anim::ease_in_out_name) {
@@ -63,15 +62,14 @@ RetimeTiming retime_timing_from(const RetimeTimingWords& words, const RetimeTimi
   }
   timing.ease_in = words.ease_in.value_or(timing.ease_in);
   timing.ease_out = words.ease_out.value_or(timing.ease_out);
-  for (const auto& [name, value] : {std::pair{&arguments.ease_in, timing.ease_in},
-                                    std::pair{&arguments.ease_out, timing.ease_out}}) {
+  for (const auto& [name, value] :
+       {std::pair{&arguments.ease_in, timing.ease_in}, std::pair{&arguments.ease_out, timing.ease_out}}) {
     if (!(value >= 0 && value <= 1))
       throw base::InputError(fmt::format("{}: {}: expected a fraction from 0 to 1", *name, value));
   }
   if (timing.ease_in + timing.ease_out > 1) {
-    throw base::InputError(fmt::format(
-        "{}/{}: expected ease-in + ease-out ≤ 1 (fractions of the frames), got {} + {}", arguments.ease_in,
-        arguments.ease_out, timing.ease_in, timing.ease_out));
+    throw base::InputError(fmt::format("{}/{}: expected ease-in + ease-out ≤ 1 (fractions of the frames), got {} + {}",
+                                       arguments.ease_in, arguments.ease_out, timing.ease_in, timing.ease_out));
   }
   return timing;
 }

@@ -7,6 +7,7 @@
 
 #include <tbb/task_arena.h>
 
+#include "frame_source.h"
 #include "pace/base/atomic_file.h"
 #include "pace/image/frame_pattern.h"
 #include "pace/sequence/frame_writer.h"
@@ -31,14 +32,17 @@ SequenceResult render_sequence(const scene::Scene& scene, scene::ScenePrototypes
   // readable are kept and truncated ones are redone.
   base::remove_stale_temporaries(
       std::filesystem::path(image::expand_frame_pattern(job.pattern, job.frames.front())).parent_path());
-  std::vector<int> todo = job.skip_existing ? frames_missing_on_disk(job.pattern, job.frames) : job.frames;
+  std::vector<int> todo = job.skip_existing
+                              ? frames_missing_on_disk(job.pattern, job.frames, image::aov_channel_names(job.aovs))
+                              : job.frames;
   result.kept = static_cast<int>(job.frames.size() - todo.size());
   if (hooks.started) hooks.started(static_cast<int>(todo.size()));
 
   try {
-    trace::Renderer renderer(std::move(prototypes.prototypes), job.settings);
+    trace::Renderer renderer(std::move(prototypes.prototypes), job.settings, job.aovs);
     // The scene is evaluated in parallel (world_transforms), on no more threads than it is traced.
     tbb::task_arena evaluation_arena(job.settings.threads == 0 ? tbb::task_arena::automatic : job.settings.threads);
+    FrameSource frames(scene, prototypes, job.settings.shutter, job.aovs);
     FrameWriter writer(image::OutputMetadata{scene.fps, 0, job.scene_label}, job.compression, hooks.frame_written);
     for (const int frame : todo) {
       if (writer.failed()) break;
@@ -47,13 +51,11 @@ SequenceResult render_sequence(const scene::Scene& scene, scene::ScenePrototypes
         break;
       }
       const auto frame_started = Clock::now();
-      world::FrameDescription description;
-      evaluation_arena.execute([&] {
-        description = scene::describe_frame(scene, prototypes, static_cast<double>(frame), job.settings.shutter);
-      });
+      evaluation_arena.execute([&] { frames.advance(frame); });
       result.evaluate_seconds += seconds_since(frame_started);
       trace::FrameStats stats;
-      image::Image image = renderer.render(description, &stats, writer.spare_image());
+      image::Image image = renderer.render(frames.frame(), &stats, frames.passes(), writer.spare_image());
+      frames.annotate(image);
       result.trace_seconds += seconds_since(frame_started);
       result.totals.rays += stats.rays;
       result.totals.primary_rays += stats.primary_rays;

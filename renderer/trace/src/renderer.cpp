@@ -12,6 +12,7 @@
 #include <tbb/task_arena.h>
 #include <glm/gtc/constants.hpp>
 
+#include "aov_film.h"
 #include "deforming_meshes.h"
 #include "direct_layer.h"
 #include "embree_device.h"
@@ -134,8 +135,9 @@ void add_lights(const std::vector<world::Light>& lights, FrameContext& context) 
 }  // namespace
 
 struct Renderer::Impl {
-  Impl(std::vector<world::Prototype> prototypes_in, RenderSettings settings_in)
+  Impl(std::vector<world::Prototype> prototypes_in, RenderSettings settings_in, image::AovSelection aovs_in)
       : settings(settings_in),
+        aovs(aovs_in),
         prototypes(std::move(prototypes_in)),
         instances(device, settings.shutter > 0.0),
         direct_layer(device),
@@ -156,6 +158,7 @@ struct Renderer::Impl {
   }
 
   RenderSettings settings;
+  image::AovSelection aovs;
   std::vector<world::Prototype> prototypes;
   // Per prototype, null where a constant albedo shades it; before the scenes, whose filters use them.
   std::vector<std::unique_ptr<PrototypeMaterials>> materials;
@@ -180,8 +183,8 @@ std::vector<world::Prototype> validated(std::vector<world::Prototype> prototypes
 
 }  // namespace
 
-Renderer::Renderer(std::vector<world::Prototype> prototypes, RenderSettings settings)
-    : impl_(std::make_unique<Impl>(validated(std::move(prototypes), settings), settings)) {}
+Renderer::Renderer(std::vector<world::Prototype> prototypes, RenderSettings settings, image::AovSelection aovs)
+    : impl_(std::make_unique<Impl>(validated(std::move(prototypes), settings), settings, aovs)) {}
 
 Renderer::~Renderer() = default;
 Renderer::Renderer(Renderer&&) noexcept = default;
@@ -189,7 +192,8 @@ Renderer& Renderer::operator=(Renderer&&) noexcept = default;
 
 const RenderSettings& Renderer::settings() const noexcept { return impl_->settings; }
 
-image::Image Renderer::render(const world::FrameDescription& frame, FrameStats* stats, image::Image storage) {
+image::Image Renderer::render(const world::FrameDescription& frame, FrameStats* stats, const FramePasses* next,
+                              image::Image storage) {
   Impl& impl = *impl_;
   const RenderSettings& settings = impl.settings;
   const Clock::time_point setup_start = Clock::now();
@@ -248,6 +252,12 @@ image::Image Renderer::render(const world::FrameDescription& frame, FrameStats* 
   image.width = settings.width;
   image.height = settings.height;
   image.background = context.background;
+  AovContext aovs;
+  if (impl.aovs.any()) {
+    aovs = make_aov_context(impl.aovs, frame, next, impl.prototypes, settings.width, settings.height, settings.samples);
+    add_aov_planes(aovs, image);
+    context.aovs = &aovs;
+  }
   const double setup_seconds = seconds_since(setup_start);
   const int tiles_x = (settings.width + tile_side - 1) / tile_side;
   const int tiles_y = (settings.height + tile_side - 1) / tile_side;
