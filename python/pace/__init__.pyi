@@ -64,6 +64,7 @@ class Scene:
         skip_existing: bool = False,
         shutter: Optional[float] = None,
         exr_compression: str = "zip",
+        aov: Union[None, str, Sequence[str]] = None,
     ) -> dict[str, Any]:
         """Writes the frames as `pace render`: {frames, files, kept, rays, trace_seconds, total_seconds}."""
 

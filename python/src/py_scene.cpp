@@ -152,7 +152,8 @@ py::array_t<float> render(const PyScene& self, int frame, const py::object& widt
 
 py::dict render_sequence(const PyScene& self, const py::object& frames, const std::string& output,
                          const py::object& width, const py::object& height, const py::object& samples, int threads,
-                         bool skip_existing, const py::object& shutter, const std::string& exr_compression) {
+                         bool skip_existing, const py::object& shutter, const std::string& exr_compression,
+                         const py::object& aov) {
   sequence::RenderRequest request = render_request(self, width, height, samples);
   request.frames = frame_spec(frames);
   request.output = output;
@@ -160,6 +161,13 @@ py::dict render_sequence(const PyScene& self, const py::object& frames, const st
   request.skip_existing = skip_existing;
   if (!shutter.is_none()) request.shutter = shutter.cast<double>();
   request.exr_compression = exr_compression;
+  // The passes as `--aov` names them: "depth,normal" or ["depth", "normal"].
+  if (py::isinstance<py::str>(aov)) {
+    request.aov = aov.cast<std::string>();
+  } else if (!aov.is_none()) {
+    for (const std::string& pass : aov.cast<std::vector<std::string>>())
+      request.aov += (request.aov.empty() ? "" : ",") + pass;
+  }
   sequence::SequenceResult result;
   std::vector<std::string> files;
   {
@@ -216,11 +224,13 @@ docs/images.md). width, height in pixels, samples per pixel (default: the scene'
       .def("render_sequence", &render_sequence, py::arg("frames") = py::none(), py::arg("output") = "",
            py::arg("width") = py::none(), py::arg("height") = py::none(), py::arg("samples") = py::none(),
            py::arg("threads") = 0, py::arg("skip_existing") = false, py::arg("shutter") = py::none(),
-           py::arg("exr_compression") = sequence::default_exr_compression,
+           py::arg("exr_compression") = sequence::default_exr_compression, py::arg("aov") = py::none(),
            R"(Writes frames as `pace render` does (the same pipeline, the same files).
 
 frames: a frame list ("1-48x2,60"), a list, or None for the scene's range. output: a pattern
-("out/ball.####.exr"; default out/<scene>.####.exr). shutter in frames. Returns {frames, files,
+("out/ball.####.exr"; default out/<scene>.####.exr). shutter in frames. aov: passes beside the
+beauty, as `pace render --aov` takes them ("depth,normal,motion,cryptomatte" or a list; EXR with
+a lossless compression only; docs/images.md). Returns {frames, files,
 kept, rays, trace_seconds, total_seconds}; a frame that cannot be rendered or written raises
 RuntimeError.)");
   module.def("load", &load, py::arg("path"), py::arg("animation") = py::none(), py::arg("fps") = py::none(),

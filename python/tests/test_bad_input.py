@@ -16,7 +16,7 @@ SCENES = os.path.join(BAD_INPUT_DIR, "scenes")
 
 # Keyword arguments take the place of these options.
 RENDER_OPTIONS = {"--frames": "frames", "-o": "output", "--width": "width", "--height": "height",
-                  "--samples": "samples", "--exr-compression": "exr_compression", "--threads": "threads"}
+                  "--samples": "samples", "--exr-compression": "exr_compression", "--threads": "threads", "--aov": "aov"}
 LOAD_OPTIONS = {"--animation": "animation", "--camera": "camera", "--fps": "fps"}
 RETIME_OPTIONS = {"--node": "node", "-o": "output", "--ease": "ease", "--ease-in": "ease_in",
                   "--ease-out": "ease_out", "--frames": "frames", "--fps": "fps", "--animation": "animation",

@@ -83,3 +83,17 @@ def test_render_sequence_writes_what_pace_render_writes(tmp_path):
     for frame in [1, 2, 3]:
         np.testing.assert_array_equal(read_exr(str(tmp_path / f"py.{frame:04d}.exr")),
                                       read_exr(str(tmp_path / f"cli.{frame:04d}.exr")))
+
+
+def test_render_sequence_writes_the_passes_pace_render_writes(tmp_path):
+    """aov= as a list gives the channels and pixels of `pace render --aov depth,cryptomatte`."""
+    scene = pace.load(SCENE)
+    scene.render_sequence(frames="2", output=str(tmp_path / "py.####.exr"), width=48, height=27, samples=2,
+                          aov=["depth", "cryptomatte"])
+    run("render", SCENE, "--frames", "2", "-o", str(tmp_path / "cli.####.exr"), "--width", "48", "--height", "27",
+        "--samples", "2", "--aov", "depth,cryptomatte", "--quiet")
+    ours, theirs = (oiio.ImageBuf(str(tmp_path / f"{who}.0002.exr")) for who in ("py", "cli"))
+    names = list(ours.spec().channelnames)
+    assert "Z" in names and "CryptoObject00.R" in names
+    assert names == list(theirs.spec().channelnames)
+    np.testing.assert_array_equal(ours.get_pixels(oiio.FLOAT), theirs.get_pixels(oiio.FLOAT))
