@@ -95,4 +95,6 @@ pace_add_end_to_end_test("cli: render passes"
 # without Blender).
 pace_add_end_to_end_test("cli: cryptomatte in Blender's compositor"
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cryptomatte_blender_test.sh $<TARGET_FILE:pace> ${PROJECT_SOURCE_DIR})
-set_tests_properties("cli: cryptomatte in Blender's compositor" PROPERTIES LABELS "end_to_end;reference")
+if(PACE_END_TO_END_TESTS)  # without them (the sanitizer pass) the test is not declared
+  set_tests_properties("cli: cryptomatte in Blender's compositor" PROPERTIES LABELS "end_to_end;reference")
+endif()
