@@ -225,6 +225,19 @@ try:
     check("  ... and the asset is still untouched", read(asset) == asset_bytes)
     status, _, data = request(glb_port, "POST", "/api/retime", json.dumps(dict(request_body, node="nobody", output="x.glb")))
     check("an unknown node: 400", status == 400, data)
+    # Timings pace retime refuses are refused here too, by their pointer, with nothing written.
+    for timing, pointer in [({"type": "ease-in-out", "ease": "sin"}, "/timing/ease"),
+                            ({"type": "constant_speed"}, "/timing/type"),
+                            ({"type": "ease-in-out", "ease": "constant-acceleration", "ease_in": 0.7, "ease_out": 0.5},
+                             "/timing/ease_in"),
+                            ({"type": "distance-time"}, "/timing/type distance-time"),
+                            ({"type": "distance-time", "knots": [[0, 0], "x"]}, "/timing/knots/1")]:
+        body = dict(request_body, output="bad.glb", timing=timing)
+        status, _, data = request(glb_port, "POST", "/api/retime", json.dumps(body))
+        error = json.loads(data).get("error", "")
+        check(f"timing {json.dumps(timing)}: 400 naming {pointer}, nothing written",
+              status == 400 and error.startswith(f"request body: {pointer}") and
+              not os.path.exists(os.path.join(assets, "bad.glb")), data)
     status, _, _ = request(glb_port, "POST", "/api/retime", json.dumps(request_body), {"Content-Type": "text/plain"})
     check("POST /api/retime as text/plain: 415", status == 415, status)
     glb_server.terminate()

@@ -8,6 +8,8 @@
 
 #include "pace/base/input_error.h"
 #include "pace/base/json_text.h"
+#include "pace/export/retime_timing.h"
+#include "pace/measure/retime_figures.h"
 #include "pace/measure/speed_samples.h"
 #include "pace/scene/scene_loader.h"
 #include "timing_knots.h"
@@ -16,18 +18,9 @@ namespace pace::review {
 namespace {
 
 namespace fs = std::filesystem;
-using Kind = anim::DistanceTimingKind;
 
 [[noreturn]] void refuse(const std::string& pointer, const std::string& what) {
   throw base::InputError(fmt::format("request body: {}: {}", pointer, what));
-}
-
-double timing_fraction(const nlohmann::json& object, const char* key, double fallback) {
-  if (!object.contains(key)) return fallback;
-  const nlohmann::json& value = object[key];
-  if (!value.is_number() || !(value.get<double>() >= 0 && value.get<double>() <= 1))
-    refuse(fmt::format("/timing/{}", key), "expected a fraction from 0 to 1");
-  return value.get<double>();
 }
 
 nlohmann::json measures_json(const measure::ObjectSpeed& speed) {
@@ -35,12 +28,6 @@ nlohmann::json measures_json(const measure::ObjectSpeed& speed) {
           {"mean_step", speed.summary.mean_step},
           {"cv", speed.summary.cv},
           {"still", speed.summary.still}};
-}
-
-measure::ObjectSpeed measure_retimed_node(const scene::Scene& scene, const exporter::RetimeResult& result) {
-  std::vector<int> frames;
-  for (int f = result.first_frame; f <= result.last_frame; ++f) frames.push_back(f);
-  return measure::measure_speeds(scene, frames, {result.node_name}).front();
 }
 
 // The output: a plain file name in the asset's folder, never the asset itself.
@@ -105,39 +92,38 @@ EditAnswer asset_node_timing(const fs::path& asset, const scene::AssetOptions& o
 
 exporter::RetimeTiming retime_timing_from_json(const nlohmann::json& timing) {
   if (!timing.is_object()) refuse("/timing", "expected a timing object, e.g. {\"type\": \"constant-speed\"}");
-  const std::string type = timing.value("type", std::string());
-  exporter::RetimeTiming result;
-  if (type == anim::distance_timing_kind_name(Kind::constant_speed)) {
-    result.kind = Kind::constant_speed;
-  } else if (type == anim::distance_timing_kind_name(Kind::parametric)) {
-    result.kind = Kind::parametric;
-  } else if (type == anim::ease_in_out_name) {
-    const std::string ease = timing.value("ease", std::string(anim::distance_timing_kind_name(Kind::sine_ease)));
-    if (ease == anim::distance_timing_kind_name(Kind::sine_ease)) {
-      result.kind = Kind::sine_ease;
-    } else if (ease == anim::distance_timing_kind_name(Kind::acceleration_ease)) {
-      result.kind = Kind::acceleration_ease;
-      result.ease_in = timing_fraction(timing, "ease_in", result.ease_in);
-      result.ease_out = timing_fraction(timing, "ease_out", result.ease_out);
-      if (result.ease_in + result.ease_out > 1) refuse("/timing", "expected ease_in + ease_out ≤ 1");
-    } else {
-      refuse("/timing/ease", fmt::format("\"{}\": expected sine or constant-acceleration", ease));
-    }
-  } else if (type == anim::distance_timing_kind_name(Kind::distance_curve)) {
-    result.kind = Kind::distance_curve;
-    if (!timing.contains("knots") || !timing["knots"].is_array() || timing["knots"].empty())
-      refuse("/timing/knots", "expected knots [[frame, fraction], ...]");
-    for (std::size_t k = 0; k < timing["knots"].size(); ++k) {
-      const nlohmann::json& knot = timing["knots"][k];
+  // The JSON read into the words pace retime and pace.retime give; the export library checks them.
+  exporter::RetimeTimingWords words;
+  if (!timing.contains("type") || !timing["type"].is_string())
+    refuse("/timing/type", "expected constant-speed, ease-in-out, distance-time or parametric");
+  words.type = timing["type"].get<std::string>();
+  if (timing.contains("ease")) {
+    if (!timing["ease"].is_string()) refuse("/timing/ease", "expected sine or constant-acceleration");
+    words.ease = timing["ease"].get<std::string>();
+  }
+  for (const auto& [key, fraction] : {std::pair{"ease_in", &words.ease_in}, std::pair{"ease_out", &words.ease_out}}) {
+    if (!timing.contains(key)) continue;
+    if (!timing[key].is_number()) refuse(fmt::format("/timing/{}", key), "expected a fraction from 0 to 1");
+    *fraction = timing[key].get<double>();
+  }
+  if (timing.contains("knots")) {
+    const nlohmann::json& knots = timing["knots"];
+    if (!knots.is_array() || knots.empty()) refuse("/timing/knots", "expected knots [[frame, fraction], ...]");
+    words.knots.emplace();
+    for (std::size_t k = 0; k < knots.size(); ++k) {
+      const nlohmann::json& knot = knots[k];
       if (!knot.is_array() || knot.size() != 2 || !knot[0].is_number() || !knot[1].is_number())
         refuse(fmt::format("/timing/knots/{}", k), "expected a knot [frame, fraction]");
-      result.knots.push_back({knot[0].get<double>(), knot[1].get<double>()});
+      words.knots->push_back({knot[0].get<double>(), knot[1].get<double>()});
     }
-  } else {
-    refuse("/timing/type",
-           fmt::format("\"{}\": expected constant-speed, ease-in-out, distance-time or parametric", type));
   }
-  return result;
+  const exporter::RetimeTimingArguments arguments{"/timing/type", "/timing/ease", "/timing/ease_in", "/timing/ease_out",
+                                                  "/timing/knots [[frame, fraction], ...]"};
+  try {
+    return exporter::retime_timing_from(words, arguments);
+  } catch (const base::InputError& e) {
+    throw base::InputError(fmt::format("request body: {}", e.what()));
+  }
 }
 
 EditAnswer retime_asset(const fs::path& asset, const scene::AssetOptions& options, const std::string& body) {
@@ -169,17 +155,19 @@ EditAnswer retime_asset(const fs::path& asset, const scene::AssetOptions& option
       retime.first_frame = range[0].get<int>();
       retime.last_frame = range[1].get<int>();
     }
-    const exporter::RetimeResult result = exporter::retime_gltf(retime, exporter::gltf_container_for(output));
-    const measure::ObjectSpeed before = measure_retimed_node(scene::scene_from_asset(result.input, options), result);
+    // Retimed, measured and (where retiming the node alone cannot change its world speed) refused as
+    // pace retime does, before anything is written.
+    const measure::RetimeFigures figures =
+        measure::retime_with_figures(retime, exporter::gltf_container_for(output), output.string());
+    const exporter::RetimeResult& result = figures.result;
     exporter::write_gltf_output(output, result.bytes);
-    const measure::ObjectSpeed after = measure_retimed_node(scene::load_scene(output.string(), options), result);
     return {200,
             {{"ok", true},
              {"output", output.filename().string()},
              {"node", result.node_name},
              {"frames", {result.first_frame, result.last_frame}},
-             {"before", measures_json(before)},
-             {"after", measures_json(after)}},
+             {"before", measures_json(figures.before)},
+             {"after", measures_json(figures.after)}},
             {}};
   } catch (const std::invalid_argument& e) {
     return {400, {{"error", e.what()}}, {}};
