@@ -1,6 +1,7 @@
 """pace, the motion preview renderer, from Python (docs/python.md).
 
-pace.anim       motion curves: Path x(u) with its arc length, Curve v(t), DistanceTiming s(t)
+pace.anim       motion curves: Path x(u) with its arc length, Curve v(t), DistanceTiming s(t),
+                TimeWarp w(t) (sampled motion retimed by distance)
 pace.load       a scene file or glTF asset -> Scene (.speed(), .render(), .render_sequence())
 pace.measure_positions   sampled world positions measured as `pace speed` measures them
 pace.retime     a glTF node's motion retimed by distance, as `pace retime`

@@ -85,3 +85,39 @@ class DistanceTiming:
     @overload
     def distance(self, t: npt.ArrayLike) -> Array:
         """s(t), scene units."""
+
+class TimeWarp:
+    """w(t) = tau(s(t)): motion sampled at times tau (frames) retimed by distance, as pace retime."""
+
+    def __init__(
+        self,
+        times: npt.ArrayLike,
+        positions: npt.ArrayLike,
+        timing: str = "constant-speed",
+        ease: Optional[str] = None,
+        ease_in: Optional[float] = None,
+        ease_out: Optional[float] = None,
+        knots: Optional[Sequence[Tuple[float, float]]] = None,
+    ) -> None: ...
+    @property
+    def length(self) -> float:
+        """Arc length of the sampled trajectory, scene units."""
+    @property
+    def start(self) -> float: ...
+    @property
+    def end(self) -> float: ...
+    @overload
+    def warp(self, t: float) -> float: ...
+    @overload
+    def warp(self, t: npt.ArrayLike) -> Array:
+        """w(t), original frames."""
+    @overload
+    def rate(self, t: float, side: str = "right") -> float: ...
+    @overload
+    def rate(self, t: npt.ArrayLike, side: str = "right") -> Array:
+        """w'(t), original frames per frame; side "left" or "right" at a kink."""
+    @overload
+    def distance(self, t: float) -> float: ...
+    @overload
+    def distance(self, t: npt.ArrayLike) -> Array:
+        """s(t), scene units."""

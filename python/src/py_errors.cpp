@@ -51,8 +51,15 @@ void read_asset_place(const std::string& place, Place& where) {
   }
 }
 
+// The package holding this extension: "pace", or another name where a copy of the package lives
+// inside another one (the Blender add-on's pace_timing.pace).
+std::string& package_name() {
+  static std::string name = "pace";
+  return name;
+}
+
 void raise_input_error(const std::string& message, const Place& where) {
-  const py::object input_error = py::module_::import("pace").attr("InputError");
+  const py::object input_error = py::module_::import(package_name().c_str()).attr("InputError");
   const py::object error =
       input_error(text_of(message), py::arg("file") = where.file, py::arg("pointer") = where.pointer,
                   py::arg("line") = where.line, py::arg("column") = where.column);
@@ -61,7 +68,9 @@ void raise_input_error(const std::string& message, const Place& where) {
 
 }  // namespace
 
-void register_errors(py::module_&) {
+void register_errors(py::module_& module) {
+  const std::string name = py::str(module.attr("__name__"));  // "pace._pace" as imported
+  if (const std::size_t dot = name.rfind('.'); dot != std::string::npos) package_name() = name.substr(0, dot);
   py::register_exception_translator([](std::exception_ptr thrown) {
     try {
       if (thrown) std::rethrow_exception(thrown);

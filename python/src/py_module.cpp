@@ -13,6 +13,7 @@ PYBIND11_MODULE(_pace, module) {
   register_path(anim);
   register_curve(anim);
   register_distance_timing(anim);
+  register_time_warp(anim);
   register_scene(module);
   register_measure_positions(module);
   register_retime(module);

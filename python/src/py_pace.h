@@ -22,6 +22,10 @@
 #include "pace/base/input_error.h"
 #include "pace/measure/speed_samples.h"
 
+namespace pace::exporter {
+struct RetimeTiming;
+}
+
 namespace pace::python {
 
 namespace py = pybind11;
@@ -76,6 +80,10 @@ py::array_t<double> array_of(const std::vector<glm::dvec2>& points);
 py::dict speed_dict(const measure::ObjectSpeed& object, const nlohmann::json& reported);
 py::dict speed_dict(const measure::ObjectSpeed& object);
 
+// pace.retime's and pace.anim.TimeWarp's timing: the word and the keywords ease, ease_in, ease_out
+// and knots ([(frame, fraction), ...]) checked by the export library as `pace retime` checks them.
+exporter::RetimeTiming retime_timing_from_keywords(const std::string& word, const py::dict& keys);
+
 // Each binding file's part of the module.
 void register_errors(py::module_& module);
 void register_path(py::module_& anim);
@@ -84,6 +92,7 @@ void register_distance_timing(py::module_& anim);
 void register_scene(py::module_& module);
 void register_measure_positions(py::module_& module);
 void register_retime(py::module_& module);
+void register_time_warp(py::module_& anim);
 
 // An anim factory's std::invalid_argument is the caller's bad argument: rethrown as base::InputError
 // (pace.InputError in Python) with `what` in front, e.g. "Path: point 2: ...".

@@ -21,25 +21,6 @@ namespace {
 const std::vector<std::string> timing_keywords{"ease",   "ease_in", "ease_out",  "knots",
                                                "frames", "fps",     "animation", "scope"};
 
-// The keywords as the export library checks them for `pace retime` and the module alike, named
-// as Python spells them.
-exporter::RetimeTiming timing_from(const std::string& word, const py::dict& keys) {
-  exporter::RetimeTimingWords words{word, std::nullopt, std::nullopt, std::nullopt, std::nullopt};
-  if (keys.contains("ease")) words.ease = keys["ease"].cast<std::string>();
-  if (keys.contains("ease_in")) words.ease_in = keys["ease_in"].cast<double>();
-  if (keys.contains("ease_out")) words.ease_out = keys["ease_out"].cast<double>();
-  if (keys.contains("knots")) {
-    const DoubleArray array = DoubleArray::ensure(keys["knots"]);
-    if (!array || array.ndim() != 2 || array.shape(1) != 2)
-      throw base::InputError("knots: expected [(frame, fraction of the length), ...]");
-    words.knots.emplace();
-    for (py::ssize_t i = 0; i < array.shape(0); ++i) words.knots->push_back({array.at(i, 0), array.at(i, 1)});
-  }
-  const exporter::RetimeTimingArguments arguments{"timing", "ease", "ease_in", "ease_out",
-                                                  "knots=[(frame, fraction), ...], e.g. [(0, 0), (48, 1)]"};
-  return exporter::retime_timing_from(words, arguments);
-}
-
 py::dict figures(const measure::ObjectSpeed& speed) {
   py::dict result;
   result["length"] = speed.length;
@@ -62,7 +43,7 @@ py::dict retime(const std::string& asset, const std::string& node, const std::st
   request.node = node;
   request.with_children = with_children;
   try {
-    request.timing = timing_from(timing, keys);
+    request.timing = retime_timing_from_keywords(timing, keys);
     if (keys.contains("scope") && !keys["scope"].is_none())
       request.scope = exporter::retime_scope_from(keys["scope"].cast<std::string>(), "scope");
     if (keys.contains("frames")) {
@@ -110,6 +91,25 @@ py::dict retime(const std::string& asset, const std::string& node, const std::st
 }
 
 }  // namespace
+
+// The keywords as the export library checks them for `pace retime` and the module alike, named
+// as Python spells them.
+exporter::RetimeTiming retime_timing_from_keywords(const std::string& word, const py::dict& keys) {
+  exporter::RetimeTimingWords words{word, std::nullopt, std::nullopt, std::nullopt, std::nullopt};
+  if (keys.contains("ease")) words.ease = keys["ease"].cast<std::string>();
+  if (keys.contains("ease_in")) words.ease_in = keys["ease_in"].cast<double>();
+  if (keys.contains("ease_out")) words.ease_out = keys["ease_out"].cast<double>();
+  if (keys.contains("knots")) {
+    const DoubleArray array = DoubleArray::ensure(keys["knots"]);
+    if (!array || array.ndim() != 2 || array.shape(1) != 2)
+      throw base::InputError("knots: expected [(frame, fraction of the length), ...]");
+    words.knots.emplace();
+    for (py::ssize_t i = 0; i < array.shape(0); ++i) words.knots->push_back({array.at(i, 0), array.at(i, 1)});
+  }
+  const exporter::RetimeTimingArguments arguments{"timing", "ease", "ease_in", "ease_out",
+                                                  "knots=[(frame, fraction), ...], e.g. [(0, 0), (48, 1)]"};
+  return exporter::retime_timing_from(words, arguments);
+}
 
 void register_retime(py::module_& module) {
   module.def("retime", &retime, py::arg("asset"), py::arg("node"), py::arg("output"),

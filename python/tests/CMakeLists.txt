@@ -1,7 +1,7 @@
 # The module's tests, in Python (pytest, Debian's python3-pytest), run by Debian's Python with the
 # build tree's package first on its path (and no __pycache__ written into the sources). One ctest
 # test per file; a missing reference (SciPy, Blender, the pace executable) exits 77, a skip.
-set(pace_python_tests test_anim test_scene test_bad_input test_retime test_measure_positions test_blender
+set(pace_python_tests test_anim test_scene test_bad_input test_retime test_measure_positions test_time_warp test_blender
                       test_install)
 foreach(test ${pace_python_tests})
   add_test(NAME "python: ${test}"

@@ -16,6 +16,7 @@
 #include "pace/base/closest_match.h"
 #include "pace/base/input_error.h"
 #include "pace/export/retime_keys.h"
+#include "pace/export/retime_timing.h"
 #include "pace/gltf/gltf_model.h"
 #include "pace/gltf/image_format.h"
 #include "pace/scene/asset_scene.h"
@@ -263,26 +264,7 @@ class Retimer {
 
   anim::DistanceTiming timing() const {
     const anim::FrameInterval frames{static_cast<double>(result_.first_frame), static_cast<double>(result_.last_frame)};
-    const RetimeTiming& timing = request_.timing;
-    using Kind = anim::DistanceTimingKind;
-    switch (timing.kind) {
-      case Kind::sine_ease: return anim::DistanceTiming::sine_ease(frames);
-      case Kind::acceleration_ease:
-        return anim::DistanceTiming::acceleration_ease(frames, timing.ease_in, 1 - timing.ease_out);
-      case Kind::distance_curve:
-        if (timing.knots.size() < 2 || timing.knots.front().time != frames.start ||
-            timing.knots.back().time != frames.end) {
-          fail("--timing", fmt::format("distance-time: the knots must start at frame {} and end at frame {} (the "
-                                       "frames retimed), got {} knot(s) from {} to {}",
-                                       result_.first_frame, result_.last_frame, timing.knots.size(),
-                                       timing.knots.empty() ? 0.0 : timing.knots.front().time,
-                                       timing.knots.empty() ? 0.0 : timing.knots.back().time));
-        }
-        return anim::DistanceTiming::distance_curve(timing.knots);
-      case Kind::parametric: return anim::DistanceTiming::parametric(frames);
-      case Kind::constant_speed: break;
-    }
-    return anim::DistanceTiming::constant_speed(frames);
+    return retime_timing_over(request_.timing, frames);  // its std::invalid_argument: measure()'s --timing error
   }
 
   // The trajectory: the node's origin in world space (its ancestors' channels composed), or, in node

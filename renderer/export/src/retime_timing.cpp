@@ -1,5 +1,7 @@
 #include "pace/export/retime_timing.h"
 
+#include <stdexcept>
+
 #include <fmt/format.h>
 
 #include "pace/base/closest_match.h"
@@ -72,6 +74,27 @@ RetimeTiming retime_timing_from(const RetimeTimingWords& words, const RetimeTimi
                                        arguments.ease_in, arguments.ease_out, timing.ease_in, timing.ease_out));
   }
   return timing;
+}
+
+anim::DistanceTiming retime_timing_over(const RetimeTiming& timing, anim::FrameInterval frames) {
+  switch (timing.kind) {
+    case Kind::sine_ease: return anim::DistanceTiming::sine_ease(frames);
+    case Kind::acceleration_ease:
+      return anim::DistanceTiming::acceleration_ease(frames, timing.ease_in, 1 - timing.ease_out);
+    case Kind::distance_curve:
+      if (timing.knots.size() < 2 || timing.knots.front().time != frames.start ||
+          timing.knots.back().time != frames.end) {
+        throw std::invalid_argument(fmt::format(
+            "distance-time: the knots must start at frame {} and end at frame {} (the frames retimed), got {} "
+            "knot(s) from {} to {}",
+            frames.start, frames.end, timing.knots.size(), timing.knots.empty() ? 0.0 : timing.knots.front().time,
+            timing.knots.empty() ? 0.0 : timing.knots.back().time));
+      }
+      return anim::DistanceTiming::distance_curve(timing.knots);
+    case Kind::parametric: return anim::DistanceTiming::parametric(frames);
+    case Kind::constant_speed: break;
+  }
+  return anim::DistanceTiming::constant_speed(frames);
 }
 
 RetimeScope retime_scope_from(std::string_view word, std::string_view argument) {

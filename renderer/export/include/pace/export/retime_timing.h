@@ -40,6 +40,11 @@ const std::vector<std::string>& retime_ease_words();
 // by retime_gltf.
 RetimeTiming retime_timing_from(const RetimeTimingWords& words, const RetimeTimingArguments& arguments = {});
 
+// The timing over the frames retimed [A, B] (pace retime, pace.anim.TimeWarp, the Blender add-on).
+// Throws std::invalid_argument when distance-time's knots do not start at A and end at B, or (anim's
+// check) their times do not increase or their fractions decrease.
+anim::DistanceTiming retime_timing_over(const RetimeTiming& timing, anim::FrameInterval frames);
+
 // The scope a word names (node, animation); an InputError naming `argument` for another word.
 RetimeScope retime_scope_from(std::string_view word, std::string_view argument);
 
