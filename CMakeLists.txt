@@ -61,6 +61,7 @@ if(PACE_BUILD_RENDERER)
   endforeach()
   if(PACE_BUILD_PYTHON)
     add_subdirectory(python)
+    add_subdirectory(blender)  # the add-on's zip carries the module
   endif()
 endif()
 if(PACE_BUILD_TESTS)
