@@ -188,6 +188,34 @@ def case_measure():
     check(abs(ball["pace_worst_step"] - abs(steps[worst] - mean) / mean) <= 1e-9, "worst step")
     check(list(ball["pace_worst_frames"]) == [FIRST + worst, FIRST + worst + 1], "worst step's frames")
     check(bpy.data.images.get("pace speed: Ball") is not None, "the speed graph image")
+    drawn = drawn_panel()
+    check("cv: %.4g" % cv in drawn and "pace.retime" in drawn, "the panel shows %s" % drawn)
+
+
+class RecordingLayout:
+    """Stands in for a UI layout in background mode (no window): records what the panel draws."""
+
+    def __init__(self, record):
+        self.record = record
+
+    def __getattr__(self, name):
+        def call(*args, **keywords):
+            self.record.append((name, args, keywords))
+            return RecordingLayout(self.record)
+
+        return call
+
+    def __setattr__(self, name, value):  # an operator button's properties
+        object.__setattr__(self, name, value)
+
+
+def drawn_panel():
+    record = []
+    panel = bpy.types.PACE_PT_timing
+    check(panel.poll(bpy.context), "the panel polls on the active object")
+    stand_in = type("Drawn", (), {"layout": RecordingLayout(record)})()
+    panel.draw(stand_in, bpy.context)
+    return repr(record)
 
 
 def case_constant_speed():
@@ -324,6 +352,14 @@ def case_refusals():
     refused("knots", timing="DISTANCE_TIME", knots="[[1, 0], [20, 1]]")
     refused("pace_fraction", timing="FCURVE")
     refused("ease", timing="EASE_IN_OUT", ease="CONSTANT_ACCELERATION", ease_in=0.7, ease_out=0.5)
+    layered = curved_ball()
+    layered.animation_data.nla_tracks.new().strips.new("layer", 1, bpy.data.actions.new("Layer"))
+    activate(layered)
+    refused("NLA strips")
+    driven = curved_ball()
+    driven.driver_add("location", 2).driver.expression = "frame / 10"
+    activate(driven)
+    refused("driver on location[2]")
 
 
 def main():
