@@ -362,6 +362,18 @@ def case_refusals():
     refused("driver on location[2]")
 
 
+def case_module_from_sys_path():
+    import os
+
+    from pace_timing import pace_module
+
+    module = pace_module.pace()
+    addon = os.path.dirname(os.path.abspath(pace_module.__file__))
+    print("pace from %s" % module.__file__)
+    check(not os.path.abspath(module.__file__).startswith(addon), "pace came from inside the add-on")
+    case_measure()
+
+
 def main():
     bpy.ops.preferences.addon_install(filepath=ZIP)
     bpy.ops.preferences.addon_enable(module="pace_timing")
