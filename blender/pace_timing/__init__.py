@@ -14,7 +14,6 @@ bl_info = {
     "location": "3D View > Sidebar > pace",
     "description": "Measure the active object's world speed (cv, steps) and retime it to constant speed, "
     "an ease or a distance-time curve",
-    "doc_url": "https://example.invalid/pace/docs/blender.md",
     "category": "Animation",
 }
 
