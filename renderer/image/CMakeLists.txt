@@ -2,6 +2,6 @@
 # sources; its headers expose only glm and the standard library.
 pace_add_library(pace_image
   SOURCES src/aov.cpp src/frame_list.cpp src/frame_pattern.cpp src/frame_rate.cpp src/image.cpp src/cryptomatte.cpp src/image_output.cpp src/murmur_hash3.cpp
-          src/sequence_pattern.cpp src/srgb.cpp
+          src/sequence_frames.cpp src/sequence_pattern.cpp src/srgb.cpp
   PUBLIC pace_base glm::glm
   PRIVATE OpenImageIO::OpenImageIO fmt::fmt)

@@ -7,18 +7,13 @@
 #include <vector>
 
 #include "pace/image/image.h"
+#include "pace/image/sequence_frames.h"
 
 namespace pace::pictures {
 
-struct SequenceFrame {
-  int frame = 0;
-  std::string path;
-};
-
-// The frames of `pattern`: those of `frame_list` ("1-48x2,60") when not empty, else every frame
-// found on disk. Throws base::InputError naming the pattern or the list when it is malformed,
-// when no frame is found, or when a listed frame's file does not exist (naming it).
-std::vector<SequenceFrame> list_sequence(const std::string& pattern, const std::string& frame_list);
+// The frames of a pattern, listed (pace_image, where pace_measure lists them too).
+using image::list_sequence;
+using image::SequenceFrame;
 
 // Reads one frame as linear RGB (image::read_image). With a positive width and height, the
 // frame must have that size. Throws base::InputError naming the file when it is unreadable or
