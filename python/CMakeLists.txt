@@ -11,7 +11,8 @@ find_package(pybind11 2.10 CONFIG REQUIRED)
 
 pybind11_add_module(_pace MODULE NO_EXTRAS
   src/py_module.cpp src/py_conversions.cpp src/py_errors.cpp src/py_path.cpp src/py_curve.cpp
-  src/py_distance_timing.cpp src/py_scene.cpp src/py_measure_positions.cpp src/py_retime.cpp)
+  src/py_distance_timing.cpp src/py_scene.cpp src/py_measure_positions.cpp src/py_retime.cpp
+  src/py_speed_from_frames.cpp)
 target_link_libraries(_pace PRIVATE pace_anim pace_sequence pace_measure pace_export pace_version TBB::tbb
                                     fmt::fmt pace_warnings)
 # The package as Python imports it, in the build tree: build/python/pace/ (PYTHONPATH=build/python).

@@ -4,6 +4,7 @@ pace.anim       motion curves: Path x(u) with its arc length, Curve v(t), Distan
 pace.load       a scene file or glTF asset -> Scene (.speed(), .render(), .render_sequence())
 pace.measure_positions   sampled world positions measured as `pace speed` measures them
 pace.retime     a glTF node's motion retimed by distance, as `pace retime`
+pace.speed_from_frames   an object's speed from EXR frames' Cryptomatte, as `pace speed --from-frames`
 pace.InputError bad input (a ValueError) naming the file and the place
 """
 
@@ -26,9 +27,9 @@ class InputError(ValueError):
 import sys as _sys
 
 from . import _pace
-from ._pace import Scene, __version__, load, measure_positions, retime
+from ._pace import Scene, __version__, load, measure_positions, retime, speed_from_frames
 
 anim = _pace.anim
 _sys.modules[__name__ + ".anim"] = anim  # `import pace.anim` and `from pace.anim import Path`
 
-__all__ = ["InputError", "Scene", "__version__", "anim", "load", "measure_positions", "retime"]
+__all__ = ["InputError", "Scene", "__version__", "anim", "load", "measure_positions", "retime", "speed_from_frames"]

@@ -81,6 +81,11 @@ def measure_positions(
 ) -> dict[str, Any]:
     """(N,) whole frames and (N, 3) world positions measured as `pace speed` measures a node."""
 
+def speed_from_frames(
+    pattern: str, object: str, frames: str | None = None, fps: float | None = None
+) -> dict[str, Any]:
+    """An object's speed from EXR frames' Cryptomatte mattes, as `pace speed --from-frames`."""
+
 def retime(
     asset: str,
     node: str,

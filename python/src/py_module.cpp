@@ -15,5 +15,6 @@ PYBIND11_MODULE(_pace, module) {
   register_distance_timing(anim);
   register_scene(module);
   register_measure_positions(module);
+  register_speed_from_frames(module);
   register_retime(module);
 }

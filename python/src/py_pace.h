@@ -83,6 +83,7 @@ void register_curve(py::module_& anim);
 void register_distance_timing(py::module_& anim);
 void register_scene(py::module_& module);
 void register_measure_positions(py::module_& module);
+void register_speed_from_frames(py::module_& module);
 void register_retime(py::module_& module);
 
 // An anim factory's std::invalid_argument is the caller's bad argument: rethrown as base::InputError

@@ -1,5 +1,5 @@
 """The bad-input catalogue (tests/bad_input/catalogue.txt) through the module: every case, made
-the module's call (pace.load + Scene.render_sequence, or pace.retime), raises pace.InputError —
+the module's call (pace.load + Scene.render_sequence, pace.retime or pace.speed_from_frames), raises pace.InputError —
 a ValueError, never a crash or another error — with a one-line message holding the catalogue's
 text, names the file and its place where the catalogue does, and writes no file."""
 
@@ -21,6 +21,7 @@ LOAD_OPTIONS = {"--animation": "animation", "--camera": "camera", "--fps": "fps"
 RETIME_OPTIONS = {"--node": "node", "-o": "output", "--ease": "ease", "--ease-in": "ease_in",
                   "--ease-out": "ease_out", "--frames": "frames", "--fps": "fps", "--animation": "animation",
                   "--scope": "scope"}
+SPEED_OPTIONS = {"--from-frames": "pattern", "--object": "object", "--frames": "frames", "--fps": "fps"}
 NUMBERS = {"width", "height", "samples", "threads", "fps", "ease_in", "ease_out"}
 
 # Where a Python argument is typed and the option is text, the module's words differ from the
@@ -45,6 +46,9 @@ def read_catalogue():
                 continue
             first, extra, expected = (part.strip() for part in line.split("|", 2))
             command, scene = first.split(" ", 1) if " " in first else ("render", first)
+            if " " in scene:  # "speed --from-frames PATTERN": the options before the file lead the arguments
+                leading, scene = scene.rsplit(" ", 1)
+                extra = f"{leading} {scene} {extra}"
             cases.append(pytest.param(command, scene, shlex.split(extra), expected, id=f"{number}:{first} {extra}"))
     return cases
 
@@ -75,6 +79,12 @@ def call(command, scene, arguments, tmp):
             key = (LOAD_OPTIONS | RENDER_OPTIONS)[option]
             target[key] = number(value) if key in NUMBERS else value
         pace.load(scene, **load).render_sequence(**render)
+        return
+    if command == "speed":
+        keys = dict(zip(words[::2], words[1::2]))
+        assert set(keys) <= SPEED_OPTIONS.keys(), keys
+        keys = {SPEED_OPTIONS[option]: number(value) if option == "--fps" else value for option, value in keys.items()}
+        pace.speed_from_frames(keys.pop("pattern"), keys.pop("object"), **keys)
         return
     assert command == "retime"
     keys, timing, at = {}, "constant-speed", 0

@@ -27,11 +27,12 @@ namespace {
 const fs::path catalogue_dir = PACE_SOURCE_DIR "/tests/bad_input";
 
 struct Case {
-  int line = 0;                    // in catalogue.txt
-  std::string command = "render";  // the subcommand: "render", or the first word of the first column
-  std::string scene;               // in scenes/
-  std::vector<std::string> extra;  // arguments after the scene; "{tmp}" is the case's output directory
-  std::string expected;            // text the one-line error must contain
+  int line = 0;                      // in catalogue.txt
+  std::string command = "render";    // the subcommand: "render", or the first word of the first column
+  std::vector<std::string> leading;  // options before the file ("--from-frames" of `speed --from-frames PATTERN`)
+  std::string scene;                 // in scenes/ (or a frame pattern there)
+  std::vector<std::string> extra;    // arguments after the scene; "{tmp}" is the case's output directory
+  std::string expected;              // text the one-line error must contain
 };
 
 std::string trimmed(const std::string& text) {
@@ -51,9 +52,15 @@ std::vector<Case> read_catalogue() {
     const auto bar = line.find('|'), second = line.find('|', bar + 1);
     INFO("catalogue.txt:" << number << ": " << line);
     REQUIRE(second != std::string::npos);
-    Case entry{number, "render", trimmed(line.substr(0, bar)), {}, trimmed(line.substr(second + 1))};
+    Case entry{number, "render", {}, trimmed(line.substr(0, bar)), {}, trimmed(line.substr(second + 1))};
+    // "COMMAND [OPTION ...] FILE": the words between the command and the file go before the file.
     if (const auto space = entry.scene.find(' '); space != std::string::npos) {
       entry.command = entry.scene.substr(0, space);
+      entry.scene = trimmed(entry.scene.substr(space + 1));
+    }
+    if (const auto space = entry.scene.rfind(' '); space != std::string::npos) {
+      std::istringstream leading(entry.scene.substr(0, space));
+      for (std::string word; leading >> word;) entry.leading.push_back(word);
       entry.scene = trimmed(entry.scene.substr(space + 1));
     }
     std::istringstream words(line.substr(bar + 1, second - bar - 1));
@@ -104,10 +111,10 @@ class WorkingDirectory {
   fs::path previous_;
 };
 
-// Checks one case of `pace COMMAND`; `scene` is a path relative to scenes/ (or absolute). A command
-// other than render writes only where its arguments say (-o {tmp}/...).
-void check_case(const std::string& command, const std::string& scene, std::vector<std::string> extra,
-                const std::string& expected, const std::string& where) {
+// Checks one case of `pace COMMAND [LEADING...] SCENE EXTRA...`; `scene` is a path relative to scenes/ (or
+// absolute). A command other than render writes only where its arguments say (-o {tmp}/...).
+void check_case(const std::string& command, const std::vector<std::string>& leading, const std::string& scene,
+                std::vector<std::string> extra, const std::string& expected, const std::string& where) {
   ScratchDirectory scratch;
   const fs::path output = scratch.path() / "out";
   fs::create_directory(output);
@@ -116,11 +123,13 @@ void check_case(const std::string& command, const std::string& scene, std::vecto
     argument = replaced(argument, "{tmp}", output.string());
     has_output = has_output || argument == "-o";
   }
-  std::vector<std::string> arguments{command, scene};
+  std::vector<std::string> arguments{command};
+  arguments.insert(arguments.end(), leading.begin(), leading.end());
+  arguments.push_back(scene);
   arguments.insert(arguments.end(), extra.begin(), extra.end());
   if (!has_output && command == "render")
     arguments.insert(arguments.end(), {"-o", (output / "frame.####.png").string()});
-  arguments.push_back("--quiet");
+  if (command != "speed") arguments.push_back("--quiet");  // pace speed prints no progress
 
   int code = 0;
   std::string input_before, input_after;  // the input file is never written
@@ -146,7 +155,8 @@ TEST_CASE("every catalogued bad input exits 2 with its one-line message and writ
   const std::vector<Case> cases = read_catalogue();
   CHECK(cases.size() > 60);
   for (const Case& entry : cases)
-    check_case(entry.command, entry.scene, entry.extra, entry.expected, "catalogue.txt:" + std::to_string(entry.line));
+    check_case(entry.command, entry.leading, entry.scene, entry.extra, entry.expected,
+               "catalogue.txt:" + std::to_string(entry.line));
 }
 
 TEST_CASE("a scene file larger than the limit is refused before it is read", "[bad_input]") {
@@ -160,7 +170,7 @@ TEST_CASE("a scene file larger than the limit is refused before it is read", "[b
     for (int i = 0; i < 65; ++i) out << block;
     out << "\"}\n";
   }
-  check_case("render", huge, {}, "larger than the 64 MiB a scene file may have", "huge_file.json");
+  check_case("render", {}, huge, {}, "larger than the 64 MiB a scene file may have", "huge_file.json");
 }
 
 TEST_CASE("every catalogued warning: drawn (exit 0) with one warning line naming the file and the pointer",

@@ -32,6 +32,10 @@ pace_add_end_to_end_test("cli: render onto a full disk"
 pace_add_end_to_end_test("speed: cli" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/speed_cli_test.sh $<TARGET_FILE:pace>
   ${PROJECT_SOURCE_DIR})
 
+# `pace speed --from-frames` on pace's frames: the matte's steps against pace speed's projection.
+pace_add_end_to_end_test("speed: from frames" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/speed_from_frames_cli_test.sh
+  $<TARGET_FILE:pace>)
+
 # glTF assets through `pace render` and `pace speed` end to end (tests/gltf/assets/).
 pace_add_end_to_end_test("cli: gltf" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gltf_cli_test.sh $<TARGET_FILE:pace> ${PROJECT_SOURCE_DIR})
 

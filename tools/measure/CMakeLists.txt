@@ -1,11 +1,13 @@
 # pace_measure: how evenly objects travel — per frame u, s, world and screen position, steps and
 # speed of scene paths and glTF nodes, their summary (cv, worst step), and the report as a table,
-# JSON or CSV. `pace speed`, the review page and the retime report all measure through it
-# (retime_figures.h: pace_export's retime with its figures, for the command line and the module).
+# JSON or CSV; the same from frames' Cryptomatte mattes (frame_matte_speed.h). `pace speed`, the
+# review page and the retime report all measure through it (retime_figures.h: pace_export's retime
+# with its figures, for the command line and the module).
 pace_add_library(pace_measure
-  SOURCES src/node_speed.cpp src/position_speed.cpp src/retime_figures.cpp src/speed_report.cpp
-          src/speed_samples.cpp src/still_objects.cpp src/trajectory_length.cpp
+  SOURCES src/cryptomatte_coverage.cpp src/frame_matte_speed.cpp src/node_speed.cpp src/position_speed.cpp
+          src/retime_figures.cpp src/speed_report.cpp src/speed_samples.cpp src/still_objects.cpp src/trajectory_length.cpp
   # Public: speed_report.h returns nlohmann_json values; the samples name scene types; the retime
-  # figures hold pace_export's result.
-  PUBLIC pace_export pace_scene pace_world pace_anim nlohmann_json::nlohmann_json glm::glm
-  PRIVATE fmt::fmt)
+  # figures hold pace_export's result; frame_matte_speed.h lists frames as pace_image does.
+  PUBLIC pace_export pace_scene pace_world pace_image pace_anim nlohmann_json::nlohmann_json glm::glm
+  # Private: OpenImageIO reads the Cryptomatte of frames rendered elsewhere (cryptomatte_coverage.h).
+  PRIVATE OpenImageIO::OpenImageIO fmt::fmt)

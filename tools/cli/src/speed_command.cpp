@@ -1,5 +1,6 @@
 // `pace speed`: how evenly path objects travel — numbers per frame (table, JSON or CSV), a
-// uniformity check for scripts and CI, a speed graph and a stroboscopic image.
+// uniformity check for scripts and CI, a speed graph and a stroboscopic image. With --from-frames,
+// the same numbers measured from a rendered sequence's Cryptomatte mattes (frame_matte_speed.h).
 
 #include <cstdio>
 #include <filesystem>
@@ -15,6 +16,7 @@
 #include "pace/cli/command.h"
 #include "pace/cli/render_options.h"
 #include "pace/image/frame_list.h"
+#include "pace/measure/frame_matte_speed.h"
 #include "pace/measure/speed_report.h"
 #include "pace/measure/speed_samples.h"
 #include "pace/pictures/picture_limits.h"
@@ -29,6 +31,7 @@ namespace {
 
 struct SpeedOptions {
   std::string scene;
+  std::string from_frames;  // a frame pattern: measure its EXRs' Cryptomatte instead of a scene
   std::vector<std::string> objects;
   std::string frames;  // empty: the scene's range
   bool json = false;
@@ -44,16 +47,17 @@ struct SpeedOptions {
 };
 
 struct Measured {
-  scene::Scene scene;
+  std::string source;                 // the scene file, or the frame pattern
+  std::optional<scene::Scene> scene;  // none from frames
   std::vector<measure::ObjectSpeed> objects;
   std::vector<measure::ObjectSpeed> compared;  // the same objects under --compare-timing
 };
 
 // Everything that depends only on the input; throws base::InputError (SceneError included) for bad input.
-Measured measure(const SpeedOptions& options, const std::string& scene_file) {
+Measured measure_scene(const SpeedOptions& options) {
   Measured result;
-  result.scene = scene::load_scene(scene_file, options.asset);
-  const scene::Scene& scene = result.scene;
+  result.source = sequence::resolve_scene_path(options.scene).file;
+  const scene::Scene& scene = result.scene.emplace(scene::load_scene(result.source, options.asset));
   const std::vector<int> frames = sequence::requested_frames(options.frames, scene);
   if (options.strobe_every < 1)
     throw base::InputError(fmt::format("--strobe-every {}: expected 1 or more", options.strobe_every));
@@ -66,22 +70,37 @@ Measured measure(const SpeedOptions& options, const std::string& scene_file) {
     for (const measure::ObjectSpeed& object : result.objects)
       result.compared.push_back(measure::measure_object_speed(scene, object.object, frames, other_timing));
   }
+  print_warnings("speed", scene);
   return result;
 }
 
+Measured measure_frames(const SpeedOptions& options) {
+  if (!options.scene.empty())
+    throw base::InputError(fmt::format("--from-frames measures frames: give no scene ({})", options.scene));
+  if (!options.strobe.empty() || !options.compare_timing.empty() || !options.asset.camera.empty() ||
+      !options.asset.animation.empty()) {
+    throw base::InputError("--from-frames: --strobe, --compare-timing, --camera and --animation need a scene");
+  }
+  measure::FramesSpeed measured =
+      measure::measure_frames_speed(options.from_frames, options.frames, options.objects, options.asset.fps);
+  if (!measured.fps_recorded) {
+    fmt::print(stderr, "pace speed: {} records no FramesPerSecond: times at {} fps (give --fps)\n", options.from_frames,
+               measured.fps);
+  }
+  return {options.from_frames, std::nullopt, std::move(measured.objects), {}};
+}
+
 int run_speed(const SpeedOptions& options) {
-  const std::string scene_file = sequence::resolve_scene_path(options.scene).file;
   // Bad input throws before anything is printed; run_action() reports it (exit 2). A picture
   // that cannot be drawn or written throws later, after the numbers: exit 1.
-  const Measured measured = measure(options, scene_file);
-  print_warnings("speed", measured.scene);
+  const Measured measured = options.from_frames.empty() ? measure_scene(options) : measure_frames(options);
 
   if (options.json) {
-    fmt::print("{}\n", measure::speed_json(scene_file, measured.objects).dump(2));
+    fmt::print("{}\n", measure::speed_json(measured.source, measured.objects).dump(2));
   } else if (options.csv) {
     fmt::print("{}", measure::speed_csv(measured.objects));
   } else {
-    fmt::print("{}", measure::speed_table(scene_file, measured.objects));
+    fmt::print("{}", measure::speed_table(measured.source, measured.objects));
   }
   std::fflush(stdout);
 
@@ -90,11 +109,11 @@ int run_speed(const SpeedOptions& options) {
     const pictures::PlotLayout layout = pictures::plot_layout(series, options.plot_width, options.plot_height);
     // The file name, not the path: a long directory would run off the graph.
     const std::string title =
-        fmt::format("speed along the path: {}", std::filesystem::path(scene_file).filename().string());
+        fmt::format("speed along the path: {}", std::filesystem::path(measured.source).filename().string());
     pictures::draw_speed_plot(series, layout, title).write(options.plot);
   }
   if (!options.strobe.empty())
-    pictures::render_strobe(measured.scene, measured.objects, options.strobe_every).write(options.strobe);
+    pictures::render_strobe(*measured.scene, measured.objects, options.strobe_every).write(options.strobe);
 
   int code = exit_ok;
   if (options.check_uniform) {
@@ -121,8 +140,16 @@ void add_speed_command(CLI::App& app, CommandAction& action) {
   speed->add_option("scene", options->scene,
                     "Scene file (JSON) or glTF asset (.gltf, .glb); default: the preview scene in scenes/");
   add_asset_options(*speed, options->asset);
-  speed->add_option("--object", options->objects, "Only this path object (repeat for more); default: every one");
-  speed->add_option("--frames", options->frames, "Frames to measure, e.g. 1-48x2,60 (default: the scene's range)");
+  speed->add_option("--from-frames", options->from_frames,
+                    "Measure rendered EXR frames instead (PATTERN, e.g. out/shot.####.exr): each --object's "
+                    "Cryptomatte matte (pace's CryptoObject or Blender's <ViewLayer>.CryptoObject), its "
+                    "coverage-weighted centre per frame, screen steps in pixels; --fps sets the times when the "
+                    "frames record none");
+  speed->add_option("--object", options->objects,
+                    "Only this path object (repeat for more); default: every one. With --from-frames: a name of "
+                    "the Cryptomatte manifest (required)");
+  speed->add_option("--frames", options->frames,
+                    "Frames to measure, e.g. 1-48x2,60 (default: the scene's range, or every frame on disk)");
   auto* json = speed->add_flag("--json", options->json, "Print JSON instead of a table");
   auto* csv = speed->add_flag("--csv", options->csv, "Print CSV instead of a table");
   json->excludes(csv);

@@ -2,6 +2,7 @@
 
 #include <fmt/core.h>
 
+#include "pace/measure/frame_matte_speed.h"
 #include "pace/measure/still_objects.h"
 
 namespace pace::measure {
@@ -36,7 +37,9 @@ nlohmann::json speed_json(const std::string& scene_file, const std::vector<Objec
     const SpeedSummary& summary = object.summary;
     result["objects"].push_back({{"name", object.name},
                                  {"timing", object.timing},
-                                 {"steps", object.has_parent ? "world-distance" : "arc-length"},
+                                 {"steps", object.timing == from_frames_timing ? "screen-distance"
+                                           : object.has_parent                 ? "world-distance"
+                                                                               : "arc-length"},
                                  {"length", object.length},
                                  {"frames", std::move(frames)},
                                  {"summary",
@@ -67,9 +70,10 @@ std::string speed_table(const std::string& scene_file, const std::vector<ObjectS
   std::string text = fmt::format("scene {}\n", scene_file);
   for (const ObjectSpeed& object : objects) {
     text += fmt::format("\n{} ({} timing, path length {:.6g}{})\n", object.name, object.timing, object.length,
-                        !object.has_parent         ? ""
-                        : object.timing == "asset" ? ", steps are world distances"
-                                                   : ", steps are world distances: it has a parent");
+                        object.timing == from_frames_timing ? ", steps are screen distances in pixels"
+                        : !object.has_parent                ? ""
+                        : object.timing == "asset"          ? ", steps are world distances"
+                                                            : ", steps are world distances: it has a parent");
     text += fmt::format("{:>6} {:>8} {:>9} {:>10} {:>26} {:>10} {:>18} {:>8}\n", "frame", "time/s", "u", "s",
                         "position", "speed", "screen/px", "step/px");
     for (const SpeedSample& sample : object.samples) {
