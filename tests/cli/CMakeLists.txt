@@ -99,6 +99,10 @@ pace_add_end_to_end_test("cli: render passes"
 # without Blender).
 pace_add_end_to_end_test("cli: cryptomatte in Blender's compositor"
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cryptomatte_blender_test.sh $<TARGET_FILE:pace> ${PROJECT_SOURCE_DIR})
-if(PACE_END_TO_END_TESTS)  # without them (the sanitizer pass) the test is not declared
-  set_tests_properties("cli: cryptomatte in Blender's compositor" PROPERTIES LABELS "end_to_end;reference")
+# ... and pace speed --from-frames measures Blender Cycles' frames (skipped, 77, without Blender).
+pace_add_end_to_end_test("speed: from Blender's frames"
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/speed_from_frames_blender_test.sh $<TARGET_FILE:pace> ${PROJECT_SOURCE_DIR})
+if(PACE_END_TO_END_TESTS)  # without them (the sanitizer pass) the tests are not declared
+  set_tests_properties("cli: cryptomatte in Blender's compositor" "speed: from Blender's frames"
+                       PROPERTIES LABELS "end_to_end;reference")
 endif()

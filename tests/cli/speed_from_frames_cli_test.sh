@@ -3,9 +3,12 @@
 # camera, rendered with its Cryptomatte; the steps of its matte's coverage-weighted centre agree
 # with `pace speed --json`'s screen steps — the camera's analytic projection of the ball's centre,
 # a path independent of the pixels — each within 5 % of the step, or 0.05 px where the step is
-# under 1 px, on every frame but the last (which has no step). Also: the report's shape is pace
+# under 1 px, on every frame but the last (which has no step); and the centres themselves within
+# 0.04 px of the projected ones (the outline's perspective offset, f·tan(θ)·(r/d)², is up to
+# 0.012 px here; the rest is edge sampling; a centre unweighted by coverage is 0.19 px off and
+# fails, though its steps pass: the ball's matte is symmetric). Also: the report's shape is pace
 # speed's, --check-uniform judges the screen steps, the frames' FramesPerSecond gives the times.
-# Usage: speed_from_frames_cli_test.sh PACE SOURCE_DIR
+# Usage: speed_from_frames_cli_test.sh PACE
 set -euo pipefail
 pace=$1
 source "$(dirname "$0")/cli_test_lib.sh"
@@ -44,6 +47,14 @@ for fa, fp in zip(a[:-1], p[:-1]):
 print(f"{small} steps under 1 px, {large} over; worst error {worst:.2f} of its tolerance")
 # Uneven: the eased steps run from under a pixel to many.
 assert small >= 2 and large >= 10 and max(f["screen_step"] for f in a) > 8, (small, large)
+PY
+
+check "the matte's centres are pace speed's projected centres (0.04 px) on every frame" /usr/bin/python3 - "$work/analytic.json" "$work/pixels.json" <<'PY'
+import json, sys
+a, p = (json.load(open(path))["objects"][0]["frames"] for path in sys.argv[1:3])
+worst = max(max(abs(x - y) for x, y in zip(fa["screen"], fp["screen"])) for fa, fp in zip(a, p))
+print(f"worst {worst:.4f} px")
+sys.exit(0 if worst <= 0.04 else 1)
 PY
 
 check "the report has pace speed's shape: the same keys, the frames' rate, screen steps" /usr/bin/python3 - "$work/analytic.json" "$work/pixels.json" <<'PY'

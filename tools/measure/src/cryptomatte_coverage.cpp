@@ -33,8 +33,7 @@ std::string first_line(std::string text) {
 bool ends_with_object_layer(std::string_view layer) {
   return layer.size() >= object_layer_suffix.size() &&
          layer.substr(layer.size() - object_layer_suffix.size()) == object_layer_suffix &&
-         (layer.size() == object_layer_suffix.size() ||
-          layer[layer.size() - object_layer_suffix.size() - 1] == '.');
+         (layer.size() == object_layer_suffix.size() || layer[layer.size() - object_layer_suffix.size() - 1] == '.');
 }
 
 // The Cryptomatte layers' names of a header, and the object layer's metadata prefix
@@ -74,8 +73,8 @@ std::vector<std::array<int, 4>> rank_channels(const OIIO::ImageSpec& spec, const
     if (std::from_chars(digits, digits + 2, group).ptr != digits + 2) continue;
     const std::string_view components = "RGBA", lower = "rgba";
     const char component = name.back();
-    const auto index = components.find(component) != std::string_view::npos ? components.find(component)
-                                                                              : lower.find(component);
+    const auto index =
+        components.find(component) != std::string_view::npos ? components.find(component) : lower.find(component);
     if (index == std::string_view::npos) continue;
     groups.try_emplace(group, std::array<int, 4>{-1, -1, -1, -1}).first->second[index] = c;
   }
@@ -94,8 +93,8 @@ std::vector<std::uint32_t> manifest_ids(const std::string& file, const OIIO::Ima
   const std::string attribute = layer.prefix + "manifest";
   const std::string text = spec.get_string_attribute(attribute);
   if (text.empty()) {
-    throw base::InputError(fmt::format("{}: {}: no manifest (expected a JSON object of name: ID in the header)",
-                                       file, attribute));
+    throw base::InputError(
+        fmt::format("{}: {}: no manifest (expected a JSON object of name: ID in the header)", file, attribute));
   }
   const nlohmann::json manifest = nlohmann::json::parse(text, nullptr, false);
   if (!manifest.is_object())
@@ -159,8 +158,8 @@ std::vector<CoverageImage> read_object_coverage(const std::string& file, const s
   const std::vector<std::uint32_t> ids = manifest_ids(file, spec, layer, objects);
   const std::vector<std::array<int, 4>> groups = rank_channels(spec, layer.name);
   if (groups.empty()) {
-    throw base::InputError(fmt::format("{}: layer \"{}\": no channels {}00.R, .G, .B, .A", file, layer.name,
-                                       layer.name));
+    throw base::InputError(
+        fmt::format("{}: layer \"{}\": no channels {}00.R, .G, .B, .A", file, layer.name, layer.name));
   }
   check_window(file, "display", spec.full_width, spec.full_height);
   check_window(file, "data", spec.width, spec.height);
@@ -177,8 +176,13 @@ std::vector<CoverageImage> read_object_coverage(const std::string& file, const s
 
   std::vector<CoverageImage> result;
   for (std::size_t o = 0; o < objects.size(); ++o) {
-    CoverageImage image{spec.full_width,  spec.full_height, spec.x - spec.full_x, spec.y - spec.full_y,
-                        spec.width,       spec.height,      std::vector<float>(pixels, 0.0f)};
+    CoverageImage image{spec.full_width,
+                        spec.full_height,
+                        spec.x - spec.full_x,
+                        spec.y - spec.full_y,
+                        spec.width,
+                        spec.height,
+                        std::vector<float>(pixels, 0.0f)};
     for (std::size_t p = 0; p < pixels; ++p) {
       const float* pixel = &values[p * count];
       for (const auto& group : groups) {
@@ -186,11 +190,11 @@ std::vector<CoverageImage> read_object_coverage(const std::string& file, const s
           if (std::bit_cast<std::uint32_t>(pixel[group[rank] - first]) != ids[o]) continue;
           const float coverage = pixel[group[rank + 1] - first];
           if (!std::isfinite(coverage)) {
-            throw base::InputError(fmt::format("{}: pixel ({}, {}): coverage {} of \"{}\" in {}: expected a finite "
-                                               "number",
-                                               file, spec.x + static_cast<int>(p % spec.width),
-                                               spec.y + static_cast<int>(p / spec.width), coverage, objects[o],
-                                               spec.channel_name(group[rank + 1])));
+            throw base::InputError(
+                fmt::format("{}: pixel ({}, {}): coverage {} of \"{}\" in {}: expected a finite "
+                            "number",
+                            file, spec.x + static_cast<int>(p % spec.width), spec.y + static_cast<int>(p / spec.width),
+                            coverage, objects[o], spec.channel_name(group[rank + 1])));
           }
           image.coverage[p] += coverage;
         }

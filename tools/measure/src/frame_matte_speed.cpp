@@ -53,9 +53,10 @@ std::vector<ObjectSpeed> measure_frame_mattes(const std::vector<MatteFrame>& fra
     for (std::size_t o = 0; o < objects.size(); ++o) {
       const std::optional<glm::dvec2> centroid = coverage_centroid(mattes[o]);
       if (!centroid) {
-        throw base::InputError(fmt::format("{}: frame {}: \"{}\" covers no pixel (off screen or hidden): no centre "
-                                           "to measure; leave the frame out with --frames",
-                                           frame.path, frame.frame, objects[o]));
+        throw base::InputError(
+            fmt::format("{}: frame {}: \"{}\" covers no pixel (off screen or hidden): no centre "
+                        "to measure; leave the frame out with --frames",
+                        frame.path, frame.frame, objects[o]));
       }
       centroids[o].push_back(*centroid);
     }

@@ -13,7 +13,7 @@ namespace pace::measure {
 // One object's coverage over an image: the fraction of each pixel the object covers, summed over
 // every rank that holds its ID.
 struct CoverageImage {
-  int width = 0;   // the display window, pixels: the screen the coverage is measured on
+  int width = 0;  // the display window, pixels: the screen the coverage is measured on
   int height = 0;
   int data_x = 0;  // the data window's corner relative to the display window's, pixels
   int data_y = 0;
