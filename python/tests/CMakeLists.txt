@@ -2,7 +2,7 @@
 # build tree's package first on its path (and no __pycache__ written into the sources). One ctest
 # test per file; a missing reference (SciPy, Blender, the pace executable) exits 77, a skip.
 set(pace_python_tests test_anim test_scene test_bad_input test_retime test_measure_positions test_blender
-                      test_install)
+                      test_install test_speed_from_frames)
 foreach(test ${pace_python_tests})
   add_test(NAME "python: ${test}"
            COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/run_pytest.py ${CMAKE_CURRENT_SOURCE_DIR}/${test}.py

@@ -79,6 +79,9 @@ check "--check-uniform judges the screen steps: exit 1 under their cv, 0 over it
   \"$pace\" speed --from-frames '$work/f/eased.####.exr' --object ball --check-uniform 5 > /dev/null"
 check "the table names the steps as pixels on screen" bash -c "
   \"$pace\" speed --from-frames '$work/f/eased.####.exr' --object ball --frames 1-5 | grep -q 'steps are screen distances in pixels'"
+check "--plot draws the screen speeds" bash -c "
+  \"$pace\" speed --from-frames '$work/f/eased.####.exr' --object ball --plot '$work/plot.png' > /dev/null &&
+  oiiotool --info '$work/plot.png' | grep -q '900 x  500'"
 check "a bad input prints nothing on stdout" bash -c "
   test -z \"\$(\"$pace\" speed --from-frames '$work/f/eased.####.exr' --object bal --json 2>/dev/null)\""
 finish

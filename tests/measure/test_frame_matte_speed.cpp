@@ -37,7 +37,7 @@ struct MatteFile {
   int groups = 2;          // RGBA groups of two ranks: level 4
   int display_width = 6, display_height = 4;
   int data_x = 0, data_y = 0, data_width = 6, data_height = 4;  // the data window, in display pixels
-  std::vector<MattePixel> pixels;                                // in data-window pixels
+  std::vector<MattePixel> pixels;                               // in data-window pixels
 };
 
 void write_matte(const std::string& path, const MatteFile& file) {
@@ -49,8 +49,8 @@ void write_matte(const std::string& path, const MatteFile& file) {
   spec.full_height = file.display_height;
   spec.channelnames = {"R", "G", "B", "A"};
   for (int group = 0; group < file.groups; ++group)
-    for (const char* component : file.lower_case ? std::vector<const char*>{"r", "g", "b", "a"}
-                                                 : std::vector<const char*>{"R", "G", "B", "A"})
+    for (const char* component :
+         file.lower_case ? std::vector<const char*>{"r", "g", "b", "a"} : std::vector<const char*>{"R", "G", "B", "A"})
       spec.channelnames.push_back(fmt::format("{}{:02d}.{}", file.layer, group, component));
   spec.alpha_channel = 3;
   spec.attribute("cryptomatte/0a1b2c3/name", file.layer);  // the key is not checked: the name finds the layer
@@ -96,7 +96,9 @@ TEST_CASE("the object's coverage is summed from every rank of every channel grou
   CHECK(ball.width == 6);
   CHECK(ball.height == 4);
   REQUIRE(ball.coverage.size() == 24);
-  const auto at = [&](const CoverageImage& image, int x, int y) { return image.coverage[static_cast<std::size_t>(y * 6 + x)]; };
+  const auto at = [&](const CoverageImage& image, int x, int y) {
+    return image.coverage[static_cast<std::size_t>(y * 6 + x)];
+  };
   CHECK(at(ball, 1, 1) == 1.0f);
   CHECK(at(ball, 2, 1) == 0.4f);
   CHECK(at(ball, 4, 2) == 0.2f);

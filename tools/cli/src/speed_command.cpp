@@ -108,9 +108,10 @@ int run_speed(const SpeedOptions& options) {
     const std::vector<pictures::PlotSeries> series = pictures::speed_series(measured.objects, measured.compared);
     const pictures::PlotLayout layout = pictures::plot_layout(series, options.plot_width, options.plot_height);
     // The file name, not the path: a long directory would run off the graph.
-    const std::string title =
-        fmt::format("speed along the path: {}", std::filesystem::path(measured.source).filename().string());
-    pictures::draw_speed_plot(series, layout, title).write(options.plot);
+    const bool pixels = !measured.scene;
+    const std::string title = fmt::format("{}: {}", pixels ? "speed on screen" : "speed along the path",
+                                          std::filesystem::path(measured.source).filename().string());
+    pictures::draw_speed_plot(series, layout, title, pixels ? "pixels" : "scene units").write(options.plot);
   }
   if (!options.strobe.empty())
     pictures::render_strobe(*measured.scene, measured.objects, options.strobe_every).write(options.strobe);
@@ -136,15 +137,19 @@ int run_speed(const SpeedOptions& options) {
 void add_speed_command(CLI::App& app, CommandAction& action) {
   auto options = std::make_shared<SpeedOptions>();
   CLI::App* speed = app.add_subcommand(
-      "speed", "Measure how evenly path objects travel: per-frame arc length, speed and screen position");
+      "speed",
+      "Measure how evenly path objects travel: per-frame arc length, speed and screen position (or, with "
+      "--from-frames, objects' screen positions in rendered EXR frames)");
   speed->add_option("scene", options->scene,
                     "Scene file (JSON) or glTF asset (.gltf, .glb); default: the preview scene in scenes/");
   add_asset_options(*speed, options->asset);
-  speed->add_option("--from-frames", options->from_frames,
-                    "Measure rendered EXR frames instead (PATTERN, e.g. out/shot.####.exr): each --object's "
-                    "Cryptomatte matte (pace's CryptoObject or Blender's <ViewLayer>.CryptoObject), its "
-                    "coverage-weighted centre per frame, screen steps in pixels; --fps sets the times when the "
-                    "frames record none");
+  speed
+      ->add_option("--from-frames", options->from_frames,
+                   "Measure rendered EXR frames instead (PATTERN, e.g. out/shot.####.exr): each --object's "
+                   "Cryptomatte matte (pace's CryptoObject or Blender's <ViewLayer>.CryptoObject), its "
+                   "coverage-weighted centre per frame, screen steps in pixels; --fps sets the times when the "
+                   "frames record none")
+      ->type_name("PATTERN");
   speed->add_option("--object", options->objects,
                     "Only this path object (repeat for more); default: every one. With --from-frames: a name of "
                     "the Cryptomatte manifest (required)");

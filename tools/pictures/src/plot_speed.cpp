@@ -91,7 +91,8 @@ PlotLayout plot_layout(const std::vector<PlotSeries>& series, int width, int hei
   return layout;
 }
 
-Canvas draw_speed_plot(const std::vector<PlotSeries>& series, const PlotLayout& layout, const std::string& title) {
+Canvas draw_speed_plot(const std::vector<PlotSeries>& series, const PlotLayout& layout, const std::string& title,
+                       const std::string& unit) {
   Canvas canvas(layout.width, layout.height, white);
   const int x0 = layout.left, x1 = layout.width - layout.right;
   const int y0 = layout.top, y1 = layout.height - layout.bottom;
@@ -116,7 +117,7 @@ Canvas draw_speed_plot(const std::vector<PlotSeries>& series, const PlotLayout& 
   canvas.line({x0, y0}, {x0, y1}, ink);
   canvas.line({x0, y1}, {x1, y1}, ink);
   canvas.text((x0 + x1) / 2, layout.height - 14, "frame", 14, ink, TextAlign::centre);
-  canvas.text(8, y0 - 14, "speed (scene units per frame)", 14, ink);
+  canvas.text(8, y0 - 14, fmt::format("speed ({} per frame)", unit), 14, ink);
   canvas.text((x0 + x1) / 2, 22, title, 16, ink, TextAlign::centre);
 
   for (const PlotSeries& s : series) {

@@ -42,6 +42,8 @@ std::vector<PlotSeries> speed_series(const std::vector<measure::ObjectSpeed>& ob
 // The data range of every series: x over the frames, y from 0 to a tick above the fastest speed.
 PlotLayout plot_layout(const std::vector<PlotSeries>& series, int width, int height);
 
-Canvas draw_speed_plot(const std::vector<PlotSeries>& series, const PlotLayout& layout, const std::string& title);
+// `unit` names the speeds' distance on the axis: "scene units", or "pixels" (pace speed --from-frames).
+Canvas draw_speed_plot(const std::vector<PlotSeries>& series, const PlotLayout& layout, const std::string& title,
+                       const std::string& unit = "scene units");
 
 }  // namespace pace::pictures
