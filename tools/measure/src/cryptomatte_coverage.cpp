@@ -25,7 +25,7 @@ namespace {
 constexpr std::string_view object_layer_suffix = "CryptoObject";
 
 // OpenImageIO's messages may span lines; a bad-input message is one.
-std::string first_line(std::string text) {
+std::string first_message_line(std::string text) {
   if (const auto end = text.find('\n'); end != std::string::npos) text.resize(end);
   return text.empty() ? "cannot be read" : text;
 }
@@ -131,7 +131,7 @@ void check_window(const std::string& file, const char* what, int width, int heig
 
 std::vector<CoverageImage> read_object_coverage(const std::string& file, const std::vector<std::string>& objects) {
   std::unique_ptr<OIIO::ImageInput> input = OIIO::ImageInput::open(file);
-  if (!input) throw base::InputError(fmt::format("{}: {}", file, first_line(OIIO::geterror())));
+  if (!input) throw base::InputError(fmt::format("{}: {}", file, first_message_line(OIIO::geterror())));
   // Multi-part EXRs: the first part that holds an object layer.
   LayerMetadata layer;
   int subimage = 0;
@@ -172,7 +172,7 @@ std::vector<CoverageImage> read_object_coverage(const std::string& file, const s
   const auto pixels = static_cast<std::size_t>(spec.width) * static_cast<std::size_t>(spec.height);
   std::vector<float> values(pixels * count);
   if (!input->read_image(subimage, 0, first, last + 1, OIIO::TypeFloat, values.data()))
-    throw base::InputError(fmt::format("{}: {}", file, first_line(input->geterror())));
+    throw base::InputError(fmt::format("{}: {}", file, first_message_line(input->geterror())));
 
   std::vector<CoverageImage> result;
   for (std::size_t o = 0; o < objects.size(); ++o) {
