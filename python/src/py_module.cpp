@@ -16,5 +16,6 @@ PYBIND11_MODULE(_pace, module) {
   register_time_warp(anim);
   register_scene(module);
   register_measure_positions(module);
+  register_speed_from_frames(module);
   register_retime(module);
 }

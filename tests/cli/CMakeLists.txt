@@ -32,6 +32,10 @@ pace_add_end_to_end_test("cli: render onto a full disk"
 pace_add_end_to_end_test("speed: cli" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/speed_cli_test.sh $<TARGET_FILE:pace>
   ${PROJECT_SOURCE_DIR})
 
+# `pace speed --from-frames` on pace's frames: the matte's steps against pace speed's projection.
+pace_add_end_to_end_test("speed: from frames" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/speed_from_frames_cli_test.sh
+  $<TARGET_FILE:pace>)
+
 # glTF assets through `pace render` and `pace speed` end to end (tests/gltf/assets/).
 pace_add_end_to_end_test("cli: gltf" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gltf_cli_test.sh $<TARGET_FILE:pace> ${PROJECT_SOURCE_DIR})
 
@@ -95,6 +99,10 @@ pace_add_end_to_end_test("cli: render passes"
 # without Blender).
 pace_add_end_to_end_test("cli: cryptomatte in Blender's compositor"
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cryptomatte_blender_test.sh $<TARGET_FILE:pace> ${PROJECT_SOURCE_DIR})
-if(PACE_END_TO_END_TESTS)  # without them (the sanitizer pass) the test is not declared
-  set_tests_properties("cli: cryptomatte in Blender's compositor" PROPERTIES LABELS "end_to_end;reference")
+# ... and pace speed --from-frames measures Blender Cycles' frames (skipped, 77, without Blender).
+pace_add_end_to_end_test("speed: from Blender's frames"
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/speed_from_frames_blender_test.sh $<TARGET_FILE:pace> ${PROJECT_SOURCE_DIR})
+if(PACE_END_TO_END_TESTS)  # without them (the sanitizer pass) the tests are not declared
+  set_tests_properties("cli: cryptomatte in Blender's compositor" "speed: from Blender's frames"
+                       PROPERTIES LABELS "end_to_end;reference")
 endif()
