@@ -26,7 +26,7 @@ packages=(
   libtinyobjloader-dev libtbb-dev
   # glTF (tinygltf), the live server (cpp-httplib), movies (libav*)
   libtinygltf-dev libcpp-httplib-dev libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
-  fonts-dejavu-core  # the labels of pace's plots (tools/cli/include/pace/pictures/plot_canvas.h)
+  fonts-dejavu-core  # the labels of pace's plots (tools/pictures/include/pace/pictures/plot_canvas.h)
   # the Python module `import pace` (python/, built by default for Debian's /usr/bin/python3)
   pybind11-dev python3-dev python3-numpy
 )
