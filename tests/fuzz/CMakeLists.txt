@@ -18,3 +18,8 @@ target_link_options(fuzz_scene_loader PRIVATE -fsanitize=fuzzer)
 add_executable(fuzz_gltf_loader fuzz_gltf_loader.cpp)
 target_link_libraries(fuzz_gltf_loader PRIVATE pace_scene glm::glm pace_warnings)
 target_link_options(fuzz_gltf_loader PRIVATE -fsanitize=fuzzer)
+
+# The loaders' fuzzers, like the loaders, reach no Embree target (nor the tracer that wraps it).
+foreach(fuzzer fuzz_scene_loader fuzz_gltf_loader)
+  pace_check_does_not_reach(${fuzzer} pace_trace embree)
+endforeach()
