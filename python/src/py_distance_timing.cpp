@@ -32,9 +32,9 @@ PyDistanceTiming make_timing(const std::string& type, const py::object& frames, 
                              const std::string& distance) {
   if (!(length >= 0 && length < anim::max_magnitude))
     throw base::InputError(fmt::format("DistanceTiming: length {}: expected a length ≥ 0 (scene units)", length));
-  const std::size_t kind = choice_index("DistanceTiming: type", type, timing_type_names);
-  const bool acceleration =
-      kind == 1 && !ease.is_none() && choice_index("DistanceTiming: ease", ease.cast<std::string>(), ease_names) == 1;
+  const std::size_t kind = choice_index("DistanceTiming: type", type, anim::timing_type_names);
+  const bool acceleration = kind == 1 && !ease.is_none() &&
+                            choice_index("DistanceTiming: ease", ease.cast<std::string>(), anim::ease_names) == 1;
   if (!ease.is_none() && kind != 1) throw base::InputError("DistanceTiming: ease: only for type \"ease-in-out\"");
   if ((!ease_in.is_none() || !ease_out.is_none()) && !acceleration)
     throw base::InputError("DistanceTiming: ease_in/ease_out: only for ease \"constant-acceleration\"");

@@ -26,14 +26,6 @@ namespace pace::python {
 
 namespace py = pybind11;
 
-// The scene format's timing "type" words, which `pace retime --timing` takes too: the two eases
-// are one type, "ease-in-out", with an "ease" word.
-inline constexpr std::array<std::string_view, 4> timing_type_names{
-    anim::distance_timing_kind_names[0], anim::ease_in_out_name, anim::distance_timing_kind_names[3],
-    anim::distance_timing_kind_names[4]};
-inline constexpr std::array<std::string_view, 2> ease_names{anim::distance_timing_kind_names[1],
-                                                            anim::distance_timing_kind_names[2]};
-
 // Arrays of doubles as the module reads them: C order, any numeric input converted.
 using DoubleArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
 

@@ -113,7 +113,7 @@ py::dict retime(const std::string& asset, const std::string& node, const std::st
 
 void register_retime(py::module_& module) {
   module.def("retime", &retime, py::arg("asset"), py::arg("node"), py::arg("output"),
-             py::arg("timing") = std::string(anim::distance_timing_kind_names[0]), py::arg("with_children") = false,
+             py::arg("timing") = std::string(anim::timing_type_names[0]), py::arg("with_children") = false,
              R"(Retimes a glTF node's motion by distance, as `pace retime` does (docs/gltf-export.md).
 
 asset: a .gltf or .glb file; node: the node's name (or name#index); output: a .glb or .gltf file

@@ -175,3 +175,13 @@ TEST_CASE("each timing kind has one name, and the name gives the kind back", "[d
   CHECK(DistanceTiming::acceleration_ease({0, 1}).ease_in_end() == default_ease_fraction);
   CHECK(DistanceTiming::acceleration_ease({0, 1}).ease_out_start() == 1 - default_ease_fraction);
 }
+
+TEST_CASE("timing type and ease words are the scene format's in the order of docs/scene-format.md",
+          "[distance_timing]") {
+  // The words docs/scene-format.md gives a timing's "type" and ease-in-out's "ease" (sine first: the
+  // default), which scene files, pace retime --timing and the Python module all take.
+  const std::vector<std::string_view> types{"constant-speed", "ease-in-out", "distance-time", "parametric"};
+  const std::vector<std::string_view> eases{"sine", "constant-acceleration"};
+  CHECK(std::vector<std::string_view>(timing_type_names.begin(), timing_type_names.end()) == types);
+  CHECK(std::vector<std::string_view>(ease_names.begin(), ease_names.end()) == eases);
+}

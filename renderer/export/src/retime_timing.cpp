@@ -23,13 +23,12 @@ const std::string& one_of(const std::string& argument, const std::string& word,
 
 const std::vector<std::string>& retime_timing_type_words() {
   // The two eases are one type, ease-in-out, with an ease word (docs/scene-format.md, "timing").
-  static const std::vector<std::string> words{word_of(Kind::constant_speed), std::string(anim::ease_in_out_name),
-                                              word_of(Kind::distance_curve), word_of(Kind::parametric)};
+  static const std::vector<std::string> words(anim::timing_type_names.begin(), anim::timing_type_names.end());
   return words;
 }
 
 const std::vector<std::string>& retime_ease_words() {
-  static const std::vector<std::string> words{word_of(Kind::sine_ease), word_of(Kind::acceleration_ease)};
+  static const std::vector<std::string> words(anim::ease_names.begin(), anim::ease_names.end());
   return words;
 }
 

@@ -84,18 +84,15 @@ anim::DistanceTiming read_distance_curve(JsonObject& timing) {
   }
 }
 
-// The timing kinds' names (anim::distance_timing_kind_names) are the scene format's words, the two
-// eases grouped under one type: {"type": "ease-in-out", "ease": "sine" | "constant-acceleration"}.
-const std::string ease_in_out_type(anim::ease_in_out_name);
-
 std::string kind_name(anim::DistanceTimingKind kind) { return std::string(anim::distance_timing_kind_name(kind)); }
 
 anim::DistanceTiming read_distance_timing(const JsonValue& value, const MotionContext& context) {
   using Kind = anim::DistanceTimingKind;
   JsonObject timing(value);
-  const std::string type =
-      timing.required("type").choice({kind_name(Kind::constant_speed), ease_in_out_type,
-                                      kind_name(Kind::distance_curve), kind_name(Kind::parametric)});
+  // anim::timing_type_names: the kinds' names, the two eases grouped under one type:
+  // {"type": "ease-in-out", "ease": "sine" | "constant-acceleration"}.
+  const std::string type = timing.required("type").choice(
+      std::vector<std::string>(anim::timing_type_names.begin(), anim::timing_type_names.end()));
   anim::DistanceTiming result;
   if (type == kind_name(Kind::distance_curve)) {
     result = read_distance_curve(timing);
@@ -105,7 +102,7 @@ anim::DistanceTiming read_distance_timing(const JsonValue& value, const MotionCo
       result = anim::DistanceTiming::constant_speed(frames);
     } else if (type == kind_name(Kind::parametric)) {
       result = anim::DistanceTiming::parametric(frames);
-    } else if (timing.choice_or("ease", {kind_name(Kind::sine_ease), kind_name(Kind::acceleration_ease)},
+    } else if (timing.choice_or("ease", std::vector<std::string>(anim::ease_names.begin(), anim::ease_names.end()),
                                 kind_name(Kind::sine_ease)) == kind_name(Kind::sine_ease)) {
       result = anim::DistanceTiming::sine_ease(frames);
     } else {

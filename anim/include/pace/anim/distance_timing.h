@@ -16,6 +16,7 @@
 //                       progress is then the fraction of the parameter range, not of the length
 
 #include <array>
+#include <cstddef>
 #include <optional>
 #include <string_view>
 #include <vector>
@@ -43,6 +44,16 @@ inline constexpr std::array<std::string_view, 5> distance_timing_kind_names{
     "constant-speed", "sine", "constant-acceleration", "distance-time", "parametric"};
 // The word that groups the two eases (scene files' "type", `pace retime --timing`).
 inline constexpr std::string_view ease_in_out_name = "ease-in-out";
+// The timing "type" words of scene files, `pace retime --timing` and the Python module, in this
+// order: the kinds' names with the two eases grouped under ease_in_out_name...
+inline constexpr std::array<std::string_view, 4> timing_type_names{
+    distance_timing_kind_names[static_cast<std::size_t>(DistanceTimingKind::constant_speed)], ease_in_out_name,
+    distance_timing_kind_names[static_cast<std::size_t>(DistanceTimingKind::distance_curve)],
+    distance_timing_kind_names[static_cast<std::size_t>(DistanceTimingKind::parametric)]};
+// ...and ease-in-out's "ease" words (the first is the default).
+inline constexpr std::array<std::string_view, 2> ease_names{
+    distance_timing_kind_names[static_cast<std::size_t>(DistanceTimingKind::sine_ease)],
+    distance_timing_kind_names[static_cast<std::size_t>(DistanceTimingKind::acceleration_ease)]};
 [[nodiscard]] std::string_view distance_timing_kind_name(DistanceTimingKind kind) noexcept;
 // The kind of one of those names; nullopt for any other text.
 [[nodiscard]] std::optional<DistanceTimingKind> distance_timing_kind_from_name(std::string_view name) noexcept;
