@@ -1,4 +1,5 @@
-// pace review: the page's behaviour, in standards-only JavaScript (no library, nothing fetched).
+// pace review: the page's player — frames, playback, keys, onion skin, golden A/B, status — in
+// standards-only JavaScript (no library, nothing fetched); the panels are scripts of their own.
 // The data is inline in #review-data (what `pace review` measured and compared); under
 // `pace serve` updates arrive as Server-Sent Events: "scene" (the whole data again, after a
 // successful reload) and "state" (status line, error, and the URL of every frame rendered so far).
@@ -6,13 +7,9 @@
   'use strict';
 
   const byId = (id) => document.getElementById(id);
-  const svgNamespace = 'http://www.w3.org/2000/svg';
   const canvas = byId('picture');
   const context = canvas.getContext('2d');
   const scrub = byId('scrub');
-  const graph = byId('speed-graph');
-  // The speed graph's drawing area inside its 640×240 viewBox.
-  const plot = { left: 56, right: 16, top: 14, bottom: 30, width: 640, height: 240 };
   const modes = ['current', 'golden', 'difference'];
 
   const view = {
@@ -26,15 +23,11 @@
     clock: null,  // while playing: {start: ms (performance.now), frame: frame time at start}
     server: null,  // under pace serve: the latest "state" event
     connection: '',  // under pace serve: why the event stream is down, when it is
-    shown: null,  // names of the objects whose speed curves the graph shows (null: the default)
-    sort: { key: 'length', descending: true },  // of the speed table
-    filter: '',  // the speed table shows only names containing this (case-insensitive)
   };
-  // The default of the graph: the longest few paths (a rigged asset has dozens of joints).
-  const defaultCurves = 6;
   const images = new Map();  // URL -> HTMLImageElement, so a frame loads once
 
-  // What timing_panel.js (the timing editor, a script of its own) shares with this one.
+  // What the page's other scripts share with this one: speed_panel.js (graph and table) and
+  // timing_panel.js (the timing editor).
   const review = {
     selected: null,  // the object the timing editor edits
     editStatus: () => null,  // {text, kind} while an edit is under way, else null (set by the editor)
@@ -51,6 +44,11 @@
     data: () => view.data,
     frame: () => (view.frames.length ? view.frames[view.index].frame : null),
     goToFrame: (frame) => goTo(indexOfFrame(frame)),
+    frameList: () => view.frames.map((f) => f.frame),  // the frame numbers, ascending
+    // Each panel's load(data) runs after each load, its frame(frame) whenever a frame is shown.
+    panels: [],
+    tableRow: (cells, header) => row(cells, header),
+    fixed: (value, digits) => fixed(value, digits),
   };
   window.paceReview = review;
 
@@ -134,7 +132,7 @@
     byId('frame').textContent = String(f.frame);
     const seconds = (f.frame - view.frames[0].frame) / view.data.fps;
     byId('frame-time').textContent = `${seconds.toFixed(2)} s`;
-    movePlayhead(f.frame);
+    for (const panel of review.panels) panel.frame(f.frame);
     review.onFrame(f.frame);
     showVerdict(f.entry);
     for (const row of document.querySelectorAll('#golden-table tr[data-index]'))
@@ -281,122 +279,6 @@
   onClick('help-button', () => toggleHelp());
   scrub.addEventListener('input', () => goTo(Number(scrub.value)));
 
-  // ---- the speed graph ---------------------------------------------------------------------------
-
-  function svg(name, attributes, parent) {
-    const element = document.createElementNS(svgNamespace, name);
-    for (const [key, value] of Object.entries(attributes)) element.setAttribute(key, String(value));
-    if (parent) parent.appendChild(element);
-    return element;
-  }
-
-  // 1, 2 or 5 times a power of ten, near `rough`.
-  function niceStep(rough) {
-    if (!(rough > 0)) return 1;
-    const power = Math.pow(10, Math.floor(Math.log10(rough)));
-    const r = rough / power;
-    return (r < 1.5 ? 1 : r < 3.5 ? 2 : r < 7.5 ? 5 : 10) * power;
-  }
-
-  function frameSpan() {
-    const first = view.frames.length ? view.frames[0].frame : 0;
-    const last = view.frames.length ? view.frames[view.frames.length - 1].frame : 1;
-    return { first, last: last > first ? last : first + 1 };
-  }
-
-  function xOfFrame(frame) {
-    const span = frameSpan();
-    return plot.left + ((frame - span.first) / (span.last - span.first)) * (plot.width - plot.left - plot.right);
-  }
-
-  function frameOfX(x) {
-    const span = frameSpan();
-    return span.first + ((x - plot.left) / (plot.width - plot.left - plot.right)) * (span.last - span.first);
-  }
-
-  function movePlayhead(frame) {
-    const playhead = byId('playhead');
-    if (!playhead) return;
-    const x = xOfFrame(frame).toFixed(2);
-    playhead.setAttribute('x1', x);
-    playhead.setAttribute('x2', x);
-  }
-
-  // Each object its own colour, whatever its albedo (a rig's joints are all white): hues a golden
-  // angle apart at three lightnesses, so that 30 and more stay distinct on the dark panel.
-  function objectColor(index) {
-    const hue = (index * 137.508) % 360;
-    const lightness = [62, 74, 52][index % 3];
-    return `hsl(${hue.toFixed(1)}, 72%, ${lightness}%)`;
-  }
-
-  const speedObjects = () => (view.data && view.data.speed ? view.data.speed.objects : []);
-
-  // The names the graph shows: those ticked, or by default the longest few paths.
-  function shownNames() {
-    if (view.shown) return view.shown;
-    const longest = speedObjects().slice().sort((a, b) => b.length - a.length).slice(0, defaultCurves);
-    return new Set(longest.map((o) => o.name));
-  }
-
-  function buildGraph() {
-    graph.replaceChildren();
-    const shown = shownNames();
-    const objects = speedObjects().filter((o) => shown.has(o.name));
-    const bottom = plot.height - plot.bottom;
-    let top = 0;
-    for (const object of objects)
-      for (const sample of object.frames.slice(0, -1)) top = Math.max(top, sample.speed);
-    top = top > 0 ? top * 1.1 : 1;
-    const y = (speed) => bottom - (speed / top) * (bottom - plot.top);
-
-    const span = frameSpan();
-    const frameStep = niceStep((span.last - span.first) / 8);
-    for (let f = Math.ceil(span.first / frameStep) * frameStep; f <= span.last; f += frameStep) {
-      svg('line', { class: 'grid', x1: xOfFrame(f), x2: xOfFrame(f), y1: plot.top, y2: bottom }, graph);
-      svg('text', { x: xOfFrame(f), y: bottom + 14, 'text-anchor': 'middle' }, graph).textContent = String(f);
-    }
-    const speedStep = niceStep(top / 4);
-    for (let s = 0; s <= top; s += speedStep) {
-      svg('line', { class: 'grid', x1: plot.left, x2: plot.width - plot.right, y1: y(s), y2: y(s) }, graph);
-      svg('text', { x: plot.left - 6, y: y(s) + 4, 'text-anchor': 'end' }, graph).textContent =
-        String(Number(s.toPrecision(3)));
-    }
-    svg('line', { class: 'axis', x1: plot.left, x2: plot.width - plot.right, y1: bottom, y2: bottom }, graph);
-    svg('line', { class: 'axis', x1: plot.left, x2: plot.left, y1: plot.top, y2: bottom }, graph);
-    svg('text', { x: plot.width - plot.right, y: plot.height - 2, 'text-anchor': 'end' }, graph).textContent = 'frame';
-
-    // The legend is the table beside the graph: each row's swatch, and its checkbox shows the curve.
-    for (const object of objects) {
-      const color = objectColor(speedObjects().indexOf(object));
-      const samples = object.frames.slice(0, -1);  // the last frame has no step after it
-      const points = samples.map((s) => `${xOfFrame(s.frame).toFixed(2)},${y(s.speed).toFixed(2)}`).join(' ');
-      const group = svg('g', { class: 'object', 'data-object': object.name }, graph);
-      svg('title', {}, group).textContent = `${object.name} (${object.timing})`;
-      if (samples.length > 1) svg('polyline', { class: 'curve', points, stroke: color }, group);
-      for (const s of samples)
-        svg('circle', { class: 'sample', cx: xOfFrame(s.frame), cy: y(s.speed), r: 1.8, fill: color }, group);
-    }
-    svg('line', { id: 'playhead', x1: plot.left, x2: plot.left, y1: plot.top, y2: bottom }, graph);
-    byId('speed-note').textContent = view.data.speed_note || '';
-  }
-
-  function graphFrameAt(event) {
-    const point = graph.createSVGPoint();
-    point.x = event.clientX;
-    point.y = event.clientY;
-    const local = point.matrixTransform(graph.getScreenCTM().inverse());
-    return indexOfFrame(frameOfX(local.x));
-  }
-  graph.addEventListener('pointerdown', (event) => {
-    if (!view.frames.length) return;
-    goTo(graphFrameAt(event));
-    graph.setPointerCapture(event.pointerId);
-  });
-  graph.addEventListener('pointermove', (event) => {
-    if (view.frames.length && graph.hasPointerCapture(event.pointerId)) goTo(graphFrameAt(event));
-  });
-
   // ---- tables ------------------------------------------------------------------------------------
 
   function row(cells, header) {
@@ -411,96 +293,6 @@
   }
 
   const fixed = (value, digits) => (Number.isFinite(value) ? value.toFixed(digits) : '–');
-
-  // The table's columns: header, the value it sorts by.
-  const speedColumns = [
-    ['object', (o) => o.name],
-    ['length', (o) => o.length],
-    ['mean step', (o) => o.summary.mean_step],
-    ['cv', (o) => (o.summary.still ? -1 : o.summary.cv)],
-    ['worst step', (o) => (o.summary.still ? -1 : o.summary.max_deviation)],
-  ];
-
-  function sortedObjects() {
-    const column = speedColumns.find(([key]) => key === view.sort.key) || speedColumns[1];
-    const value = column[1];
-    const filter = view.filter.toLowerCase();
-    const order = view.sort.descending ? -1 : 1;
-    return speedObjects()
-      .filter((o) => o.name.toLowerCase().includes(filter))
-      .sort((a, b) => {
-        const x = value(a);
-        const y = value(b);
-        return order * (typeof x === 'string' ? x.localeCompare(y) : x - y);
-      });
-  }
-
-  function buildSpeedTable() {
-    const table = byId('speed-table');
-    table.replaceChildren();
-    const objects = speedObjects();
-    byId('speed-filter').hidden = objects.length < 2;
-    if (!objects.length) return;
-    const header = row(['', ...speedColumns.map(([key]) => key)], true);
-    speedColumns.forEach(([key], i) => {
-      const th = header.children[i + 1];
-      th.className = 'sortable';
-      th.dataset.sort = key;
-      if (key === view.sort.key) th.setAttribute('aria-sort', view.sort.descending ? 'descending' : 'ascending');
-      th.addEventListener('click', () => {
-        view.sort = { key, descending: key === view.sort.key ? !view.sort.descending : key !== 'object' };
-        buildSpeedTable();
-      });
-    });
-    table.appendChild(header);
-    const shown = shownNames();
-    for (const object of sortedObjects()) {
-      const toggle = document.createElement('input');
-      toggle.type = 'checkbox';
-      toggle.className = 'show-curve';
-      toggle.checked = shown.has(object.name);
-      toggle.title = 'show this curve on the graph';
-      toggle.addEventListener('click', (event) => event.stopPropagation());
-      toggle.addEventListener('change', () => {
-        const names = new Set(shownNames());
-        if (toggle.checked) names.add(object.name);
-        else names.delete(object.name);
-        view.shown = names;
-        buildGraph();
-        movePlayhead(view.frames.length ? view.frames[view.index].frame : 0);
-      });
-      const name = document.createElement('span');
-      const swatch = document.createElement('span');
-      swatch.className = 'swatch';
-      swatch.style.background = objectColor(objects.indexOf(object));
-      name.append(swatch, object.name);
-      const summary = object.summary;
-      const [from, to] = summary.max_deviation_frames;
-      const worst = document.createElement('span');
-      worst.textContent = summary.still ? '–' : `${from} → ${to}, ${fixed(100 * summary.max_deviation, 1)} % off`;
-      const tr = row([toggle, name, fixed(object.length, 3), fixed(summary.mean_step, 4),
-        summary.still ? 'still' : fixed(summary.cv, 4), worst]);
-      tr.dataset.object = object.name;
-      tr.classList.toggle('selected', object.name === review.selected);
-      const worstCell = tr.children[5];
-      if (!summary.still) {
-        worstCell.className = 'jump';
-        worstCell.title = `go to frame ${from}`;
-        worstCell.addEventListener('click', (event) => {
-          event.stopPropagation();
-          goTo(indexOfFrame(from));
-        });
-      }
-      tr.className += ' pick';
-      tr.title = 'edit its timing';
-      tr.addEventListener('click', () => review.select(object.name));
-      table.appendChild(tr);
-    }
-  }
-  byId('speed-filter').addEventListener('input', (event) => {
-    view.filter = event.target.value;
-    buildSpeedTable();
-  });
 
   function showVerdict(entry) {
     const verdict = byId('verdict');
@@ -623,8 +415,7 @@
     byId('strobe-panel').hidden = !data.strobe;
     if (data.strobe) byId('strobe').src = data.strobe;
     byId('strobe-caption').textContent = data.strobe_caption || '';
-    buildGraph();
-    buildSpeedTable();
+    for (const panel of review.panels) panel.load(data);
     buildGolden();
     updateTransport();
     review.onLoad(data);
