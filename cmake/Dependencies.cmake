@@ -11,6 +11,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(tinyobjloader REQUIRED)
 find_package(OpenImageIO REQUIRED)
+find_package(ZLIB REQUIRED)  # the review page's inline pass previews (tools/review)
 find_package(TinyGLTF REQUIRED)
 
 # Debian's OpenImageIO target names /usr/include/opencv4, which libopenimageio-dev does not install;

@@ -60,6 +60,7 @@ check "--from EXR: frames shown as oiiotool's sRGB conversion" idiff -fail 0.002
 page_data "$work/from_exr/index.html" > "$work/from_exr.json"
 check "  ... at the rate the frames record, 30000/1001" grep -q '"fps_text": "30000/1001"' "$work/from_exr.json"
 check "  ... and without a scene, no speed graph, saying why" grep -q '"speed_note": "no scene given with --from: no speed graph"' "$work/from_exr.json"
+check "  ... and, the frames having no passes, no pass picker" grep -q '"passes": null' "$work/from_exr.json"
 "$pace" render "$scene" --frames 4 -o "$work/exr24/ball.####.exr" --quiet
 as_seen "$work/exr24/ball.0004.exr" "$work/png_ref.png"
 "$pace" review "$scene" --from "$work/review/frames/render.####.png" --frames 2-5 -o "$work/from_png" --quiet > /dev/null
@@ -87,6 +88,15 @@ bad "--golden without frames" "no golden frame for frames 1 to 24" "$scene" --go
 bad "--golden without a placeholder" "--golden $work/g.png" "$scene" --golden "$work/g.png"
 bad "--from without frames" "--from: $work/none.####.png: no frames found" --from "$work/none.####.png"
 bad "--from EXR against golden PNG" "compare EXR frames with EXR" --from "$work/exr/ball.####.exr" --golden "$work/review/frames/frame.####.png"
+# The pass picker: passes are EXR channels, and every frame must have the first's.
+bad "--aov against golden PNG" "passes are rendered as EXR" "$scene" --aov depth --golden "$work/review/frames/frame.####.png"
+bad "--aov with --from" "--from shows the passes its EXR frames have" --from "$work/exr/ball.####.exr" --aov depth
+"$pace" render "$scene" --frames 1 --aov depth,cryptomatte -o "$work/mixed/ball.####.exr" --quiet
+"$pace" render "$scene" --frames 2 --aov depth -o "$work/mixed/ball.####.exr" --quiet
+bad "--from frames with different passes" "ball.0002.exr: has depth (Z), but frame 1 has depth (Z), CryptoObject with 6 ranks: every frame of the review needs the same passes" --from "$work/mixed/ball.####.exr"
+"$pace" render "$scene" --frames 1-2 --aov depth -o "$work/truncated/ball.####.exr" --quiet
+head -c $(($(stat -c %s "$work/truncated/ball.0002.exr") / 2)) "$work/truncated/ball.0002.exr" > "$work/truncated/cut.exr" && mv "$work/truncated/cut.exr" "$work/truncated/ball.0002.exr"
+bad "--from a truncated EXR with passes" "truncated/ball.0002.exr" --from "$work/truncated/ball.####.exr"
 bad "--onion 99" "--onion" "$scene" --onion 99
 bad "--strobe-every 0" "pace review: --strobe-every: Value 0 not in range 1 to 2147483647" "$scene" --strobe-every 0
 bad "--width 0" "image width 0" "$scene" --width 0

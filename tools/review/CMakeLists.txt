@@ -2,11 +2,12 @@
 # self-contained index.html, the folder it is written to, its speed panel (graph data and strobe),
 # and the live session that renders a scene again whenever its files change (inotify).
 pace_add_library(pace_review
-  SOURCES src/asset_retime.cpp src/edit_guard.cpp src/file_watcher.cpp src/live_session.cpp src/review_folder.cpp src/review_page.cpp
+  SOURCES src/asset_retime.cpp src/edit_guard.cpp src/file_watcher.cpp src/live_session.cpp src/pass_previews.cpp
+          src/review_folder.cpp src/review_page.cpp
           src/speed_panel.cpp src/timing_editor.cpp src/timing_knots.cpp
   # Public: the page holds compare reports and nlohmann_json speed data; the session a prepared render.
   PUBLIC pace_compare pace_measure pace_sequence pace_image nlohmann_json::nlohmann_json
-  PRIVATE pace_export pace_pictures fmt::fmt)
+  PRIVATE pace_export pace_pictures fmt::fmt ZLIB::ZLIB)
 
 # The page's own HTML, CSS and script (page/), built into the library as byte arrays.
 set(review_page_files index.html review.css review.js speed_panel.js timing_panel.js)

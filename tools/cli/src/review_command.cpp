@@ -24,6 +24,7 @@
 #include "pace/image/image_output.h"
 #include "pace/image/sequence_pattern.h"
 #include "pace/pictures/plot_sequence.h"
+#include "pace/review/pass_previews.h"
 #include "pace/review/review_folder.h"
 #include "pace/review/review_page.h"
 #include "pace/review/speed_panel.h"
@@ -45,10 +46,7 @@ struct ReviewOptions {
 };
 
 // One frame of the review: where its picture comes from (rendered here or --from).
-struct SourceFrame {
-  int frame = 0;
-  std::string path;
-};
+using SourceFrame = review::PassSource;
 
 // Everything checked before any frame is rendered or written.
 struct ReviewPlan {
@@ -86,6 +84,18 @@ ReviewPlan plan_review(ReviewOptions options) {
 
   // Frames are compared like with like: linear EXR with EXR, display-referred PNG with PNG.
   const bool golden_exr = !options.golden.empty() && is_exr(options.golden);
+  // Passes (the pass picker) need EXR frames.
+  const bool passes = !options.render.aov.empty();
+  if (passes && !options.golden.empty() && !golden_exr)
+    throw InputError(
+        fmt::format("--aov {} and --golden {}: passes are rendered as EXR; compare EXR frames with EXR "
+                    "golden frames",
+                    options.render.aov, options.golden));
+  if (passes && from)
+    throw InputError(
+        fmt::format("--aov {} and --from {}: --from shows the passes its EXR frames have; --aov renders "
+                    "them",
+                    options.render.aov, options.from));
   if (from && plan.golden && is_exr(options.from) != golden_exr)
     throw InputError(fmt::format("--golden {} and --from {}: compare EXR frames with EXR, PNG with PNG", options.golden,
                                  options.from));
@@ -93,7 +103,7 @@ ReviewPlan plan_review(ReviewOptions options) {
   plan.render_frames = !from;
   if (plan.render_frames || !options.render.scene.empty()) {
     // The render itself (with its alpha, what golden frames are compared with), beside the frames shown.
-    options.render.output = plan.folder.frame_pattern("render", golden_exr ? "exr" : "png");
+    options.render.output = plan.folder.frame_pattern("render", golden_exr || passes ? "exr" : "png");
     plan.render = sequence::prepare_render(options.render);
   }
   if (plan.render_frames) {
@@ -167,6 +177,8 @@ int run_review(const ReviewOptions& options) {
     const image::Image first = pictures::read_sequence_frame({plan.frames.front().frame, plan.frames.front().path});
     page.width = first.width;
     page.height = first.height;
+    // Read before anything is written: a frame without the first's passes is bad input.
+    page.passes = review::pass_previews_json(plan.frames, page.width, page.height);
     for (const SourceFrame& source : plan.frames) {
       review::ReviewFrame frame{source.frame, {}, {}};
       const std::string shown = plan.folder.frame_path("frame", source.frame);

@@ -151,8 +151,8 @@ int run_serve(const ServeOptions& options) {
   const SignalStream signals;
   const WorkDirectory work;
   sequence::RenderRequest request = options.render;
-  request.output = (work.path() / "frames" / "pass.####.png").string();  // each pass names its own
-  sequence::PreparedRender first = sequence::prepare_render(request);    // bad input throws before serving
+  request.output = review::live_output_pattern(work.path(), request);
+  sequence::PreparedRender first = sequence::prepare_render(request);  // bad input throws before serving
   const review::EditAccess access{options.host, 0, options.allow_edits};
   // The timing editor writes scene files; a glTF asset is edited through POST /api/retime instead.
   std::optional<review::TimingEditor> editor;

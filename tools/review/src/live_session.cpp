@@ -13,6 +13,7 @@
 
 #include "pace/image/frame_pattern.h"
 #include "pace/image/frame_rate.h"
+#include "pace/review/pass_previews.h"
 #include "pace/review/review_folder.h"
 #include "pace/review/speed_panel.h"
 #include "pace/review/timing_editor.h"
@@ -108,6 +109,10 @@ void LiveSession::stop() {
   wake_clients_.notify_all();
 }
 
+std::string live_output_pattern(const fs::path& work, const sequence::RenderRequest& request) {
+  return (work / frames_folder / (request.aov.empty() ? "pass.####.png" : "pass.####.exr")).string();
+}
+
 bool LiveSession::superseded(long generation) const noexcept { return stopping_ || requested_ != generation; }
 
 void LiveSession::run() {
@@ -136,7 +141,7 @@ void LiveSession::render_generation(long generation, std::optional<sequence::Pre
   try {
     if (!prepared) {
       sequence::RenderRequest options = settings_.render;
-      options.output = (work_ / frames_folder / "pass.####.png").string();  // each pass names its own
+      options.output = live_output_pattern(work_, options);
       prepared = sequence::prepare_render(options);
     }
     const SpeedPanel panel = publish_scene(*prepared);
@@ -218,7 +223,10 @@ bool LiveSession::render_pass(long generation, const sequence::PreparedRender& p
     job.settings.width = std::max(1, job.settings.width / pass.divisor);
     job.settings.height = std::max(1, job.settings.height / pass.divisor);
   }
-  if (pass.preview) job.settings.samples = 1;
+  if (pass.preview) {
+    job.settings.samples = 1;
+    job.aovs = {};  // the pass picker shows the full-size frames' passes only
+  }
 
   const int total = static_cast<int>(job.frames.size());
   int done = 0;  // guarded by mutex_ (frames are written on the pipeline's writer thread)
@@ -249,6 +257,17 @@ bool LiveSession::render_pass(long generation, const sequence::PreparedRender& p
   if (result.cancelled) return false;
   std::fprintf(stderr, "pace serve: %zu frames at %dx%d, %d samples%s: %.2f s\n", result.rendered.size(),
                job.settings.width, job.settings.height, job.settings.samples, pass.label, result.total_seconds);
+  if (job.aovs.any()) {
+    // The pass picker's data, as `pace review` makes it; the page gets it with the scene again.
+    std::vector<PassSource> sources;
+    for (const int frame : job.frames) sources.push_back({frame, image::expand_frame_pattern(job.pattern, frame)});
+    nlohmann::json previews = pass_previews_json(sources, job.settings.width, job.settings.height);
+    const std::lock_guard lock(mutex_);
+    if (superseded(generation)) return false;  // a newer scene's page has no place for these
+    page_.passes = std::move(previews);
+    ++scene_version_;
+    wake_clients_.notify_all();
+  }
   return !superseded(generation);
 }
 

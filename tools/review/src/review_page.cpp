@@ -96,6 +96,7 @@ nlohmann::json review_data(const ReviewPage& page) {
           {"strobe", url_or_null(page.strobe)},
           {"strobe_caption", page.strobe_caption},
           {"onion_frames", page.onion_frames},
+          {"passes", page.passes},
           {"golden", std::move(golden)},
           {"live", page.live},
           {"editable", page.editable},

@@ -30,6 +30,10 @@ struct LiveSettings {
   bool retime = false;    // ... or, for a glTF asset, retimed copies through POST /api/retime
 };
 
+// The output pattern a live session's render request is prepared with, in its work folder's
+// frames/ (each pass renders to a pattern of its own): EXR when the request has passes (--aov).
+std::string live_output_pattern(const std::filesystem::path& work, const sequence::RenderRequest& request);
+
 // What one event-stream client has seen.
 struct EventCursor {
   long scene = 0;

@@ -51,6 +51,7 @@ struct ReviewPage {
   std::string strobe;               // URL of the strobe image, or empty
   std::string strobe_caption;
   int onion_frames = default_onion_frames;
+  nlohmann::json passes;  // pass_previews_json() of EXR frames with passes, or null: no pass picker
   std::optional<GoldenSettings> golden;
   bool live = false;        // served by `pace serve`: the page follows its event stream
   bool editable = false;    // the timing editor may write (pace serve of a scene file, edits on)
