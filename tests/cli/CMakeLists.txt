@@ -74,7 +74,9 @@ if(PACE_NODE_EXECUTABLE)
                                 "review: page in Firefox|review_firefox_test.mjs"
                                 "serve: live page in Firefox|serve_firefox_test.mjs"
                                 "serve: timing editor in Chromium|timing_page_test.mjs"
-                                "serve: timing editor in Firefox|timing_firefox_test.mjs")
+                                "serve: timing editor in Firefox|timing_firefox_test.mjs"
+                                "review: pass picker in Chromium|pass_picker_test.mjs"
+                                "review: pass picker in Firefox|pass_picker_firefox_test.mjs")
     string(REPLACE "|" ";" browser_test "${browser_test}")
     list(GET browser_test 0 name)
     list(GET browser_test 1 script)

@@ -42,7 +42,8 @@ ReviewPage two_frame_page(const std::string& title) {
 }  // namespace
 
 TEST_CASE("the page's own files are built into pace", "[review]") {
-  for (const char* name : {"index.html", "review.css", "review.js", "speed_panel.js", "timing_panel.js"}) {
+  for (const char* name :
+       {"index.html", "review.css", "review.js", "speed_panel.js", "timing_panel.js", "pass_picker.js"}) {
     INFO(name);
     CHECK(review_asset(name).size() > 100);
   }
@@ -53,7 +54,7 @@ TEST_CASE("the page's own files are built into pace", "[review]") {
 TEST_CASE("index.html holds the style, the script and the data inline", "[review]") {
   const std::string html = review_page_html(two_frame_page("scenes/ball.json"));
   CHECK(html.find(std::string(review_asset("review.css"))) != std::string::npos);
-  for (const char* script : {"review.js", "speed_panel.js", "timing_panel.js"}) {
+  for (const char* script : {"review.js", "speed_panel.js", "timing_panel.js", "pass_picker.js"}) {
     INFO(script);
     CHECK(html.find(std::string(review_asset(script))) != std::string::npos);
   }

@@ -10,7 +10,7 @@ pace_add_library(pace_review
   PRIVATE pace_export pace_pictures fmt::fmt ZLIB::ZLIB)
 
 # The page's own HTML, CSS and script (page/), built into the library as byte arrays.
-set(review_page_files index.html review.css review.js speed_panel.js timing_panel.js)
+set(review_page_files index.html review.css review.js speed_panel.js timing_panel.js pass_picker.js)
 list(TRANSFORM review_page_files PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/page/ OUTPUT_VARIABLE review_page_paths)
 string(REPLACE ";" "," review_page_names "${review_page_files}")
 add_custom_command(

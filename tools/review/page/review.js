@@ -26,8 +26,8 @@
   };
   const images = new Map();  // URL -> HTMLImageElement, so a frame loads once
 
-  // What the page's other scripts share with this one: speed_panel.js (graph and table) and
-  // timing_panel.js (the timing editor).
+  // What the page's other scripts share with this one: speed_panel.js (graph and table),
+  // timing_panel.js (the timing editor) and pass_picker.js (the passes of EXR frames).
   const review = {
     selected: null,  // the object the timing editor edits
     editStatus: () => null,  // {text, kind} while an edit is under way, else null (set by the editor)

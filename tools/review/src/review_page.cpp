@@ -121,6 +121,7 @@ std::string review_page_html(const ReviewPage& page) {
   fill(html, "{{review.js}}", review_asset("review.js"));
   fill(html, "{{speed_panel.js}}", review_asset("speed_panel.js"));
   fill(html, "{{timing_panel.js}}", review_asset("timing_panel.js"));
+  fill(html, "{{pass_picker.js}}", review_asset("pass_picker.js"));
   // Last: the data holds the user's names, which may contain anything, markers included.
   fill(html, "{{data}}", script_safe(review_data(page).dump()));
   return html;
