@@ -96,6 +96,7 @@ nlohmann::json review_data(const ReviewPage& page) {
           {"strobe", url_or_null(page.strobe)},
           {"strobe_caption", page.strobe_caption},
           {"onion_frames", page.onion_frames},
+          {"passes", page.passes},
           {"golden", std::move(golden)},
           {"live", page.live},
           {"editable", page.editable},
@@ -118,7 +119,9 @@ std::string review_page_html(const ReviewPage& page) {
   std::string html(review_asset("index.html"));
   fill(html, "{{review.css}}", review_asset("review.css"));
   fill(html, "{{review.js}}", review_asset("review.js"));
+  fill(html, "{{speed_panel.js}}", review_asset("speed_panel.js"));
   fill(html, "{{timing_panel.js}}", review_asset("timing_panel.js"));
+  fill(html, "{{pass_picker.js}}", review_asset("pass_picker.js"));
   // Last: the data holds the user's names, which may contain anything, markers included.
   fill(html, "{{data}}", script_safe(review_data(page).dump()));
   return html;
