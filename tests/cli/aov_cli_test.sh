@@ -88,9 +88,9 @@ check "--skip-existing: a frame without the passes is redone" bash -c "oiiotool 
 check "  ... the complete ones still kept" test "$(stat -c %Y "$work/line/b.0002.exr")" -lt 1000000000
 
 # Cryptomatte: the header as the specification names it (hash and key checked by a MurmurHash3
-# written here), each object's matte, and the mattes summing to alpha in every pixel.
-"$pace" render "$scenes/side_by_side.json" --frames 7 --samples 4 --aov cryptomatte -o "$work/crypto/s.####.exr" --quiet
-check "CryptoObject: header, manifest and mattes summing to alpha" /usr/bin/python3 - "$work/crypto/s.0007.exr" <<'PY'
+# written here), each object's (or material's) matte, and the mattes summing to alpha in every pixel.
+# Usage: crypto_check.py EXR LAYER NAME,NAME,...
+cat > "$work/crypto_check.py" <<'PY'
 import json, re, struct, subprocess, sys
 from exr_pixels import read_channels
 
@@ -116,18 +116,18 @@ def id_bits(name):
 
 assert murmur3("The quick brown fox jumps over the lazy dog", 0x9747b28c) == 0x2FA826CD
 assert "%08x" % id_bits("bunny") == "13851a76"  # the specification's example
-path = sys.argv[1]
+path, layer, names = sys.argv[1], sys.argv[2], sys.argv[3].split(",")
 info = subprocess.run(["oiiotool", "--info", "-v", path], check=True, capture_output=True, text=True).stdout
-key = "%08x" % murmur3("CryptoObject")
+key = "%08x" % murmur3(layer)
 key = key[:7]
 attribute = lambda name: re.search(r"cryptomatte/%s/%s: \"(.*)\"\n" % (key, name), info).group(1)
-assert attribute("name") == "CryptoObject" and attribute("hash") == "MurmurHash3_32"
+assert attribute("name") == layer and attribute("hash") == "MurmurHash3_32"
 assert attribute("conversion") == "uint32_to_float32"
 manifest = json.loads(attribute("manifest"))
-assert manifest == {n: "%08x" % id_bits(n) for n in ("parametric", "constant_speed")}, manifest
+assert manifest == {n: "%08x" % id_bits(n) for n in names}, manifest
 _, _, c = read_channels(path)
 ids = {n: struct.unpack("<f", struct.pack("<I", id_bits(n)))[0] for n in manifest}
-ranks = [(f"CryptoObject{r // 2:02d}." + "RB"[r % 2], f"CryptoObject{r // 2:02d}." + "GA"[r % 2]) for r in range(6)]
+ranks = [(f"{layer}{r // 2:02d}." + "RB"[r % 2], f"{layer}{r // 2:02d}." + "GA"[r % 2]) for r in range(6)]
 matte = {n: [0.0] * len(c["A"]) for n in ids}
 for p, alpha in enumerate(c["A"]):
     total = 0.0
@@ -142,5 +142,22 @@ for n in ids:
     assert sum(matte[n]) > 100, n
 assert abs(sum(map(sum, matte.values())) - sum(c["A"])) < 0.5
 PY
+"$pace" render "$scenes/side_by_side.json" --frames 7 --samples 4 --aov cryptomatte -o "$work/crypto/s.####.exr" --quiet
+check "CryptoObject: header, manifest and mattes summing to alpha" \
+  /usr/bin/python3 "$work/crypto_check.py" "$work/crypto/s.0007.exr" CryptoObject parametric,constant_speed
+check "  ... no CryptoMaterial layer for a scene whose shapes have no materials" \
+  bash -c "! oiiotool --info -v '$work/crypto/s.0007.exr' | grep -q CryptoMaterial"
+# A glTF asset with two materials: both layers, the materials named as the asset names them.
+asset=$source_dir/tests/gltf/assets/hierarchy.glb
+"$pace" render "$asset" --frames 5 --samples 4 --shutter 0.5 --aov cryptomatte -o "$work/crypto/h.####.exr" --quiet
+check "the asset's materials are checker and grey" /usr/bin/python3 - "$asset" <<'PY'
+import json, struct, sys
+data = open(sys.argv[1], "rb").read()
+length = struct.unpack("<I", data[12:16])[0]
+names = sorted(m["name"] for m in json.loads(data[20:20 + length])["materials"])
+sys.exit(0 if names == ["checker", "grey"] else 1)
+PY
+check "CryptoMaterial: header, manifest and mattes summing to alpha" \
+  /usr/bin/python3 "$work/crypto_check.py" "$work/crypto/h.0005.exr" CryptoMaterial checker,grey
 
 finish

@@ -12,35 +12,10 @@
 #include "pace/image/aov.h"
 #include "pace/image/cryptomatte.h"
 #include "pace/image/murmur_hash3.h"
+#include "reference_murmur3.h"
 
 using namespace pace::image;
-
-namespace {
-
-// MurmurHash3_x86_32, written anew: 4-byte little-endian blocks mixed into h, the 1 to 3 tail
-// bytes mixed once, then the length and the final avalanche.
-std::uint32_t reference_murmur3(const std::string& key, std::uint32_t seed) {
-  const auto rotl = [](std::uint32_t x, unsigned r) { return (x << r) | (x >> (32u - r)); };
-  const auto scramble = [&](std::uint32_t k) { return rotl(k * 0xcc9e2d51u, 15) * 0x1b873593u; };
-  std::uint32_t h = seed;
-  std::size_t i = 0;
-  for (; i + 4 <= key.size(); i += 4) {
-    std::uint32_t k = 0;
-    for (int b = 3; b >= 0; --b) k = (k << 8) | static_cast<unsigned char>(key[i + static_cast<std::size_t>(b)]);
-    h = rotl(h ^ scramble(k), 13) * 5 + 0xe6546b64u;
-  }
-  if (i < key.size()) {
-    std::uint32_t k = 0;
-    for (std::size_t b = key.size(); b-- > i;) k = (k << 8) | static_cast<unsigned char>(key[b]);
-    h ^= scramble(k);
-  }
-  h ^= static_cast<std::uint32_t>(key.size());
-  h = (h ^ (h >> 16)) * 0x85ebca6bu;
-  h = (h ^ (h >> 13)) * 0xc2b2ae35u;
-  return h ^ (h >> 16);
-}
-
-}  // namespace
+using pace::test::reference_murmur3;
 
 TEST_CASE("the reference MurmurHash3 gives the published test vectors", "[cryptomatte]") {
   CHECK(reference_murmur3("", 0) == 0u);
@@ -78,6 +53,26 @@ TEST_CASE("IDs and the manifest match the specification's examples", "[cryptomat
   char hex[9];
   std::snprintf(hex, sizeof hex, "%08x", reference_murmur3("CryptoObject", 0));
   CHECK(cryptomatte_key("CryptoObject") == std::string(hex, 7));
+  std::snprintf(hex, sizeof hex, "%08x", reference_murmur3("CryptoMaterial", 0));
+  CHECK(cryptomatte_key("CryptoMaterial") == std::string(hex, 7));
+  CHECK(cryptomatte_key(cryptomatte_material_layer) == std::string(hex, 7));
+}
+
+TEST_CASE("the reference ID conversion gives the specification's manifest examples", "[cryptomatte]") {
+  // The IDs other tests expect come from this reference, so it is held to the published values.
+  CHECK(std::bit_cast<std::uint32_t>(pace::test::reference_cryptomatte_id("bunny")) == 0x13851a76u);
+  CHECK(std::bit_cast<std::uint32_t>(pace::test::reference_cryptomatte_id("default")) == 0x42c9679fu);
+  CHECK(std::bit_cast<std::uint32_t>(pace::test::reference_cryptomatte_id("bunny_porcelain_mat")) == 0xb24b26d4u);
+}
+
+TEST_CASE("the CryptoMaterial layer follows CryptoObject when the scene has materials", "[cryptomatte]") {
+  const std::vector<std::string> names = aov_channel_names(parse_aov_list("cryptomatte,motion"), true);
+  REQUIRE(names.size() == 26);
+  CHECK(names[1] == "motion.Y");
+  CHECK(names[2] == "CryptoObject00.R");
+  CHECK(names[14] == "CryptoMaterial00.R");
+  CHECK(names[25] == "CryptoMaterial02.A");
+  CHECK(aov_channel_names(parse_aov_list("depth"), true) == std::vector<std::string>{"Z"});
 }
 
 TEST_CASE("the CryptoObject layer has 3 RGBA groups of rank pairs, after the other passes", "[cryptomatte]") {

@@ -1,7 +1,7 @@
 # trace_tests: pace_trace — the Embree device, ray packets, sample patterns, and rendered
 # pixels (geometry, lighting, alpha, motion blur, determinism, frames).
 # Compiled alone in the sanitizer pass's unity build: their helpers' short names are also another file's.
-set_source_files_properties(test_render_aovs.cpp test_render_geometry.cpp test_render_lighting.cpp test_render_motion_blur.cpp test_render_punctual_lights.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+set_source_files_properties(test_render_aovs.cpp test_render_material_mattes.cpp test_render_geometry.cpp test_render_lighting.cpp test_render_motion_blur.cpp test_render_punctual_lights.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 add_executable(trace_tests
   test_embree_device.cpp
   test_render_deforming.cpp
@@ -13,6 +13,7 @@ add_executable(trace_tests
   test_render_frames.cpp
   test_render_geometry.cpp
   test_render_lighting.cpp
+  test_render_material_mattes.cpp
   test_render_materials.cpp
   test_render_motion_blur.cpp
   test_render_punctual_lights.cpp

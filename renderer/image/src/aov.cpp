@@ -49,7 +49,7 @@ std::string format_aov_list(const AovSelection& selection) {
   return list;
 }
 
-std::vector<std::string> aov_channel_names(const AovSelection& selection) {
+std::vector<std::string> aov_channel_names(const AovSelection& selection, bool material_layer) {
   std::vector<std::string> names;
   if (selection.depth) names.emplace_back("Z");
   if (selection.normal) names.insert(names.end(), {"N.X", "N.Y", "N.Z"});
@@ -57,6 +57,10 @@ std::vector<std::string> aov_channel_names(const AovSelection& selection) {
   if (selection.cryptomatte) {
     const std::vector<std::string> crypto = cryptomatte_channel_names(cryptomatte_object_layer);
     names.insert(names.end(), crypto.begin(), crypto.end());
+    if (material_layer) {
+      const std::vector<std::string> materials = cryptomatte_channel_names(cryptomatte_material_layer);
+      names.insert(names.end(), materials.begin(), materials.end());
+    }
   }
   return names;
 }

@@ -3,6 +3,7 @@
 #include <unordered_map>
 
 #include "pace/image/cryptomatte.h"
+#include "pace/trace/material_mattes.h"
 
 namespace pace::sequence {
 
@@ -17,6 +18,11 @@ FrameSource::FrameSource(const scene::Scene& scene, const scene::ScenePrototypes
     if (prototypes.object_prototype[i] != scene::ScenePrototypes::no_prototype) names.push_back(scene.objects[i].name);
   }
   attributes_ = image::cryptomatte_attributes(image::cryptomatte_object_layer, names);
+  if (const std::vector<std::string> materials = trace::material_matte_names(prototypes.prototypes);
+      !materials.empty()) {
+    const auto material_attributes = image::cryptomatte_attributes(image::cryptomatte_material_layer, materials);
+    attributes_.insert(attributes_.end(), material_attributes.begin(), material_attributes.end());
+  }
 }
 
 FrameSource::Described FrameSource::describe(int frame) const {

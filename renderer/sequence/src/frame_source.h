@@ -2,7 +2,8 @@
 // The frames a sequence renders, described in turn, with what their passes need: for the motion
 // pass each frame's successor (where every object is one frame later), which becomes the next
 // frame's own description when frames are consecutive, so each frame is evaluated once; for
-// Cryptomatte each instance's object ID and the layer's header attributes.
+// Cryptomatte each instance's object ID and the layers' header attributes (CryptoObject's, and
+// CryptoMaterial's where the prototypes have materials: pace/trace/material_mattes.h).
 
 #include <cstddef>
 #include <optional>
@@ -21,6 +22,8 @@ namespace pace::sequence {
 
 class FrameSource {
  public:
+  // Reads the materials of `prototypes.prototypes` (construct it before they move to the renderer);
+  // later only its object_prototype.
   FrameSource(const scene::Scene& scene, const scene::ScenePrototypes& prototypes, double shutter,
               const image::AovSelection& aovs);
 

@@ -12,6 +12,7 @@
 #include "pace/image/frame_pattern.h"
 #include "pace/sequence/frame_writer.h"
 #include "pace/sequence/output_files.h"
+#include "pace/trace/material_mattes.h"
 
 namespace pace::sequence {
 namespace {
@@ -32,17 +33,18 @@ SequenceResult render_sequence(const scene::Scene& scene, scene::ScenePrototypes
   // readable are kept and truncated ones are redone.
   base::remove_stale_temporaries(
       std::filesystem::path(image::expand_frame_pattern(job.pattern, job.frames.front())).parent_path());
-  std::vector<int> todo = job.skip_existing
-                              ? frames_missing_on_disk(job.pattern, job.frames, image::aov_channel_names(job.aovs))
-                              : job.frames;
+  const bool material_layer = !trace::material_matte_names(prototypes.prototypes).empty();
+  std::vector<int> todo = job.skip_existing ? frames_missing_on_disk(job.pattern, job.frames,
+                                                                     image::aov_channel_names(job.aovs, material_layer))
+                                            : job.frames;
   result.kept = static_cast<int>(job.frames.size() - todo.size());
   if (hooks.started) hooks.started(static_cast<int>(todo.size()));
 
   try {
+    FrameSource frames(scene, prototypes, job.settings.shutter, job.aovs);  // before the prototypes move
     trace::Renderer renderer(std::move(prototypes.prototypes), job.settings, job.aovs);
     // The scene is evaluated in parallel (world_transforms), on no more threads than it is traced.
     tbb::task_arena evaluation_arena(job.settings.threads == 0 ? tbb::task_arena::automatic : job.settings.threads);
-    FrameSource frames(scene, prototypes, job.settings.shutter, job.aovs);
     FrameWriter writer(image::OutputMetadata{scene.fps, 0, job.scene_label}, job.compression, hooks.frame_written);
     for (const int frame : todo) {
       if (writer.failed()) break;

@@ -6,6 +6,7 @@
 
 #include "camera_packet.h"
 #include "pace/image/cryptomatte.h"
+#include "pace/trace/material_mattes.h"
 #include "vertex_interpolation.h"
 
 namespace pace::trace {
@@ -47,14 +48,23 @@ AovContext make_aov_context(const image::AovSelection& selection, const world::F
                             int height, int samples) {
   AovContext context;
   context.selection = selection;
-  context.channels = static_cast<int>(image::aov_channel_names(selection).size());
-  context.plain_channels = context.channels - (selection.cryptomatte ? 2 * image::cryptomatte_ranks : 0);
+  const bool material_layer = selection.cryptomatte && !material_matte_names(prototypes).empty();
+  context.channels = static_cast<int>(image::aov_channel_names(selection, material_layer).size());
+  const int layers = selection.cryptomatte ? (material_layer ? 2 : 1) : 0;
+  context.plain_channels = context.channels - layers * 2 * image::cryptomatte_ranks;
   context.samples = samples;
   if (selection.cryptomatte) {
     if (next == nullptr || next->object_ids.size() != frame.instances.size()) {
       throw std::invalid_argument("the Cryptomatte pass needs an ID for every instance");
     }
     context.object_ids = &next->object_ids;
+  }
+  if (material_layer) {
+    context.material_ids = material_matte_ids(prototypes);
+    for (const world::Instance& instance : frame.instances) {
+      context.materials.push_back(
+          {&prototypes[instance.prototype].mesh.triangle_materials, &context.material_ids[instance.prototype]});
+    }
   }
   if (!selection.motion) return context;
   context.camera.emplace(frame.camera, width, height);
@@ -82,7 +92,7 @@ AovContext make_aov_context(const image::AovSelection& selection, const world::F
 }
 
 void add_aov_planes(const AovContext& context, image::Image& image) {
-  image.aov_names = image::aov_channel_names(context.selection);
+  image.aov_names = image::aov_channel_names(context.selection, !context.materials.empty());
   image.aovs.resize(static_cast<std::size_t>(context.channels) * static_cast<std::size_t>(image.width) *
                     static_cast<std::size_t>(image.height));
 }
@@ -113,7 +123,27 @@ void PacketAovFilm::add(const AovContext& context, const RayHitPacket& packet, c
   }
   for (int c = 0; c < context.plain_channels; ++c)
     for (int i = 0; i < packet_size; ++i) sum[c][i] = first ? values[c][i] : sum[c][i] + values[c][i];
-  if (context.object_ids != nullptr) crypto.add(*context.object_ids, packet, surfaces.hits, first);
+  if (context.object_ids != nullptr) {
+    LaneFloats ids;
+    for (int i = 0; i < packet_size; ++i)
+      ids[i] = (surfaces.hits >> i) & 1u ? (*context.object_ids)[packet.hit.instID[0][i]] : 0.0f;
+    crypto.add(ids, surfaces.hits, first);
+  }
+  if (!context.materials.empty()) {
+    LaneFloats ids;
+    LaneMask with_material = 0;
+    for (int i = 0; i < packet_size; ++i) {
+      ids[i] = 0.0f;
+      if (!((surfaces.hits >> i) & 1u)) continue;
+      const InstanceMaterials& materials = context.materials[packet.hit.instID[0][i]];
+      if (materials.ids->empty()) continue;
+      const std::uint32_t material =
+          materials.triangle_materials->empty() ? 0u : (*materials.triangle_materials)[packet.hit.primID[i]];
+      ids[i] = (*materials.ids)[material];
+      with_material |= LaneMask{1} << i;
+    }
+    material_crypto.add(ids, with_material, first);
+  }
 }
 
 void PacketAovFilm::write(const AovContext& context, image::Image& image, int x0, int y0, LaneMask active,
@@ -127,6 +157,9 @@ void PacketAovFilm::write(const AovContext& context, image::Image& image, int x0
         static_cast<std::size_t>(x0 + lane_offsets.ix[lane]);
     float* target = &image.aovs[pixel * channels];
     if (context.object_ids != nullptr) crypto.write(lane, context.samples, target + context.plain_channels);
+    if (!context.materials.empty()) {
+      material_crypto.write(lane, context.samples, target + context.plain_channels + 2 * image::cryptomatte_ranks);
+    }
     for (int c = 0; c < context.plain_channels; ++c) {
       if (covered[lane] == 0) {
         target[c] = c == depth_channel ? std::numeric_limits<float>::infinity() : 0.0f;

@@ -29,12 +29,20 @@ struct InstanceMotion {
   const std::vector<glm::vec3>* next_vertices = nullptr;  // a deforming mesh's vertices next frame
 };
 
+// Where one instance's material IDs are (CryptoMaterial, material_mattes.h).
+struct InstanceMaterials {
+  const std::vector<std::uint32_t>* triangle_materials = nullptr;  // empty: material 0 everywhere
+  const std::vector<float>* ids = nullptr;                         // per material; empty: in no matte
+};
+
 struct AovContext {
   image::AovSelection selection;
   int channels = 0;                                  // floats per pixel in Image::aovs
   int plain_channels = 0;                            // those before Cryptomatte's: depth, normal, motion
   int samples = 1;                                   // per pixel
   const std::vector<float>* object_ids = nullptr;    // Cryptomatte: per instance (FramePasses)
+  std::vector<std::vector<float>> material_ids;      // CryptoMaterial: per prototype, per material
+  std::vector<InstanceMaterials> materials;          // CryptoMaterial: per instance; empty: no layer
   std::optional<world::Camera> camera, next_camera;  // motion: this frame's and the next's
   std::vector<InstanceMotion> instances;             // motion: by instance geometry ID
 };
@@ -57,7 +65,8 @@ void add_aov_planes(const AovContext& context, image::Image& image);
 struct alignas(64) PacketAovFilm {
   static constexpr int max_channels = 6;
   LaneFloats sum[max_channels];
-  PacketCryptoFilm crypto;
+  PacketCryptoFilm crypto;           // CryptoObject
+  PacketCryptoFilm material_crypto;  // CryptoMaterial
 
   // Adds one sample of every lane (the first sample starts the sums); lanes without a hit add 0.
   void add(const AovContext& context, const RayHitPacket& packet, const SurfacePacket& surfaces, bool first) noexcept;

@@ -8,12 +8,11 @@
 
 namespace pace::trace {
 
-void PacketCryptoFilm::add(const std::vector<float>& object_ids, const RayHitPacket& packet, LaneMask hits,
-                           bool first) noexcept {
+void PacketCryptoFilm::add(const LaneFloats& lane_ids, LaneMask hits, bool first) noexcept {
   for (int lane = 0; lane < packet_size; ++lane) {
     if (first) found[lane] = 0;
     if (!((hits >> lane) & 1u)) continue;
-    const float id = object_ids[packet.hit.instID[0][lane]];
+    const float id = lane_ids[lane];
     int at = 0;
     while (at < found[lane] && std::bit_cast<std::uint32_t>(ids[lane][at]) != std::bit_cast<std::uint32_t>(id)) ++at;
     if (at == found[lane]) {

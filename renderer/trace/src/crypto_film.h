@@ -3,9 +3,8 @@
 // the IDs ranked by coverage (the share of all the pixel's samples, so a pixel's coverages sum to
 // its alpha) and written as (ID, coverage) pairs, highest first (pace/image/cryptomatte.h).
 
-#include <vector>
-
 #include "ray_packet.h"
+#include "surface.h"
 
 namespace pace::trace {
 
@@ -17,8 +16,9 @@ struct PacketCryptoFilm {
   int counts[packet_size][max_ids];
   int found[packet_size];
 
-  // One sample of every lane in `hits`, whose instance's ID `object_ids` holds.
-  void add(const std::vector<float>& object_ids, const RayHitPacket& packet, LaneMask hits, bool first) noexcept;
+  // One sample of every lane in `hits`, of the object (or material) whose ID `lane_ids` holds;
+  // other lanes' samples are counted in no matte.
+  void add(const LaneFloats& lane_ids, LaneMask hits, bool first) noexcept;
   // Lane `lane`'s ranks into target[0 .. 2 * cryptomatte_ranks): ID, coverage, ID, coverage, ...;
   // ranks without an object hold ID 0 and coverage 0.
   void write(int lane, int samples, float* target) const noexcept;

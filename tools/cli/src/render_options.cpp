@@ -36,10 +36,10 @@ void add_render_options(CLI::App& command, sequence::RenderRequest& options, Out
   command
       .add_option("--exr-compression", options.exr_compression, "EXR compression: " + sequence::exr_compression_names())
       ->capture_default_str();
-  command.add_option(
-      "--aov", options.aov,
-      "Passes beside the beauty, comma-separated: depth, normal, motion, cryptomatte (EXR output, lossless "
-      "compression; docs/images.md)");
+  command.add_option("--aov", options.aov,
+                     "Passes beside the beauty, comma-separated: depth, normal, motion, cryptomatte (CryptoObject, and "
+                     "CryptoMaterial where the scene has materials; EXR output, lossless "
+                     "compression; docs/images.md)");
   add_asset_options(command, options.asset);
 }
 

@@ -15,7 +15,8 @@ struct AovSelection {
   bool depth = false;        // Z: distance along the view axis to the first hit, scene units; +inf where none
   bool normal = false;       // N.X, N.Y, N.Z: world-space shading normal, facing the viewer; 0 where none
   bool motion = false;       // motion.X, motion.Y: pixels to the next frame, x right, y down; 0 where none
-  bool cryptomatte = false;  // CryptoObject00.R ... CryptoObject02.A: object ID mattes (cryptomatte.h)
+  bool cryptomatte = false;  // CryptoObject00.R ... CryptoObject02.A: object ID mattes (cryptomatte.h), and
+                             // CryptoMaterial00.R ... 02.A where the scene's meshes have materials
 
   [[nodiscard]] bool any() const noexcept { return depth || normal || motion || cryptomatte; }
   bool operator==(const AovSelection&) const = default;
@@ -35,7 +36,7 @@ AovSelection parse_aov_list(const std::string& list);
 std::string format_aov_list(const AovSelection& selection);
 
 // The EXR channel names of the selection, in order: Z; N.X, N.Y, N.Z; motion.X, motion.Y;
-// CryptoObject00.R/G/B/A, 01, 02.
-std::vector<std::string> aov_channel_names(const AovSelection& selection);
+// CryptoObject00.R/G/B/A, 01, 02; with `material_layer` (and cryptomatte) CryptoMaterial00 ... 02.
+std::vector<std::string> aov_channel_names(const AovSelection& selection, bool material_layer = false);
 
 }  // namespace pace::image

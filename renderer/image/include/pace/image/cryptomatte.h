@@ -13,8 +13,10 @@
 
 namespace pace::image {
 
-// The layer pace writes object mattes into, and its level: 6 ranks in 3 RGBA channel groups.
+// The layers pace writes object and material mattes into, and their level: 6 ranks in 3 RGBA
+// channel groups.
 inline constexpr std::string_view cryptomatte_object_layer = "CryptoObject";
+inline constexpr std::string_view cryptomatte_material_layer = "CryptoMaterial";
 inline constexpr int cryptomatte_ranks = 6;
 
 // `uint32_to_float32` of the specification.
