@@ -168,8 +168,45 @@ check "status shows the chunks cancelled" test "$(json_field cancel-status.json 
   "['cancelled', 'cancelled']"
 check "a cancelled job rendered nothing" test -z "$(ls cancelled)"
 
+section "passes"
+# 5. --aov goes through the farm unchanged: every pass (CryptoMaterial too, on a glTF asset with two
+# materials) in frames rendered as chunks of 2 — frame 2's motion reaches into chunk 3-4's frame 3 —
+# equals a local `pace render --aov`: the same channel names in the same order, and idiff finds no
+# pixel of any channel different.
+asset=$source_dir/tests/gltf/assets/hierarchy.glb
+passes=(--aov depth,normal,motion,cryptomatte --samples 2 --shutter 0.5)
+"$pace" render "$asset" --frames 1-4 -o aov-reference/h.####.exr "${size[@]}" "${passes[@]}" --quiet
+set +e
+"$pace" farm submit "$asset" --frames 1-4 --chunk 2 -o aov-farm/h.####.exr "${size[@]}" "${passes[@]}" \
+  --job-dir aov-job --wait --json >aov.json 2>aov.err
+code=$?
+set -e
+check "submit --aov --wait exits 0" test "$code" -eq 0
+check "each task renders with the same --aov" grep -q -- "--aov depth,normal,motion,cryptomatte" aov-job/render.sbatch
+channels() { oiiotool --info -v "$1" | grep 'channel list:'; }
+passes_identical() {
+  local f
+  for f in 0001 0002 0003 0004; do
+    channels "aov-reference/h.$f.exr" | grep -q 'CryptoMaterial00.R (float)' || return 1
+    [ "$(channels "aov-reference/h.$f.exr")" = "$(channels "aov-farm/h.$f.exr")" ] || return 1
+    idiff -q -fail 0 -failpercent 0 "aov-reference/h.$f.exr" "aov-farm/h.$f.exr" >/dev/null || return 1
+  done
+}
+check "the farm's passes are the local render's (channel names, every pixel of every channel)" passes_identical
+check "  ... and so is their Cryptomatte header" bash -c \
+  "diff <(oiiotool --info -v aov-reference/h.0002.exr | grep cryptomatte/) <(oiiotool --info -v aov-farm/h.0002.exr | grep cryptomatte/)"
+check "  ... frame 2's motion is not zero (its next frame was another chunk's)" /usr/bin/python3 - aov-farm/h.0002.exr <<'PY'
+import sys
+import OpenImageIO as oiio
+image = oiio.ImageBuf(sys.argv[1])
+spec = image.spec()
+x = spec.channelnames.index("motion.X")
+pixels = image.get_pixels(oiio.FLOAT)
+sys.exit(0 if abs(pixels[:, :, x]).max() > 0.01 else 1)
+PY
+
 section "bad input"
-# 5. Bad input never reaches the queue: Slurm's next job id is the one after the last (a held
+# 6. Bad input never reaches the queue: Slurm's next job id is the one after the last (a held
 # probe job, cancelled at once).
 probe() {
   local id
