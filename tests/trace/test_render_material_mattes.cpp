@@ -23,8 +23,8 @@ using namespace pace::test;
 
 namespace {
 
-constexpr int matte_side = 40;          // pixels, square
-constexpr double matte_view = 4.0;      // world units across: 0.1 per pixel, x = -2 + 0.1 i
+constexpr int matte_side = 40;      // pixels, square
+constexpr double matte_view = 4.0;  // world units across: 0.1 per pixel, x = -2 + 0.1 i
 constexpr AovSelection crypto_only{false, false, false, true};
 
 // A quad in the y = 0 plane over x in [x0, x1], z in [z0, z1], two triangles of `material`.
