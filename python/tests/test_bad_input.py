@@ -22,6 +22,8 @@ RETIME_OPTIONS = {"--node": "node", "-o": "output", "--ease": "ease", "--ease-in
                   "--ease-out": "ease_out", "--frames": "frames", "--fps": "fps", "--animation": "animation",
                   "--scope": "scope"}
 NUMBERS = {"width", "height", "samples", "threads", "fps", "ease_in", "ease_out"}
+# Options of pace render the module has no keyword for yet: their cases are the command line's alone.
+CLI_ONLY_OPTIONS = {"--shading"}
 
 # Where a Python argument is typed and the option is text, the module's words differ from the
 # command line's: the catalogue's text, then the module's.
@@ -45,6 +47,8 @@ def read_catalogue():
                 continue
             first, extra, expected = (part.strip() for part in line.split("|", 2))
             command, scene = first.split(" ", 1) if " " in first else ("render", first)
+            if CLI_ONLY_OPTIONS & set(shlex.split(extra)):
+                continue
             cases.append(pytest.param(command, scene, shlex.split(extra), expected, id=f"{number}:{first} {extra}"))
     return cases
 

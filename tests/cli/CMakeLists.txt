@@ -91,6 +91,10 @@ endif()
 pace_add_end_to_end_test("cli: render passes"
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/aov_cli_test.sh $<TARGET_FILE:pace> ${PROJECT_SOURCE_DIR})
 
+# --shading speed: a ball's colour per frame against a closed form, the rest grey, the legend.
+pace_add_end_to_end_test("cli: render --shading speed"
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/speed_shading_cli_test.sh $<TARGET_FILE:pace> ${PROJECT_SOURCE_DIR})
+
 # Blender's compositor picks objects' mattes from a pace EXR with Cryptomatte (skipped, 77,
 # without Blender).
 pace_add_end_to_end_test("cli: cryptomatte in Blender's compositor"

@@ -59,6 +59,12 @@ void FrameSource::advance(int frame) {
   }
 }
 
+void FrameSource::set_flat_colors(const std::vector<glm::vec3>& per_object) {
+  std::vector<glm::vec3>& colors = current_->description.flat_colors;
+  colors.clear();
+  for (const std::size_t object : current_->objects) colors.push_back(per_object.at(object));
+}
+
 void FrameSource::annotate(image::Image& image) const {
   // Assigned, not appended: the image may reuse a written frame's memory (FrameWriter::spare_image).
   image.aov_attributes = attributes_;

@@ -31,6 +31,9 @@ class FrameSource {
   void advance(int frame);
   [[nodiscard]] const world::FrameDescription& frame() const noexcept { return current_->description; }
   [[nodiscard]] const trace::FramePasses* passes() const noexcept { return &passes_; }
+  // Draws frame()'s instances flat, each in its scene object's colour (`per_object`, one per
+  // Scene::objects entry): world::FrameDescription::flat_colors.
+  void set_flat_colors(const std::vector<glm::vec3>& per_object);
   // Sets the passes' header attributes (Cryptomatte's manifest) of a frame rendered from frame().
   void annotate(image::Image& image) const;
 

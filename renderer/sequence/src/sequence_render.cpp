@@ -3,6 +3,7 @@
 #include <chrono>
 #include <exception>
 #include <filesystem>
+#include <stdexcept>
 #include <utility>
 
 #include <tbb/task_arena.h>
@@ -10,6 +11,7 @@
 #include "frame_source.h"
 #include "pace/base/atomic_file.h"
 #include "pace/image/frame_pattern.h"
+#include "pace/image/image_overlay.h"
 #include "pace/sequence/frame_writer.h"
 #include "pace/sequence/output_files.h"
 #include "pace/trace/material_mattes.h"
@@ -54,10 +56,17 @@ SequenceResult render_sequence(const scene::Scene& scene, scene::ScenePrototypes
       }
       const auto frame_started = Clock::now();
       evaluation_arena.execute([&] { frames.advance(frame); });
+      if (!job.colors.empty()) {
+        const auto colors = job.colors.by_frame.find(frame);
+        if (colors == job.colors.by_frame.end()) throw std::invalid_argument("no object colours for this frame");
+        frames.set_flat_colors(colors->second);
+      }
       result.evaluate_seconds += seconds_since(frame_started);
       trace::FrameStats stats;
       image::Image image = renderer.render(frames.frame(), &stats, frames.passes(), writer.spare_image());
       frames.annotate(image);
+      if (job.colors.legend.width > 0)
+        image::overlay(image, job.colors.legend, job.colors.legend_x, job.colors.legend_y);
       result.trace_seconds += seconds_since(frame_started);
       result.totals.rays += stats.rays;
       result.totals.primary_rays += stats.primary_rays;

@@ -235,14 +235,26 @@ image::Image Renderer::render(const world::FrameDescription& frame, FrameStats* 
   context.background = glm::vec3(frame.background);
   context.motion_blur = settings.shutter > 0.0;
   context.instances.reserve(frame.instances.size());
-  for (const world::Instance& instance : frame.instances) {
-    const PrototypeMaterials* materials = impl.materials[instance.prototype].get();
+  // Flat colours (pace render --shading speed): each instance its colour, unlit — one white ambient
+  // light, no materials, textures or emission — so a pixel it covers holds exactly that colour.
+  const bool flat = !frame.flat_colors.empty();
+  if (flat && frame.flat_colors.size() != frame.instances.size()) {
+    throw std::invalid_argument("flat colours: expected one per instance");
+  }
+  for (std::size_t i = 0; i < frame.instances.size(); ++i) {
+    const world::Instance& instance = frame.instances[i];
+    const PrototypeMaterials* materials = flat ? nullptr : impl.materials[instance.prototype].get();
     context.instances.push_back(shading_of(instance, impl.prototypes[instance.prototype],
                                            impl.interpolate_normals[instance.prototype], materials,
                                            context.motion_blur));
+    if (flat) context.instances.back().albedo = frame.flat_colors[i];
     context.emission = context.emission || (materials != nullptr && materials->emits());
   }
-  add_lights(frame.lights, context);
+  if (flat) {
+    context.ambient = glm::vec3(1.0f);
+  } else {
+    add_lights(frame.lights, context);
+  }
 
   // Every pixel is traced, so the storage's old pixels never show.
   const std::size_t floats =

@@ -20,16 +20,6 @@ int round_to_int(double x) noexcept { return static_cast<int>(std::lround(x)); }
 
 }  // namespace
 
-glm::vec3 speed_ramp(double x) noexcept {
-  static constexpr std::array<glm::vec3, 5> stops = {glm::vec3{0.20f, 0.30f, 1.00f}, glm::vec3{0.10f, 0.85f, 1.00f},
-                                                     glm::vec3{0.15f, 0.90f, 0.25f}, glm::vec3{1.00f, 0.90f, 0.10f},
-                                                     glm::vec3{1.00f, 0.15f, 0.10f}};
-  const double clamped = std::clamp(std::isnan(x) ? 0.0 : x, 0.0, 1.0) * (stops.size() - 1);
-  const auto low = std::min(static_cast<std::size_t>(clamped), stops.size() - 2);
-  const auto f = static_cast<float>(clamped - static_cast<double>(low));
-  return stops[low] * (1.0f - f) + stops[low + 1] * f;
-}
-
 Canvas::Canvas(int width, int height, glm::vec3 background) : width_(width), height_(height) {
   if (width < 1 || height < 1)
     throw std::invalid_argument(fmt::format("canvas size {}x{}: expected positive sides", width, height));

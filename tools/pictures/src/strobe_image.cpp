@@ -40,11 +40,6 @@ std::vector<int> strobed_frames(const std::vector<int>& frames, int every) {
   return result;
 }
 
-glm::vec3 relative_speed_color(double speed, double mean) noexcept {
-  if (!(std::abs(mean) > 0)) return speed_ramp(0.5);
-  return speed_ramp(0.5 + (speed / mean - 1.0));
-}
-
 Canvas render_strobe(const scene::Scene& scene, const std::vector<measure::ObjectSpeed>& objects, int every) {
   if (objects.empty() || objects.front().samples.empty()) throw std::invalid_argument("strobe: nothing to draw");
   const std::vector<measure::SpeedSample>& ticks = objects.front().samples;

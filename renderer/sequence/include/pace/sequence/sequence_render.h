@@ -11,6 +11,7 @@
 #include "pace/image/image_output.h"
 #include "pace/scene/scene.h"
 #include "pace/scene/scene_evaluator.h"
+#include "pace/sequence/object_colors.h"
 #include "pace/trace/render_stats.h"
 #include "pace/trace/renderer.h"
 
@@ -24,6 +25,7 @@ struct SequenceJob {
   image::ExrCompression compression = image::ExrCompression::zip;
   bool skip_existing = false;  // keep frames already complete on disk
   std::string scene_label;     // the scene as the user named it, for the files' pace:scene_file
+  ObjectColors colors;         // empty: shaded by lights and materials; else flat colours and a legend
 };
 
 // Optional hooks into the pipeline.

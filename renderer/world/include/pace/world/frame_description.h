@@ -141,6 +141,9 @@ struct FrameDescription {
   // New vertices for deforming prototypes only (at most one entry each); a deforming prototype
   // without an entry keeps the vertices it had.
   std::vector<DeformedMesh> deformed;
+  // Empty: shaded as above. Otherwise one linear RGB colour per instance, each drawn in its colour
+  // unlit (no lights, materials, textures or emission): `pace render --shading speed`.
+  std::vector<glm::vec3> flat_colors;
 };
 
 }  // namespace pace::world

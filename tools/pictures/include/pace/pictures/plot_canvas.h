@@ -10,14 +10,16 @@
 #include <glm/glm.hpp>
 
 #include "pace/image/image.h"
+#include "pace/image/speed_color_map.h"
 
 namespace pace::pictures {
 
 // OpenImageIO finds no default font on Debian; pace names one explicitly.
 inline constexpr const char* plot_font = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
 
-// A colour ramp for x in [0, 1] (clamped): blue, cyan, green, yellow, red — slow to fast. sRGB.
-glm::vec3 speed_ramp(double x) noexcept;
+// The colour ramp for x in [0, 1]: blue, cyan, green, yellow, red — slow to fast (sRGB), defined
+// in pace_image beside the frames `pace render --shading speed` colours with it.
+using image::speed_ramp;
 
 enum class TextAlign { left, centre, right };
 

@@ -7,6 +7,7 @@
 
 #include <vector>
 
+#include "pace/image/speed_color_map.h"
 #include "pace/measure/speed_samples.h"
 #include "pace/pictures/plot_canvas.h"
 #include "pace/scene/scene.h"
@@ -22,8 +23,8 @@ std::vector<int> strobed_frames(const std::vector<int>& frames, int every);
 // throws (std::invalid_argument for a bad scene camera, std::runtime_error for Embree failures).
 Canvas render_strobe(const scene::Scene& scene, const std::vector<measure::ObjectSpeed>& objects, int every);
 
-// The tick colour for `speed` against `mean`: the middle of speed_ramp when equal, its blue end at
-// half the mean or less, its red end at one and a half times or more.
-glm::vec3 relative_speed_color(double speed, double mean) noexcept;
+// The tick colour for `speed` against `mean` (pace/image/speed_color_map.h, which
+// `pace render --shading speed` colours objects with too).
+using image::relative_speed_color;
 
 }  // namespace pace::pictures
