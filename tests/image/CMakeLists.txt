@@ -5,6 +5,7 @@ add_executable(image_tests
   test_cryptomatte.cpp
   test_frame_rate.cpp
   test_image_output.cpp
+  test_image_overlay.cpp
   test_sequence_pattern.cpp
   test_srgb.cpp
 )

@@ -10,6 +10,7 @@ add_executable(trace_tests
   test_render_alpha.cpp
   test_render_aovs.cpp
   test_render_determinism.cpp
+  test_render_flat_colors.cpp
   test_render_frames.cpp
   test_render_geometry.cpp
   test_render_lighting.cpp

@@ -57,10 +57,10 @@ sequence::ObjectColors speed_colors(const scene::Scene& scene, const std::vector
     std::vector<glm::vec3> per_object(scene.objects.size(), grey);
     for (const measure::ObjectSpeed& object : objects) {
       if (object.summary.still) continue;
-      const int index = std::clamp(frame - object.samples.front().frame, 0, static_cast<int>(object.samples.size()) - 1);
-      per_object[object.object] =
-          linear_of(image::relative_speed_color(object.samples[static_cast<std::size_t>(index)].speed,
-                                                object.summary.mean_step));
+      const int index =
+          std::clamp(frame - object.samples.front().frame, 0, static_cast<int>(object.samples.size()) - 1);
+      per_object[object.object] = linear_of(
+          image::relative_speed_color(object.samples[static_cast<std::size_t>(index)].speed, object.summary.mean_step));
     }
     colors.by_frame.emplace(frame, std::move(per_object));
   }
