@@ -23,6 +23,8 @@ RETIME_OPTIONS = {"--node": "node", "-o": "output", "--ease": "ease", "--ease-in
                   "--scope": "scope"}
 SPEED_OPTIONS = {"--from-frames": "pattern", "--object": "object", "--frames": "frames", "--fps": "fps"}
 NUMBERS = {"width", "height", "samples", "threads", "fps", "ease_in", "ease_out"}
+# Options of pace render the module has no keyword for yet: their cases are the command line's alone.
+CLI_ONLY_OPTIONS = {"--shading"}
 
 # Where a Python argument is typed and the option is text, the module's words differ from the
 # command line's: the catalogue's text, then the module's.
@@ -49,6 +51,8 @@ def read_catalogue():
             if " " in scene:  # "speed --from-frames PATTERN": the options before the file lead the arguments
                 leading, scene = scene.rsplit(" ", 1)
                 extra = f"{leading} {scene} {extra}"
+            if CLI_ONLY_OPTIONS & set(shlex.split(extra)):
+                continue
             cases.append(pytest.param(command, scene, shlex.split(extra), expected, id=f"{number}:{first} {extra}"))
     return cases
 
