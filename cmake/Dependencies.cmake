@@ -11,6 +11,8 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(tinyobjloader REQUIRED)
 find_package(OpenImageIO REQUIRED)
+find_package(OpenEXR 3 REQUIRED)  # frames are written through OpenEXR and libpng directly
+find_package(PNG REQUIRED)
 find_package(TinyGLTF REQUIRED)
 
 # Debian's OpenImageIO target names /usr/include/opencv4, which libopenimageio-dev does not install;

@@ -24,6 +24,7 @@ packages=(
   build-essential cmake pkg-config
   libembree-dev libopenimageio-dev libglm-dev nlohmann-json3-dev libcli11-dev libfmt-dev
   libtinyobjloader-dev libtbb-dev
+  libopenexr-dev libpng-dev  # frames written through OpenEXR and libpng (renderer/image)
   # glTF (tinygltf), the live server (cpp-httplib), movies (libav*)
   libtinygltf-dev libcpp-httplib-dev libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
   fonts-dejavu-core  # the labels of pace's plots (tools/cli/include/pace/pictures/plot_canvas.h)

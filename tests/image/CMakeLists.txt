@@ -4,9 +4,10 @@ add_executable(image_tests
   test_frame_pattern.cpp
   test_cryptomatte.cpp
   test_frame_rate.cpp
+  test_image_encoding.cpp
   test_image_output.cpp
   test_sequence_pattern.cpp
   test_srgb.cpp
 )
-target_link_libraries(image_tests PRIVATE pace_image pace_test_support OpenImageIO::OpenImageIO)
+target_link_libraries(image_tests PRIVATE pace_image pace_test_support OpenImageIO::OpenImageIO OpenEXR::OpenEXR)
 pace_test_cases(image_tests)

@@ -1,5 +1,6 @@
 #pragma once
-// Image files through OpenImageIO: OpenEXR for renders, PNG for quick looks.
+// Image files: OpenEXR for renders, PNG for quick looks. Written through OpenEXR and libpng
+// themselves (the bytes OpenImageIO's writers gave with the same settings), read through OpenImageIO.
 
 #include <string>
 #include <string_view>
@@ -21,7 +22,8 @@ struct OutputMetadata {
 };
 
 // Writes `image` to `path`, the format chosen by the extension (case-insensitive):
-//   .exr: RGBA half float, linear, `compression`; RGB as in memory with A the coverage: associated
+//   .exr: RGBA half float, linear, `compression` (line blocks compressed on OpenEXR's thread pool); RGB as in memory
+//   with A the coverage: associated
 //         (premultiplied) alpha, OpenEXR's convention. Attributes "FramesPerSecond" (rational,
 //         e.g. 24/1 or 24000/1001), "pace:frame" (int), "pace:scene_file" (string),
 //         "pace:background" (colour) and a fixed "DateTime", so identical images give
@@ -33,8 +35,8 @@ struct OutputMetadata {
 // See docs/images.md. Missing directories are created. The file is written under a temporary
 // name in the target directory and renamed into place, so `path` is either the old file or the
 // complete new one. Throws std::invalid_argument for an image whose buffer does not match its
-// size or an unsupported extension, std::runtime_error with OpenImageIO's message if writing
-// fails.
+// size or an unsupported extension, std::runtime_error with OpenEXR's or libpng's message if
+// encoding or writing fails.
 void write_image(const Image& image, const std::string& path, const OutputMetadata& metadata,
                  ExrCompression compression = ExrCompression::zip);
 

@@ -1,0 +1,16 @@
+#pragma once
+// A frame as the bytes of a PNG file, written through libpng itself (image_output.h says what the
+// file holds).
+
+#include <vector>
+
+#include "pace/image/image.h"
+#include "pace/image/image_output.h"
+
+namespace pace::image {
+
+// The file's bytes; throws std::runtime_error with libpng's message if encoding fails. The image is
+// checked by the caller (write_image): rgba matches width x height.
+std::vector<unsigned char> encode_png(const Image& image, const OutputMetadata& metadata);
+
+}  // namespace pace::image

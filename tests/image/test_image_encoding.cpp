@@ -1,0 +1,198 @@
+// pace writes EXR through OpenEXR and PNG through libpng directly. The reference for every byte is
+// OpenImageIO's writer given the settings pace gave it before (issue 25): the files must be the
+// same, and OpenImageIO, the independent reader, must find the channels, pixels and attributes.
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <OpenEXR/ImfThreading.h>
+#include <OpenImageIO/imageio.h>
+#include <catch2/catch.hpp>
+
+#include "pace/image/cryptomatte.h"
+#include "pace/image/image_output.h"
+#include "scratch_directory.h"
+
+using namespace pace::image;
+using namespace pace::test;
+
+namespace {
+
+constexpr std::array<std::pair<ExrCompression, const char*>, 8> compressions{{
+    {ExrCompression::none, "none"},
+    {ExrCompression::zip, "zip"},
+    {ExrCompression::zips, "zips"},
+    {ExrCompression::piz, "piz"},
+    {ExrCompression::rle, "rle"},
+    {ExrCompression::pxr24, "pxr24"},
+    {ExrCompression::b44, "b44"},
+    {ExrCompression::dwaa, "dwaa"},
+}};
+
+// Every value a multiple of 1/64 below 4: exact in half, so what reads back must equal it. The
+// passes hold values no half could: a depth of 1/3, a pixel-unique float.
+Image frame_with_passes(int width, int height) {
+  Image image = make_image(width, height);
+  image.background = {0.05f, 0.06f, 0.09f};
+  image.aov_names = {"Z", "motion.X", "motion.Y"};
+  image.aovs.resize(image.aov_names.size() * static_cast<std::size_t>(width * height));
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) {
+      image.set_pixel(x, y, {x / 64.0f, y / 64.0f, (x + y) / 64.0f}, ((x * 7 + y) % 65) / 64.0f);
+      const std::size_t at = 3 * static_cast<std::size_t>(y * width + x);
+      image.aovs[at] = 1.0f / 3.0f + static_cast<float>(x);
+      image.aovs[at + 1] = -0.1f * static_cast<float>(y);
+      image.aovs[at + 2] = 1e-7f * static_cast<float>(x * y + 1);
+    }
+  }
+  image.aov_attributes = cryptomatte_attributes(cryptomatte_object_layer, {"ball", "floor"});
+  return image;
+}
+
+// OpenImageIO's writer with the spec pace gave it before its own writers: the reference file.
+std::string oiio_written(const Image& image, const std::string& path, const OutputMetadata& metadata,
+                         const char* compression) {
+  const bool exr = has_extension(path, ".exr");
+  OIIO::ImageSpec spec(image.width, image.height, 4, exr ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::UINT8);
+  spec.alpha_channel = 3;
+  std::vector<float> all = {image.rgba.begin(), image.rgba.end()};
+  if (!image.aov_names.empty()) {
+    spec.channelformats.assign(4, spec.format);
+    for (const std::string& name : image.aov_names) {
+      spec.channelnames.push_back(name);
+      spec.channelformats.push_back(OIIO::TypeDesc::FLOAT);
+    }
+    spec.nchannels = static_cast<int>(spec.channelnames.size());
+    const std::size_t passes = image.aov_names.size();
+    all.clear();
+    for (std::size_t p = 0; p < image.rgba.size() / 4; ++p) {
+      all.insert(all.end(), &image.rgba[4 * p], &image.rgba[4 * p] + 4);
+      all.insert(all.end(), &image.aovs[passes * p], &image.aovs[passes * p] + passes);
+    }
+    for (const auto& [name, value] : image.aov_attributes) spec.attribute(name, value);
+  }
+  spec.attribute("DateTime", "2000:01:01 00:00:00");
+  spec.attribute("pace:scene_file", metadata.scene_file);
+  if (exr) {
+    const std::array<int, 2> fps = {static_cast<int>(metadata.fps), 1};
+    spec.attribute("FramesPerSecond", OIIO::TypeRational, fps.data());
+    spec.attribute("pace:frame", metadata.frame);
+    spec.attribute("compression", compression);
+    spec.attribute("oiio:ColorSpace", "Linear");
+    spec.attribute("pace:background", OIIO::TypeVector, &image.background[0]);
+  } else {
+    spec.attribute("FramesPerSecond", std::to_string(static_cast<int>(metadata.fps)));
+    spec.attribute("pace:frame", std::to_string(metadata.frame));
+    spec.attribute("oiio:ColorSpace", "sRGB");
+    spec.attribute("pace:background", "0.05 0.06 0.09");
+    spec.attribute("oiio:UnassociatedAlpha", 1);
+    spec.attribute("png:compressionLevel", 3);
+    spec.attribute("png:filter", 0x08);  // PNG_FILTER_NONE
+    // Straight alpha, sRGB: pace's own encoding (tested in test_image_output.cpp), read back from
+    // pace's file, so that only the file format is compared here.
+    const Image back = read_image(path);
+    OIIO::ImageSpec config;
+    config.attribute("oiio:UnassociatedAlpha", 1);
+    auto input = OIIO::ImageInput::open(path, &config);
+    REQUIRE(input != nullptr);
+    std::vector<std::uint8_t> codes(image.rgba.size());
+    REQUIRE(input->read_image(0, 0, 0, 4, OIIO::TypeDesc::UINT8, codes.data()));
+    const std::string reference = path + ".oiio.png";
+    auto output = OIIO::ImageOutput::create(reference);
+    REQUIRE(output != nullptr);
+    REQUIRE(output->open(reference, spec));
+    REQUIRE(output->write_image(OIIO::TypeDesc::UINT8, codes.data()));
+    REQUIRE(output->close());
+    return file_bytes(reference);
+  }
+  const std::string reference = path + ".oiio.exr";
+  auto output = OIIO::ImageOutput::create(reference);
+  REQUIRE(output != nullptr);
+  REQUIRE(output->open(reference, spec));
+  REQUIRE(output->write_image(OIIO::TypeDesc::FLOAT, all.data()));
+  REQUIRE(output->close());
+  return file_bytes(reference);
+}
+
+}  // namespace
+
+TEST_CASE("EXR files are OpenImageIO's bytes, with passes and Cryptomatte attributes, in every compression",
+          "[image_encoding]") {
+  const ScratchDirectory directory;
+  const Image image = frame_with_passes(67, 35);  // 35 rows: line blocks of 1, 16 and 32 end part-full
+  const OutputMetadata metadata{24.0, 17, "scenes/preview.json"};
+  for (const auto& [compression, name] : compressions) {
+    INFO("compression " << name);
+    Image written = image;
+    if (compression == ExrCompression::pxr24 || compression == ExrCompression::b44 ||
+        compression == ExrCompression::dwaa) {
+      written.aov_names.clear();  // lossy: pace writes passes only losslessly
+      written.aovs.clear();
+      written.aov_attributes.clear();
+    }
+    const std::string path = directory.file(std::string("f.") + name + ".exr");
+    write_image(written, path, metadata, compression);
+    CHECK(file_bytes(path) == oiio_written(written, path, metadata, name));
+  }
+}
+
+TEST_CASE("a directly written EXR reads back through OpenImageIO with its channels, pixels and attributes",
+          "[image_encoding]") {
+  const ScratchDirectory directory;
+  const Image image = frame_with_passes(20, 9);
+  const std::string path = directory.file("f.exr");
+  write_image(image, path, {24000.0 / 1001.0, 5, "s.json"}, ExrCompression::zip);
+  auto input = OIIO::ImageInput::open(path);
+  REQUIRE(input != nullptr);
+  const OIIO::ImageSpec& spec = input->spec();
+  CHECK(spec.channelnames == std::vector<std::string>{"R", "G", "B", "A", "Z", "motion.X", "motion.Y"});
+  CHECK(spec.channelformat(0) == OIIO::TypeDesc::HALF);
+  CHECK(spec.channelformat(3) == OIIO::TypeDesc::HALF);
+  CHECK(spec.channelformat(4) == OIIO::TypeDesc::FLOAT);
+  CHECK(spec.channelformat(6) == OIIO::TypeDesc::FLOAT);
+  CHECK(spec.get_string_attribute("compression") == "zip");
+  CHECK(spec.get_string_attribute("DateTime") == "2000:01:01 00:00:00");
+  CHECK(spec.get_int_attribute("pace:frame", -1) == 5);
+  CHECK(spec.get_string_attribute("pace:scene_file") == "s.json");
+  const OIIO::ParamValue* fps = spec.find_attribute("FramesPerSecond");
+  REQUIRE(fps != nullptr);
+  REQUIRE(fps->type() == OIIO::TypeRational);
+  CHECK(static_cast<const int*>(fps->data())[0] == 24000);
+  CHECK(static_cast<const int*>(fps->data())[1] == 1001);
+  const OIIO::ParamValue* background = spec.find_attribute("pace:background");
+  REQUIRE(background != nullptr);
+  REQUIRE(background->type() == OIIO::TypeVector);
+  CHECK(static_cast<const float*>(background->data())[1] == 0.06f);
+  for (const auto& [name, value] : image.aov_attributes) CHECK(spec.get_string_attribute(name) == value);
+
+  std::vector<float> all(7 * 20 * 9);
+  REQUIRE(input->read_image(0, 0, 0, 7, OIIO::TypeDesc::FLOAT, all.data()));
+  for (std::size_t p = 0; p < 20 * 9; ++p) {
+    for (std::size_t c = 0; c < 4; ++c) REQUIRE(all[7 * p + c] == image.rgba[4 * p + c]);  // exact in half
+    for (std::size_t c = 0; c < 3; ++c) REQUIRE(all[7 * p + 4 + c] == image.aovs[3 * p + c]);
+  }
+}
+
+TEST_CASE("PNG files are OpenImageIO's bytes", "[image_encoding]") {
+  const ScratchDirectory directory;
+  Image image = frame_with_passes(67, 35);
+  image.aov_names.clear();
+  image.aovs.clear();
+  image.aov_attributes.clear();
+  const OutputMetadata metadata{30.0, 3, "scenes/x.json"};
+  const std::string path = directory.file("f.png");
+  write_image(image, path, metadata);
+  CHECK(file_bytes(path) == oiio_written(image, path, metadata, ""));
+}
+
+TEST_CASE("EXR bytes do not depend on OpenEXR's thread count", "[image_encoding]") {
+  const ScratchDirectory directory;
+  const Image image = frame_with_passes(64, 80);
+  write_image(image, directory.file("a.exr"), {}, ExrCompression::zip);
+  const int threads = Imf::globalThreadCount();
+  Imf::setGlobalThreadCount(0);  // every line block on the calling thread
+  write_image(image, directory.file("b.exr"), {}, ExrCompression::zip);
+  Imf::setGlobalThreadCount(threads);
+  CHECK(file_bytes(directory.file("a.exr")) == file_bytes(directory.file("b.exr")));
+}
