@@ -50,6 +50,27 @@ Image frame_with_passes(int width, int height) {
   return image;
 }
 
+// Colours half cannot hold, each rounded by the writer: ties (1 + 2^-11 rounds down to even, 1 + 3 x
+// 2^-11 up), values between halves, half's subnormals, beyond its largest finite value (infinity),
+// negatives and zeros of both signs; the reference rounds them through OpenImageIO.
+Image with_unrounded_colours(Image image) {
+  const std::array<float, 12> values = {1.0f + 0x1p-11f,
+                                        1.0f + 3 * 0x1p-11f,
+                                        0.1f,
+                                        1.0f / 3.0f,
+                                        3e-6f,
+                                        4e-8f,
+                                        1e-9f,
+                                        65519.0f,
+                                        65520.0f,
+                                        1e6f,
+                                        -0.7071f,
+                                        -0.0f};
+  for (std::size_t i = 0; i < image.rgba.size(); ++i)
+    image.rgba[i] = values[(i * 7 + i / 5) % values.size()] * (1.0f + static_cast<float>(i % 3) * 0x1p-12f);
+  return image;
+}
+
 // OpenImageIO's writer with the spec pace gave it before its own writers: the reference file.
 std::string oiio_written(const Image& image, const std::string& path, const OutputMetadata& metadata,
                          const char* compression) {
@@ -120,7 +141,8 @@ std::string oiio_written(const Image& image, const std::string& path, const Outp
 TEST_CASE("EXR files are OpenImageIO's bytes, with passes and Cryptomatte attributes, in every compression",
           "[image_encoding]") {
   const ScratchDirectory directory;
-  const Image image = frame_with_passes(67, 35);  // 35 rows: line blocks of 1, 16 and 32 end part-full
+  // 35 rows: line blocks of 1, 16 and 32 end part-full
+  const Image image = with_unrounded_colours(frame_with_passes(67, 35));
   const OutputMetadata metadata{24.0, 17, "scenes/preview.json"};
   for (const auto& [compression, name] : compressions) {
     INFO("compression " << name);

@@ -8,6 +8,7 @@
 #include <string>
 #include <thread>
 
+#include <Imath/half.h>
 #include <OpenEXR/ImfChannelList.h>
 #include <OpenEXR/ImfFloatAttribute.h>
 #include <OpenEXR/ImfFrameBuffer.h>
@@ -20,10 +21,12 @@
 #include <OpenEXR/ImfStringAttribute.h>
 #include <OpenEXR/ImfThreading.h>
 #include <OpenEXR/ImfVecAttribute.h>
-#include <Imath/half.h>
+#if defined(__x86_64__)
+#include <immintrin.h>
+#endif
 
-#include "pace/image/frame_rate.h"
 #include "image_attributes.h"
+#include "pace/image/frame_rate.h"
 
 namespace pace::image {
 namespace {
@@ -63,7 +66,8 @@ Imf::Compression imf_compression(ExrCompression compression) noexcept {
 // OpenEXR's pool compresses line blocks side by side: one worker a core, set once a process.
 void start_exr_thread_pool() {
   static std::once_flag started;
-  std::call_once(started, [] { Imf::setGlobalThreadCount(static_cast<int>(std::max(1u, std::thread::hardware_concurrency()))); });
+  std::call_once(
+      started, [] { Imf::setGlobalThreadCount(static_cast<int>(std::max(1u, std::thread::hardware_concurrency()))); });
 }
 
 Imf::Header exr_header(const Image& image, const OutputMetadata& metadata, ExrCompression compression) {
@@ -71,12 +75,14 @@ Imf::Header exr_header(const Image& image, const OutputMetadata& metadata, ExrCo
   Imf::Header header(image.width, image.height);
   header.compression() = imf_compression(compression);
   // The DWA level (OpenEXR's default, 45) named in the header, as OpenImageIO names it.
-  if (compression == ExrCompression::dwaa) header.insert("dwaCompressionLevel", Imf::FloatAttribute(header.dwaCompressionLevel()));
+  if (compression == ExrCompression::dwaa)
+    header.insert("dwaCompressionLevel", Imf::FloatAttribute(header.dwaCompressionLevel()));
   for (const char* name : {"R", "G", "B", "A"}) header.channels().insert(name, Imf::Channel(Imf::HALF));
   for (const std::string& name : image.aov_names) header.channels().insert(name, Imf::Channel(Imf::FLOAT));
   Imf::addCapDate(header, fixed_date_time);
   const FrameRate rate = frame_rate_from_fps(metadata.fps);
-  header.insert(frames_per_second_attribute, Imf::RationalAttribute(Imf::Rational(rate.numerator, static_cast<unsigned int>(rate.denominator))));
+  header.insert(frames_per_second_attribute,
+                Imf::RationalAttribute(Imf::Rational(rate.numerator, static_cast<unsigned int>(rate.denominator))));
   header.insert(frame_attribute, Imf::IntAttribute(metadata.frame));
   header.insert(scene_file_attribute, Imf::StringAttribute(metadata.scene_file));
   header.insert(background_attribute,
@@ -85,16 +91,40 @@ Imf::Header exr_header(const Image& image, const OutputMetadata& metadata, ExrCo
   return header;
 }
 
-// R, G, B, A as half floats, still interleaved: OpenEXR's writer converts no pixel type, so this
-// is the one copy of the beauty (rounded to nearest, ties to even, as OpenImageIO's conversion).
-std::vector<Imath::half> half_rgba(const Image& image) {
-  std::vector<Imath::half> halves(image.rgba.size());
-  std::transform(image.rgba.begin(), image.rgba.end(), halves.begin(), [](float value) { return Imath::half(value); });
+// Floats to the bits of halves, rounded to nearest, ties to even (IEEE 754, as Imath and
+// OpenImageIO round): eight at a time by the F16C instruction where the processor has it.
+#if defined(__x86_64__)
+__attribute__((target("avx,f16c"))) void halves_by_f16c(const float* floats, std::uint16_t* halves,
+                                                        std::size_t count) noexcept {
+  std::size_t i = 0;
+  for (; i + 8 <= count; i += 8) {
+    const __m128i eight = _mm256_cvtps_ph(_mm256_loadu_ps(floats + i), _MM_FROUND_TO_NEAREST_INT);
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(halves + i), eight);
+  }
+  for (; i < count; ++i) halves[i] = Imath::half(floats[i]).bits();
+}
+#endif
+
+// R, G, B, A as halves, still interleaved: OpenEXR's writer converts no pixel type, so this is the
+// one copy of the beauty.
+std::vector<std::uint16_t> half_rgba(const Image& image) {
+  std::vector<std::uint16_t> halves(image.rgba.size());
+#if defined(__x86_64__)
+  static const bool has_f16c = __builtin_cpu_supports("avx") && __builtin_cpu_supports("f16c");
+  if (has_f16c) {
+    halves_by_f16c(image.rgba.data(), halves.data(), halves.size());
+    return halves;
+  }
+#endif
+  {
+    std::transform(image.rgba.begin(), image.rgba.end(), halves.begin(),
+                   [](float value) { return Imath::half(value).bits(); });
+  }
   return halves;
 }
 
 // Slices straight into the interleaved pixels: the halves of R, G, B, A and the passes' floats.
-Imf::FrameBuffer exr_frame_buffer(const Image& image, const std::vector<Imath::half>& rgba) {
+Imf::FrameBuffer exr_frame_buffer(const Image& image, const std::vector<std::uint16_t>& rgba) {
   Imf::FrameBuffer frame;
   const std::size_t width = static_cast<std::size_t>(image.width);
   const auto add = [&](const std::string& name, Imf::PixelType type, const void* first, std::size_t stride) {
@@ -102,7 +132,7 @@ Imf::FrameBuffer exr_frame_buffer(const Image& image, const std::vector<Imath::h
   };
   const char* const rgba_names[] = {"R", "G", "B", "A"};
   for (std::size_t c = 0; c < Image::channels; ++c)
-    add(rgba_names[c], Imf::HALF, rgba.data() + c, Image::channels * sizeof(Imath::half));
+    add(rgba_names[c], Imf::HALF, rgba.data() + c, Image::channels * sizeof(std::uint16_t));
   const std::size_t passes = image.aov_names.size();
   for (std::size_t c = 0; c < passes; ++c)
     add(image.aov_names[c], Imf::FLOAT, image.aovs.data() + c, passes * sizeof(float));
@@ -111,14 +141,13 @@ Imf::FrameBuffer exr_frame_buffer(const Image& image, const std::vector<Imath::h
 
 }  // namespace
 
-std::vector<unsigned char> encode_exr(const Image& image, const OutputMetadata& metadata,
-                                      ExrCompression compression) {
+std::vector<unsigned char> encode_exr(const Image& image, const OutputMetadata& metadata, ExrCompression compression) {
   start_exr_thread_pool();
   std::vector<unsigned char> bytes;
   try {
     ExrMemoryStream stream(bytes);
     Imf::OutputFile file(stream, exr_header(image, metadata, compression), Imf::globalThreadCount());
-    const std::vector<Imath::half> rgba = half_rgba(image);
+    const std::vector<std::uint16_t> rgba = half_rgba(image);
     file.setFrameBuffer(exr_frame_buffer(image, rgba));
     file.writePixels(image.height);
   } catch (const std::exception& e) {

@@ -11,7 +11,6 @@ namespace pace::image {
 
 // The file's bytes; throws std::runtime_error with OpenEXR's message if encoding fails. The image
 // is checked by the caller (write_image): rgba and the passes match width x height.
-std::vector<unsigned char> encode_exr(const Image& image, const OutputMetadata& metadata,
-                                      ExrCompression compression);
+std::vector<unsigned char> encode_exr(const Image& image, const OutputMetadata& metadata, ExrCompression compression);
 
 }  // namespace pace::image

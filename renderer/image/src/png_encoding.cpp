@@ -71,14 +71,12 @@ struct PngText {
 };
 
 PngText text_chunk_values(const Image& image, const OutputMetadata& metadata) {
-  return {metadata.scene_file, format_frame_rate(frame_rate_from_fps(metadata.fps)),
-          fmt::format("{}", metadata.frame), "sRGB",
-          fmt::format("{} {} {}", image.background.r, image.background.g, image.background.b)};
+  return {metadata.scene_file, format_frame_rate(frame_rate_from_fps(metadata.fps)), fmt::format("{}", metadata.frame),
+          "sRGB", fmt::format("{} {} {}", image.background.r, image.background.g, image.background.b)};
 }
 
 // Every libpng call, under its setjmp: nothing here owns memory that a longjmp would leak.
-bool write_png(png_structp png, png_infop info, const Image& image, PngText& text,
-               const std::vector<png_bytep>& rows) {
+bool write_png(png_structp png, png_infop info, const Image& image, PngText& text, const std::vector<png_bytep>& rows) {
   if (setjmp(png_jmpbuf(png))) return false;  // NOLINT(cert-err52-cpp): libpng reports errors so
   png_set_IHDR(png, info, static_cast<png_uint_32>(image.width), static_cast<png_uint_32>(image.height), 8,
                PNG_COLOR_TYPE_RGB_ALPHA, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
