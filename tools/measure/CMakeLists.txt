@@ -4,10 +4,12 @@
 # review page and the retime report all measure through it (retime_figures.h: pace_export's retime
 # with its figures, for the command line and the module).
 pace_add_library(pace_measure
-  SOURCES src/cryptomatte_coverage.cpp src/frame_matte_speed.cpp src/node_speed.cpp src/position_speed.cpp
+  SOURCES src/cryptomatte_coverage.cpp src/cryptomatte_layer.cpp src/frame_matte_speed.cpp src/node_speed.cpp src/position_speed.cpp
           src/retime_figures.cpp src/speed_report.cpp src/speed_samples.cpp src/still_objects.cpp src/trajectory_length.cpp
   # Public: speed_report.h returns nlohmann_json values; the samples name scene types; the retime
   # figures hold pace_export's result; frame_matte_speed.h lists frames as pace_image does.
+  # OpenImageIO too: cryptomatte_layer.h, the one reader of a Cryptomatte layer's layout (also the
+  # review page's pass picker), takes the header as OpenImageIO's ImageSpec.
   PUBLIC pace_export pace_scene pace_world pace_image pace_anim nlohmann_json::nlohmann_json glm::glm
-  # Private: OpenImageIO reads the Cryptomatte of frames rendered elsewhere (cryptomatte_coverage.h).
-  PRIVATE OpenImageIO::OpenImageIO fmt::fmt)
+         OpenImageIO::OpenImageIO
+  PRIVATE fmt::fmt)

@@ -15,8 +15,8 @@
 #include <zlib.h>
 
 #include "pace/base/input_error.h"
-#include "pace/image/cryptomatte.h"
 #include "pace/image/image_output.h"
+#include "pace/measure/cryptomatte_layer.h"
 
 namespace pace::review {
 namespace {
@@ -28,13 +28,11 @@ struct PassChannels {
   int depth = -1;
   int normal[3] = {-1, -1, -1};
   int motion[2] = {-1, -1};
-  std::string matte_layer;                 // the Cryptomatte layer of object names, e.g. "CryptoObject"
-  std::string manifest;                    // its manifest attribute's JSON text
-  std::vector<std::pair<int, int>> ranks;  // (ID, coverage) channels, rank by rank
+  measure::CryptomatteLayer matte;  // the Cryptomatte layer of object names and its ranks' channels
 
   [[nodiscard]] bool has_normal() const noexcept { return normal[2] >= 0; }
   [[nodiscard]] bool has_motion() const noexcept { return motion[1] >= 0; }
-  [[nodiscard]] bool has_matte() const noexcept { return !ranks.empty(); }
+  [[nodiscard]] bool has_matte() const noexcept { return !matte.ranks.empty(); }
   [[nodiscard]] bool any() const noexcept { return depth >= 0 || has_normal() || has_motion() || has_matte(); }
   // What the picker offers, as the error messages name it.
   [[nodiscard]] std::string description() const {
@@ -43,17 +41,10 @@ struct PassChannels {
     if (depth >= 0) add("depth (Z)");
     if (has_normal()) add("normal (N.X, N.Y, N.Z)");
     if (has_motion()) add("motion (motion.X, motion.Y)");
-    if (has_matte()) add(fmt::format("{} with {} ranks", matte_layer, ranks.size()));
+    if (has_matte()) add(fmt::format("{} with {} ranks", matte.name, matte.ranks.size()));
     return text.empty() ? "no passes" : text;
   }
 };
-
-// The layer of object names: "CryptoObject", or a view layer's ("ViewLayer.CryptoObject").
-bool is_object_layer(std::string_view layer) {
-  const std::string_view object = image::cryptomatte_object_layer;
-  return layer == object ||
-         (layer.size() > object.size() && layer.ends_with(object) && layer[layer.size() - object.size() - 1] == '.');
-}
 
 PassChannels find_passes(const OIIO::ImageSpec& spec) {
   PassChannels passes;
@@ -63,25 +54,7 @@ PassChannels find_passes(const OIIO::ImageSpec& spec) {
     passes.normal[2] = -1;
   for (int axis = 0; axis < 2; ++axis) passes.motion[axis] = spec.channelindex(std::string("motion.") + "XY"[axis]);
   if (passes.motion[0] < 0) passes.motion[1] = -1;
-  // Cryptomatte: the attributes "cryptomatte/<key>/name" and "/manifest", channels <layer>00.R ...
-  for (const OIIO::ParamValue& attribute : spec.extra_attribs) {
-    const std::string name = attribute.name().string();
-    if (!name.starts_with("cryptomatte/") || !name.ends_with("/name")) continue;
-    const std::string layer = attribute.get_string();
-    if (!is_object_layer(layer)) continue;
-    const std::string key = name.substr(0, name.size() - std::string_view("/name").size());
-    passes.matte_layer = layer;
-    passes.manifest = spec.get_string_attribute(key + "/manifest");
-    for (int group = 0;; ++group) {
-      const std::string prefix = fmt::format("{}{:02}.", layer, group);
-      const int r = spec.channelindex(prefix + "R"), g = spec.channelindex(prefix + "G");
-      const int b = spec.channelindex(prefix + "B"), a = spec.channelindex(prefix + "A");
-      if (r < 0 || g < 0 || b < 0 || a < 0) break;
-      passes.ranks.emplace_back(r, g);
-      passes.ranks.emplace_back(b, a);
-    }
-    break;
-  }
+  passes.matte = measure::find_cryptomatte_object_layer(spec);
   return passes;
 }
 
@@ -90,6 +63,7 @@ struct FramePixels {
   int channels = 0;
   std::vector<float> values;  // pixel by pixel, channel by channel
   PassChannels passes;
+  std::map<std::string, std::uint32_t> manifest;  // the matte's names and ID bits
 
   [[nodiscard]] float at(std::size_t pixel, int channel) const noexcept {
     return values[pixel * static_cast<std::size_t>(channels) + static_cast<std::size_t>(channel)];
@@ -106,6 +80,7 @@ FramePixels read_frame(const std::string& path, int width, int height) {
   FramePixels frame;
   frame.channels = spec.nchannels;
   frame.passes = find_passes(spec);
+  if (frame.passes.has_matte()) frame.manifest = measure::read_cryptomatte_manifest(path, spec, frame.passes.matte);
   frame.values.resize(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) *
                       static_cast<std::size_t>(spec.nchannels));
   if (!input->read_image(0, 0, 0, spec.nchannels, OIIO::TypeFloat, frame.values.data()))
@@ -122,18 +97,8 @@ std::uint32_t float_bits(float value) noexcept {
   return bits;
 }
 
-void add_manifest(const std::string& path, const PassChannels& passes, ManifestNames& names) {
-  const nlohmann::json manifest = nlohmann::json::parse(passes.manifest, nullptr, false);
-  if (!manifest.is_object())
-    throw InputError(
-        fmt::format("{}: the manifest of {} is not a JSON object of name: hex ID", path, passes.matte_layer));
-  for (const auto& [name, id] : manifest.items()) {
-    const std::string hex = id.is_string() ? id.get<std::string>() : std::string();
-    if (hex.size() != 8 || hex.find_first_not_of("0123456789abcdefABCDEF") != std::string::npos)
-      throw InputError(
-          fmt::format("{}: the manifest of {}: /{}: expected the ID as 8 hex digits", path, passes.matte_layer, name));
-    names.emplace(static_cast<std::uint32_t>(std::stoul(hex, nullptr, 16)), name);
-  }
+void add_manifest(const FramePixels& frame, ManifestNames& names) {
+  for (const auto& [name, bits] : frame.manifest) names.emplace(bits, name);
 }
 
 // The whole sequence's ranges, for one normalisation of every frame.
@@ -158,8 +123,8 @@ void extend_ranges(const FramePixels& frame, std::size_t pixels, SequenceRanges&
       const double m = std::hypot(frame.at(p, passes.motion[0]), frame.at(p, passes.motion[1]));
       if (std::isfinite(m)) ranges.motion = std::max(ranges.motion, m);
     }
-    for (std::size_t rank = ranges.ranks; rank < passes.ranks.size(); ++rank)
-      if (frame.at(p, passes.ranks[rank].second) > 0) ranges.ranks = rank + 1;
+    for (std::size_t rank = ranges.ranks; rank < passes.matte.ranks.size(); ++rank)
+      if (frame.at(p, passes.matte.ranks[rank].coverage) > 0) ranges.ranks = rank + 1;
   }
 }
 
@@ -218,7 +183,7 @@ nlohmann::json frame_previews(const FramePixels& frame, std::size_t pixels, int 
       unsigned char* low = planes.data() + 3 * rank * pixels;
       unsigned char* high = low + pixels;
       unsigned char* coverage = high + pixels;
-      const auto [id_channel, coverage_channel] = passes.ranks[rank];
+      const auto [id_channel, coverage_channel] = passes.matte.ranks[rank];
       for (std::size_t p = 0; p < pixels; ++p) {
         const float cover = frame.at(p, coverage_channel);
         if (!(cover > 0)) continue;
@@ -253,7 +218,7 @@ nlohmann::json pass_previews_json(const std::vector<PassSource>& frames, int wid
       throw InputError(fmt::format("{}: has {}, but frame {} has {}: every frame of the review needs the same passes",
                                    source.path, frame.passes.description(), frames.front().frame, first.description()));
     }
-    if (frame.passes.has_matte()) add_manifest(source.path, frame.passes, names);
+    add_manifest(frame, names);
     extend_ranges(frame, pixels, ranges);
   }
   if (names.size() > max_matte_objects)
@@ -276,7 +241,7 @@ nlohmann::json pass_previews_json(const std::vector<PassSource>& frames, int wid
   }
   if (first.has_motion()) data["motion"] = {{"max", ranges.motion}};
   if (first.has_normal()) data["normal"] = nlohmann::json::object();
-  if (first.has_matte()) data["matte"] = {{"layer", first.matte_layer}, {"objects", objects}, {"ranks", ranges.ranks}};
+  if (first.has_matte()) data["matte"] = {{"layer", first.matte.name}, {"objects", objects}, {"ranks", ranges.ranks}};
   nlohmann::json previews = nlohmann::json::array();
   for (const PassSource& source : frames) {
     nlohmann::json frame = frame_previews(read_frame(source.path, width, height), pixels, width, ranges, object_index);
