@@ -45,7 +45,8 @@ OIIO::ImageSpec written_header(const std::string& path, const std::vector<std::s
 // The ranks as "<ID channel> <coverage channel>".
 std::vector<std::string> rank_names(const OIIO::ImageSpec& spec, const CryptomatteLayer& layer) {
   std::vector<std::string> names;
-  for (const auto& rank : layer.ranks) names.push_back(std::string(spec.channel_name(rank.id)) + " " + std::string(spec.channel_name(rank.coverage)));
+  for (const auto& rank : layer.ranks)
+    names.push_back(std::string(spec.channel_name(rank.id)) + " " + std::string(spec.channel_name(rank.coverage)));
   return names;
 }
 

@@ -48,7 +48,7 @@ struct CryptomatteLayer {
 // "<file>: <prefix>manifest/<name>: expected 8 hex digits of the ID, got <value>" (the name as a
 // JSON pointer token) for an entry that is not 8 hex digits.
 [[nodiscard]] std::map<std::string, std::uint32_t> read_cryptomatte_manifest(const std::string& file,
-                                                                           const OIIO::ImageSpec& spec,
-                                                                           const CryptomatteLayer& layer);
+                                                                             const OIIO::ImageSpec& spec,
+                                                                             const CryptomatteLayer& layer);
 
 }  // namespace pace::measure
