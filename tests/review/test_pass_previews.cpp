@@ -23,17 +23,20 @@ using pace::review::PassSource;
 
 constexpr float no_hit = std::numeric_limits<float>::infinity();
 
-// A 3×1 frame: R, G, B, A, Z, motion.X, motion.Y and, with `matte`, CryptoObject00.R/G/B/A whose
-// pixel 0 is 0.75 of "a" (rank 0) and 0.25 of "b" (rank 1), the rest wholly "b".
-void write_frame(const std::string& path, const float (&z)[3], const float (&motion_x)[3], bool matte) {
+// A 3×1 frame: R, G, B, A, Z, motion.X, motion.Y and, with `matte`, <layer>00.R/G/B/A (.r/g/b/a
+// in `lower_case`, as Blender writes them) whose pixel 0 is 0.75 of "a" (rank 0) and 0.25 of "b"
+// (rank 1), the rest wholly "b".
+void write_frame(const std::string& path, const float (&z)[3], const float (&motion_x)[3], bool matte,
+                 const std::string& layer = "CryptoObject", bool lower_case = false) {
   std::vector<std::string> names = {"R", "G", "B", "A", "Z", "motion.X", "motion.Y"};
   if (matte)
-    for (const char* c : {"R", "G", "B", "A"}) names.push_back(std::string("CryptoObject00.") + c);
+    for (const char* c :
+         lower_case ? std::vector<const char*>{"r", "g", "b", "a"} : std::vector<const char*>{"R", "G", "B", "A"})
+      names.push_back(layer + "00." + c);
   OIIO::ImageSpec spec(3, 1, static_cast<int>(names.size()), OIIO::TypeFloat);
   spec.channelnames = names;
   if (matte)
-    for (const auto& [key, value] : pace::image::cryptomatte_attributes("CryptoObject", {"a", "b"}))
-      spec.attribute(key, value);
+    for (const auto& [key, value] : pace::image::cryptomatte_attributes(layer, {"a", "b"})) spec.attribute(key, value);
   OIIO::ImageBuf image(spec);
   const float a = pace::image::cryptomatte_id("a"), b = pace::image::cryptomatte_id("b");
   for (int x = 0; x < 3; ++x) {
@@ -97,6 +100,19 @@ TEST_CASE("pass previews: depth and motion are normalised over the whole sequenc
   CHECK(data["matte"]["ranks"] == 2);
   CHECK(planes_of(data["frames"][0]["matte"]) ==
         std::vector<int>{1, 2, 2, 0, 0, 0, 191, 255, 255, 2, 0, 0, 0, 0, 0, 64, 0, 0});  // 191.25, 63.75
+}
+
+TEST_CASE("pass previews: a Blender matte, a view layer's CryptoObject in lower case, reads as pace's", "[review]") {
+  const pace::test::ScratchDirectory scratch;
+  write_frame(scratch.file("f.0001.exr"), {2, 5, 7}, {0, 0, 0}, true, "ViewLayer.CryptoObject", true);
+  const nlohmann::json data = pass_previews_json({{1, scratch.file("f.0001.exr")}}, 3, 1);
+  REQUIRE(data.is_object());
+  CHECK(data["matte"]["layer"] == "ViewLayer.CryptoObject");
+  CHECK(data["matte"]["objects"] == nlohmann::json({"a", "b"}));
+  CHECK(data["matte"]["ranks"] == 2);
+  // As the upper-case frame above: a = 1, b = 2; round(255 · 0.75) = 191, round(255 · 0.25) = 64.
+  CHECK(planes_of(data["frames"][0]["matte"]) ==
+        std::vector<int>{1, 2, 2, 0, 0, 0, 191, 255, 255, 2, 0, 0, 0, 0, 0, 64, 0, 0});
 }
 
 TEST_CASE("pass previews: none for frames without passes, refusals for frames that differ", "[review]") {
