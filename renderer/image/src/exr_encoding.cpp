@@ -22,6 +22,7 @@
 #include <OpenEXR/ImfThreading.h>
 #include <OpenEXR/ImfVecAttribute.h>
 #if defined(__x86_64__)
+#include <cpuid.h>
 #include <immintrin.h>
 #endif
 
@@ -94,6 +95,13 @@ Imf::Header exr_header(const Image& image, const OutputMetadata& metadata, ExrCo
 // Floats to the bits of halves, rounded to nearest, ties to even (IEEE 754, as Imath and
 // OpenImageIO round): eight at a time by the F16C instruction where the processor has it.
 #if defined(__x86_64__)
+// CPUID leaf 1, ECX bit 29 (bit_F16C): asked directly, since clang 14's __builtin_cpu_supports does
+// not know "f16c" (GCC's does).
+bool cpu_has_f16c() noexcept {
+  unsigned eax = 0, ebx = 0, ecx = 0, edx = 0;
+  return __get_cpuid(1, &eax, &ebx, &ecx, &edx) != 0 && (ecx & bit_F16C) != 0;
+}
+
 __attribute__((target("avx,f16c"))) void halves_by_f16c(const float* floats, std::uint16_t* halves,
                                                         std::size_t count) noexcept {
   std::size_t i = 0;
@@ -110,7 +118,7 @@ __attribute__((target("avx,f16c"))) void halves_by_f16c(const float* floats, std
 std::vector<std::uint16_t> half_rgba(const Image& image) {
   std::vector<std::uint16_t> halves(image.rgba.size());
 #if defined(__x86_64__)
-  static const bool has_f16c = __builtin_cpu_supports("avx") && __builtin_cpu_supports("f16c");
+  static const bool has_f16c = __builtin_cpu_supports("avx") && cpu_has_f16c();
   if (has_f16c) {
     halves_by_f16c(image.rgba.data(), halves.data(), halves.size());
     return halves;
