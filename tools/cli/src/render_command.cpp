@@ -12,15 +12,15 @@
 #include "pace/cli/command.h"
 #include "pace/cli/progress.h"
 #include "pace/cli/render_options.h"
+#include "pace/pictures/speed_shading.h"
 #include "pace/sequence/sequence_render.h"
-#include "speed_shading.h"
 
 namespace pace::cli {
 namespace {
 
 struct RenderCommandOptions {
   sequence::RenderRequest render;
-  std::string shading = shading_lit;
+  std::string shading = pictures::shading_lit;
   bool stats = false;
   bool quiet = false;
 };
@@ -28,11 +28,11 @@ struct RenderCommandOptions {
 int run_render(const RenderCommandOptions& options) {
   const auto started = std::chrono::steady_clock::now();
   // Bad input throws base::InputError: run_action() reports it, exit 2, before any frame exists.
-  const bool speed_shading = speed_shading_requested(options.shading);
+  const bool speed_shading = pictures::speed_shading_requested(options.shading);
   sequence::PreparedRender prepared = sequence::prepare_render(options.render);
   if (speed_shading) {
     const trace::RenderSettings& settings = prepared.job.settings;
-    prepared.job.colors = speed_colors(prepared.scene, prepared.job.frames, settings.width, settings.height);
+    prepared.job.colors = pictures::speed_colors(prepared.scene, prepared.job.frames, settings.width, settings.height);
   }
   if (!options.quiet) print_warnings("render", prepared.scene);
 
@@ -76,7 +76,7 @@ void add_render_command(CLI::App& app, CommandAction& action) {
                    fmt::format("{}: the scene's lights and materials; {}: each object pace speed measures in the "
                                "colour of its speed against its mean (blue slow, red fast, +-50%), the rest grey, a "
                                "legend in the corner (docs/images.md)",
-                               shading_lit, shading_speed))
+                               pictures::shading_lit, pictures::shading_speed))
       ->capture_default_str();
   render->add_flag("--stats", options->stats, "End with a line of render statistics");
   render->add_flag("--quiet", options->quiet, "No progress output");

@@ -1,7 +1,7 @@
 #pragma once
 // A per-object colour override of a sequence (`pace render --shading speed`): the colours come from
-// whoever asks (tools/cli measures speeds with pace_measure); the pipeline only places them on each
-// frame's instances (world::FrameDescription::flat_colors, drawn unlit) and puts the legend over
+// whoever asks (pace_pictures' speed shading measures speeds with pace_measure); the pipeline only
+// places them on each frame's instances (world::FrameDescription::flat_colors, drawn unlit) and puts the legend over
 // every frame.
 
 #include <map>

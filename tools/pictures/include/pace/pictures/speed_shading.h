@@ -2,7 +2,8 @@
 // `pace render --shading speed`: each object pace speed measures drawn in the colour of its speed
 // at that frame against its own mean (pace/image/speed_color_map.h), the rest grey, a legend in
 // the corner. The speeds come from pace_measure (measure_speeds, as `pace speed` reports them);
-// the sequence pipeline only draws the colours (sequence::ObjectColors).
+// the sequence pipeline only draws the colours (sequence::ObjectColors); `pace render` binds the
+// option.
 
 #include <string>
 #include <vector>
@@ -10,7 +11,7 @@
 #include "pace/scene/scene.h"
 #include "pace/sequence/object_colors.h"
 
-namespace pace::cli {
+namespace pace::pictures {
 
 // The words --shading takes: the scene's own lights and materials, or speed colours.
 inline constexpr const char* shading_lit = "lit";
@@ -26,4 +27,4 @@ inline constexpr float speed_shading_grey = 0.5f;
 // Throws base::InputError when the scene has nothing pace speed measures.
 sequence::ObjectColors speed_colors(const scene::Scene& scene, const std::vector<int>& frames, int width, int height);
 
-}  // namespace pace::cli
+}  // namespace pace::pictures

@@ -1,4 +1,4 @@
-#include "speed_shading.h"
+#include "pace/pictures/speed_shading.h"
 
 #include <algorithm>
 
@@ -10,7 +10,7 @@
 #include "pace/pictures/plot_canvas.h"
 #include "pace/sequence/render_request.h"
 
-namespace pace::cli {
+namespace pace::pictures {
 namespace {
 
 glm::vec3 linear_of(glm::vec3 srgb) noexcept {
@@ -24,15 +24,15 @@ image::Image speed_legend(int frame_width, int frame_height) {
   const int bar = std::max(3, width / 16);
   const int text = std::max(6, width / 12);
   const int height = std::min(frame_height, bar + text * 2 + 6);
-  pictures::Canvas canvas(width, height, glm::vec3(0.12f));
+  Canvas canvas(width, height, glm::vec3(0.12f));
   const int inner = width - 6;
   for (int i = 0; i < inner; ++i)
     canvas.fill_rect(3 + i, 3, 4 + i, 3 + bar, image::speed_ramp(static_cast<double>(i) / std::max(1, inner - 1)));
   const glm::vec3 ink(0.9f);
   const int baseline = std::min(height - 2, 3 + bar + text + 2);
-  canvas.text(3, baseline, "-50%", text, ink, pictures::TextAlign::left);
-  canvas.text(width / 2, baseline, "mean", text, ink, pictures::TextAlign::centre);
-  canvas.text(width - 3, baseline, "+50%", text, ink, pictures::TextAlign::right);
+  canvas.text(3, baseline, "-50%", text, ink, TextAlign::left);
+  canvas.text(width / 2, baseline, "mean", text, ink, TextAlign::centre);
+  canvas.text(width - 3, baseline, "+50%", text, ink, TextAlign::right);
   image::Image legend = image::make_image(width, height);
   for (int y = 0; y < height; ++y)
     for (int x = 0; x < width; ++x) legend.set_pixel(x, y, linear_of(canvas.pixel(x, y)), 1.0f);
@@ -69,4 +69,4 @@ sequence::ObjectColors speed_colors(const scene::Scene& scene, const std::vector
   return colors;
 }
 
-}  // namespace pace::cli
+}  // namespace pace::pictures
