@@ -37,6 +37,7 @@
 #include <benchmark/benchmark.h>
 #include <fmt/core.h>
 
+#include "own_options.h"
 #include "pace/scene/scene_evaluator.h"
 #include "pace/scene/scene_loader.h"
 #include "pace/trace/renderer.h"
@@ -175,13 +176,7 @@ void embree_instances(benchmark::State& state) {
 
 Options take_options(int& argc, char** argv) {
   Options options;
-  std::vector<char*> rest{argv[0]};
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    const auto value = [&] {
-      if (i + 1 >= argc) throw std::invalid_argument("missing value after " + arg);
-      return std::string(argv[++i]);
-    };
+  pace::bench::take_own_options(argc, argv, [&](const std::string& arg, const auto& value) {
     if (arg == "--scene") {
       options.scene = value();
     } else if (arg == "--size") {
@@ -193,11 +188,10 @@ Options take_options(int& argc, char** argv) {
       options.perf_control = value();
       options.perf_ack = value();
     } else {
-      rest.push_back(argv[i]);
+      return false;
     }
-  }
-  argc = static_cast<int>(rest.size());
-  for (int i = 0; i < argc; ++i) argv[i] = rest[static_cast<std::size_t>(i)];
+    return true;
+  });
   return options;
 }
 
