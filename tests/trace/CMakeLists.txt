@@ -4,6 +4,7 @@
 set_source_files_properties(test_render_aovs.cpp test_render_material_mattes.cpp test_render_geometry.cpp test_render_lighting.cpp test_render_motion_blur.cpp test_render_punctual_lights.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 add_executable(trace_tests
   test_embree_device.cpp
+  test_pixel_projection.cpp
   test_render_deforming.cpp
   test_render_direct.cpp
   test_ray_packets.cpp
@@ -20,7 +21,7 @@ add_executable(trace_tests
   test_render_punctual_lights.cpp
   test_sample_pattern.cpp
 )
-# test_embree_device.cpp, test_ray_packets.cpp, test_sample_pattern.cpp and the normals case of
+# test_embree_device.cpp, test_pixel_projection.cpp, test_ray_packets.cpp, test_sample_pattern.cpp and the normals case of
 # test_render_geometry.cpp test the library's internals (trace/src/).
 target_include_directories(trace_tests PRIVATE ${PROJECT_SOURCE_DIR}/renderer/trace/src)
 target_link_libraries(trace_tests PRIVATE pace_trace pace_test_support embree)

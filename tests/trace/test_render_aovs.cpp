@@ -9,6 +9,7 @@
 
 #include <catch2/catch.hpp>
 #include <glm/gtc/constants.hpp>
+#include <glm/gtc/matrix_transform.hpp>
 
 #include "pace/image/aov.h"
 #include "pace/image/cryptomatte.h"
@@ -196,6 +197,43 @@ TEST_CASE("the motion of a translating sphere is where each surface point projec
     bool all_zero = true;
     for (const float value : still.aovs) all_zero = all_zero && value == 0.0f;
     CHECK(all_zero);
+  }
+}
+
+TEST_CASE("with the camera moving too, the motion is where each point projects from next frame's eye",
+          "[render][aov]") {
+  // The sphere still (its transform kept: each world point stays put), and stepping while it
+  // turns 0.5 rad about +y (its surface point p goes to centre + step + R (p − centre)), both
+  // seen from an eye that steps; the hand projection uses next frame's eye.
+  const glm::dvec3 eye{0, 0, 6}, eye_step{-0.4, 0.25, 0.5}, centre{0.3, -0.2, 0};
+  const double radius = 1.1, turn = 0.5;
+  Renderer renderer({make_sphere(radius)}, {aov_width, aov_height, 1, 0, 0}, {false, false, true, false});
+  for (const bool moves : {false, true}) {
+    const glm::dvec3 step = moves ? glm::dvec3(0.2, 0.1, -0.3) : glm::dvec3(0.0);
+    const FrameDescription frame = one_instance(looking_down_z(eye), centre);
+    FrameDescription following = one_instance(looking_down_z(eye + eye_step), centre + step);
+    if (moves) following.instances[0].transform_open *= glm::rotate(glm::dmat4(1.0), turn, glm::dvec3(0, 1, 0));
+    const FramePasses next{&following, {0}, {}};
+    const Image image = renderer.render(frame, nullptr, &next);
+    int inside = 0;
+    for (int j = 0; j < aov_height; ++j) {
+      for (int i = 0; i < aov_width; ++i) {
+        bool clear_miss = false;
+        const glm::dvec3 d = centre_direction(i, j);
+        const std::optional<double> t = sphere_hit(eye, d, centre, radius, clear_miss);
+        if (!t) continue;
+        ++inside;
+        const glm::dvec3 from_centre = eye + *t * d - centre;
+        const double c = std::cos(moves ? turn : 0.0), s = std::sin(moves ? turn : 0.0);
+        const glm::dvec3 turned{c * from_centre.x + s * from_centre.z, from_centre.y,
+                                -s * from_centre.x + c * from_centre.z};
+        const glm::dvec2 expected =
+            project_by_hand(eye + eye_step, centre + step + turned) - glm::dvec2(i + 0.5, j + 0.5);
+        CHECK(pass(image, i, j, 0) == Approx(expected.x).margin(2e-3));
+        CHECK(pass(image, i, j, 1) == Approx(expected.y).margin(2e-3));
+      }
+    }
+    CHECK(inside > 200);
   }
 }
 

@@ -2,32 +2,18 @@
 // The passes beside the beauty (pace/image/aov.h), per packet: each sample that hits adds its
 // depth, shading normal and motion vector; each pixel gets the mean over its samples that hit.
 
-#include <optional>
+#include <cstdint>
 #include <vector>
 
-#include <glm/glm.hpp>
-
 #include "crypto_film.h"
+#include "instance_motion.h"
 #include "pace/image/aov.h"
 #include "pace/image/image.h"
 #include "pace/trace/frame_passes.h"
-#include "pace/world/camera.h"
 #include "ray_packet.h"
 #include "surface.h"
 
 namespace pace::trace {
-
-// Where one instance's surface points go by the next frame.
-struct InstanceMotion {
-  bool in_next_frame = false;
-  bool moving = false;   // transform_close differs from transform_open (motion blur)
-  glm::dmat4 open{1.0};  // this frame's transforms, object to world
-  glm::dmat4 close{1.0};
-  glm::dmat4 inverse_open{1.0};
-  glm::dmat4 next{1.0};                                   // the next frame's transform_open
-  const world::TriangleMesh* mesh = nullptr;              // for its indices; null for spheres
-  const std::vector<glm::vec3>* next_vertices = nullptr;  // a deforming mesh's vertices next frame
-};
 
 // Where one instance's material IDs are (CryptoMaterial, material_mattes.h).
 struct InstanceMaterials {
@@ -37,14 +23,14 @@ struct InstanceMaterials {
 
 struct AovContext {
   image::AovSelection selection;
-  int channels = 0;                                  // floats per pixel in Image::aovs
-  int plain_channels = 0;                            // those before Cryptomatte's: depth, normal, motion
-  int samples = 1;                                   // per pixel
-  const std::vector<float>* object_ids = nullptr;    // Cryptomatte: per instance (FramePasses)
-  std::vector<std::vector<float>> material_ids;      // CryptoMaterial: per prototype, per material
-  std::vector<InstanceMaterials> materials;          // CryptoMaterial: per instance; empty: no layer
-  std::optional<world::Camera> camera, next_camera;  // motion: this frame's and the next's
-  std::vector<InstanceMotion> instances;             // motion: by instance geometry ID
+  int channels = 0;        // floats per pixel in Image::aovs
+  int plain_channels = 0;  // those before Cryptomatte's: depth, normal, motion
+  int depth_channel = -1, normal_channel = -1, motion_channel = -1;  // the first of each; -1: not selected
+  int samples = 1;                                                   // per pixel
+  const std::vector<float>* object_ids = nullptr;                    // Cryptomatte: per instance (FramePasses)
+  std::vector<std::vector<float>> material_ids;                      // CryptoMaterial: per prototype, per material
+  std::vector<InstanceMaterials> materials;                          // CryptoMaterial: per instance; empty: no layer
+  FrameMotion motion;  // motion: the cameras and instances (instance_motion.h)
 };
 
 // The context for `frame`'s passes; `next` may be null (motion then 0 everywhere, and every
