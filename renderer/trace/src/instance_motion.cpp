@@ -1,6 +1,7 @@
 #include "instance_motion.h"
 
 #include "pace/world/camera.h"
+#include "vertex_interpolation.h"
 
 namespace pace::trace {
 namespace {
@@ -57,6 +58,24 @@ FrameMotion make_frame_motion(const world::FrameDescription& frame, const FrameP
     moved.there_from_object = next_camera.after(following.transform_open);
   }
   return motion;
+}
+
+glm::dvec2 motion_of_other(const InstanceMotion& motion, glm::dvec3 world, std::uint32_t triangle, float u, float v,
+                           float time) noexcept {
+  // Embree interpolates instance matrices linearly over the shutter.
+  const glm::dmat4 inverse = motion.moving
+                                 ? glm::inverse(motion.open * (1.0 - time) + motion.close * static_cast<double>(time))
+                                 : motion.inverse_open;
+  const glm::dvec4 local(glm::dvec3(inverse * glm::dvec4(world, 1.0)), 1.0);
+  const glm::dvec4 local_next =
+      motion.next_vertices != nullptr
+          ? glm::dvec4(glm::dvec3(at_barycentric(*motion.next_vertices, motion.mesh->indices, triangle, u, v)), 1.0)
+          : local;
+  glm::dvec2 here, there;
+  if (!motion.here_from_object.project(local, here) || !motion.there_from_object.project(local_next, there)) {
+    return glm::dvec2(0.0);
+  }
+  return there - here;
 }
 
 }  // namespace pace::trace

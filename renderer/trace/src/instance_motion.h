@@ -13,7 +13,6 @@
 #include "pace/trace/frame_passes.h"
 #include "pace/world/frame_description.h"
 #include "pixel_projection.h"
-#include "vertex_interpolation.h"
 
 namespace pace::trace {
 
@@ -45,9 +44,14 @@ struct FrameMotion {
 FrameMotion make_frame_motion(const world::FrameDescription& frame, const FramePasses* next,
                               const std::vector<world::Prototype>& prototypes, int width, int height);
 
+// The step of a point of an instance of Kind::other (instance_motion.cpp): its object-space point
+// at the sample's shutter time, through each frame's transform and camera.
+[[nodiscard]] glm::dvec2 motion_of_other(const InstanceMotion& motion, glm::dvec3 world, std::uint32_t triangle,
+                                         float u, float v, float time) noexcept;
+
 // The step, in pixels (x right, y down), of the point `world` of instance `motion` hit on
 // `triangle` at barycentric (u, v) and shutter fraction `time`; 0 where the point is behind
-// either camera.
+// either camera. Inline: the motion pass calls it for every sample that hits.
 [[nodiscard]] inline glm::dvec2 motion_of(const FrameMotion& frame, const InstanceMotion& motion, glm::dvec3 world,
                                           std::uint32_t triangle, float u, float v, float time) noexcept {
   glm::dvec2 here, there;
@@ -60,19 +64,7 @@ FrameMotion make_frame_motion(const world::FrameDescription& frame, const FrameP
     }
     case InstanceMotion::Kind::other: break;
   }
-  // Embree interpolates instance matrices linearly over the shutter.
-  const glm::dmat4 inverse = motion.moving
-                                 ? glm::inverse(motion.open * (1.0 - time) + motion.close * static_cast<double>(time))
-                                 : motion.inverse_open;
-  const glm::dvec4 local(glm::dvec3(inverse * glm::dvec4(world, 1.0)), 1.0);
-  const glm::dvec4 local_next =
-      motion.next_vertices != nullptr
-          ? glm::dvec4(glm::dvec3(at_barycentric(*motion.next_vertices, motion.mesh->indices, triangle, u, v)), 1.0)
-          : local;
-  if (!motion.here_from_object.project(local, here) || !motion.there_from_object.project(local_next, there)) {
-    return glm::dvec2(0.0);
-  }
-  return there - here;
+  return motion_of_other(motion, world, triangle, u, v, time);
 }
 
 }  // namespace pace::trace
