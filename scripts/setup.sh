@@ -26,6 +26,7 @@ packages=(
   libtinyobjloader-dev libtbb-dev
   zlib1g-dev  # the review page's inline pass previews (tools/review/src/pass_previews.cpp)
   libopenexr-dev libpng-dev  # frames written through OpenEXR and libpng (renderer/image)
+  libdeflate-dev  # EXR zip chunks deflated by pace (renderer/image/src/exr_zip.cpp)
   # glTF (tinygltf), the live server (cpp-httplib), movies (libav*)
   libtinygltf-dev libcpp-httplib-dev libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
   fonts-dejavu-core  # the labels of pace's plots (tools/pictures/include/pace/pictures/plot_canvas.h)

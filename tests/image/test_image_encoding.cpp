@@ -1,6 +1,8 @@
-// pace writes EXR through OpenEXR and PNG through libpng directly. The reference for every byte is
-// OpenImageIO's writer given the settings pace gave it before (issue 25): the files must be the
-// same, and OpenImageIO, the independent reader, must find the channels, pixels and attributes.
+// pace writes EXR through OpenEXR (its own chunks for none, zip and zips) and PNG through libpng
+// directly. The reference is OpenImageIO's writer given the settings pace gave it before (issue 25):
+// PNG files and EXR files of OpenEXR's compressors must be the same bytes; pace's zip chunks are a
+// different deflate stream of the same data, so every EXR is also decoded, by OpenEXR's reader and
+// by OpenImageIO's, and must give the reference's channels bit for bit and its attributes.
 #include <array>
 #include <cstdint>
 #include <string>
@@ -10,6 +12,7 @@
 #include <OpenImageIO/imageio.h>
 #include <catch2/catch.hpp>
 
+#include "exr_decoded.h"
 #include "pace/image/cryptomatte.h"
 #include "pace/image/image_output.h"
 #include "scratch_directory.h"
@@ -138,7 +141,7 @@ std::string oiio_written(const Image& image, const std::string& path, const Outp
 
 }  // namespace
 
-TEST_CASE("EXR files are OpenImageIO's bytes, with passes and Cryptomatte attributes, in every compression",
+TEST_CASE("EXR files decode to OpenImageIO's, with passes and Cryptomatte attributes, in every compression",
           "[image_encoding]") {
   const ScratchDirectory directory;
   // 35 rows: line blocks of 1, 16 and 32 end part-full
@@ -155,7 +158,21 @@ TEST_CASE("EXR files are OpenImageIO's bytes, with passes and Cryptomatte attrib
     }
     const std::string path = directory.file(std::string("f.") + name + ".exr");
     write_image(written, path, metadata, compression);
-    CHECK(file_bytes(path) == oiio_written(written, path, metadata, name));
+    const std::string reference_bytes = oiio_written(written, path, metadata, name);
+    const std::string reference = path + ".oiio.exr";
+    for (const auto decoded : {decoded_by_openexr, decoded_by_openimageio}) {
+      const DecodedExr mine = decoded(path);
+      const DecodedExr theirs = decoded(reference);
+      CHECK(mine.attributes == theirs.attributes);
+      REQUIRE(mine.channels.size() == theirs.channels.size());
+      for (const auto& [channel, pixels] : theirs.channels) {
+        INFO("channel " << channel);
+        CHECK(mine.channels.at(channel) == pixels);
+      }
+    }
+    // No compression (pace's chunks, nothing deflated) and OpenEXR's own compressors: the same bytes.
+    if (compression != ExrCompression::zip && compression != ExrCompression::zips)
+      CHECK(file_bytes(path) == reference_bytes);
   }
 }
 
@@ -211,10 +228,16 @@ TEST_CASE("PNG files are OpenImageIO's bytes", "[image_encoding]") {
 TEST_CASE("EXR bytes do not depend on OpenEXR's thread count", "[image_encoding]") {
   const ScratchDirectory directory;
   const Image image = frame_with_passes(64, 80);
-  write_image(image, directory.file("a.exr"), {}, ExrCompression::zip);
-  const int threads = Imf::globalThreadCount();
-  Imf::setGlobalThreadCount(0);  // every line block on the calling thread
-  write_image(image, directory.file("b.exr"), {}, ExrCompression::zip);
-  Imf::setGlobalThreadCount(threads);
-  CHECK(file_bytes(directory.file("a.exr")) == file_bytes(directory.file("b.exr")));
+  for (const ExrCompression compression : {ExrCompression::zip, ExrCompression::zips, ExrCompression::piz}) {
+    INFO("compression " << static_cast<int>(compression));
+    write_image(image, directory.file("a.exr"), {}, compression);
+    const int threads = Imf::globalThreadCount();
+    Imf::setGlobalThreadCount(0);  // every line block on the calling thread
+    write_image(image, directory.file("b.exr"), {}, compression);
+    Imf::setGlobalThreadCount(3);  // runs of chunks split another way
+    write_image(image, directory.file("c.exr"), {}, compression);
+    Imf::setGlobalThreadCount(threads);
+    CHECK(file_bytes(directory.file("a.exr")) == file_bytes(directory.file("b.exr")));
+    CHECK(file_bytes(directory.file("a.exr")) == file_bytes(directory.file("c.exr")));
+  }
 }

@@ -4,11 +4,12 @@
 #include <cstdint>
 #include <cstring>
 #include <mutex>
+#include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <thread>
 
-#include <Imath/half.h>
 #include <OpenEXR/ImfChannelList.h>
 #include <OpenEXR/ImfFloatAttribute.h>
 #include <OpenEXR/ImfFrameBuffer.h>
@@ -21,11 +22,10 @@
 #include <OpenEXR/ImfStringAttribute.h>
 #include <OpenEXR/ImfThreading.h>
 #include <OpenEXR/ImfVecAttribute.h>
-#if defined(__x86_64__)
-#include <cpuid.h>
-#include <immintrin.h>
-#endif
+#include <OpenEXR/ImfVersion.h>
 
+#include "exr_scanline_chunks.h"
+#include "half_floats.h"
 #include "image_attributes.h"
 #include "pace/image/frame_rate.h"
 
@@ -92,42 +92,11 @@ Imf::Header exr_header(const Image& image, const OutputMetadata& metadata, ExrCo
   return header;
 }
 
-// Floats to the bits of halves, rounded to nearest, ties to even (IEEE 754, as Imath and
-// OpenImageIO round): eight at a time by the F16C instruction where the processor has it.
-#if defined(__x86_64__)
-// CPUID leaf 1, ECX bit 29 (bit_F16C): asked directly, since clang 14's __builtin_cpu_supports does
-// not know "f16c" (GCC's does).
-bool cpu_has_f16c() noexcept {
-  unsigned eax = 0, ebx = 0, ecx = 0, edx = 0;
-  return __get_cpuid(1, &eax, &ebx, &ecx, &edx) != 0 && (ecx & bit_F16C) != 0;
-}
-
-__attribute__((target("avx,f16c"))) void halves_by_f16c(const float* floats, std::uint16_t* halves,
-                                                        std::size_t count) noexcept {
-  std::size_t i = 0;
-  for (; i + 8 <= count; i += 8) {
-    const __m128i eight = _mm256_cvtps_ph(_mm256_loadu_ps(floats + i), _MM_FROUND_TO_NEAREST_INT);
-    _mm_storeu_si128(reinterpret_cast<__m128i*>(halves + i), eight);
-  }
-  for (; i < count; ++i) halves[i] = Imath::half(floats[i]).bits();
-}
-#endif
-
 // R, G, B, A as halves, still interleaved: OpenEXR's writer converts no pixel type, so this is the
 // one copy of the beauty.
 std::vector<std::uint16_t> half_rgba(const Image& image) {
   std::vector<std::uint16_t> halves(image.rgba.size());
-#if defined(__x86_64__)
-  static const bool has_f16c = __builtin_cpu_supports("avx") && cpu_has_f16c();
-  if (has_f16c) {
-    halves_by_f16c(image.rgba.data(), halves.data(), halves.size());
-    return halves;
-  }
-#endif
-  {
-    std::transform(image.rgba.begin(), image.rgba.end(), halves.begin(),
-                   [](float value) { return Imath::half(value).bits(); });
-  }
+  floats_to_halves(image.rgba.data(), halves.data(), halves.size());
   return halves;
 }
 
@@ -147,14 +116,69 @@ Imf::FrameBuffer exr_frame_buffer(const Image& image, const std::vector<std::uin
   return frame;
 }
 
+// The lossless compressions whose chunks pace packs and compresses itself (exr_scanline_chunks.h);
+// piz, rle and the lossy ones stay with OpenEXR's compressors.
+std::optional<ExrChunkCoding> own_chunk_coding(ExrCompression compression) noexcept {
+  switch (compression) {
+    case ExrCompression::none: return ExrChunkCoding::none;
+    case ExrCompression::zip: return ExrChunkCoding::zip;
+    case ExrCompression::zips: return ExrChunkCoding::zips;
+    default: return std::nullopt;
+  }
+}
+
+// Names of 32 characters or more (attributes, their types, channels) need the version's long-names
+// flag, as OpenEXR sets it.
+bool uses_long_names(const Imf::Header& header) noexcept {
+  for (auto i = header.begin(); i != header.end(); ++i)
+    if (std::strlen(i.name()) >= 32 || std::strlen(i.attribute().typeName()) >= 32) return true;
+  for (auto i = header.channels().begin(); i != header.channels().end(); ++i)
+    if (std::strlen(i.name()) >= 32) return true;
+  return false;
+}
+
+// The file's channels in its order (sorted by name), each pointing at the image's floats.
+ExrScanlines scanlines_of(const Image& image, const Imf::Header& header, ExrChunkCoding coding) {
+  ExrScanlines scanlines{image.width, image.height, {}, coding};
+  const std::string_view rgba_names = "RGBA";
+  for (auto i = header.channels().begin(); i != header.channels().end(); ++i) {
+    const std::string_view name = i.name();
+    if (name.size() == 1 && rgba_names.find(name[0]) != std::string_view::npos) {
+      scanlines.channels.push_back({image.rgba.data() + rgba_names.find(name[0]), Image::channels, true});
+      continue;
+    }
+    const auto pass = std::find(image.aov_names.begin(), image.aov_names.end(), name);
+    scanlines.channels.push_back({image.aovs.data() + (pass - image.aov_names.begin()), image.aov_names.size(), false});
+  }
+  return scanlines;
+}
+
+// Magic number, version field, header, then the offset table and chunks, as OpenEXR's OutputFile
+// lays out a single-part scanline file.
+void write_own_chunks(const Image& image, const Imf::Header& header, ExrChunkCoding coding,
+                      std::vector<unsigned char>& bytes) {
+  header.sanityCheck();
+  ExrMemoryStream stream(bytes);
+  const std::int32_t magic_and_version[2] = {Imf::MAGIC,
+                                             Imf::EXR_VERSION | (uses_long_names(header) ? Imf::LONG_NAMES_FLAG : 0)};
+  stream.write(reinterpret_cast<const char*>(magic_and_version), sizeof(magic_and_version));
+  header.writeTo(stream);
+  append_scanline_chunks(scanlines_of(image, header, coding), bytes);
+}
+
 }  // namespace
 
 std::vector<unsigned char> encode_exr(const Image& image, const OutputMetadata& metadata, ExrCompression compression) {
   start_exr_thread_pool();
   std::vector<unsigned char> bytes;
   try {
+    const Imf::Header header = exr_header(image, metadata, compression);
+    if (const std::optional<ExrChunkCoding> coding = own_chunk_coding(compression)) {
+      write_own_chunks(image, header, *coding, bytes);
+      return bytes;
+    }
     ExrMemoryStream stream(bytes);
-    Imf::OutputFile file(stream, exr_header(image, metadata, compression), Imf::globalThreadCount());
+    Imf::OutputFile file(stream, header, Imf::globalThreadCount());
     const std::vector<std::uint16_t> rgba = half_rgba(image);
     file.setFrameBuffer(exr_frame_buffer(image, rgba));
     file.writePixels(image.height);

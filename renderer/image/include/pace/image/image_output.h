@@ -1,6 +1,7 @@
 #pragma once
 // Image files: OpenEXR for renders, PNG for quick looks. Written through OpenEXR and libpng
-// themselves (the bytes OpenImageIO's writers gave with the same settings), read through OpenImageIO.
+// themselves (the bytes OpenImageIO's writers gave with the same settings, but for zip and zips EXR,
+// whose chunks pace deflates with libdeflate: the same pixels; docs/images.md), read through OpenImageIO.
 
 #include <string>
 #include <string_view>
@@ -22,7 +23,7 @@ struct OutputMetadata {
 };
 
 // Writes `image` to `path`, the format chosen by the extension (case-insensitive):
-//   .exr: RGBA half float, linear, `compression` (line blocks compressed on OpenEXR's thread pool); RGB as in memory
+//   .exr: RGBA half float, linear, `compression` (chunks compressed on OpenEXR's thread pool); RGB as in memory
 //   with A the coverage: associated
 //         (premultiplied) alpha, OpenEXR's convention. Attributes "FramesPerSecond" (rational,
 //         e.g. 24/1 or 24000/1001), "pace:frame" (int), "pace:scene_file" (string),

@@ -1,0 +1,162 @@
+#include "exr_scanline_chunks.h"
+
+#include <algorithm>
+#include <bit>
+#include <cstring>
+#include <exception>
+#include <memory>
+
+#include <OpenEXR/IlmThreadPool.h>
+
+#include "exr_zip.h"
+#include "half_floats.h"
+
+namespace pace::image {
+namespace {
+
+static_assert(std::endian::native == std::endian::little, "EXR is little-endian; pace copies values as they are");
+
+int lines_per_chunk(ExrChunkCoding coding) noexcept { return coding == ExrChunkCoding::zip ? 16 : 1; }
+
+std::size_t bytes_per_pixel(const std::vector<ExrChannelSource>& channels) noexcept {
+  std::size_t bytes = 0;
+  for (const ExrChannelSource& channel : channels) bytes += channel.half ? sizeof(std::uint16_t) : sizeof(float);
+  return bytes;
+}
+
+template <typename T>
+void append_value(std::vector<unsigned char>& bytes, T value) {
+  const std::size_t at = bytes.size();
+  bytes.resize(at + sizeof(T));
+  std::memcpy(bytes.data() + at, &value, sizeof(T));
+}
+
+// A run of consecutive chunks, each as the file holds it: y of its first line, its size, its bytes.
+class ChunkRun final : public IlmThread::Task {
+ public:
+  ChunkRun(IlmThread::TaskGroup* group, const ExrScanlines& scanlines, int first_chunk, int end_chunk,
+           std::vector<unsigned char>& bytes, std::exception_ptr& error)
+      : IlmThread::Task(group),
+        scanlines_(scanlines),
+        first_chunk_(first_chunk),
+        end_chunk_(end_chunk),
+        bytes_(bytes),
+        error_(error) {}
+
+  // On a pool thread: an exception is kept for the caller, never let out.
+  void execute() override {
+    try {
+      pack_and_compress();
+    } catch (...) {
+      error_ = std::current_exception();
+    }
+  }
+
+ private:
+  void pack_and_compress() {
+    const int lines = lines_per_chunk(scanlines_.coding);
+    // Kept by each pool thread from frame to frame: a compressor's tables and the buffers are large
+    // enough that fresh ones a frame cost more in page faults than the packing itself.
+    thread_local std::vector<unsigned char> raw;
+    thread_local std::unique_ptr<ExrZipCompressor> zip_compressor;
+    ExrZipCompressor* zip = nullptr;
+    if (scanlines_.coding != ExrChunkCoding::none) {
+      if (!zip_compressor) zip_compressor = std::make_unique<ExrZipCompressor>();
+      zip = zip_compressor.get();
+    }
+    const std::size_t raw_chunk = static_cast<std::size_t>(lines) * static_cast<std::size_t>(scanlines_.width) *
+                                  bytes_per_pixel(scanlines_.channels);
+    bytes_.reserve(static_cast<std::size_t>(end_chunk_ - first_chunk_) * (raw_chunk + 2 * sizeof(std::int32_t)));
+    for (int chunk = first_chunk_; chunk < end_chunk_; ++chunk) {
+      const int y = chunk * lines;
+      pack_lines(y, std::min(y + lines, scanlines_.height), raw);
+      append_value(bytes_, static_cast<std::int32_t>(y));
+      const std::size_t size_at = bytes_.size();
+      append_value(bytes_, std::int32_t{0});
+      const std::size_t data_at = bytes_.size();
+      bytes_.resize(data_at + raw.size());
+      const std::size_t compressed =
+          zip != nullptr ? zip->compress(raw.data(), raw.size(), bytes_.data() + data_at) : 0;
+      if (compressed == 0) {
+        std::memcpy(bytes_.data() + data_at, raw.data(), raw.size());  // stored raw, as EXR allows
+      } else {
+        bytes_.resize(data_at + compressed);
+      }
+      const auto size = static_cast<std::int32_t>(bytes_.size() - data_at);
+      std::memcpy(bytes_.data() + size_at, &size, sizeof(size));
+    }
+  }
+
+  // Lines [begin, end): each line's pixels of every channel in turn, in the file's pixel types.
+  void pack_lines(int begin, int end, std::vector<unsigned char>& raw) {
+    const std::size_t width = static_cast<std::size_t>(scanlines_.width);
+    gathered_.resize(width);
+    halves_.resize(width);
+    raw.clear();
+    for (int y = begin; y < end; ++y) {
+      const std::size_t row = static_cast<std::size_t>(y) * width;
+      for (const ExrChannelSource& channel : scanlines_.channels) {
+        const float* source = channel.first + row * channel.stride;
+        for (std::size_t x = 0; x < width; ++x) gathered_[x] = source[x * channel.stride];
+        const std::size_t at = raw.size();
+        if (channel.half) {
+          floats_to_halves(gathered_.data(), halves_.data(), width);
+          raw.resize(at + width * sizeof(std::uint16_t));
+          std::memcpy(raw.data() + at, halves_.data(), width * sizeof(std::uint16_t));
+        } else {
+          raw.resize(at + width * sizeof(float));
+          std::memcpy(raw.data() + at, gathered_.data(), width * sizeof(float));
+        }
+      }
+    }
+  }
+
+  const ExrScanlines& scanlines_;
+  int first_chunk_;
+  int end_chunk_;
+  std::vector<unsigned char>& bytes_;
+  std::exception_ptr& error_;
+  std::vector<float> gathered_;        // one channel of one line, contiguous
+  std::vector<std::uint16_t> halves_;  // the same as halves
+};
+
+}  // namespace
+
+void append_scanline_chunks(const ExrScanlines& scanlines, std::vector<unsigned char>& file) {
+  const int lines = lines_per_chunk(scanlines.coding);
+  const int chunks = (scanlines.height + lines - 1) / lines;
+  // A few runs a worker, so that one slow run does not hold up the rest.
+  const int workers = std::max(1, IlmThread::ThreadPool::globalThreadPool().numThreads());
+  const int runs = std::min(chunks, 4 * workers);
+  std::vector<std::vector<unsigned char>> run_bytes(static_cast<std::size_t>(runs));
+  std::vector<std::exception_ptr> errors(static_cast<std::size_t>(runs));
+  {
+    IlmThread::TaskGroup group;  // waits for every run when it goes out of scope
+    for (int run = 0; run < runs; ++run) {
+      IlmThread::ThreadPool::addGlobalTask(
+          new ChunkRun(&group, scanlines, chunks * run / runs, chunks * (run + 1) / runs,
+                       run_bytes[static_cast<std::size_t>(run)], errors[static_cast<std::size_t>(run)]));
+    }
+  }
+  for (const std::exception_ptr& error : errors)
+    if (error) std::rethrow_exception(error);
+  // The offset table (each chunk's position in the file), then the chunks in order.
+  std::size_t total = 0;
+  for (const auto& bytes : run_bytes) total += bytes.size();
+  const std::size_t table_at = file.size();
+  file.reserve(table_at + sizeof(std::uint64_t) * static_cast<std::size_t>(chunks) + total);
+  file.resize(table_at + sizeof(std::uint64_t) * static_cast<std::size_t>(chunks));
+  std::size_t chunk = 0;
+  for (const auto& bytes : run_bytes) {
+    for (std::size_t at = 0; at < bytes.size(); ++chunk) {
+      const std::uint64_t offset = file.size() + at;
+      std::memcpy(file.data() + table_at + chunk * sizeof(offset), &offset, sizeof(offset));
+      std::int32_t size = 0;
+      std::memcpy(&size, bytes.data() + at + sizeof(std::int32_t), sizeof(size));
+      at += 2 * sizeof(std::int32_t) + static_cast<std::size_t>(size);
+    }
+    file.insert(file.end(), bytes.begin(), bytes.end());
+  }
+}
+
+}  // namespace pace::image
