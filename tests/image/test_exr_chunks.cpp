@@ -17,40 +17,23 @@
 
 #include "pace/image/image_output.h"
 #include "scratch_directory.h"
+#include "unrounded_value.h"
 
 using namespace pace::image;
 using namespace pace::test;
 
 namespace {
 
-// Values every rounding path meets: ties to even both ways, between halves, half's subnormals and
-// below them, past its largest finite value, negatives, zeros of both signs; spread so that no two
-// neighbouring pixels repeat (the predictor and deflate see varied bytes).
-float edge_value(std::size_t i) {
-  constexpr std::array<float, 12> values = {1.0f + 0x1p-11f,
-                                            1.0f + 3 * 0x1p-11f,
-                                            0.1f,
-                                            1.0f / 3.0f,
-                                            3e-6f,
-                                            4e-8f,
-                                            1e-9f,
-                                            65519.0f,
-                                            65520.0f,
-                                            1e6f,
-                                            -0.7071f,
-                                            -0.0f};
-  return values[(i * 7 + i / 5) % values.size()] * (1.0f + static_cast<float>(i % 3) * 0x1p-12f);
-}
-
+// Smooth (compressible) values, or the unrounded ones.
 Image edge_image(int width, int height, bool smooth) {
   Image image = make_image(width, height);
   image.aov_names = {"Z", "motion.X"};
   const std::size_t pixels = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
   image.aovs.resize(2 * pixels);
   for (std::size_t i = 0; i < image.rgba.size(); ++i)
-    image.rgba[i] = smooth ? static_cast<float>(i / 8 % 64) / 64.0f : edge_value(i);
+    image.rgba[i] = smooth ? static_cast<float>(i / 8 % 64) / 64.0f : unrounded_value(i);
   for (std::size_t i = 0; i < image.aovs.size(); ++i)
-    image.aovs[i] = smooth ? 2.0f + static_cast<float>(i % 32) * 0.25f : edge_value(i) * 3.7f;
+    image.aovs[i] = smooth ? 2.0f + static_cast<float>(i % 32) * 0.25f : unrounded_value(i) * 3.7f;
   return image;
 }
 

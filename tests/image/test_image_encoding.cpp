@@ -16,6 +16,7 @@
 #include "pace/image/cryptomatte.h"
 #include "pace/image/image_output.h"
 #include "scratch_directory.h"
+#include "unrounded_value.h"
 
 using namespace pace::image;
 using namespace pace::test;
@@ -53,24 +54,10 @@ Image frame_with_passes(int width, int height) {
   return image;
 }
 
-// Colours half cannot hold, each rounded by the writer: ties (1 + 2^-11 rounds down to even, 1 + 3 x
-// 2^-11 up), values between halves, half's subnormals, beyond its largest finite value (infinity),
-// negatives and zeros of both signs; the reference rounds them through OpenImageIO.
+// Colours half cannot hold (unrounded_value.h), each rounded by the writer; the reference rounds
+// them through OpenImageIO.
 Image with_unrounded_colours(Image image) {
-  const std::array<float, 12> values = {1.0f + 0x1p-11f,
-                                        1.0f + 3 * 0x1p-11f,
-                                        0.1f,
-                                        1.0f / 3.0f,
-                                        3e-6f,
-                                        4e-8f,
-                                        1e-9f,
-                                        65519.0f,
-                                        65520.0f,
-                                        1e6f,
-                                        -0.7071f,
-                                        -0.0f};
-  for (std::size_t i = 0; i < image.rgba.size(); ++i)
-    image.rgba[i] = values[(i * 7 + i / 5) % values.size()] * (1.0f + static_cast<float>(i % 3) * 0x1p-12f);
+  for (std::size_t i = 0; i < image.rgba.size(); ++i) image.rgba[i] = unrounded_value(i);
   return image;
 }
 
