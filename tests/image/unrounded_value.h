@@ -9,9 +9,18 @@
 namespace pace::test {
 
 inline float unrounded_value(std::size_t i) noexcept {
-  constexpr std::array<float, 12> values = {1.0f + 0x1p-11f, 1.0f + 3 * 0x1p-11f, 0.1f,     1.0f / 3.0f,
-                                            3e-6f,           4e-8f,              1e-9f,    65519.0f,
-                                            65520.0f,        1e6f,               -0.7071f, -0.0f};
+  constexpr std::array<float, 12> values = {1.0f + 0x1p-11f,
+                                            1.0f + 3 * 0x1p-11f,
+                                            0.1f,
+                                            1.0f / 3.0f,
+                                            3e-6f,
+                                            4e-8f,
+                                            1e-9f,
+                                            65519.0f,
+                                            65520.0f,
+                                            1e6f,
+                                            -0.7071f,
+                                            -0.0f};
   return values[(i * 7 + i / 5) % values.size()] * (1.0f + static_cast<float>(i % 3) * 0x1p-12f);
 }
 
