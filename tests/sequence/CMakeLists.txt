@@ -6,6 +6,7 @@ add_executable(sequence_tests
   test_sequence_cancel.cpp
   test_sequence_skip_existing.cpp
   test_sequence_threads.cpp
+  test_still_objects.cpp
 )
 target_link_libraries(sequence_tests PRIVATE pace_sequence pace_test_support OpenImageIO::OpenImageIO)
 pace_test_cases(sequence_tests TEST_PREFIX "sequence: ")

@@ -18,6 +18,7 @@ add_executable(trace_tests
   test_render_materials.cpp
   test_render_motion_blur.cpp
   test_render_punctual_lights.cpp
+  test_render_still.cpp
   test_sample_pattern.cpp
 )
 # test_embree_device.cpp, test_ray_packets.cpp, test_sample_pattern.cpp and the normals case of

@@ -1,5 +1,5 @@
 // Frames whose instances all sit untransformed are traced without an instance level
-// (renderer/trace/src/direct_layer.h). The reference is the instanced path, which the rest of
+// (renderer/trace/src/still_layer.h). The reference is the instanced path, which the rest of
 // trace_tests checks against closed forms: the same frame with one more instance, far out of
 // sight and out of every shadow ray's way, has to be traced through instances, and must give the
 // same pixels bit for bit.

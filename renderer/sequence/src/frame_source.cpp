@@ -3,13 +3,14 @@
 #include <unordered_map>
 
 #include "pace/image/cryptomatte.h"
+#include "pace/sequence/still_objects.h"
 #include "pace/trace/material_mattes.h"
 
 namespace pace::sequence {
 
 FrameSource::FrameSource(const scene::Scene& scene, const scene::ScenePrototypes& prototypes, double shutter,
                          const image::AovSelection& aovs)
-    : scene_(scene), prototypes_(prototypes), shutter_(shutter), aovs_(aovs) {
+    : scene_(scene), prototypes_(prototypes), shutter_(shutter), aovs_(aovs), still_(still_objects(scene)) {
   if (!aovs.cryptomatte) return;
   // The manifest names every object that can be drawn, so it is the same on every frame.
   std::vector<std::string> names;
@@ -30,6 +31,7 @@ FrameSource::Described FrameSource::describe(int frame) const {
   described.number = frame;
   described.description =
       scene::describe_frame(scene_, prototypes_, static_cast<double>(frame), shutter_, &described.objects);
+  mark_still_instances(described.description, described.objects, still_);
   return described;
 }
 

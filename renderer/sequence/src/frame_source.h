@@ -49,6 +49,7 @@ class FrameSource {
   const scene::ScenePrototypes& prototypes_;
   double shutter_;
   image::AovSelection aovs_;
+  std::vector<bool> still_;        // per scene object: placed the same at every time (pace/sequence/still_objects.h)
   std::vector<float> object_ids_;  // per scene object: its name's Cryptomatte ID
   std::vector<std::pair<std::string, std::string>> attributes_;
   std::optional<Described> current_, following_;

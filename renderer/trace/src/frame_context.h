@@ -2,6 +2,7 @@
 // Everything the tile tracer reads while rendering one frame, prepared once per frame in
 // single precision (Embree's).
 
+#include <cstdint>
 #include <vector>
 
 #include <embree3/rtcore.h>
@@ -44,9 +45,14 @@ struct AovContext;
 
 struct FrameContext {
   RTCScene scene = nullptr;
-  // The scene holds the instances' geometries themselves, geometry ID = instance index, with no
-  // instance level (direct_layer.h); else its geometries are instances.
-  bool direct = false;
+  // How a hit's Embree IDs name the frame's instance (hit_instances.h): the top level's geometry ID
+  // is the instance's index (instanced); the scene is the still scene itself, its geometry ID g
+  // being instance still_instances[g] (still_only, still_layer.h); or the top level's geometry 0 is
+  // the still scene and its geometry j > 0 instance top_instances[j] (mixed).
+  enum class HitLevels { instanced, still_only, mixed };
+  HitLevels levels = HitLevels::instanced;
+  std::vector<std::uint32_t> still_instances;
+  std::vector<std::uint32_t> top_instances;
   world::RayBasis camera_rays;  // this frame's camera (Camera::ray_basis)
   bool perspective = true;
   const SamplePattern* samples = nullptr;

@@ -61,9 +61,8 @@ void InstanceLayer::set_transforms(RTCGeometry geometry, const world::Instance& 
   }
 }
 
-void InstanceLayer::update(const std::vector<world::Instance>& instances,
-                           const std::vector<EmbreeScene>& prototype_scenes,
-                           const std::vector<bool>& changed_prototypes) {
+void InstanceLayer::update(const std::vector<world::Instance>& instances, const std::vector<RTCScene>& scenes,
+                           const std::vector<bool>& changed_scenes) {
   bool changed = !ever_committed_;
   // Objects that went away.
   while (geometries_.size() > instances.size()) {
@@ -74,7 +73,7 @@ void InstanceLayer::update(const std::vector<world::Instance>& instances,
   }
   for (std::size_t i = 0; i < instances.size(); ++i) {
     const world::Instance& instance = instances[i];
-    const bool refitted = instance.prototype < changed_prototypes.size() && changed_prototypes[instance.prototype];
+    const bool refitted = instance.prototype < changed_scenes.size() && changed_scenes[instance.prototype];
     if (i < geometries_.size() && same_placement(committed_[i], instance) && !refitted) continue;
     changed = true;
     const bool is_new = i >= geometries_.size();
@@ -86,8 +85,9 @@ void InstanceLayer::update(const std::vector<world::Instance>& instances,
       committed_.push_back(instance);
     }
     RTCGeometry geometry = geometries_[i].get();
-    if (is_new || committed_[i].prototype != instance.prototype) {
-      rtcSetGeometryInstancedScene(geometry, prototype_scenes[instance.prototype].get());
+    // A changed scene may be a new one (the still scene, built again).
+    if (is_new || committed_[i].prototype != instance.prototype || refitted) {
+      rtcSetGeometryInstancedScene(geometry, scenes[instance.prototype]);
     }
     set_transforms(geometry, instance);
     rtcCommitGeometry(geometry);

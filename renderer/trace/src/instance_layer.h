@@ -21,11 +21,12 @@ class InstanceLayer {
   InstanceLayer(const EmbreeDevice& device, bool motion_blur);
 
   // Makes the top-level scene hold exactly `instances` (already validated), instance i having
-  // geometry ID i. Commits only what changed: moved instances, and instances of the prototypes
-  // whose BVH changed (`changed_prototypes`, per prototype; may be empty). Throws
-  // std::runtime_error with Embree's message.
-  void update(const std::vector<world::Instance>& instances, const std::vector<EmbreeScene>& prototype_scenes,
-              const std::vector<bool>& changed_prototypes = {});
+  // geometry ID i and instancing scenes[instances[i].prototype] (the prototypes' scenes, and any
+  // other the caller numbers after them: the still scene). Commits only what changed: moved
+  // instances, and instances of the scenes that changed (`changed_scenes`, per scene; may be
+  // empty). Throws std::runtime_error with Embree's message.
+  void update(const std::vector<world::Instance>& instances, const std::vector<RTCScene>& scenes,
+              const std::vector<bool>& changed_scenes = {});
 
   [[nodiscard]] RTCScene scene() const noexcept { return top_.get(); }
 

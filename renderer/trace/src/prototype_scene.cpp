@@ -15,17 +15,21 @@ namespace {
   throw std::invalid_argument(fmt::format("prototype {} (\"{}\"): {}", index, prototype.name, why));
 }
 
-EmbreeGeometry sphere_geometry(const EmbreeDevice& device, const world::Prototype& prototype) {
+}  // namespace
+
+EmbreeGeometry sphere_geometry(const EmbreeDevice& device, glm::vec3 centre, float radius) {
   EmbreeGeometry geometry = device.new_geometry(RTC_GEOMETRY_TYPE_SPHERE_POINT);
   auto* point = static_cast<float*>(
       rtcSetNewGeometryBuffer(geometry.get(), RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, 4 * sizeof(float), 1));
   device.check("allocating the sphere point");
-  point[0] = point[1] = point[2] = 0.0f;
-  point[3] = static_cast<float>(prototype.sphere_radius);
+  point[0] = centre.x;
+  point[1] = centre.y;
+  point[2] = centre.z;
+  point[3] = radius;
   return geometry;
 }
 
-EmbreeGeometry mesh_geometry(const EmbreeDevice& device, const world::TriangleMesh& mesh) {
+EmbreeGeometry mesh_geometry(const EmbreeDevice& device, const world::TriangleMesh& mesh, const glm::dmat4* to_world) {
   EmbreeGeometry geometry = device.new_geometry(RTC_GEOMETRY_TYPE_TRIANGLE);
   auto* positions = static_cast<float*>(rtcSetNewGeometryBuffer(
       geometry.get(), RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), mesh.positions.size()));
@@ -33,13 +37,18 @@ EmbreeGeometry mesh_geometry(const EmbreeDevice& device, const world::TriangleMe
       geometry.get(), RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(std::uint32_t), mesh.indices.size() / 3));
   device.check("allocating mesh buffers");
   for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
-    positions[3 * v] = mesh.positions[v].x;
-    positions[3 * v + 1] = mesh.positions[v].y;
-    positions[3 * v + 2] = mesh.positions[v].z;
+    // Placed in double and rounded once, so a baked vertex is as near its exact place as a float gets.
+    const glm::vec3 p =
+        to_world == nullptr ? mesh.positions[v] : glm::vec3(*to_world * glm::dvec4(glm::dvec3(mesh.positions[v]), 1.0));
+    positions[3 * v] = p.x;
+    positions[3 * v + 1] = p.y;
+    positions[3 * v + 2] = p.z;
   }
   std::memcpy(indices, mesh.indices.data(), mesh.indices.size() * sizeof(std::uint32_t));
   return geometry;
 }
+
+namespace {
 
 void validate_texture(const world::Prototype& prototype, std::size_t index, const world::Texture* texture,
                       const world::Material& material) {
@@ -175,8 +184,9 @@ EmbreeScene build_prototype_scene(const EmbreeDevice& device, const world::Proto
   // it again.
   rtcSetSceneFlags(scene.get(), deforming ? RTC_SCENE_FLAG_ROBUST | RTC_SCENE_FLAG_DYNAMIC : RTC_SCENE_FLAG_ROBUST);
   rtcSetSceneBuildQuality(scene.get(), deforming ? RTC_BUILD_QUALITY_LOW : RTC_BUILD_QUALITY_HIGH);
-  EmbreeGeometry geometry = prototype.kind == world::Prototype::Kind::sphere ? sphere_geometry(device, prototype)
-                                                                             : mesh_geometry(device, prototype.mesh);
+  EmbreeGeometry geometry = prototype.kind == world::Prototype::Kind::sphere
+                                ? sphere_geometry(device, glm::vec3(0.0f), static_cast<float>(prototype.sphere_radius))
+                                : mesh_geometry(device, prototype.mesh);
   rtcSetGeometryBuildQuality(geometry.get(), deforming ? RTC_BUILD_QUALITY_REFIT : RTC_BUILD_QUALITY_HIGH);
   if (materials != nullptr) {
     rtcSetGeometryUserData(geometry.get(), const_cast<PrototypeMaterials*>(materials));

@@ -14,7 +14,6 @@
 
 #include "aov_film.h"
 #include "deforming_meshes.h"
-#include "direct_layer.h"
 #include "embree_device.h"
 #include "flush_denormals_observer.h"
 #include "frame_context.h"
@@ -25,6 +24,7 @@
 #include "pace/world/render_limits.h"
 #include "prototype_scene.h"
 #include "sample_pattern.h"
+#include "still_layer.h"
 #include "tile_tracer.h"
 
 namespace pace::trace {
@@ -140,7 +140,7 @@ struct Renderer::Impl {
         aovs(aovs_in),
         prototypes(std::move(prototypes_in)),
         instances(device, settings.shutter > 0.0),
-        direct_layer(device),
+        still_layer(device),
         samples(settings.samples),
         arena(settings.threads == 0 ? tbb::task_arena::automatic : settings.threads),
         observer(arena) {
@@ -166,11 +166,70 @@ struct Renderer::Impl {
   std::vector<EmbreeScene> prototype_scenes;
   std::vector<bool> interpolate_normals;  // per prototype: needs_normal_interpolation()
   InstanceLayer instances;
-  DirectLayer direct_layer;  // frames whose instances all sit untransformed
+  StillLayer still_layer;  // still instances' geometry, without an instance level
   SamplePattern samples;
   tbb::task_arena arena;
   FlushDenormalsObserver observer;
+
+  void place_instances(const world::FrameDescription& frame, const std::vector<bool>& refitted, FrameContext& context);
 };
+
+namespace {}  // namespace
+
+// The frame's scene: still instances in the still scene, the others in the instanced top level,
+// which holds the still scene as its geometry 0 when there are both (still_layer.h).
+void Renderer::Impl::place_instances(const world::FrameDescription& frame, const std::vector<bool>& refitted,
+                                     FrameContext& context) {
+  Impl& impl = *this;
+  const bool motion_blur = impl.settings.shutter > 0.0;
+  context.still_instances = StillLayer::select(frame.instances, impl.prototypes, motion_blur);
+  const std::size_t still = context.still_instances.size();
+  impl.arena.execute([&] {
+    flush_denormals_on_this_thread();
+    RTCScene still_scene = nullptr;
+    if (still != 0) {
+      still_scene = impl.still_layer.update(frame.instances, context.still_instances, impl.prototypes,
+                                            impl.prototype_scenes, impl.materials);
+    }
+    if (still == frame.instances.size() && still != 0) {
+      context.scene = still_scene;
+      context.levels = FrameContext::HitLevels::still_only;
+      return;
+    }
+    std::vector<RTCScene> scenes;
+    scenes.reserve(impl.prototype_scenes.size() + 1);
+    for (const EmbreeScene& scene : impl.prototype_scenes) scenes.push_back(scene.get());
+    if (still == 0) {
+      impl.instances.update(frame.instances, scenes, refitted);
+      context.scene = impl.instances.scene();
+      return;
+    }
+    // Geometry 0: the still scene, numbered after the prototypes' scenes; then the moving instances.
+    const auto still_index = static_cast<std::uint32_t>(scenes.size());
+    scenes.push_back(still_scene);
+    std::vector<bool> changed(scenes.size(), false);
+    for (std::size_t p = 0; p < refitted.size(); ++p) changed[p] = refitted[p];
+    changed[still_index] = impl.still_layer.changed();
+    std::vector<world::Instance> top;
+    top.reserve(frame.instances.size() - still + 1);
+    world::Instance still_placement;
+    still_placement.prototype = still_index;
+    top.push_back(still_placement);
+    context.top_instances.assign(1, 0);
+    std::size_t next_still = 0;
+    for (std::uint32_t i = 0; i < frame.instances.size(); ++i) {
+      if (next_still < still && context.still_instances[next_still] == i) {
+        ++next_still;
+        continue;
+      }
+      top.push_back(frame.instances[i]);
+      context.top_instances.push_back(i);
+    }
+    impl.instances.update(top, scenes, changed);
+    context.scene = impl.instances.scene();
+    context.levels = FrameContext::HitLevels::mixed;
+  });
+}
 
 namespace {
 
@@ -213,22 +272,10 @@ image::Image Renderer::render(const world::FrameDescription& frame, FrameStats* 
   });
   const double deform_seconds = seconds_since(deform_start);
   const Clock::time_point instance_start = Clock::now();
-  const bool direct = DirectLayer::applies(frame.instances, impl.prototypes, settings.shutter > 0.0);
-  RTCScene scene = nullptr;
-  impl.arena.execute([&] {
-    flush_denormals_on_this_thread();
-    if (direct) {
-      scene = impl.direct_layer.update(frame.instances, impl.prototype_scenes);
-    } else {
-      impl.instances.update(frame.instances, impl.prototype_scenes, refitted);
-      scene = impl.instances.scene();
-    }
-  });
+  FrameContext context;
+  impl.place_instances(frame, refitted, context);
   const double instance_seconds = seconds_since(instance_start);
 
-  FrameContext context;
-  context.scene = scene;
-  context.direct = direct;
   context.camera_rays = camera.ray_basis();
   context.perspective = frame.camera.projection == world::CameraPose::Projection::perspective;
   context.samples = &impl.samples;
@@ -249,6 +296,14 @@ image::Image Renderer::render(const world::FrameDescription& frame, FrameStats* 
                                            context.motion_blur));
     if (flat) context.instances.back().albedo = frame.flat_colors[i];
     context.emission = context.emission || (materials != nullptr && materials->emits());
+  }
+  // Baked still instances: their geometric normals come out of Embree in world space, their vertex
+  // normals are world space already.
+  for (std::size_t g = 0; g < context.still_instances.size(); ++g) {
+    if (!impl.still_layer.is_baked(g)) continue;
+    InstanceShading& shading = context.instances[context.still_instances[g]];
+    shading.normal_matrix = glm::mat3(1.0f);
+    if (const world::TriangleMesh* baked = impl.still_layer.baked_mesh(g)) shading.mesh = baked;
   }
   if (flat) {
     context.ambient = glm::vec3(1.0f);

@@ -4,6 +4,7 @@
 
 #include "aov_film.h"
 #include "camera_packet.h"
+#include "hit_instances.h"
 #include "lane_math.h"
 #include "ray_packet.h"
 #include "shading.h"
@@ -69,16 +70,6 @@ LaneMask hit_lanes(const RayHitPacket& packet, LaneMask active) noexcept {
   return hits & active;
 }
 
-// Hits in a direct scene (no instance level) as the instanced scene reports them: the instance in
-// instID[0] (its index is the geometry ID there), the geometry in its prototype as ID 0.
-void as_instance_hits(RayHitPacket& packet) noexcept {
-  for (int lane = 0; lane < packet_size; ++lane) {
-    if (packet.hit.geomID[lane] == RTC_INVALID_GEOMETRY_ID) continue;
-    packet.hit.instID[0][lane] = packet.hit.geomID[lane];
-    packet.hit.geomID[lane] = 0;
-  }
-}
-
 }  // namespace
 
 RayCounts trace_tile(const FrameContext& frame, TileRect tile, image::Image& image) noexcept {
@@ -130,7 +121,7 @@ RayCounts trace_tile(const FrameContext& frame, TileRect tile, image::Image& ima
         }
         check_packet(packet.ray, "camera");
         intersect(ValidLanes(active), frame.scene, context, packet);
-        if (frame.direct) as_instance_hits(packet);
+        name_hit_instances(frame, packet);
         counts.primary += static_cast<std::uint64_t>(lane_count(active));
 
         const LaneMask hits = hit_lanes(packet, active);

@@ -115,6 +115,9 @@ struct Instance {
   glm::dmat4 transform_open{1.0};
   glm::dmat4 transform_close{1.0};
   glm::dvec3 color{0.8, 0.8, 0.8};  // linear RGB albedo
+  // Placed the same at every time of the scene (the scene layer says so, from its channels): the
+  // renderer may then trace its geometry baked into world space, in a scene of still objects.
+  bool still = false;
 };
 
 // A deforming prototype's vertices for one frame, in its object space.

@@ -1,0 +1,130 @@
+// Still objects traced without the instance level (renderer/trace/src/still_layer.h) against the
+// same frames traced through instances, in one run: each frame is described once and rendered by
+// two renderers in turn, once with its still objects marked (world::Instance::still, as the
+// sequence pipeline marks them) and once unmarked, so the load of a shared machine falls on both.
+//
+//   still_benchmark [--size W H] [--rounds R] [--threads N]
+//
+// Scenes: `preview` (scenes/preview.json, 4 spp: three still objects, five moving), `many_still`
+// (1,000 still boxes, each turned and scaled, and one moving ball, 1 spp), `all_still` (the same
+// boxes and ball, the ball still too, under a moving camera, 1 spp). Per scene and round: ms per
+// frame of Renderer::render (setup, still scene or top level, trace; the first frame's baking
+// included), Mrays/s by trace time, and still/instanced of both; then the median ratio over rounds.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <fmt/core.h>
+
+#include "pace/scene/scene_evaluator.h"
+#include "pace/scene/scene_loader.h"
+#include "pace/sequence/still_objects.h"
+#include "pace/trace/renderer.h"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+// 1,000 boxes on a grid, each turned and stretched its own way, and a ball on a closed path (or
+// standing, with the camera circling instead).
+std::string boxes_scene(bool ball_moves) {
+  constexpr int side = 32;
+  std::ostringstream json;
+  json << R"({"fps": 24, "frames": {"start": 1, "end": 48}, "image": {"width": 640, "height": 360, "samples": 1},
+    "camera": {"projection": "perspective", "look_at": [0, 0, 0], "up": [0, 1, 0], "fov_y": 50, )";
+  json << (ball_moves ? R"("position": [0, 30, 30]},)"
+                      : R"("position": {"knots": [[1, [0, 30, 30]], [48, [12, 28, 26]]]}},)");
+  json << R"(
+    "lights": [{"type": "directional", "direction": [-1, -2, -1]}, {"type": "ambient", "color": [0.1, 0.1, 0.1]}],
+    "objects": [{"name": "floor", "shape": "plane", "size": [60, 60], "position": [0, -1, 0], "rotation": {"type": "hinge", "axis": [0, 1, 0], "angle": 15}})";
+  for (int i = 0; i < side * side - 24; ++i) {
+    const double x = -20 + 40.0 * (i % side) / side, z = -20 + 40.0 * (i / side) / side;
+    json << fmt::format(
+        R"(, {{"name": "b{}", "shape": "box", "size": [0.6, 0.6, 0.6], "position": [{}, 0, {}],
+        "rotation": {{"type": "hinge", "axis": [0, 1, 0], "angle": {}}}, "scale": [1, {}, 1]}})",
+        i, x, z, (i * 37) % 360, 1 + (i % 5) * 0.3);
+  }
+  json << R"(, {"name": "ball", "shape": "sphere", "radius": 1.5, "color": [0.9, 0.2, 0.1], "position": )";
+  json << (ball_moves ? R"({"path": {"type": "catmull-rom", "points": [[-15, 1, -15], [15, 1, -10], [10, 1, 15], [-15, 1, 10]]}, "timing": {"type": "constant-speed"}}}]})"
+                      : R"([2, 1, 3]}]})");
+  return json.str();
+}
+
+struct Totals {
+  double seconds = 0, trace = 0;
+  std::uint64_t rays = 0;
+};
+
+void measure(const std::string& name, const pace::scene::Scene& scene, int width, int height, int threads,
+             int rounds) {
+  const pace::scene::ScenePrototypes prototypes = pace::scene::build_prototypes(scene);
+  const std::vector<bool> still = pace::sequence::still_objects(scene);
+  const pace::trace::RenderSettings settings{width, height, scene.image.samples, threads, 0.0};
+  std::vector<double> ratios;
+  for (int round = 0; round < rounds; ++round) {
+    // Fresh renderers each round, so each round pays the still scene's one build.
+    pace::trace::Renderer instanced(prototypes.prototypes, settings);
+    pace::trace::Renderer baked(prototypes.prototypes, settings);
+    Totals through_instances, without;
+    for (int frame = scene.frame_start; frame <= scene.frame_end; ++frame) {
+      std::vector<std::size_t> objects;
+      pace::world::FrameDescription description =
+          pace::scene::describe_frame(scene, prototypes, frame, 0.0, &objects);
+      const auto render = [&](pace::trace::Renderer& renderer, Totals& totals) {
+        pace::trace::FrameStats stats;
+        const auto start = Clock::now();
+        const pace::image::Image image = renderer.render(description, &stats);
+        totals.seconds += seconds_since(start);
+        totals.trace += stats.trace_seconds;
+        totals.rays += stats.rays;
+      };
+      // Alternating which goes first, so neither always finds the caches warm.
+      if (frame % 2 == 0) render(instanced, through_instances);
+      pace::sequence::mark_still_instances(description, objects, still);
+      render(baked, without);
+      for (pace::world::Instance& instance : description.instances) instance.still = false;
+      if (frame % 2 != 0) render(instanced, through_instances);
+    }
+    const int frames = scene.frame_end - scene.frame_start + 1;
+    ratios.push_back(without.seconds / through_instances.seconds);
+    std::printf("%-11s round %d: instanced %7.3f ms/frame %6.1f Mrays/s | still %7.3f ms/frame %6.1f Mrays/s | "
+                "still/instanced frame %.3f, Mrays/s %.3f\n",
+                name.c_str(), round + 1, 1e3 * through_instances.seconds / frames,
+                static_cast<double>(through_instances.rays) / through_instances.trace / 1e6,
+                1e3 * without.seconds / frames, static_cast<double>(without.rays) / without.trace / 1e6,
+                ratios.back(),
+                (static_cast<double>(without.rays) / without.trace) /
+                    (static_cast<double>(through_instances.rays) / through_instances.trace));
+  }
+  std::sort(ratios.begin(), ratios.end());
+  std::printf("PACE_STILL_OVER_INSTANCED %s %.3f (median frame time ratio of %d rounds; < 1: faster)\n", name.c_str(),
+              ratios[ratios.size() / 2], rounds);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int width = 640, height = 360, rounds = 3, threads = 0;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--size" && i + 2 < argc) {
+      width = std::stoi(argv[++i]);
+      height = std::stoi(argv[++i]);
+    } else if (arg == "--rounds" && i + 1 < argc) {
+      rounds = std::stoi(argv[++i]);
+    } else if (arg == "--threads" && i + 1 < argc) {
+      threads = std::stoi(argv[++i]);
+    } else {
+      std::fprintf(stderr, "usage: still_benchmark [--size W H] [--rounds R] [--threads N]\n");
+      return 2;
+    }
+  }
+  measure("preview", pace::scene::load_scene(PACE_SOURCE_DIR "/scenes/preview.json"), width, height, threads, rounds);
+  measure("many_still", pace::scene::parse_scene(boxes_scene(true), "many_still.json"), width, height, threads, rounds);
+  measure("all_still", pace::scene::parse_scene(boxes_scene(false), "all_still.json"), width, height, threads, rounds);
+  return 0;
+}
