@@ -33,9 +33,10 @@ if(PACE_BUILD_RENDERER)
   target_link_libraries(frame_benchmark PRIVATE top_level_alternatives pace_trace pace_scene benchmark::benchmark
     fmt::fmt pace_warnings)
 
-  # still_benchmark: frames with their still objects traced without the instance level
-  # (still_layer.h) against the same frames through instances, alternating in one run: the
-  # preview, 1,000 still boxes and a moving ball, and all of them still under a moving camera.
+  # still_benchmark: frames with their still objects baked and traced without the instance level
+  # (RenderSettings::bake_still, still_layer.h) against the same frames through instances,
+  # alternating in one run: the preview, 1,000 still boxes and a moving ball, and all of them still
+  # under a moving camera.
   add_executable(still_benchmark still_benchmark.cpp)
   target_compile_definitions(still_benchmark PRIVATE PACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_link_libraries(still_benchmark PRIVATE pace_sequence pace_trace pace_scene fmt::fmt pace_warnings)

@@ -1,7 +1,8 @@
-// Still objects traced without the instance level (renderer/trace/src/still_layer.h) against the
-// same frames traced through instances, in one run: each frame is described once and rendered by
-// two renderers in turn, once with its still objects marked (world::Instance::still, as the
-// sequence pipeline marks them) and once unmarked, so the load of a shared machine falls on both.
+// Still objects baked and traced without the instance level (RenderSettings::bake_still,
+// renderer/trace/src/still_layer.h) against the same frames traced through instances, in one run:
+// each frame is described once, its still objects marked (world::Instance::still, as the sequence
+// pipeline marks them), and rendered by two renderers in turn, one baking and one not (pace's
+// default), so the load of a shared machine falls on both.
 //
 //   still_benchmark [--size W H] [--rounds R] [--threads N]
 //
@@ -9,7 +10,7 @@
 // (1,000 still boxes, each turned and scaled, and one moving ball, 1 spp), `all_still` (the same
 // boxes and ball, the ball still too, under a moving camera, 1 spp). Per scene and round: ms per
 // frame of Renderer::render (setup, still scene or top level, trace; the first frame's baking
-// included), Mrays/s by trace time, and still/instanced of both; then the median ratio over rounds.
+// included), Mrays/s by trace time, and baked/instanced of both; then the median ratio over rounds.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -49,8 +50,10 @@ std::string boxes_scene(bool ball_moves) {
         i, x, z, (i * 37) % 360, 1 + (i % 5) * 0.3);
   }
   json << R"(, {"name": "ball", "shape": "sphere", "radius": 1.5, "color": [0.9, 0.2, 0.1], "position": )";
-  json << (ball_moves ? R"({"path": {"type": "catmull-rom", "points": [[-15, 1, -15], [15, 1, -10], [10, 1, 15], [-15, 1, 10]]}, "timing": {"type": "constant-speed"}}}]})"
-                      : R"([2, 1, 3]}]})");
+  json
+      << (ball_moves
+              ? R"({"path": {"type": "catmull-rom", "points": [[-15, 1, -15], [15, 1, -10], [10, 1, 15], [-15, 1, 10]]}, "timing": {"type": "constant-speed"}}}]})"
+              : R"([2, 1, 3]}]})");
   return json.str();
 }
 
@@ -59,21 +62,22 @@ struct Totals {
   std::uint64_t rays = 0;
 };
 
-void measure(const std::string& name, const pace::scene::Scene& scene, int width, int height, int threads,
-             int rounds) {
+void measure(const std::string& name, const pace::scene::Scene& scene, int width, int height, int threads, int rounds) {
   const pace::scene::ScenePrototypes prototypes = pace::scene::build_prototypes(scene);
   const std::vector<bool> still = pace::sequence::still_objects(scene);
-  const pace::trace::RenderSettings settings{width, height, scene.image.samples, threads, 0.0};
+  const pace::trace::RenderSettings settings{width, height, scene.image.samples, threads, 0.0, false};
+  pace::trace::RenderSettings baking = settings;
+  baking.bake_still = true;
   std::vector<double> ratios;
   for (int round = 0; round < rounds; ++round) {
     // Fresh renderers each round, so each round pays the still scene's one build.
     pace::trace::Renderer instanced(prototypes.prototypes, settings);
-    pace::trace::Renderer baked(prototypes.prototypes, settings);
+    pace::trace::Renderer baked(prototypes.prototypes, baking);
     Totals through_instances, without;
     for (int frame = scene.frame_start; frame <= scene.frame_end; ++frame) {
       std::vector<std::size_t> objects;
-      pace::world::FrameDescription description =
-          pace::scene::describe_frame(scene, prototypes, frame, 0.0, &objects);
+      pace::world::FrameDescription description = pace::scene::describe_frame(scene, prototypes, frame, 0.0, &objects);
+      pace::sequence::mark_still_instances(description, objects, still);
       const auto render = [&](pace::trace::Renderer& renderer, Totals& totals) {
         pace::trace::FrameStats stats;
         const auto start = Clock::now();
@@ -84,24 +88,22 @@ void measure(const std::string& name, const pace::scene::Scene& scene, int width
       };
       // Alternating which goes first, so neither always finds the caches warm.
       if (frame % 2 == 0) render(instanced, through_instances);
-      pace::sequence::mark_still_instances(description, objects, still);
       render(baked, without);
-      for (pace::world::Instance& instance : description.instances) instance.still = false;
       if (frame % 2 != 0) render(instanced, through_instances);
     }
     const int frames = scene.frame_end - scene.frame_start + 1;
     ratios.push_back(without.seconds / through_instances.seconds);
-    std::printf("%-11s round %d: instanced %7.3f ms/frame %6.1f Mrays/s | still %7.3f ms/frame %6.1f Mrays/s | "
-                "still/instanced frame %.3f, Mrays/s %.3f\n",
-                name.c_str(), round + 1, 1e3 * through_instances.seconds / frames,
-                static_cast<double>(through_instances.rays) / through_instances.trace / 1e6,
-                1e3 * without.seconds / frames, static_cast<double>(without.rays) / without.trace / 1e6,
-                ratios.back(),
-                (static_cast<double>(without.rays) / without.trace) /
-                    (static_cast<double>(through_instances.rays) / through_instances.trace));
+    std::printf(
+        "%-11s round %d: instanced %7.3f ms/frame %6.1f Mrays/s | baked %7.3f ms/frame %6.1f Mrays/s | "
+        "baked/instanced frame %.3f, Mrays/s %.3f\n",
+        name.c_str(), round + 1, 1e3 * through_instances.seconds / frames,
+        static_cast<double>(through_instances.rays) / through_instances.trace / 1e6, 1e3 * without.seconds / frames,
+        static_cast<double>(without.rays) / without.trace / 1e6, ratios.back(),
+        (static_cast<double>(without.rays) / without.trace) /
+            (static_cast<double>(through_instances.rays) / through_instances.trace));
   }
   std::sort(ratios.begin(), ratios.end());
-  std::printf("PACE_STILL_OVER_INSTANCED %s %.3f (median frame time ratio of %d rounds; < 1: faster)\n", name.c_str(),
+  std::printf("PACE_BAKED_OVER_INSTANCED %s %.3f (median frame time ratio of %d rounds; < 1: faster)\n", name.c_str(),
               ratios[ratios.size() / 2], rounds);
 }
 

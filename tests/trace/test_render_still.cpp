@@ -1,5 +1,6 @@
 // Still objects traced without an instance level (renderer/trace/src/still_layer.h): instances
-// marked still (world::Instance::still) have their geometry baked into world space. Two references,
+// marked still (world::Instance::still) have their geometry baked into world space when the
+// renderer is asked to (RenderSettings::bake_still). Two references,
 // neither from the code under test: the same frame with nothing marked, which the renderer traces
 // through instances (checked against closed forms by the rest of trace_tests), compared within
 // float rounding; and hits placed, oriented and named by hand.
@@ -54,11 +55,13 @@ Prototype single_sided_box() {
 }
 
 std::vector<Prototype> still_prototypes() {
-  return {make_plane({1, 1}), make_sphere_mesh(0.5, 24), make_sphere(0.3), single_sided_box(), make_box({0.4, 0.4, 0.4})};
+  return {make_plane({1, 1}), make_sphere_mesh(0.5, 24), make_sphere(0.3), single_sided_box(),
+          make_box({0.4, 0.4, 0.4})};
 }
 
-// A floor, a smooth mesh sphere squashed and turned, an analytic sphere turned and scaled evenly, a
-// mirrored single-sided box (all still), and a box that moves (unmarked), in the sun.
+// A floor, a smooth mesh sphere squashed and turned, an analytic sphere turned and scaled evenly
+// (which stays instanced), a mirrored single-sided box (all still), and a box that moves (unmarked),
+// in the sun.
 FrameDescription mixed_frame(double time) {
   FrameDescription frame;
   frame.camera.position = {0.3 + 0.2 * time, 1.8, 3.2};
@@ -89,8 +92,7 @@ FrameDescription unmarked(FrameDescription frame) {
 // The fraction of pixels in which some value of `a` and `b` differs by more than `tolerance`
 // (relative to 1 + |b|), and every difference bounded: pixels where an edge falls on the other side
 // of a sample may differ by any amount, all others only by rounding.
-double differing_share(const PixelBuffer& a, const PixelBuffer& b, std::size_t per_pixel,
-                       float tolerance) {
+double differing_share(const PixelBuffer& a, const PixelBuffer& b, std::size_t per_pixel, float tolerance) {
   REQUIRE(a.size() == b.size());
   std::size_t differing = 0;
   for (std::size_t p = 0; p < a.size(); p += per_pixel) {
@@ -119,7 +121,7 @@ FramePasses passes_to(const FrameDescription& next) {
 TEST_CASE("still objects baked into world space give the instanced frame within rounding", "[render][still]") {
   // 1 sample a pixel: a pixel differs only where its one ray grazes an edge.
   const double shutter = GENERATE(0.0, 0.5);
-  Renderer renderer(still_prototypes(), {still_width, still_height, 1, 0, shutter}, every_pass);
+  Renderer renderer(still_prototypes(), {still_width, still_height, 1, 0, shutter, true}, every_pass);
   const FrameDescription next = mixed_frame(1);
   const FramePasses passes = passes_to(next);
   FrameDescription frame = mixed_frame(0);
@@ -147,8 +149,13 @@ TEST_CASE("still objects baked into world space give the instanced frame within 
   CHECK(baked.rgba != instanced.rgba);  // baked indeed: rounding shows somewhere
   // Byte-identical from run to run: the still scene is kept, and built the same again.
   CHECK(renderer.render(frame, nullptr, &frame_passes).rgba == baked.rgba);
-  Renderer fresh(still_prototypes(), {still_width, still_height, 1, 1, shutter}, every_pass);
+  Renderer fresh(still_prototypes(), {still_width, still_height, 1, 1, shutter, true}, every_pass);
   CHECK(fresh.render(frame, nullptr, &frame_passes).aovs == baked.aovs);
+  // Not asked to bake (the default), marked objects stay instanced: the bytes of the unmarked frame.
+  Renderer instancing(still_prototypes(), {still_width, still_height, 1, 0, shutter}, every_pass);
+  const Image kept = instancing.render(frame, nullptr, &frame_passes);
+  CHECK(kept.rgba == instanced.rgba);
+  CHECK(kept.aovs == instanced.aovs);
 }
 
 TEST_CASE("a baked still object is hit where its transform puts it, with its normal and its own ID",
@@ -160,7 +167,7 @@ TEST_CASE("a baked still object is hit where its transform puts it, with its nor
   const std::vector<Prototype> prototypes = {leaning, make_sphere(0.25), make_box({0.5, 0.5, 0.5})};
   // Orthographic from y = 10 down: image x = 16 (world x + 2), image y = 16 (world z + 2).
   constexpr int side = 64;
-  Renderer renderer(prototypes, {side, side, 1, 0, 0}, AovSelection{true, true, false, true});
+  Renderer renderer(prototypes, {side, side, 1, 0, 0, true}, AovSelection{true, true, false, true});
   FrameDescription frame;
   frame.camera = top_view(4);
   frame.lights = {ambient_light()};  // unlit: each pixel is its object's colour
@@ -201,8 +208,9 @@ TEST_CASE("a baked still object is hit where its transform puts it, with its nor
   CHECK(image.pixel(3, 32) == glm::vec3(0.0f));   // x = −1.78: past the quad's scaled end
   CHECK(image.pixel(16, 27) == glm::vec3(0.0f));  // z = −0.28: past its squashed side
 
-  // The sphere, radius 0.25 scaled by 2, centred at (1, 0, 0): its top at depth 10 − √(0.5² − r²),
-  // r the pixel's distance from the centre in x and z; its normal points from the centre.
+  // The sphere, radius 0.25 scaled by 2, centred at (1, 0, 0), marked still but instanced (spheres
+  // are not baked, still_layer.h): its top at depth 10 − √(0.5² − r²), r the pixel's distance from
+  // the centre in x and z; its normal points from the centre.
   for (const auto& [x, y] : {std::pair{48, 32}, std::pair{54, 33}, std::pair{44, 26}}) {
     INFO("sphere pixel " << x << ", " << y);
     const glm::dvec2 r(world_x(x) - 1, world_z(y));

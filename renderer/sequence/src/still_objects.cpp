@@ -37,7 +37,8 @@ std::vector<bool> still_objects(const scene::Scene& scene) {
   // Parents before their children, so each parent's answer is known when its children ask.
   for (const std::size_t i : scene.evaluation_order) {
     const scene::SceneObject& object = scene.objects[i];
-    still[i] = has_fixed_local_transform(object) && !scene::deforms(object) && (!object.parent || still[*object.parent]);
+    still[i] =
+        has_fixed_local_transform(object) && !scene::deforms(object) && (!object.parent || still[*object.parent]);
   }
   return still;
 }

@@ -16,8 +16,7 @@ inline void name_hit_instances(const FrameContext& frame, RayHitPacket& packet) 
     const unsigned geometry = packet.hit.geomID[lane];
     if (geometry == RTC_INVALID_GEOMETRY_ID) continue;
     const unsigned top = packet.hit.instID[0][lane];
-    packet.hit.instID[0][lane] =
-        mixed && top != 0 ? frame.top_instances[top] : frame.still_instances[geometry];
+    packet.hit.instID[0][lane] = mixed && top != 0 ? frame.top_instances[top] : frame.still_instances[geometry];
     packet.hit.geomID[lane] = 0;
   }
 }

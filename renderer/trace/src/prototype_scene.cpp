@@ -15,19 +15,17 @@ namespace {
   throw std::invalid_argument(fmt::format("prototype {} (\"{}\"): {}", index, prototype.name, why));
 }
 
-}  // namespace
-
-EmbreeGeometry sphere_geometry(const EmbreeDevice& device, glm::vec3 centre, float radius) {
+EmbreeGeometry sphere_geometry(const EmbreeDevice& device, const world::Prototype& prototype) {
   EmbreeGeometry geometry = device.new_geometry(RTC_GEOMETRY_TYPE_SPHERE_POINT);
   auto* point = static_cast<float*>(
       rtcSetNewGeometryBuffer(geometry.get(), RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, 4 * sizeof(float), 1));
   device.check("allocating the sphere point");
-  point[0] = centre.x;
-  point[1] = centre.y;
-  point[2] = centre.z;
-  point[3] = radius;
+  point[0] = point[1] = point[2] = 0.0f;
+  point[3] = static_cast<float>(prototype.sphere_radius);
   return geometry;
 }
+
+}  // namespace
 
 EmbreeGeometry mesh_geometry(const EmbreeDevice& device, const world::TriangleMesh& mesh, const glm::dmat4* to_world) {
   EmbreeGeometry geometry = device.new_geometry(RTC_GEOMETRY_TYPE_TRIANGLE);
@@ -184,9 +182,8 @@ EmbreeScene build_prototype_scene(const EmbreeDevice& device, const world::Proto
   // it again.
   rtcSetSceneFlags(scene.get(), deforming ? RTC_SCENE_FLAG_ROBUST | RTC_SCENE_FLAG_DYNAMIC : RTC_SCENE_FLAG_ROBUST);
   rtcSetSceneBuildQuality(scene.get(), deforming ? RTC_BUILD_QUALITY_LOW : RTC_BUILD_QUALITY_HIGH);
-  EmbreeGeometry geometry = prototype.kind == world::Prototype::Kind::sphere
-                                ? sphere_geometry(device, glm::vec3(0.0f), static_cast<float>(prototype.sphere_radius))
-                                : mesh_geometry(device, prototype.mesh);
+  EmbreeGeometry geometry = prototype.kind == world::Prototype::Kind::sphere ? sphere_geometry(device, prototype)
+                                                                             : mesh_geometry(device, prototype.mesh);
   rtcSetGeometryBuildQuality(geometry.get(), deforming ? RTC_BUILD_QUALITY_REFIT : RTC_BUILD_QUALITY_HIGH);
   if (materials != nullptr) {
     rtcSetGeometryUserData(geometry.get(), const_cast<PrototypeMaterials*>(materials));

@@ -23,9 +23,6 @@ void validate_prototype(const world::Prototype& prototype, std::size_t index);
 EmbreeScene build_prototype_scene(const EmbreeDevice& device, const world::Prototype& prototype,
                                   const PrototypeMaterials* materials = nullptr);
 
-// A sphere point primitive, uncommitted and without filters.
-EmbreeGeometry sphere_geometry(const EmbreeDevice& device, glm::vec3 centre, float radius);
-
 // The triangles of `mesh` (validated), its vertices placed by `to_world` when given (computed in
 // double, rounded once to float), uncommitted and without filters.
 EmbreeGeometry mesh_geometry(const EmbreeDevice& device, const world::TriangleMesh& mesh,

@@ -182,7 +182,7 @@ void Renderer::Impl::place_instances(const world::FrameDescription& frame, const
                                      FrameContext& context) {
   Impl& impl = *this;
   const bool motion_blur = impl.settings.shutter > 0.0;
-  context.still_instances = StillLayer::select(frame.instances, impl.prototypes, motion_blur);
+  context.still_instances = StillLayer::select(frame.instances, impl.prototypes, motion_blur, impl.settings.bake_still);
   const std::size_t still = context.still_instances.size();
   impl.arena.execute([&] {
     flush_denormals_on_this_thread();

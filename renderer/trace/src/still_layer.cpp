@@ -1,7 +1,6 @@
 #include "still_layer.h"
 
 #include <algorithm>
-#include <cmath>
 
 #include "prototype_scene.h"
 
@@ -14,22 +13,8 @@ bool untransformed(const world::Instance& instance) noexcept {
   return instance.transform_open == identity_transform && instance.transform_close == identity_transform;
 }
 
-// The factor a rotation-and-uniform-scale linear part scales lengths by; 0 when the part is not one
-// (a sphere under it would be an ellipsoid, which a sphere primitive cannot bake).
-double uniform_scale(const glm::dmat4& transform) noexcept {
-  const glm::dvec3 x(transform[0]), y(transform[1]), z(transform[2]);
-  const double xx = glm::dot(x, x);
-  constexpr double tolerance = 1e-9;  // relative, of the squared lengths and the columns' products
-  const bool uniform = std::abs(glm::dot(y, y) - xx) <= tolerance * xx &&
-                       std::abs(glm::dot(z, z) - xx) <= tolerance * xx && std::abs(glm::dot(x, y)) <= tolerance * xx &&
-                       std::abs(glm::dot(y, z)) <= tolerance * xx && std::abs(glm::dot(x, z)) <= tolerance * xx;
-  return uniform ? std::sqrt(xx) : 0.0;
-}
-
-// Primitives a baked copy of `prototype` adds: its triangles, or one sphere.
-std::size_t baked_size(const world::Prototype& prototype) noexcept {
-  return prototype.kind == world::Prototype::Kind::mesh ? prototype.mesh.indices.size() / 3 : 1;
-}
+// Triangles a baked copy of the mesh `prototype` adds.
+std::size_t baked_size(const world::Prototype& prototype) noexcept { return prototype.mesh.indices.size() / 3; }
 
 // The rule select() and update() share, instance by instance in order: an untransformed instance
 // shares its prototype's geometry unless the scene holds it already (a geometry is in a scene once).
@@ -69,8 +54,9 @@ void baked_camera_filter(const RTCFilterFunctionNArguments* args) noexcept {
 void baked_shadow_filter(const RTCFilterFunctionNArguments* args) noexcept {
   const PrototypeMaterials& materials = *static_cast<const BakedFilter*>(args->geometryUserPtr)->materials;
   for (unsigned i = 0; i < args->N; ++i) {
-    if (args->valid[i] == -1 && !materials.is_opaque(RTCHitN_primID(args->hit, args->N, i),
-                                                     RTCHitN_u(args->hit, args->N, i), RTCHitN_v(args->hit, args->N, i)))
+    if (args->valid[i] == -1 &&
+        !materials.is_opaque(RTCHitN_primID(args->hit, args->N, i), RTCHitN_u(args->hit, args->N, i),
+                             RTCHitN_v(args->hit, args->N, i)))
       args->valid[i] = 0;
   }
 }
@@ -91,7 +77,8 @@ StillLayer::StillLayer(StillLayer&&) noexcept = default;
 StillLayer& StillLayer::operator=(StillLayer&&) noexcept = default;
 
 std::vector<std::uint32_t> StillLayer::select(const std::vector<world::Instance>& instances,
-                                              const std::vector<world::Prototype>& prototypes, bool motion_blur) {
+                                              const std::vector<world::Prototype>& prototypes, bool motion_blur,
+                                              bool bake) {
   std::vector<std::uint32_t> still;
   // The direct case, marked or not: nothing to bake, so nothing to build again if one moves later.
   GeometrySharing direct(prototypes.size());
@@ -102,6 +89,7 @@ std::vector<std::uint32_t> StillLayer::select(const std::vector<world::Instance>
     for (std::uint32_t i = 0; i < instances.size(); ++i) still.push_back(i);
     return still;
   }
+  if (!bake) return still;
   GeometrySharing sharing(prototypes.size());
   std::size_t baked = 0;
   for (std::uint32_t i = 0; i < instances.size(); ++i) {
@@ -109,7 +97,7 @@ std::vector<std::uint32_t> StillLayer::select(const std::vector<world::Instance>
     const world::Prototype& prototype = prototypes[instance.prototype];
     if (!instance.still || instance.transform_open != instance.transform_close || prototype.deforming) continue;
     if (!sharing.shares(instance)) {
-      if (prototype.kind == world::Prototype::Kind::sphere && uniform_scale(instance.transform_open) == 0.0) continue;
+      if (prototype.kind != world::Prototype::Kind::mesh) continue;
       if (baked + baked_size(prototype) > max_baked_triangles) continue;
       baked += baked_size(prototype);
     }
@@ -158,27 +146,21 @@ RTCScene StillLayer::update(const std::vector<world::Instance>& instances, const
       continue;
     }
     const world::Prototype& prototype = prototypes[entry.prototype];
-    EmbreeGeometry geometry;
-    if (prototype.kind == world::Prototype::Kind::sphere) {
-      geometry = sphere_geometry(*device_, glm::vec3(glm::dvec3(entry.transform[3])),
-                                 static_cast<float>(prototype.sphere_radius * uniform_scale(entry.transform)));
-    } else {
-      geometry = mesh_geometry(*device_, prototype.mesh, &entry.transform);
-      const glm::dmat3 linear(entry.transform);
-      if (!prototype.mesh.normals.empty()) {
-        const glm::dmat3 normal_matrix = glm::transpose(glm::inverse(linear));
-        entry.shading.indices = prototype.mesh.indices;
-        entry.shading.normals.reserve(prototype.mesh.normals.size());
-        for (const glm::vec3 n : prototype.mesh.normals)
-          entry.shading.normals.push_back(glm::vec3(normal_matrix * glm::dvec3(n)));
-      }
-      const PrototypeMaterials* filtering = materials[entry.prototype].get();
-      if (filtering != nullptr && (filtering->filters_camera_rays() || filtering->filters_shadow_rays())) {
-        entry.filter = std::make_unique<BakedFilter>(BakedFilter{filtering, glm::mat3(glm::inverse(linear))});
-        rtcSetGeometryUserData(geometry.get(), entry.filter.get());
-        if (filtering->filters_camera_rays()) rtcSetGeometryIntersectFilterFunction(geometry.get(), baked_camera_filter);
-        if (filtering->filters_shadow_rays()) rtcSetGeometryOccludedFilterFunction(geometry.get(), baked_shadow_filter);
-      }
+    EmbreeGeometry geometry = mesh_geometry(*device_, prototype.mesh, &entry.transform);
+    const glm::dmat3 linear(entry.transform);
+    if (!prototype.mesh.normals.empty()) {
+      const glm::dmat3 normal_matrix = glm::transpose(glm::inverse(linear));
+      entry.shading.indices = prototype.mesh.indices;
+      entry.shading.normals.reserve(prototype.mesh.normals.size());
+      for (const glm::vec3 n : prototype.mesh.normals)
+        entry.shading.normals.push_back(glm::vec3(normal_matrix * glm::dvec3(n)));
+    }
+    const PrototypeMaterials* filtering = materials[entry.prototype].get();
+    if (filtering != nullptr && (filtering->filters_camera_rays() || filtering->filters_shadow_rays())) {
+      entry.filter = std::make_unique<BakedFilter>(BakedFilter{filtering, glm::mat3(glm::inverse(linear))});
+      rtcSetGeometryUserData(geometry.get(), entry.filter.get());
+      if (filtering->filters_camera_rays()) rtcSetGeometryIntersectFilterFunction(geometry.get(), baked_camera_filter);
+      if (filtering->filters_shadow_rays()) rtcSetGeometryOccludedFilterFunction(geometry.get(), baked_shadow_filter);
     }
     rtcSetGeometryBuildQuality(geometry.get(), RTC_BUILD_QUALITY_HIGH);
     rtcCommitGeometry(geometry.get());

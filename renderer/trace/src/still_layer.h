@@ -1,7 +1,7 @@
 #pragma once
-// Still instances traced without an instance level. Instances that are placed the same at every
-// time (world::Instance::still) and rigid go into one scene of their own, whose geometry g is the
-// still instance g: an untransformed one shares its prototype's geometry (an identity transform
+// Still instances traced without an instance level (RenderSettings::bake_still). Instances that are
+// placed the same at every time (world::Instance::still) and rigid meshes go into one scene of their own, whose
+// geometry g is the still instance g: an untransformed one shares its prototype's geometry (an identity transform
 // changes no bit of a ray), the others are baked — their vertices (and normals) transformed into
 // world space once, and again only when the set of still placements changes. A frame with nothing
 // else traces that scene directly; otherwise it is one instance of the top level, beside the
@@ -35,14 +35,15 @@ class StillLayer {
   StillLayer(StillLayer&&) noexcept;
   StillLayer& operator=(StillLayer&&) noexcept;
 
-  // The indices of `instances` (validated) to trace in the still scene, ascending: those marked
-  // still, the same at both shutter ends, of a prototype that does not deform, and bakeable (a mesh,
-  // or a sphere under a rotation and uniform scale), while baked copies stay within
-  // max_baked_triangles. Also every instance of a frame whose instances all sit untransformed, rigid,
-  // one per prototype, without motion blur, marked or not: they need no baking.
+  // The indices of `instances` (validated) to trace in the still scene, ascending. Every instance of
+  // a frame whose instances all sit untransformed, rigid, one per prototype, without motion blur,
+  // marked or not: they need no baking. Otherwise, with `bake`, those marked still, the same at
+  // both shutter ends, of a mesh prototype that does not deform, while baked copies stay within
+  // max_baked_triangles. Spheres stay instanced: Embree traced a scene mixing sphere points and
+  // triangles about 3x slower than the same objects instanced (bench/still_benchmark).
   [[nodiscard]] static std::vector<std::uint32_t> select(const std::vector<world::Instance>& instances,
                                                          const std::vector<world::Prototype>& prototypes,
-                                                         bool motion_blur);
+                                                         bool motion_blur, bool bake);
 
   // The scene whose geometry g is instances[still[g]] (`still` from select()); `materials` per
   // prototype (null: no filters). Built the first time and again only when the still placements
@@ -57,7 +58,7 @@ class StillLayer {
   [[nodiscard]] bool changed() const noexcept { return changed_; }
 
   // Geometry g's world-space shading mesh (normals and indices) when it is baked and its prototype
-  // is a mesh; null when it is shared (its prototype's own mesh, untransformed) or a sphere.
+  // has vertex normals; null when it is shared (its prototype's own mesh, untransformed) or has none.
   [[nodiscard]] const world::TriangleMesh* baked_mesh(std::size_t g) const noexcept;
   [[nodiscard]] bool is_baked(std::size_t g) const noexcept;
 

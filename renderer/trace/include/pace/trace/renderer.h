@@ -21,6 +21,10 @@ struct RenderSettings {
   int threads = 0;                           // 0 = all cores
   double shutter = 0;                        // > 0 enables motion blur between Instance::transform_open and _close;
                                              // the length itself is the caller's business (it chose the transforms)
+  // Instances marked still (world::Instance::still) traced baked into world space, in a scene of
+  // their own (still_layer.h). Off: measured slower than the instanced top level on the preview and
+  // on 1,000 still boxes (bench/still_benchmark, bench/README.md), so they stay instanced unless asked.
+  bool bake_still = false;
 };
 
 class Renderer {
