@@ -25,7 +25,9 @@ EmbreeGeometry sphere_geometry(const EmbreeDevice& device, const world::Prototyp
   return geometry;
 }
 
-EmbreeGeometry mesh_geometry(const EmbreeDevice& device, const world::TriangleMesh& mesh) {
+}  // namespace
+
+EmbreeGeometry mesh_geometry(const EmbreeDevice& device, const world::TriangleMesh& mesh, const glm::dmat4* to_world) {
   EmbreeGeometry geometry = device.new_geometry(RTC_GEOMETRY_TYPE_TRIANGLE);
   auto* positions = static_cast<float*>(rtcSetNewGeometryBuffer(
       geometry.get(), RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), mesh.positions.size()));
@@ -33,13 +35,18 @@ EmbreeGeometry mesh_geometry(const EmbreeDevice& device, const world::TriangleMe
       geometry.get(), RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(std::uint32_t), mesh.indices.size() / 3));
   device.check("allocating mesh buffers");
   for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
-    positions[3 * v] = mesh.positions[v].x;
-    positions[3 * v + 1] = mesh.positions[v].y;
-    positions[3 * v + 2] = mesh.positions[v].z;
+    // Placed in double and rounded once, so a baked vertex is as near its exact place as a float gets.
+    const glm::vec3 p =
+        to_world == nullptr ? mesh.positions[v] : glm::vec3(*to_world * glm::dvec4(glm::dvec3(mesh.positions[v]), 1.0));
+    positions[3 * v] = p.x;
+    positions[3 * v + 1] = p.y;
+    positions[3 * v + 2] = p.z;
   }
   std::memcpy(indices, mesh.indices.data(), mesh.indices.size() * sizeof(std::uint32_t));
   return geometry;
 }
+
+namespace {
 
 void validate_texture(const world::Prototype& prototype, std::size_t index, const world::Texture* texture,
                       const world::Material& material) {
