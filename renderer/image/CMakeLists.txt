@@ -1,8 +1,16 @@
-# pace_image: rendered images in memory and as files: written through OpenEXR and libpng, read
-# through OpenImageIO. They stay behind this library's sources; its headers expose only glm and the
-# standard library.
+# pace_image: rendered images in memory and as files: written through OpenEXR and libpng, checked
+# whole on disk through OpenEXR's core library and the PNG chunk layout (frame_file_check.h). They
+# stay behind this library's sources; its headers expose only glm and the standard library.
 pace_add_library(pace_image
-  SOURCES src/aov.cpp src/frame_list.cpp src/frame_pattern.cpp src/frame_rate.cpp src/image.cpp src/image_overlay.cpp src/cryptomatte.cpp src/exr_encoding.cpp src/image_output.cpp src/murmur_hash3.cpp
+  SOURCES src/aov.cpp src/frame_file_check.cpp src/frame_list.cpp src/frame_pattern.cpp src/frame_rate.cpp src/image.cpp src/image_overlay.cpp src/cryptomatte.cpp src/exr_encoding.cpp src/image_output.cpp src/murmur_hash3.cpp
           src/png_encoding.cpp src/sequence_frames.cpp src/sequence_pattern.cpp src/speed_color_map.cpp src/srgb.cpp
   PUBLIC pace_base glm::glm
-  PRIVATE OpenImageIO::OpenImageIO OpenEXR::OpenEXR PNG::PNG fmt::fmt)
+  PRIVATE OpenEXR::OpenEXR OpenEXR::OpenEXRCore PNG::PNG ZLIB::ZLIB fmt::fmt)
+
+# pace_image_input: image files read back through OpenImageIO (image_input.h), for the commands
+# that look at frames (compare, review, sheet, gif, movie, speed --from-frames). A library of its
+# own so that pace_image, and with it `pace render`, never loads OpenImageIO (docs/executables.md).
+pace_add_library(pace_image_input
+  SOURCES src/image_input.cpp
+  PUBLIC pace_image
+  PRIVATE OpenImageIO::OpenImageIO fmt::fmt)

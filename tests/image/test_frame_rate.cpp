@@ -7,6 +7,7 @@
 
 #include "pace/base/input_error.h"
 #include "pace/image/frame_rate.h"
+#include "pace/image/image_input.h"
 #include "pace/image/image_output.h"
 #include "scratch_directory.h"
 

@@ -11,6 +11,7 @@
 #include <catch2/catch.hpp>
 
 #include "pace/image/cryptomatte.h"
+#include "pace/image/image_input.h"
 #include "pace/image/image_output.h"
 #include "scratch_directory.h"
 

@@ -8,6 +8,7 @@
 #include <OpenImageIO/imageio.h>
 #include <catch2/catch.hpp>
 
+#include "pace/image/image_input.h"
 #include "pace/image/image_output.h"
 #include "scratch_directory.h"
 

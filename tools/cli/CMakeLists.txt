@@ -9,7 +9,7 @@ pace_add_library(pace_cli
   # Public: the headers expose CLI11 (command.h) and the render request (render_options.h).
   PUBLIC pace_sequence CLI11::CLI11
   PRIVATE pace_review pace_farm pace_pictures pace_compare pace_measure pace_export pace_scene pace_trace
-          pace_image pace_anim pace_version nlohmann_json::nlohmann_json fmt::fmt)
+          pace_image pace_image_input pace_anim pace_version nlohmann_json::nlohmann_json fmt::fmt)
 
 # pace serve: cpp-httplib (Debian's, through pkg-config).
 find_package(PkgConfig REQUIRED)

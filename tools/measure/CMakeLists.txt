@@ -12,4 +12,4 @@ pace_add_library(pace_measure
   # review page's pass picker), takes the header as OpenImageIO's ImageSpec.
   PUBLIC pace_export pace_scene pace_world pace_image pace_anim nlohmann_json::nlohmann_json glm::glm
          OpenImageIO::OpenImageIO
-  PRIVATE fmt::fmt)
+  PRIVATE pace_image_input fmt::fmt)

@@ -8,4 +8,4 @@ pace_add_library(pace_pictures
   # Public: plot_canvas.h exposes OpenImageIO's ImageBuf; the plots draw measure's samples; the speed
   # shading gives the sequence pipeline its colours.
   PUBLIC pace_measure pace_scene pace_sequence pace_world pace_image OpenImageIO::OpenImageIO
-  PRIVATE pace_trace fmt::fmt PkgConfig::libav)
+  PRIVATE pace_image_input pace_trace fmt::fmt PkgConfig::libav)

@@ -3,10 +3,8 @@
 #include <charconv>
 #include <cmath>
 #include <numeric>
-#include <stdexcept>
 #include <system_error>
 
-#include <OpenImageIO/imageio.h>
 #include <fmt/core.h>
 
 #include "pace/base/input_error.h"
@@ -19,14 +17,17 @@ FrameRate reduced(long long numerator, long long denominator) noexcept {
   return {static_cast<int>(numerator / divisor), static_cast<int>(denominator / divisor)};
 }
 
-// A rate from its terms, or nothing when they are out of range.
-std::optional<FrameRate> checked_rate(long long numerator, long long denominator) noexcept {
+}  // namespace
+
+std::optional<FrameRate> checked_frame_rate(long long numerator, long long denominator) noexcept {
   if (numerator < 1 || denominator < 1 || numerator > max_frame_rate_term || denominator > max_frame_rate_term)
     return std::nullopt;
   const FrameRate rate = reduced(numerator, denominator);
   if (rate.fps() > max_fps) return std::nullopt;
   return rate;
 }
+
+namespace {
 
 std::optional<long long> whole_number(std::string_view text) noexcept {
   long long value = 0;
@@ -35,24 +36,23 @@ std::optional<long long> whole_number(std::string_view text) noexcept {
   return value;
 }
 
-// "N" or "N/D" (whole numbers), or a decimal.
-std::optional<FrameRate> rate_from_text(const std::string& text) noexcept {
+}  // namespace
+
+std::optional<FrameRate> frame_rate_from_text(const std::string& text) noexcept {
   const std::size_t slash = text.find('/');
   if (slash != std::string::npos) {
     const auto numerator = whole_number(std::string_view(text).substr(0, slash));
     const auto denominator = whole_number(std::string_view(text).substr(slash + 1));
     if (!numerator || !denominator) return std::nullopt;
-    return checked_rate(*numerator, *denominator);
+    return checked_frame_rate(*numerator, *denominator);
   }
-  if (const auto whole = whole_number(text)) return checked_rate(*whole, 1);
+  if (const auto whole = whole_number(text)) return checked_frame_rate(*whole, 1);
   double fps = 0;
   const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), fps);
   if (error != std::errc{} || end != text.data() + text.size() || !(fps > 0) || fps > max_fps) return std::nullopt;
   const FrameRate rate = frame_rate_from_fps(fps);
-  return checked_rate(rate.numerator, rate.denominator);
+  return checked_frame_rate(rate.numerator, rate.denominator);
 }
-
-}  // namespace
 
 FrameRate frame_rate_from_fps(double fps) noexcept {
   const double whole = std::round(fps);
@@ -63,7 +63,7 @@ FrameRate frame_rate_from_fps(double fps) noexcept {
 }
 
 FrameRate parse_frame_rate(const std::string& text) {
-  if (const auto rate = rate_from_text(text)) return *rate;
+  if (const auto rate = frame_rate_from_text(text)) return *rate;
   throw base::InputError(
       fmt::format("frame rate \"{}\": expected frames per second as N, N/D or a decimal, more than 0 "
                   "and at most {} (e.g. 24 or 24000/1001)",
@@ -73,24 +73,6 @@ FrameRate parse_frame_rate(const std::string& text) {
 std::string format_frame_rate(FrameRate rate) {
   return rate.denominator == 1 ? fmt::format("{}", rate.numerator)
                                : fmt::format("{}/{}", rate.numerator, rate.denominator);
-}
-
-std::optional<FrameRate> read_frame_rate(const std::string& path) {
-  std::unique_ptr<OIIO::ImageInput> input = OIIO::ImageInput::open(path);
-  if (!input) throw std::runtime_error(fmt::format("{}: {}", path, OIIO::geterror()));
-  const OIIO::ParamValue* attribute = input->spec().find_attribute("FramesPerSecond");
-  if (!attribute) return std::nullopt;
-  if (attribute->type() == OIIO::TypeRational) {
-    const int* terms = static_cast<const int*>(attribute->data());
-    return checked_rate(terms[0], terms[1]);
-  }
-  if (attribute->type() == OIIO::TypeString) return rate_from_text(attribute->get_string());
-  if (attribute->type() == OIIO::TypeFloat) {
-    const float fps = attribute->get_float();
-    if (!(fps > 0) || fps > max_fps) return std::nullopt;
-    return frame_rate_from_fps(fps);
-  }
-  return std::nullopt;
 }
 
 }  // namespace pace::image

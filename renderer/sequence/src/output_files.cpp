@@ -3,17 +3,15 @@
 #include <algorithm>
 #include <array>
 #include <filesystem>
-#include <fstream>
 #include <stdexcept>
 #include <system_error>
 #include <utility>
-
-#include <string_view>
 
 #include <fmt/core.h>
 #include <unistd.h>
 
 #include "pace/base/input_error.h"
+#include "pace/image/frame_file_check.h"
 #include "pace/image/frame_pattern.h"
 
 namespace pace::sequence {
@@ -52,26 +50,7 @@ std::string default_output_pattern(const std::string& scene_file) {
   return fmt::format("out/{}.####.exr", fs::path(scene_file).stem().string());
 }
 
-bool is_complete_image(const std::string& path) {
-  if (!fs::is_regular_file(path)) return false;
-  // A PNG ends with its IEND chunk; checking for it first spares libpng's complaints about
-  // truncated files on stderr.
-  if (fs::path(path).extension() == ".png") {
-    constexpr std::string_view iend{"IEND\xae\x42\x60\x82", 8};
-    std::ifstream in(path, std::ios::binary | std::ios::ate);
-    if (!in || in.tellg() < static_cast<std::streamoff>(iend.size())) return false;
-    in.seekg(-static_cast<std::streamoff>(iend.size()), std::ios::end);
-    std::string tail(iend.size(), '\0');
-    in.read(tail.data(), static_cast<std::streamsize>(tail.size()));
-    if (tail != iend) return false;
-  }
-  try {
-    image::read_image(path);
-    return true;
-  } catch (const std::exception&) {
-    return false;
-  }
-}
+bool is_complete_image(const std::string& path) { return image::check_frame_file(path).complete; }
 
 namespace {
 
@@ -105,12 +84,10 @@ std::vector<int> frames_missing_on_disk(const std::string& pattern, const std::v
   std::vector<int> missing;
   for (const int frame : frames) {
     const std::string path = image::expand_frame_pattern(pattern, frame);
-    bool complete = is_complete_image(path);
-    if (complete && !required_channels.empty()) {
-      const std::vector<std::string> present = image::read_channel_names(path);
-      for (const std::string& channel : required_channels)
-        complete = complete && std::find(present.begin(), present.end(), channel) != present.end();
-    }
+    const image::FrameFileCheck check = image::check_frame_file(path);
+    bool complete = check.complete;
+    for (const std::string& channel : required_channels)
+      complete = complete && std::find(check.channels.begin(), check.channels.end(), channel) != check.channels.end();
     if (!complete) missing.push_back(frame);
   }
   return missing;

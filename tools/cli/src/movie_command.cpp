@@ -12,6 +12,7 @@
 #include "pace/base/input_error.h"
 #include "pace/cli/command.h"
 #include "pace/image/frame_rate.h"
+#include "pace/image/image_input.h"
 #include "pace/image/image_output.h"
 #include "pace/pictures/movie_encoder.h"
 

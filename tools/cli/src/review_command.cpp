@@ -21,6 +21,7 @@
 #include "pace/cli/render_options.h"
 #include "pace/image/frame_pattern.h"
 #include "pace/image/frame_rate.h"
+#include "pace/image/image_input.h"
 #include "pace/image/image_output.h"
 #include "pace/image/sequence_pattern.h"
 #include "pace/pictures/plot_sequence.h"

@@ -6,6 +6,7 @@
 
 #include "pace/base/input_error.h"
 #include "pace/image/frame_rate.h"
+#include "pace/image/image_input.h"
 #include "pace/measure/position_speed.h"
 #include "pace/scene/scene_limits.h"
 #include "speed_steps.h"

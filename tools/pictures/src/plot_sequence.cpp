@@ -5,6 +5,7 @@
 #include <fmt/core.h>
 
 #include "pace/base/input_error.h"
+#include "pace/image/image_input.h"
 #include "pace/image/image_output.h"
 
 namespace pace::pictures {

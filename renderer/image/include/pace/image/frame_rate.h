@@ -1,7 +1,8 @@
 #pragma once
 // Frame rates as exact rationals (24/1, 24000/1001), as image files (FramesPerSecond) and movie
 // containers store them: the one conversion from a scene's fps, the one parser of --fps, and the
-// rate a rendered frame records.
+// rate a rendered frame records
+// (read back by image_input.h).
 
 #include <optional>
 #include <string>
@@ -32,8 +33,9 @@ FrameRate parse_frame_rate(const std::string& text);
 // "24" for a whole rate, "24000/1001" otherwise: what PNG frames store as text.
 std::string format_frame_rate(FrameRate rate);
 
-// The FramesPerSecond an image file records (an EXR rational or a PNG text chunk), if it has a
-// valid one. Throws std::runtime_error "<path>: <OpenImageIO's message>" when the file cannot be read.
-std::optional<FrameRate> read_frame_rate(const std::string& path);
+// A recorded rate checked as parse_frame_rate checks it: its terms (reduced), or "N", "N/D" or a
+// decimal; nothing when it is out of range or malformed (what image_input.h's read_frame_rate reads).
+std::optional<FrameRate> checked_frame_rate(long long numerator, long long denominator) noexcept;
+std::optional<FrameRate> frame_rate_from_text(const std::string& text) noexcept;
 
 }  // namespace pace::image

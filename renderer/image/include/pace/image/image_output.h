@@ -1,6 +1,7 @@
 #pragma once
 // Image files: OpenEXR for renders, PNG for quick looks. Written through OpenEXR and libpng
-// themselves (the bytes OpenImageIO's writers gave with the same settings), read through OpenImageIO.
+// themselves (the bytes OpenImageIO's writers gave with the same settings); read back through
+// OpenImageIO by image_input.h (pace_image_input), checked whole on disk by frame_file_check.h.
 
 #include <string>
 #include <string_view>
@@ -42,16 +43,5 @@ void write_image(const Image& image, const std::string& path, const OutputMetada
 
 // True if `path`'s extension is `extension` (".exr", ".png", ...), ignoring case.
 bool has_extension(const std::string& path, std::string_view extension);
-
-// Reads any image OpenImageIO can read back to what write_image was given: 8/16-bit integer files
-// are taken to be sRGB-encoded and decoded, float files are used as they are; grey is replicated,
-// channels past RGB and alpha are dropped, a file without alpha is opaque (A = 1). Straight alpha
-// (PNG) is put back over "pace:background" (black when absent), so RGB is always the frame as
-// seen. Throws std::runtime_error "<path>: <OpenImageIO's message>".
-Image read_image(const std::string& path);
-
-// The channel names of an image file, in file order ("R", "G", "B", "A", "Z", ...); empty when it
-// cannot be opened.
-std::vector<std::string> read_channel_names(const std::string& path);
 
 }  // namespace pace::image

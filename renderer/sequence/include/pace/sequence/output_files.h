@@ -17,7 +17,7 @@ void check_output_pattern(const std::string& pattern, const std::vector<int>& fr
 // out/<scene file stem>.####.exr
 std::string default_output_pattern(const std::string& scene_file);
 
-// True if `path` is an image that reads back whole (a truncated or corrupt frame is not).
+// True if `path` is a whole frame file: image::check_frame_file (a truncated or corrupt frame is not).
 bool is_complete_image(const std::string& path);
 
 // "zip", "piz", … as in OpenEXR; throws InputError listing the choices.
