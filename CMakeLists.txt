@@ -19,8 +19,9 @@ option(PACE_UNITY_TESTS "Compile the test executables as unity builds too (the s
 option(PACE_BUILD_BENCHMARKS "Build the benchmarks" ON)
 option(PACE_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
 option(PACE_BUILD_PYTHON "Build the Python module `import pace` (python/; needs pybind11-dev, python3-dev)" ON)
-if(PACE_BUILD_PYTHON AND PACE_BUILD_RENDERER)
-  # The module is a shared object that links pace's static libraries: their code must be PIC.
+if(PACE_BUILD_RENDERER)
+  # The Python module and the tool commands' module (pace_tools.so) are shared objects that link
+  # pace's static libraries: their code must be PIC.
   set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 endif()
 

@@ -24,6 +24,10 @@ pace_add_end_to_end_test("compare: cli" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}
 # `pace render` end to end: formats, determinism, --skip-existing, the default scene.
 pace_add_end_to_end_test("cli: render"
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render_cli_test.sh $<TARGET_FILE:pace> ${PROJECT_SOURCE_DIR})
+# The executable's layout: render loads no OpenImageIO or libav; the other subcommands come from the
+# module pace_tools.so and work through `pace` (docs/executables.md).
+pace_add_end_to_end_test("cli: executable layout"
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/executable_layout_test.sh $<TARGET_FILE:pace> ${PROJECT_SOURCE_DIR})
 # ... onto a full disk (a tmpfs; skipped, and reported so, where it cannot be mounted).
 pace_add_end_to_end_test("cli: render onto a full disk"
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render_full_disk_test.sh $<TARGET_FILE:pace> ${PROJECT_SOURCE_DIR})

@@ -21,6 +21,9 @@ case $renderer in
   ON | on | TRUE | true | 1)
     [ -x "$prefix/bin/pace" ] || fail "the pace executable is not installed (bin/pace)"
     [ -f "$prefix/share/pace/scenes/preview.json" ] || fail "the scenes are not installed (share/pace/scenes/preview.json)"
+    # The tool commands come from the installed module (docs/executables.md), found from bin/pace.
+    "$prefix/bin/pace" compare --help >/dev/null 2>"$work/tool.log" ||
+      { cat "$work/tool.log"; fail "the installed pace cannot load its tool commands (lib/pace/pace_tools.so)"; }
     ;;
 esac
 

@@ -2,32 +2,51 @@
 
 #include <cstdio>
 #include <exception>
+#include <string_view>
 
 #include <fmt/core.h>
 #include <CLI/CLI.hpp>
 
 #include "pace/base/input_error.h"
 #include "pace/cli/command.h"
+#include "pace/cli/tool_commands.h"
 
 namespace pace::cli {
 namespace {
 
-// The subcommands, in the order `pace --help` lists them. One line each.
-// clang-format off
-constexpr void (*subcommands[])(CLI::App&, CommandAction&) = {
-    add_render_command,
-    add_compare_command,
-    add_speed_command,
-    add_sheet_command,
-    add_gif_command,
-    add_review_command,
-    add_serve_command,
-    add_movie_command,
-    add_export_command,
-    add_retime_command,
-    add_farm_command,
+// The subcommands, in the order `pace --help` lists them. render and export are this library's
+// own; the others are tool commands (tool_commands.h), there when the command line needs them.
+constexpr std::string_view subcommand_order[] = {
+    "render", "compare", "speed", "sheet", "gif", "review", "serve", "movie", "export", "retime", "farm",
 };
-// clang-format on
+
+bool is_core_command(std::string_view name) { return name == "render" || name == "export"; }
+
+// Whether the command line needs the tool commands: its subcommand (the first argument that is not
+// an option: the top level takes only --help and --version) is not the core's own, or it asks for
+// the top-level help, which lists every subcommand. An unknown name loads them too, so that its
+// error reads as it always has.
+bool needs_tool_commands(const std::vector<std::string>& arguments) {
+  for (const std::string& argument : arguments) {
+    if (argument == "--help" || argument == "-h") return true;
+    if (!argument.starts_with('-')) return !is_core_command(argument);
+  }
+  return false;  // `pace` alone renders; `pace --version`
+}
+
+void add_subcommands(CLI::App& app, CommandAction& action, const ToolCommands* tools,
+                     const ToolCommandsLoader& load_tools) {
+  for (const std::string_view name : subcommand_order) {
+    if (name == "render") {
+      add_render_command(app, action, load_tools);
+    } else if (name == "export") {
+      add_export_command(app, action);
+    } else if (tools != nullptr) {
+      for (const ToolCommands::Named& command : tools->commands)
+        if (name == command.name) command.add(app, action);
+    }
+  }
+}
 
 // The subcommand given (or being parsed when a usage error stopped the parse); empty for none.
 std::string chosen_subcommand(const CLI::App& app) {
@@ -59,14 +78,22 @@ int run_action(const std::string& command, const CommandAction& action) {
 
 std::string version_text() { return std::string("pace ") + PACE_VERSION; }
 
-int run_command_line(const std::vector<std::string>& arguments) {
+int run_command_line(const std::vector<std::string>& arguments, const ToolCommandsLoader& load_tools) {
+  const ToolCommands* tools = nullptr;
+  if (needs_tool_commands(arguments)) {
+    try {
+      tools = &load_tools();
+    } catch (const std::exception& e) {
+      return report("", e, exit_failure);
+    }
+  }
   CLI::App app{"pace: motion preview renderer — render motion curves, measure and compare them", "pace"};
   app.set_version_flag("--version", version_text());
   app.require_subcommand(0, 1);
   // Usage errors are bad input like any other: one line (CLI11 would add "Run with --help ...").
   app.failure_message([](const CLI::App*, const CLI::Error& e) { return fmt::format("pace: {}\n", e.what()); });
   CommandAction action;
-  for (const auto add : subcommands) add(app, action);
+  add_subcommands(app, action, tools, load_tools);
 
   try {
     // CLI11 wants the arguments in reverse order when given as a vector.
@@ -86,10 +113,6 @@ int run_command_line(const std::vector<std::string>& arguments) {
     return report(chosen_subcommand(app), e, bad_input_exit_code(chosen_subcommand(app)));
   }
   return run_action(chosen_subcommand(app), action);
-}
-
-int run_command_line(int argc, const char* const* argv) {
-  return run_command_line(std::vector<std::string>(argv + 1, argv + argc));
 }
 
 }  // namespace pace::cli

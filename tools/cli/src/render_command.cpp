@@ -12,27 +12,28 @@
 #include "pace/cli/command.h"
 #include "pace/cli/progress.h"
 #include "pace/cli/render_options.h"
-#include "pace/pictures/speed_shading.h"
+#include "pace/cli/tool_commands.h"
 #include "pace/sequence/sequence_render.h"
+#include "pace/sequence/shading_mode.h"
 
 namespace pace::cli {
 namespace {
 
 struct RenderCommandOptions {
   sequence::RenderRequest render;
-  std::string shading = pictures::shading_lit;
+  std::string shading = sequence::shading_lit;
   bool stats = false;
   bool quiet = false;
 };
 
-int run_render(const RenderCommandOptions& options) {
+int run_render(const RenderCommandOptions& options, const ToolCommandsLoader& tools) {
   const auto started = std::chrono::steady_clock::now();
   // Bad input throws base::InputError: run_action() reports it, exit 2, before any frame exists.
-  const bool speed_shading = pictures::speed_shading_requested(options.shading);
+  const bool speed_shading = sequence::speed_shading_requested(options.shading);
   sequence::PreparedRender prepared = sequence::prepare_render(options.render);
   if (speed_shading) {
     const trace::RenderSettings& settings = prepared.job.settings;
-    prepared.job.colors = pictures::speed_colors(prepared.scene, prepared.job.frames, settings.width, settings.height);
+    prepared.job.colors = tools().speed_colors(prepared.scene, prepared.job.frames, settings.width, settings.height);
   }
   if (!options.quiet) print_warnings("render", prepared.scene);
 
@@ -67,7 +68,7 @@ int run_render(const RenderCommandOptions& options) {
 
 }  // namespace
 
-void add_render_command(CLI::App& app, CommandAction& action) {
+void add_render_command(CLI::App& app, CommandAction& action, const ToolCommandsLoader& tools) {
   auto options = std::make_shared<RenderCommandOptions>();
   CLI::App* render = app.add_subcommand("render", "Render a scene to an image sequence (EXR or PNG)");
   add_render_options(*render, options->render);
@@ -76,11 +77,11 @@ void add_render_command(CLI::App& app, CommandAction& action) {
                    fmt::format("{}: the scene's lights and materials; {}: each object pace speed measures in the "
                                "colour of its speed against its mean (blue slow, red fast, +-50%), the rest grey, a "
                                "legend in the corner (docs/images.md)",
-                               pictures::shading_lit, pictures::shading_speed))
+                               sequence::shading_lit, sequence::shading_speed))
       ->capture_default_str();
   render->add_flag("--stats", options->stats, "End with a line of render statistics");
   render->add_flag("--quiet", options->quiet, "No progress output");
-  render->callback([options, &action] { action = [options] { return run_render(*options); }; });
+  render->callback([options, &action, tools] { action = [options, tools] { return run_render(*options, tools); }; });
 }
 
 }  // namespace pace::cli

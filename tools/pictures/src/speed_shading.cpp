@@ -2,7 +2,6 @@
 
 #include <algorithm>
 
-#include "pace/base/closest_match.h"
 #include "pace/base/input_error.h"
 #include "pace/image/speed_color_map.h"
 #include "pace/image/srgb.h"
@@ -40,12 +39,6 @@ image::Image speed_legend(int frame_width, int frame_height) {
 }
 
 }  // namespace
-
-bool speed_shading_requested(const std::string& word) {
-  if (word == shading_speed) return true;
-  if (word == shading_lit) return false;
-  throw base::InputError(base::unknown_value_message("--shading", word, {shading_lit, shading_speed}));
-}
 
 sequence::ObjectColors speed_colors(const scene::Scene& scene, const std::vector<int>& frames, int width, int height) {
   // Speeds over the scene's whole range, as `pace speed` measures them by default, so a frame's

@@ -1,6 +1,7 @@
 #pragma once
-// The whole `pace` command line as a function: the executable's main() and the command-line tests
-// call the same code.
+// The whole `pace` command line as a function, every subcommand linked in (pace_cli): the
+// command-line tests and the bad-input catalogue run it in process. The executable runs the same
+// code with the tool commands loaded on demand (tool_commands.h).
 
 #include <string>
 #include <vector>
@@ -12,9 +13,6 @@ namespace pace::cli {
 // bad input 2, failures 1; `pace compare` returns idiff's verdicts 0-4 and 5 for bad input.
 // Never throws.
 int run_command_line(const std::vector<std::string>& arguments);
-
-// The same from main()'s arguments.
-int run_command_line(int argc, const char* const* argv);
 
 // "pace <version>"
 std::string version_text();

@@ -1,6 +1,7 @@
 #pragma once
 // Each `pace` subcommand lives in its own file and registers itself here: it adds its
-// options to the CLI11 app and, when chosen, sets `action` to run it.
+// options to the CLI11 app and, when chosen, sets `action` to run it (render, which may need the
+// tool commands' speed colours: tool_commands.h).
 
 #include <functional>
 #include <string>
@@ -31,7 +32,6 @@ int bad_input_exit_code(const std::string& command) noexcept;
 // of pace's own — a renderer's std::invalid_argument, say — is never reported as the user's.
 int run_action(const std::string& command, const CommandAction& action);
 
-void add_render_command(CLI::App& app, CommandAction& action);
 void add_compare_command(CLI::App& app, CommandAction& action);
 void add_speed_command(CLI::App& app, CommandAction& action);
 void add_sheet_command(CLI::App& app, CommandAction& action);

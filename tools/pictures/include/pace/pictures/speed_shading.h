@@ -3,7 +3,7 @@
 // at that frame against its own mean (pace/image/speed_color_map.h), the rest grey, a legend in
 // the corner. The speeds come from pace_measure (measure_speeds, as `pace speed` reports them);
 // the sequence pipeline only draws the colours (sequence::ObjectColors); `pace render` binds the
-// option.
+// option (the words it takes: pace/sequence/shading_mode.h).
 
 #include <string>
 #include <vector>
@@ -12,13 +12,6 @@
 #include "pace/sequence/object_colors.h"
 
 namespace pace::pictures {
-
-// The words --shading takes: the scene's own lights and materials, or speed colours.
-inline constexpr const char* shading_lit = "lit";
-inline constexpr const char* shading_speed = "speed";
-
-// Whether `word` asks for speed colours. Throws base::InputError for a word that is neither.
-bool speed_shading_requested(const std::string& word);
 
 // The grey, sRGB, of everything pace speed does not measure (and of still objects).
 inline constexpr float speed_shading_grey = 0.5f;
