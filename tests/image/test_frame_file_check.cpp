@@ -37,7 +37,8 @@ void write_with_oiio(const std::string& path, const std::vector<std::string>& ch
 }
 
 void write_bytes(const std::string& path, const std::string& bytes) {
-  std::ofstream(path, std::ios::binary | std::ios::trunc).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  std::ofstream(path, std::ios::binary | std::ios::trunc)
+      .write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
 }
 
 // Strict prefix lengths of a file of `size` bytes: inside the header, every 1/40 of the way, and
@@ -81,9 +82,9 @@ TEST_CASE("check_frame_file: whole EXR and PNG files are complete, with their ch
   const Image image = make_image(40, 70);
   write_image(image, directory.file("pace.png"), {});
   CHECK(check("pace.png").complete);
-  for (const ExrCompression compression : {ExrCompression::none, ExrCompression::zip, ExrCompression::zips,
-                                           ExrCompression::piz, ExrCompression::rle, ExrCompression::pxr24,
-                                           ExrCompression::b44, ExrCompression::dwaa}) {
+  for (const ExrCompression compression :
+       {ExrCompression::none, ExrCompression::zip, ExrCompression::zips, ExrCompression::piz, ExrCompression::rle,
+        ExrCompression::pxr24, ExrCompression::b44, ExrCompression::dwaa}) {
     INFO("compression " << static_cast<int>(compression));
     write_image(image, directory.file("pace.exr"), {}, compression);
     CHECK(check("pace.exr").complete);

@@ -63,7 +63,8 @@ FrameFileCheck check_exr(const std::string& path, std::uintmax_t file_size) {
   if (exr_get_channels(read.context, 0, &channels) != EXR_ERR_SUCCESS || channels == nullptr) return {};
   FrameFileCheck check{true, {}};
   for (int c = 0; c < channels->num_channels; ++c)
-    check.channels.emplace_back(channels->entries[c].name.str, static_cast<std::size_t>(channels->entries[c].name.length));
+    check.channels.emplace_back(channels->entries[c].name.str,
+                                static_cast<std::size_t>(channels->entries[c].name.length));
   return check;
 }
 

@@ -1,8 +1,8 @@
 // Every tool command linked into this process: what the module `pace` loads on demand holds
 // (tools/pace/tool_module.cpp), and what the in-process callers of run_command_line() get.
 
-#include "pace/cli/app.h"
 #include "pace/cli/tool_commands.h"
+#include "pace/cli/app.h"
 #include "pace/pictures/speed_shading.h"
 
 namespace pace::cli {
