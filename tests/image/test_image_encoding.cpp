@@ -14,6 +14,7 @@
 
 #include "exr_decoded.h"
 #include "pace/image/cryptomatte.h"
+#include "pace/image/image_input.h"
 #include "pace/image/image_output.h"
 #include "scratch_directory.h"
 #include "unrounded_value.h"
