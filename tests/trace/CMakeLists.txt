@@ -8,6 +8,7 @@ add_executable(trace_tests
   test_render_direct.cpp
   test_ray_packets.cpp
   test_render_alpha.cpp
+  test_render_background.cpp
   test_render_aovs.cpp
   test_render_determinism.cpp
   test_render_flat_colors.cpp

@@ -36,6 +36,22 @@ struct alignas(64) PacketFilm {
     }
   }
 
+  // A sample every lane of which missed, without reading surfaces or shading them: each lane's
+  // radiance is what shade_packet() gives a miss (the background, plus a miss's zero emission when
+  // the frame has emission, which turns a -0 background into +0), so the sums are bit-identical.
+  void add_background(glm::vec3 background, bool emission, bool first) noexcept {
+    const float zero = 0.0f;  // a miss's emission
+    const float r = emission ? background.r + zero : background.r;
+    const float g = emission ? background.g + zero : background.g;
+    const float b = emission ? background.b + zero : background.b;
+    for (int i = 0; i < packet_size; ++i) {
+      sum.r[i] = first ? r : sum.r[i] + r;
+      sum.g[i] = first ? g : sum.g[i] + g;
+      sum.b[i] = first ? b : sum.b[i] + b;
+      covered[i] = first ? 0 : covered[i];
+    }
+  }
+
   // Mean radiance and coverage of each pixel of the packet, into the image: one write per pixel.
   void write(image::Image& image, int x0, int y0, LaneMask active, float inverse_samples,
              float samples) const noexcept {
@@ -134,6 +150,10 @@ RayCounts trace_tile(const FrameContext& frame, TileRect tile, image::Image& ima
         counts.primary += static_cast<std::uint64_t>(lane_count(active));
 
         const LaneMask hits = hit_lanes(packet, active);
+        if (hits == 0 && frame.aovs == nullptr) {  // most packets of a mostly empty frame
+          film.add_background(frame.background, frame.emission, sample == 0);
+          continue;
+        }
         read_surfaces(frame, packet, hits, detail, surfaces);
         counts.shadow += shade_packet(frame, surfaces, shadow, radiance);
         film.add(radiance, surfaces, sample == 0);

@@ -1,0 +1,76 @@
+// A pixel no sample hits shows the background, bit for bit: the tracer fills a packet all of whose
+// rays missed without shading it (tile_tracer.cpp), and that must give what shading a miss gives.
+// The backgrounds are chosen so that the mean of 1 or 3 samples of them is exact in float
+// (0.25 * 3 * (1/3) and 0.75 * 3 * (1/3) round back to 0.25 and 0.75), and one is -0: shading
+// a miss adds the miss's zero emission when the frame has emission, so -0 shows as +0 there and
+// stays -0 without emission.
+#include <bit>
+#include <cstdint>
+
+#include <catch2/catch.hpp>
+
+#include "pace/trace/renderer.h"
+#include "render_test_support.h"
+
+using namespace pace::image;
+using namespace pace::world;
+using namespace pace::trace;
+using namespace pace::test;
+
+namespace {
+
+std::uint32_t bits(float value) { return std::bit_cast<std::uint32_t>(value); }
+
+// The square [-1, 1]² at z = 0 facing +z, emitting where `emissive` is not black.
+Prototype background_square(glm::vec3 emissive) {
+  Prototype prototype;
+  prototype.name = "square";
+  prototype.mesh.positions = {{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}};
+  prototype.mesh.texcoords = {{0, 1}, {1, 1}, {1, 0}, {0, 0}};
+  prototype.mesh.indices = {0, 1, 2, 0, 2, 3};
+  Material material;
+  material.emissive = emissive;
+  prototype.materials = {material};
+  return prototype;
+}
+
+}  // namespace
+
+TEST_CASE("pixels that only miss hold the background bit for bit, with and without emission", "[render][background]") {
+  const int side = 32;
+  const int samples = GENERATE(1, 3);
+  const bool emission = GENERATE(false, true);
+  INFO("samples " << samples << (emission ? ", emissive square" : ", plain square"));
+  FrameDescription frame;
+  // 8 units on 32 pixels: the 2-unit square, moved off the packet grid, covers about 8 x 8
+  // pixels, so some 4 x 4 packets miss entirely and some are partly covered.
+  frame.camera.projection = CameraPose::Projection::orthographic;
+  frame.camera.position = {0, 0, 10};
+  frame.camera.look_at = {0, 0, 0};
+  frame.camera.view_height = 8;
+  frame.lights = {ambient_light()};
+  frame.instances = {instance_at(0, {0.3, 0.1, 0})};
+  frame.background = {-0.0, 0.25, 0.75};
+  const glm::vec3 emissive = emission ? glm::vec3(0.5f, 0.5f, 0.5f) : glm::vec3(0.0f);
+  const Image image = Renderer({background_square(emissive)}, {side, side, samples, 0, 0.0}).render(frame);
+
+  const float red = emission ? 0.0f : -0.0f;
+  int missed = 0, covered = 0;
+  for (int y = 0; y < side; ++y) {
+    for (int x = 0; x < side; ++x) {
+      if (image.alpha(x, y) != 0.0f) {
+        ++covered;
+        continue;
+      }
+      ++missed;
+      INFO("pixel " << x << ", " << y);
+      const glm::vec3 rgb = image.pixel(x, y);
+      CHECK(bits(rgb.r) == bits(red));
+      CHECK(bits(rgb.g) == bits(0.25f));
+      CHECK(bits(rgb.b) == bits(0.75f));
+      CHECK(bits(image.alpha(x, y)) == bits(0.0f));
+    }
+  }
+  CHECK(missed > 16 * 30);  // more than 30 whole packets' worth
+  CHECK(covered > 40);
+}
