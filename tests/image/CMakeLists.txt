@@ -8,6 +8,7 @@ add_executable(image_tests
   test_image_output.cpp
   test_image_overlay.cpp
   test_sequence_pattern.cpp
+  test_pixel_memory.cpp
   test_srgb.cpp
 )
 target_link_libraries(image_tests PRIVATE pace_image pace_test_support OpenImageIO::OpenImageIO OpenEXR::OpenEXR)

@@ -9,18 +9,23 @@
 
 #include <cstddef>
 #include <memory>
+#include <new>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include <glm/glm.hpp>
 
+#include "pace/image/pixel_memory.h"
+
 namespace pace::image {
 
 // An allocator whose vectors grow without zeroing: make_image_for_overwrite() uses it for images
-// that are written whole (a render), which then skip a pass over memory.
+// that are written whole (a render), which then skip a pass over memory. Its memory is
+// pixel_memory.h's: frame-sized buffers on huge pages, reused from frame to frame.
 template <typename T>
 struct DefaultInitAllocator : std::allocator<T> {
+  using value_type = T;
   template <typename U>
   struct rebind {
     using other = DefaultInitAllocator<U>;
@@ -28,6 +33,11 @@ struct DefaultInitAllocator : std::allocator<T> {
   DefaultInitAllocator() noexcept = default;
   template <typename U>
   DefaultInitAllocator(const DefaultInitAllocator<U>&) noexcept {}  // NOLINT(google-explicit-constructor)
+  [[nodiscard]] T* allocate(std::size_t n) {
+    if (n > std::size_t(-1) / sizeof(T)) throw std::bad_array_new_length();
+    return static_cast<T*>(allocate_pixel_memory(n * sizeof(T)));
+  }
+  void deallocate(T* p, std::size_t n) noexcept { free_pixel_memory(p, n * sizeof(T)); }
   template <typename U>
   void construct(U* p) noexcept {
     ::new (static_cast<void*>(p)) U;
