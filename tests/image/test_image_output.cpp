@@ -202,6 +202,37 @@ TEST_CASE("PNG alpha is straight: the foreground colour, uncomposited from the b
   CHECK(back.alpha(1, 0) == Approx(quarter));
 }
 
+TEST_CASE("PNG pixels that repeat their neighbour, or differ from it in one channel, each get their own codes",
+          "[image_output]") {
+  // Over black, straight colour is RGB / A. Runs of one pixel (the encoder copies a repeated
+  // pixel's bytes), broken by pixels that differ in alpha only, in blue only, in red only.
+  struct Pixel {
+    glm::dvec3 rgb;
+    double alpha;
+  };
+  const std::vector<Pixel> pixels = {
+      {{0.25, 0.5, 0.75}, 1.0}, {{0.25, 0.5, 0.75}, 1.0}, {{0.25, 0.5, 0.75}, 1.0}, {{0.25, 0.5, 0.75}, 0.8},
+      {{0.25, 0.5, 0.75}, 0.8}, {{0.25, 0.5, 0.7}, 0.8},  {{0.2, 0.5, 0.7}, 0.8},   {{0.2, 0.5, 0.7}, 0.8},
+      {{0.0, 0.0, 0.0}, 0.0},   {{0.0, 0.0, 0.0}, 0.0},   {{0.25, 0.5, 0.75}, 1.0}, {{0.25, 0.5, 0.75}, 1.0},
+  };
+  Image image = make_image(static_cast<int>(pixels.size()), 1);
+  for (std::size_t i = 0; i < pixels.size(); ++i)
+    image.set_pixel(static_cast<int>(i), 0, glm::vec3(pixels[i].rgb), static_cast<float>(pixels[i].alpha));
+  const ScratchDirectory directory;
+  write_image(image, directory.file("runs.png"), {});
+  OIIO::ImageSpec spec;
+  const std::vector<std::uint8_t> codes = stored_bytes(directory.file("runs.png"), spec);
+  for (std::size_t i = 0; i < pixels.size(); ++i) {
+    INFO("pixel " << i);
+    const double alpha = static_cast<float>(pixels[i].alpha);
+    for (int c = 0; c < 3; ++c) {
+      const double straight = alpha > 0 ? static_cast<float>(pixels[i].rgb[c]) / alpha : 0.0;
+      CHECK(static_cast<int>(codes[4 * i + static_cast<std::size_t>(c)]) == expected_code(straight));
+    }
+    CHECK(static_cast<int>(codes[4 * i + 3]) == static_cast<int>(std::lround(alpha * 255)));
+  }
+}
+
 TEST_CASE("PNG pixels decode back to linear", "[image_output]") {
   const ScratchDirectory directory;
   write_image(gradient(30, 10), directory.file("f.png"), {30.0, 7, "scenes/x.json"});

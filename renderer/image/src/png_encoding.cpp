@@ -5,6 +5,7 @@
 #include <cmath>
 #include <csetjmp>
 #include <cstdint>
+#include <cstring>
 #include <new>
 #include <stdexcept>
 #include <string>
@@ -26,14 +27,31 @@ constexpr int png_compression_level = 3;
 // PNG bytes: straight (unassociated) alpha, as the PNG specification defines it. A covered part of
 // a pixel shows the foreground colour F = (RGB - (1 - A) * background) / A; a pixel nothing covers
 // keeps the background colour, which straight alpha ignores. Colour sRGB-encoded, alpha linear.
-std::vector<std::uint8_t> straight_alpha_bytes(const Image& image) {
-  std::vector<std::uint8_t> bytes(image.rgba.size());
+using PngBytes = std::vector<std::uint8_t, DefaultInitAllocator<std::uint8_t>>;  // every byte written
+
+// One pixel's four bytes.
+void straight_alpha_pixel(const float* rgba, glm::vec3 background, std::uint8_t* bytes) noexcept {
+  const glm::vec3 seen(rgba[0], rgba[1], rgba[2]);
+  const float alpha = std::clamp(rgba[3], 0.0f, 1.0f);
+  const glm::vec3 straight = alpha > 0.0f ? (seen - (1.0f - alpha) * background) / alpha : seen;
+  for (int c = 0; c < 3; ++c) bytes[c] = encode_srgb8(straight[c]);
+  bytes[3] = static_cast<std::uint8_t>(std::lround(alpha * 255.0f));
+}
+
+PngBytes straight_alpha_bytes(const Image& image) {
+  PngBytes bytes(image.rgba.size());
+  // A pixel with the same four floats as the one before it (the background around an object, a
+  // flat colour) has its bytes: copied, not encoded again. Identical by construction.
+  std::uint32_t previous[Image::channels] = {};
   for (std::size_t at = 0; at < image.rgba.size(); at += Image::channels) {
-    const glm::vec3 seen(image.rgba[at], image.rgba[at + 1], image.rgba[at + 2]);
-    const float alpha = std::clamp(image.rgba[at + 3], 0.0f, 1.0f);
-    const glm::vec3 straight = alpha > 0.0f ? (seen - (1.0f - alpha) * image.background) / alpha : seen;
-    for (int c = 0; c < 3; ++c) bytes[at + c] = encode_srgb8(straight[c]);
-    bytes[at + 3] = static_cast<std::uint8_t>(std::lround(alpha * 255.0f));
+    std::uint32_t bits[Image::channels];
+    std::memcpy(bits, &image.rgba[at], sizeof(bits));
+    if (at > 0 && std::memcmp(bits, previous, sizeof(bits)) == 0) {
+      std::memcpy(&bytes[at], &bytes[at - Image::channels], Image::channels);
+      continue;
+    }
+    std::memcpy(previous, bits, sizeof(bits));
+    straight_alpha_pixel(&image.rgba[at], image.background, &bytes[at]);
   }
   return bytes;
 }
@@ -113,13 +131,17 @@ bool write_png(png_structp png, png_infop info, const Image& image, PngText& tex
 }  // namespace
 
 std::vector<unsigned char> encode_png(const Image& image, const OutputMetadata& metadata) {
-  std::vector<std::uint8_t> pixels = straight_alpha_bytes(image);
+  PngBytes pixels = straight_alpha_bytes(image);
   std::vector<png_bytep> rows(static_cast<std::size_t>(image.height));
   const std::size_t row_bytes = Image::channels * static_cast<std::size_t>(image.width);
   for (std::size_t y = 0; y < rows.size(); ++y) rows[y] = pixels.data() + y * row_bytes;
   PngText text = text_chunk_values(image, metadata);
 
   std::vector<unsigned char> bytes;
+  // Room for the file at its largest (stored blocks: the rows, a filter byte each, zlib's 5 bytes a
+  // 16 KiB block, the chunks): it never grows and is never copied; only its written pages are touched.
+  const std::size_t raw = pixels.size() + rows.size();
+  bytes.reserve(raw + raw / 16384 * 5 + 64 * 1024);
   PngSink sink{&bytes, {}};
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &sink, png_failed, png_warned);
   png_infop info = png ? png_create_info_struct(png) : nullptr;
