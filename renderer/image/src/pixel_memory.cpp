@@ -90,7 +90,7 @@ bool from_heap(std::size_t bytes) noexcept { return heap_only || bytes < huge_pa
 }  // namespace
 
 void* allocate_pixel_memory(std::size_t bytes) {
-  if (from_heap(bytes)) return ::operator new(bytes, std::align_val_t{cache_line_bytes});
+  if (from_heap(bytes)) return ::operator new (bytes, std::align_val_t{cache_line_bytes});
   const std::size_t rounded = round_up(bytes, huge_page_bytes);
   if (void* memory = kept().take(rounded)) return memory;
   return map_huge_aligned(rounded);
@@ -99,7 +99,7 @@ void* allocate_pixel_memory(std::size_t bytes) {
 void free_pixel_memory(void* memory, std::size_t bytes) noexcept {
   if (memory == nullptr) return;
   if (from_heap(bytes)) {
-    ::operator delete(memory, std::align_val_t{cache_line_bytes});
+    ::operator delete (memory, std::align_val_t{cache_line_bytes});
     return;
   }
   const std::size_t rounded = round_up(bytes, huge_page_bytes);
