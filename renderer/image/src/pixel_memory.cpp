@@ -15,6 +15,9 @@ constexpr std::size_t cache_line_bytes = 64;
 // Freed huge-page blocks kept for reuse: the frames a sequence has in flight (one tracing, two
 // queued, one being written: sequence/frame_writer.h) plus a pass plane.
 constexpr std::size_t kept_blocks = 5;
+// And at most this much memory kept (so 5 blocks of 1280x720 RGBA floats, fewer larger ones): a
+// long-lived process (pace serve) holds no more than this after a render.
+constexpr std::size_t kept_bytes_limit = std::size_t{128} << 20;
 
 std::size_t round_up(std::size_t bytes, std::size_t to) noexcept { return (bytes + to - 1) / to * to; }
 
@@ -42,7 +45,9 @@ struct KeptBlocks {
   // False when full: the caller unmaps the block.
   bool keep(Block block) noexcept {
     const std::lock_guard lock(mutex);
-    if (blocks.size() >= kept_blocks) return false;
+    std::size_t kept_bytes = block.bytes;
+    for (const Block& kept_block : blocks) kept_bytes += kept_block.bytes;
+    if (blocks.size() >= kept_blocks || kept_bytes > kept_bytes_limit) return false;
     try {
       blocks.push_back(block);
     } catch (const std::bad_alloc&) {
