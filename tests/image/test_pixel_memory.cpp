@@ -13,7 +13,7 @@ using namespace pace::image;
 
 namespace {
 
-std::uintptr_t address(const void* memory) { return reinterpret_cast<std::uintptr_t>(memory); }
+std::uintptr_t pointer_address(const void* memory) { return reinterpret_cast<std::uintptr_t>(memory); }
 
 }  // namespace
 
@@ -24,7 +24,7 @@ TEST_CASE("pixel memory is 64-byte aligned and usable to its last byte, small an
     INFO(bytes << " bytes");
     auto* memory = static_cast<unsigned char*>(allocate_pixel_memory(bytes));
     REQUIRE(memory != nullptr);
-    CHECK(address(memory) % 64 == 0);
+    CHECK(pointer_address(memory) % 64 == 0);
     std::memset(memory, 0xA5, bytes);
     CHECK(memory[0] == 0xA5);
     CHECK(memory[bytes - 1] == 0xA5);
@@ -34,7 +34,7 @@ TEST_CASE("pixel memory is 64-byte aligned and usable to its last byte, small an
 
 TEST_CASE("a frame's pixel buffer is aligned for its packet rows", "[pixel_memory]") {
   const Image image = make_image_for_overwrite(1280, 720);
-  CHECK(address(image.rgba.data()) % 64 == 0);
+  CHECK(pointer_address(image.rgba.data()) % 64 == 0);
   CHECK(image.rgba.size() == 4u * 1280u * 720u);
 }
 
@@ -42,7 +42,7 @@ TEST_CASE("a frame's pixel buffer is aligned for its packet rows", "[pixel_memor
 TEST_CASE("a frame-sized buffer freed and asked for again is the same memory", "[pixel_memory]") {
   const std::size_t frame = 4 * sizeof(float) * 1280 * 720;
   void* first = allocate_pixel_memory(frame);
-  CHECK(address(first) % (std::size_t{2} << 20) == 0);  // huge-page aligned
+  CHECK(pointer_address(first) % (std::size_t{2} << 20) == 0);  // huge-page aligned
   free_pixel_memory(first, frame);
   void* second = allocate_pixel_memory(frame);
   CHECK(second == first);

@@ -19,7 +19,7 @@ using namespace pace::test;
 
 namespace {
 
-std::uint32_t bits(float value) { return std::bit_cast<std::uint32_t>(value); }
+std::uint32_t float_bits(float value) { return std::bit_cast<std::uint32_t>(value); }
 
 // The square [-1, 1]² at z = 0 facing +z, emitting where `emissive` is not black.
 Prototype background_square(glm::vec3 emissive) {
@@ -65,10 +65,10 @@ TEST_CASE("pixels that only miss hold the background bit for bit, with and witho
       ++missed;
       INFO("pixel " << x << ", " << y);
       const glm::vec3 rgb = image.pixel(x, y);
-      CHECK(bits(rgb.r) == bits(red));
-      CHECK(bits(rgb.g) == bits(0.25f));
-      CHECK(bits(rgb.b) == bits(0.75f));
-      CHECK(bits(image.alpha(x, y)) == bits(0.0f));
+      CHECK(float_bits(rgb.r) == float_bits(red));
+      CHECK(float_bits(rgb.g) == float_bits(0.25f));
+      CHECK(float_bits(rgb.b) == float_bits(0.75f));
+      CHECK(float_bits(image.alpha(x, y)) == float_bits(0.0f));
     }
   }
   CHECK(missed > 16 * 30);  // more than 30 whole packets' worth
