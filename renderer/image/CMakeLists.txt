@@ -7,8 +7,8 @@ pkg_check_modules(libdeflate REQUIRED IMPORTED_TARGET libdeflate)
 pace_add_library(pace_image
   SOURCES src/aov.cpp src/cryptomatte.cpp src/exr_encoding.cpp src/exr_scanline_chunks.cpp src/exr_zip.cpp
           src/frame_file_check.cpp src/frame_list.cpp src/frame_pattern.cpp src/frame_rate.cpp src/half_floats.cpp
-          src/image.cpp src/image_output.cpp src/image_overlay.cpp src/murmur_hash3.cpp src/png_encoding.cpp
-          src/sequence_frames.cpp src/sequence_pattern.cpp src/speed_color_map.cpp src/srgb.cpp
+          src/image.cpp src/image_output.cpp src/image_overlay.cpp src/murmur_hash3.cpp src/pixel_memory.cpp
+          src/png_encoding.cpp src/sequence_frames.cpp src/sequence_pattern.cpp src/speed_color_map.cpp src/srgb.cpp
   PUBLIC pace_base glm::glm
   PRIVATE OpenEXR::OpenEXR OpenEXR::OpenEXRCore PNG::PNG ZLIB::ZLIB fmt::fmt PkgConfig::libdeflate)
 
