@@ -5,6 +5,15 @@
 #include "prototype_scene.h"
 
 namespace pace::trace {
+
+// A baked mesh's filter data: its prototype's materials judge each hit in object space. Outside the
+// anonymous namespace because StillLayer::Entry holds one (a unity build includes this file, and a
+// class with a member of internal-linkage type is then -Wsubobject-linkage).
+struct BakedFilter {
+  const PrototypeMaterials* materials = nullptr;
+  glm::mat3 to_object{1.0f};  // world directions into the prototype's object space
+};
+
 namespace {
 
 const glm::dmat4 identity_transform(1.0);
@@ -29,12 +38,6 @@ class GeometrySharing {
 
  private:
   std::vector<bool> shared_;
-};
-
-// A baked mesh's filter data: its prototype's materials judge each hit in object space.
-struct BakedFilter {
-  const PrototypeMaterials* materials = nullptr;
-  glm::mat3 to_object{1.0f};  // world directions into the prototype's object space
 };
 
 // Embree's filters for a baked mesh (prototype_scene.cpp's, with the ray direction taken back into
