@@ -1,7 +1,10 @@
 #include "pace/sequence/scene_path.h"
 
 #include <filesystem>
+#include <stdexcept>
 #include <system_error>
+
+#include "pace/base/running_executable.h"
 
 namespace pace::sequence {
 namespace fs = std::filesystem;
@@ -12,9 +15,13 @@ constexpr const char* default_scene = "preview.json";
 }  // namespace
 
 std::string installed_scenes_directory() {
+  fs::path executable;
+  try {
+    executable = base::running_executable();
+  } catch (const std::runtime_error&) {
+    return {};  // no default scene beside the executable: the caller falls back to scenes/
+  }
   std::error_code error;
-  const fs::path executable = fs::read_symlink("/proc/self/exe", error);
-  if (error) return {};
   // <prefix>/bin/pace and <build>/tools/pace both find <prefix or build>/share/pace/scenes.
   const fs::path scenes = executable.parent_path().parent_path() / "share" / "pace" / "scenes";
   return fs::is_directory(scenes, error) ? scenes.string() : std::string{};

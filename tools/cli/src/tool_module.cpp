@@ -6,10 +6,10 @@
 
 #include <filesystem>
 #include <stdexcept>
-#include <system_error>
 
 #include <fmt/core.h>
 
+#include "pace/base/running_executable.h"
 #include "pace/cli/tool_commands.h"
 
 namespace pace::cli {
@@ -21,10 +21,7 @@ namespace fs = std::filesystem;
 constexpr const char* tool_module_entry = "pace_tool_commands";
 
 const ToolCommands& open_tool_module() {
-  std::error_code error;
-  const fs::path executable = fs::read_symlink("/proc/self/exe", error);
-  if (error) throw std::runtime_error(fmt::format("cannot find the pace executable: {}", error.message()));
-  const fs::path module = (executable.parent_path() / PACE_TOOL_MODULE).lexically_normal();
+  const fs::path module = (base::running_executable().parent_path() / PACE_TOOL_MODULE).lexically_normal();
   // RTLD_LOCAL: the module's copies of pace's libraries stay its own.
   void* handle = ::dlopen(module.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (handle == nullptr) throw std::runtime_error(fmt::format("cannot load the tool commands: {}", ::dlerror()));

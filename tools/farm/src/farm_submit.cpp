@@ -12,6 +12,7 @@
 #include <unistd.h>
 
 #include "pace/base/input_error.h"
+#include "pace/base/running_executable.h"
 #include "pace/farm/farm_status.h"
 #include "pace/image/frame_list.h"
 #include "pace/pictures/animated_gif.h"
@@ -48,12 +49,7 @@ fs::path job_folder(const std::string& asked, const std::string& output, const s
 }
 
 // The pace binary running now, by absolute path: every task runs the same build.
-std::string this_executable() {
-  std::error_code error;
-  const fs::path executable = fs::read_symlink("/proc/self/exe", error);
-  if (error) throw std::runtime_error(fmt::format("cannot find the pace executable: {}", error.message()));
-  return executable.string();
-}
+std::string this_executable() { return base::running_executable().string(); }
 
 void check_limits(const FarmSubmitOptions& options) {
   if (options.chunk_size < 1)
