@@ -97,15 +97,19 @@ class ChunkRun final : public IlmThread::Task {
       const std::size_t row = static_cast<std::size_t>(y) * width;
       for (const ExrChannelSource& channel : scanlines_.channels) {
         const float* source = channel.first + row * channel.stride;
-        for (std::size_t x = 0; x < width; ++x) gathered_[x] = source[x * channel.stride];
         const std::size_t at = raw.size();
         if (channel.half) {
+          // Gathered first: the half conversion runs over contiguous floats.
+          for (std::size_t x = 0; x < width; ++x) gathered_[x] = source[x * channel.stride];
           floats_to_halves(gathered_.data(), halves_.data(), width);
           raw.resize(at + width * sizeof(std::uint16_t));
           std::memcpy(raw.data() + at, halves_.data(), width * sizeof(std::uint16_t));
         } else {
+          // A float goes into the chunk as it is: straight from the film.
           raw.resize(at + width * sizeof(float));
-          std::memcpy(raw.data() + at, gathered_.data(), width * sizeof(float));
+          unsigned char* out = raw.data() + at;
+          for (std::size_t x = 0; x < width; ++x)
+            std::memcpy(out + x * sizeof(float), source + x * channel.stride, sizeof(float));
         }
       }
     }
