@@ -12,8 +12,7 @@ find_package(CLI11 REQUIRED)
 find_package(tinyobjloader REQUIRED)
 find_package(OpenImageIO REQUIRED)
 find_package(ZLIB REQUIRED)  # the review page's inline pass previews (tools/review)
-find_package(OpenEXR 3 REQUIRED)  # frames are written through OpenEXR and libpng directly
-find_package(PNG REQUIRED)
+find_package(OpenEXR 3 REQUIRED)  # EXR frames are written through OpenEXR directly
 find_package(TinyGLTF REQUIRED)
 
 # Debian's OpenImageIO target names /usr/include/opencv4, which libopenimageio-dev does not install;

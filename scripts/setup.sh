@@ -25,8 +25,8 @@ packages=(
   libembree-dev libopenimageio-dev libglm-dev nlohmann-json3-dev libcli11-dev libfmt-dev
   libtinyobjloader-dev libtbb-dev
   zlib1g-dev  # the review page's inline pass previews (tools/review/src/pass_previews.cpp)
-  libopenexr-dev libpng-dev  # frames written through OpenEXR and libpng (renderer/image)
-  libdeflate-dev  # EXR zip chunks deflated by pace (renderer/image/src/exr_zip.cpp)
+  libopenexr-dev  # EXR frames written through OpenEXR (renderer/image)
+  libisal-dev  # every zlib stream pace writes (EXR zip chunks, PNG's IDAT) deflated by ISA-L (renderer/image/src/zlib_stream.h)
   # glTF (tinygltf), the live server (cpp-httplib), movies (libav*)
   libtinygltf-dev libcpp-httplib-dev libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
   fonts-dejavu-core  # the labels of pace's plots (tools/pictures/include/pace/pictures/plot_canvas.h)

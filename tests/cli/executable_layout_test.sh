@@ -21,7 +21,7 @@ check "ldd pace (every library, transitively) has no OpenImageIO or libav" bash 
 # it opens, dlopen()ed ones too).
 loaded() { LD_DEBUG=libs "$@" 2>&1 >/dev/null | grep -E 'calling init: ' || true; }
 render_png=$(loaded "$pace" render "$scene" --frames 1-2 -o "$work/png/b.####.png" --quiet)
-check "a PNG render loads libpng" grep -q libpng <<< "$render_png"
+check "a PNG render loads ISA-L, its deflate engine" grep -q libisal <<< "$render_png"
 check "a PNG render loads no OpenImageIO or libav" bash -c "! grep -Eq '$heavy' <<< '$render_png'"
 render_exr=$(loaded "$pace" render "$scene" --frames 1-2 -o "$work/exr/b.####.exr" --aov depth --quiet)
 check "an EXR render loads OpenEXR" grep -q libOpenEXR <<< "$render_exr"

@@ -155,3 +155,45 @@ TEST_CASE("pace's own EXR chunks read back through OpenEXR at every width, Imath
     }
   }
 }
+
+TEST_CASE("zip and zips chunks that deflate cannot shrink are stored raw and read back", "[exr_chunks]") {
+  const ScratchDirectory directory;
+  Image image = edge_image(61, 20, true);
+  std::uint32_t state = 2024;  // a linear congruential generator's top bits: nothing for deflate
+  const auto noise = [&state] {
+    state = state * 1664525u + 1013904223u;
+    return state >> 16;
+  };
+  for (float& value : image.rgba) {  // any finite half: every one of its 16 bits noise
+    Imath::half half;
+    do half.setBits(static_cast<std::uint16_t>(noise()));
+    while (!half.isFinite());
+    value = half;
+  }
+  for (float& value : image.aovs) value = static_cast<float>(noise()) * 1e-5f;
+  const std::size_t line_bytes = 61 * (4 * 2 + 2 * 4);
+  for (const auto& [compression, lines] : {std::pair{ExrCompression::zip, 16}, {ExrCompression::zips, 1}}) {
+    INFO("lines a chunk " << lines);
+    const std::string path = directory.file("noise.exr");
+    write_image(image, path, {}, compression);
+    Imf::InputFile file(path.c_str());
+    for (int y = 0; y < 20; y += lines) {
+      INFO("chunk at y " << y);
+      const char* data = nullptr;
+      int size = 0;
+      file.rawPixelData(y, data, size);
+      // Stored: exactly the raw chunk's size (a zlib stream of it would be larger).
+      CHECK(static_cast<std::size_t>(size) == line_bytes * static_cast<std::size_t>(std::min(lines, 20 - y)));
+    }
+    std::vector<float> floats(2 * 61 * 20);
+    Imf::FrameBuffer frame;
+    frame.insert("Z", Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(floats.data()), 8, 8 * 61));
+    frame.insert("motion.X", Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(floats.data() + 1), 8, 8 * 61));
+    std::vector<Imath::half> alpha(61 * 20);
+    frame.insert("A", Imf::Slice(Imf::HALF, reinterpret_cast<char*>(alpha.data()), 2, 2 * 61));
+    file.setFrameBuffer(frame);
+    file.readPixels(0, 19);
+    for (std::size_t i = 0; i < floats.size(); ++i) REQUIRE(floats[i] == image.aovs[i]);
+    for (std::size_t i = 0; i < alpha.size(); ++i) REQUIRE(static_cast<float>(alpha[i]) == image.rgba[4 * i + 3]);
+  }
+}

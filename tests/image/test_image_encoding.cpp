@@ -1,15 +1,18 @@
-// pace writes EXR through OpenEXR (its own chunks for none, zip and zips) and PNG through libpng
-// directly. The reference is OpenImageIO's writer given the settings pace gave it before (issue 25):
-// PNG files and EXR files of OpenEXR's compressors must be the same bytes; pace's zip chunks are a
-// different deflate stream of the same data, so every EXR is also decoded, by OpenEXR's reader and
-// by OpenImageIO's, and must give the reference's channels bit for bit and its attributes.
+// pace writes EXR through OpenEXR (its own chunks for none, zip and zips) and PNG's chunks itself. The reference is
+// OpenImageIO's writer given the settings pace gave it before (issue 25): EXR files of OpenEXR's compressors must be
+// the same bytes; pace's zip chunks are a different deflate stream of the same data, so every EXR is also decoded, by
+// OpenEXR's reader and by OpenImageIO's, and must give the reference's channels bit for bit and its attributes. A PNG's
+// IDAT is pace's own deflate stream too: its other chunks must be libpng's bytes, its rows libpng's.
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
 
 #include <OpenEXR/ImfThreading.h>
 #include <OpenImageIO/imageio.h>
+#include <zlib.h>
 #include <catch2/catch.hpp>
 
 #include "exr_decoded.h"
@@ -127,6 +130,66 @@ std::string oiio_written(const Image& image, const std::string& path, const Outp
   return file_bytes(reference);
 }
 
+// CRC-32 as PNG defines it (ISO 3309, reflected polynomial 0xedb88320), bit by bit: a reference of
+// its own, not zlib's table-driven crc32 that pace calls.
+std::uint32_t reference_crc32(const std::string& bytes) {
+  std::uint32_t crc = 0xffffffffu;
+  for (const char byte : bytes) {
+    crc ^= static_cast<unsigned char>(byte);
+    for (int bit = 0; bit < 8; ++bit) crc = (crc >> 1) ^ (0xedb88320u & (0u - (crc & 1u)));
+  }
+  return ~crc;
+}
+
+struct PngChunk {
+  std::string type, data;
+  bool operator==(const PngChunk&) const = default;
+};
+
+// A PNG file's chunks, read by the specification's layout; each CRC must be the reference's.
+std::vector<PngChunk> png_chunks(const std::string& file) {
+  const std::string signature = "\x89PNG\r\n\x1a\n";
+  REQUIRE(file.compare(0, signature.size(), signature) == 0);
+  const auto big_endian = [&](std::size_t at) {
+    REQUIRE(at + 4 <= file.size());
+    std::uint32_t value = 0;
+    for (std::size_t i = 0; i < 4; ++i) value = value << 8 | static_cast<unsigned char>(file[at + i]);
+    return value;
+  };
+  std::vector<PngChunk> chunks;
+  std::size_t at = signature.size();
+  while (chunks.empty() || chunks.back().type != "IEND") {
+    const std::uint32_t length = big_endian(at);
+    REQUIRE(at + 12 + length <= file.size());
+    const std::string typed = file.substr(at + 4, 4 + length);
+    INFO("chunk " << typed.substr(0, 4) << " at byte " << at);
+    CHECK(big_endian(at + 8 + length) == reference_crc32(typed));
+    chunks.push_back({typed.substr(0, 4), typed.substr(4)});
+    at += 12 + length;
+  }
+  CHECK(at == file.size());
+  return chunks;
+}
+
+std::vector<PngChunk> chunks_other_than_idat(std::vector<PngChunk> chunks) {
+  std::erase_if(chunks, [](const PngChunk& chunk) { return chunk.type == "IDAT"; });
+  return chunks;
+}
+
+// The IDAT chunks' zlib stream, inflated by zlib: `raw_size` bytes, all of the stream.
+std::vector<unsigned char> inflated_idat(const std::vector<PngChunk>& chunks, std::size_t raw_size) {
+  std::string stream;
+  for (const PngChunk& chunk : chunks)
+    if (chunk.type == "IDAT") stream += chunk.data;
+  std::vector<unsigned char> raw(raw_size + 1);  // one byte more: a longer stream shows
+  uLongf inflated = raw.size();
+  REQUIRE(uncompress(raw.data(), &inflated, reinterpret_cast<const Bytef*>(stream.data()),
+                     static_cast<uLong>(stream.size())) == Z_OK);
+  REQUIRE(inflated == raw_size);
+  raw.resize(raw_size);
+  return raw;
+}
+
 }  // namespace
 
 TEST_CASE("EXR files decode to OpenImageIO's, with passes and Cryptomatte attributes, in every compression",
@@ -201,16 +264,55 @@ TEST_CASE("a directly written EXR reads back through OpenImageIO with its channe
   }
 }
 
-TEST_CASE("PNG files are OpenImageIO's bytes", "[image_encoding]") {
+TEST_CASE("PNG files hold OpenImageIO's chunks, each CRC right, and an IDAT that inflates to its rows",
+          "[image_encoding]") {
   const ScratchDirectory directory;
   Image image = frame_with_passes(67, 35);
   image.aov_names.clear();
   image.aovs.clear();
   image.aov_attributes.clear();
-  const OutputMetadata metadata{30.0, 3, "scenes/x.json"};
-  const std::string path = directory.file("f.png");
-  write_image(image, path, metadata);
-  CHECK(file_bytes(path) == oiio_written(image, path, metadata, ""));
+  for (const char* scene_file : {"scenes/x.json", ""}) {
+    INFO("scene file '" << scene_file << "'");
+    const OutputMetadata metadata{30.0, 3, scene_file};
+    const std::string path = directory.file("f.png");
+    write_image(image, path, metadata);
+    const std::vector<PngChunk> mine = png_chunks(file_bytes(path));
+    const std::vector<PngChunk> theirs = png_chunks(oiio_written(image, path, metadata, ""));
+    // Every chunk but IDAT is libpng's, byte for byte, in libpng's order (pace wrote through it before).
+    CHECK(chunks_other_than_idat(mine) == chunks_other_than_idat(theirs));
+    // Both deflate the same unfiltered rows (a filter type byte of 0, then the pixels' bytes).
+    const std::size_t raw_size = 35 * (1 + 4 * 67);
+    CHECK(inflated_idat(mine, raw_size) == inflated_idat(theirs, raw_size));
+  }
+}
+
+TEST_CASE("a PNG whose rows do not compress still decodes to its pixels", "[image_encoding]") {
+  const ScratchDirectory directory;
+  Image image = make_image(257, 19);
+  std::uint32_t state = 12345;  // a linear congruential generator: bytes deflate cannot shrink
+  for (float& value : image.rgba) {
+    state = state * 1664525u + 1013904223u;
+    value = static_cast<float>(state >> 24) / 255.0f;
+  }
+  const std::string path = directory.file("noise.png");
+  write_image(image, path, {});
+  const std::vector<PngChunk> chunks = png_chunks(file_bytes(path));
+  const std::size_t raw_size = 19 * (1 + 4 * 257);
+  const std::vector<unsigned char> rows = inflated_idat(chunks, raw_size);
+  OIIO::ImageSpec config;
+  config.attribute("oiio:UnassociatedAlpha", 1);  // the file's codes, not multiplied by alpha
+  auto input = OIIO::ImageInput::open(path, &config);
+  REQUIRE(input != nullptr);
+  std::vector<std::uint8_t> codes(image.rgba.size());
+  REQUIRE(input->read_image(0, 0, 0, 4, OIIO::TypeDesc::UINT8, codes.data()));
+  for (std::size_t y = 0; y < 19; ++y) {
+    CHECK(rows[y * (1 + 4 * 257)] == 0);
+    CHECK(std::equal(codes.begin() + static_cast<std::ptrdiff_t>(y * 4 * 257),
+                     codes.begin() + static_cast<std::ptrdiff_t>((y + 1) * 4 * 257),
+                     rows.begin() + static_cast<std::ptrdiff_t>(y * (1 + 4 * 257) + 1)));
+  }
+  // Alpha is the one byte straight alpha keeps as it is: the generator's, rounded.
+  for (std::size_t i = 3; i < codes.size(); i += 4) REQUIRE(codes[i] == std::lround(image.rgba[i] * 255.0f));
 }
 
 TEST_CASE("EXR bytes do not depend on OpenEXR's thread count", "[image_encoding]") {

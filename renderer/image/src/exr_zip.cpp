@@ -1,9 +1,7 @@
 #include "exr_zip.h"
 
 #include <cstdint>
-#include <new>
 
-#include <libdeflate.h>
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
@@ -63,18 +61,14 @@ void exr_zip_predict(const unsigned char* raw, std::size_t size, unsigned char* 
   predict_scalar(raw, size, 0, size, predicted);
 }
 
-ExrZipCompressor::ExrZipCompressor(int level) : deflate_(libdeflate_alloc_compressor(level)) {
-  if (deflate_ == nullptr) throw std::bad_alloc();
-}
-
-ExrZipCompressor::~ExrZipCompressor() { libdeflate_free_compressor(deflate_); }
+ExrZipCompressor::ExrZipCompressor(int level) : deflate_(level) {}
 
 std::size_t ExrZipCompressor::compress(const unsigned char* raw, std::size_t size, unsigned char* out) {
   if (size == 0) return 0;
   if (predicted_.size() < size) predicted_.resize(size);
   exr_zip_predict(raw, size, predicted_.data());
-  // libdeflate returns 0 when the stream does not fit: room for one byte less than raw = "smaller".
-  return libdeflate_zlib_compress(deflate_, predicted_.data(), size, out, size - 1);
+  // 0 when the stream does not fit: room for one byte less than raw = "smaller".
+  return deflate_.compress(predicted_.data(), size, out, size - 1);
 }
 
 }  // namespace pace::image

@@ -10,13 +10,14 @@
 #include <OpenEXR/openexr.h>
 #include <zlib.h>
 
+#include "png_chunks.h"
+
 namespace pace::image {
 namespace {
 
 namespace fs = std::filesystem;
 
 constexpr std::array<unsigned char, 4> exr_magic{0x76, 0x2f, 0x31, 0x01};
-constexpr std::array<unsigned char, 8> png_signature{0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
 
 // OpenEXR's core library prints its errors on stderr unless told otherwise: a truncated frame is
 // an answer here, not a message.

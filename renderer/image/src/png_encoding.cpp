@@ -3,26 +3,28 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <csetjmp>
 #include <cstdint>
 #include <cstring>
-#include <new>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 #include <fmt/core.h>
-#include <png.h>
 
 #include "image_attributes.h"
 #include "pace/image/frame_rate.h"
 #include "pace/image/srgb.h"
+#include "png_chunks.h"
+#include "zlib_stream.h"
 
 namespace pace::image {
 namespace {
 
-// zlib level 3 and no row filter: about 5x faster to encode than libpng's defaults (level 6,
-// adaptive filters) on rendered frames, for files about 1.3x larger (bench/README.md).
-constexpr int png_compression_level = 3;
+// Every row unfiltered (filter type 0), its IDAT deflated by the one engine (zlib_stream.h).
+// Measured with igzip level 1 (docs/images.md): none gives the smallest files on the mostly
+// background sphere (9.1 KB against Up's 23 KB and Sub's 24 KB) and the preview (30.1 KB against
+// 31.2), 9 % more on a textured asset (26.1 KB against 23.9), and needs no pass over the rows.
+constexpr std::uint8_t png_row_filter = 0;
 
 // PNG bytes: straight (unassociated) alpha, as the PNG specification defines it. A covered part of
 // a pixel shows the foreground colour F = (RGB - (1 - A) * background) / A; a pixel nothing covers
@@ -38,122 +40,111 @@ void straight_alpha_pixel(const float* rgba, glm::vec3 background, std::uint8_t*
   bytes[3] = static_cast<std::uint8_t>(std::lround(alpha * 255.0f));
 }
 
-PngBytes straight_alpha_bytes(const Image& image) {
-  PngBytes bytes(image.rgba.size());
+// The IDAT's raw data (PNG 7.2): each row's filter type byte, then its pixels' bytes.
+void straight_alpha_rows(const Image& image, PngBytes& raw) {
+  const std::size_t width = static_cast<std::size_t>(image.width);
+  const std::size_t row_bytes = 1 + Image::channels * width;
+  raw.resize(row_bytes * static_cast<std::size_t>(image.height));
   // A pixel with the same four floats as the one before it (the background around an object, a
-  // flat colour) has its bytes: copied, not encoded again. Identical by construction.
+  // flat colour) has its bytes copied, not encoded again. Identical by construction.
   std::uint32_t previous[Image::channels] = {};
-  for (std::size_t at = 0; at < image.rgba.size(); at += Image::channels) {
-    std::uint32_t bits[Image::channels];
-    std::memcpy(bits, &image.rgba[at], sizeof(bits));
-    if (at > 0 && std::memcmp(bits, previous, sizeof(bits)) == 0) {
-      std::memcpy(&bytes[at], &bytes[at - Image::channels], Image::channels);
-      continue;
+  const std::uint8_t* previous_bytes = nullptr;
+  for (std::size_t y = 0; y < static_cast<std::size_t>(image.height); ++y) {
+    std::uint8_t* row = raw.data() + y * row_bytes;
+    row[0] = png_row_filter;
+    for (std::size_t x = 0; x < width; ++x) {
+      const float* rgba = &image.rgba[(y * width + x) * Image::channels];
+      std::uint8_t* bytes = row + 1 + x * Image::channels;
+      std::uint32_t bits[Image::channels];
+      std::memcpy(bits, rgba, sizeof(bits));
+      if (previous_bytes != nullptr && std::memcmp(bits, previous, sizeof(bits)) == 0) {
+        std::memcpy(bytes, previous_bytes, Image::channels);
+      } else {
+        std::memcpy(previous, bits, sizeof(bits));
+        straight_alpha_pixel(rgba, image.background, bytes);
+      }
+      previous_bytes = bytes;
     }
-    std::memcpy(previous, bits, sizeof(bits));
-    straight_alpha_pixel(&image.rgba[at], image.background, &bytes[at]);
   }
-  return bytes;
 }
 
-// What libpng's callbacks see: the bytes written so far and the first error.
-struct PngSink {
-  std::vector<unsigned char>* bytes = nullptr;
-  std::string error;
-};
-
-void append_png_bytes(png_structp png, png_bytep data, png_size_t length) {
-  auto* sink = static_cast<PngSink*>(png_get_io_ptr(png));
-  bool appended = true;
-  try {
-    sink->bytes->insert(sink->bytes->end(), data, data + length);
-  } catch (const std::bad_alloc&) {
-    appended = false;
-  }
-  if (!appended) png_error(png, "out of memory");  // outside the handler: libpng longjmps
+void append_bytes(std::vector<unsigned char>& file, std::initializer_list<unsigned char> bytes) {
+  file.insert(file.end(), bytes.begin(), bytes.end());
 }
 
-void flush_png_bytes(png_structp /*png*/) {}
-
-[[noreturn]] void png_failed(png_structp png, png_const_charp message) {
-  auto* sink = static_cast<PngSink*>(png_get_error_ptr(png));
-  if (sink->error.empty()) sink->error = message;
-  png_longjmp(png, 1);
+void append_big_endian_16(std::vector<unsigned char>& file, std::uint16_t value) {
+  append_bytes(file, {static_cast<unsigned char>(value >> 8), static_cast<unsigned char>(value)});
 }
 
-void png_warned(png_structp /*png*/, png_const_charp /*message*/) {}
-
-// The text chunks, in the order pace has always written them. Each string outlives png_write_info.
-struct PngText {
-  std::string scene_file, fps, frame, colour_space, background;
-};
-
-PngText text_chunk_values(const Image& image, const OutputMetadata& metadata) {
-  return {metadata.scene_file, format_frame_rate(frame_rate_from_fps(metadata.fps)), fmt::format("{}", metadata.frame),
-          "sRGB", fmt::format("{} {} {}", image.background.r, image.background.g, image.background.b)};
-}
-
-// Every libpng call, under its setjmp: nothing here owns memory that a longjmp would leak.
-bool write_png(png_structp png, png_infop info, const Image& image, PngText& text, const std::vector<png_bytep>& rows) {
-  if (setjmp(png_jmpbuf(png))) return false;  // NOLINT(cert-err52-cpp): libpng reports errors so
-  png_set_IHDR(png, info, static_cast<png_uint_32>(image.width), static_cast<png_uint_32>(image.height), 8,
-               PNG_COLOR_TYPE_RGB_ALPHA, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-  png_set_oFFs(png, info, 0, 0, PNG_OFFSET_PIXEL);
-  png_set_sRGB_gAMA_and_cHRM(png, info, PNG_sRGB_INTENT_ABSOLUTE);
-  png_time time{};  // fixed_date_time: 2000-01-01 00:00:00
-  time.year = 2000;
-  time.month = 1;
-  time.day = 1;
-  png_set_tIME(png, info, &time);
-  const std::array<std::pair<const char*, std::string*>, 5> entries{{
-      {scene_file_attribute, &text.scene_file},
-      {frames_per_second_attribute, &text.fps},
-      {frame_attribute, &text.frame},
-      {colour_space_attribute, &text.colour_space},
-      {background_attribute, &text.background},
+// The chunks before IDAT, in libpng's order and with its values, as pace wrote them through libpng
+// before (tests/image/test_image_encoding.cpp compares them with OpenImageIO's libpng file).
+void append_header_chunks(std::vector<unsigned char>& file, const Image& image, const OutputMetadata& metadata) {
+  std::size_t at = begin_png_chunk(file, "IHDR");
+  append_big_endian_32(file, static_cast<std::uint32_t>(image.width));
+  append_big_endian_32(file, static_cast<std::uint32_t>(image.height));
+  append_bytes(file, {8, 6, 0, 0, 0});  // 8 bits, RGBA; deflate, adaptive filtering's set, no interlace
+  end_png_chunk(file, at);
+  // sRGB with its gAMA and cHRM fallbacks (PNG 11.3.2.5): gamma 1/2.2 x 100,000, the BT.709
+  // white point and primaries x 100,000; rendering intent 3, absolute colorimetric.
+  at = begin_png_chunk(file, "gAMA");
+  append_big_endian_32(file, 45455);
+  end_png_chunk(file, at);
+  at = begin_png_chunk(file, "sRGB");
+  append_bytes(file, {3});
+  end_png_chunk(file, at);
+  at = begin_png_chunk(file, "cHRM");
+  for (const std::uint32_t value : {31270u, 32900u, 64000u, 33000u, 30000u, 60000u, 15000u, 6000u})
+    append_big_endian_32(file, value);
+  end_png_chunk(file, at);
+  at = begin_png_chunk(file, "oFFs");  // image position 0, 0 in pixels
+  append_big_endian_32(file, 0);
+  append_big_endian_32(file, 0);
+  append_bytes(file, {0});
+  end_png_chunk(file, at);
+  at = begin_png_chunk(file, "tIME");  // fixed_date_time: 2000-01-01 00:00:00
+  append_big_endian_16(file, 2000);
+  append_bytes(file, {1, 1, 0, 0, 0});
+  end_png_chunk(file, at);
+  // The text chunks, in the order pace has always written them. A text ends at its first NUL, as
+  // libpng's did (tEXt cannot hold one).
+  const std::string fps = format_frame_rate(frame_rate_from_fps(metadata.fps));
+  const std::string frame = fmt::format("{}", metadata.frame);
+  const std::string background = fmt::format("{} {} {}", image.background.r, image.background.g, image.background.b);
+  const std::array<std::pair<std::string_view, std::string_view>, 5> texts{{
+      {scene_file_attribute, metadata.scene_file},
+      {frames_per_second_attribute, fps},
+      {frame_attribute, frame},
+      {colour_space_attribute, "sRGB"},
+      {background_attribute, background},
   }};
-  std::array<png_text, entries.size()> chunks{};
-  for (std::size_t i = 0; i < entries.size(); ++i) {
-    chunks[i].compression = PNG_TEXT_COMPRESSION_NONE;
-    chunks[i].key = const_cast<char*>(entries[i].first);
-    chunks[i].text = entries[i].second->data();
-    chunks[i].text_length = entries[i].second->size();
+  for (const auto& [key, value] : texts) {
+    at = begin_png_chunk(file, "tEXt");
+    file.insert(file.end(), key.begin(), key.end());
+    file.push_back(0);
+    const std::string_view text = value.substr(0, value.find('\0'));
+    file.insert(file.end(), text.begin(), text.end());
+    end_png_chunk(file, at);
   }
-  png_set_text(png, info, chunks.data(), static_cast<int>(chunks.size()));
-  png_set_compression_level(png, png_compression_level);
-  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_NONE);
-  png_write_info(png, info);
-  png_write_image(png, const_cast<png_bytepp>(rows.data()));
-  png_write_end(png, info);
-  return true;
 }
 
 }  // namespace
 
 std::vector<unsigned char> encode_png(const Image& image, const OutputMetadata& metadata) {
-  PngBytes pixels = straight_alpha_bytes(image);
-  std::vector<png_bytep> rows(static_cast<std::size_t>(image.height));
-  const std::size_t row_bytes = Image::channels * static_cast<std::size_t>(image.width);
-  for (std::size_t y = 0; y < rows.size(); ++y) rows[y] = pixels.data() + y * row_bytes;
-  PngText text = text_chunk_values(image, metadata);
+  // Kept by the encoding thread from frame to frame: fresh megabytes a frame cost page faults.
+  thread_local PngBytes raw;
+  thread_local PngBytes deflated;
+  thread_local ZlibStream stream;
+  straight_alpha_rows(image, raw);
+  deflated.resize(ZlibStream::bound(raw.size()));
+  const std::size_t deflated_size = stream.compress(raw.data(), raw.size(), deflated.data(), deflated.size());
+  if (deflated_size == 0) throw std::logic_error("PNG: the IDAT stream did not fit in ZlibStream::bound");
 
-  std::vector<unsigned char> bytes;
-  // Room for the file at its largest (stored blocks: the rows, a filter byte each, zlib's 5 bytes a
-  // 16 KiB block, the chunks): it never grows and is never copied; only its written pages are touched.
-  const std::size_t raw = pixels.size() + rows.size();
-  bytes.reserve(raw + raw / 16384 * 5 + 64 * 1024);
-  PngSink sink{&bytes, {}};
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &sink, png_failed, png_warned);
-  png_infop info = png ? png_create_info_struct(png) : nullptr;
-  if (info == nullptr) {
-    png_destroy_write_struct(&png, nullptr);
-    throw std::runtime_error("libpng: out of memory");
-  }
-  png_set_write_fn(png, &sink, append_png_bytes, flush_png_bytes);
-  const bool written = write_png(png, info, image, text, rows);
-  png_destroy_write_struct(&png, &info);
-  if (!written) throw std::runtime_error(fmt::format("libpng: {}", sink.error));
-  return bytes;
+  std::vector<unsigned char> file(png_signature.begin(), png_signature.end());
+  file.reserve(1024 + metadata.scene_file.size() + deflated_size);
+  append_header_chunks(file, image, metadata);
+  append_png_chunk(file, "IDAT", deflated.data(), deflated_size);  // one IDAT: any split decodes alike
+  append_png_chunk(file, "IEND", nullptr, 0);
+  return file;
 }
 
 }  // namespace pace::image

@@ -1,6 +1,6 @@
 #pragma once
-// A frame as the bytes of a PNG file, written through libpng itself (image_output.h says what the
-// file holds).
+// A frame as the bytes of a PNG file, its chunks written by pace (png_chunks.h) and its IDAT
+// deflated by the one engine (zlib_stream.h); image_output.h says what the file holds.
 
 #include <vector>
 
@@ -9,8 +9,7 @@
 
 namespace pace::image {
 
-// The file's bytes; throws std::runtime_error with libpng's message if encoding fails. The image is
-// checked by the caller (write_image): rgba matches width x height.
+// The file's bytes. The image is checked by the caller (write_image): rgba matches width x height.
 std::vector<unsigned char> encode_png(const Image& image, const OutputMetadata& metadata);
 
 }  // namespace pace::image

@@ -1,7 +1,7 @@
 #pragma once
-// Image files: OpenEXR for renders, PNG for quick looks. Written through OpenEXR and libpng
-// themselves (the bytes OpenImageIO's writers gave with the same settings, but for zip and zips EXR,
-// whose chunks pace deflates with libdeflate: the same pixels; docs/images.md); read back through
+// Image files: OpenEXR for renders, PNG for quick looks. EXR written through OpenEXR, PNG's chunks by
+// pace (the bytes OpenImageIO's writers gave with the same settings, but for zip and zips EXR chunks
+// and PNG's IDAT, which pace deflates with ISA-L's igzip: the same pixels; docs/images.md); read back through
 // OpenImageIO by image_input.h (pace_image_input), checked whole on disk by frame_file_check.h.
 
 #include <string>
@@ -37,7 +37,7 @@ struct OutputMetadata {
 // See docs/images.md. Missing directories are created. The file is written under a temporary
 // name in the target directory and renamed into place, so `path` is either the old file or the
 // complete new one. Throws std::invalid_argument for an image whose buffer does not match its
-// size or an unsupported extension, std::runtime_error with OpenEXR's or libpng's message if
+// size or an unsupported extension, std::runtime_error with OpenEXR's message if
 // encoding or writing fails.
 void write_image(const Image& image, const std::string& path, const OutputMetadata& metadata,
                  ExrCompression compression = ExrCompression::zip);
