@@ -3,8 +3,10 @@
 # Builds OLD_COMMIT's `pace` (Release, ccache when installed) in a temporary detached worktree, then
 # renders every scenes/*.json and every tests/gltf/assets file of this tree with both binaries — a
 # few frames each, as EXR and as PNG, with default settings and with --threads 1 — and compares each
-# pair: PNG files byte for byte (cmp), EXR pixels with `idiff -fail 0 -failpercent 0 -warn 0`
-# (OpenImageIO stamps DateTime into EXR headers, so the files themselves always differ).
+# pair: EXR pixels with `idiff -fail 0 -failpercent 0 -warn 0` (OpenImageIO stamps DateTime into EXR
+# headers, so the files themselves always differ); PNG files byte for byte (cmp), else their straight
+# 8-bit codes with `oiiotool --diff` (a commit before the deflate engine's change, a48b6ef, wrote
+# another IDAT stream of the same rows; docs/images.md).
 # NEW_PACE defaults to build/tools/pace (built here when missing). Prints one line per input and
 # variant, then the counts; exits 1 on any difference or on a render only the new binary fails,
 # 0 otherwise. An input the old commit cannot render (a file or feature newer than it) is listed as
@@ -97,7 +99,9 @@ for input in scenes/*.json tests/gltf/assets/*.glb tests/gltf/assets/*.gltf; do
       old_file=$prefix-old.$number.$ext new_file=$prefix-new.$number.$ext
       compared=$((compared + 1))
       if [ "$ext" = png ]; then
-        cmp -s "$old_file" "$new_file" || different+=("$frame")
+        cmp -s "$old_file" "$new_file" || oiiotool --iconfig oiio:UnassociatedAlpha 1 "$old_file" \
+          --iconfig oiio:UnassociatedAlpha 1 "$new_file" --fail 0 --failpercent 0 --warn 0 --diff >/dev/null 2>&1 ||
+          different+=("$frame")
       else
         idiff -fail 0 -failpercent 0 -warn 0 "$old_file" "$new_file" >/dev/null 2>&1 || different+=("$frame")
       fi

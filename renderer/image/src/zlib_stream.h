@@ -12,9 +12,10 @@ struct isal_zstream;
 namespace pace::image {
 
 // igzip's level, 0 (fastest) to 3: 1. Measured on rendered frames (docs/images.md, "Compression"):
-// 8-13x less CPU than libdeflate's level 4 (pace's engine before) for EXR chunks 6-60 % larger,
-// and 60x less than zlib's level 3 for PNGs 55 % smaller to 20 % larger. Level 0 saves a further
-// 10-45 % of that CPU for files 1.3-2.5x larger; 2 gives 1's bytes; 3 costs libdeflate's CPU.
+// 4-14x less CPU than libdeflate's level 4 (pace's EXR engine before) for EXR chunks 6-60 % larger,
+// 20-60x less than zlib's level 3 (PNG's before) for PNGs 55 % smaller to 21 % larger. Level 0
+// saves a further 8-45 % of that CPU for files 1.2-2.5x larger; 2 gives 1's bytes in 1's time; 3
+// costs about libdeflate's CPU.
 inline constexpr int deflate_level = 1;
 
 class ZlibStream {
