@@ -58,58 +58,58 @@ class ChunkRun final : public IlmThread::Task {
     // Kept by each pool thread from frame to frame: a compressor's tables and the buffers are large
     // enough that fresh ones a frame cost more in page faults than the packing itself.
     thread_local std::vector<unsigned char> raw;
+    thread_local std::vector<unsigned char> compressed;
     thread_local std::unique_ptr<ExrZipCompressor> zip_compressor;
     ExrZipCompressor* zip = nullptr;
     if (scanlines_.coding != ExrChunkCoding::none) {
       if (!zip_compressor) zip_compressor = std::make_unique<ExrZipCompressor>();
       zip = zip_compressor.get();
     }
-    const std::size_t raw_chunk = static_cast<std::size_t>(lines) * static_cast<std::size_t>(scanlines_.width) *
-                                  bytes_per_pixel(scanlines_.channels);
-    bytes_.reserve(static_cast<std::size_t>(end_chunk_ - first_chunk_) * (raw_chunk + 2 * sizeof(std::int32_t)));
+    // Only what the file keeps goes into bytes_ (a chunk compressed, or raw when that is not
+    // smaller): a frame's passes are mostly zeros and constant IDs, which compress 100-fold, so
+    // room for the raw chunks there would be memory cleared and faulted in every frame for nothing.
+    if (zip == nullptr) {
+      bytes_.reserve(static_cast<std::size_t>(end_chunk_ - first_chunk_) *
+                     (static_cast<std::size_t>(lines) * static_cast<std::size_t>(scanlines_.width) *
+                          bytes_per_pixel(scanlines_.channels) +
+                      2 * sizeof(std::int32_t)));
+    }
     for (int chunk = first_chunk_; chunk < end_chunk_; ++chunk) {
       const int y = chunk * lines;
       pack_lines(y, std::min(y + lines, scanlines_.height), raw);
+      if (compressed.size() < raw.size()) compressed.resize(raw.size());
+      const std::size_t compressed_size = zip != nullptr ? zip->compress(raw.data(), raw.size(), compressed.data()) : 0;
+      const unsigned char* data = compressed_size == 0 ? raw.data() : compressed.data();  // raw: as EXR allows
+      const std::size_t size = compressed_size == 0 ? raw.size() : compressed_size;
       append_value(bytes_, static_cast<std::int32_t>(y));
-      const std::size_t size_at = bytes_.size();
-      append_value(bytes_, std::int32_t{0});
-      const std::size_t data_at = bytes_.size();
-      bytes_.resize(data_at + raw.size());
-      const std::size_t compressed =
-          zip != nullptr ? zip->compress(raw.data(), raw.size(), bytes_.data() + data_at) : 0;
-      if (compressed == 0) {
-        std::memcpy(bytes_.data() + data_at, raw.data(), raw.size());  // stored raw, as EXR allows
-      } else {
-        bytes_.resize(data_at + compressed);
-      }
-      const auto size = static_cast<std::int32_t>(bytes_.size() - data_at);
-      std::memcpy(bytes_.data() + size_at, &size, sizeof(size));
+      append_value(bytes_, static_cast<std::int32_t>(size));
+      bytes_.insert(bytes_.end(), data, data + size);
     }
   }
 
   // Lines [begin, end): each line's pixels of every channel in turn, in the file's pixel types.
+  // `raw` is sized once (its bytes are all overwritten), not grown channel by channel.
   void pack_lines(int begin, int end, std::vector<unsigned char>& raw) {
     const std::size_t width = static_cast<std::size_t>(scanlines_.width);
     gathered_.resize(width);
-    halves_.resize(width);
-    raw.clear();
+    const std::size_t line_bytes = width * bytes_per_pixel(scanlines_.channels);
+    const std::size_t size = static_cast<std::size_t>(end - begin) * line_bytes;
+    if (raw.size() != size) raw.resize(size);
+    unsigned char* out = raw.data();
     for (int y = begin; y < end; ++y) {
       const std::size_t row = static_cast<std::size_t>(y) * width;
       for (const ExrChannelSource& channel : scanlines_.channels) {
         const float* source = channel.first + row * channel.stride;
-        const std::size_t at = raw.size();
         if (channel.half) {
           // Gathered first: the half conversion runs over contiguous floats.
           for (std::size_t x = 0; x < width; ++x) gathered_[x] = source[x * channel.stride];
-          floats_to_halves(gathered_.data(), halves_.data(), width);
-          raw.resize(at + width * sizeof(std::uint16_t));
-          std::memcpy(raw.data() + at, halves_.data(), width * sizeof(std::uint16_t));
+          floats_to_halves(gathered_.data(), reinterpret_cast<std::uint16_t*>(out), width);
+          out += width * sizeof(std::uint16_t);
         } else {
           // A float goes into the chunk as it is: straight from the film.
-          raw.resize(at + width * sizeof(float));
-          unsigned char* out = raw.data() + at;
           for (std::size_t x = 0; x < width; ++x)
             std::memcpy(out + x * sizeof(float), source + x * channel.stride, sizeof(float));
+          out += width * sizeof(float);
         }
       }
     }
@@ -120,8 +120,7 @@ class ChunkRun final : public IlmThread::Task {
   int end_chunk_;
   std::vector<unsigned char>& bytes_;
   std::exception_ptr& error_;
-  std::vector<float> gathered_;        // one channel of one line, contiguous
-  std::vector<std::uint16_t> halves_;  // the same as halves
+  std::vector<float> gathered_;  // one channel of one line, contiguous
 };
 
 }  // namespace
