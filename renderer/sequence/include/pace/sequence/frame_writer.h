@@ -44,6 +44,13 @@ class FrameWriter {
   [[nodiscard]] double encode_seconds() const noexcept { return encode_seconds_; }
   [[nodiscard]] double wait_seconds() const noexcept { return wait_seconds_; }
 
+  // Frames queued at most: a sequence then has capacity + 2 frames in flight (one tracing, the
+  // queued ones, one being written), each a frame buffer first touched once per process.
+  // Measured (2026-12-22, sphere of bench/user_render_benchmark.sh, 6 alternating rounds at load
+  // 8.4): 1 instead of 2 spared one 16 MiB buffer (0.4-19 ms of page faults on this VM) but no
+  // measurable CPU (EXR 0.77 s against 0.76 s), while the tracer waited for the writer 3.5x longer
+  // (EXR wait_s 0.16 s against 0.045 s) and the wall time grew 6 %; PNG, whose writer keeps up,
+  // did not change. So 2.
   static constexpr std::size_t capacity = 2;
 
  private:
