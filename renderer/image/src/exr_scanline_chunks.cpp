@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <cstdint>
 #include <cstring>
 #include <exception>
 #include <memory>
@@ -74,6 +75,7 @@ class ChunkRun final : public IlmThread::Task {
                           bytes_per_pixel(scanlines_.channels) +
                       2 * sizeof(std::int32_t)));
     }
+    find_rgba_planes();
     for (int chunk = first_chunk_; chunk < end_chunk_; ++chunk) {
       const int y = chunk * lines;
       pack_lines(y, std::min(y + lines, scanlines_.height), raw);
@@ -87,20 +89,58 @@ class ChunkRun final : public IlmThread::Task {
     }
   }
 
+  // Whether the half channels are the four of one interleaved RGBA buffer (an image's beauty): then
+  // each line of it becomes four planes of halves at once (rgba_to_half_planes), and each channel
+  // is copied from its plane. rgba_planes_[c]: the plane of channel c, or -1.
+  void find_rgba_planes() {
+    rgba_ = nullptr;
+    rgba_planes_.assign(scanlines_.channels.size(), -1);
+    std::uintptr_t lowest = UINTPTR_MAX;
+    int halves = 0;
+    for (const ExrChannelSource& channel : scanlines_.channels) {
+      if (!channel.half) continue;
+      ++halves;
+      lowest = std::min(lowest, reinterpret_cast<std::uintptr_t>(channel.first));
+    }
+    if (halves != 4) return;
+    unsigned planes_seen = 0;
+    for (std::size_t c = 0; c < scanlines_.channels.size(); ++c) {
+      const ExrChannelSource& channel = scanlines_.channels[c];
+      if (!channel.half) continue;
+      const std::uintptr_t offset = reinterpret_cast<std::uintptr_t>(channel.first) - lowest;
+      const auto plane = static_cast<unsigned>(offset / sizeof(float));
+      if (channel.stride != 4 || offset % sizeof(float) != 0 || plane >= 4 || (planes_seen & (1u << plane)) != 0) {
+        rgba_planes_.assign(scanlines_.channels.size(), -1);
+        return;
+      }
+      planes_seen |= 1u << plane;
+      rgba_planes_[c] = static_cast<int>(plane);
+      if (plane == 0) rgba_ = channel.first;
+    }
+  }
+
   // Lines [begin, end): each line's pixels of every channel in turn, in the file's pixel types.
   // `raw` is sized once (its bytes are all overwritten), not grown channel by channel.
   void pack_lines(int begin, int end, std::vector<unsigned char>& raw) {
     const std::size_t width = static_cast<std::size_t>(scanlines_.width);
     gathered_.resize(width);
+    if (rgba_ != nullptr) half_planes_.resize(4 * width);
+    std::uint16_t* const planes[4] = {half_planes_.data(), half_planes_.data() + width, half_planes_.data() + 2 * width,
+                                      half_planes_.data() + 3 * width};
     const std::size_t line_bytes = width * bytes_per_pixel(scanlines_.channels);
     const std::size_t size = static_cast<std::size_t>(end - begin) * line_bytes;
     if (raw.size() != size) raw.resize(size);
     unsigned char* out = raw.data();
     for (int y = begin; y < end; ++y) {
       const std::size_t row = static_cast<std::size_t>(y) * width;
-      for (const ExrChannelSource& channel : scanlines_.channels) {
+      if (rgba_ != nullptr) rgba_to_half_planes(rgba_ + row * 4, planes, width);
+      for (std::size_t c = 0; c < scanlines_.channels.size(); ++c) {
+        const ExrChannelSource& channel = scanlines_.channels[c];
         const float* source = channel.first + row * channel.stride;
-        if (channel.half) {
+        if (rgba_planes_[c] >= 0) {
+          std::memcpy(out, planes[rgba_planes_[c]], width * sizeof(std::uint16_t));
+          out += width * sizeof(std::uint16_t);
+        } else if (channel.half) {
           // Gathered first: the half conversion runs over contiguous floats.
           for (std::size_t x = 0; x < width; ++x) gathered_[x] = source[x * channel.stride];
           floats_to_halves(gathered_.data(), reinterpret_cast<std::uint16_t*>(out), width);
@@ -121,6 +161,9 @@ class ChunkRun final : public IlmThread::Task {
   std::vector<unsigned char>& bytes_;
   std::exception_ptr& error_;
   std::vector<float> gathered_;  // one channel of one line, contiguous
+  const float* rgba_ = nullptr;  // the interleaved RGBA buffer of the half channels, if they are one
+  std::vector<int> rgba_planes_;
+  std::vector<std::uint16_t> half_planes_;  // one line of it: R, G, B, A planes of halves
 };
 
 }  // namespace

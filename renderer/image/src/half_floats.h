@@ -11,4 +11,9 @@ namespace pace::image {
 // F16C instruction where the processor has it.
 void floats_to_halves(const float* floats, std::uint16_t* halves, std::size_t count) noexcept;
 
+// The same rounding, from `count` pixels of four interleaved floats (RGBA) to four planes:
+// planes[c][i] = the half of floats[4 * i + c]. Four pixels at a time by F16C (a 4x4 transpose
+// in registers), so an image's RGBA rows need no gathering into one contiguous channel first.
+void rgba_to_half_planes(const float* floats, std::uint16_t* const planes[4], std::size_t count) noexcept;
+
 }  // namespace pace::image
