@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <cstdint>
 #include <cstring>
 #include <exception>
 #include <memory>
@@ -58,58 +59,97 @@ class ChunkRun final : public IlmThread::Task {
     // Kept by each pool thread from frame to frame: a compressor's tables and the buffers are large
     // enough that fresh ones a frame cost more in page faults than the packing itself.
     thread_local std::vector<unsigned char> raw;
+    thread_local std::vector<unsigned char> compressed;
     thread_local std::unique_ptr<ExrZipCompressor> zip_compressor;
     ExrZipCompressor* zip = nullptr;
     if (scanlines_.coding != ExrChunkCoding::none) {
       if (!zip_compressor) zip_compressor = std::make_unique<ExrZipCompressor>();
       zip = zip_compressor.get();
     }
-    const std::size_t raw_chunk = static_cast<std::size_t>(lines) * static_cast<std::size_t>(scanlines_.width) *
-                                  bytes_per_pixel(scanlines_.channels);
-    bytes_.reserve(static_cast<std::size_t>(end_chunk_ - first_chunk_) * (raw_chunk + 2 * sizeof(std::int32_t)));
+    // Only what the file keeps goes into bytes_ (a chunk compressed, or raw when that is not
+    // smaller): a frame's passes are mostly zeros and constant IDs, which compress 100-fold, so
+    // room for the raw chunks there would be memory cleared and faulted in every frame for nothing.
+    if (zip == nullptr) {
+      bytes_.reserve(static_cast<std::size_t>(end_chunk_ - first_chunk_) *
+                     (static_cast<std::size_t>(lines) * static_cast<std::size_t>(scanlines_.width) *
+                          bytes_per_pixel(scanlines_.channels) +
+                      2 * sizeof(std::int32_t)));
+    }
+    find_rgba_planes();
     for (int chunk = first_chunk_; chunk < end_chunk_; ++chunk) {
       const int y = chunk * lines;
       pack_lines(y, std::min(y + lines, scanlines_.height), raw);
+      if (compressed.size() < raw.size()) compressed.resize(raw.size());
+      const std::size_t compressed_size = zip != nullptr ? zip->compress(raw.data(), raw.size(), compressed.data()) : 0;
+      const unsigned char* data = compressed_size == 0 ? raw.data() : compressed.data();  // raw: as EXR allows
+      const std::size_t size = compressed_size == 0 ? raw.size() : compressed_size;
       append_value(bytes_, static_cast<std::int32_t>(y));
-      const std::size_t size_at = bytes_.size();
-      append_value(bytes_, std::int32_t{0});
-      const std::size_t data_at = bytes_.size();
-      bytes_.resize(data_at + raw.size());
-      const std::size_t compressed =
-          zip != nullptr ? zip->compress(raw.data(), raw.size(), bytes_.data() + data_at) : 0;
-      if (compressed == 0) {
-        std::memcpy(bytes_.data() + data_at, raw.data(), raw.size());  // stored raw, as EXR allows
-      } else {
-        bytes_.resize(data_at + compressed);
+      append_value(bytes_, static_cast<std::int32_t>(size));
+      bytes_.insert(bytes_.end(), data, data + size);
+    }
+  }
+
+  // Whether the half channels are the four of one interleaved RGBA buffer (an image's beauty): then
+  // each line of it becomes four planes of halves at once (rgba_to_half_planes), and each channel
+  // is copied from its plane. rgba_planes_[c]: the plane of channel c, or -1.
+  void find_rgba_planes() {
+    rgba_ = nullptr;
+    rgba_planes_.assign(scanlines_.channels.size(), -1);
+    std::uintptr_t lowest = UINTPTR_MAX;
+    int halves = 0;
+    for (const ExrChannelSource& channel : scanlines_.channels) {
+      if (!channel.half) continue;
+      ++halves;
+      lowest = std::min(lowest, reinterpret_cast<std::uintptr_t>(channel.first));
+    }
+    if (halves != 4) return;
+    unsigned planes_seen = 0;
+    for (std::size_t c = 0; c < scanlines_.channels.size(); ++c) {
+      const ExrChannelSource& channel = scanlines_.channels[c];
+      if (!channel.half) continue;
+      const std::uintptr_t offset = reinterpret_cast<std::uintptr_t>(channel.first) - lowest;
+      const auto plane = static_cast<unsigned>(offset / sizeof(float));
+      if (channel.stride != 4 || offset % sizeof(float) != 0 || plane >= 4 || (planes_seen & (1u << plane)) != 0) {
+        rgba_planes_.assign(scanlines_.channels.size(), -1);
+        return;
       }
-      const auto size = static_cast<std::int32_t>(bytes_.size() - data_at);
-      std::memcpy(bytes_.data() + size_at, &size, sizeof(size));
+      planes_seen |= 1u << plane;
+      rgba_planes_[c] = static_cast<int>(plane);
+      if (plane == 0) rgba_ = channel.first;
     }
   }
 
   // Lines [begin, end): each line's pixels of every channel in turn, in the file's pixel types.
+  // `raw` is sized once (its bytes are all overwritten), not grown channel by channel.
   void pack_lines(int begin, int end, std::vector<unsigned char>& raw) {
     const std::size_t width = static_cast<std::size_t>(scanlines_.width);
     gathered_.resize(width);
-    halves_.resize(width);
-    raw.clear();
+    if (rgba_ != nullptr) half_planes_.resize(4 * width);
+    std::uint16_t* const planes[4] = {half_planes_.data(), half_planes_.data() + width, half_planes_.data() + 2 * width,
+                                      half_planes_.data() + 3 * width};
+    const std::size_t line_bytes = width * bytes_per_pixel(scanlines_.channels);
+    const std::size_t size = static_cast<std::size_t>(end - begin) * line_bytes;
+    if (raw.size() != size) raw.resize(size);
+    unsigned char* out = raw.data();
     for (int y = begin; y < end; ++y) {
       const std::size_t row = static_cast<std::size_t>(y) * width;
-      for (const ExrChannelSource& channel : scanlines_.channels) {
+      if (rgba_ != nullptr) rgba_to_half_planes(rgba_ + row * 4, planes, width);
+      for (std::size_t c = 0; c < scanlines_.channels.size(); ++c) {
+        const ExrChannelSource& channel = scanlines_.channels[c];
         const float* source = channel.first + row * channel.stride;
-        const std::size_t at = raw.size();
-        if (channel.half) {
+        if (rgba_planes_[c] >= 0) {
+          std::memcpy(out, planes[rgba_planes_[c]], width * sizeof(std::uint16_t));
+          out += width * sizeof(std::uint16_t);
+        } else if (channel.half) {
           // Gathered first: the half conversion runs over contiguous floats.
           for (std::size_t x = 0; x < width; ++x) gathered_[x] = source[x * channel.stride];
-          floats_to_halves(gathered_.data(), halves_.data(), width);
-          raw.resize(at + width * sizeof(std::uint16_t));
-          std::memcpy(raw.data() + at, halves_.data(), width * sizeof(std::uint16_t));
+          floats_to_halves(gathered_.data(), reinterpret_cast<std::uint16_t*>(out), width);
+          out += width * sizeof(std::uint16_t);
         } else {
           // A float goes into the chunk as it is: straight from the film.
-          raw.resize(at + width * sizeof(float));
-          unsigned char* out = raw.data() + at;
           for (std::size_t x = 0; x < width; ++x)
             std::memcpy(out + x * sizeof(float), source + x * channel.stride, sizeof(float));
+          out += width * sizeof(float);
         }
       }
     }
@@ -120,8 +160,10 @@ class ChunkRun final : public IlmThread::Task {
   int end_chunk_;
   std::vector<unsigned char>& bytes_;
   std::exception_ptr& error_;
-  std::vector<float> gathered_;        // one channel of one line, contiguous
-  std::vector<std::uint16_t> halves_;  // the same as halves
+  std::vector<float> gathered_;  // one channel of one line, contiguous
+  const float* rgba_ = nullptr;  // the interleaved RGBA buffer of the half channels, if they are one
+  std::vector<int> rgba_planes_;
+  std::vector<std::uint16_t> half_planes_;  // one line of it: R, G, B, A planes of halves
 };
 
 }  // namespace
