@@ -4,7 +4,7 @@
 //
 //   primary_rays_benchmark --obj mesh.obj [--size W H] [--vp X Y Z] [--vi X Y Z] [--vu X Y Z]
 //                          [--fov DEGREES] [--skip N] [--frames N] [--write image.png]
-//                          [Google Benchmark flags]
+//                          [--only pace|ceiling|instanced] [Google Benchmark flags]
 //
 // Camera options mean what they mean to `viewer`. Each timed iteration renders one frame with pace
 // (one Renderer::render call, one sample per pixel, only an ambient light, so no shadow rays:
@@ -13,6 +13,8 @@
 // timed on its own. Prints PACE_MRAYS_PER_S_AVG, CEILING_MRAYS_PER_S_AVG,
 // INSTANCED_CEILING_MRAYS_PER_S_AVG, PACE_OVER_CEILING and PACE_OVER_INSTANCED_CEILING (medians of
 // the per-round ratios: robust to load from other processes that hits one frame of a round).
+// `--only` renders that contender alone, for a profiler (perf record) to see one at a time; the
+// others' figures and the ratios are then 0.
 
 #include <algorithm>
 #include <chrono>
@@ -42,7 +44,15 @@ struct Options {
   int skip = 2;       // frames rendered before timing, like viewer --benchmark's first number
   int frames = 10;    // timed frames
   std::string image;  // --write: also save one frame here, to check the view matches viewer's
+  int only = -1;      // --only: the one contender timed (0 pace, 1 ceiling, 2 instanced); -1 all three
 };
+
+int contender_named(const std::string& name) {
+  if (name == "pace") return 0;
+  if (name == "ceiling") return 1;
+  if (name == "instanced") return 2;
+  throw std::invalid_argument("--only takes pace, ceiling or instanced, not " + name);
+}
 
 // Removes this program's options from argv, leaving Google Benchmark's.
 Options take_options(int& argc, char** argv) {
@@ -76,6 +86,8 @@ Options take_options(int& argc, char** argv) {
       options.skip = static_cast<int>(number(i));
     } else if (arg == "--write" && i + 1 < argc) {
       options.image = argv[++i];
+    } else if (arg == "--only" && i + 1 < argc) {
+      options.only = contender_named(argv[++i]);
     } else if (arg == "--frames") {
       options.frames = static_cast<int>(number(i));
     } else {
@@ -138,25 +150,29 @@ void primary_rays(benchmark::State& state, const Options& options, const pace::w
     }
     return seconds_since(start);
   };
+  const auto timed = [&](int contender) { return options.only < 0 || options.only == contender; };
   for (int i = 0; i < options.skip; ++i)
-    for (int contender = 0; contender < 3; ++contender) run(contender);
+    for (int contender = 0; contender < 3; ++contender)
+      if (timed(contender)) run(contender);
   double total[3] = {0, 0, 0};
   std::vector<double> ratios, instanced_ratios;
   int round = 0;
   for (auto _ : state) {
-    double seconds[3];
+    double seconds[3] = {0, 0, 0};
     for (int k = 0; k < 3; ++k) {  // rotate the order, so no contender always runs first
       const int contender = (round + k) % 3;
-      seconds[contender] = run(contender);
+      if (timed(contender)) seconds[contender] = run(contender);
     }
     ++round;
     for (int c = 0; c < 3; ++c) total[c] += seconds[c];
-    ratios.push_back(seconds[1] / seconds[0]);  // same rays: the ratio of rates
-    instanced_ratios.push_back(seconds[2] / seconds[0]);
+    if (options.only < 0) {
+      ratios.push_back(seconds[1] / seconds[0]);  // same rays: the ratio of rates
+      instanced_ratios.push_back(seconds[2] / seconds[0]);
+    }
   }
   const double rays = static_cast<double>(rays_per_frame) * round;
-  g_result = {rays / total[0] / 1e6, rays / total[1] / 1e6, rays / total[2] / 1e6, median(ratios),
-              median(instanced_ratios)};
+  const auto rate = [&](int c) { return total[c] > 0 ? rays / total[c] / 1e6 : 0.0; };
+  g_result = {rate(0), rate(1), rate(2), median(ratios), median(instanced_ratios)};
   state.counters["pace_Mrays/s"] = g_result.pace_mrays;
   state.counters["ceiling_Mrays/s"] = g_result.ceiling_mrays;
   state.counters["pace/ceiling"] = g_result.median_ratio;

@@ -4,15 +4,20 @@
 // pipeline marks them), and rendered by two renderers in turn, one baking and one not (pace's
 // default), so the load of a shared machine falls on both.
 //
-//   still_benchmark [--size W H] [--rounds R] [--threads N]
+//   still_benchmark [--size W H] [--rounds R] [--threads N] [--scene FILE]... [--digest]
 //
 // Scenes: `preview` (scenes/preview.json, 4 spp: three still objects, five moving), `many_still`
 // (1,000 still boxes, each turned and scaled, and one moving ball, 1 spp), `all_still` (the same
 // boxes and ball, the ball still too, under a moving camera, 1 spp). Per scene and round: ms per
 // frame of Renderer::render (setup, still scene or top level, trace; the first frame's baking
 // included), Mrays/s by trace time, and baked/instanced of both; then the median ratio over rounds.
+// `--scene` adds a scene file (its objects marked still as the pipeline marks them). `--digest`
+// also prints, per scene and renderer, an FNV-1a hash of the first round's frames' pixel bytes, so
+// that two builds' renders can be compared bit for bit (a change that must keep baked renders
+// byte-identical: run both builds, compare the PACE_FRAMES_DIGEST lines).
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <sstream>
 #include <string>
@@ -60,15 +65,27 @@ std::string boxes_scene(bool ball_moves) {
 struct Totals {
   double seconds = 0, trace = 0;
   std::uint64_t rays = 0;
+  std::uint64_t digest = 0xcbf29ce484222325ULL;  // FNV-1a's offset basis
 };
 
-void measure(const std::string& name, const pace::scene::Scene& scene, int width, int height, int threads, int rounds) {
+// FNV-1a over the bytes of the image's pixels (beauty and passes), continuing `digest`.
+std::uint64_t digest_of(const pace::image::Image& image, std::uint64_t digest) {
+  for (const pace::image::PixelBuffer* buffer : {&image.rgba, &image.aovs}) {
+    const auto* bytes = reinterpret_cast<const unsigned char*>(buffer->data());
+    for (std::size_t i = 0; i < buffer->size() * sizeof(float); ++i) digest = (digest ^ bytes[i]) * 0x100000001b3ULL;
+  }
+  return digest;
+}
+
+void measure(const std::string& name, const pace::scene::Scene& scene, int width, int height, int threads, int rounds,
+             bool digest) {
   const pace::scene::ScenePrototypes prototypes = pace::scene::build_prototypes(scene);
   const std::vector<bool> still = pace::sequence::still_objects(scene);
   const pace::trace::RenderSettings settings{width, height, scene.image.samples, threads, 0.0, false};
   pace::trace::RenderSettings baking = settings;
   baking.bake_still = true;
   std::vector<double> ratios;
+  std::uint64_t first_digests[2] = {0, 0};  // instanced, baked
   for (int round = 0; round < rounds; ++round) {
     // Fresh renderers each round, so each round pays the still scene's one build.
     pace::trace::Renderer instanced(prototypes.prototypes, settings);
@@ -85,12 +102,14 @@ void measure(const std::string& name, const pace::scene::Scene& scene, int width
         totals.seconds += seconds_since(start);
         totals.trace += stats.trace_seconds;
         totals.rays += stats.rays;
+        if (digest && round == 0) totals.digest = digest_of(image, totals.digest);
       };
       // Alternating which goes first, so neither always finds the caches warm.
       if (frame % 2 == 0) render(instanced, through_instances);
       render(baked, without);
       if (frame % 2 != 0) render(instanced, through_instances);
     }
+    if (round == 0) first_digests[0] = through_instances.digest, first_digests[1] = without.digest;
     const int frames = scene.frame_end - scene.frame_start + 1;
     ratios.push_back(without.seconds / through_instances.seconds);
     std::printf(
@@ -102,6 +121,11 @@ void measure(const std::string& name, const pace::scene::Scene& scene, int width
         (static_cast<double>(without.rays) / without.trace) /
             (static_cast<double>(through_instances.rays) / through_instances.trace));
   }
+  if (digest) {
+    // Fresh renderers as in round 0, frames in order: the digests of that round's frames.
+    std::printf("PACE_FRAMES_DIGEST %s instanced %016llx baked %016llx\n", name.c_str(),
+                static_cast<unsigned long long>(first_digests[0]), static_cast<unsigned long long>(first_digests[1]));
+  }
   std::sort(ratios.begin(), ratios.end());
   std::printf("PACE_BAKED_OVER_INSTANCED %s %.3f (median frame time ratio of %d rounds; < 1: faster)\n", name.c_str(),
               ratios[ratios.size() / 2], rounds);
@@ -111,6 +135,8 @@ void measure(const std::string& name, const pace::scene::Scene& scene, int width
 
 int main(int argc, char** argv) {
   int width = 640, height = 360, rounds = 3, threads = 0;
+  bool digest = false;
+  std::vector<std::string> scene_files;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--size" && i + 2 < argc) {
@@ -120,13 +146,23 @@ int main(int argc, char** argv) {
       rounds = std::stoi(argv[++i]);
     } else if (arg == "--threads" && i + 1 < argc) {
       threads = std::stoi(argv[++i]);
+    } else if (arg == "--scene" && i + 1 < argc) {
+      scene_files.emplace_back(argv[++i]);
+    } else if (arg == "--digest") {
+      digest = true;
     } else {
-      std::fprintf(stderr, "usage: still_benchmark [--size W H] [--rounds R] [--threads N]\n");
+      std::fprintf(stderr,
+                   "usage: still_benchmark [--size W H] [--rounds R] [--threads N] [--scene FILE]... [--digest]\n");
       return 2;
     }
   }
-  measure("preview", pace::scene::load_scene(PACE_SOURCE_DIR "/scenes/preview.json"), width, height, threads, rounds);
-  measure("many_still", pace::scene::parse_scene(boxes_scene(true), "many_still.json"), width, height, threads, rounds);
-  measure("all_still", pace::scene::parse_scene(boxes_scene(false), "all_still.json"), width, height, threads, rounds);
+  measure("preview", pace::scene::load_scene(PACE_SOURCE_DIR "/scenes/preview.json"), width, height, threads, rounds,
+          digest);
+  measure("many_still", pace::scene::parse_scene(boxes_scene(true), "many_still.json"), width, height, threads, rounds,
+          digest);
+  measure("all_still", pace::scene::parse_scene(boxes_scene(false), "all_still.json"), width, height, threads, rounds,
+          digest);
+  for (const std::string& file : scene_files)
+    measure(file, pace::scene::load_scene(file), width, height, threads, rounds, digest);
   return 0;
 }
