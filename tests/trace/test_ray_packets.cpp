@@ -49,8 +49,7 @@ TEST_CASE("camera packets at a tile edge: inactive lanes are empty segments, act
     const Camera camera(pose, 97, 61);
     // The packet at (96, 60), the bottom-right corner of a 97 x 61 image: only lane 0 is inside.
     const int x0 = 96, y0 = 60;
-    LaneBits active[packet_size];
-    for (int lane = 0; lane < packet_size; ++lane) active[lane] = lane_bits(lane == 0);
+    const LaneMask active = 1;
     float u[packet_size], v[packet_size];
     for (int lane = 0; lane < packet_size; ++lane) {
       u[lane] = lane_offsets.x[lane] + 0.25f;
@@ -58,9 +57,11 @@ TEST_CASE("camera packets at a tile edge: inactive lanes are empty segments, act
     }
     alignas(64) RayHitPacket packet;
     fill_with_nan(packet);  // what an uninitialised packet may hold
+    const bool perspective = projection == CameraPose::Projection::perspective;
+    const PacketCamera packet_camera(camera.ray_basis(), perspective);
     prepare_camera_packet(packet, 0.0f);
-    generate_camera_rays(packet_basis(camera.ray_basis(), x0, y0), projection == CameraPose::Projection::perspective, u,
-                         v, active, packet);
+    if (perspective) set_camera_origin(packet, packet_camera);
+    generate_camera_rays(packet_basis(packet_camera, x0, y0), perspective, u, v, active, packet);
     CHECK(malformed_lanes(packet.ray) == 0);
     for (int lane = 1; lane < packet_size; ++lane) {
       INFO("lane " << lane);

@@ -74,3 +74,52 @@ TEST_CASE("pixels that only miss hold the background bit for bit, with and witho
   CHECK(missed > 16 * 30);  // more than 30 whole packets' worth
   CHECK(covered > 40);
 }
+
+// A packet no sample of which hits writes the background without summing samples
+// (tile_tracer.cpp's MissPixel); a pixel that misses in a packet that hits elsewhere goes through
+// the film's sums. Both must give the film's mean of the samples' background: summed in sample
+// order in float, times 1 / samples. With 3 samples of 0.1 that is 0.10000001f, not 0.1f, so a
+// shortcut that skipped the sums would show here; and both kinds of packet must agree.
+TEST_CASE("pixels that only miss hold the film's float mean of the background, in whole and in partly hit packets",
+          "[render][background]") {
+  const int side = 32, samples = 3;
+  FrameDescription frame;
+  frame.camera.projection = CameraPose::Projection::orthographic;
+  frame.camera.position = {0, 0, 10};
+  frame.camera.look_at = {0, 0, 0};
+  frame.camera.view_height = 8;
+  frame.lights = {ambient_light()};
+  frame.instances = {instance_at(0, {0.3, 0.1, 0})};
+  frame.background = {0.1, 0.2, 0.3};
+  const Image image = Renderer({background_square(glm::vec3(0.0f))}, {side, side, samples, 0, 0.0}).render(frame);
+
+  const auto film_mean = [](float value) {  // the sum in sample order, then the mean
+    float sum = value;
+    sum = sum + value;
+    sum = sum + value;
+    return sum * (1.0f / 3.0f);
+  };
+  REQUIRE(float_bits(film_mean(0.1f)) != float_bits(0.1f));  // the case this test is for
+  const glm::vec3 expected{film_mean(0.1f), film_mean(0.2f), film_mean(0.3f)};
+  const auto packet_hit = [&](int x, int y) {  // whether any pixel of (x, y)'s 4 x 4 packet is covered
+    for (int py = y / 4 * 4; py < y / 4 * 4 + 4; ++py)
+      for (int px = x / 4 * 4; px < x / 4 * 4 + 4; ++px)
+        if (image.alpha(px, py) != 0.0f) return true;
+    return false;
+  };
+  int in_hit_packets = 0, in_missed_packets = 0;
+  for (int y = 0; y < side; ++y) {
+    for (int x = 0; x < side; ++x) {
+      if (image.alpha(x, y) != 0.0f) continue;
+      (packet_hit(x, y) ? in_hit_packets : in_missed_packets) += 1;
+      INFO("pixel " << x << ", " << y);
+      const glm::vec3 rgb = image.pixel(x, y);
+      CHECK(float_bits(rgb.r) == float_bits(expected.r));
+      CHECK(float_bits(rgb.g) == float_bits(expected.g));
+      CHECK(float_bits(rgb.b) == float_bits(expected.b));
+      CHECK(float_bits(image.alpha(x, y)) == float_bits(0.0f));
+    }
+  }
+  CHECK(in_hit_packets > 8);           // missed pixels beside covered ones, through the film's sums
+  CHECK(in_missed_packets > 16 * 30);  // whole packets that missed
+}

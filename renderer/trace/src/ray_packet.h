@@ -39,7 +39,7 @@ constexpr int lane_count(LaneMask mask) noexcept {
 // Embree's validity array for the lanes in `mask`.
 struct alignas(64) ValidLanes {
   int lane[packet_size];
-  explicit ValidLanes(LaneMask mask) noexcept {
+  constexpr explicit ValidLanes(LaneMask mask) noexcept : lane() {
     for (int i = 0; i < packet_size; ++i) lane[i] = (mask >> i) & 1u ? lane_on : 0;
   }
 };
