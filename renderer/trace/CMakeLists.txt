@@ -3,9 +3,9 @@
 # render stats) need only glm, pace_world and pace_image.
 pace_add_library(pace_trace
   SOURCES src/aov_film.cpp src/camera_packet.cpp src/crypto_film.cpp src/deforming_meshes.cpp src/embree_device.cpp
-          src/instance_layer.cpp src/instance_motion.cpp src/material_mattes.cpp src/material_shading.cpp
-          src/pixel_projection.cpp src/prototype_scene.cpp src/renderer.cpp src/shading.cpp src/still_layer.cpp
-          src/surface.cpp src/tile_tracer.cpp
+          src/hit_filters.cpp src/instance_layer.cpp src/instance_motion.cpp src/material_mattes.cpp
+          src/material_shading.cpp src/pixel_projection.cpp src/prototype_scene.cpp src/renderer.cpp src/shading.cpp
+          src/still_layer.cpp src/surface.cpp src/tile_tracer.cpp
   PUBLIC pace_world pace_image glm::glm
   PRIVATE embree TBB::tbb fmt::fmt)
 # The tracer's lane loops (ray generation, surfaces, shading) are written for the compiler to run

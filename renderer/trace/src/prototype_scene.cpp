@@ -6,6 +6,7 @@
 
 #include <fmt/core.h>
 
+#include "hit_filters.h"
 #include "pace/world/finite.h"
 
 namespace pace::trace {
@@ -86,32 +87,6 @@ void validate_materials(const world::Prototype& prototype, std::size_t index) {
   }
 }
 
-// Embree's filters for meshes with MASK or single-sided materials: a hit that is not there is
-// rejected, and Embree goes on to the next one. Rays and hits are in the prototype's object space.
-// Pure functions of the hit, so the image does not depend on the order Embree finds hits in.
-// Intersection rays are camera rays (shadow rays only ask for occlusion).
-void filter_camera_hits(const RTCFilterFunctionNArguments* args) noexcept {
-  const auto* materials = static_cast<const PrototypeMaterials*>(args->geometryUserPtr);
-  for (unsigned i = 0; i < args->N; ++i) {
-    if (args->valid[i] != -1) continue;
-    const glm::vec3 direction(RTCRayN_dir_x(args->ray, args->N, i), RTCRayN_dir_y(args->ray, args->N, i),
-                              RTCRayN_dir_z(args->ray, args->N, i));
-    if (!materials->is_seen(RTCHitN_primID(args->hit, args->N, i), RTCHitN_u(args->hit, args->N, i),
-                            RTCHitN_v(args->hit, args->N, i), direction))
-      args->valid[i] = 0;
-  }
-}
-
-void filter_shadow_hits(const RTCFilterFunctionNArguments* args) noexcept {
-  const auto* materials = static_cast<const PrototypeMaterials*>(args->geometryUserPtr);
-  for (unsigned i = 0; i < args->N; ++i) {
-    if (args->valid[i] != -1) continue;
-    if (!materials->is_opaque(RTCHitN_primID(args->hit, args->N, i), RTCHitN_u(args->hit, args->N, i),
-                              RTCHitN_v(args->hit, args->N, i)))
-      args->valid[i] = 0;
-  }
-}
-
 }  // namespace
 
 void validate_prototype(const world::Prototype& prototype, std::size_t index) {
@@ -185,11 +160,7 @@ EmbreeScene build_prototype_scene(const EmbreeDevice& device, const world::Proto
   EmbreeGeometry geometry = prototype.kind == world::Prototype::Kind::sphere ? sphere_geometry(device, prototype)
                                                                              : mesh_geometry(device, prototype.mesh);
   rtcSetGeometryBuildQuality(geometry.get(), deforming ? RTC_BUILD_QUALITY_REFIT : RTC_BUILD_QUALITY_HIGH);
-  if (materials != nullptr) {
-    rtcSetGeometryUserData(geometry.get(), const_cast<PrototypeMaterials*>(materials));
-    if (materials->filters_camera_rays()) rtcSetGeometryIntersectFilterFunction(geometry.get(), filter_camera_hits);
-    if (materials->filters_shadow_rays()) rtcSetGeometryOccludedFilterFunction(geometry.get(), filter_shadow_hits);
-  }
+  if (materials != nullptr) set_object_space_filters(geometry.get(), *materials);
   rtcCommitGeometry(geometry.get());
   rtcAttachGeometryByID(scene.get(), geometry.get(), 0);  // the scene keeps its own reference
   rtcCommitScene(scene.get());

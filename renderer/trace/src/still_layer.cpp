@@ -2,17 +2,10 @@
 
 #include <algorithm>
 
+#include "hit_filters.h"
 #include "prototype_scene.h"
 
 namespace pace::trace {
-
-// A baked mesh's filter data: its prototype's materials judge each hit in object space. Outside the
-// anonymous namespace because StillLayer::Entry holds one (a unity build includes this file, and a
-// class with a member of internal-linkage type is then -Wsubobject-linkage).
-struct BakedFilter {
-  const PrototypeMaterials* materials = nullptr;
-  glm::mat3 to_object{1.0f};  // world directions into the prototype's object space
-};
 
 namespace {
 
@@ -39,30 +32,6 @@ class GeometrySharing {
  private:
   std::vector<bool> shared_;
 };
-
-// Embree's filters for a baked mesh (prototype_scene.cpp's, with the ray direction taken back into
-// object space, where single-sided faces are judged). Pure functions of the hit.
-void baked_camera_filter(const RTCFilterFunctionNArguments* args) noexcept {
-  const auto* filter = static_cast<const BakedFilter*>(args->geometryUserPtr);
-  for (unsigned i = 0; i < args->N; ++i) {
-    if (args->valid[i] != -1) continue;
-    const glm::vec3 direction(RTCRayN_dir_x(args->ray, args->N, i), RTCRayN_dir_y(args->ray, args->N, i),
-                              RTCRayN_dir_z(args->ray, args->N, i));
-    if (!filter->materials->is_seen(RTCHitN_primID(args->hit, args->N, i), RTCHitN_u(args->hit, args->N, i),
-                                    RTCHitN_v(args->hit, args->N, i), filter->to_object * direction))
-      args->valid[i] = 0;
-  }
-}
-
-void baked_shadow_filter(const RTCFilterFunctionNArguments* args) noexcept {
-  const PrototypeMaterials& materials = *static_cast<const BakedFilter*>(args->geometryUserPtr)->materials;
-  for (unsigned i = 0; i < args->N; ++i) {
-    if (args->valid[i] == -1 &&
-        !materials.is_opaque(RTCHitN_primID(args->hit, args->N, i), RTCHitN_u(args->hit, args->N, i),
-                             RTCHitN_v(args->hit, args->N, i)))
-      args->valid[i] = 0;
-  }
-}
 
 }  // namespace
 
@@ -161,9 +130,7 @@ RTCScene StillLayer::update(const std::vector<world::Instance>& instances, const
     const PrototypeMaterials* filtering = materials[entry.prototype].get();
     if (filtering != nullptr && (filtering->filters_camera_rays() || filtering->filters_shadow_rays())) {
       entry.filter = std::make_unique<BakedFilter>(BakedFilter{filtering, glm::mat3(glm::inverse(linear))});
-      rtcSetGeometryUserData(geometry.get(), entry.filter.get());
-      if (filtering->filters_camera_rays()) rtcSetGeometryIntersectFilterFunction(geometry.get(), baked_camera_filter);
-      if (filtering->filters_shadow_rays()) rtcSetGeometryOccludedFilterFunction(geometry.get(), baked_shadow_filter);
+      set_world_space_filters(geometry.get(), *entry.filter);
     }
     rtcSetGeometryBuildQuality(geometry.get(), RTC_BUILD_QUALITY_HIGH);
     rtcCommitGeometry(geometry.get());
