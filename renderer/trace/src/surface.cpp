@@ -131,23 +131,9 @@ void geometric_normals(const RayHitPacket& __restrict packet, const LaneInts& __
   }
 }
 
-// The instance every hit lane belongs to, or null if they differ or one moves.
-const InstanceShading* shared_still_instance(const FrameContext& frame, const RayHitPacket& packet,
-                                             LaneMask hits) noexcept {
-  const unsigned id = packet.hit.instID[0][std::countr_zero(hits)];
-  LaneBits differs = 0;  // branch-free over all lanes
-  for (int i = 0; i < packet_size; ++i)
-    differs |= lane_bits(packet.hit.instID[0][i] != id) & lane_bits((hits >> i) & 1u);
-  if (differs != 0) return nullptr;
-  const InstanceShading& instance = frame.instances[id];
-  return instance.moving ? nullptr : &instance;
-}
-
-}  // namespace
-
-void read_surfaces(const FrameContext& frame, const RayHitPacket& __restrict packet, LaneMask hits,
-                   SurfaceDetail detail, SurfacePacket& __restrict surfaces) noexcept {
-  surfaces.hits = hits;
+// Each lane's material from its own instance (surface_material()).
+void read_materials(const FrameContext& frame, const RayHitPacket& __restrict packet, LaneMask hits,
+                    SurfacePacket& __restrict surfaces) noexcept {
   for (int lane = 0; lane < packet_size; ++lane) {
     const bool is_hit = (hits >> lane) & 1u;
     const MaterialSample material =
@@ -162,11 +148,50 @@ void read_surfaces(const FrameContext& frame, const RayHitPacket& __restrict pac
       surfaces.emissive_b[lane] = material.emissive.b;
     }
   }
+}
+
+// The instance every hit lane belongs to when it is one (hits != 0), else null.
+const InstanceShading* shared_instance(const FrameContext& frame, const RayHitPacket& packet, LaneMask hits) noexcept {
+  const unsigned id = packet.hit.instID[0][std::countr_zero(hits)];
+  LaneBits differs = 0;  // branch-free over all lanes
+  for (int i = 0; i < packet_size; ++i)
+    differs |= lane_bits(packet.hit.instID[0][i] != id) & lane_bits((hits >> i) & 1u);
+  return differs == 0 ? &frame.instances[id] : nullptr;
+}
+
+// Every hit lane on one instance shaded by a constant albedo (the common case of a coherent
+// packet): what surface_material() gives each lane, without a lookup per lane.
+void constant_materials(const InstanceShading& instance, bool emission, SurfacePacket& __restrict surfaces) noexcept {
+  const glm::vec3 albedo = instance.albedo;
+  for (int lane = 0; lane < packet_size; ++lane) {
+    const LaneBits hit = surfaces.hit[lane];
+    surfaces.albedo_r[lane] = select_lane(hit, albedo.r, 0.0f);
+    surfaces.albedo_g[lane] = select_lane(hit, albedo.g, 0.0f);
+    surfaces.albedo_b[lane] = select_lane(hit, albedo.b, 0.0f);
+  }
+  if (emission) {
+    for (int lane = 0; lane < packet_size; ++lane)
+      surfaces.emissive_r[lane] = surfaces.emissive_g[lane] = surfaces.emissive_b[lane] = 0.0f;
+  }
+}
+
+}  // namespace
+
+void read_surfaces(const FrameContext& frame, const RayHitPacket& __restrict packet, LaneMask hits,
+                   SurfaceDetail detail, SurfacePacket& __restrict surfaces) noexcept {
+  surfaces.hits = hits;
+  const InstanceShading* shared = hits != 0 ? shared_instance(frame, packet, hits) : nullptr;
+  if (shared != nullptr && shared->materials == nullptr) {
+    for (int lane = 0; lane < packet_size; ++lane) surfaces.hit[lane] = lane_bits((hits >> lane) & 1u);
+    constant_materials(*shared, frame.emission, surfaces);
+  } else {
+    read_materials(frame, packet, hits, surfaces);
+  }
   if (detail == SurfaceDetail::material || hits == 0) return;
 
   ObjectNormals normals;
   geometric_normals(packet, surfaces.hit, normals);
-  if (const InstanceShading* shared = shared_still_instance(frame, packet, hits)) {
+  if (shared != nullptr && !shared->moving) {  // one normal matrix for every lane
     SharedMatrix matrix;
     store(shared->normal_matrix, matrix.m, 1);
     if (!shared->interpolate_normals) {
