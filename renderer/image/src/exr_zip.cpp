@@ -21,25 +21,29 @@ void predict_scalar(const unsigned char* raw, std::size_t size, std::size_t begi
 }
 
 #if defined(__SSE2__)
-// One half of the split (the even bytes of raw from `first`, or the odd ones), its differences
-// sixteen at a time: split[i] for i in [1, count) from raw[2 i + first] and the byte before it.
-void predict_half_sse2(const unsigned char* raw, std::size_t size, std::size_t first, std::size_t count,
-                       unsigned char* out) noexcept {
+// Both halves of the split in one pass, sixteen pairs of raw bytes at a time: for k in [1, pairs)
+// (pairs a multiple of 16) the even bytes' differences evens_out[k] = raw[2k] - raw[2k - 2] + 128 and
+// the odd bytes' odds_out[k] = raw[2k + 1] - raw[2k - 1] + 128. Lane 0 of the first block is left
+// for the caller (its predecessor is not in its half).
+void predict_pairs_sse2(const unsigned char* raw, std::size_t pairs, unsigned char* evens_out,
+                        unsigned char* odds_out) noexcept {
   const __m128i low_bytes = _mm_set1_epi16(0x00ff);
   const __m128i bias = _mm_set1_epi8(static_cast<char>(-128));
-  std::size_t i = 1;
-  for (; i + 16 <= count && 2 * i + first + 32 <= size; i += 16) {  // the loads end inside raw
-    // split[i - 1 .. i + 15) and split[i .. i + 16): the same 32 raw bytes, shifted by one pair.
-    const unsigned char* at = raw + 2 * i + first;
-    const __m128i now0 = _mm_loadu_si128(reinterpret_cast<const __m128i*>(at));
-    const __m128i now1 = _mm_loadu_si128(reinterpret_cast<const __m128i*>(at + 16));
-    const __m128i before0 = _mm_loadu_si128(reinterpret_cast<const __m128i*>(at - 2));
-    const __m128i before1 = _mm_loadu_si128(reinterpret_cast<const __m128i*>(at + 14));
-    const __m128i now = _mm_packus_epi16(_mm_and_si128(now0, low_bytes), _mm_and_si128(now1, low_bytes));
-    const __m128i before = _mm_packus_epi16(_mm_and_si128(before0, low_bytes), _mm_and_si128(before1, low_bytes));
-    _mm_storeu_si128(reinterpret_cast<__m128i*>(out + i), _mm_add_epi8(_mm_sub_epi8(now, before), bias));
+  __m128i last_evens = _mm_setzero_si128();
+  __m128i last_odds = _mm_setzero_si128();
+  for (std::size_t k = 0; k < pairs; k += 16) {
+    const __m128i low = _mm_loadu_si128(reinterpret_cast<const __m128i*>(raw + 2 * k));
+    const __m128i high = _mm_loadu_si128(reinterpret_cast<const __m128i*>(raw + 2 * k + 16));
+    const __m128i evens = _mm_packus_epi16(_mm_and_si128(low, low_bytes), _mm_and_si128(high, low_bytes));
+    const __m128i odds = _mm_packus_epi16(_mm_srli_epi16(low, 8), _mm_srli_epi16(high, 8));
+    // Each byte's predecessor in its half: this block shifted up one lane, the last block's top lane first.
+    const __m128i evens_before = _mm_or_si128(_mm_slli_si128(evens, 1), _mm_srli_si128(last_evens, 15));
+    const __m128i odds_before = _mm_or_si128(_mm_slli_si128(odds, 1), _mm_srli_si128(last_odds, 15));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(evens_out + k), _mm_add_epi8(_mm_sub_epi8(evens, evens_before), bias));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(odds_out + k), _mm_add_epi8(_mm_sub_epi8(odds, odds_before), bias));
+    last_evens = evens;
+    last_odds = odds;
   }
-  for (; i < count; ++i) out[i] = static_cast<unsigned char>(raw[2 * i + first] - raw[2 * i + first - 2] + 128u);
 }
 #endif
 
@@ -48,13 +52,13 @@ void predict_half_sse2(const unsigned char* raw, std::size_t size, std::size_t f
 void exr_zip_predict(const unsigned char* raw, std::size_t size, unsigned char* predicted) noexcept {
 #if defined(__SSE2__)
   const std::size_t evens = (size + 1) / 2;
-  const std::size_t odds = size / 2;
-  if (size >= 64) {
-    predict_half_sse2(raw, size, 0, evens - (size % 2), predicted);  // the last even byte of an odd size: below
-    predict_half_sse2(raw, size, 1, odds, predicted + evens);
+  const std::size_t vector_pairs = size / 2 / 16 * 16;
+  if (vector_pairs > 0) {
+    predict_pairs_sse2(raw, vector_pairs, predicted, predicted + evens);
     predict_scalar(raw, size, 0, 1, predicted);
-    if (size % 2 != 0) predict_scalar(raw, size, evens - 1, evens, predicted);
-    predict_scalar(raw, size, evens, evens + 1, predicted);  // the first odd byte follows the last even one
+    predict_scalar(raw, size, vector_pairs, evens, predicted);  // with an odd size's unpaired last even byte
+    predict_scalar(raw, size, evens, evens + 1, predicted);     // the first odd byte follows the last even one
+    predict_scalar(raw, size, evens + vector_pairs, size, predicted);
     return;
   }
 #endif
