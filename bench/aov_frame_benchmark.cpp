@@ -16,6 +16,7 @@
 #include <cstdio>
 #include <ctime>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -98,32 +99,17 @@ PerFrame median_run(const std::vector<PerFrame>& runs) {
   return {median(trace), median(frame), median(cpu)};
 }
 
-Options take_options(int& argc, char** argv) {
-  Options options;
-  pace::bench::take_own_options(argc, argv, [&](const std::string& arg, const auto& value) {
-    if (arg == "--scene") {
-      options.scene = value();
-    } else if (arg == "--frames") {
-      options.frames = std::stoi(value());
-    } else if (arg == "--rounds") {
-      options.rounds = std::stoi(value());
-    } else {
-      return false;
-    }
-    return true;
-  });
-  return options;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    g_options = take_options(argc, argv);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "aov_frame_benchmark: %s\n", e.what());
-    return 2;
-  }
+  using pace::bench::OptionValues;
+  const std::optional<Options> options = pace::bench::read_own_options<Options>(
+      "aov_frame_benchmark", argc, argv,
+      {{"--scene", [](Options& o, const OptionValues& v) { o.scene = v.text(); }},
+       {"--frames", [](Options& o, const OptionValues& v) { o.frames = v.integer(); }},
+       {"--rounds", [](Options& o, const OptionValues& v) { o.rounds = v.integer(); }}});
+  if (!options) return 2;
+  g_options = *options;
   // Rounds interleaved unless the command line says otherwise.
   std::vector<char*> arguments(argv, argv + argc);
   char interleave[] = "--benchmark_enable_random_interleaving=true";

@@ -28,6 +28,7 @@
 #include <cstdio>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -174,36 +175,25 @@ void embree_instances(benchmark::State& state) {
     state.counters["share_of_preview_frame"] = commit / frame / g_preview_1spp_trace_seconds;
 }
 
-Options take_options(int& argc, char** argv) {
-  Options options;
-  pace::bench::take_own_options(argc, argv, [&](const std::string& arg, const auto& value) {
-    if (arg == "--scene") {
-      options.scene = value();
-    } else if (arg == "--size") {
-      options.width = std::stoi(value());
-      options.height = std::stoi(value());
-    } else if (arg == "--frames") {
-      options.frames = std::stoi(value());
-    } else if (arg == "--perf-control") {
-      options.perf_control = value();
-      options.perf_ack = value();
-    } else {
-      return false;
-    }
-    return true;
-  });
-  return options;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    g_options = take_options(argc, argv);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "frame_benchmark: %s\n", e.what());
-    return 2;
-  }
+  using pace::bench::OptionValues;
+  const std::optional<Options> options = pace::bench::read_own_options<Options>(
+      "frame_benchmark", argc, argv,
+      {{"--scene", [](Options& o, const OptionValues& v) { o.scene = v.text(); }},
+       {"--size",
+        [](Options& o, const OptionValues& v) {
+          o.width = v.integer();
+          o.height = v.integer();
+        }},
+       {"--frames", [](Options& o, const OptionValues& v) { o.frames = v.integer(); }},
+       {"--perf-control", [](Options& o, const OptionValues& v) {
+          o.perf_control = v.text();
+          o.perf_ack = v.text();
+        }}});
+  if (!options) return 2;
+  g_options = *options;
   benchmark::Initialize(&argc, argv);
   // Registered in this order so that embree_instances/N and instances/N can relate to the preview's
   // 1 spp frame, and instances/N to embree_instances/N.
