@@ -34,11 +34,10 @@ if(PACE_BUILD_RENDERER)
     fmt::fmt pace_warnings)
 
   # aov_frame_benchmark: the preview at 4 spp rendered in memory with no passes, each pass alone and all
-  # four, frames described by the sequence pipeline's FrameSource (its private header): trace and frame
-  # time over beauty's (issue 24's target: <= 1.3); aov_benchmark.sh measures the same as processes.
+  # four, frames described by the sequence pipeline's FrameSource (pace/sequence/frame_source.h): trace and
+  # frame time over beauty's (issue 24's target: <= 1.3); aov_benchmark.sh measures the same as processes.
   add_executable(aov_frame_benchmark aov_frame_benchmark.cpp)
   target_compile_definitions(aov_frame_benchmark PRIVATE PACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  target_include_directories(aov_frame_benchmark PRIVATE ${PROJECT_SOURCE_DIR}/renderer/sequence/src)
   target_link_libraries(aov_frame_benchmark PRIVATE pace_sequence pace_trace pace_scene benchmark::benchmark
     pace_warnings)
 

@@ -23,10 +23,10 @@
 
 #include <benchmark/benchmark.h>
 
-#include "frame_source.h"
 #include "own_options.h"
 #include "pace/image/aov.h"
 #include "pace/scene/scene_loader.h"
+#include "pace/sequence/frame_source.h"
 #include "pace/trace/renderer.h"
 
 namespace {

@@ -1,4 +1,4 @@
-#include "frame_source.h"
+#include "pace/sequence/frame_source.h"
 
 #include <unordered_map>
 

@@ -8,10 +8,10 @@
 
 #include <tbb/task_arena.h>
 
-#include "frame_source.h"
 #include "pace/base/atomic_file.h"
 #include "pace/image/frame_pattern.h"
 #include "pace/image/image_overlay.h"
+#include "pace/sequence/frame_source.h"
 #include "pace/sequence/frame_writer.h"
 #include "pace/sequence/output_files.h"
 #include "pace/trace/material_mattes.h"
