@@ -81,8 +81,12 @@ TEST_CASE("pass previews: depth and motion are normalised over the whole sequenc
   // Frame 1 spans depths 2..5, frame 2 6..10: the sequence 2..10.
   write_frame(scratch.file("f.0001.exr"), {2, 5, no_hit}, {3, 0, 0}, true);
   write_frame(scratch.file("f.0002.exr"), {6, 10, 9}, {0, 4, 6}, true);
+  // The same levels whether every frame is kept from its one reading, only the first (a frame keeps
+  // 3 px x (4 + 4 + 2 ranks x 6) = 60 bytes) or none (every frame read twice).
+  const std::size_t kept_bytes_limit = GENERATE(values<std::size_t>({pace::review::default_kept_pass_bytes, 60, 0}));
+  CAPTURE(kept_bytes_limit);
   const nlohmann::json data =
-      pass_previews_json({{1, scratch.file("f.0001.exr")}, {2, scratch.file("f.0002.exr")}}, 3, 1);
+      pass_previews_json({{1, scratch.file("f.0001.exr")}, {2, scratch.file("f.0002.exr")}}, 3, 1, kept_bytes_limit);
   REQUIRE(data.is_object());
   CHECK(data["depth"]["near"] == 2.0);
   CHECK(data["depth"]["far"] == 10.0);

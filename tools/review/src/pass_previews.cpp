@@ -109,25 +109,6 @@ struct SequenceRanges {
   std::size_t ranks = 0;  // ranks with coverage anywhere
 };
 
-void extend_ranges(const FramePixels& frame, std::size_t pixels, SequenceRanges& ranges) {
-  const PassChannels& passes = frame.passes;
-  for (std::size_t p = 0; p < pixels; ++p) {
-    if (passes.depth >= 0) {
-      const double z = frame.at(p, passes.depth);
-      if (std::isfinite(z)) {
-        ranges.near = std::min(ranges.near, z);
-        ranges.far = std::max(ranges.far, z);
-      }
-    }
-    if (passes.has_motion()) {
-      const double m = std::hypot(frame.at(p, passes.motion[0]), frame.at(p, passes.motion[1]));
-      if (std::isfinite(m)) ranges.motion = std::max(ranges.motion, m);
-    }
-    for (std::size_t rank = ranges.ranks; rank < passes.matte.ranks.size(); ++rank)
-      if (frame.at(p, passes.matte.ranks[rank].coverage) > 0) ranges.ranks = rank + 1;
-  }
-}
-
 // round(255 · t), t clamped to [0, 1]; NaN → 0.
 unsigned char level(double t) noexcept {
   if (!(t > 0)) return 0;
@@ -149,49 +130,114 @@ std::string packed(std::vector<unsigned char> planes, int width) {
   return OIIO::Strutil::base64_encode(compressed);
 }
 
-nlohmann::json frame_previews(const FramePixels& frame, std::size_t pixels, int width, const SequenceRanges& ranges,
-                              const std::unordered_map<std::uint32_t, std::uint16_t>& object_index) {
+// What the previews need of a frame, kept from its one reading until the whole sequence's ranges
+// are known: the values those ranges normalise, as read (Z; |motion| as std::hypot of the floats
+// gives it), the normal planes already packed (they need no range), and per Cryptomatte rank up to
+// the last this frame covers, each pixel's ID bits and coverage. About 4 + 4 + 6 · ranks bytes a
+// pixel with every pass, in place of the frame's every channel as floats.
+struct KeptPasses {
+  std::vector<float> depth;   // Z, when there is depth
+  std::vector<float> motion;  // |motion| in pixels, when there is motion
+  std::string normal;         // packed() planes, when there are normals
+  struct Rank {
+    std::vector<std::uint32_t> ids;       // the ID's bits where covered
+    std::vector<std::uint16_t> coverage;  // 0: not covered (NaN or <= 0), else 1 + level(coverage)
+  };
+  bool matte = false;       // the frame has a Cryptomatte layer
+  std::vector<Rank> ranks;  // those with no coverage have no pixels
+
+  [[nodiscard]] std::size_t bytes() const noexcept {
+    std::size_t total = sizeof(float) * (depth.size() + motion.size()) + normal.size();
+    for (const Rank& rank : ranks)
+      total += sizeof(std::uint32_t) * rank.ids.size() + sizeof(std::uint16_t) * rank.coverage.size();
+    return total;
+  }
+};
+
+KeptPasses keep_passes(const FramePixels& frame, std::size_t pixels, int width, SequenceRanges& ranges) {
   const PassChannels& passes = frame.passes;
-  nlohmann::json previews = nlohmann::json::object();
+  KeptPasses kept;
   if (passes.depth >= 0) {
-    std::vector<unsigned char> plane(pixels, 0);
-    const double span = ranges.far - ranges.near;
+    kept.depth.resize(pixels);
     for (std::size_t p = 0; p < pixels; ++p) {
-      const double z = frame.at(p, passes.depth);
-      if (std::isfinite(z))
-        plane[p] = static_cast<unsigned char>(1 + std::lround(span > 0 ? 254 * (ranges.far - z) / span : 254));
+      const float z = frame.at(p, passes.depth);
+      kept.depth[p] = z;
+      if (std::isfinite(z)) {
+        ranges.near = std::min(ranges.near, static_cast<double>(z));
+        ranges.far = std::max(ranges.far, static_cast<double>(z));
+      }
     }
-    previews["depth"] = packed(std::move(plane), width);
   }
   if (passes.has_motion()) {
-    std::vector<unsigned char> plane(pixels, 0);
-    for (std::size_t p = 0; p < pixels; ++p)
-      if (ranges.motion > 0)
-        plane[p] = level(std::hypot(frame.at(p, passes.motion[0]), frame.at(p, passes.motion[1])) / ranges.motion);
-    previews["motion"] = packed(std::move(plane), width);
+    kept.motion.resize(pixels);
+    for (std::size_t p = 0; p < pixels; ++p) {
+      const float m = std::hypot(frame.at(p, passes.motion[0]), frame.at(p, passes.motion[1]));
+      kept.motion[p] = m;
+      if (std::isfinite(m)) ranges.motion = std::max(ranges.motion, static_cast<double>(m));
+    }
   }
   if (passes.has_normal()) {
     std::vector<unsigned char> planes(3 * pixels);
     for (std::size_t axis = 0; axis < 3; ++axis)
       for (std::size_t p = 0; p < pixels; ++p)
         planes[axis * pixels + p] = level(0.5 + 0.5 * frame.at(p, passes.normal[axis]));
-    previews["normal"] = packed(std::move(planes), width);
+    kept.normal = packed(std::move(planes), width);
   }
-  if (passes.has_matte() && ranges.ranks > 0) {
+  kept.matte = passes.has_matte();
+  for (std::size_t rank = 0; rank < passes.matte.ranks.size(); ++rank) {
+    const auto [id_channel, coverage_channel] = passes.matte.ranks[rank];
+    KeptPasses::Rank kept_rank{std::vector<std::uint32_t>(pixels, 0), std::vector<std::uint16_t>(pixels, 0)};
+    bool covered = false;
+    for (std::size_t p = 0; p < pixels; ++p) {
+      const float cover = frame.at(p, coverage_channel);
+      if (!(cover > 0)) continue;
+      covered = true;
+      kept_rank.ids[p] = float_bits(frame.at(p, id_channel));
+      kept_rank.coverage[p] = static_cast<std::uint16_t>(1 + level(cover));
+    }
+    if (!covered) continue;
+    kept.ranks.resize(rank + 1);
+    kept.ranks[rank] = std::move(kept_rank);
+    ranges.ranks = std::max(ranges.ranks, rank + 1);
+  }
+  return kept;
+}
+
+nlohmann::json frame_previews(const KeptPasses& kept, std::size_t pixels, int width, const SequenceRanges& ranges,
+                              const std::unordered_map<std::uint32_t, std::uint16_t>& object_index) {
+  nlohmann::json previews = nlohmann::json::object();
+  if (!kept.depth.empty()) {
+    std::vector<unsigned char> plane(pixels, 0);
+    const double span = ranges.far - ranges.near;
+    for (std::size_t p = 0; p < pixels; ++p) {
+      const double z = kept.depth[p];
+      if (std::isfinite(z))
+        plane[p] = static_cast<unsigned char>(1 + std::lround(span > 0 ? 254 * (ranges.far - z) / span : 254));
+    }
+    previews["depth"] = packed(std::move(plane), width);
+  }
+  if (!kept.motion.empty()) {
+    std::vector<unsigned char> plane(pixels, 0);
+    for (std::size_t p = 0; p < pixels; ++p)
+      if (ranges.motion > 0) plane[p] = level(kept.motion[p] / ranges.motion);
+    previews["motion"] = packed(std::move(plane), width);
+  }
+  if (!kept.normal.empty()) previews["normal"] = kept.normal;
+  if (kept.matte && ranges.ranks > 0) {
     std::vector<unsigned char> planes(3 * ranges.ranks * pixels, 0);
-    for (std::size_t rank = 0; rank < ranges.ranks; ++rank) {
+    for (std::size_t rank = 0; rank < kept.ranks.size(); ++rank) {
+      const KeptPasses::Rank& kept_rank = kept.ranks[rank];
+      if (kept_rank.ids.empty()) continue;  // no coverage in this frame
       unsigned char* low = planes.data() + 3 * rank * pixels;
       unsigned char* high = low + pixels;
       unsigned char* coverage = high + pixels;
-      const auto [id_channel, coverage_channel] = passes.matte.ranks[rank];
       for (std::size_t p = 0; p < pixels; ++p) {
-        const float cover = frame.at(p, coverage_channel);
-        if (!(cover > 0)) continue;
-        const auto found = object_index.find(float_bits(frame.at(p, id_channel)));
+        if (kept_rank.coverage[p] == 0) continue;
+        const auto found = object_index.find(kept_rank.ids[p]);
         if (found == object_index.end()) continue;
         low[p] = static_cast<unsigned char>(found->second & 0xff);
         high[p] = static_cast<unsigned char>(found->second >> 8);
-        coverage[p] = level(cover);
+        coverage[p] = static_cast<unsigned char>(kept_rank.coverage[p] - 1);
       }
     }
     previews["matte"] = packed(std::move(planes), width);
@@ -201,14 +247,18 @@ nlohmann::json frame_previews(const FramePixels& frame, std::size_t pixels, int 
 
 }  // namespace
 
-nlohmann::json pass_previews_json(const std::vector<PassSource>& frames, int width, int height) {
+nlohmann::json pass_previews_json(const std::vector<PassSource>& frames, int width, int height,
+                                  std::size_t kept_bytes_limit) {
   if (frames.empty() || !image::has_extension(frames.front().path, ".exr")) return nullptr;
   const std::size_t pixels = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
 
-  // First the whole sequence's ranges and names, then each frame normalised by them.
+  // Each frame read once (past kept_bytes_limit, twice): the whole sequence's ranges and names, and
+  // what each frame's previews need; then each frame normalised by them.
   SequenceRanges ranges;
   ManifestNames names;
   PassChannels first;
+  std::vector<KeptPasses> kept;  // the first frames', normalised once the ranges are known
+  std::size_t kept_bytes = 0;
   for (const PassSource& source : frames) {
     const FramePixels frame = read_frame(source.path, width, height);
     if (&source == &frames.front()) {
@@ -219,7 +269,9 @@ nlohmann::json pass_previews_json(const std::vector<PassSource>& frames, int wid
                                    source.path, frame.passes.description(), frames.front().frame, first.description()));
     }
     add_manifest(frame, names);
-    extend_ranges(frame, pixels, ranges);
+    KeptPasses passes = keep_passes(frame, pixels, width, ranges);
+    kept_bytes += passes.bytes();
+    if (kept_bytes <= kept_bytes_limit) kept.push_back(std::move(passes));  // a prefix: kept_bytes only grows
   }
   if (names.size() > max_matte_objects)
     throw InputError(fmt::format("{}: the manifests name {} objects; the review's matte tells at most {} apart",
@@ -243,9 +295,13 @@ nlohmann::json pass_previews_json(const std::vector<PassSource>& frames, int wid
   if (first.has_normal()) data["normal"] = nlohmann::json::object();
   if (first.has_matte()) data["matte"] = {{"layer", first.matte.name}, {"objects", objects}, {"ranks", ranges.ranks}};
   nlohmann::json previews = nlohmann::json::array();
-  for (const PassSource& source : frames) {
-    nlohmann::json frame = frame_previews(read_frame(source.path, width, height), pixels, width, ranges, object_index);
-    frame["frame"] = source.frame;
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    // Frames past the limit are read again; their ranges are in `ranges` already.
+    SequenceRanges unused;
+    const KeptPasses again =
+        i < kept.size() ? KeptPasses{} : keep_passes(read_frame(frames[i].path, width, height), pixels, width, unused);
+    nlohmann::json frame = frame_previews(i < kept.size() ? kept[i] : again, pixels, width, ranges, object_index);
+    frame["frame"] = frames[i].frame;
     previews.push_back(std::move(frame));
   }
   data["frames"] = std::move(previews);

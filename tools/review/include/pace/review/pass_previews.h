@@ -12,6 +12,7 @@
 //    round(255 · coverage).
 // docs/review.md describes the picker.
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -28,9 +29,16 @@ struct PassSource {
 // At most this many names are told apart (the matte's object planes are 16-bit).
 inline constexpr std::size_t max_matte_objects = 65535;
 
+// What the previews keep of the frames read, at most, until the whole sequence's ranges are known:
+// per pixel Z and |motion| as floats and each covered Cryptomatte rank's ID and coverage (6 bytes),
+// about 6 MB a 640×360 frame with every pass. Frames past it are read a second time instead.
+inline constexpr std::size_t default_kept_pass_bytes = std::size_t{512} << 20;
+
 // The picker's data for `frames` (#review-data "passes"): null when they are not EXR or the first
 // has none of the passes. Which passes there are comes from the first frame; every frame must have
-// them and be width × height, else base::InputError naming the file and what it lacks.
-nlohmann::json pass_previews_json(const std::vector<PassSource>& frames, int width, int height);
+// them and be width × height, else base::InputError naming the file and what it lacks. Each frame
+// is read once while what it keeps fits in `kept_bytes_limit`, the rest twice; the data is the same.
+nlohmann::json pass_previews_json(const std::vector<PassSource>& frames, int width, int height,
+                                  std::size_t kept_bytes_limit = default_kept_pass_bytes);
 
 }  // namespace pace::review
