@@ -15,6 +15,7 @@
 #include <OpenImageIO/imageio.h>
 
 #include "pace/base/input_error.h"
+#include "pace/measure/cryptomatte_coverage.h"
 #include "pace/measure/cryptomatte_layer.h"
 #include "scratch_directory.h"
 
@@ -24,9 +25,11 @@ using pace::measure::CryptomatteLayer;
 using pace::test::ScratchDirectory;
 using Attributes = std::vector<std::pair<std::string, std::string>>;
 
-// A 2×1 frame of `channels` (zeros) with the string attributes given, as read back from the file.
-OIIO::ImageSpec written_header(const std::string& path, const std::vector<std::string>& channels,
-                               const Attributes& attributes) {
+// A 2×1 frame of `channels` (zeros) with the string attributes given, as read back from the file:
+// its channel names and string attributes, as pace's readers of frames hand them to the layout's
+// reader (an attribute of another type is none of them: the int "name" below names no layer).
+pace::measure::CryptomatteHeader written_header(const std::string& path, const std::vector<std::string>& channels,
+                                                const Attributes& attributes) {
   OIIO::ImageSpec spec(2, 1, static_cast<int>(channels.size()), OIIO::TypeFloat);
   spec.channelnames = channels;
   for (const auto& [name, value] : attributes) spec.attribute(name, value);
@@ -39,14 +42,19 @@ OIIO::ImageSpec written_header(const std::string& path, const std::vector<std::s
   REQUIRE(output->close());
   std::unique_ptr<OIIO::ImageInput> input = OIIO::ImageInput::open(path);
   REQUIRE(input);
-  return input->spec();
+  const OIIO::ImageSpec& read = input->spec();
+  pace::measure::CryptomatteHeader header{{read.channelnames.begin(), read.channelnames.end()}, {}};
+  for (const OIIO::ParamValue& attribute : read.extra_attribs)
+    if (attribute.type() == OIIO::TypeString) header.strings.emplace_back(attribute.name(), attribute.get_string());
+  return header;
 }
 
 // The ranks as "<ID channel> <coverage channel>".
-std::vector<std::string> rank_names(const OIIO::ImageSpec& spec, const CryptomatteLayer& layer) {
+std::vector<std::string> rank_names(const pace::measure::CryptomatteHeader& header, const CryptomatteLayer& layer) {
   std::vector<std::string> names;
   for (const auto& rank : layer.ranks)
-    names.push_back(std::string(spec.channel_name(rank.id)) + " " + std::string(spec.channel_name(rank.coverage)));
+    names.push_back(header.channels.at(static_cast<std::size_t>(rank.id)) + " " +
+                    header.channels.at(static_cast<std::size_t>(rank.coverage)));
   return names;
 }
 
@@ -76,10 +84,11 @@ TEST_CASE("a Blender header: the view layer's CryptoObject beside CryptoMaterial
   std::vector<std::string> channels = {"R", "G", "B", "A"};
   for (const auto& name : group_channels("ViewLayer.CryptoMaterial", 1, "rgba")) channels.push_back(name);
   for (const auto& name : group_channels("ViewLayer.CryptoObject", 2, "rgba")) channels.push_back(name);
-  const OIIO::ImageSpec spec = written_header(scratch.file("blender.exr"), channels,
-                                              {{"cryptomatte/aaaaaaa/name", "ViewLayer.CryptoMaterial"},
-                                               {"cryptomatte/bbbbbbb/name", "ViewLayer.CryptoObject"},
-                                               {"cryptomatte/bbbbbbb/manifest", R"({"Cube":"3f8a1b2c"})"}});
+  const pace::measure::CryptomatteHeader spec =
+      written_header(scratch.file("blender.exr"), channels,
+                     {{"cryptomatte/aaaaaaa/name", "ViewLayer.CryptoMaterial"},
+                      {"cryptomatte/bbbbbbb/name", "ViewLayer.CryptoObject"},
+                      {"cryptomatte/bbbbbbb/manifest", R"({"Cube":"3f8a1b2c"})"}});
   const CryptomatteLayer layer = pace::measure::find_cryptomatte_object_layer(spec);
   REQUIRE(layer.found());
   CHECK(layer.name == "ViewLayer.CryptoObject");
@@ -100,7 +109,7 @@ TEST_CASE("a pace header: CryptoObject in upper case, ranks up to the first inco
   ScratchDirectory scratch;
   std::vector<std::string> channels = group_channels("CryptoObject", 3, "RGBA");
   for (const char* name : {"CryptoObject03.R", "CryptoObject03.G", "CryptoObject03.B"}) channels.emplace_back(name);
-  const OIIO::ImageSpec spec =
+  const pace::measure::CryptomatteHeader spec =
       written_header(scratch.file("pace.exr"), channels,
                      {{"cryptomatte/1f5a7b3/name", "CryptoObject"},
                       {"cryptomatte/1f5a7b3/manifest", R"({"ball":"3f8a1b2c","wall/2":"40490FDB"})"}});
@@ -118,15 +127,16 @@ TEST_CASE("a pace header: CryptoObject in upper case, ranks up to the first inco
 
 TEST_CASE("no object layer, or one without a complete group 00, has no ranks", "[cryptomatte_layer]") {
   ScratchDirectory scratch;
-  const OIIO::ImageSpec material =
+  const pace::measure::CryptomatteHeader material =
       written_header(scratch.file("material.exr"), group_channels("CryptoMaterial", 1, "RGBA"),
                      {{"cryptomatte/aaaaaaa/name", "CryptoMaterial"}});
   const CryptomatteLayer none = pace::measure::find_cryptomatte_object_layer(material);
   CHECK_FALSE(none.found());
   CHECK(none.layers == std::vector<std::string>{"CryptoMaterial"});
   CHECK(none.ranks.empty());
-  const OIIO::ImageSpec partial = written_header(scratch.file("partial.exr"), {"CryptoObject00.R", "CryptoObject00.G"},
-                                                 {{"cryptomatte/1f5a7b3/name", "CryptoObject"}});
+  const pace::measure::CryptomatteHeader partial =
+      written_header(scratch.file("partial.exr"), {"CryptoObject00.R", "CryptoObject00.G"},
+                     {{"cryptomatte/1f5a7b3/name", "CryptoObject"}});
   const CryptomatteLayer empty = pace::measure::find_cryptomatte_object_layer(partial);
   CHECK(empty.found());
   CHECK(empty.ranks.empty());
@@ -139,7 +149,8 @@ TEST_CASE("a manifest that is missing, not an object, or holds an ID other than 
   const auto refusal = [&](const Attributes& manifest) {
     Attributes attributes = {{"cryptomatte/1f5a7b3/name", "CryptoObject"}};
     attributes.insert(attributes.end(), manifest.begin(), manifest.end());
-    const OIIO::ImageSpec spec = written_header(path, group_channels("CryptoObject", 1, "RGBA"), attributes);
+    const pace::measure::CryptomatteHeader spec =
+        written_header(path, group_channels("CryptoObject", 1, "RGBA"), attributes);
     try {
       (void)pace::measure::read_cryptomatte_manifest(path, spec, pace::measure::find_cryptomatte_object_layer(spec));
     } catch (const pace::base::InputError& error) {
@@ -158,4 +169,13 @@ TEST_CASE("a manifest that is missing, not an object, or holds an ID other than 
         path + ": cryptomatte/1f5a7b3/manifest/ball: expected 8 hex digits of the ID, got \"3f8a1b2g\"");
   CHECK(refusal({{"cryptomatte/1f5a7b3/manifest", R"({"ball":12345678})"}}) ==
         path + ": cryptomatte/1f5a7b3/manifest/ball: expected 8 hex digits of the ID, got 12345678");
+}
+
+TEST_CASE("speed --from-frames' reader takes only a string attribute as a layer's name", "[cryptomatte_layer]") {
+  ScratchDirectory scratch;
+  const std::string path = scratch.file("typed.exr");
+  // An int under a name key (written_header adds one), and no string name: no Cryptomatte at all.
+  (void)written_header(path, group_channels("CryptoObject", 1, "RGBA"), {});
+  CHECK_THROWS_WITH(pace::measure::read_object_coverage(path, {"ball"}),
+                    Catch::Contains("typed.exr: no Cryptomatte (expected header attributes cryptomatte/<key>/name"));
 }

@@ -8,8 +8,7 @@ pace_add_library(pace_measure
           src/retime_figures.cpp src/speed_report.cpp src/speed_samples.cpp src/still_objects.cpp src/trajectory_length.cpp
   # Public: speed_report.h returns nlohmann_json values; the samples name scene types; the retime
   # figures hold pace_export's result; frame_matte_speed.h lists frames as pace_image does.
-  # OpenImageIO too: cryptomatte_layer.h, the one reader of a Cryptomatte layer's layout (also the
-  # review page's pass picker), takes the header as OpenImageIO's ImageSpec.
+  # OpenImageIO is private: cryptomatte_layer.h takes a plain CryptomatteHeader, so no public header
+  # names an OpenImageIO type (cryptomatte_coverage.cpp reads the frames).
   PUBLIC pace_export pace_scene pace_world pace_image pace_anim nlohmann_json::nlohmann_json glm::glm
-         OpenImageIO::OpenImageIO
-  PRIVATE pace_image_input fmt::fmt)
+  PRIVATE pace_image_input OpenImageIO::OpenImageIO fmt::fmt)

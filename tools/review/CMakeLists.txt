@@ -7,7 +7,7 @@ pace_add_library(pace_review
           src/speed_panel.cpp src/timing_editor.cpp src/timing_knots.cpp
   # Public: the page holds compare reports and nlohmann_json speed data; the session a prepared render.
   PUBLIC pace_compare pace_measure pace_sequence pace_image nlohmann_json::nlohmann_json
-  PRIVATE pace_export pace_pictures fmt::fmt ZLIB::ZLIB)
+  PRIVATE pace_export pace_pictures OpenImageIO::OpenImageIO fmt::fmt ZLIB::ZLIB)
 
 # The page's own HTML, CSS and script (page/), built into the library as byte arrays.
 set(review_page_files index.html review.css review.js speed_panel.js timing_panel.js pass_picker.js)

@@ -25,10 +25,18 @@ std::string first_message_line(std::string text) {
   return text.empty() ? "cannot be read" : text;
 }
 
+// The part's header as find_cryptomatte_object_layer takes it: channel names, string attributes.
+CryptomatteHeader part_cryptomatte_header(const OIIO::ImageSpec& spec) {
+  CryptomatteHeader header{{spec.channelnames.begin(), spec.channelnames.end()}, {}};
+  for (const OIIO::ParamValue& attribute : spec.extra_attribs)
+    if (attribute.type() == OIIO::TypeString) header.strings.emplace_back(attribute.name(), attribute.get_string());
+  return header;
+}
+
 // The manifest's IDs of `objects`, as the bits of their float IDs.
-std::vector<std::uint32_t> manifest_object_ids(const std::string& file, const OIIO::ImageSpec& spec,
+std::vector<std::uint32_t> manifest_object_ids(const std::string& file, const CryptomatteHeader& header,
                                                const CryptomatteLayer& layer, const std::vector<std::string>& objects) {
-  const std::map<std::string, std::uint32_t> manifest = read_cryptomatte_manifest(file, spec, layer);
+  const std::map<std::string, std::uint32_t> manifest = read_cryptomatte_manifest(file, header, layer);
   std::vector<std::string> names;
   for (const auto& entry : manifest) names.push_back(entry.first);
   std::vector<std::uint32_t> ids;
@@ -60,7 +68,7 @@ std::vector<CoverageImage> read_object_coverage(const std::string& file, const s
   int subimage = 0;
   std::vector<std::string> layers;
   for (int part = 0; input->seek_subimage(part, 0); ++part) {
-    layer = find_cryptomatte_object_layer(input->spec());
+    layer = find_cryptomatte_object_layer(part_cryptomatte_header(input->spec()));
     layers.insert(layers.end(), layer.layers.begin(), layer.layers.end());
     if (layer.found()) {
       subimage = part;
@@ -78,7 +86,7 @@ std::vector<CoverageImage> read_object_coverage(const std::string& file, const s
   }
   input->seek_subimage(subimage, 0);
   const OIIO::ImageSpec spec = input->spec();
-  const std::vector<std::uint32_t> ids = manifest_object_ids(file, spec, layer, objects);
+  const std::vector<std::uint32_t> ids = manifest_object_ids(file, part_cryptomatte_header(spec), layer, objects);
   if (layer.ranks.empty()) {
     throw base::InputError(
         fmt::format("{}: layer \"{}\": no channels {}00.R, .G, .B, .A", file, layer.name, layer.name));

@@ -1,5 +1,6 @@
 #include "pace/measure/cryptomatte_layer.h"
 
+#include <algorithm>
 #include <array>
 #include <charconv>
 
@@ -13,12 +14,23 @@ namespace pace::measure {
 namespace {
 
 // The channel "<layer>NN.<component>", its component in either case; -1 when absent.
-int rank_group_channel(const OIIO::ImageSpec& spec, const std::string& group, char upper) {
-  const int index = spec.channelindex(group + upper);
-  return index >= 0 ? index : spec.channelindex(group + static_cast<char>(upper - 'A' + 'a'));
+int rank_group_channel(const CryptomatteHeader& header, const std::string& group, char upper) {
+  const int index = header.channel_index(group + upper);
+  return index >= 0 ? index : header.channel_index(group + static_cast<char>(upper - 'A' + 'a'));
 }
 
 }  // namespace
+
+int CryptomatteHeader::channel_index(std::string_view name) const noexcept {
+  const auto found = std::find(channels.begin(), channels.end(), name);
+  return found == channels.end() ? -1 : static_cast<int>(found - channels.begin());
+}
+
+const std::string* CryptomatteHeader::string_attribute(std::string_view name) const noexcept {
+  for (const auto& [key, value] : strings)
+    if (key == name) return &value;
+  return nullptr;
+}
 
 bool is_cryptomatte_object_layer(std::string_view layer) noexcept {
   const std::string_view object = image::cryptomatte_object_layer;
@@ -26,14 +38,12 @@ bool is_cryptomatte_object_layer(std::string_view layer) noexcept {
          (layer.size() > object.size() && layer.ends_with(object) && layer[layer.size() - object.size() - 1] == '.');
 }
 
-CryptomatteLayer find_cryptomatte_object_layer(const OIIO::ImageSpec& spec) {
+CryptomatteLayer find_cryptomatte_object_layer(const CryptomatteHeader& header) {
   CryptomatteLayer found;
   constexpr std::string_view start = "cryptomatte/", end = "/name";
-  for (const OIIO::ParamValue& attribute : spec.extra_attribs) {
-    const std::string_view key = attribute.name().string();
+  for (const auto& [name, layer] : header.strings) {
+    const std::string_view key = name;
     if (key.size() <= start.size() + end.size() || !key.starts_with(start) || !key.ends_with(end)) continue;
-    if (attribute.type() != OIIO::TypeString) continue;
-    const std::string layer = attribute.get_string();
     found.layers.push_back(layer);
     if (!found.found() && is_cryptomatte_object_layer(layer)) {
       found.name = layer;
@@ -45,7 +55,7 @@ CryptomatteLayer find_cryptomatte_object_layer(const OIIO::ImageSpec& spec) {
     const std::string prefix = fmt::format("{}{:02}.", found.name, group);
     std::array<int, 4> channels{};
     for (std::size_t component = 0; component < channels.size(); ++component)
-      channels[component] = rank_group_channel(spec, prefix, "RGBA"[component]);
+      channels[component] = rank_group_channel(header, prefix, "RGBA"[component]);
     for (const int c : channels)
       if (c < 0) return found;
     found.ranks.push_back({channels[0], channels[1]});
@@ -53,10 +63,11 @@ CryptomatteLayer find_cryptomatte_object_layer(const OIIO::ImageSpec& spec) {
   }
 }
 
-std::map<std::string, std::uint32_t> read_cryptomatte_manifest(const std::string& file, const OIIO::ImageSpec& spec,
+std::map<std::string, std::uint32_t> read_cryptomatte_manifest(const std::string& file, const CryptomatteHeader& header,
                                                                const CryptomatteLayer& layer) {
   const std::string attribute = layer.manifest_attribute();
-  const std::string text = spec.get_string_attribute(attribute);
+  const std::string* const found = header.string_attribute(attribute);
+  const std::string text = found ? *found : std::string();
   if (text.empty()) {
     throw base::InputError(
         fmt::format("{}: {}: no manifest (expected a JSON object of name: ID in the header)", file, attribute));

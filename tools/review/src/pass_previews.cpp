@@ -46,7 +46,15 @@ struct PassChannels {
   }
 };
 
-PassChannels find_passes(const OIIO::ImageSpec& spec) {
+// The frame's header as the Cryptomatte layout's reader takes it: channel names, string attributes.
+measure::CryptomatteHeader frame_cryptomatte_header(const OIIO::ImageSpec& spec) {
+  measure::CryptomatteHeader header{{spec.channelnames.begin(), spec.channelnames.end()}, {}};
+  for (const OIIO::ParamValue& attribute : spec.extra_attribs)
+    if (attribute.type() == OIIO::TypeString) header.strings.emplace_back(attribute.name(), attribute.get_string());
+  return header;
+}
+
+PassChannels find_passes(const OIIO::ImageSpec& spec, const measure::CryptomatteHeader& header) {
   PassChannels passes;
   passes.depth = spec.channelindex("Z");
   for (int axis = 0; axis < 3; ++axis) passes.normal[axis] = spec.channelindex(std::string("N.") + "XYZ"[axis]);
@@ -54,7 +62,7 @@ PassChannels find_passes(const OIIO::ImageSpec& spec) {
     passes.normal[2] = -1;
   for (int axis = 0; axis < 2; ++axis) passes.motion[axis] = spec.channelindex(std::string("motion.") + "XY"[axis]);
   if (passes.motion[0] < 0) passes.motion[1] = -1;
-  passes.matte = measure::find_cryptomatte_object_layer(spec);
+  passes.matte = measure::find_cryptomatte_object_layer(header);
   return passes;
 }
 
@@ -79,8 +87,9 @@ FramePixels read_frame(const std::string& path, int width, int height) {
         fmt::format("{}: {}×{}, but the review's frames are {}×{}", path, spec.width, spec.height, width, height));
   FramePixels frame;
   frame.channels = spec.nchannels;
-  frame.passes = find_passes(spec);
-  if (frame.passes.has_matte()) frame.manifest = measure::read_cryptomatte_manifest(path, spec, frame.passes.matte);
+  const measure::CryptomatteHeader header = frame_cryptomatte_header(spec);
+  frame.passes = find_passes(spec, header);
+  if (frame.passes.has_matte()) frame.manifest = measure::read_cryptomatte_manifest(path, header, frame.passes.matte);
   frame.values.resize(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) *
                       static_cast<std::size_t>(spec.nchannels));
   if (!input->read_image(0, 0, 0, spec.nchannels, OIIO::TypeFloat, frame.values.data()))

@@ -5,21 +5,31 @@
 // The one reader of that layout: `pace speed --from-frames` (cryptomatte_coverage.h) and the review
 // page's pass picker (pace/review/pass_previews.h) both call it.
 //
-// It takes OpenImageIO's ImageSpec (so pace_measure links OpenImageIO publicly): both users already
-// hold one, opened from the frame, and the header's typed attributes tell a string "name" from
-// anything else; a plain-strings interface would need each user to convert the spec the same way.
+// It reads a plain CryptomatteHeader, not a reader's own header type, so that pace_measure's
+// interface names no OpenImageIO type (OpenImageIO is a private dependency: docs/executables.md);
+// each user fills one from the header it opened (its channel names and string attributes).
 
 #include <cstdint>
 #include <map>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
-
-#include <OpenImageIO/imageio.h>
 
 namespace pace::measure {
 
-// One rank's channels (indices into the spec's channels).
+// What the layout is read from: a frame header's channel names, in the file's order, and its
+// attributes of type string (a layer's "name" and manifest are strings; an attribute of another
+// type under such a key names nothing).
+struct CryptomatteHeader {
+  std::vector<std::string> channels;
+  std::vector<std::pair<std::string, std::string>> strings;  // name, value; in the header's order
+
+  [[nodiscard]] int channel_index(std::string_view name) const noexcept;                    // -1: absent
+  [[nodiscard]] const std::string* string_attribute(std::string_view name) const noexcept;  // null: absent
+};
+
+// One rank's channels (indices into the header's channels).
 struct CryptomatteRank {
   int id = -1;
   int coverage = -1;
@@ -38,17 +48,17 @@ struct CryptomatteLayer {
 // "CryptoObject" (image::cryptomatte_object_layer), or a view layer's: "<ViewLayer>.CryptoObject".
 [[nodiscard]] bool is_cryptomatte_object_layer(std::string_view layer) noexcept;
 
-// The first object layer among the spec's "cryptomatte/<key>/name" attributes, and its ranks: the
+// The first object layer among the header's "cryptomatte/<key>/name" attributes, and its ranks: the
 // channel groups <name>00, <name>01, ... up to the first that lacks one of R, G, B, A (each also
 // accepted in lower case, as some writers name them). No ranks when <name>00 is incomplete.
-[[nodiscard]] CryptomatteLayer find_cryptomatte_object_layer(const OIIO::ImageSpec& spec);
+[[nodiscard]] CryptomatteLayer find_cryptomatte_object_layer(const CryptomatteHeader& header);
 
 // The layer's manifest, name → the bits of its float ID, every entry checked: base::InputError
 // "<file>: <prefix>manifest: ..." when it is missing or not a JSON object, and
 // "<file>: <prefix>manifest/<name>: expected 8 hex digits of the ID, got <value>" (the name as a
 // JSON pointer token) for an entry that is not 8 hex digits.
 [[nodiscard]] std::map<std::string, std::uint32_t> read_cryptomatte_manifest(const std::string& file,
-                                                                             const OIIO::ImageSpec& spec,
+                                                                             const CryptomatteHeader& header,
                                                                              const CryptomatteLayer& layer);
 
 }  // namespace pace::measure
