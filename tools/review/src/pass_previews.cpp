@@ -46,7 +46,15 @@ struct PassChannels {
   }
 };
 
-PassChannels find_passes(const OIIO::ImageSpec& spec) {
+// The frame's header as the Cryptomatte layout's reader takes it: channel names, string attributes.
+measure::CryptomatteHeader frame_cryptomatte_header(const OIIO::ImageSpec& spec) {
+  measure::CryptomatteHeader header{{spec.channelnames.begin(), spec.channelnames.end()}, {}};
+  for (const OIIO::ParamValue& attribute : spec.extra_attribs)
+    if (attribute.type() == OIIO::TypeString) header.strings.emplace_back(attribute.name(), attribute.get_string());
+  return header;
+}
+
+PassChannels find_passes(const OIIO::ImageSpec& spec, const measure::CryptomatteHeader& header) {
   PassChannels passes;
   passes.depth = spec.channelindex("Z");
   for (int axis = 0; axis < 3; ++axis) passes.normal[axis] = spec.channelindex(std::string("N.") + "XYZ"[axis]);
@@ -54,7 +62,7 @@ PassChannels find_passes(const OIIO::ImageSpec& spec) {
     passes.normal[2] = -1;
   for (int axis = 0; axis < 2; ++axis) passes.motion[axis] = spec.channelindex(std::string("motion.") + "XY"[axis]);
   if (passes.motion[0] < 0) passes.motion[1] = -1;
-  passes.matte = measure::find_cryptomatte_object_layer(spec);
+  passes.matte = measure::find_cryptomatte_object_layer(header);
   return passes;
 }
 
@@ -79,8 +87,9 @@ FramePixels read_frame(const std::string& path, int width, int height) {
         fmt::format("{}: {}×{}, but the review's frames are {}×{}", path, spec.width, spec.height, width, height));
   FramePixels frame;
   frame.channels = spec.nchannels;
-  frame.passes = find_passes(spec);
-  if (frame.passes.has_matte()) frame.manifest = measure::read_cryptomatte_manifest(path, spec, frame.passes.matte);
+  const measure::CryptomatteHeader header = frame_cryptomatte_header(spec);
+  frame.passes = find_passes(spec, header);
+  if (frame.passes.has_matte()) frame.manifest = measure::read_cryptomatte_manifest(path, header, frame.passes.matte);
   frame.values.resize(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) *
                       static_cast<std::size_t>(spec.nchannels));
   if (!input->read_image(0, 0, 0, spec.nchannels, OIIO::TypeFloat, frame.values.data()))
@@ -109,25 +118,6 @@ struct SequenceRanges {
   std::size_t ranks = 0;  // ranks with coverage anywhere
 };
 
-void extend_ranges(const FramePixels& frame, std::size_t pixels, SequenceRanges& ranges) {
-  const PassChannels& passes = frame.passes;
-  for (std::size_t p = 0; p < pixels; ++p) {
-    if (passes.depth >= 0) {
-      const double z = frame.at(p, passes.depth);
-      if (std::isfinite(z)) {
-        ranges.near = std::min(ranges.near, z);
-        ranges.far = std::max(ranges.far, z);
-      }
-    }
-    if (passes.has_motion()) {
-      const double m = std::hypot(frame.at(p, passes.motion[0]), frame.at(p, passes.motion[1]));
-      if (std::isfinite(m)) ranges.motion = std::max(ranges.motion, m);
-    }
-    for (std::size_t rank = ranges.ranks; rank < passes.matte.ranks.size(); ++rank)
-      if (frame.at(p, passes.matte.ranks[rank].coverage) > 0) ranges.ranks = rank + 1;
-  }
-}
-
 // round(255 · t), t clamped to [0, 1]; NaN → 0.
 unsigned char level(double t) noexcept {
   if (!(t > 0)) return 0;
@@ -149,49 +139,114 @@ std::string packed(std::vector<unsigned char> planes, int width) {
   return OIIO::Strutil::base64_encode(compressed);
 }
 
-nlohmann::json frame_previews(const FramePixels& frame, std::size_t pixels, int width, const SequenceRanges& ranges,
-                              const std::unordered_map<std::uint32_t, std::uint16_t>& object_index) {
+// What the previews need of a frame, kept from its one reading until the whole sequence's ranges
+// are known: the values those ranges normalise, as read (Z; |motion| as std::hypot of the floats
+// gives it), the normal planes already packed (they need no range), and per Cryptomatte rank up to
+// the last this frame covers, each pixel's ID bits and coverage. About 4 + 4 + 6 · ranks bytes a
+// pixel with every pass, in place of the frame's every channel as floats.
+struct KeptPasses {
+  std::vector<float> depth;   // Z, when there is depth
+  std::vector<float> motion;  // |motion| in pixels, when there is motion
+  std::string normal;         // packed() planes, when there are normals
+  struct Rank {
+    std::vector<std::uint32_t> ids;       // the ID's bits where covered
+    std::vector<std::uint16_t> coverage;  // 0: not covered (NaN or <= 0), else 1 + level(coverage)
+  };
+  bool matte = false;       // the frame has a Cryptomatte layer
+  std::vector<Rank> ranks;  // those with no coverage have no pixels
+
+  [[nodiscard]] std::size_t bytes() const noexcept {
+    std::size_t total = sizeof(float) * (depth.size() + motion.size()) + normal.size();
+    for (const Rank& rank : ranks)
+      total += sizeof(std::uint32_t) * rank.ids.size() + sizeof(std::uint16_t) * rank.coverage.size();
+    return total;
+  }
+};
+
+KeptPasses keep_passes(const FramePixels& frame, std::size_t pixels, int width, SequenceRanges& ranges) {
   const PassChannels& passes = frame.passes;
-  nlohmann::json previews = nlohmann::json::object();
+  KeptPasses kept;
   if (passes.depth >= 0) {
-    std::vector<unsigned char> plane(pixels, 0);
-    const double span = ranges.far - ranges.near;
+    kept.depth.resize(pixels);
     for (std::size_t p = 0; p < pixels; ++p) {
-      const double z = frame.at(p, passes.depth);
-      if (std::isfinite(z))
-        plane[p] = static_cast<unsigned char>(1 + std::lround(span > 0 ? 254 * (ranges.far - z) / span : 254));
+      const float z = frame.at(p, passes.depth);
+      kept.depth[p] = z;
+      if (std::isfinite(z)) {
+        ranges.near = std::min(ranges.near, static_cast<double>(z));
+        ranges.far = std::max(ranges.far, static_cast<double>(z));
+      }
     }
-    previews["depth"] = packed(std::move(plane), width);
   }
   if (passes.has_motion()) {
-    std::vector<unsigned char> plane(pixels, 0);
-    for (std::size_t p = 0; p < pixels; ++p)
-      if (ranges.motion > 0)
-        plane[p] = level(std::hypot(frame.at(p, passes.motion[0]), frame.at(p, passes.motion[1])) / ranges.motion);
-    previews["motion"] = packed(std::move(plane), width);
+    kept.motion.resize(pixels);
+    for (std::size_t p = 0; p < pixels; ++p) {
+      const float m = std::hypot(frame.at(p, passes.motion[0]), frame.at(p, passes.motion[1]));
+      kept.motion[p] = m;
+      if (std::isfinite(m)) ranges.motion = std::max(ranges.motion, static_cast<double>(m));
+    }
   }
   if (passes.has_normal()) {
     std::vector<unsigned char> planes(3 * pixels);
     for (std::size_t axis = 0; axis < 3; ++axis)
       for (std::size_t p = 0; p < pixels; ++p)
         planes[axis * pixels + p] = level(0.5 + 0.5 * frame.at(p, passes.normal[axis]));
-    previews["normal"] = packed(std::move(planes), width);
+    kept.normal = packed(std::move(planes), width);
   }
-  if (passes.has_matte() && ranges.ranks > 0) {
+  kept.matte = passes.has_matte();
+  for (std::size_t rank = 0; rank < passes.matte.ranks.size(); ++rank) {
+    const auto [id_channel, coverage_channel] = passes.matte.ranks[rank];
+    KeptPasses::Rank kept_rank{std::vector<std::uint32_t>(pixels, 0), std::vector<std::uint16_t>(pixels, 0)};
+    bool covered = false;
+    for (std::size_t p = 0; p < pixels; ++p) {
+      const float cover = frame.at(p, coverage_channel);
+      if (!(cover > 0)) continue;
+      covered = true;
+      kept_rank.ids[p] = float_bits(frame.at(p, id_channel));
+      kept_rank.coverage[p] = static_cast<std::uint16_t>(1 + level(cover));
+    }
+    if (!covered) continue;
+    kept.ranks.resize(rank + 1);
+    kept.ranks[rank] = std::move(kept_rank);
+    ranges.ranks = std::max(ranges.ranks, rank + 1);
+  }
+  return kept;
+}
+
+nlohmann::json frame_previews(const KeptPasses& kept, std::size_t pixels, int width, const SequenceRanges& ranges,
+                              const std::unordered_map<std::uint32_t, std::uint16_t>& object_index) {
+  nlohmann::json previews = nlohmann::json::object();
+  if (!kept.depth.empty()) {
+    std::vector<unsigned char> plane(pixels, 0);
+    const double span = ranges.far - ranges.near;
+    for (std::size_t p = 0; p < pixels; ++p) {
+      const double z = kept.depth[p];
+      if (std::isfinite(z))
+        plane[p] = static_cast<unsigned char>(1 + std::lround(span > 0 ? 254 * (ranges.far - z) / span : 254));
+    }
+    previews["depth"] = packed(std::move(plane), width);
+  }
+  if (!kept.motion.empty()) {
+    std::vector<unsigned char> plane(pixels, 0);
+    for (std::size_t p = 0; p < pixels; ++p)
+      if (ranges.motion > 0) plane[p] = level(kept.motion[p] / ranges.motion);
+    previews["motion"] = packed(std::move(plane), width);
+  }
+  if (!kept.normal.empty()) previews["normal"] = kept.normal;
+  if (kept.matte && ranges.ranks > 0) {
     std::vector<unsigned char> planes(3 * ranges.ranks * pixels, 0);
-    for (std::size_t rank = 0; rank < ranges.ranks; ++rank) {
+    for (std::size_t rank = 0; rank < kept.ranks.size(); ++rank) {
+      const KeptPasses::Rank& kept_rank = kept.ranks[rank];
+      if (kept_rank.ids.empty()) continue;  // no coverage in this frame
       unsigned char* low = planes.data() + 3 * rank * pixels;
       unsigned char* high = low + pixels;
       unsigned char* coverage = high + pixels;
-      const auto [id_channel, coverage_channel] = passes.matte.ranks[rank];
       for (std::size_t p = 0; p < pixels; ++p) {
-        const float cover = frame.at(p, coverage_channel);
-        if (!(cover > 0)) continue;
-        const auto found = object_index.find(float_bits(frame.at(p, id_channel)));
+        if (kept_rank.coverage[p] == 0) continue;
+        const auto found = object_index.find(kept_rank.ids[p]);
         if (found == object_index.end()) continue;
         low[p] = static_cast<unsigned char>(found->second & 0xff);
         high[p] = static_cast<unsigned char>(found->second >> 8);
-        coverage[p] = level(cover);
+        coverage[p] = static_cast<unsigned char>(kept_rank.coverage[p] - 1);
       }
     }
     previews["matte"] = packed(std::move(planes), width);
@@ -201,14 +256,18 @@ nlohmann::json frame_previews(const FramePixels& frame, std::size_t pixels, int 
 
 }  // namespace
 
-nlohmann::json pass_previews_json(const std::vector<PassSource>& frames, int width, int height) {
+nlohmann::json pass_previews_json(const std::vector<PassSource>& frames, int width, int height,
+                                  std::size_t kept_bytes_limit) {
   if (frames.empty() || !image::has_extension(frames.front().path, ".exr")) return nullptr;
   const std::size_t pixels = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
 
-  // First the whole sequence's ranges and names, then each frame normalised by them.
+  // Each frame read once (past kept_bytes_limit, twice): the whole sequence's ranges and names, and
+  // what each frame's previews need; then each frame normalised by them.
   SequenceRanges ranges;
   ManifestNames names;
   PassChannels first;
+  std::vector<KeptPasses> kept;  // the first frames', normalised once the ranges are known
+  std::size_t kept_bytes = 0;
   for (const PassSource& source : frames) {
     const FramePixels frame = read_frame(source.path, width, height);
     if (&source == &frames.front()) {
@@ -219,7 +278,9 @@ nlohmann::json pass_previews_json(const std::vector<PassSource>& frames, int wid
                                    source.path, frame.passes.description(), frames.front().frame, first.description()));
     }
     add_manifest(frame, names);
-    extend_ranges(frame, pixels, ranges);
+    KeptPasses passes = keep_passes(frame, pixels, width, ranges);
+    kept_bytes += passes.bytes();
+    if (kept_bytes <= kept_bytes_limit) kept.push_back(std::move(passes));  // a prefix: kept_bytes only grows
   }
   if (names.size() > max_matte_objects)
     throw InputError(fmt::format("{}: the manifests name {} objects; the review's matte tells at most {} apart",
@@ -243,9 +304,13 @@ nlohmann::json pass_previews_json(const std::vector<PassSource>& frames, int wid
   if (first.has_normal()) data["normal"] = nlohmann::json::object();
   if (first.has_matte()) data["matte"] = {{"layer", first.matte.name}, {"objects", objects}, {"ranks", ranges.ranks}};
   nlohmann::json previews = nlohmann::json::array();
-  for (const PassSource& source : frames) {
-    nlohmann::json frame = frame_previews(read_frame(source.path, width, height), pixels, width, ranges, object_index);
-    frame["frame"] = source.frame;
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    // Frames past the limit are read again; their ranges are in `ranges` already.
+    SequenceRanges unused;
+    const KeptPasses again =
+        i < kept.size() ? KeptPasses{} : keep_passes(read_frame(frames[i].path, width, height), pixels, width, unused);
+    nlohmann::json frame = frame_previews(i < kept.size() ? kept[i] : again, pixels, width, ranges, object_index);
+    frame["frame"] = frames[i].frame;
     previews.push_back(std::move(frame));
   }
   data["frames"] = std::move(previews);
