@@ -34,6 +34,20 @@ Prototype background_square(glm::vec3 emissive) {
   return prototype;
 }
 
+// 8 units on 32 pixels: the 2-unit square, moved off the packet grid, covers about 8 x 8 pixels,
+// so some 4 x 4 packets miss entirely and some are partly covered.
+FrameDescription square_frame(glm::dvec3 background) {
+  FrameDescription frame;
+  frame.camera.projection = CameraPose::Projection::orthographic;
+  frame.camera.position = {0, 0, 10};
+  frame.camera.look_at = {0, 0, 0};
+  frame.camera.view_height = 8;
+  frame.lights = {ambient_light()};
+  frame.instances = {instance_at(0, {0.3, 0.1, 0})};
+  frame.background = background;
+  return frame;
+}
+
 }  // namespace
 
 TEST_CASE("pixels that only miss hold the background bit for bit, with and without emission", "[render][background]") {
@@ -41,16 +55,7 @@ TEST_CASE("pixels that only miss hold the background bit for bit, with and witho
   const int samples = GENERATE(1, 3);
   const bool emission = GENERATE(false, true);
   INFO("samples " << samples << (emission ? ", emissive square" : ", plain square"));
-  FrameDescription frame;
-  // 8 units on 32 pixels: the 2-unit square, moved off the packet grid, covers about 8 x 8
-  // pixels, so some 4 x 4 packets miss entirely and some are partly covered.
-  frame.camera.projection = CameraPose::Projection::orthographic;
-  frame.camera.position = {0, 0, 10};
-  frame.camera.look_at = {0, 0, 0};
-  frame.camera.view_height = 8;
-  frame.lights = {ambient_light()};
-  frame.instances = {instance_at(0, {0.3, 0.1, 0})};
-  frame.background = {-0.0, 0.25, 0.75};
+  const FrameDescription frame = square_frame({-0.0, 0.25, 0.75});
   const glm::vec3 emissive = emission ? glm::vec3(0.5f, 0.5f, 0.5f) : glm::vec3(0.0f);
   const Image image = Renderer({background_square(emissive)}, {side, side, samples, 0, 0.0}).render(frame);
 
@@ -83,14 +88,7 @@ TEST_CASE("pixels that only miss hold the background bit for bit, with and witho
 TEST_CASE("pixels that only miss hold the film's float mean of the background, in whole and in partly hit packets",
           "[render][background]") {
   const int side = 32, samples = 3;
-  FrameDescription frame;
-  frame.camera.projection = CameraPose::Projection::orthographic;
-  frame.camera.position = {0, 0, 10};
-  frame.camera.look_at = {0, 0, 0};
-  frame.camera.view_height = 8;
-  frame.lights = {ambient_light()};
-  frame.instances = {instance_at(0, {0.3, 0.1, 0})};
-  frame.background = {0.1, 0.2, 0.3};
+  const FrameDescription frame = square_frame({0.1, 0.2, 0.3});
   const Image image = Renderer({background_square(glm::vec3(0.0f))}, {side, side, samples, 0, 0.0}).render(frame);
 
   const auto film_mean = [](float value) {  // the sum in sample order, then the mean
