@@ -78,15 +78,41 @@ class ChunkRun final : public IlmThread::Task {
     find_rgba_planes();
     for (int chunk = first_chunk_; chunk < end_chunk_; ++chunk) {
       const int y = chunk * lines;
-      pack_lines(y, std::min(y + lines, scanlines_.height), raw);
-      if (compressed.size() < raw.size()) compressed.resize(raw.size());
-      const std::size_t compressed_size = zip != nullptr ? zip->compress(raw.data(), raw.size(), compressed.data()) : 0;
-      const unsigned char* data = compressed_size == 0 ? raw.data() : compressed.data();  // raw: as EXR allows
-      const std::size_t size = compressed_size == 0 ? raw.size() : compressed_size;
+      const int end = std::min(y + lines, scanlines_.height);
+      const unsigned char* data = nullptr;
+      std::size_t size = 0;
+      if (zip == nullptr) {
+        pack_lines(y, end, raw);
+        data = raw.data();
+        size = raw.size();
+      } else {
+        size = compress_lines(*zip, y, end, raw, compressed);
+        data = compressed.data();
+      }
       append_value(bytes_, static_cast<std::int32_t>(y));
       append_value(bytes_, static_cast<std::int32_t>(size));
       bytes_.insert(bytes_.end(), data, data + size);
     }
+  }
+
+  // Lines [begin, end) as one zip chunk into `compressed`: packed a line at a time into `line` and
+  // predicted at once, while the line is still in the core's cache (a whole Cryptomatte chunk
+  // packed first would be read back from memory). Returns the chunk's size in the file: compressed,
+  // or raw (rebuilt from the predicted bytes) when deflate cannot make it smaller, as EXR allows.
+  std::size_t compress_lines(ExrZipCompressor& zip, int begin, int end, std::vector<unsigned char>& line,
+                             std::vector<unsigned char>& compressed) {
+    const std::size_t line_bytes = static_cast<std::size_t>(scanlines_.width) * bytes_per_pixel(scanlines_.channels);
+    const std::size_t size = static_cast<std::size_t>(end - begin) * line_bytes;
+    zip.begin(size);
+    for (int y = begin; y < end; ++y) {
+      pack_lines(y, y + 1, line);
+      zip.add(line.data(), line.size());  // a line's bytes are even in number: halves and floats
+    }
+    if (compressed.size() < size) compressed.resize(size);
+    const std::size_t compressed_size = zip.finish(compressed.data());
+    if (compressed_size != 0) return compressed_size;
+    zip.restore_raw(compressed.data());
+    return size;
   }
 
   // Whether the half channels are the four of one interleaved RGBA buffer (an image's beauty): then

@@ -10,27 +10,35 @@ namespace pace::image {
 
 namespace {
 
-// The split bytes' differences: out[i] = split[i] - split[i - 1] + 128 for i >= 1, where split is
-// the even bytes of raw then the odd ones; out[0] = split[0]. Scalar, any range [begin, end).
-void predict_scalar(const unsigned char* raw, std::size_t size, std::size_t begin, std::size_t end,
-                    unsigned char* out) noexcept {
-  const std::size_t evens = (size + 1) / 2;
-  const auto split = [&](std::size_t i) noexcept { return i < evens ? raw[2 * i] : raw[2 * (i - evens) + 1]; };
-  for (std::size_t i = begin; i < end; ++i)
-    out[i] = i == 0 ? raw[0] : static_cast<unsigned char>(split(i) - split(i - 1) + 128u);
+// One segment of raw (starting at an even position of the chunk) into its places in both halves of
+// the split: for each pair k, evens_out[k] = segment[2k] - its predecessor + 128 and odds_out[k] =
+// segment[2k + 1] - its predecessor + 128, where pair 0's predecessors are `before_even` and
+// `before_odd` (the previous segment's last pair); an odd length's unpaired last byte goes to
+// evens_out[pairs]. Scalar, pairs [begin, end) only.
+void predict_pairs_scalar(const unsigned char* segment, std::size_t bytes, std::size_t begin, std::size_t end,
+                          unsigned char before_even, unsigned char before_odd, unsigned char* evens_out,
+                          unsigned char* odds_out) noexcept {
+  for (std::size_t k = begin; k < end; ++k) {
+    const unsigned char even_before = k == 0 ? before_even : segment[2 * k - 2];
+    evens_out[k] = static_cast<unsigned char>(segment[2 * k] - even_before + 128u);
+    if (2 * k + 1 < bytes) {
+      const unsigned char odd_before = k == 0 ? before_odd : segment[2 * k - 1];
+      odds_out[k] = static_cast<unsigned char>(segment[2 * k + 1] - odd_before + 128u);
+    }
+  }
 }
 
 #if defined(__SSE2__)
-// Both halves of the split in one pass, sixteen pairs of raw bytes at a time: for k in [1, pairs)
-// (pairs a multiple of 16) the even bytes' differences evens_out[k] = raw[2k] - raw[2k - 2] + 128 and
-// the odd bytes' odds_out[k] = raw[2k + 1] - raw[2k - 1] + 128. Lane 0 of the first block is left
-// for the caller (its predecessor is not in its half).
-void predict_pairs_sse2(const unsigned char* raw, std::size_t pairs, unsigned char* evens_out,
-                        unsigned char* odds_out) noexcept {
+// Both halves of the split in one pass, sixteen pairs of raw bytes at a time: for k in [0, pairs)
+// (pairs a multiple of 16) evens_out[k] = raw[2k] - raw[2k - 2] + 128 and odds_out[k] = raw[2k + 1]
+// - raw[2k - 1] + 128, where raw[-2] = before_even and raw[-1] = before_odd.
+void predict_pairs_sse2(const unsigned char* raw, std::size_t pairs, unsigned char before_even,
+                        unsigned char before_odd, unsigned char* evens_out, unsigned char* odds_out) noexcept {
   const __m128i low_bytes = _mm_set1_epi16(0x00ff);
   const __m128i bias = _mm_set1_epi8(static_cast<char>(-128));
-  __m128i last_evens = _mm_setzero_si128();
-  __m128i last_odds = _mm_setzero_si128();
+  // Only the top lane of the "block before" counts: the previous segment's last byte of each half.
+  __m128i last_evens = _mm_insert_epi16(_mm_setzero_si128(), before_even << 8, 7);
+  __m128i last_odds = _mm_insert_epi16(_mm_setzero_si128(), before_odd << 8, 7);
   for (std::size_t k = 0; k < pairs; k += 16) {
     const __m128i low = _mm_loadu_si128(reinterpret_cast<const __m128i*>(raw + 2 * k));
     const __m128i high = _mm_loadu_si128(reinterpret_cast<const __m128i*>(raw + 2 * k + 16));
@@ -47,32 +55,78 @@ void predict_pairs_sse2(const unsigned char* raw, std::size_t pairs, unsigned ch
 }
 #endif
 
+void predict_segment(const unsigned char* segment, std::size_t bytes, unsigned char before_even,
+                     unsigned char before_odd, unsigned char* evens_out, unsigned char* odds_out) noexcept {
+  const std::size_t pairs = bytes / 2;
+  std::size_t vector_pairs = 0;
+#if defined(__SSE2__)
+  vector_pairs = pairs / 16 * 16;
+  if (vector_pairs > 0) predict_pairs_sse2(segment, vector_pairs, before_even, before_odd, evens_out, odds_out);
+#endif
+  predict_pairs_scalar(segment, bytes, vector_pairs, (bytes + 1) / 2, before_even, before_odd, evens_out, odds_out);
+}
+
+// The two bytes whose predecessor is not the pair before, once the segments were predicted with a
+// zero "pair before" the chunk: predicted[0] is raw[0] itself, and the first odd byte's predecessor
+// is the last even byte of the chunk.
+void fix_boundary_bytes(unsigned char* predicted, std::size_t size, unsigned char last_even) noexcept {
+  if (size == 0) return;
+  predicted[0] = static_cast<unsigned char>(predicted[0] - 128u);
+  if (size >= 2) predicted[(size + 1) / 2] = static_cast<unsigned char>(predicted[(size + 1) / 2] - last_even);
+}
+
 }  // namespace
 
 void exr_zip_predict(const unsigned char* raw, std::size_t size, unsigned char* predicted) noexcept {
-#if defined(__SSE2__)
-  const std::size_t evens = (size + 1) / 2;
-  const std::size_t vector_pairs = size / 2 / 16 * 16;
-  if (vector_pairs > 0) {
-    predict_pairs_sse2(raw, vector_pairs, predicted, predicted + evens);
-    predict_scalar(raw, size, 0, 1, predicted);
-    predict_scalar(raw, size, vector_pairs, evens, predicted);  // with an odd size's unpaired last even byte
-    predict_scalar(raw, size, evens, evens + 1, predicted);     // the first odd byte follows the last even one
-    predict_scalar(raw, size, evens + vector_pairs, size, predicted);
-    return;
-  }
-#endif
-  predict_scalar(raw, size, 0, size, predicted);
+  if (size == 0) return;
+  predict_segment(raw, size, 0, 0, predicted, predicted + (size + 1) / 2);
+  fix_boundary_bytes(predicted, size, raw[((size + 1) / 2 - 1) * 2]);
 }
 
 ExrZipCompressor::ExrZipCompressor(int level) : deflate_(level) {}
 
 std::size_t ExrZipCompressor::compress(const unsigned char* raw, std::size_t size, unsigned char* out) {
-  if (size == 0) return 0;
+  begin(size);
+  add(raw, size);
+  return finish(out);
+}
+
+void ExrZipCompressor::begin(std::size_t size) {
   if (predicted_.size() < size) predicted_.resize(size);
-  exr_zip_predict(raw, size, predicted_.data());
+  size_ = size;
+  added_ = 0;
+  last_pair_[0] = last_pair_[1] = 0;
+}
+
+void ExrZipCompressor::add(const unsigned char* segment, std::size_t bytes) noexcept {
+  if (bytes == 0) return;
+  const std::size_t pair = added_ / 2;
+  predict_segment(segment, bytes, last_pair_[0], last_pair_[1], predicted_.data() + pair,
+                  predicted_.data() + (size_ + 1) / 2 + pair);
+  added_ += bytes;
+  if (bytes % 2 == 1) {
+    last_pair_[0] = segment[bytes - 1];  // the chunk's unpaired last byte: its last even one
+  } else {
+    last_pair_[0] = segment[bytes - 2];
+    last_pair_[1] = segment[bytes - 1];
+  }
+}
+
+std::size_t ExrZipCompressor::finish(unsigned char* out) {
+  if (size_ == 0) return 0;
+  fix_boundary_bytes(predicted_.data(), size_, last_pair_[0]);
   // 0 when the stream does not fit: room for one byte less than raw = "smaller".
-  return deflate_.compress(predicted_.data(), size, out, size - 1);
+  return deflate_.compress(predicted_.data(), size_, out, size_ - 1);
+}
+
+void ExrZipCompressor::restore_raw(unsigned char* out) const noexcept {
+  // Undoes the differences (a running sum) and the split (evens to even places, odds to odd ones).
+  const std::size_t evens = (size_ + 1) / 2;
+  unsigned char split = 0;
+  for (std::size_t i = 0; i < size_; ++i) {
+    split = i == 0 ? predicted_[0] : static_cast<unsigned char>(split + predicted_[i] - 128u);
+    out[i < evens ? 2 * i : 2 * (i - evens) + 1] = split;
+  }
 }
 
 }  // namespace pace::image

@@ -19,9 +19,22 @@ class ExrZipCompressor {
   // when it would not be smaller than `size` (EXR then stores the chunk raw, as OpenEXR does).
   std::size_t compress(const unsigned char* raw, std::size_t size, unsigned char* out);
 
+  // The same chunk streamed a segment at a time, so that its raw bytes need never all be in memory
+  // at once (a Cryptomatte chunk's 573 KB would not fit the core's cache): begin(size), add() each
+  // segment in order (every one of even length but the last), then finish(out) gives what compress()
+  // would. When finish() returns 0, restore_raw(out) writes the chunk's raw bytes to `out` (room for
+  // `size`), to be stored as they are.
+  void begin(std::size_t size);
+  void add(const unsigned char* segment, std::size_t bytes) noexcept;
+  std::size_t finish(unsigned char* out);
+  void restore_raw(unsigned char* out) const noexcept;
+
  private:
   ZlibStream deflate_;
   std::vector<unsigned char> predicted_;  // the split and predicted bytes, reused chunk to chunk
+  std::size_t size_ = 0;                  // the chunk's raw bytes
+  std::size_t added_ = 0;                 // of which add() has predicted so far
+  unsigned char last_pair_[2] = {0, 0};   // raw's last even and odd byte so far
 };
 
 // The byte split and predictor alone (what compress() deflates): `predicted` gets `size` bytes.
