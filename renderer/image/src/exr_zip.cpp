@@ -2,7 +2,9 @@
 
 #include <cstdint>
 
-#if defined(__SSE2__)
+#if defined(__x86_64__)
+#include <immintrin.h>
+#elif defined(__SSE2__)
 #include <emmintrin.h>
 #endif
 
@@ -55,13 +57,60 @@ void predict_pairs_sse2(const unsigned char* raw, std::size_t pairs, unsigned ch
 }
 #endif
 
+#if defined(__x86_64__)
+// predict_pairs_sse2's work 32 pairs at a time (pairs a multiple of 32), on CPUs with AVX2: the
+// predictor is most of a Cryptomatte chunk's packing time. packus works within each 128-bit lane,
+// so each result is put back in order by a 64-bit permute.
+__attribute__((target("avx2"))) void predict_pairs_avx2(const unsigned char* raw, std::size_t pairs,
+                                                        unsigned char before_even, unsigned char before_odd,
+                                                        unsigned char* evens_out, unsigned char* odds_out) noexcept {
+  const __m256i low_bytes = _mm256_set1_epi16(0x00ff);
+  const __m256i bias = _mm256_set1_epi8(static_cast<char>(-128));
+  __m256i last_evens = _mm256_insert_epi8(_mm256_setzero_si256(), static_cast<char>(before_even), 31);
+  __m256i last_odds = _mm256_insert_epi8(_mm256_setzero_si256(), static_cast<char>(before_odd), 31);
+  for (std::size_t k = 0; k < pairs; k += 32) {
+    const __m256i low = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(raw + 2 * k));
+    const __m256i high = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(raw + 2 * k + 32));
+    const __m256i evens = _mm256_permute4x64_epi64(
+        _mm256_packus_epi16(_mm256_and_si256(low, low_bytes), _mm256_and_si256(high, low_bytes)), 0xd8);
+    const __m256i odds =
+        _mm256_permute4x64_epi64(_mm256_packus_epi16(_mm256_srli_epi16(low, 8), _mm256_srli_epi16(high, 8)), 0xd8);
+    // Each byte's predecessor: the 32 bytes before it, from [last block's high lane, this block's low lane].
+    const __m256i evens_before = _mm256_alignr_epi8(evens, _mm256_permute2x128_si256(last_evens, evens, 0x21), 15);
+    const __m256i odds_before = _mm256_alignr_epi8(odds, _mm256_permute2x128_si256(last_odds, odds, 0x21), 15);
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(evens_out + k),
+                        _mm256_add_epi8(_mm256_sub_epi8(evens, evens_before), bias));
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(odds_out + k),
+                        _mm256_add_epi8(_mm256_sub_epi8(odds, odds_before), bias));
+    last_evens = evens;
+    last_odds = odds;
+  }
+}
+
+bool use_avx2() noexcept {
+  static const bool has_avx2 = __builtin_cpu_supports("avx2");
+  return has_avx2;
+}
+#endif
+
 void predict_segment(const unsigned char* segment, std::size_t bytes, unsigned char before_even,
                      unsigned char before_odd, unsigned char* evens_out, unsigned char* odds_out) noexcept {
   const std::size_t pairs = bytes / 2;
   std::size_t vector_pairs = 0;
+#if defined(__x86_64__)
+  if (use_avx2()) {
+    vector_pairs = pairs / 32 * 32;
+    if (vector_pairs > 0) predict_pairs_avx2(segment, vector_pairs, before_even, before_odd, evens_out, odds_out);
+  }
+#endif
 #if defined(__SSE2__)
-  vector_pairs = pairs / 16 * 16;
-  if (vector_pairs > 0) predict_pairs_sse2(segment, vector_pairs, before_even, before_odd, evens_out, odds_out);
+  const std::size_t sse2_pairs = (pairs - vector_pairs) / 16 * 16;
+  if (sse2_pairs > 0) {
+    const unsigned char* rest = segment + 2 * vector_pairs;
+    predict_pairs_sse2(rest, sse2_pairs, vector_pairs == 0 ? before_even : rest[-2],
+                       vector_pairs == 0 ? before_odd : rest[-1], evens_out + vector_pairs, odds_out + vector_pairs);
+    vector_pairs += sse2_pairs;
+  }
 #endif
   predict_pairs_scalar(segment, bytes, vector_pairs, (bytes + 1) / 2, before_even, before_odd, evens_out, odds_out);
 }
