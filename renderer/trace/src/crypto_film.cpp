@@ -3,8 +3,6 @@
 #include <bit>
 #include <cstdint>
 
-#include "pace/image/cryptomatte.h"
-
 namespace pace::trace {
 
 void PacketCryptoFilm::add(const LaneFloats& lane_ids, LaneMask hits, bool first) noexcept {
@@ -37,16 +35,8 @@ bool ranks_before(const PacketCryptoFilm& film, int lane, int a, int b) noexcept
 
 }  // namespace
 
-void PacketCryptoFilm::write(int lane, int samples, float* target) const noexcept {
+void PacketCryptoFilm::write_ranked(int lane, int samples, float* target) const noexcept {
   const int count = found[lane];
-  if (count <= 1) {  // most pixels: the background or inside one object, nothing to rank
-    for (int i = 0; i < 2 * image::cryptomatte_ranks; ++i) target[i] = 0.0f;
-    if (count == 1) {
-      target[0] = ids[lane][0];
-      target[1] = static_cast<float>(counts[lane][0]) / static_cast<float>(samples);
-    }
-    return;
-  }
   // At most max_ids objects, mostly two: an insertion sort (the order is total, so any sort gives
   // the same ranks).
   int order[max_ids];
