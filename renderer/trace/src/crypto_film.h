@@ -22,8 +22,8 @@ struct PacketCryptoFilm {
   void add(const LaneFloats& lane_ids, LaneMask hits, bool first) noexcept;
   // Lane `lane`'s ranks into target[0 .. 2 * cryptomatte_ranks): ID, coverage, ID, coverage, ...;
   // ranks without an object hold ID 0 and coverage 0. Inline for most pixels (the background or
-  // inside one object: nothing to rank), where the call itself (saving and restoring registers) was a quarter of the
-  // time.
+  // inside one object: nothing to rank), where the call itself (saving and restoring registers)
+  // was a quarter of the time.
   void write(int lane, int samples, float* target) const noexcept {
     const int count = found[lane];
     if (count > 1) {
