@@ -82,7 +82,7 @@ class ChunkRun final : public IlmThread::Task {
       const unsigned char* data = nullptr;
       std::size_t size = 0;
       if (zip == nullptr) {
-        pack_lines(y, end, raw);
+        pack_line(y, raw);  // a chunk of one line (none)
         data = raw.data();
         size = raw.size();
       } else {
@@ -105,7 +105,7 @@ class ChunkRun final : public IlmThread::Task {
     const std::size_t size = static_cast<std::size_t>(end - begin) * line_bytes;
     zip.begin(size);
     for (int y = begin; y < end; ++y) {
-      pack_lines(y, y + 1, line);
+      pack_line(y, line);
       zip.add(line.data(), line.size());  // a line's bytes are even in number: halves and floats
     }
     if (compressed.size() < size) compressed.resize(size);
@@ -145,38 +145,35 @@ class ChunkRun final : public IlmThread::Task {
     }
   }
 
-  // Lines [begin, end): each line's pixels of every channel in turn, in the file's pixel types.
-  // `raw` is sized once (its bytes are all overwritten), not grown channel by channel.
-  void pack_lines(int begin, int end, std::vector<unsigned char>& raw) {
+  // Line y: its pixels of every channel in turn, in the file's pixel types. `raw` is sized once (its
+  // bytes are all overwritten), not grown channel by channel.
+  void pack_line(int y, std::vector<unsigned char>& raw) {
     const std::size_t width = static_cast<std::size_t>(scanlines_.width);
     gathered_.resize(width);
     if (rgba_ != nullptr) half_planes_.resize(4 * width);
     std::uint16_t* const planes[4] = {half_planes_.data(), half_planes_.data() + width, half_planes_.data() + 2 * width,
                                       half_planes_.data() + 3 * width};
     const std::size_t line_bytes = width * bytes_per_pixel(scanlines_.channels);
-    const std::size_t size = static_cast<std::size_t>(end - begin) * line_bytes;
-    if (raw.size() != size) raw.resize(size);
+    if (raw.size() != line_bytes) raw.resize(line_bytes);
     unsigned char* out = raw.data();
-    for (int y = begin; y < end; ++y) {
-      const std::size_t row = static_cast<std::size_t>(y) * width;
-      if (rgba_ != nullptr) rgba_to_half_planes(rgba_ + row * 4, planes, width);
-      for (std::size_t c = 0; c < scanlines_.channels.size(); ++c) {
-        const ExrChannelSource& channel = scanlines_.channels[c];
-        const float* source = channel.first + row * channel.stride;
-        if (rgba_planes_[c] >= 0) {
-          std::memcpy(out, planes[rgba_planes_[c]], width * sizeof(std::uint16_t));
-          out += width * sizeof(std::uint16_t);
-        } else if (channel.half) {
-          // Gathered first: the half conversion runs over contiguous floats.
-          for (std::size_t x = 0; x < width; ++x) gathered_[x] = source[x * channel.stride];
-          floats_to_halves(gathered_.data(), reinterpret_cast<std::uint16_t*>(out), width);
-          out += width * sizeof(std::uint16_t);
-        } else {
-          // A float goes into the chunk as it is: straight from the film.
-          for (std::size_t x = 0; x < width; ++x)
-            std::memcpy(out + x * sizeof(float), source + x * channel.stride, sizeof(float));
-          out += width * sizeof(float);
-        }
+    const std::size_t row = static_cast<std::size_t>(y) * width;
+    if (rgba_ != nullptr) rgba_to_half_planes(rgba_ + row * 4, planes, width);
+    for (std::size_t c = 0; c < scanlines_.channels.size(); ++c) {
+      const ExrChannelSource& channel = scanlines_.channels[c];
+      const float* source = channel.first + row * channel.stride;
+      if (rgba_planes_[c] >= 0) {
+        std::memcpy(out, planes[rgba_planes_[c]], width * sizeof(std::uint16_t));
+        out += width * sizeof(std::uint16_t);
+      } else if (channel.half) {
+        // Gathered first: the half conversion runs over contiguous floats.
+        for (std::size_t x = 0; x < width; ++x) gathered_[x] = source[x * channel.stride];
+        floats_to_halves(gathered_.data(), reinterpret_cast<std::uint16_t*>(out), width);
+        out += width * sizeof(std::uint16_t);
+      } else {
+        // A float goes into the chunk as it is: straight from the film.
+        for (std::size_t x = 0; x < width; ++x)
+          std::memcpy(out + x * sizeof(float), source + x * channel.stride, sizeof(float));
+        out += width * sizeof(float);
       }
     }
   }

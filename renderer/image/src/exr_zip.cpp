@@ -126,19 +126,7 @@ void fix_boundary_bytes(unsigned char* predicted, std::size_t size, unsigned cha
 
 }  // namespace
 
-void exr_zip_predict(const unsigned char* raw, std::size_t size, unsigned char* predicted) noexcept {
-  if (size == 0) return;
-  predict_segment(raw, size, 0, 0, predicted, predicted + (size + 1) / 2);
-  fix_boundary_bytes(predicted, size, raw[((size + 1) / 2 - 1) * 2]);
-}
-
 ExrZipCompressor::ExrZipCompressor(int level) : deflate_(level) {}
-
-std::size_t ExrZipCompressor::compress(const unsigned char* raw, std::size_t size, unsigned char* out) {
-  begin(size);
-  add(raw, size);
-  return finish(out);
-}
 
 void ExrZipCompressor::begin(std::size_t size) {
   if (predicted_.size() < size) predicted_.resize(size);

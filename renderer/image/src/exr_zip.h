@@ -15,15 +15,12 @@ class ExrZipCompressor {
  public:
   explicit ExrZipCompressor(int level = deflate_level);  // the engine's one default (zlib_stream.h)
 
-  // Compresses `size` raw bytes into `out` (room for `size` bytes); returns the compressed size, or 0
-  // when it would not be smaller than `size` (EXR then stores the chunk raw, as OpenEXR does).
-  std::size_t compress(const unsigned char* raw, std::size_t size, unsigned char* out);
-
-  // The same chunk streamed a segment at a time, so that its raw bytes need never all be in memory
-  // at once (a Cryptomatte chunk's 573 KB would not fit the core's cache): begin(size), add() each
-  // segment in order (every one of even length but the last), then finish(out) gives what compress()
-  // would. When finish() returns 0, restore_raw(out) writes the chunk's raw bytes to `out` (room for
-  // `size`), to be stored as they are.
+  // A chunk of `size` raw bytes, streamed a segment at a time so that its raw bytes need never all
+  // be in memory at once (a Cryptomatte chunk's 573 KB would not fit the core's cache): begin(size),
+  // add() each segment in order (every one of even length but the last), then finish(out) writes
+  // the compressed chunk to `out` (room for `size` bytes) and returns its size, or 0 when it would
+  // not be smaller than `size`. Then restore_raw(out) writes the chunk's raw bytes to `out` (room
+  // for `size`), stored as they are, as OpenEXR does.
   void begin(std::size_t size);
   void add(const unsigned char* segment, std::size_t bytes) noexcept;
   std::size_t finish(unsigned char* out);
@@ -36,8 +33,5 @@ class ExrZipCompressor {
   std::size_t added_ = 0;                 // of which add() has predicted so far
   unsigned char last_pair_[2] = {0, 0};   // raw's last even and odd byte so far
 };
-
-// The byte split and predictor alone (what compress() deflates): `predicted` gets `size` bytes.
-void exr_zip_predict(const unsigned char* raw, std::size_t size, unsigned char* predicted) noexcept;
 
 }  // namespace pace::image
