@@ -38,6 +38,13 @@ struct PacketExtent {
   }
 };
 
+// What shade_packet() gives a lane that missed: the background, plus a miss's zero emission when
+// the frame has emission (which turns a -0 background into +0).
+inline glm::vec3 miss_radiance(glm::vec3 background, bool emission) noexcept {
+  const float zero = 0.0f;  // a miss's emission
+  return emission ? glm::vec3(background.r + zero, background.g + zero, background.b + zero) : background;
+}
+
 struct alignas(64) PacketFilm {
   PacketRadiance sum;
   alignas(16) int covered[packet_size];  // samples that hit geometry
@@ -53,13 +60,10 @@ struct alignas(64) PacketFilm {
   }
 
   // A sample every lane of which missed, without reading surfaces or shading them: each lane's
-  // radiance is what shade_packet() gives a miss (the background, plus a miss's zero emission when
-  // the frame has emission, which turns a -0 background into +0), so the sums are bit-identical.
+  // radiance is miss_radiance(), so the sums are bit-identical.
   void add_background(glm::vec3 background, bool emission, bool first) noexcept {
-    const float zero = 0.0f;  // a miss's emission
-    const float r = emission ? background.r + zero : background.r;
-    const float g = emission ? background.g + zero : background.g;
-    const float b = emission ? background.b + zero : background.b;
+    const glm::vec3 miss = miss_radiance(background, emission);
+    const float r = miss.r, g = miss.g, b = miss.b;
     for (int i = 0; i < packet_size; ++i) {
       sum.r[i] = first ? r : sum.r[i] + r;
       sum.g[i] = first ? g : sum.g[i] + g;
@@ -91,10 +95,8 @@ struct alignas(64) PacketFilm {
 struct MissPixel {
   __m128 rgba;
   MissPixel(glm::vec3 background, bool emission, int samples, float inverse_samples) noexcept {
-    const float zero = 0.0f;
-    const float r = emission ? background.r + zero : background.r;
-    const float g = emission ? background.g + zero : background.g;
-    const float b = emission ? background.b + zero : background.b;
+    const glm::vec3 miss = miss_radiance(background, emission);
+    const float r = miss.r, g = miss.g, b = miss.b;
     float sr = r, sg = g, sb = b;
     for (int sample = 1; sample < samples; ++sample) sr += r, sg += g, sb += b;
     rgba = _mm_setr_ps(sr * inverse_samples, sg * inverse_samples, sb * inverse_samples,
