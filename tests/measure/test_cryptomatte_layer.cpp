@@ -16,6 +16,7 @@
 
 #include "pace/base/input_error.h"
 #include "pace/measure/cryptomatte_coverage.h"
+#include "pace/measure/cryptomatte_header_oiio.h"
 #include "pace/measure/cryptomatte_layer.h"
 #include "scratch_directory.h"
 
@@ -25,9 +26,9 @@ using pace::measure::CryptomatteLayer;
 using pace::test::ScratchDirectory;
 using Attributes = std::vector<std::pair<std::string, std::string>>;
 
-// A 2×1 frame of `channels` (zeros) with the string attributes given, as read back from the file:
-// its channel names and string attributes, as pace's readers of frames hand them to the layout's
-// reader (an attribute of another type is none of them: the int "name" below names no layer).
+// A 2×1 frame of `channels` (zeros) with the string attributes given, as read back from the file
+// by pace's readers of frames (cryptomatte_header(): its channel names and string attributes; an
+// attribute of another type is none of them: the int "name" below names no layer).
 pace::measure::CryptomatteHeader written_header(const std::string& path, const std::vector<std::string>& channels,
                                                 const Attributes& attributes) {
   OIIO::ImageSpec spec(2, 1, static_cast<int>(channels.size()), OIIO::TypeFloat);
@@ -42,11 +43,7 @@ pace::measure::CryptomatteHeader written_header(const std::string& path, const s
   REQUIRE(output->close());
   std::unique_ptr<OIIO::ImageInput> input = OIIO::ImageInput::open(path);
   REQUIRE(input);
-  const OIIO::ImageSpec& read = input->spec();
-  pace::measure::CryptomatteHeader header{{read.channelnames.begin(), read.channelnames.end()}, {}};
-  for (const OIIO::ParamValue& attribute : read.extra_attribs)
-    if (attribute.type() == OIIO::TypeString) header.strings.emplace_back(attribute.name(), attribute.get_string());
-  return header;
+  return pace::measure::cryptomatte_header(input->spec());
 }
 
 // The ranks as "<ID channel> <coverage channel>".

@@ -8,7 +8,8 @@ pace_add_library(pace_measure
           src/retime_figures.cpp src/speed_report.cpp src/speed_samples.cpp src/still_objects.cpp src/trajectory_length.cpp
   # Public: speed_report.h returns nlohmann_json values; the samples name scene types; the retime
   # figures hold pace_export's result; frame_matte_speed.h lists frames as pace_image does.
-  # OpenImageIO is private: cryptomatte_layer.h takes a plain CryptomatteHeader, so no public header
-  # names an OpenImageIO type (cryptomatte_coverage.cpp reads the frames).
+  # OpenImageIO is private: cryptomatte_layer.h takes a plain CryptomatteHeader, so only
+  # cryptomatte_header_oiio.h (the one conversion from OpenImageIO's header, for readers that link
+  # OpenImageIO themselves) names an OpenImageIO type (cryptomatte_coverage.cpp reads the frames).
   PUBLIC pace_export pace_scene pace_world pace_image pace_anim nlohmann_json::nlohmann_json glm::glm
   PRIVATE pace_image_input OpenImageIO::OpenImageIO fmt::fmt)

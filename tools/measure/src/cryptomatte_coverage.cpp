@@ -13,6 +13,7 @@
 
 #include "pace/base/closest_match.h"
 #include "pace/base/input_error.h"
+#include "pace/measure/cryptomatte_header_oiio.h"
 #include "pace/measure/cryptomatte_layer.h"
 #include "pace/world/render_limits.h"
 
@@ -23,14 +24,6 @@ namespace {
 std::string first_message_line(std::string text) {
   if (const auto end = text.find('\n'); end != std::string::npos) text.resize(end);
   return text.empty() ? "cannot be read" : text;
-}
-
-// The part's header as find_cryptomatte_object_layer takes it: channel names, string attributes.
-CryptomatteHeader part_cryptomatte_header(const OIIO::ImageSpec& spec) {
-  CryptomatteHeader header{{spec.channelnames.begin(), spec.channelnames.end()}, {}};
-  for (const OIIO::ParamValue& attribute : spec.extra_attribs)
-    if (attribute.type() == OIIO::TypeString) header.strings.emplace_back(attribute.name(), attribute.get_string());
-  return header;
 }
 
 // The manifest's IDs of `objects`, as the bits of their float IDs.
@@ -68,7 +61,7 @@ std::vector<CoverageImage> read_object_coverage(const std::string& file, const s
   int subimage = 0;
   std::vector<std::string> layers;
   for (int part = 0; input->seek_subimage(part, 0); ++part) {
-    layer = find_cryptomatte_object_layer(part_cryptomatte_header(input->spec()));
+    layer = find_cryptomatte_object_layer(cryptomatte_header(input->spec()));
     layers.insert(layers.end(), layer.layers.begin(), layer.layers.end());
     if (layer.found()) {
       subimage = part;
@@ -86,7 +79,7 @@ std::vector<CoverageImage> read_object_coverage(const std::string& file, const s
   }
   input->seek_subimage(subimage, 0);
   const OIIO::ImageSpec spec = input->spec();
-  const std::vector<std::uint32_t> ids = manifest_object_ids(file, part_cryptomatte_header(spec), layer, objects);
+  const std::vector<std::uint32_t> ids = manifest_object_ids(file, cryptomatte_header(spec), layer, objects);
   if (layer.ranks.empty()) {
     throw base::InputError(
         fmt::format("{}: layer \"{}\": no channels {}00.R, .G, .B, .A", file, layer.name, layer.name));
@@ -131,6 +124,13 @@ std::vector<CoverageImage> read_object_coverage(const std::string& file, const s
     result.push_back(std::move(image));
   }
   return result;
+}
+
+CryptomatteHeader cryptomatte_header(const OIIO::ImageSpec& spec) {
+  CryptomatteHeader header{{spec.channelnames.begin(), spec.channelnames.end()}, {}};
+  for (const OIIO::ParamValue& attribute : spec.extra_attribs)
+    if (attribute.type() == OIIO::TypeString) header.strings.emplace_back(attribute.name(), attribute.get_string());
+  return header;
 }
 
 }  // namespace pace::measure

@@ -16,6 +16,7 @@
 
 #include "pace/base/input_error.h"
 #include "pace/image/image_output.h"
+#include "pace/measure/cryptomatte_header_oiio.h"
 #include "pace/measure/cryptomatte_layer.h"
 
 namespace pace::review {
@@ -45,14 +46,6 @@ struct PassChannels {
     return text.empty() ? "no passes" : text;
   }
 };
-
-// The frame's header as the Cryptomatte layout's reader takes it: channel names, string attributes.
-measure::CryptomatteHeader frame_cryptomatte_header(const OIIO::ImageSpec& spec) {
-  measure::CryptomatteHeader header{{spec.channelnames.begin(), spec.channelnames.end()}, {}};
-  for (const OIIO::ParamValue& attribute : spec.extra_attribs)
-    if (attribute.type() == OIIO::TypeString) header.strings.emplace_back(attribute.name(), attribute.get_string());
-  return header;
-}
 
 PassChannels find_passes(const OIIO::ImageSpec& spec, const measure::CryptomatteHeader& header) {
   PassChannels passes;
@@ -87,7 +80,7 @@ FramePixels read_frame(const std::string& path, int width, int height) {
         fmt::format("{}: {}×{}, but the review's frames are {}×{}", path, spec.width, spec.height, width, height));
   FramePixels frame;
   frame.channels = spec.nchannels;
-  const measure::CryptomatteHeader header = frame_cryptomatte_header(spec);
+  const measure::CryptomatteHeader header = measure::cryptomatte_header(spec);
   frame.passes = find_passes(spec, header);
   if (frame.passes.has_matte()) frame.manifest = measure::read_cryptomatte_manifest(path, header, frame.passes.matte);
   frame.values.resize(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) *

@@ -5,9 +5,9 @@
 // The one reader of that layout: `pace speed --from-frames` (cryptomatte_coverage.h) and the review
 // page's pass picker (pace/review/pass_previews.h) both call it.
 //
-// It reads a plain CryptomatteHeader, not a reader's own header type, so that pace_measure's
-// interface names no OpenImageIO type (OpenImageIO is a private dependency: docs/executables.md);
-// each user fills one from the header it opened (its channel names and string attributes).
+// It reads a plain CryptomatteHeader, not a reader's own header type, so that this interface
+// names no OpenImageIO type (OpenImageIO is a private dependency: docs/executables.md);
+// a reader that opens frames through OpenImageIO fills one by cryptomatte_header_oiio.h.
 
 #include <cstdint>
 #include <map>
